@@ -1,0 +1,61 @@
+"""The Predictor interface every trajectory model implements.
+
+A predictor maps the observed absolute positions of every agent in a scene to
+their future positions. Velocities, headings and normalisation are derived
+inside the model from positions, so an attack only ever perturbs positions.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+
+class Predictor(nn.Module):
+    """Base class of all trajectory predictors.
+
+    Subclasses set the class or instance attributes ``P`` (observed frames),
+    ``F`` (predicted frames) and ``dt`` (seconds between frames) and implement
+    :meth:`predict`. Everything must be differentiable with respect to
+    ``history``.
+    """
+
+    P: int
+    F: int
+    dt: float
+    name: str = "predictor"
+
+    def predict(self, history: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """Predict every agent's future.
+
+        Args:
+            history: ``(B, A, P, 2)`` absolute positions in metres (world frame).
+                Entries where ``mask`` is False are ignored (any finite value).
+            mask: ``(B, A, P)`` bool, True where the agent was observed.
+
+        Returns:
+            ``(B, A, F, 2)`` predicted absolute positions in metres.
+        """
+        raise NotImplementedError
+
+    def predict_agent(
+        self, history: torch.Tensor, mask: torch.Tensor, agent: torch.Tensor
+    ) -> torch.Tensor:
+        """Predict the future of one agent per scene.
+
+        Models override this to compute only what the chosen agent's output
+        depends on (the attack's hot path); the default predicts everyone.
+
+        Args:
+            history: ``(B, A, P, 2)`` metres.
+            mask: ``(B, A, P)`` bool.
+            agent: ``(B,)`` long, index of the agent in each scene.
+
+        Returns:
+            ``(B, F, 2)`` predicted absolute positions in metres.
+        """
+        future = self.predict(history, mask)
+        return future[torch.arange(future.shape[0], device=future.device), agent]
+
+    def forward(self, history: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        return self.predict(history, mask)

@@ -1,0 +1,109 @@
+"""Immutable snapshots of the simulated world, free of any SUMO type.
+
+Everything downstream of :mod:`sim.world` (history, victim, adversary,
+metrics, recording) reads these objects only. Positions are vehicle *centres*
+in metres, yaw is in radians in the math convention (0 = +x, counter-clockwise).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class WorldState:
+    """All vehicles at one simulation step.
+
+    Attributes:
+        step: simulation step index (0-based).
+        time: simulation time in seconds.
+        ids: ``(N,)`` vehicle ids.
+        xy: ``(N, 2)`` centre positions, metres.
+        yaw: ``(N,)`` heading, radians, math convention.
+        speed: ``(N,)`` m/s.
+        accel: ``(N,)`` longitudinal acceleration, m/s^2.
+        length: ``(N,)`` metres.
+        width: ``(N,)`` metres.
+        lane_id: ``(N,)`` SUMO lane id ("" when off any lane).
+        lane_index: ``(N,)`` lane index within the edge (-1 when unknown).
+        lateral_offset: ``(N,)`` lateral offset from the lane centre, metres.
+        sumo_collisions: pairs ``(collider, victim)`` SUMO reported this step.
+    """
+
+    step: int
+    time: float
+    ids: tuple[str, ...]
+    xy: np.ndarray
+    yaw: np.ndarray
+    speed: np.ndarray
+    accel: np.ndarray
+    length: np.ndarray
+    width: np.ndarray
+    lane_id: tuple[str, ...]
+    lane_index: np.ndarray
+    lateral_offset: np.ndarray
+    sumo_collisions: tuple[tuple[str, str], ...] = ()
+    _index: dict[str, int] = field(default_factory=dict, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        self._index.update({vid: i for i, vid in enumerate(self.ids)})
+        for arr in (self.xy, self.yaw, self.speed, self.accel, self.length, self.width):
+            arr.setflags(write=False)
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    def has(self, vehicle_id: str) -> bool:
+        return vehicle_id in self._index
+
+    def index(self, vehicle_id: str) -> int:
+        """Row of ``vehicle_id``; KeyError naming the id when absent."""
+        try:
+            return self._index[vehicle_id]
+        except KeyError:
+            message = f"vehicle {vehicle_id!r} is not in the world at step {self.step}"
+            raise KeyError(message) from None
+
+
+@dataclass(frozen=True)
+class Lane:
+    """One lane of the road network.
+
+    Attributes:
+        id: SUMO lane id.
+        edge_id: SUMO edge id.
+        index: lane index on its edge (0 = rightmost).
+        shape: ``(K, 2)`` centre line, metres.
+        width: metres.
+        allows_passenger: whether passenger cars may drive on it.
+    """
+
+    id: str
+    edge_id: str
+    index: int
+    shape: np.ndarray
+    width: float
+    allows_passenger: bool
+
+
+@dataclass(frozen=True)
+class RoadMap:
+    """Static geometry of the network, read once when the world starts.
+
+    Attributes:
+        lanes: every non-internal lane.
+        junctions: ``(K, 2)`` polygons of the junction areas, metres.
+        bounds: ``(xmin, ymin, xmax, ymax)`` metres.
+    """
+
+    lanes: tuple[Lane, ...]
+    junctions: tuple[np.ndarray, ...]
+    bounds: tuple[float, float, float, float]
+
+    def lane(self, lane_id: str) -> Lane:
+        for lane in self.lanes:
+            if lane.id == lane_id:
+                return lane
+        raise KeyError(f"lane {lane_id!r} is not in the road map")
