@@ -1,0 +1,80 @@
+"""GRIP-style predictor: behaviours specific to its graph and decoder."""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from predictors.baselines import ConstantVelocity
+from predictors.grip import GripPredictor
+from tests.predictors.test_model_common import DT, F, P, randomise, synthetic_scenes
+
+
+def _chain_scene(gap: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """Three moving agents in a row across the road, ``gap`` metres apart, plus a 4th
+    agent 3 gaps from agent 0 (linked to agent 2 only)."""
+    t = torch.arange(P, dtype=torch.float32) * DT
+    lane = torch.stack((6.0 * t, 0.3 * t**2), -1)
+    offsets = [torch.tensor([0.0, k * gap]) for k in range(4)]
+    history = torch.stack([lane + o for o in offsets]).unsqueeze(0)
+    return history, torch.ones(1, 4, P, dtype=torch.bool)
+
+
+def test_untrained_model_is_constant_velocity() -> None:
+    torch.manual_seed(0)
+    model = GripPredictor(P=P, F=F, dt=DT).eval()
+    scenes = synthetic_scenes(3, 6, seed=11)
+    full = scenes["mask"].all(-1)
+    expected = ConstantVelocity(P, F, DT).predict(scenes["history"], scenes["mask"])
+    got = model.predict(scenes["history"], scenes["mask"])
+    torch.testing.assert_close(got[full], expected[full], rtol=0, atol=1e-4)
+
+
+def test_influence_travels_exactly_graph_layers_hops() -> None:
+    history, mask = _chain_scene(gap=8.0)  # 8 m < radius 10 m: 0-1, 1-2, 2-3 linked
+    for layers in (1, 2, 3):
+        torch.manual_seed(0)
+        model = randomise(GripPredictor(P=P, F=F, dt=DT, graph_layers=layers)).eval()
+        h = history.clone().requires_grad_(True)
+        model.predict_agent(h, mask, torch.tensor([0])).sum().backward()
+        reach = h.grad[0].abs().sum((-1, -2)) > 0
+        assert reach.tolist() == [k <= layers for k in range(4)], layers
+
+
+def test_adjacency_is_differentiable_and_cut_at_the_radius() -> None:
+    torch.manual_seed(0)
+    model = randomise(GripPredictor(P=P, F=F, dt=DT, graph_layers=1)).eval()
+    for gap, linked in ((9.5, True), (10.5, False)):
+        history, mask = _chain_scene(gap=gap)
+        h = history[:, :2].clone().requires_grad_(True)
+        model.predict_agent(h, mask[:, :2], torch.tensor([0])).sum().backward()
+        # moving the neighbour's last position along the link changes the weight
+        assert (h.grad[0, 1, -1].abs().sum() > 0) == linked
+
+
+def test_prediction_rotates_and_translates_with_the_scene() -> None:
+    torch.manual_seed(0)
+    model = randomise(GripPredictor(P=P, F=F, dt=DT)).eval()
+    scenes = synthetic_scenes(2, 6, seed=12)
+    history, mask = scenes["history"], scenes["mask"]
+    angle = 0.7
+    rotation = torch.tensor([[math.cos(angle), -math.sin(angle)],
+                             [math.sin(angle), math.cos(angle)]])
+    shift = torch.tensor([30.0, -12.0])
+    moved = history @ rotation.T + shift
+    expected = model.predict(history, mask) @ rotation.T + shift
+    got = model.predict(moved, mask)
+    valid = mask.any(-1)
+    torch.testing.assert_close(got[valid], expected[valid], rtol=0, atol=2e-3)
+
+
+def test_standing_agent_has_finite_gradients() -> None:
+    torch.manual_seed(0)
+    model = randomise(GripPredictor(P=P, F=F, dt=DT)).eval()
+    history = torch.zeros(1, 2, P, 2)
+    history[0, 1] = torch.tensor([3.0, 0.0])
+    history.requires_grad_(True)
+    out = model.predict_agent(history, torch.ones(1, 2, P, dtype=torch.bool), torch.tensor([0]))
+    out.sum().backward()
+    assert torch.isfinite(out).all() and torch.isfinite(history.grad).all()
