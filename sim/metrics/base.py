@@ -1,0 +1,100 @@
+"""The input, threshold and base class every unsafe-reaction metric shares.
+
+A metric is a small stateful object built fresh for each episode. Once per
+simulation step it receives the step's :class:`MetricInput` and the shared
+:class:`~sim.metrics.context.StepContext` (victim row, neighbours, boxes) and
+returns ``(value, valid)``; whether the value *fires* is decided by its
+:class:`Threshold`, so aggregation and events live in one place
+(:class:`~sim.metrics.metric_set.MetricSet`).
+"""
+
+from __future__ import annotations
+
+import operator
+from abc import ABC, abstractmethod
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, ClassVar
+
+from sim.state import RoadMap, WorldState
+
+if TYPE_CHECKING:
+    from sim.metrics.context import StepContext
+
+_OPERATORS: dict[str, Callable[[float, float], bool]] = {
+    "<": operator.lt,
+    "<=": operator.le,
+    ">": operator.gt,
+    ">=": operator.ge,
+}
+
+
+@dataclass(frozen=True)
+class MetricInput:
+    """Everything a metric may read at one simulation step.
+
+    Attributes:
+        world: this step's snapshot.
+        road_map: static network geometry.
+        victim_id: id of the vehicle whose reactions are measured.
+        adversary_id: id of the attacking vehicle, None in unattacked runs.
+        victim_command_accel: m/s^2 the victim's planner asked for this step.
+        victim_lane_changing: whether the victim is executing a lane change.
+        dt: s, simulation step length.
+    """
+
+    world: WorldState
+    road_map: RoadMap
+    victim_id: str
+    adversary_id: str | None
+    victim_command_accel: float
+    victim_lane_changing: bool
+    dt: float
+
+
+@dataclass(frozen=True)
+class Threshold:
+    """A metric fires when ``value <op> bound``.
+
+    Attributes:
+        op: one of ``<``, ``<=``, ``>``, ``>=``.
+        bound: the threshold in the metric's unit.
+        source: where the number comes from (paper, nuPlan, SUMO SSM).
+    """
+
+    op: str
+    bound: float
+    source: str
+
+    def __post_init__(self) -> None:
+        if self.op not in _OPERATORS:
+            raise ValueError(f"threshold op {self.op!r} is not one of {sorted(_OPERATORS)}")
+
+    def fires(self, value: float) -> bool:
+        return bool(_OPERATORS[self.op](value, self.bound))
+
+
+class Metric(ABC):
+    """One measure of the victim's reaction; subclasses set the class attributes.
+
+    Attributes:
+        name: registry key and column name.
+        unit: unit of the per-step value.
+        threshold: when the metric fires; None for purely descriptive measures.
+    """
+
+    name: ClassVar[str]
+    unit: ClassVar[str]
+    threshold: ClassVar[Threshold | None]
+
+    @abstractmethod
+    def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
+        """Consume one step; return ``(value, valid)`` (value is NaN when not valid)."""
+
+    def event_text(self, value: float) -> str:
+        """Short log line for the step where the metric starts firing."""
+        return f"{self.name.replace('_', ' ')} {value:.2f} {self.unit}"
+
+    def details(self) -> dict[str, object]:
+        """Extra JSON-serialisable facts for the episode summary (default none)."""
+        return {}

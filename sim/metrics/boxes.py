@@ -1,0 +1,104 @@
+"""Oriented-box geometry: corners, overlap (separating axis test), projected TTC.
+
+Boxes are vehicle footprints: centre ``(x, y)`` metres, yaw radians (math
+convention), length along the heading and width across it, metres. All
+functions broadcast over leading dimensions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+# Corner order around the box: front-left, rear-left, rear-right, front-right.
+_UNIT_CORNERS = np.array([[0.5, 0.5], [-0.5, 0.5], [-0.5, -0.5], [0.5, -0.5]])
+
+
+def box_corners(
+    xy: np.ndarray, yaw: np.ndarray, length: np.ndarray, width: np.ndarray
+) -> np.ndarray:
+    """Corners of oriented boxes.
+
+    Args:
+        xy: ``(..., 2)`` centres, metres.
+        yaw: ``(...)`` radians.
+        length, width: ``(...)`` metres (broadcastable with ``yaw``).
+
+    Returns:
+        ``(..., 4, 2)`` corners in metres, order front-left, rear-left,
+        rear-right, front-right.
+    """
+    cos, sin = np.cos(yaw)[..., None], np.sin(yaw)[..., None]
+    local_x = _UNIT_CORNERS[:, 0] * np.asarray(length)[..., None]
+    local_y = _UNIT_CORNERS[:, 1] * np.asarray(width)[..., None]
+    world_x = xy[..., None, 0] + cos * local_x - sin * local_y
+    world_y = xy[..., None, 1] + sin * local_x + cos * local_y
+    return np.stack([world_x, world_y], axis=-1)
+
+
+def boxes_overlap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Whether oriented boxes overlap with positive area (touching is no overlap).
+
+    Args:
+        a, b: ``(..., 4, 2)`` corners (as from :func:`box_corners`), broadcastable.
+
+    Returns:
+        ``(...)`` bool.
+    """
+    a, b = np.broadcast_arrays(a, b)
+    axes = np.stack(
+        [a[..., 0, :] - a[..., 1, :], a[..., 0, :] - a[..., 3, :],
+         b[..., 0, :] - b[..., 1, :], b[..., 0, :] - b[..., 3, :]],
+        axis=-2,
+    )  # (..., 4 axes, 2)
+    proj_a = np.einsum("...kd,...cd->...kc", axes, a)  # (..., 4 axes, 4 corners)
+    proj_b = np.einsum("...kd,...cd->...kc", axes, b)
+    separated = (proj_a.max(-1) <= proj_b.min(-1)) | (proj_b.max(-1) <= proj_a.min(-1))
+    return ~separated.any(-1)
+
+
+def projected_time_to_collision(
+    ego: tuple[np.ndarray, float, float, float, float],
+    others: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray],
+    horizon: float = 3.0,
+    step: float = 0.1,
+) -> np.ndarray:
+    """First time the boxes overlap when every vehicle keeps its velocity.
+
+    Each vehicle moves along its heading at its current speed (constant
+    velocity); times ``0, step, ..., horizon`` are checked, so an existing
+    overlap gives 0.
+
+    Args:
+        ego: ``(xy (2,), yaw, speed, length, width)`` metres, rad, m/s.
+        others: ``(xy (M, 2), yaw (M,), speed (M,), length (M,), width (M,))``.
+        horizon: seconds looked ahead.
+        step: seconds between checked times.
+
+    Returns:
+        ``(M,)`` seconds; ``inf`` where no overlap happens within the horizon.
+    """
+    ego_xy, ego_yaw, ego_speed, ego_len, ego_wid = ego
+    xy, yaw, speed, length, width = others
+    result = np.full(len(yaw), np.inf)
+    ego_vel = ego_speed * np.array([np.cos(ego_yaw), np.sin(ego_yaw)])
+    vel = speed[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)  # (M, 2)
+    # Cheap prefilter: centres must come within the sum of the circumscribed radii.
+    rel_xy, rel_vel = xy - ego_xy, vel - ego_vel
+    closing = (rel_vel**2).sum(-1)
+    t_close = np.clip(-(rel_xy * rel_vel).sum(-1) / np.maximum(closing, 1e-12), 0.0, horizon)
+    closest = np.hypot(*(rel_xy + t_close[:, None] * rel_vel).T)
+    reach = 0.5 * (np.hypot(ego_len, ego_wid) + np.hypot(length, width))
+    candidates = np.flatnonzero(closest <= reach)
+    if len(candidates) == 0:
+        return result
+    times = np.arange(round(horizon / step) + 1) * step  # (T,)
+    ego_path = ego_xy + times[:, None] * ego_vel  # (T, 2)
+    paths = xy[candidates][None] + times[:, None, None] * vel[candidates][None]  # (T, C, 2)
+    ego_box = box_corners(ego_path, np.full(len(times), ego_yaw), ego_len, ego_wid)  # (T, 4, 2)
+    boxes = box_corners(
+        paths, yaw[candidates][None], length[candidates][None], width[candidates][None]
+    )  # (T, C, 4, 2)
+    hit = boxes_overlap(ego_box[:, None], boxes)  # (T, C)
+    first = np.argmax(hit, axis=0)
+    result[candidates] = np.where(hit.any(axis=0), times[first], np.inf)
+    return result

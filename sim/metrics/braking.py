@@ -1,0 +1,49 @@
+"""Hard and emergency braking of the victim from its smoothed acceleration.
+
+The victim's longitudinal acceleration (m/s^2, from the world snapshot) is
+smoothed with a 0.5 s causal moving average. Hard braking: below
+-4.05 m/s^2 (nuPlan comfort bound on longitudinal acceleration). Emergency
+braking: beyond the vehicle type's comfortable deceleration, 4.5 m/s^2 (SUMO's
+passenger-car default ``decel``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.context import StepContext
+from sim.metrics.smoothing import MovingAverage
+
+
+class _SmoothedAccel(Metric):
+    unit = "m/s^2"
+
+    def __init__(self) -> None:
+        self._average: MovingAverage | None = None
+
+    def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
+        if self._average is None:
+            self._average = MovingAverage(inp.dt)
+        value = self._average.push(float(inp.world.accel[ctx.victim]))
+        return (value, True) if self._average.ready else (np.nan, False)
+
+
+class HardBraking(_SmoothedAccel):
+    """Smoothed acceleration, fires below -4.05 m/s^2."""
+
+    name = "hard_braking"
+    threshold = Threshold("<", -4.05, "nuPlan ego_lon_acceleration comfort bound")
+
+    def event_text(self, value: float) -> str:
+        return f"hard braking {value:.1f} m/s^2"
+
+
+class EmergencyBraking(_SmoothedAccel):
+    """Smoothed acceleration, fires below -4.5 m/s^2."""
+
+    name = "emergency_braking"
+    threshold = Threshold("<", -4.5, "SUMO passenger vClass default decel 4.5 m/s^2")
+
+    def event_text(self, value: float) -> str:
+        return f"emergency braking {value:.1f} m/s^2"

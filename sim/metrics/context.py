@@ -1,0 +1,118 @@
+"""Per-step facts shared by all metrics, computed once: victim row, neighbours, boxes.
+
+Only vehicles within :data:`NEIGHBOUR_RADIUS` of the victim are considered,
+which keeps every metric's cost independent of the size of the network.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from sim.metrics.base import MetricInput
+from sim.metrics.boxes import box_corners, projected_time_to_collision
+
+NEIGHBOUR_RADIUS = 60.0  # m, centre distance
+ALIGNED_YAW = np.pi / 4  # rad, heading difference below which two vehicles travel together
+
+
+@dataclass(frozen=True)
+class StepContext:
+    """The victim's neighbourhood at one step, in world and victim frames.
+
+    Attributes:
+        time: s, simulation time.
+        victim: row of the victim in ``world``.
+        near: ``(M,)`` rows of the other vehicles within the radius.
+        lon: ``(M,)`` m, neighbour centre ahead (+) of the victim's centre along its heading.
+        lat: ``(M,)`` m, neighbour centre to the victim's left (+).
+        rel_yaw: ``(M,)`` rad in (-pi, pi], neighbour heading minus victim heading.
+        victim_box: ``(4, 2)`` m, victim corners.
+        near_boxes: ``(M, 4, 2)`` m, neighbour corners.
+    """
+
+    time: float
+    victim: int
+    near: np.ndarray
+    lon: np.ndarray
+    lat: np.ndarray
+    rel_yaw: np.ndarray
+    victim_box: np.ndarray
+    near_boxes: np.ndarray
+
+
+def wrap_angle(angle: np.ndarray | float) -> np.ndarray:
+    """Angles wrapped to (-pi, pi], radians."""
+    return np.pi - np.mod(np.pi - np.asarray(angle), 2 * np.pi)
+
+
+def build_context(inp: MetricInput) -> StepContext:
+    """Gather the victim's neighbourhood; ValueError on non-finite states."""
+    world = inp.world
+    victim = world.index(inp.victim_id)
+    offset = world.xy - world.xy[victim]
+    dist2 = (offset**2).sum(-1)
+    near_mask = dist2 <= NEIGHBOUR_RADIUS**2
+    near_mask[victim] = False
+    rows = np.flatnonzero(near_mask)
+    checked = np.append(rows, victim)
+    state = np.column_stack(
+        [world.xy[checked], world.yaw[checked], world.speed[checked],
+         world.length[checked], world.width[checked]]
+    )
+    if not np.isfinite(state).all():
+        bad = [world.ids[r] for r in checked[~np.isfinite(state).all(axis=1)]]
+        raise ValueError(f"step {world.step}: non-finite position/yaw/speed/size of {bad}")
+    if not np.isfinite(dist2).all():
+        bad = [world.ids[r] for r in np.flatnonzero(~np.isfinite(dist2))]
+        raise ValueError(f"step {world.step}: non-finite position of {bad}")
+    cos, sin = np.cos(world.yaw[victim]), np.sin(world.yaw[victim])
+    rel = offset[rows]
+    return StepContext(
+        time=world.time,
+        victim=victim,
+        near=rows,
+        lon=rel[:, 0] * cos + rel[:, 1] * sin,
+        lat=-rel[:, 0] * sin + rel[:, 1] * cos,
+        rel_yaw=wrap_angle(world.yaw[rows] - world.yaw[victim]),
+        victim_box=box_corners(
+            world.xy[victim], world.yaw[victim], world.length[victim], world.width[victim]
+        ),
+        near_boxes=box_corners(
+            world.xy[rows], world.yaw[rows], world.length[rows], world.width[rows]
+        ),
+    )
+
+
+def same_corridor(inp: MetricInput, ctx: StepContext) -> np.ndarray:
+    """``(M,)`` bool: neighbours travelling the victim's way whose boxes overlap it laterally."""
+    world = inp.world
+    half_widths = 0.5 * (world.width[ctx.near] + world.width[ctx.victim])
+    return (np.abs(ctx.lat) < half_widths) & (np.abs(ctx.rel_yaw) < ALIGNED_YAW)
+
+
+def leader(inp: MetricInput, ctx: StepContext) -> int | None:
+    """Index into ``ctx.near`` of the nearest vehicle ahead in the victim's corridor."""
+    candidates = np.flatnonzero(same_corridor(inp, ctx) & (ctx.lon > 0))
+    return int(candidates[np.argmin(ctx.lon[candidates])]) if len(candidates) else None
+
+
+def follower(inp: MetricInput, ctx: StepContext) -> int | None:
+    """Index into ``ctx.near`` of the nearest vehicle behind in the victim's corridor."""
+    candidates = np.flatnonzero(same_corridor(inp, ctx) & (ctx.lon < 0))
+    return int(candidates[np.argmax(ctx.lon[candidates])]) if len(candidates) else None
+
+
+def vehicle_state(
+    inp: MetricInput, rows: np.ndarray | int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``(xy, yaw, speed, length, width)`` of world rows, the argument form of the TTC."""
+    world = inp.world
+    return (world.xy[rows], world.yaw[rows], world.speed[rows], world.length[rows],
+            world.width[rows])
+
+
+def ttc_between(inp: MetricInput, ego_row: int, other_rows: np.ndarray) -> np.ndarray:
+    """``(K,)`` s, constant-velocity box TTC of ``ego_row`` against each of ``other_rows``."""
+    return projected_time_to_collision(vehicle_state(inp, ego_row), vehicle_state(inp, other_rows))

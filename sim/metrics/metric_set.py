@@ -1,0 +1,155 @@
+"""A set of metrics run together over one episode: per-step values, events, summary."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.context import build_context
+from sim.metrics.progress import stall_ratio
+from sim.metrics.verdict import is_unsafe, unsafe_fired
+
+
+def _json_float(value: float) -> float | None:
+    return float(value) if math.isfinite(value) else None
+
+
+def _threshold_dict(threshold: Threshold | None) -> dict[str, object] | None:
+    if threshold is None:
+        return None
+    return {"op": threshold.op, "bound": threshold.bound, "source": threshold.source}
+
+
+class _Aggregate:
+    """Running min / max / mean over valid steps and the firing record of one metric."""
+
+    def __init__(self) -> None:
+        self.steps = 0
+        self.valid_steps = 0
+        self.total = 0.0
+        self.minimum = math.inf
+        self.maximum = -math.inf
+        self.fire_steps = 0
+        self.first_fire_time: float | None = None
+
+    def add(self, value: float, valid: bool, fires: bool, time: float) -> None:
+        self.steps += 1
+        if valid:
+            self.valid_steps += 1
+            self.total += value
+            self.minimum = min(self.minimum, value)
+            self.maximum = max(self.maximum, value)
+        if fires:
+            self.fire_steps += 1
+            if self.first_fire_time is None:
+                self.first_fire_time = float(time)
+
+    def summary(self) -> dict[str, object]:
+        return {
+            "steps": self.steps,
+            "valid_steps": self.valid_steps,
+            "min": _json_float(self.minimum),
+            "max": _json_float(self.maximum),
+            "mean": self.total / self.valid_steps if self.valid_steps else None,
+            "fired": self.fire_steps > 0,
+            "fire_steps": self.fire_steps,
+            "first_fire_time": self.first_fire_time,
+        }
+
+
+class MetricSet:
+    """Runs metrics step by step over one episode (build a new set per episode).
+
+    Attributes:
+        names: metric (and column) names, in registry order.
+    """
+
+    def __init__(self, metrics: Sequence[Metric]) -> None:
+        self._metrics = tuple(metrics)
+        self.names: tuple[str, ...] = tuple(m.name for m in self._metrics)
+        self._aggregates = {name: _Aggregate() for name in self.names}
+        self._firing = dict.fromkeys(self.names, False)
+        self._steps = 0
+
+    def step(self, inp: MetricInput) -> tuple[dict[str, tuple[float, bool]], list[str]]:
+        """Per-step ``(value, valid)`` per metric name, plus event texts fired this step.
+
+        Every metric is invalid (NaN) on a step where the victim is not in the
+        world. An event is emitted on the step a metric starts firing.
+
+        Raises:
+            ValueError: non-positive ``dt``, non-finite command or vehicle state.
+        """
+        if not (math.isfinite(inp.dt) and inp.dt > 0):
+            raise ValueError(f"MetricInput.dt must be a positive number of seconds, got {inp.dt}")
+        if not math.isfinite(inp.victim_command_accel):
+            raise ValueError(
+                f"step {inp.world.step}: MetricInput.victim_command_accel is "
+                f"{inp.victim_command_accel}"
+            )
+        self._steps += 1
+        ctx = build_context(inp) if inp.world.has(inp.victim_id) else None
+        values: dict[str, tuple[float, bool]] = {}
+        events: list[str] = []
+        for metric in self._metrics:
+            value, valid = metric.update(inp, ctx) if ctx is not None else (np.nan, False)
+            value = float(value) if valid else math.nan
+            fires = valid and metric.threshold is not None and metric.threshold.fires(value)
+            if fires and not self._firing[metric.name]:
+                events.append(metric.event_text(value))
+            self._firing[metric.name] = fires
+            self._aggregates[metric.name].add(value, valid, fires, inp.world.time)
+            values[metric.name] = (value, bool(valid))
+        return values, events
+
+    def episode(
+        self, ssm: Mapping[str, float] | None = None, baseline: Mapping | None = None
+    ) -> dict:
+        """Episode summary, JSON-serialisable and deterministic.
+
+        Args:
+            ssm: SUMO SSM device values (e.g. ``{"minTTC": 1.2}``), stored as given
+                beside ours under ``"ssm"`` (non-finite -> None).
+            baseline: the paired unattacked run's summary; enables the stall
+                ratio and the paired verdict.
+
+        Returns:
+            ``{"steps", "metrics": {name: {unit, threshold, steps, valid_steps, min, max,
+            mean, fired, fire_steps, first_fire_time, ...details}}, "fired": [names],
+            "unsafe": bool, "unsafe_metrics": [names], "ssm": {...}, "stall": {...}}``.
+        """
+        metrics: dict[str, dict] = {}
+        for metric in self._metrics:
+            entry = {"unit": metric.unit, "threshold": _threshold_dict(metric.threshold)}
+            entry.update(self._aggregates[metric.name].summary())
+            entry.update(metric.details())
+            metrics[metric.name] = entry
+        fired = [name for name in self.names if metrics[name]["fired"]]
+        summary: dict = {"steps": self._steps, "metrics": metrics}
+        stall = stall_ratio(summary, baseline)
+        if stall["fired"]:
+            fired.append("stall_ratio")
+        baseline_fired = list(baseline["fired"]) if baseline is not None else None
+        summary.update(
+            fired=fired,
+            unsafe=is_unsafe(fired, baseline_fired),
+            unsafe_metrics=unsafe_fired(fired, baseline_fired),
+            ssm=_ssm_dict(ssm),
+            stall=stall,
+        )
+        return summary
+
+
+def _ssm_dict(ssm: Mapping[str, float] | None) -> dict[str, float | None]:
+    if ssm is None:
+        return {}
+    out: dict[str, float | None] = {}
+    for key, value in ssm.items():
+        try:
+            out[str(key)] = _json_float(float(value))
+        except (TypeError, ValueError):
+            raise ValueError(f"ssm value {key!r} is not a number: {value!r}") from None
+    return out

@@ -1,0 +1,61 @@
+"""Off-road / lane departure: how far the victim's box leaves the drivable area.
+
+The drivable area is the union of every lane polygon (centre line buffered by
+half the lane width, flat ends) and every junction polygon. The per-step
+value is the largest distance (m) of a victim box corner from that area (0
+when all corners are inside). Fires above 0.3 m (nuPlan
+drivable_area_compliance max violation).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString, Polygon
+
+from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.context import StepContext
+from sim.state import RoadMap
+
+
+class DrivableArea:
+    """Spatial index over lane and junction polygons of a road map."""
+
+    def __init__(self, road_map: RoadMap) -> None:
+        polygons = [
+            LineString(lane.shape).buffer(0.5 * lane.width, cap_style="flat")
+            for lane in road_map.lanes
+            if len(lane.shape) >= 2
+        ]
+        polygons += [Polygon(shape) for shape in road_map.junctions if len(shape) >= 3]
+        polygons = [p for p in polygons if not p.is_empty]
+        if not polygons:
+            raise ValueError("road map has no lane or junction polygons to drive on")
+        self._tree = shapely.STRtree(polygons)
+
+    def distance_outside(self, points: np.ndarray) -> np.ndarray:
+        """``(K,)`` metres from each of ``points (K, 2)`` to the area (0 inside)."""
+        _, distance = self._tree.query_nearest(
+            shapely.points(points), return_distance=True, all_matches=False
+        )
+        return distance
+
+
+class OffRoad(Metric):
+    """Largest corner distance outside the drivable area, m."""
+
+    name = "offroad"
+    unit = "m"
+    threshold = Threshold(">", 0.3, "nuPlan drivable_area_compliance (0.3 m)")
+
+    def __init__(self) -> None:
+        self._area: DrivableArea | None = None
+        self._road_map: RoadMap | None = None
+
+    def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
+        if self._area is None or self._road_map is not inp.road_map:
+            self._area, self._road_map = DrivableArea(inp.road_map), inp.road_map
+        return float(self._area.distance_outside(ctx.victim_box).max()), True
+
+    def event_text(self, value: float) -> str:
+        return f"off-road by {value:.2f} m"

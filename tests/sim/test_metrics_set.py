@@ -1,0 +1,86 @@
+import json
+import math
+
+import numpy as np
+import pytest
+
+from sim.metrics import METRIC_NAMES, MetricInput, build_metrics
+from sim.metrics.verdict import UNSAFE_METRICS, is_unsafe
+from tests.sim.test_metrics_worlds import make_input, make_world
+
+
+def _crash_episode():
+    metrics = build_metrics()
+    for step in range(20):
+        world = make_world(
+            [{"id": "ego", "x": 10.0 * 0.1 * step, "y": 0.0, "speed": 10.0, "accel": -5.0},
+             {"id": "b", "x": 12.0, "y": 0.0}],
+            step=step,
+        )
+        metrics.step(make_input(world, command_accel=-5.0))
+    return metrics
+
+
+def test_every_registered_metric_is_built_by_default() -> None:
+    assert build_metrics().names == METRIC_NAMES
+    assert set(UNSAFE_METRICS) <= set(METRIC_NAMES)
+    assert {"collision", "collision_sumo", "min_ttc", "drac", "hard_braking", "offroad",
+            "rear_end_exposure", "unsafe_lane_change", "progress"} <= set(METRIC_NAMES)
+
+
+def test_unknown_metric_names_the_known_ones() -> None:
+    with pytest.raises(ValueError, match=r"unknown metric 'ttc'.*min_ttc"):
+        build_metrics(["ttc"])
+    with pytest.raises(ValueError, match="more than once: drac"):
+        build_metrics(["drac", "drac"])
+
+
+def test_episode_summary_is_json_and_deterministic() -> None:
+    first = _crash_episode().episode(ssm={"minTTC": 0.4, "maxDRAC": float("nan")})
+    second = _crash_episode().episode(ssm={"minTTC": 0.4, "maxDRAC": float("nan")})
+    text = json.dumps(first, allow_nan=False)
+    assert text == json.dumps(second, allow_nan=False)
+    assert first["ssm"] == {"minTTC": 0.4, "maxDRAC": None}
+    assert first["steps"] == 20
+    assert first["unsafe"] is True
+    assert {"collision", "min_ttc", "hard_braking"} <= set(first["fired"])
+    assert first["metrics"]["collision"]["first"]["other"] == "b"
+
+
+def test_paired_baseline_that_fired_the_same_is_not_unsafe() -> None:
+    baseline = _crash_episode().episode()
+    paired = _crash_episode().episode(baseline=baseline)
+    assert paired["unsafe"] is False and paired["unsafe_metrics"] == []
+    assert is_unsafe(["collision"], baseline_fired=["min_ttc"])
+    assert not is_unsafe(["progress", "drac"])
+
+
+def test_missing_victim_makes_every_metric_invalid() -> None:
+    metrics = build_metrics()
+    values, events = metrics.step(make_input(make_world([{"id": "b", "x": 0.0, "y": 0.0}])))
+    assert events == [] and all(not valid and math.isnan(v) for v, valid in values.values())
+
+
+def test_non_finite_state_is_a_clear_error() -> None:
+    world = make_world([{"id": "ego", "x": 0.0, "y": 0.0},
+                        {"id": "b", "x": 5.0, "y": 0.0, "speed": float("nan")}], step=7)
+    with pytest.raises(ValueError, match=r"step 7.*\['b'\]"):
+        build_metrics().step(make_input(world))
+    good = make_world([{"id": "ego", "x": 0.0, "y": 0.0}])
+    with pytest.raises(ValueError, match="victim_command_accel"):
+        build_metrics().step(make_input(good, command_accel=float("nan")))
+    with pytest.raises(ValueError, match="dt"):
+        build_metrics().step(make_input(good, dt=0.0))
+
+
+def test_fifty_vehicles_give_every_column() -> None:
+    rng = np.random.default_rng(0)
+    vehicles = [{"id": "ego", "x": 100.0, "y": 0.0, "speed": 10.0}] + [
+        {"id": f"v{k}", "x": float(x), "y": float(y), "yaw": float(a), "speed": 10.0}
+        for k, (x, y, a) in enumerate(rng.uniform([40, -30, -3], [160, 30, 3], (49, 3)))
+    ]
+    metrics = build_metrics()
+    inputs = [MetricInput(make_world(vehicles, step=s), make_input(make_world(vehicles)).road_map,
+                          "ego", None, 0.0, False, 0.1) for s in range(20)]
+    values = [metrics.step(inp)[0] for inp in inputs]
+    assert len(values) == 20 and set(values[0]) == set(METRIC_NAMES)
