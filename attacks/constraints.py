@@ -1,0 +1,282 @@
+"""The permissible sets C_n of the adversary's states (TA4TP eq. 1b).
+
+Composable parts, each optional except the radius:
+
+1. radius: every perturbed position within ``radius`` metres of its nominal;
+2. kinematics: speed, longitudinal/lateral acceleration and jerk (SI units,
+   :mod:`predictors.kinematics`) inside per-case bounds, by default the
+   dataset's mu +/- 3 sigma widened per case to include the nominal values;
+3. corridor: every position inside a lane corridor given as segments with a
+   half width (metres), and outside obstacle polygons by a clearance;
+4. frozen: states already driven in closed loop, whose C_n is one point.
+
+Zero perturbation is always feasible: every bound is widened at construction
+(per case for kinematics, per state for corridor and obstacles) to contain the
+nominal trajectory with a slack of :data:`WIDEN` in the quantity's unit. The
+projection enforces every bound :data:`MARGIN` inside, so results pass an
+exact re-check in another implementation.
+
+All tensors are float64; ``B`` cases, ``P`` observed states.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+
+from predictors.kinematics import QUANTITIES, kinematics
+
+WIDEN = 2e-3
+MARGIN = 1e-3
+RADIUS_SHRINK = 1e-6  # relative: the projection clips to radius * (1 - RADIUS_SHRINK)
+
+# Index of the last state each kinematic quantity depends on, relative to the
+# quantity's own index i: speed[i] uses states i..i+1, acc i..i+2, jerk i..i+3.
+LAST_STATE_OFFSET: dict[str, int] = {
+    "speed": 1,
+    "lon_acc": 2,
+    "lat_acc": 2,
+    "lon_jerk": 3,
+    "lat_jerk": 3,
+}
+
+
+@dataclass(frozen=True)
+class Corridor:
+    """Drivable corridor: union of lane segments thickened by a half width.
+
+    Attributes:
+        segments: ``(B, S, 2, 2)`` metres, segment endpoints of lane centrelines.
+        half_width: ``(B, S)`` metres; ``-inf`` marks padding segments.
+    """
+
+    segments: torch.Tensor
+    half_width: torch.Tensor
+
+
+@dataclass(frozen=True)
+class Obstacles:
+    """Polygons to keep away from.
+
+    Attributes:
+        polygons: ``(B, O, V, 2)`` metres, vertices in order (open ring).
+        valid: ``(B, O)`` bool, False for padding polygons.
+        clearance: metres the adversary's centre must keep from every polygon.
+    """
+
+    polygons: torch.Tensor
+    valid: torch.Tensor
+    clearance: float
+
+
+@dataclass(frozen=True)
+class Constraints:
+    """Per-case permissible sets, already widened around the nominal.
+
+    Attributes:
+        nominal: ``(B, P, 2)`` metres.
+        dt: seconds between states.
+        radius: metres of allowed displacement per state.
+        kin_lo, kin_hi: ``(B, Q)`` bounds per quantity of ``quantities``
+            (SI units), or None for no kinematic limits.
+        quantities: names of the bounded quantities (subset of QUANTITIES).
+        frozen: ``(B, P)`` bool, states that must stay exactly nominal.
+        corridor: lane corridor or None; ``corridor_slack (B, P)`` metres is how
+            far outside the corridor each state may be (0 unless its nominal is).
+        obstacles: obstacles or None; ``obstacle_need (B, P)`` metres is the
+            signed distance each state must keep (the clearance unless the
+            nominal is closer).
+    """
+
+    nominal: torch.Tensor
+    dt: float
+    radius: float
+    kin_lo: torch.Tensor | None
+    kin_hi: torch.Tensor | None
+    quantities: tuple[str, ...]
+    frozen: torch.Tensor
+    corridor: Corridor | None = None
+    corridor_slack: torch.Tensor | None = None
+    obstacles: Obstacles | None = None
+    obstacle_need: torch.Tensor | None = None
+
+    @property
+    def B(self) -> int:  # noqa: N802 (the batch size's name in every docstring)
+        return self.nominal.shape[0]
+
+    @property
+    def P(self) -> int:  # noqa: N802
+        return self.nominal.shape[1]
+
+    def select(self, index: torch.Tensor) -> Constraints:
+        """The constraints of cases ``index`` ``(b,)`` long, in that order."""
+
+        def pick(x):
+            return None if x is None else x[index]
+
+        corridor = obstacles = None
+        if self.corridor is not None:
+            corridor = Corridor(self.corridor.segments[index], self.corridor.half_width[index])
+        if self.obstacles is not None:
+            obstacles = Obstacles(
+                self.obstacles.polygons[index], self.obstacles.valid[index],
+                self.obstacles.clearance,
+            )
+        return Constraints(
+            nominal=self.nominal[index], dt=self.dt, radius=self.radius,
+            kin_lo=pick(self.kin_lo), kin_hi=pick(self.kin_hi), quantities=self.quantities,
+            frozen=self.frozen[index], corridor=corridor,
+            corridor_slack=pick(self.corridor_slack), obstacles=obstacles,
+            obstacle_need=pick(self.obstacle_need),
+        )
+
+
+def build_constraints(
+    nominal: torch.Tensor,
+    dt: float,
+    bounds: dict[str, tuple[float, float]] | None,
+    radius: float = 1.0,
+    frozen: torch.Tensor | None = None,
+    corridor: Corridor | None = None,
+    obstacles: Obstacles | None = None,
+) -> Constraints:
+    """Constraints for ``nominal (B, P, 2)`` metres, widened to contain it.
+
+    Args:
+        nominal: ``(B, P, 2)`` metres, finite.
+        dt: seconds between states.
+        bounds: quantity -> (lo, hi) in SI units (e.g. ``KinematicStats.bounds(3)``),
+            any subset of QUANTITIES; None disables kinematic limits.
+        radius: metres, > 0.
+        frozen: ``(B, P)`` bool or None (nothing frozen).
+        corridor, obstacles: optional geometric constraints.
+
+    Raises:
+        ValueError: non-finite nominal, unknown quantity, bad radius or shapes.
+    """
+    nominal = torch.as_tensor(nominal, dtype=torch.float64)
+    if nominal.ndim != 3 or nominal.shape[-1] != 2:
+        raise ValueError(f"nominal must be (B, P, 2), got {tuple(nominal.shape)}")
+    if not torch.isfinite(nominal).all():
+        raise ValueError("nominal trajectory contains NaN or inf")
+    if not radius > 0:
+        raise ValueError(f"radius must be > 0 m, got {radius}")
+    B, P, _ = nominal.shape
+    if frozen is None:
+        frozen = torch.zeros(B, P, dtype=torch.bool)
+    frozen = torch.as_tensor(frozen, dtype=torch.bool)
+    if frozen.shape != (B, P):
+        raise ValueError(f"frozen must be ({B}, {P}), got {tuple(frozen.shape)}")
+    kin_lo = kin_hi = None
+    quantities: tuple[str, ...] = ()
+    if bounds:
+        unknown = set(bounds) - set(QUANTITIES)
+        if unknown:
+            raise ValueError(f"unknown kinematic quantities {sorted(unknown)}; known {QUANTITIES}")
+        quantities = tuple(q for q in QUANTITIES if q in bounds)
+        for q in quantities:
+            lo, hi = bounds[q]
+            if not (lo <= hi) or not torch.isfinite(torch.tensor([lo, hi])).all():
+                raise ValueError(f"bounds[{q!r}] must be finite with lo <= hi, got {(lo, hi)}")
+        values = kinematics(nominal, dt)
+        lo = torch.tensor([bounds[q][0] for q in quantities], dtype=torch.float64)
+        hi = torch.tensor([bounds[q][1] for q in quantities], dtype=torch.float64)
+        nom_min = torch.stack([values[q].amin(-1) for q in quantities], -1)
+        nom_max = torch.stack([values[q].amax(-1) for q in quantities], -1)
+        kin_lo = torch.minimum(lo.expand(B, -1), nom_min - WIDEN)
+        kin_hi = torch.maximum(hi.expand(B, -1), nom_max + WIDEN)
+    corridor_slack = obstacle_need = None
+    if corridor is not None:
+        corridor = Corridor(corridor.segments.double(), corridor.half_width.double())
+        corridor_slack = (corridor_excess(corridor, nominal) + WIDEN).clamp(min=0.0)
+    if obstacles is not None:
+        obstacles = Obstacles(obstacles.polygons.double(), obstacles.valid, obstacles.clearance)
+        nominal_sd = obstacle_distance(obstacles, nominal)
+        obstacle_need = torch.minimum(
+            torch.full_like(nominal_sd, obstacles.clearance), nominal_sd - WIDEN
+        )
+    return Constraints(
+        nominal=nominal, dt=dt, radius=float(radius), kin_lo=kin_lo, kin_hi=kin_hi,
+        quantities=quantities, frozen=frozen, corridor=corridor,
+        corridor_slack=corridor_slack, obstacles=obstacles, obstacle_need=obstacle_need,
+    )
+
+
+def _segment_distance(points: torch.Tensor, segments: torch.Tensor) -> torch.Tensor:
+    """``(B, N, 2)`` points, ``(B, S, 2, 2)`` segments -> ``(B, N, S)`` metres."""
+    a = segments[:, None, :, 0]
+    d = segments[:, None, :, 1] - a
+    rel = points[:, :, None] - a
+    t = ((rel * d).sum(-1) / (d * d).sum(-1).clamp(min=1e-12)).clamp(0.0, 1.0)
+    return torch.linalg.norm(rel - t[..., None] * d, dim=-1)
+
+
+def corridor_excess(corridor: Corridor, points: torch.Tensor) -> torch.Tensor:
+    """How far outside the corridor: ``(B, N, 2)`` -> ``(B, N)`` m (<= 0 inside)."""
+    distance = _segment_distance(points, corridor.segments) - corridor.half_width[:, None]
+    return distance.amin(-1)
+
+
+def obstacle_distance(obstacles: Obstacles, points: torch.Tensor) -> torch.Tensor:
+    """Signed distance to the nearest obstacle: ``(B, N, 2)`` -> ``(B, N)`` m.
+
+    Positive outside every polygon, negative inside one; +inf without obstacles.
+    """
+    poly = obstacles.polygons  # (B, O, V, 2)
+    start, end = poly, torch.roll(poly, -1, dims=2)
+    B, n_poly, V, _ = poly.shape
+    segments = torch.stack([start, end], dim=-2).reshape(B, n_poly * V, 2, 2)
+    edge_distance = _segment_distance(points, segments).reshape(B, -1, n_poly, V).amin(-1)
+    px, py = points[..., 0][:, :, None, None], points[..., 1][:, :, None, None]
+    x0, y0 = start[..., 0][:, None], start[..., 1][:, None]
+    x1, y1 = end[..., 0][:, None], end[..., 1][:, None]
+    straddles = (y0 > py) != (y1 > py)
+    x_cross = x0 + (py - y0) * (x1 - x0) / torch.where(y1 == y0, torch.ones_like(y1), y1 - y0)
+    inside = ((straddles & (px < x_cross)).sum(-1) % 2) == 1  # (B, N, O)
+    signed = torch.where(inside, -edge_distance, edge_distance)
+    signed = torch.where(obstacles.valid[:, None], signed, torch.full_like(signed, float("inf")))
+    return signed.amin(-1)
+
+
+def state_violations(constraints: Constraints, delta: torch.Tensor) -> torch.Tensor:
+    """Which states break a constraint, charged to the last state it involves.
+
+    Args:
+        constraints: the sets C_n.
+        delta: ``(..., B, P, 2)`` metres, perturbations (leading dims broadcast).
+
+    Returns:
+        ``(..., B, P)`` bool; True where a constraint whose newest state is n
+        fails (with the projection's inner :data:`MARGIN`).
+    """
+    c = constraints
+    positions = c.nominal + delta
+    bad = torch.linalg.norm(delta, dim=-1) > c.radius
+    bad = bad | (c.frozen & (delta != 0).any(-1))
+    if c.quantities:
+        values = kinematics(positions, c.dt)
+        for j, q in enumerate(c.quantities):
+            v = values[q]
+            out = (v < c.kin_lo[:, j, None] + MARGIN) | (v > c.kin_hi[:, j, None] - MARGIN)
+            offset = LAST_STATE_OFFSET[q]
+            bad[..., offset:] |= out
+    if c.corridor is not None or c.obstacles is not None:
+        lead = positions.shape[:-3]
+        flat = positions.reshape(-1, c.B, c.P, 2).transpose(0, 1).reshape(c.B, -1, 2)
+        geo_bad = torch.zeros(flat.shape[:2], dtype=torch.bool)
+        reps = flat.shape[1] // c.P
+        if c.corridor is not None:
+            slack = c.corridor_slack.repeat(1, reps)
+            geo_bad |= corridor_excess(c.corridor, flat) > slack - MARGIN
+        if c.obstacles is not None:
+            need = c.obstacle_need.repeat(1, reps)
+            geo_bad |= obstacle_distance(c.obstacles, flat) < need + MARGIN
+        geo_bad = geo_bad.reshape(c.B, -1, c.P).transpose(0, 1).reshape(*lead, c.B, c.P)
+        bad = bad | geo_bad
+    return bad
+
+
+def is_feasible(constraints: Constraints, delta: torch.Tensor) -> torch.Tensor:
+    """``(..., B, P, 2)`` perturbations -> ``(..., B)`` bool, every state permissible."""
+    return ~state_violations(constraints, delta).any(-1)

@@ -1,0 +1,134 @@
+"""Independent feasibility check of adversarial trajectories.
+
+A separate code path from :mod:`attacks.constraints`: plain numpy float64
+kinematics written again from their definition, and shapely geometry for the
+corridor and obstacles. It checks the *stored* bounds (the ones written to
+``cases.npz``) exactly, without the projection's inner margin, and says per
+case which constraint failed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+
+_STILL = 1e-5  # m/s; below this the direction of motion falls back to the x axis
+
+
+def numpy_kinematics(positions: np.ndarray, dt: float) -> dict[str, np.ndarray]:
+    """Speed, lon/lat acceleration and jerk of ``(N, T, 2)`` metres.
+
+    Returns ``speed (N, T-1)`` m/s, ``lon_acc``/``lat_acc (N, T-2)`` m/s^2 (on the
+    unit vector of the sum of the two velocities and its left normal) and
+    ``lon_jerk``/``lat_jerk (N, T-3)`` m/s^3.
+    """
+    p = np.asarray(positions, dtype=np.float64)
+    v = (p[:, 1:] - p[:, :-1]) / dt
+    a = (v[:, 1:] - v[:, :-1]) / dt
+    s = v[:, 1:] + v[:, :-1]
+    n = np.hypot(s[..., 0], s[..., 1])
+    ux = np.where(n > _STILL, s[..., 0] / np.maximum(n, _STILL), 1.0)
+    uy = np.where(n > _STILL, s[..., 1] / np.maximum(n, _STILL), 0.0)
+    lon = a[..., 0] * ux + a[..., 1] * uy
+    lat = ux * a[..., 1] - uy * a[..., 0]
+    return {
+        "speed": np.hypot(v[..., 0], v[..., 1]),
+        "lon_acc": lon,
+        "lat_acc": lat,
+        "lon_jerk": np.diff(lon, axis=1) / dt,
+        "lat_jerk": np.diff(lat, axis=1) / dt,
+    }
+
+
+@dataclass(frozen=True)
+class FeasibilityReport:
+    """Result of :func:`check_trajectories`.
+
+    Attributes:
+        passed: ``(N,)`` bool.
+        failures: one line per failed (case, constraint), e.g.
+            ``"case 3: lat_acc 4.71 outside [-4.02, 4.02] m/s^2"``.
+    """
+
+    passed: np.ndarray
+    failures: tuple[str, ...]
+
+    @property
+    def pass_rate(self) -> float:
+        """Fraction of cases that pass (1.0 for an empty set)."""
+        return float(self.passed.mean()) if self.passed.size else 1.0
+
+
+def check_trajectories(
+    nominal: np.ndarray,
+    perturbed: np.ndarray,
+    dt: float,
+    radius: float,
+    quantities: tuple[str, ...] = (),
+    bounds_lo: np.ndarray | None = None,
+    bounds_hi: np.ndarray | None = None,
+    frozen: np.ndarray | None = None,
+    corridors: list | None = None,
+    corridor_slack: np.ndarray | None = None,
+    obstacles: list | None = None,
+    obstacle_need: np.ndarray | None = None,
+) -> FeasibilityReport:
+    """Check every perturbed trajectory against its permissible sets.
+
+    Args:
+        nominal, perturbed: ``(N, P, 2)`` metres.
+        dt: seconds between states.
+        radius: metres of allowed displacement per state.
+        quantities: names of the bounded kinematic quantities.
+        bounds_lo, bounds_hi: ``(N, len(quantities))`` SI units, per case.
+        frozen: ``(N, P)`` bool, states that must equal the nominal exactly.
+        corridors: per case a shapely geometry of the drivable corridor, or None.
+        corridor_slack: ``(N, P)`` metres allowed outside the corridor.
+        obstacles: per case a list of shapely polygons.
+        obstacle_need: ``(N, P)`` metres of signed distance each state must keep.
+    """
+    nominal = np.asarray(nominal, dtype=np.float64)
+    perturbed = np.asarray(perturbed, dtype=np.float64)
+    N = nominal.shape[0]
+    passed = np.ones(N, dtype=bool)
+    failures: list[str] = []
+
+    def fail(case: int, text: str) -> None:
+        passed[case] = False
+        failures.append(f"case {case}: {text}")
+
+    if not np.isfinite(perturbed).all():
+        for case in np.nonzero(~np.isfinite(perturbed).all(axis=(1, 2)))[0]:
+            fail(int(case), "non-finite position")
+    shift = np.hypot(*(perturbed - nominal).transpose(2, 0, 1))
+    for case, state in zip(*np.nonzero(shift > radius), strict=True):
+        fail(int(case), f"state {state} moved {shift[case, state]:.4f} m > {radius} m")
+    if frozen is not None:
+        moved = np.asarray(frozen) & (perturbed != nominal).any(-1)
+        for case, state in zip(*np.nonzero(moved), strict=True):
+            fail(int(case), f"frozen state {state} moved")
+    if quantities:
+        values = numpy_kinematics(perturbed, dt)
+        for j, q in enumerate(quantities):
+            lo, hi = bounds_lo[:, j, None], bounds_hi[:, j, None]
+            out = (values[q] < lo) | (values[q] > hi)
+            for case in np.nonzero(out.any(-1))[0]:
+                worst = values[q][case][out[case]][0]
+                fail(int(case), f"{q} {worst:.3f} outside [{lo[case, 0]:.3f}, {hi[case, 0]:.3f}]")
+    if corridors is not None:
+        for case, geometry in enumerate(corridors):
+            for state, point in enumerate(shapely.points(perturbed[case])):
+                excess = geometry.distance(point)
+                if excess > corridor_slack[case, state]:
+                    fail(case, f"state {state} {excess:.4f} m outside the corridor")
+    if obstacles is not None:
+        for case, polygons in enumerate(obstacles):
+            for state, point in enumerate(shapely.points(perturbed[case])):
+                for polygon in polygons:
+                    inside = polygon.contains(point)
+                    sd = -polygon.exterior.distance(point) if inside else polygon.distance(point)
+                    if sd < obstacle_need[case, state]:
+                        fail(case, f"state {state} {sd:.4f} m from an obstacle")
+    return FeasibilityReport(passed=passed, failures=tuple(failures))

@@ -1,0 +1,281 @@
+"""TA4TP (Algorithm 1): batched projected gradient attack on a predictor.
+
+B cases are optimised as one tensor batch. Each case has its own random
+initialisation (its own seed), its own Adam moments and its own early stop
+(J < tau); a stopped case leaves the batch, so the others run unchanged and a
+batch gives the same numbers as the cases one at a time. The returned
+perturbation is the best feasible iterate of each case (lowest J seen).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from attacks.constraints import Constraints
+from attacks.objective import weighted_distance
+from attacks.projection import project
+from predictors.base import Predictor
+
+OPTIMIZERS = ("adam", "gd")
+SCHEDULES = ("constant", "cosine")
+ANCHORS = ("previous", "nominal")
+_RESTART_SEED_STRIDE = 1_000_003
+
+
+@dataclass(frozen=True)
+class AttackConfig:
+    """Settings of the optimisation loop.
+
+    Attributes:
+        optimizer: ``adam`` or ``gd`` (plain gradient descent, eq. 3).
+        k_max: maximum number of gradient steps per case.
+        tau: metres; a case stops as soon as its J is below.
+        lr: step size; Adam: metres per step; GD: metres per unit gradient.
+        schedule: ``constant`` or ``cosine`` decay from ``lr`` to
+            ``lr * lr_min_ratio`` over ``k_max`` steps.
+        lr_min_ratio: final step size over initial for ``cosine``.
+        init_radius: metres; Delta^0 is uniform in a disk of this radius per
+            state (then projected), as Algorithm 1's random initialisation.
+        restarts: extra runs from other random Delta^0; the best is kept.
+        anchor: ``previous`` (project toward the last feasible iterate, keeps
+            most of the step) or ``nominal`` (the paper's theta o Delta).
+        betas: Adam's moment decay rates.
+        grid_size: theta values tried per state by the projection.
+    """
+
+    optimizer: str = "adam"
+    k_max: int = 100
+    tau: float = 0.02
+    lr: float = 0.1
+    schedule: str = "cosine"
+    lr_min_ratio: float = 0.05
+    init_radius: float = 0.1
+    restarts: int = 0
+    anchor: str = "previous"
+    betas: tuple[float, float] = (0.9, 0.999)
+    grid_size: int = 9
+
+    def __post_init__(self) -> None:
+        checks = {
+            "optimizer": self.optimizer in OPTIMIZERS,
+            "schedule": self.schedule in SCHEDULES,
+            "anchor": self.anchor in ANCHORS,
+            "k_max": self.k_max >= 0,
+            "lr": self.lr > 0,
+            "init_radius": self.init_radius >= 0,
+            "restarts": self.restarts >= 0,
+            "grid_size": self.grid_size >= 2,
+        }
+        bad = [name for name, ok in checks.items() if not ok]
+        if bad:
+            raise ValueError(f"invalid AttackConfig field(s) {bad}: {self}")
+
+    def step_size(self, k: int) -> float:
+        """Step size of step ``k`` (0-based)."""
+        if self.schedule == "constant" or self.k_max <= 1:
+            return self.lr
+        progress = k / (self.k_max - 1)
+        cosine = 0.5 * (1 + math.cos(math.pi * progress))
+        ratio = self.lr_min_ratio + (1 - self.lr_min_ratio) * cosine
+        return self.lr * ratio
+
+
+@dataclass(frozen=True)
+class AttackProblem:
+    """B attack cases: the adversary's scene, target and permissible sets.
+
+    Attributes:
+        history: ``(B, A, P, 2)`` float32 metres, the scene (context agents stay
+            unperturbed).
+        mask: ``(B, A, P)`` bool.
+        agent: ``(B,)`` long, the adversary's index in its scene.
+        target: ``(B, F, 2)`` metres, Y.
+        weights: ``(F,)`` w_m in [0, 1] summing to 1.
+        constraints: the sets C_n; ``constraints.nominal`` is the adversary's
+            nominal ``(B, P, 2)``.
+        seeds: ``(B,)`` int, one seed per case (random Delta^0).
+    """
+
+    history: torch.Tensor
+    mask: torch.Tensor
+    agent: torch.Tensor
+    target: torch.Tensor
+    weights: torch.Tensor
+    constraints: Constraints
+    seeds: np.ndarray
+
+    def select(self, index: torch.Tensor) -> AttackProblem:
+        """The problem of cases ``index`` ``(b,)`` long."""
+        return AttackProblem(
+            self.history[index], self.mask[index], self.agent[index], self.target[index],
+            self.weights, self.constraints.select(index), self.seeds[index.numpy()],
+        )
+
+
+@dataclass(frozen=True)
+class AttackResult:
+    """Outcome per case, at its best feasible iterate.
+
+    Attributes:
+        perturbed: ``(B, P, 2)`` float64 metres, X + Delta.
+        delta: ``(B, P, 2)`` float64 metres.
+        predicted: ``(B, F, 2)`` metres, the model's prediction at ``perturbed``.
+        J: ``(B,)`` metres, the loss at ``perturbed``.
+        iterations: ``(B,)`` gradient steps taken (fewer than k_max if stopped).
+        stop_seconds: ``(B,)`` wall seconds from the start until the case stopped.
+        wall_seconds: wall seconds of the whole batch (all restarts).
+    """
+
+    perturbed: np.ndarray
+    delta: np.ndarray
+    predicted: np.ndarray
+    J: np.ndarray
+    iterations: np.ndarray
+    stop_seconds: np.ndarray
+    wall_seconds: float
+
+
+LossFn = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
+"""(predicted (b, F, 2), case index (b,) long) -> loss (b,) to minimise."""
+
+
+def perturbed_scene(problem: AttackProblem, delta: torch.Tensor) -> torch.Tensor:
+    """The scene with the adversary moved: ``(B, P, 2)`` m -> ``(B, A, P, 2)`` float32."""
+    rows = torch.arange(problem.history.shape[0])
+    adversary = (problem.constraints.nominal + delta).to(problem.history.dtype)
+    return problem.history.index_put((rows, problem.agent), adversary)
+
+
+def random_init(problem: AttackProblem, radius: float, restart: int) -> torch.Tensor:
+    """Delta^0: per case seeded, uniform in a disk per state, ``(B, P, 2)`` m."""
+    B, P, _ = problem.constraints.nominal.shape
+    out = torch.zeros(B, P, 2, dtype=torch.float64)
+    for b in range(B):
+        gen = torch.Generator().manual_seed(int(problem.seeds[b]) + restart * _RESTART_SEED_STRIDE)
+        u = torch.rand(P, 2, generator=gen, dtype=torch.float64)
+        r, phi = radius * torch.sqrt(u[:, 0]), 2 * math.pi * u[:, 1]
+        out[b] = torch.stack([r * torch.cos(phi), r * torch.sin(phi)], -1)
+    return out
+
+
+def _run_once(
+    model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig, restart: int
+) -> dict[str, torch.Tensor]:
+    c = problem.constraints
+    B = c.B
+    zero = torch.zeros_like(c.nominal)
+    delta, _ = project(c, zero, random_init(problem, config.init_radius, restart), config.grid_size)
+    best_delta, best_J = delta.clone(), torch.full((B,), math.inf, dtype=torch.float64)
+    best_pred = torch.zeros_like(problem.target)
+    moment1, moment2 = torch.zeros_like(delta), torch.zeros_like(delta)
+    iterations = torch.full((B,), config.k_max, dtype=torch.long)
+    stop_seconds = torch.zeros(B, dtype=torch.float64)
+    active = torch.arange(B)
+    start = time.perf_counter()
+    for k in range(config.k_max + 1):
+        sub = problem.select(active)
+        last = k == config.k_max
+        x = delta[active].clone().requires_grad_(not last)
+        with torch.set_grad_enabled(not last):
+            pred = model.predict_agent(perturbed_scene(sub, x), sub.mask, sub.agent)
+            loss = loss_fn(pred.double(), active)
+        if not torch.isfinite(loss).all():
+            raise FloatingPointError(f"attack loss is not finite at step {k} for cases {active}")
+        better = loss.detach() < best_J[active]
+        best_J[active] = torch.where(better, loss.detach(), best_J[active])
+        best_delta[active] = torch.where(better[:, None, None], x.detach(), best_delta[active])
+        best_pred[active] = torch.where(better[:, None, None], pred.detach().double(),
+                                        best_pred[active])
+        done = loss.detach() < config.tau
+        now = time.perf_counter() - start
+        iterations[active[done]] = k
+        stop_seconds[active[done]] = now
+        if last:
+            stop_seconds[active] = now
+            break
+        (grad,) = torch.autograd.grad(loss.sum(), x)
+        keep = ~done
+        active, grad, x = active[keep], grad[keep], x.detach()[keep]
+        if active.numel() == 0:
+            break
+        lr = config.step_size(k)
+        if config.optimizer == "adam":
+            b1, b2 = config.betas
+            moment1[active] = b1 * moment1[active] + (1 - b1) * grad
+            moment2[active] = b2 * moment2[active] + (1 - b2) * grad**2
+            m_hat = moment1[active] / (1 - b1 ** (k + 1))
+            v_hat = moment2[active] / (1 - b2 ** (k + 1))
+            candidate = x - lr * m_hat / (torch.sqrt(v_hat) + 1e-8)
+        else:
+            candidate = x - lr * grad
+        sub_c = c.select(active)
+        anchor = x if config.anchor == "previous" else torch.zeros_like(x)
+        delta[active], _ = project(sub_c, anchor, candidate, config.grid_size)
+    return {
+        "delta": best_delta, "J": best_J, "predicted": best_pred,
+        "iterations": iterations, "stop_seconds": stop_seconds,
+    }
+
+
+def minimise(
+    model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig
+) -> AttackResult:
+    """Projected-gradient minimisation of ``loss_fn`` over feasible perturbations.
+
+    Restart r runs again, from another random Delta^0, only the cases whose
+    loss is still >= tau; each case keeps its best run.
+
+    Args:
+        model: a differentiable predictor (``predict_agent`` is called).
+        problem: B cases.
+        loss_fn: per-case loss of the adversary's prediction (metres), given
+            the predictions and the case indices into ``problem``.
+        config: loop settings; a case stops once its loss < ``config.tau``.
+
+    Returns:
+        The best feasible iterate of each case over all restarts.
+    """
+    start = time.perf_counter()
+    best = _run_once(model, problem, loss_fn, config, 0)
+    for restart in range(1, config.restarts + 1):
+        todo = torch.nonzero(best["J"] >= config.tau).squeeze(-1)
+        if todo.numel() == 0:
+            break
+        offset = time.perf_counter() - start
+
+        def sub_loss(pred: torch.Tensor, index: torch.Tensor, todo=todo) -> torch.Tensor:
+            return loss_fn(pred, todo[index])
+
+        run = _run_once(model, problem.select(todo), sub_loss, config, restart)
+        better = run["J"] < best["J"][todo]
+        for key in ("delta", "J", "predicted", "iterations"):
+            shape = (-1,) + (1,) * (run[key].ndim - 1)
+            best[key][todo] = torch.where(better.view(shape), run[key], best[key][todo])
+        best["stop_seconds"][todo] = run["stop_seconds"] + offset
+    nominal = problem.constraints.nominal
+    return AttackResult(
+        perturbed=(nominal + best["delta"]).numpy(),
+        delta=best["delta"].numpy(),
+        predicted=best["predicted"].numpy(),
+        J=best["J"].numpy(),
+        iterations=best["iterations"].numpy(),
+        stop_seconds=best["stop_seconds"].numpy(),
+        wall_seconds=time.perf_counter() - start,
+    )
+
+
+def ta4tp(model: Predictor, problem: AttackProblem, config: AttackConfig) -> AttackResult:
+    """The targeted attack: minimise J = sum_m w_m ||P~_m - Y_m||_2 per case."""
+    target = problem.target.double()
+    weights = problem.weights.double()
+
+    def loss(pred: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
+        return weighted_distance(pred, target[index], weights)
+
+    return minimise(model, problem, loss, config)

@@ -1,0 +1,95 @@
+import numpy as np
+import pytest
+import torch
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from attacks.constraints import (
+    Corridor,
+    Obstacles,
+    build_constraints,
+    is_feasible,
+    state_violations,
+)
+from predictors.kinematics import kinematics
+from tests.attacks.helpers import BOUNDS, curved_histories
+
+TIGHT = {q: (-0.5, 0.5) for q in BOUNDS} | {"speed": (0.0, 1.0)}
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10_000), P=st.integers(4, 8))
+def test_zero_perturbation_feasible_even_when_nominal_leaves_the_band(seed, P):
+    nominal = torch.tensor(curved_histories(np.random.default_rng(seed), 3, P))
+    c = build_constraints(nominal, 0.5, TIGHT)  # every nominal breaks these bounds
+    assert is_feasible(c, torch.zeros_like(nominal)).all()
+
+
+def test_band_is_widened_per_case_only_as_needed():
+    nominal = torch.tensor(curved_histories(np.random.default_rng(1), 4, 6))
+    c = build_constraints(nominal, 0.5, BOUNDS)
+    values = kinematics(nominal, 0.5)
+    speed = c.quantities.index("speed")
+    assert torch.all(c.kin_hi[:, speed] >= values["speed"].amax(-1))
+    assert torch.all(c.kin_hi[:, speed] >= 30.0)
+    assert torch.all(c.kin_lo[:, speed] == 0.0)  # nominal speeds are above 0
+
+
+def test_radius_and_frozen_violations():
+    nominal = torch.tensor(curved_histories(np.random.default_rng(2), 1, 6))
+    frozen = torch.zeros(1, 6, dtype=torch.bool)
+    frozen[0, 0] = True
+    c = build_constraints(nominal, 0.5, None, radius=1.0, frozen=frozen)
+    delta = torch.zeros(1, 6, 2, dtype=torch.float64)
+    delta[0, 3, 0] = 1.2
+    delta[0, 0, 1] = 0.01
+    bad = state_violations(c, delta)[0]
+    assert bad.tolist() == [True, False, False, True, False, False]
+
+
+def test_kinematic_violation_charged_to_newest_state():
+    t = np.arange(6) * 0.5
+    nominal = torch.tensor(np.stack([10 * t, 0 * t], -1)[None])
+    c = build_constraints(nominal, 0.5, {"lat_acc": (-2.0, 2.0)})
+    delta = torch.zeros(1, 6, 2, dtype=torch.float64)
+    delta[0, 5, 1] = 0.9  # bends only the last step: 3.6 m/s^2 over states 3..5
+    bad = state_violations(c, delta)[0]
+    assert bad.tolist() == [False] * 5 + [True]
+
+
+def test_corridor_and_obstacles():
+    t = np.arange(6) * 0.5
+    nominal = torch.tensor(np.stack([10 * t, 0 * t], -1)[None])
+    corridor = Corridor(
+        segments=torch.tensor([[[[-10.0, 0.0], [40.0, 0.0]]]]),
+        half_width=torch.tensor([[0.5]]),
+    )
+    box = torch.tensor([[[[9.0, -2.0], [11.0, -2.0], [11.0, -0.6], [9.0, -0.6]]]])
+    obstacles = Obstacles(polygons=box, valid=torch.tensor([[True]]), clearance=0.3)
+    c = build_constraints(nominal, 0.5, None, corridor=corridor, obstacles=obstacles)
+    delta = torch.zeros(1, 6, 2, dtype=torch.float64)
+    assert is_feasible(c, delta).all()
+    delta[0, 1, 1] = 0.7  # leaves the corridor
+    delta[0, 2, 1] = -0.45  # inside corridor but 0.15 m from the box at x = 10
+    assert state_violations(c, delta)[0].tolist() == [False, True, True, False, False, False]
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"bounds": {"yaw": (0, 1)}}, "unknown kinematic"),
+        ({"bounds": {"speed": (2.0, 1.0)}}, "lo <= hi"),
+        ({"bounds": None, "radius": 0.0}, "radius"),
+    ],
+)
+def test_bad_input_is_named(kwargs, message):
+    nominal = torch.tensor(curved_histories(np.random.default_rng(3), 1, 6))
+    with pytest.raises(ValueError, match=message):
+        build_constraints(nominal, 0.5, **kwargs)
+
+
+def test_nan_nominal_rejected():
+    nominal = torch.zeros(1, 6, 2, dtype=torch.float64)
+    nominal[0, 2, 0] = float("nan")
+    with pytest.raises(ValueError, match="NaN"):
+        build_constraints(nominal, 0.5, BOUNDS)

@@ -1,0 +1,107 @@
+import dataclasses
+
+import numpy as np
+import pytest
+import torch
+
+from attacks.constraints import is_feasible
+from attacks.ta4tp import AttackConfig, perturbed_scene, ta4tp
+from tests.attacks.helpers import LinearPredictor, scene_problem
+
+P, F = 6, 6
+
+
+@pytest.fixture(scope="module")
+def model():
+    torch.set_num_threads(1)
+    return LinearPredictor(P, F).eval()
+
+
+def _reachable_problem(model, seed: int, B: int = 4):
+    """Targets = the model's prediction for the nominal shifted by a constant.
+
+    A constant shift keeps every kinematic quantity, so the optimum J is 0.
+    """
+    problem = scene_problem(np.random.default_rng(seed), B, 3, P, F)
+    shift = torch.tensor([0.3, -0.2], dtype=torch.float64).expand(B, P, 2)
+    with torch.no_grad():
+        target = model.predict_agent(perturbed_scene(problem, shift), problem.mask, problem.agent)
+    return dataclasses.replace(problem, target=target.double())
+
+
+@pytest.mark.parametrize("optimizer", ["adam", "gd"])
+def test_attack_drives_loss_to_the_known_optimum(model, optimizer):
+    problem = _reachable_problem(model, 0)
+    start = ta4tp(model, problem, AttackConfig(optimizer=optimizer, k_max=0))
+    lr = 0.1 if optimizer == "adam" else 0.3
+    end = ta4tp(model, problem, AttackConfig(optimizer=optimizer, k_max=150, lr=lr, tau=0.0))
+    assert np.all(end.J < start.J)
+    assert end.J.max() < 0.05
+    assert is_feasible(problem.constraints, torch.tensor(end.delta)).all()
+
+
+def test_result_is_consistent(model):
+    problem = _reachable_problem(model, 1)
+    result = ta4tp(model, problem, AttackConfig(k_max=20))
+    with torch.no_grad():
+        pred = model.predict_agent(
+            perturbed_scene(problem, torch.tensor(result.delta)), problem.mask, problem.agent
+        )
+    assert np.allclose(pred.numpy(), result.predicted, atol=1e-5)
+    assert np.allclose(result.perturbed, problem.constraints.nominal.numpy() + result.delta)
+    assert np.all(result.stop_seconds <= result.wall_seconds + 1e-9)
+
+
+def test_batched_equals_one_at_a_time(model):
+    problem = _reachable_problem(model, 2, B=5)
+    config = AttackConfig(k_max=40, tau=0.05, restarts=1)
+    batched = ta4tp(model, problem, config)
+    for b in range(5):
+        alone = ta4tp(model, problem.select(torch.tensor([b])), config)
+        assert alone.iterations[0] == batched.iterations[b]
+        assert np.allclose(alone.J[0], batched.J[b], atol=1e-6)
+        assert np.allclose(alone.perturbed[0], batched.perturbed[b], atol=1e-6)
+
+
+def test_early_stop_is_per_case(model):
+    problem = _reachable_problem(model, 3, B=4)
+    hard = problem.target.clone()
+    hard[2:] += 8.0  # unreachable within a 1 m budget
+    problem = dataclasses.replace(problem, target=hard)
+    result = ta4tp(model, problem, AttackConfig(k_max=60, tau=0.05))
+    assert np.all(result.J[:2] < 0.05) and np.all(result.iterations[:2] < 60)
+    assert np.all(result.iterations[2:] == 60) and np.all(result.J[2:] > 1.0)
+    assert np.all(result.stop_seconds[:2] <= result.stop_seconds[2:].min())
+
+
+def test_frozen_states_stay_exactly_nominal(model):
+    frozen = np.zeros((3, P), dtype=bool)
+    frozen[:, :3] = True
+    problem = scene_problem(np.random.default_rng(4), 3, 2, P, F, frozen=frozen)
+    result = ta4tp(model, problem, AttackConfig(k_max=30))
+    nominal = problem.constraints.nominal.numpy()
+    assert np.array_equal(result.perturbed[:, :3], nominal[:, :3])
+    assert np.any(result.perturbed[:, 3:] != nominal[:, 3:])
+
+
+def test_restarts_never_worse_and_deterministic(model):
+    problem = scene_problem(np.random.default_rng(5), 4, 2, P, F)
+    one = ta4tp(model, problem, AttackConfig(k_max=15, tau=0.0))
+    more = ta4tp(model, problem, AttackConfig(k_max=15, tau=0.0, restarts=2))
+    again = ta4tp(model, problem, AttackConfig(k_max=15, tau=0.0, restarts=2))
+    assert np.all(more.J <= one.J + 1e-12)
+    assert np.array_equal(more.perturbed, again.perturbed)
+
+
+def test_non_finite_loss_is_reported(model):
+    problem = scene_problem(np.random.default_rng(6), 2, 2, P, F)
+    bad = problem.target.clone()
+    bad[0, 0, 0] = float("nan")
+    with pytest.raises(FloatingPointError, match="not finite"):
+        ta4tp(model, dataclasses.replace(problem, target=bad), AttackConfig(k_max=3))
+
+
+@pytest.mark.parametrize("field", [{"optimizer": "sgd"}, {"lr": 0.0}, {"anchor": "x"}])
+def test_bad_config_is_named(field):
+    with pytest.raises(ValueError, match=next(iter(field))):
+        AttackConfig(**field)
