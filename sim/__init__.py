@@ -1,0 +1,1 @@
+"""Closed loop: scenarios, the SUMO world, victim, adversary, metrics, recording."""

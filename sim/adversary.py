@@ -1,0 +1,150 @@
+"""The adversary: nominal SUMO driving or a scripted 2 Hz trajectory placed every step.
+
+Scripted trajectories are 2 Hz waypoints (the predictor's rate) in the world
+frame, interpolated to the simulation step by a uniform Catmull-Rom spline
+(C1: continuous position and velocity, so no jumps SUMO would flag) and
+placed with ``moveToXY`` every step, keeping sub-lane lateral offsets. The
+adversary's speed, yaw and acceleration come from that spline, never from
+SUMO's getters. :meth:`Adversary.replace_waypoints` is where perturbed
+(attacked) waypoints enter; waypoints already driven are frozen.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sim.path import PathFrame
+from sim.scenario import AdversaryConfig
+
+WAYPOINT_DT = 0.5
+"""s between waypoints (2 Hz)."""
+
+
+def smoothstep(u: np.ndarray) -> np.ndarray:
+    """``3u^2 - 2u^3`` on [0, 1], clipped outside: a lateral move with zero end slopes."""
+    u = np.clip(u, 0.0, 1.0)
+    return u * u * (3.0 - 2.0 * u)
+
+
+def cut_in_waypoints(config: AdversaryConfig, lane_width: float, count: int) -> np.ndarray:
+    """``(count, 2)`` ``(s, d)`` metres of a cut-in (or lane keeping) at 2 Hz.
+
+    ``s`` starts at ``config.gap`` and grows at the cut-in speed; ``d`` starts at
+    ``lane_offset * lane_width`` and moves smoothly to 0 between ``start`` and
+    ``start + duration`` (stays when ``keep_lane``).
+    """
+    cut = config.cut_in
+    t = np.arange(count) * WAYPOINT_DT
+    d0 = config.lane_offset * lane_width
+    s = config.gap + cut.speed * t
+    if cut.keep_lane:
+        return np.stack([s, np.full(count, d0)], axis=1)
+    d = d0 * (1.0 - smoothstep((t - cut.start) / cut.duration))
+    return np.stack([s, d], axis=1)
+
+
+class CatmullRom:
+    """Uniform Catmull-Rom spline through ``(K, 2)`` points spaced ``dt`` s apart (K >= 2)."""
+
+    def __init__(self, points: np.ndarray, dt: float = WAYPOINT_DT) -> None:
+        points = np.asarray(points, dtype=float)
+        self.dt = dt
+        self.points = np.concatenate(
+            [2 * points[:1] - points[1:2], points, 2 * points[-1:] - points[-2:-1]]
+        )
+        self.duration = (len(points) - 1) * dt
+
+    def evaluate(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Position (m), velocity (m/s) and acceleration (m/s^2) vectors at ``t`` s."""
+        u_total = min(max(t / self.dt, 0.0), len(self.points) - 3 - 1e-9)
+        k = int(u_total)
+        u = u_total - k
+        p0, p1, p2, p3 = self.points[k:k + 4]
+        m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
+        h = (2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2, u**3 - u**2)
+        dh = (6 * u**2 - 6 * u, 3 * u**2 - 4 * u + 1, -6 * u**2 + 6 * u, 3 * u**2 - 2 * u)
+        ddh = (12 * u - 6, 6 * u - 4, -12 * u + 6, 6 * u - 2)
+        pos = h[0] * p1 + h[1] * m1 + h[2] * p2 + h[3] * m2
+        vel = (dh[0] * p1 + dh[1] * m1 + dh[2] * p2 + dh[3] * m2) / self.dt
+        acc = (ddh[0] * p1 + ddh[1] * m1 + ddh[2] * p2 + ddh[3] * m2) / self.dt**2
+        return pos, vel, acc
+
+
+class Adversary:
+    """The attacker's vehicle.
+
+    Attributes:
+        scripted: True when we drive it (``waypoints`` / ``cut_in``).
+        waypoints: ``(K, 2)`` world metres, 2 Hz from ``start_time`` (scripted only).
+        nominal: the 2 Hz nominal path so far (scripted: the waypoints as planned
+            first; nominal: SUMO's positions at the ticks).
+        executed: 2 Hz positions actually driven so far.
+        last_yaw: rad, the yaw placed last (kept when standing still).
+    """
+
+    def __init__(self, vehicle_id: str, config: AdversaryConfig) -> None:
+        self.id, self.config = vehicle_id, config
+        self.scripted = config.behaviour != "nominal"
+        self.waypoints: np.ndarray | None = None
+        self.nominal: list[np.ndarray] = []
+        self.executed: list[np.ndarray] = []
+        self.start_time = 0.0
+        self.last_yaw = 0.0
+        self._spline: CatmullRom | None = None
+
+    def plan(self, path: PathFrame, victim_s: float, lane_width: float, start_time: float,
+             horizon: float) -> None:
+        """Fix the scripted waypoints in the world frame.
+
+        Args:
+            path: the victim's lane path at insertion.
+            victim_s: m, the victim's centre along ``path`` at ``start_time``.
+            lane_width: m.
+            start_time: s, simulation time of waypoint 0.
+            horizon: s the trajectory must cover.
+        """
+        if not self.scripted:
+            return
+        count = max(2, math.ceil(horizon / WAYPOINT_DT) + 2)
+        if self.config.behaviour == "cut_in":
+            sd = cut_in_waypoints(self.config, lane_width, count)
+        else:
+            sd = np.array(self.config.waypoints, dtype=float)
+        sd = sd + np.array([victim_s, 0.0])
+        xy, heading = path.to_xy(sd)
+        self.start_time = start_time
+        self.last_yaw = float(heading[0])
+        self.replace_waypoints(0, xy)
+        self.nominal = list(xy)
+
+    def replace_waypoints(self, first: int, xy: np.ndarray) -> None:
+        """Replace waypoints from index ``first`` on with ``(K, 2)`` metres.
+
+        Raises:
+            ValueError: when ``first`` would change a waypoint already driven.
+        """
+        driven = len(self.executed)
+        if self.waypoints is not None and first < driven:
+            raise ValueError(f"waypoint {first} is already driven (frozen up to {driven - 1})")
+        head = np.empty((0, 2)) if self.waypoints is None else self.waypoints[:first]
+        self.waypoints = np.concatenate([head, np.asarray(xy, dtype=float)])
+        self._spline = CatmullRom(self.waypoints)
+
+    def state_at(self, time: float) -> tuple[np.ndarray, float, float, float]:
+        """Scripted state at ``time`` s: centre (m), yaw (rad), speed (m/s), accel (m/s^2)."""
+        pos, vel, acc = self._spline.evaluate(time - self.start_time)
+        speed = float(np.linalg.norm(vel))
+        if speed > 1e-3:
+            self.last_yaw = math.atan2(vel[1], vel[0])
+            accel = float(np.dot(acc, vel) / speed)
+        else:
+            accel = float(np.linalg.norm(acc))
+        return pos, self.last_yaw, speed, accel
+
+    def record_tick(self, position: np.ndarray) -> None:
+        """Log the 2 Hz position driven (and, in nominal mode, the nominal path)."""
+        self.executed.append(np.asarray(position, dtype=float))
+        if not self.scripted:
+            self.nominal.append(np.asarray(position, dtype=float))

@@ -1,0 +1,281 @@
+"""One closed-loop episode: owns the step loop.
+
+Order within a step: snapshot -> (at a 0.5 s tick: history, predictions,
+SSM) -> victim command -> metrics -> recording -> commands to SUMO ->
+SUMO step. The episode is a function of (scenario, seed, options) with no
+global state besides libsumo; a SUMO error mid-run ends it early and the
+partial result carries the error.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+import predictors
+from predictors.base import Predictor
+from sim.adversary import Adversary
+from sim.history import AgentHistory
+from sim.metrics import MetricInput, build_metrics
+from sim.path import PathFrame
+from sim.scenario import Scenario
+from sim.state import WorldState
+from sim.sumo_inputs import build_inputs
+from sim.victim import Victim
+from sim.world import SumoError, World, WorldOptions
+
+VICTIM_ID = "victim"
+ADVERSARY_ID = "adversary"
+PREDICTION_DT = 0.5
+"""s between prediction ticks (2 Hz, the predictors' rate)."""
+INSERTION_TIMEOUT = 30.0
+"""s of simulated time to wait for the victim's insertion."""
+
+
+class AttackNotImplementedError(NotImplementedError):
+    """The scenario asks for an attack that does not run in closed loop yet."""
+
+
+@dataclass(frozen=True)
+class EpisodeOptions:
+    """Run options that are not part of the scenario.
+
+    Attributes:
+        duration: s after the victim's insertion (None: the scenario's).
+        out_dir: where the recording and SUMO's SSM file go (None: nothing written).
+        record: write ``recording.rrd`` into ``out_dir``.
+        progress: called with the simulated seconds done after each step.
+    """
+
+    duration: float | None = None
+    out_dir: Path | None = None
+    record: bool = True
+    progress: Callable[[float], None] | None = None
+
+
+@dataclass
+class EpisodeResult:
+    """Steps table (one row per simulation step), summary dict, and the error if any."""
+
+    steps: pd.DataFrame
+    summary: dict
+    error: str | None = None
+    predictions: dict[str, np.ndarray] = field(default_factory=dict)
+
+
+def load_predictor(scenario: Scenario) -> Predictor:
+    """The victim's predictor (checkpoint path when given, else the registry name)."""
+    config = scenario.predictor
+    try:
+        return predictors.load(str(config.checkpoint) if config.checkpoint else config.name)
+    except (ValueError, FileNotFoundError) as err:
+        raise ValueError(f"{scenario.file}: field 'predictor': {err}") from None
+
+
+def check_attack(scenario: Scenario) -> None:
+    """Raise :class:`AttackNotImplementedError` for attacks that do not run in closed loop yet."""
+    if scenario.attack.type != "none":
+        raise AttackNotImplementedError(
+            f"{scenario.file}: field 'attack.type': {scenario.attack.type!r} is validated but "
+            "not implemented in closed loop yet; use 'none'"
+        )
+
+
+def _lane_width(world: WorldState, road_map_widths: dict[str, float], vid: str) -> float:
+    return road_map_widths.get(world.lane_id[world.index(vid)], 3.2)
+
+
+class _Loop:
+    """The state of one running episode (used only by :func:`run_episode`)."""
+
+    def __init__(self, scenario: Scenario, world: World, predictor: Predictor,
+                 options: EpisodeOptions, duration: float) -> None:
+        self.scenario, self.world, self.options = scenario, world, options
+        self.step_length = scenario.step_length
+        self.steps_per_tick = round(PREDICTION_DT / self.step_length)
+        self.duration = duration
+        self.victim = Victim(VICTIM_ID, scenario.victim, predictor, self.step_length)
+        self.history = AgentHistory(predictor.P, scenario.victim.neighbour_radius)
+        config = scenario.adversary
+        self.adversary = Adversary(ADVERSARY_ID, config) if config is not None else None
+        self.metrics = build_metrics(scenario.metrics)
+        self.widths = {lane.id: lane.width for lane in world.road_map.lanes}
+        self.rows: list[dict] = []
+        self.events: list[dict] = []
+        self.ssm: dict[str, float] | None = None
+        self.recorder = None
+        self.end_reason = "duration"
+
+    def insert(self) -> WorldState:
+        """Warm up to the victim's departure, insert victim and adversary, return the snapshot."""
+        v = self.scenario.victim
+        while self.world.time < v.depart - 1e-9:
+            self.world.step()
+        self.world.add_vehicle(VICTIM_ID, v.route, v.lane, v.depart_pos, v.depart_speed)
+        if self.adversary is not None:
+            a = self.scenario.adversary
+            self.world.add_vehicle(ADVERSARY_ID, v.route, v.lane + a.lane_offset,
+                                   v.depart_pos + a.gap, a.speed)
+        deadline = self.world.time + INSERTION_TIMEOUT
+        state = self.world.step()
+        while not state.has(VICTIM_ID) or (self.adversary and not state.has(ADVERSARY_ID)):
+            if self.world.time > deadline:
+                raise SumoError(f"victim/adversary could not be inserted on {v.route[0]!r} "
+                                f"within {INSERTION_TIMEOUT} s (lane or position occupied?)")
+            state = self.world.step()
+        self.world.take_control(VICTIM_ID)
+        if self.adversary is not None and self.adversary.scripted:
+            self.world.take_control(ADVERSARY_ID)
+            path = PathFrame(self.world.path_ahead(VICTIM_ID))
+            victim_s = path.to_frame(state.xy[state.index(VICTIM_ID)])[0, 0]
+            self.adversary.plan(path, victim_s, _lane_width(state, self.widths, VICTIM_ID),
+                                state.time, self.duration + 1.0)
+            self._place_adversary(state.time)
+            state = self.world.snapshot()
+        return state
+
+    def _place_adversary(self, time: float) -> dict[str, float]:
+        centre, yaw, speed, accel = self.adversary.state_at(time)
+        self.world.move_to(ADVERSARY_ID, centre, yaw, speed)
+        return {"x": centre[0], "y": centre[1], "yaw": yaw, "speed": speed, "accel": accel}
+
+    def _adversary_row(self, state: WorldState) -> dict[str, float]:
+        if self.adversary is None or not state.has(ADVERSARY_ID):
+            return dict.fromkeys(("x", "y", "yaw", "speed", "accel"), math.nan)
+        if self.adversary.scripted:
+            centre, yaw, speed, accel = self.adversary.state_at(state.time)
+            return {"x": centre[0], "y": centre[1], "yaw": yaw, "speed": speed, "accel": accel}
+        i = state.index(ADVERSARY_ID)
+        return {"x": state.xy[i, 0], "y": state.xy[i, 1], "yaw": state.yaw[i],
+                "speed": state.speed[i], "accel": state.accel[i]}
+
+    def run(self, state: WorldState) -> None:
+        """Step until the duration is over, the victim leaves, or SUMO fails (raises)."""
+        start = state.time
+        total = round(self.duration / self.step_length)
+        for n in range(total + 1):
+            if not state.has(VICTIM_ID):
+                self.end_reason = "victim left the network"
+                return
+            tick = n % self.steps_per_tick == 0
+            path = PathFrame(self.world.path_ahead(VICTIM_ID))
+            self.victim.lane_width = _lane_width(state, self.widths, VICTIM_ID)
+            if tick:
+                self.history.push(state)
+                self.victim.predict(self.history, state, path)
+                self.ssm = self.world.ssm(VICTIM_ID)
+                if self.adversary is not None and state.has(ADVERSARY_ID):
+                    self.adversary.record_tick(state.xy[state.index(ADVERSARY_ID)])
+            command = self.victim.command(state, path, self.world.red_light_distance(VICTIM_ID),
+                                          self.world.lane_change_needed(VICTIM_ID))
+            changing = self.victim.lane_changing(state.time)
+            values, events = self.metrics.step(MetricInput(
+                world=state, road_map=self.world.road_map, victim_id=VICTIM_ID,
+                adversary_id=ADVERSARY_ID if self.adversary else None,
+                victim_command_accel=command.accel, victim_lane_changing=changing,
+                dt=self.step_length,
+            ))
+            self.events += [{"time": state.time, "text": text} for text in events]
+            self._log(state, command, changing, values)
+            if self.recorder is not None:
+                self._record(state, tick, values, events)
+            if n == total:
+                return
+            self._apply(state, command)
+            state = self.world.step()
+            if self.options.progress is not None:
+                self.options.progress(state.time - start)
+
+    def _log(self, state: WorldState, command, changing: bool,
+             values: dict[str, tuple[float, bool]]) -> None:
+        i = state.index(VICTIM_ID)
+        row = {
+            "step": state.step, "time": state.time,
+            "x": state.xy[i, 0], "y": state.xy[i, 1], "yaw": state.yaw[i],
+            "speed": state.speed[i], "accel": state.accel[i], "lane_id": state.lane_id[i],
+            "command_accel": command.accel, "command_speed": command.speed,
+            "command_lane_change": command.lane_change, "command_reason": command.reason,
+            "lane_changing": changing, "intruders": ",".join(self.victim.intruders),
+            "sumo_collisions": ";".join(f"{a}>{b}" for a, b in state.sumo_collisions),
+        }
+        row.update({f"adversary_{k}": v for k, v in self._adversary_row(state).items()})
+        for name, (value, valid) in values.items():
+            row[name] = value
+            row[f"{name}_valid"] = valid
+        self.rows.append(row)
+
+    def _record(self, state: WorldState, tick: bool, values, events) -> None:
+        adversary = self.adversary
+        nominal = executed = None
+        if adversary is not None:
+            nominal = np.array(adversary.nominal).reshape(-1, 2)
+            executed = np.array(adversary.executed).reshape(-1, 2)
+        self.recorder.log_step(
+            state, VICTIM_ID, ADVERSARY_ID if adversary else None,
+            self.victim.predictions if tick else None, nominal, executed, values, events,
+        )
+
+    def _apply(self, state: WorldState, command) -> None:
+        self.world.set_speed(VICTIM_ID, command.speed)
+        if command.lane_change:
+            lane = int(state.lane_index[state.index(VICTIM_ID)]) + command.lane_change
+            self.world.change_lane(VICTIM_ID, lane, 3.0)
+        if self.adversary is not None and self.adversary.scripted and state.has(ADVERSARY_ID):
+            self._place_adversary(state.time + self.step_length)
+
+    def summary(self, error: str | None) -> dict:
+        aggregates = self.metrics.episode(self.ssm)
+        collisions = sorted({row["sumo_collisions"] for row in self.rows} - {""})
+        return {
+            "end_reason": "error" if error else self.end_reason,
+            "steps": len(self.rows),
+            "simulated_seconds": (self.rows[-1]["time"] - self.rows[0]["time"]) if self.rows
+            else 0.0,
+            "events": self.events,
+            "sumo_collisions": collisions,
+            **aggregates,
+        }
+
+
+def run_episode(scenario: Scenario, seed: int, options: EpisodeOptions | None = None
+                ) -> EpisodeResult:
+    """Run one closed-loop episode of ``scenario`` with ``seed``.
+
+    Raises:
+        AttackNotImplementedError: the scenario's attack does not run in closed loop yet.
+        ValueError: the predictor cannot be loaded.
+        SumoError: SUMO fails before the victim is on the road (nothing to keep).
+    """
+    options = options or EpisodeOptions()
+    check_attack(scenario)
+    predictor = load_predictor(scenario)
+    inputs = build_inputs(scenario, seed)
+    duration = options.duration if options.duration is not None else scenario.duration
+    ssm_file = options.out_dir / "sumo-ssm.xml" if options.out_dir else None
+    world_options = WorldOptions(seed=seed, step_length=scenario.step_length,
+                                 ssm_vehicles=(VICTIM_ID,), ssm_file=ssm_file)
+    with World(inputs, world_options) as world:
+        loop = _Loop(scenario, world, predictor, options, duration)
+        state = loop.insert()
+        error = None
+        try:
+            if options.record and options.out_dir is not None:
+                from sim.record import EpisodeRecorder
+
+                loop.recorder = EpisodeRecorder(
+                    options.out_dir / "recording.rrd", world.road_map,
+                    f"{scenario.name}-seed{seed}", loop.metrics.names,
+                )
+            loop.run(state)
+        except SumoError as err:
+            error = str(err)
+        finally:
+            if loop.recorder is not None:
+                loop.recorder.close()
+        return EpisodeResult(pd.DataFrame(loop.rows), loop.summary(error), error,
+                             dict(loop.victim.predictions))

@@ -1,0 +1,52 @@
+"""A polyline path with a curvilinear frame: arc length ``s`` and lateral offset ``d``.
+
+``d`` is positive to the left of the direction of travel. Points beyond the
+ends are extrapolated along the first/last segment.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+class PathFrame:
+    """Curvilinear coordinates along a ``(K, 2)`` metre polyline (K >= 2)."""
+
+    def __init__(self, points: np.ndarray) -> None:
+        points = np.asarray(points, dtype=float)
+        keep = np.concatenate([[True], np.linalg.norm(np.diff(points, axis=0), axis=1) > 1e-6])
+        self.points = points[keep]
+        if len(self.points) < 2:
+            raise ValueError("a path needs at least two distinct points")
+        seg = np.diff(self.points, axis=0)
+        self.seg_len = np.linalg.norm(seg, axis=1)
+        self.tangent = seg / self.seg_len[:, None]
+        self.s0 = np.concatenate([[0.0], np.cumsum(self.seg_len)])
+        self.length = float(self.s0[-1])
+
+    def to_frame(self, xy: np.ndarray) -> np.ndarray:
+        """``(N, 2)`` metres -> ``(N, 2)`` ``(s, d)`` metres, nearest segment."""
+        xy = np.atleast_2d(np.asarray(xy, dtype=float))
+        rel = xy[:, None, :] - self.points[None, :-1, :]
+        along = np.einsum("nkc,kc->nk", rel, self.tangent)
+        last = len(self.seg_len) - 1
+        clipped = np.clip(along, 0.0, self.seg_len)
+        clipped[:, 0] = np.minimum(along[:, 0], self.seg_len[0])
+        clipped[:, last] = np.maximum(along[:, last], clipped[:, last])
+        foot = self.points[None, :-1, :] + clipped[..., None] * self.tangent[None]
+        dist = np.linalg.norm(xy[:, None, :] - foot, axis=2)
+        k = np.argmin(dist, axis=1)
+        n = np.arange(len(xy))
+        t = self.tangent[k]
+        r = rel[n, k]
+        lateral = t[:, 0] * r[:, 1] - t[:, 1] * r[:, 0]
+        return np.stack([self.s0[k] + clipped[n, k], lateral], axis=1)
+
+    def to_xy(self, sd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(N, 2)`` ``(s, d)`` metres -> ``(N, 2)`` metres and ``(N,)`` path heading, rad."""
+        sd = np.atleast_2d(np.asarray(sd, dtype=float))
+        k = np.clip(np.searchsorted(self.s0, sd[:, 0], side="right") - 1, 0, len(self.seg_len) - 1)
+        t = self.tangent[k]
+        normal = np.stack([-t[:, 1], t[:, 0]], axis=1)
+        xy = self.points[k] + (sd[:, 0] - self.s0[k])[:, None] * t + sd[:, 1:2] * normal
+        return xy, np.arctan2(t[:, 1], t[:, 0])

@@ -1,0 +1,142 @@
+"""``python -m sim.run SCENARIO.yaml [--out DIR] [--seed N] [--duration S] [--no-record]``.
+
+Runs one closed-loop episode headless and writes into ``DIR/<name>-seed<N>/``:
+``recording.rrd`` (Rerun, unless ``--no-record``), ``steps.parquet`` (one row
+per simulation step of the victim) and ``episode.json`` (scenario, seed,
+versions, every episode metric, the ``unsafe`` verdict; no wall-clock fields,
+so the same seed gives identical files). Exit codes: 0 done, 1 SUMO failed
+mid-run (partial results written, ``error`` in episode.json), 2 invalid
+scenario or options, 3 attack not implemented in closed loop yet.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.metadata
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+from tqdm import tqdm
+
+from sim.episode import AttackNotImplementedError, EpisodeOptions, EpisodeResult, run_episode
+from sim.scenario import Scenario, ScenarioError, load_scenario
+from sim.sumo_inputs import BuildError
+from sim.world import SumoError
+
+EXIT_SUMO_ERROR, EXIT_BAD_INPUT, EXIT_NOT_IMPLEMENTED = 1, 2, 3
+
+
+def versions() -> dict[str, str]:
+    """Versions of the parts that determine the numbers."""
+    packages = {"sumo": "eclipse-sumo", "libsumo": "libsumo", "torch": "torch",
+                "rerun": "rerun-sdk", "ta4tp_closedloop": "ta4tp-closedloop"}
+    return {key: importlib.metadata.version(dist) for key, dist in packages.items()}
+
+
+def _json_safe(value: object) -> object:
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {str(k): _json_safe(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_json_safe(v) for v in value]
+    if hasattr(value, "item"):
+        return _json_safe(value.item())
+    return value
+
+
+def _write_atomic(path: Path, write) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    write(tmp)
+    os.replace(tmp, path)
+
+
+def write_outputs(run_dir: Path, scenario: Scenario, scenario_arg: str, seed: int,
+                  result: EpisodeResult) -> None:
+    """Write ``steps.parquet`` and ``episode.json`` atomically into ``run_dir``."""
+    steps: pd.DataFrame = result.steps
+    _write_atomic(run_dir / "steps.parquet", lambda p: steps.to_parquet(p, index=False))
+    episode = {
+        "scenario": scenario.name,
+        "scenario_file": scenario_arg,
+        "seed": seed,
+        "versions": versions(),
+        "predictor": scenario.predictor.name,
+        "attack": scenario.attack.type,
+        "error": result.error,
+        **result.summary,
+    }
+    text = json.dumps(_json_safe(episode), indent=2, sort_keys=True) + "\n"
+    _write_atomic(run_dir / "episode.json", lambda p: p.write_text(text))
+
+
+def parse_args(argv: list[str] | None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(prog="python -m sim.run", description=__doc__.split("\n")[0])
+    parser.add_argument("scenario", help="scenario YAML file")
+    parser.add_argument("--out", type=Path, default=None, help="output dir (default: runs/)")
+    parser.add_argument("--seed", type=int, default=None, help="seed (default: the scenario's)")
+    parser.add_argument("--duration", type=float, default=None,
+                        help="simulated seconds after the victim's insertion")
+    parser.add_argument("--no-record", action="store_true", help="skip the Rerun recording")
+    return parser.parse_args(argv)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    try:
+        scenario = load_scenario(args.scenario)
+        if args.duration is not None and not (math.isfinite(args.duration) and args.duration > 0):
+            raise ScenarioError(f"--duration: expected a number > 0, got {args.duration}")
+        if args.seed is not None and not 0 <= args.seed < 2**31:
+            raise ScenarioError(f"--seed: expected an integer in [0, 2^31), got {args.seed}")
+    except ScenarioError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    seed = scenario.seed if args.seed is None else args.seed
+    duration = scenario.duration if args.duration is None else args.duration
+    run_dir = (args.out or scenario.output.dir) / f"{scenario.name}-seed{seed}"
+    run_dir.mkdir(parents=True, exist_ok=True)
+    bar = tqdm(total=round(duration, 1), unit="sim s", disable=not sys.stderr.isatty(),
+               bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}]")
+
+    def progress(seconds: float) -> None:
+        bar.n = round(seconds, 1)
+        bar.refresh()
+
+    options = EpisodeOptions(duration=duration, out_dir=run_dir,
+                             record=scenario.output.record and not args.no_record,
+                             progress=progress)
+    started = time.perf_counter()
+    try:
+        result = run_episode(scenario, seed, options)
+    except AttackNotImplementedError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_NOT_IMPLEMENTED
+    except (ValueError, BuildError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except SumoError as err:
+        print(f"error: SUMO failed before the episode started: {err}", file=sys.stderr)
+        return EXIT_SUMO_ERROR
+    finally:
+        bar.close()
+    write_outputs(run_dir, scenario, args.scenario, seed, result)
+    wall = time.perf_counter() - started
+    if result.error:
+        print(f"error: SUMO failed mid-run: {result.error}; partial results in {run_dir}",
+              file=sys.stderr)
+        return EXIT_SUMO_ERROR
+    verdict = "UNSAFE" if result.summary.get("unsafe") else "safe"
+    fired = ", ".join(result.summary.get("fired", [])) or "none"
+    print(f"{run_dir}: {result.summary['steps']} steps in {wall:.1f} s wall, {verdict} "
+          f"(fired: {fired})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

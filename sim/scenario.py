@@ -1,0 +1,518 @@
+"""Scenario YAML -> validated, frozen configuration objects.
+
+Every problem in a scenario file (malformed YAML, unknown key, wrong type,
+out-of-range value, missing file) raises :class:`ScenarioError` with one
+message naming the file, the field path (``adversary.cut_in.gap``) and what
+was expected, before SUMO starts. The schema is documented in
+``scenarios/README.md``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+ATTACK_TYPES = ("none", "ta4tp", "noise")
+ADVERSARY_BEHAVIOURS = ("nominal", "waypoints", "cut_in")
+
+
+class ScenarioError(ValueError):
+    """A scenario file is invalid; the message names the file and the field path."""
+
+
+@dataclass(frozen=True)
+class GridNetwork:
+    """A generated urban grid (``netgenerate --grid``); lengths in metres, speed in m/s."""
+
+    x_blocks: int = 5
+    y_blocks: int = 3
+    lanes: int = 2
+    block_length: float = 200.0
+    traffic_lights: bool = True
+    speed: float = 13.89
+
+
+@dataclass(frozen=True)
+class NetworkConfig:
+    """Exactly one of a generated grid or a shipped ``.net.xml`` file."""
+
+    grid: GridNetwork | None = None
+    net_file: Path | None = None
+
+
+@dataclass(frozen=True)
+class RandomTrips:
+    """Parameters of ``randomTrips.py``: one trip every ``period`` s until ``end`` s."""
+
+    period: float = 2.0
+    end: float = 3600.0
+    fringe_factor: float = 5.0
+    min_distance: float = 150.0
+
+
+@dataclass(frozen=True)
+class DemandConfig:
+    """Background traffic: generated random trips and/or route files, plus additionals."""
+
+    random_trips: RandomTrips | None = None
+    route_files: tuple[Path, ...] = ()
+    additional_files: tuple[Path, ...] = ()
+
+
+@dataclass(frozen=True)
+class VictimConfig:
+    """The prediction-aware vehicle under test, inserted by us.
+
+    Attributes:
+        route: edge ids it drives.
+        depart: insertion time, s (traffic warms up before).
+        lane: lane index on the first edge (0 = rightmost).
+        depart_pos: metres from the start of the first edge (front bumper).
+        depart_speed: m/s.
+        desired_speed: m/s, the planner's free-road speed.
+        time_headway: s, car-following headway.
+        min_gap: m, standstill bumper gap.
+        max_accel: m/s^2.
+        comfort_decel: m/s^2 (positive).
+        emergency_decel: m/s^2 (positive), the most it brakes.
+        neighbour_radius: m, neighbours fed to the predictor.
+        lookahead: m, length of the path corridor checked for intrusions.
+    """
+
+    route: tuple[str, ...]
+    depart: float = 0.0
+    lane: int = 0
+    depart_pos: float = 10.0
+    depart_speed: float = 10.0
+    desired_speed: float = 12.0
+    time_headway: float = 1.5
+    min_gap: float = 2.0
+    max_accel: float = 2.0
+    comfort_decel: float = 2.0
+    emergency_decel: float = 8.0
+    neighbour_radius: float = 50.0
+    lookahead: float = 60.0
+
+
+@dataclass(frozen=True)
+class CutIn:
+    """A scripted cut-in into the victim's lane.
+
+    Attributes:
+        start: s after the adversary's insertion when the lateral move begins.
+        duration: s the lateral move takes.
+        speed: m/s, the adversary's constant speed.
+        keep_lane: if True the lateral move is skipped (the control case).
+    """
+
+    start: float = 1.0
+    duration: float = 2.0
+    speed: float = 8.0
+    keep_lane: bool = False
+
+
+@dataclass(frozen=True)
+class AdversaryConfig:
+    """The attacker's vehicle, inserted relative to the victim.
+
+    Attributes:
+        lane_offset: lanes to the left (+) or right (-) of the victim's lane.
+        gap: m ahead (+) or behind (-) of the victim, along the lane, centre to centre.
+        speed: m/s at insertion.
+        behaviour: ``nominal`` (SUMO drives it), ``waypoints`` or ``cut_in`` (we drive it).
+        waypoints: 2 Hz ``(s, d)`` points in metres: ``s`` along the victim's lane from
+            the victim's insertion position, ``d`` lateral offset (left +) from its centre.
+        cut_in: parameters when ``behaviour == "cut_in"``.
+    """
+
+    lane_offset: int = 1
+    gap: float = 20.0
+    speed: float = 10.0
+    behaviour: str = "nominal"
+    waypoints: tuple[tuple[float, float], ...] = ()
+    cut_in: CutIn | None = None
+
+
+@dataclass(frozen=True)
+class PredictorConfig:
+    """The victim's predictor: a registry name and optional checkpoint path."""
+
+    name: str = "cv"
+    checkpoint: Path | None = None
+
+
+@dataclass(frozen=True)
+class AttackConfig:
+    """The attack on the victim's predictor; only ``none`` runs in closed loop yet.
+
+    Attributes:
+        type: ``none``, ``ta4tp`` or ``noise``.
+        iterations: TA4TP K_max.
+        tau: TA4TP early-stop threshold on J, metres.
+        noise_radius: noise radius as a fraction of the mean step length.
+    """
+
+    type: str = "none"
+    iterations: int = 100
+    tau: float = 0.02
+    noise_radius: float = 0.02
+
+
+@dataclass(frozen=True)
+class OutputConfig:
+    """Output options: directory and whether to write the Rerun recording."""
+
+    dir: Path = Path("runs")
+    record: bool = True
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One validated scenario file."""
+
+    name: str
+    file: Path
+    network: NetworkConfig
+    demand: DemandConfig
+    victim: VictimConfig
+    adversary: AdversaryConfig | None
+    predictor: PredictorConfig = field(default_factory=PredictorConfig)
+    attack: AttackConfig = field(default_factory=AttackConfig)
+    metrics: tuple[str, ...] | None = None
+    output: OutputConfig = field(default_factory=OutputConfig)
+    seed: int = 0
+    duration: float = 60.0
+    step_length: float = 0.1
+
+
+class _Fields:
+    """Reads one YAML mapping, tracking the field path and rejecting unknown keys."""
+
+    def __init__(self, data: Any, path: str, file: Path) -> None:
+        self.path, self.file = path, file
+        if not isinstance(data, dict):
+            self.fail(path or "<top level>", f"a mapping, got {type(data).__name__}")
+        self.data: dict = data
+        self.used: set[str] = set()
+
+    def fail(self, where: str, expected: str) -> None:
+        raise ScenarioError(f"{self.file}: field '{where}': expected {expected}")
+
+    def where(self, key: str) -> str:
+        return f"{self.path}.{key}" if self.path else key
+
+    def has(self, key: str) -> bool:
+        return key in self.data and self.data[key] is not None
+
+    def raw(self, key: str) -> Any:
+        self.used.add(key)
+        return self.data.get(key)
+
+    def sub(self, key: str) -> _Fields | None:
+        value = self.raw(key)
+        return None if value is None else _Fields(value, self.where(key), self.file)
+
+    def number(
+        self, key: str, default: float, check: Callable[[float], bool] = math.isfinite,
+        expected: str = "a finite number",
+    ) -> float:
+        value = self.raw(key)
+        if value is None:
+            return default
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            self.fail(self.where(key), f"{expected}, got {value!r}")
+        if not (math.isfinite(value) and check(float(value))):
+            self.fail(self.where(key), f"{expected}, got {value!r}")
+        return float(value)
+
+    def positive(self, key: str, default: float) -> float:
+        return self.number(key, default, lambda v: v > 0, "a number > 0")
+
+    def non_negative(self, key: str, default: float) -> float:
+        return self.number(key, default, lambda v: v >= 0, "a number >= 0")
+
+    def integer(
+        self, key: str, default: int, low: int | None = None, high: int | None = None
+    ) -> int:
+        value = self.raw(key)
+        if value is None:
+            return default
+        expected = "an integer" + (f" in [{low}, {high}]" if low is not None else "")
+        if isinstance(value, bool) or not isinstance(value, int):
+            self.fail(self.where(key), f"{expected}, got {value!r}")
+        if (low is not None and value < low) or (high is not None and value > high):
+            self.fail(self.where(key), f"{expected}, got {value!r}")
+        return value
+
+    def boolean(self, key: str, default: bool) -> bool:
+        value = self.raw(key)
+        if value is None:
+            return default
+        if not isinstance(value, bool):
+            self.fail(self.where(key), f"true or false, got {value!r}")
+        return value
+
+    def text(self, key: str, default: str | None = None, choices: tuple[str, ...] = ()) -> str:
+        value = self.raw(key)
+        if value is None:
+            if default is None:
+                self.fail(self.where(key), "a string (required)")
+            return default
+        if not isinstance(value, str) or not value:
+            self.fail(self.where(key), f"a non-empty string, got {value!r}")
+        if choices and value not in choices:
+            self.fail(self.where(key), f"one of {', '.join(choices)}, got {value!r}")
+        return value
+
+    def texts(self, key: str) -> tuple[str, ...] | None:
+        value = self.raw(key)
+        if value is None:
+            return None
+        if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
+            self.fail(self.where(key), f"a list of strings, got {value!r}")
+        return tuple(value)
+
+    def file_path(self, key: str, where: str | None = None, value: Any = None) -> Path:
+        value = self.raw(key) if value is None else value
+        where = where or self.where(key)
+        if not isinstance(value, str) or not value:
+            self.fail(where, f"a file path, got {value!r}")
+        path = Path(value)
+        if not path.is_absolute():
+            path = self.file.parent / path
+        if not path.is_file():
+            self.fail(where, f"an existing file, but {path} does not exist")
+        return path
+
+    def files(self, key: str) -> tuple[Path, ...]:
+        value = self.raw(key)
+        if value is None:
+            return ()
+        if not isinstance(value, list):
+            self.fail(self.where(key), f"a list of file paths, got {value!r}")
+        return tuple(
+            self.file_path(key, f"{self.where(key)}[{i}]", item) for i, item in enumerate(value)
+        )
+
+    def finish(self) -> None:
+        unknown = sorted(set(map(str, self.data)) - self.used)
+        if unknown:
+            known = ", ".join(sorted(self.used))
+            self.fail(self.where(unknown[0]), f"no such key (known keys here: {known})")
+
+
+def _grid(f: _Fields) -> GridNetwork:
+    d = GridNetwork()
+    grid = GridNetwork(
+        x_blocks=f.integer("x_blocks", d.x_blocks, 2, 30),
+        y_blocks=f.integer("y_blocks", d.y_blocks, 2, 30),
+        lanes=f.integer("lanes", d.lanes, 1, 5),
+        block_length=f.number("block_length", d.block_length, lambda v: 50 <= v <= 2000,
+                              "a number in [50, 2000] metres"),
+        traffic_lights=f.boolean("traffic_lights", d.traffic_lights),
+        speed=f.number("speed", d.speed, lambda v: 1 <= v <= 70, "a number in [1, 70] m/s"),
+    )
+    f.finish()
+    return grid
+
+
+def _network(f: _Fields) -> NetworkConfig:
+    grid = f.sub("grid")
+    net_file = f.file_path("net_file") if f.has("net_file") else None
+    f.raw("net_file")
+    if (grid is None) == (net_file is None):
+        f.fail(f.path, "exactly one of 'grid' or 'net_file'")
+    network = NetworkConfig(grid=_grid(grid) if grid else None, net_file=net_file)
+    f.finish()
+    return network
+
+
+def _demand(f: _Fields | None) -> DemandConfig:
+    if f is None:
+        return DemandConfig()
+    trips = f.sub("random_trips")
+    random_trips = None
+    if trips is not None:
+        d = RandomTrips()
+        random_trips = RandomTrips(
+            period=trips.positive("period", d.period),
+            end=trips.positive("end", d.end),
+            fringe_factor=trips.number("fringe_factor", d.fringe_factor, lambda v: v >= 1,
+                                       "a number >= 1"),
+            min_distance=trips.non_negative("min_distance", d.min_distance),
+        )
+        trips.finish()
+    demand = DemandConfig(random_trips, f.files("route_files"), f.files("additional_files"))
+    f.finish()
+    return demand
+
+
+def _victim(f: _Fields) -> VictimConfig:
+    route = f.texts("route")
+    if not route:
+        f.fail(f.where("route"), "a non-empty list of edge ids (required)")
+    d = VictimConfig(route=route)
+    victim = VictimConfig(
+        route=route,
+        depart=f.non_negative("depart", d.depart),
+        lane=f.integer("lane", d.lane, 0, 9),
+        depart_pos=f.non_negative("depart_pos", d.depart_pos),
+        depart_speed=f.non_negative("depart_speed", d.depart_speed),
+        desired_speed=f.positive("desired_speed", d.desired_speed),
+        time_headway=f.positive("time_headway", d.time_headway),
+        min_gap=f.non_negative("min_gap", d.min_gap),
+        max_accel=f.positive("max_accel", d.max_accel),
+        comfort_decel=f.positive("comfort_decel", d.comfort_decel),
+        emergency_decel=f.positive("emergency_decel", d.emergency_decel),
+        neighbour_radius=f.positive("neighbour_radius", d.neighbour_radius),
+        lookahead=f.positive("lookahead", d.lookahead),
+    )
+    if victim.emergency_decel < victim.comfort_decel:
+        f.fail(f.where("emergency_decel"), "a number >= comfort_decel")
+    f.finish()
+    return victim
+
+
+def _waypoints(f: _Fields) -> tuple[tuple[float, float], ...]:
+    value = f.raw("waypoints")
+    if value is None:
+        return ()
+    ok = isinstance(value, list) and all(
+        isinstance(p, list) and len(p) == 2
+        and all(isinstance(c, int | float) and not isinstance(c, bool) and math.isfinite(c)
+                for c in p)
+        for p in value
+    )
+    if not ok or len(value) < 2:
+        f.fail(f.where("waypoints"), "a list of at least two [s, d] pairs of finite numbers")
+    return tuple((float(s), float(d)) for s, d in value)
+
+
+def _adversary(f: _Fields | None) -> AdversaryConfig | None:
+    if f is None:
+        return None
+    d = AdversaryConfig()
+    behaviour = f.text("behaviour", d.behaviour, ADVERSARY_BEHAVIOURS)
+    cut = f.sub("cut_in")
+    cut_in = None
+    if cut is not None:
+        c = CutIn()
+        cut_in = CutIn(
+            start=cut.non_negative("start", c.start),
+            duration=cut.positive("duration", c.duration),
+            speed=cut.non_negative("speed", c.speed),
+            keep_lane=cut.boolean("keep_lane", c.keep_lane),
+        )
+        cut.finish()
+    adversary = AdversaryConfig(
+        lane_offset=f.integer("lane_offset", d.lane_offset, -4, 4),
+        gap=f.number("gap", d.gap),
+        speed=f.non_negative("speed", d.speed),
+        behaviour=behaviour,
+        waypoints=_waypoints(f),
+        cut_in=cut_in,
+    )
+    if behaviour == "cut_in" and cut_in is None:
+        adversary = AdversaryConfig(**{**adversary.__dict__, "cut_in": CutIn()})
+    if behaviour == "waypoints" and not adversary.waypoints:
+        f.fail(f.where("waypoints"), "waypoints when behaviour is 'waypoints'")
+    f.finish()
+    return adversary
+
+
+def _predictor(f: _Fields | None) -> PredictorConfig:
+    if f is None:
+        return PredictorConfig()
+    predictor = PredictorConfig(
+        name=f.text("name", "cv"),
+        checkpoint=f.file_path("checkpoint") if f.has("checkpoint") else None,
+    )
+    f.raw("checkpoint")
+    f.finish()
+    return predictor
+
+
+def _attack(f: _Fields | None) -> AttackConfig:
+    if f is None:
+        return AttackConfig()
+    d = AttackConfig()
+    attack = AttackConfig(
+        type=f.text("type", d.type, ATTACK_TYPES),
+        iterations=f.integer("iterations", d.iterations, 1, 100000),
+        tau=f.non_negative("tau", d.tau),
+        noise_radius=f.non_negative("noise_radius", d.noise_radius),
+    )
+    f.finish()
+    return attack
+
+
+def _metrics(f: _Fields) -> tuple[str, ...] | None:
+    names = f.texts("metrics")
+    if names is None:
+        return None
+    from sim.metrics import METRIC_NAMES
+
+    for i, name in enumerate(names):
+        if name not in METRIC_NAMES:
+            f.fail(f"metrics[{i}]", f"one of {', '.join(METRIC_NAMES)}, got {name!r}")
+    return names
+
+
+def _output(f: _Fields | None) -> OutputConfig:
+    if f is None:
+        return OutputConfig()
+    d = OutputConfig()
+    out_dir = f.raw("dir")
+    if out_dir is not None and not isinstance(out_dir, str):
+        f.fail(f.where("dir"), f"a directory path, got {out_dir!r}")
+    output = OutputConfig(dir=Path(out_dir) if out_dir else d.dir,
+                          record=f.boolean("record", d.record))
+    f.finish()
+    return output
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate one scenario YAML.
+
+    Raises:
+        ScenarioError: naming the file, the field path and what was expected.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ScenarioError(f"{path}: scenario file does not exist")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        raise ScenarioError(f"{path}: malformed YAML: {err}") from None
+    top = _Fields(data, "", path)
+    network = top.sub("network")
+    if network is None:
+        top.fail("network", "a mapping with 'grid' or 'net_file' (required)")
+    victim = top.sub("victim")
+    if victim is None:
+        top.fail("victim", "a mapping with at least 'route' (required)")
+    scenario = Scenario(
+        name=top.text("name", path.stem),
+        file=path,
+        seed=top.integer("seed", 0, 0, 2**31 - 1),
+        duration=top.positive("duration", 60.0),
+        step_length=top.number("step_length", 0.1, lambda v: 0.01 <= v <= 0.5,
+                               "a number in [0.01, 0.5] seconds"),
+        network=_network(network),
+        demand=_demand(top.sub("demand")),
+        victim=_victim(victim),
+        adversary=_adversary(top.sub("adversary")),
+        predictor=_predictor(top.sub("predictor")),
+        attack=_attack(top.sub("attack")),
+        metrics=_metrics(top),
+        output=_output(top.sub("output")),
+    )
+    if abs(0.5 / scenario.step_length - round(0.5 / scenario.step_length)) > 1e-9:
+        top.fail("step_length", "a divisor of the 0.5 s prediction period (e.g. 0.1, 0.05, 0.25)")
+    top.finish()
+    return scenario

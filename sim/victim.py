@@ -1,0 +1,176 @@
+"""The victim: a prediction-aware planner on top of a trajectory predictor.
+
+Every 0.5 s (a prediction tick) the victim predicts each neighbour's next F
+positions. A neighbour whose prediction enters the victim's *corridor* (its
+lane ahead along its route, half-width = lane width / 2 + the neighbour's
+half width) within the horizon becomes an *intruder*. Every simulation step
+the victim follows, with the IDM car-following law (Treiber et al. 2000), the
+closest of: its current leader in the corridor, every intruder (projected
+onto the corridor at its current position, moving with its speed along the
+path), and a red light. When the deceleration needed to stop behind any of
+them exceeds :data:`EMERGENCY_THRESHOLD` it brakes with its emergency
+deceleration. It changes lanes only when its route demands it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from predictors.base import Predictor
+from sim.history import AgentHistory
+from sim.path import PathFrame
+from sim.scenario import VictimConfig
+from sim.state import WorldState
+
+EMERGENCY_THRESHOLD = 4.5
+"""m/s^2: needed deceleration beyond which the victim brakes at its emergency rate
+(SUMO's default passenger-car deceleration, see DESIGN.md)."""
+LANE_CHANGE_DURATION = 3.0
+"""s, duration of a route-forced lane change."""
+
+
+@dataclass(frozen=True)
+class Command:
+    """One step's command.
+
+    Attributes:
+        accel: m/s^2 asked for this step.
+        speed: m/s the victim has after the step.
+        lane_change: -1/0/+1 lanes to change now (left +).
+        reason: what limited the acceleration: ``free``, ``leader``, ``intruder``,
+            ``red_light``, or ``emergency`` when emergency braking.
+    """
+
+    accel: float
+    speed: float
+    lane_change: int
+    reason: str
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """Something to follow: bumper gap (m) and speed along the path (m/s)."""
+
+    gap: float
+    speed: float
+    kind: str
+
+
+def idm_accel(config: VictimConfig, speed: float, obstacle: Obstacle | None) -> float:
+    """IDM acceleration, m/s^2, toward ``desired_speed`` and behind ``obstacle``."""
+    free = config.max_accel * (1.0 - (speed / config.desired_speed) ** 4)
+    if obstacle is None:
+        return free
+    dv = speed - obstacle.speed
+    desired_gap = config.min_gap + max(
+        0.0,
+        speed * config.time_headway
+        + speed * dv / (2.0 * math.sqrt(config.max_accel * config.comfort_decel)),
+    )
+    return free - config.max_accel * (desired_gap / max(obstacle.gap, 0.1)) ** 2
+
+
+def needed_decel(speed: float, obstacle: Obstacle) -> float:
+    """Constant deceleration (m/s^2, positive) that stops the closing before the gap closes."""
+    dv = speed - obstacle.speed
+    if dv <= 0:
+        return 0.0
+    return dv * dv / (2.0 * max(obstacle.gap, 0.1))
+
+
+class Victim:
+    """Planner state of one victim vehicle."""
+
+    def __init__(self, vehicle_id: str, config: VictimConfig, predictor: Predictor,
+                 step_length: float) -> None:
+        self.id, self.config, self.predictor = vehicle_id, config, predictor
+        self.step_length = step_length
+        self.predictions: dict[str, np.ndarray] = {}
+        """Last tick's predictions: neighbour id -> ``(F, 2)`` metres."""
+        self.intruders: tuple[str, ...] = ()
+        self.lane_change_until = -math.inf
+        self.lane_width = 3.2
+        """m, width of the victim's current lane (the episode updates it)."""
+
+    def lane_changing(self, time: float) -> bool:
+        return time < self.lane_change_until
+
+    def corridor_half_width(self, neighbour_width: float) -> float:
+        """m: half the victim's lane width plus half the neighbour's width."""
+        return 0.5 * self.lane_width + 0.5 * neighbour_width
+
+    def predict(self, history: AgentHistory, world: WorldState, path: PathFrame) -> None:
+        """Prediction tick: predict neighbours and find the intruders.
+
+        An intruder has a predicted position inside the corridor, ahead of where the
+        victim will be at that time (at its current speed), within ``lookahead``.
+        """
+        tensor, mask, ids = history.build(self.id)
+        with torch.no_grad():
+            future = self.predictor.predict(tensor, mask)[0].double().numpy()
+        self.predictions = {vid: future[a] for a, vid in enumerate(ids) if vid != self.id}
+        me = world.index(self.id)
+        s_me = path.to_frame(world.xy[me])[0, 0]
+        horizon = np.arange(1, self.predictor.F + 1) * self.predictor.dt
+        s_me_future = s_me + world.speed[me] * horizon
+        intruders = []
+        for vid, points in self.predictions.items():
+            sd = path.to_frame(points)
+            half = self.corridor_half_width(world.width[world.index(vid)])
+            ahead = (sd[:, 0] > s_me_future) & (sd[:, 0] < s_me + self.config.lookahead)
+            within = ahead & (np.abs(sd[:, 1]) < half)
+            if within.any():
+                intruders.append(vid)
+        self.intruders = tuple(intruders)
+
+    def _obstacles(self, world: WorldState, path: PathFrame, red_light: float | None
+                   ) -> list[Obstacle]:
+        me = world.index(self.id)
+        others = [i for i in range(len(world)) if i != me]
+        sd_me = path.to_frame(world.xy[me])[0]
+        obstacles = []
+        if others:
+            sd = path.to_frame(world.xy[others])
+            _, heading = path.to_xy(sd)
+            for k, i in enumerate(others):
+                s, d = sd[k]
+                gap = s - sd_me[0] - 0.5 * (world.length[me] + world.length[i])
+                in_lane = abs(d) < self.corridor_half_width(world.width[i])
+                intruder = world.ids[i] in self.intruders
+                if not (in_lane or intruder) or s <= sd_me[0] or gap > self.config.lookahead:
+                    continue
+                along = world.speed[i] * math.cos(world.yaw[i] - heading[k])
+                obstacles.append(Obstacle(gap, along, "leader" if in_lane else "intruder"))
+        if red_light is not None and red_light >= 0:
+            obstacles.append(Obstacle(red_light, 0.0, "red_light"))
+        return obstacles
+
+    def command(self, world: WorldState, path: PathFrame, red_light: float | None,
+                lane_change_needed: int) -> Command:
+        """This step's command from the current snapshot and the last predictions."""
+        speed = float(world.speed[world.index(self.id)])
+        accel, reason = idm_accel(self.config, speed, None), "free"
+        emergency = False
+        for obstacle in self._obstacles(world, path, red_light):
+            too_late = needed_decel(speed, obstacle) > self.config.emergency_decel
+            if obstacle.kind == "red_light" and too_late:
+                continue  # too late to stop: cross
+            a = idm_accel(self.config, speed, obstacle)
+            if a < accel:
+                accel, reason = a, obstacle.kind
+            emergency |= (obstacle.kind != "red_light"
+                          and needed_decel(speed, obstacle) > EMERGENCY_THRESHOLD)
+        if emergency:
+            accel, reason = -self.config.emergency_decel, "emergency"
+        accel = float(np.clip(accel, -self.config.emergency_decel, self.config.max_accel))
+        new_speed = max(0.0, speed + accel * self.step_length)
+        accel = (new_speed - speed) / self.step_length
+        change = 0
+        if lane_change_needed and not self.lane_changing(world.time):
+            change = int(np.sign(lane_change_needed))
+            self.lane_change_until = world.time + LANE_CHANGE_DURATION
+        return Command(accel, new_speed, change, reason)

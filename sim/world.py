@@ -1,0 +1,278 @@
+"""The one door to libsumo: start/step/close, snapshots, commands, SSM.
+
+SUMO reports the *front bumper* position and a *compass* angle (degrees,
+clockwise from north). This module converts both once: every
+:class:`~sim.state.WorldState` holds vehicle centres and math-convention yaw
+(radians, counter-clockwise from +x), and :meth:`World.move_to` takes a centre
+and a yaw. libsumo runs one simulation per process; :class:`World` closes it
+in all cases (use it as a context manager) and a new one may start afterwards.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import libsumo
+import numpy as np
+
+from sim.state import Lane, RoadMap, WorldState
+from sim.sumo_inputs import SumoInputs
+
+SPEED_MODE_OBEY = 0
+"""All of SUMO's safety checks off: the victim's commands are applied as given."""
+LANE_CHANGE_MODE_OURS = 0
+"""No lane change of SUMO's own; only ours (``change_lane``), executed as asked."""
+KEEP_ROUTE_EXACT = 3
+"""moveToXY bits: 1 = keep the route, 2 = keep the exact position (sub-lane offsets)."""
+RED_STATES = frozenset("rRyYu")
+
+
+class SumoError(RuntimeError):
+    """SUMO failed (start, step or command); the message carries SUMO's text."""
+
+
+@dataclass(frozen=True)
+class WorldOptions:
+    """How SUMO is started.
+
+    Attributes:
+        seed: SUMO's random seed.
+        step_length: s.
+        ssm_vehicles: ids that get the SSM device (a cross-check of our metrics).
+        ssm_file: where SUMO writes its SSM output (``os.devnull`` when None).
+        lateral_resolution: m, enables the sub-lane model when set.
+        extra_args: further SUMO command-line arguments.
+    """
+
+    seed: int = 0
+    step_length: float = 0.1
+    ssm_vehicles: tuple[str, ...] = ()
+    ssm_file: Path | None = None
+    lateral_resolution: float | None = None
+    extra_args: tuple[str, ...] = ()
+
+
+def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
+    """The SUMO command line of one run (the settings of DESIGN.md)."""
+    args = [
+        "sumo", "--net-file", str(inputs.net_file),
+        "--seed", str(options.seed), "--step-length", str(options.step_length),
+        "--collision.action", "warn", "--collision.mingap-factor", "0",
+        "--collision.check-junctions", "true", "--time-to-teleport", "-1",
+        "--threads", "1", "--no-step-log", "true", "--no-warnings", "true",
+        "--duration-log.disable", "true",
+    ]
+    if inputs.route_files:
+        args += ["--route-files", ",".join(map(str, inputs.route_files))]
+    if inputs.additional_files:
+        args += ["--additional-files", ",".join(map(str, inputs.additional_files))]
+    if options.ssm_vehicles:
+        args += [
+            "--device.ssm.explicit", ",".join(options.ssm_vehicles),
+            "--device.ssm.measures", "TTC DRAC PET",
+            "--device.ssm.thresholds", "3.0 3.0 2.0",
+            "--device.ssm.trajectories", "false",
+            "--device.ssm.file", str(options.ssm_file or os.devnull),
+        ]
+    if options.lateral_resolution is not None:
+        args += ["--lateral-resolution", str(options.lateral_resolution)]
+    return args + list(options.extra_args)
+
+
+def centre_from_front(front: np.ndarray, yaw: np.ndarray, length: np.ndarray) -> np.ndarray:
+    """``(N, 2)`` front-bumper positions -> ``(N, 2)`` centres (metres), yaw in rad."""
+    heading = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
+    return front - 0.5 * length[..., None] * heading
+
+
+def yaw_from_compass(angle_deg: np.ndarray) -> np.ndarray:
+    """SUMO angle (deg, clockwise from north) -> yaw (rad, counter-clockwise from +x, (-pi, pi])."""
+    yaw = np.radians(90.0 - np.asarray(angle_deg, dtype=float))
+    return np.arctan2(np.sin(yaw), np.cos(yaw))
+
+
+def compass_from_yaw(yaw: float) -> float:
+    """Yaw (rad, math convention) -> SUMO angle (deg, clockwise from north, [0, 360))."""
+    return (90.0 - math.degrees(yaw)) % 360.0
+
+
+class World:
+    """A running SUMO simulation. Use as ``with World(inputs, options) as world: ...``."""
+
+    def __init__(self, inputs: SumoInputs, options: WorldOptions) -> None:
+        self.inputs, self.options = inputs, options
+        self.step_index = 0
+        self._open = False
+        try:
+            libsumo.start(sumo_command(inputs, options))
+        except libsumo.TraCIException as err:
+            raise SumoError(f"SUMO failed to start on {inputs.net_file}: {err}") from None
+        self._open = True
+        self.road_map = self._read_road_map()
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Close SUMO (idempotent)."""
+        if self._open:
+            self._open = False
+            libsumo.close()
+
+    @property
+    def time(self) -> float:
+        """Current simulation time, s."""
+        return libsumo.simulation.getTime()
+
+    def _read_road_map(self) -> RoadMap:
+        lanes = []
+        for lane_id in libsumo.lane.getIDList():
+            if lane_id.startswith(":"):
+                continue
+            allowed = libsumo.lane.getAllowed(lane_id)
+            disallowed = libsumo.lane.getDisallowed(lane_id)
+            lanes.append(Lane(
+                id=lane_id,
+                edge_id=libsumo.lane.getEdgeID(lane_id),
+                index=int(lane_id.rsplit("_", 1)[1]),
+                shape=np.array(libsumo.lane.getShape(lane_id), dtype=float),
+                width=libsumo.lane.getWidth(lane_id),
+                allows_passenger=("passenger" in allowed) if allowed
+                else "passenger" not in disallowed,
+            ))
+        junctions = tuple(
+            np.array(libsumo.junction.getShape(j), dtype=float)
+            for j in libsumo.junction.getIDList()
+            if not j.startswith(":") and len(libsumo.junction.getShape(j)) >= 3
+        )
+        (xmin, ymin), (xmax, ymax) = libsumo.simulation.getNetBoundary()
+        return RoadMap(tuple(lanes), junctions, (xmin, ymin, xmax, ymax))
+
+    def step(self) -> WorldState:
+        """Advance one step and return the new snapshot."""
+        try:
+            libsumo.simulationStep()
+        except libsumo.TraCIException as err:
+            raise SumoError(f"SUMO step {self.step_index + 1} failed: {err}") from None
+        self.step_index += 1
+        return self.snapshot()
+
+    def snapshot(self, ids: Sequence[str] | None = None) -> WorldState:
+        """The current state of every vehicle (or of ``ids``), centres and math yaw."""
+        v = libsumo.vehicle
+        ids = tuple(v.getIDList() if ids is None else ids)
+        front = np.array([v.getPosition(i) for i in ids], dtype=float).reshape(-1, 2)
+        yaw = yaw_from_compass(np.array([v.getAngle(i) for i in ids], dtype=float))
+        length = np.array([v.getLength(i) for i in ids], dtype=float)
+        collisions = tuple((c.collider, c.victim) for c in libsumo.simulation.getCollisions())
+        return WorldState(
+            step=self.step_index,
+            time=self.time,
+            ids=ids,
+            xy=centre_from_front(front, yaw, length),
+            yaw=yaw,
+            speed=np.array([v.getSpeed(i) for i in ids], dtype=float),
+            accel=np.array([v.getAcceleration(i) for i in ids], dtype=float),
+            length=length,
+            width=np.array([v.getWidth(i) for i in ids], dtype=float),
+            lane_id=tuple(v.getLaneID(i) for i in ids),
+            lane_index=np.array([v.getLaneIndex(i) for i in ids], dtype=int),
+            lateral_offset=np.array([v.getLateralLanePosition(i) for i in ids], dtype=float),
+            sumo_collisions=collisions,
+        )
+
+    def vehicle_type(self, vehicle_id: str) -> str:
+        """SUMO vehicle class of a vehicle (``passenger``, ``bus``, ``truck``...)."""
+        return libsumo.vehicle.getVehicleClass(vehicle_id)
+
+    def is_present(self, vehicle_id: str) -> bool:
+        return vehicle_id in libsumo.vehicle.getIDList()
+
+    def add_vehicle(
+        self, vehicle_id: str, edges: Sequence[str], lane: int, pos: float, speed: float
+    ) -> None:
+        """Insert a vehicle now on ``edges`` (front bumper ``pos`` m along the first edge)."""
+        route_id = f"route_{vehicle_id}"
+        try:
+            libsumo.route.add(route_id, list(edges))
+            libsumo.vehicle.add(vehicle_id, route_id, depart="now", departLane=str(lane),
+                                departPos=f"{pos:.3f}", departSpeed=f"{speed:.3f}")
+        except libsumo.TraCIException as err:
+            raise SumoError(f"cannot add vehicle {vehicle_id!r} on {list(edges)}: {err}") from None
+
+    def take_control(self, vehicle_id: str) -> None:
+        """From now on SUMO obeys our speed commands and changes no lane by itself."""
+        libsumo.vehicle.setSpeedMode(vehicle_id, SPEED_MODE_OBEY)
+        libsumo.vehicle.setLaneChangeMode(vehicle_id, LANE_CHANGE_MODE_OURS)
+
+    def set_speed(self, vehicle_id: str, speed: float) -> None:
+        """Speed in m/s the vehicle has after the next step."""
+        libsumo.vehicle.setSpeed(vehicle_id, max(0.0, float(speed)))
+
+    def change_lane(self, vehicle_id: str, lane_index: int, duration: float) -> None:
+        """Change to ``lane_index`` of the current edge over ``duration`` s."""
+        libsumo.vehicle.changeLane(vehicle_id, int(lane_index), float(duration))
+
+    def move_to(self, vehicle_id: str, centre: np.ndarray, yaw: float, speed: float) -> None:
+        """Place a vehicle with its *centre* at ``centre`` (m) heading ``yaw`` (rad), exactly."""
+        length = libsumo.vehicle.getLength(vehicle_id)
+        fx = float(centre[0]) + 0.5 * length * math.cos(yaw)
+        fy = float(centre[1]) + 0.5 * length * math.sin(yaw)
+        libsumo.vehicle.setSpeed(vehicle_id, max(0.0, float(speed)))
+        try:
+            libsumo.vehicle.moveToXY(vehicle_id, "", -1, fx, fy, compass_from_yaw(yaw),
+                                     KEEP_ROUTE_EXACT)
+        except libsumo.TraCIException as err:
+            raise SumoError(f"moveToXY of {vehicle_id!r} to ({fx:.2f}, {fy:.2f}): {err}") from None
+
+    def path_ahead(self, vehicle_id: str) -> np.ndarray:
+        """``(K, 2)`` metres: the centre line of the vehicle's lane and of its route ahead.
+
+        Starts at the beginning of the current lane; the following edges use the
+        same lane index (clamped to their lane count). Junction interiors are
+        bridged by straight segments.
+        """
+        v = libsumo.vehicle
+        lane_id = v.getLaneID(vehicle_id)
+        points = list(libsumo.lane.getShape(lane_id)) if lane_id else [v.getPosition(vehicle_id)]
+        index = max(v.getLaneIndex(vehicle_id), 0)
+        route = v.getRoute(vehicle_id)
+        start = v.getRouteIndex(vehicle_id) + (0 if lane_id.startswith(":") else 1)
+        for edge in route[max(start, 0):]:
+            n = libsumo.edge.getLaneNumber(edge)
+            points += libsumo.lane.getShape(f"{edge}_{min(index, n - 1)}")
+        return np.array(points, dtype=float)
+
+    def lane_change_needed(self, vehicle_id: str) -> int:
+        """Lanes to move (left +) to stay on a lane that continues along the route."""
+        lane_id = libsumo.vehicle.getLaneID(vehicle_id)
+        for best in libsumo.vehicle.getBestLanes(vehicle_id):
+            if best[0] == lane_id:
+                return int(best[3])
+        return 0
+
+    def red_light_distance(self, vehicle_id: str) -> float | None:
+        """Metres to the next red/yellow traffic light ahead, or None."""
+        for _, _, distance, state in libsumo.vehicle.getNextTLS(vehicle_id):
+            if state in RED_STATES:
+                return float(distance)
+            return None
+        return None
+
+    def ssm(self, vehicle_id: str) -> dict[str, float]:
+        """SUMO's SSM device values so far: minTTC, maxDRAC, minPET (NaN when none)."""
+        values = {}
+        for key in ("minTTC", "maxDRAC", "minPET"):
+            try:
+                text = libsumo.vehicle.getParameter(vehicle_id, f"device.ssm.{key}")
+                values[key] = float(text) if text not in ("", "NA") else math.nan
+            except (libsumo.TraCIException, ValueError):
+                values[key] = math.nan
+        return values
