@@ -1,0 +1,68 @@
+"""Default Rerun blueprint of an episode: 2-D map, metric plots, event log.
+
+Layout: the map (``/world``) on the left; on the right the event log above
+tabs of time-series plots, one tab per unit so values of one scale share a
+plot; the time panel follows the newest step.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import rerun.blueprint as rrb
+
+from sim.metrics.registry import REGISTRY
+
+WORLD_ROOT = "world"
+METRICS_ROOT = "metrics"
+EVENTS_ENTITY = "events"
+_TAB_OF_UNIT = {"s": "TTC (s)", "m/s^2": "acceleration (m/s^2)", "m/s^3": "jerk (m/s^3)",
+                "rad/s": "yaw rate (rad/s)", "m": "distance (m)"}
+_OTHER_TAB = "collisions and flags"
+
+
+def metric_tabs(metric_names: Sequence[str]) -> dict[str, list[str]]:
+    """Tab title -> metric names plotted in it; TTC first, then the other units."""
+    tabs: dict[str, list[str]] = {title: [] for title in (*_TAB_OF_UNIT.values(), _OTHER_TAB)}
+    for name in metric_names:
+        unit = REGISTRY[name].unit if name in REGISTRY else ""
+        tabs[_TAB_OF_UNIT.get(unit, _OTHER_TAB)].append(name)
+    return {title: names for title, names in tabs.items() if names}
+
+
+def episode_blueprint(
+    metric_names: Sequence[str],
+    bounds: tuple[float, float, float, float] | None = None,
+) -> rrb.Blueprint:
+    """Blueprint for one episode.
+
+    Args:
+        metric_names: metric entity names under ``/metrics``.
+        bounds: ``(xmin, ymin, xmax, ymax)`` metres (world frame, y up) the map view
+            shows; None = fit all.
+    """
+    if bounds is not None:  # the view's y axis points down; /world is mirrored to y up
+        bounds = (bounds[0], -bounds[3], bounds[2], -bounds[1])
+    map_view = rrb.Spatial2DView(
+        origin="/", contents=f"/{WORLD_ROOT}/**", name="map",
+        visual_bounds=None if bounds is None else rrb.VisualBounds2D(
+            x_range=(bounds[0], bounds[2]), y_range=(bounds[1], bounds[3])
+        ),
+    )
+    plots = [
+        rrb.TimeSeriesView(
+            origin=f"/{METRICS_ROOT}", name=title,
+            contents=[f"/{METRICS_ROOT}/{name}" for name in names],
+        )
+        for title, names in metric_tabs(metric_names).items()
+    ]
+    log_view = rrb.TextLogView(origin=f"/{EVENTS_ENTITY}", name="events")
+    right = (
+        rrb.Vertical(log_view, rrb.Tabs(*plots, active_tab=0), row_shares=[1, 2])
+        if plots else log_view
+    )
+    return rrb.Blueprint(
+        rrb.Horizontal(map_view, right, column_shares=[3, 2]),
+        rrb.TimePanel(timeline="sim_time", play_state="following", state="collapsed"),
+        collapse_panels=True,
+    )

@@ -1,0 +1,204 @@
+"""One Rerun recording per episode, written to an ``.rrd`` file (no viewer spawned).
+
+Entities (2-D, metres, world frame):
+
+- ``world/map/lanes``, ``world/map/junctions``: static line strips.
+- ``world/traffic``: every vehicle but the victim and the adversary, one batched
+  entity of closed rotated boxes; ``world/victim``, ``world/adversary``: their boxes.
+- ``world/predictions``: the victim's predictions of its neighbours (prediction ticks).
+- ``world/adversary_path/nominal`` and ``/executed``: the adversary's paths.
+- ``metrics/<name>``: one scalar series per metric (valid steps only).
+- ``events``: text log (collisions, hard brakes, attack ticks).
+
+Timelines: ``step`` (sequence) and ``sim_time`` (duration, seconds). Metric
+values are buffered and sent as columns every :data:`METRIC_FLUSH_STEPS` steps
+and at :meth:`EpisodeRecorder.close`, which is much cheaper than one log call
+per metric per step.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+import rerun as rr
+
+from sim.blueprint import EVENTS_ENTITY, METRICS_ROOT, WORLD_ROOT, episode_blueprint
+from sim.metrics.boxes import box_corners
+from sim.state import RoadMap, WorldState
+
+APPLICATION_ID = "ta4tp-closedloop"
+METRIC_FLUSH_STEPS = 200
+LANE_COLOR = (64, 120, 184)
+JUNCTION_COLOR = (48, 84, 124)
+TRAFFIC_COLOR = (200, 200, 200)
+VICTIM_COLOR = (40, 210, 90)
+ADVERSARY_COLOR = (235, 50, 50)
+PREDICTION_COLOR = (250, 200, 30)
+NOMINAL_COLOR = (170, 110, 240)
+EXECUTED_COLOR = (255, 120, 120)
+_BOX_RADIUS = 0.15  # m, line half-width of vehicle outlines
+_PATH_RADIUS = 0.2  # m
+_LANE_GAP = 0.1  # m
+_WARNING_WORDS = ("collision", "braking", "ttc", "off-road", "exposure", "lane change")
+
+
+def _closed_boxes(world: WorldState, rows: np.ndarray) -> np.ndarray:
+    """``(K, 5, 2)`` closed outlines of the boxes of world ``rows``, metres."""
+    corners = box_corners(world.xy[rows], world.yaw[rows], world.length[rows], world.width[rows])
+    return np.concatenate([corners, corners[:, :1]], axis=1)
+
+
+def _event_level(text: str) -> str:
+    lowered = text.lower()
+    if "collision" in lowered:
+        return rr.TextLogLevel.ERROR
+    if any(word in lowered for word in _WARNING_WORDS):
+        return rr.TextLogLevel.WARN
+    return rr.TextLogLevel.INFO
+
+
+class EpisodeRecorder:
+    """Writes one episode to ``path`` as it runs; call :meth:`close` at the end.
+
+    Args:
+        path: ``.rrd`` file to write (parent folders are created).
+        road_map: static network, logged once.
+        recording_name: recording id (deterministic: the same name gives the same id).
+        metric_names: names of the metric series, for the blueprint's plots.
+    """
+
+    def __init__(
+        self, path: Path, road_map: RoadMap, recording_name: str, metric_names: Sequence[str]
+    ) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._metric_names = tuple(metric_names)
+        self._rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_name)
+        self._rec.set_log_time_enabled(False)
+        self._rec.set_log_tick_enabled(False)
+        self._rec.save(self.path, default_blueprint=episode_blueprint(self._metric_names))
+        self._rec.send_recording_name(recording_name)
+        self._buffer: dict[str, tuple[list[int], list[float], list[float]]] = {}
+        self._steps_buffered = 0
+        self._closed = False
+        self._log_map(road_map)
+
+    def _log_map(self, road_map: RoadMap) -> None:
+        # 2-D views draw y downwards; mirror the world so north is up.
+        self._rec.log(WORLD_ROOT, rr.Transform3D(scale=(1.0, -1.0, 1.0)), static=True)
+        lanes = [lane.shape for lane in road_map.lanes if len(lane.shape) >= 2]
+        # A thin dark gap between neighbouring lanes shows the lane boundaries.
+        widths = [0.5 * lane.width - _LANE_GAP for lane in road_map.lanes if len(lane.shape) >= 2]
+        self._rec.log(
+            f"{WORLD_ROOT}/map/lanes",
+            rr.LineStrips2D(lanes, radii=widths, colors=LANE_COLOR, draw_order=0.0),
+            static=True,
+        )
+        junctions = [np.vstack([shape, shape[:1]]) for shape in road_map.junctions if len(shape)]
+        if junctions:
+            self._rec.log(
+                f"{WORLD_ROOT}/map/junctions",
+                rr.LineStrips2D(junctions, radii=0.3, colors=JUNCTION_COLOR, draw_order=0.5),
+                static=True,
+            )
+
+    def log_step(
+        self,
+        world: WorldState,
+        victim_id: str,
+        adversary_id: str | None,
+        predictions: Mapping[str, np.ndarray] | None,
+        adversary_nominal: np.ndarray | None,
+        adversary_executed: np.ndarray | None,
+        metric_values: Mapping[str, tuple[float, bool]],
+        events: Sequence[str],
+    ) -> None:
+        """Log one step.
+
+        Args:
+            world: the step's snapshot.
+            victim_id, adversary_id: ids of the two roles (adversary None when absent).
+            predictions: neighbour id -> ``(F, 2)`` metres; only at prediction ticks
+                (the last ones stay visible until the next tick).
+            adversary_nominal: ``(K, 2)`` metres, the nominal path.
+            adversary_executed: ``(K, 2)`` metres, the executed path so far.
+            metric_values: metric name -> ``(value, valid)``; invalid ones are skipped.
+            events: texts logged to the event log at this step.
+        """
+        if self._closed:
+            raise RuntimeError(f"recorder for {self.path} is closed")
+        rec = self._rec
+        rec.set_time("step", sequence=world.step)
+        rec.set_time("sim_time", duration=world.time)
+        special = {victim_id, adversary_id}
+        traffic = np.array([i for i, vid in enumerate(world.ids) if vid not in special], dtype=int)
+        rec.log(
+            f"{WORLD_ROOT}/traffic",
+            rr.LineStrips2D(_closed_boxes(world, traffic), radii=_BOX_RADIUS, colors=TRAFFIC_COLOR,
+                            draw_order=2.0),
+        )
+        self._log_role(world, victim_id, "victim", VICTIM_COLOR)
+        if adversary_id is not None:
+            self._log_role(world, adversary_id, "adversary", ADVERSARY_COLOR)
+        if predictions is not None:
+            rec.log(
+                f"{WORLD_ROOT}/predictions",
+                rr.LineStrips2D([np.asarray(p, dtype=float) for p in predictions.values()],
+                                radii=_PATH_RADIUS, colors=PREDICTION_COLOR, draw_order=4.0),
+            )
+        for name, path, color in (("nominal", adversary_nominal, NOMINAL_COLOR),
+                                  ("executed", adversary_executed, EXECUTED_COLOR)):
+            if path is not None and len(path) >= 2:
+                rec.log(
+                    f"{WORLD_ROOT}/adversary_path/{name}",
+                    rr.LineStrips2D([np.asarray(path, dtype=float)], radii=_PATH_RADIUS,
+                                    colors=color, draw_order=3.0),
+                )
+        for text in events:
+            rec.log(EVENTS_ENTITY, rr.TextLog(text, level=_event_level(text)))
+        self._buffer_metrics(world, metric_values)
+
+    def _log_role(self, world: WorldState, vehicle_id: str, entity: str, color) -> None:
+        path = f"{WORLD_ROOT}/{entity}"
+        if world.has(vehicle_id):
+            box = _closed_boxes(world, np.array([world.index(vehicle_id)]))
+            self._rec.log(path, rr.LineStrips2D(box, radii=2 * _BOX_RADIUS, colors=color,
+                                                labels=entity, draw_order=5.0))
+        else:
+            self._rec.log(path, rr.Clear(recursive=False))
+
+    def _buffer_metrics(
+        self, world: WorldState, metric_values: Mapping[str, tuple[float, bool]]
+    ) -> None:
+        for name, (value, valid) in metric_values.items():
+            if valid and np.isfinite(value):
+                steps, times, values = self._buffer.setdefault(name, ([], [], []))
+                steps.append(world.step)
+                times.append(world.time)
+                values.append(float(value))
+        self._steps_buffered += 1
+        if self._steps_buffered >= METRIC_FLUSH_STEPS:
+            self._flush_metrics()
+
+    def _flush_metrics(self) -> None:
+        for name, (steps, times, values) in self._buffer.items():
+            if steps:
+                self._rec.send_columns(
+                    f"{METRICS_ROOT}/{name}",
+                    indexes=[rr.TimeColumn("step", sequence=steps),
+                             rr.TimeColumn("sim_time", duration=times)],
+                    columns=rr.Scalars.columns(scalars=values),
+                )
+        self._buffer.clear()
+        self._steps_buffered = 0
+
+    def close(self) -> None:
+        """Send the buffered metrics and finish the file (idempotent)."""
+        if self._closed:
+            return
+        self._flush_metrics()
+        self._rec.flush()
+        self._rec.disconnect()
+        self._closed = True
