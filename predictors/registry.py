@@ -3,23 +3,40 @@
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 from predictors.base import Predictor
 from predictors.baselines import ConstantVelocity
+from predictors.checkpoint import load_checkpoint
 
+CHECKPOINT_DIR = Path(__file__).resolve().parent / "checkpoints"
 _CV_NAME = re.compile(r"^cv(?:-(\d+)-(\d+))?$")
 
 
-def load(name_or_path: str) -> Predictor:
+def shipped() -> list[str]:
+    """Names of the checkpoints shipped in ``predictors/checkpoints/``, sorted."""
+    return sorted(p.stem for p in CHECKPOINT_DIR.glob("*.pt"))
+
+
+def load(name_or_path: str | Path) -> Predictor:
     """Return a predictor in eval mode.
 
-    Names: ``cv`` (P=6, F=6, dt=0.5 s) or ``cv-P-F``.
+    Names: ``cv`` (P=6, F=6, dt=0.5 s), ``cv-P-F``, a shipped checkpoint
+    (``grip-apolloscape``, ``trajectron-sumo-4-12``, ``lstm-apolloscape``, ...:
+    see :func:`shipped`), or a path to a ``.pt`` file.
 
     Raises:
         ValueError: the name is unknown; the message lists the known names.
+        FileNotFoundError: a ``.pt`` path that does not exist.
     """
-    match = _CV_NAME.match(name_or_path)
+    text = str(name_or_path)
+    match = _CV_NAME.match(text)
     if match:
         P, F = (int(match[1]), int(match[2])) if match[1] else (6, 6)
         return ConstantVelocity(P=P, F=F, dt=0.5).eval()
-    raise ValueError(f"unknown predictor {name_or_path!r}; known: cv, cv-P-F")
+    if text.endswith(".pt") or Path(text).is_file():
+        return load_checkpoint(Path(text))
+    if (CHECKPOINT_DIR / f"{text}.pt").is_file():
+        return load_checkpoint(CHECKPOINT_DIR / f"{text}.pt")
+    known = ", ".join(["cv", "cv-P-F", *shipped()])
+    raise ValueError(f"unknown predictor {text!r}; known: {known} or a path to a .pt file")

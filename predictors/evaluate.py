@@ -1,0 +1,136 @@
+"""Accuracy of predictors on focal agents: ADE/FDE in metres.
+
+``python -m predictors.evaluate --data D [--data-dir DIR] [--out DIR]`` evaluates
+every shipped checkpoint trained on ``D`` and constant velocity on the test
+split of ``D`` (or on every window of the Apolloscape-format files in
+``--data-dir``), prints the table and writes ``<out>/accuracy.csv`` (columns
+model, data, cases, ADE, FDE) and ``accuracy.md``. Rows of other datasets
+already in that CSV are kept, so running it once per dataset builds the
+combined table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import torch
+
+from predictors.base import Predictor
+from predictors.data import DATASETS, SceneWindows, horizon, load_windows
+from predictors.registry import CHECKPOINT_DIR, load
+
+COLUMNS: tuple[str, ...] = ("model", "data", "cases", "ADE", "FDE")
+DEFAULT_OUT = Path(__file__).resolve().parent.parent / "benchmarks" / "results"
+
+
+def batches(windows: SceneWindows, index: np.ndarray, batch_size: int) -> Iterator[dict]:
+    """Tensors of the windows ``index`` in chunks, agents trimmed to the chunk's largest count.
+
+    Yields dicts with ``history (B, A, P, 2)`` m, ``mask (B, A, P)``, ``future (B, A, F, 2)`` m,
+    ``future_mask (B, A, F)``, ``focal (B, A)`` (torch; bool masks).
+    """
+    for start in range(0, len(index), batch_size):
+        rows = index[start : start + batch_size]
+        A = max(int((windows.agent_type[rows] > 0).sum(1).max()), 1)
+        yield {
+            "history": torch.from_numpy(windows.history[rows, :A]),
+            "mask": torch.from_numpy(windows.history_mask[rows, :A]),
+            "future": torch.from_numpy(windows.future[rows, :A]),
+            "future_mask": torch.from_numpy(windows.future_mask[rows, :A]),
+            "focal": torch.from_numpy(windows.focal[rows, :A]),
+        }
+
+
+@torch.no_grad()
+def displacement_errors(
+    model: Predictor, windows: SceneWindows, batch_size: int = 64
+) -> tuple[np.ndarray, np.ndarray]:
+    """Per focal case, in the order of ``windows.cases()``: (ADE ``(M,)``, FDE ``(M,)``) metres.
+
+    Scenes are predicted whole (every agent as context), in eval mode.
+
+    Raises:
+        ValueError: the model's P/F differ from the windows'.
+    """
+    if (model.P, model.F) != (windows.P, windows.F):
+        raise ValueError(
+            f"model has P={model.P}, F={model.F} but the windows have P={windows.P}, F={windows.F}"
+        )
+    was_training = model.training
+    model.eval()
+    ade, fde = [], []
+    index = np.arange(len(windows))
+    for batch in batches(windows, index, batch_size):
+        predicted = model.predict(batch["history"], batch["mask"])
+        error = torch.linalg.norm(predicted - batch["future"], dim=-1)[batch["focal"]]  # (m, F)
+        ade.append(error.mean(-1).numpy())
+        fde.append(error[:, -1].numpy())
+    model.train(was_training)
+    return np.concatenate(ade).astype(np.float64), np.concatenate(fde).astype(np.float64)
+
+
+def accuracy(model: Predictor, windows: SceneWindows, batch_size: int = 64) -> dict:
+    """``{"cases": M, "ADE": mean metres, "FDE": mean metres}`` over the focal cases."""
+    ade, fde = displacement_errors(model, windows, batch_size)
+    return {"cases": int(len(ade)), "ADE": float(ade.mean()), "FDE": float(fde.mean())}
+
+
+def shipped_for(data: str) -> list[str]:
+    """Names of shipped checkpoints whose model card says they were trained on ``data``."""
+    names = []
+    for card_path in sorted(CHECKPOINT_DIR.glob("*.json")):
+        card = json.loads(card_path.read_text())
+        if card.get("data") == data and card_path.with_suffix(".pt").is_file():
+            names.append(card_path.stem)
+    return names
+
+
+def evaluate(data: str, data_dir: Path | None = None) -> pd.DataFrame:
+    """Table (columns :data:`COLUMNS`) of every shipped model for ``data`` and constant velocity."""
+    windows = load_windows(data, "all" if data_dir is not None else "test", data_dir)
+    P, F = horizon(data)
+    rows = []
+    for name in [*shipped_for(data), f"cv-{P}-{F}"]:
+        rows.append({"model": name, "data": data, **accuracy(load(name), windows)})
+    return pd.DataFrame(rows, columns=list(COLUMNS))
+
+
+def write_table(table: pd.DataFrame, out: Path) -> Path:
+    """Merge ``table`` into ``out/accuracy.csv`` (replacing rows of its datasets); write a .md."""
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / "accuracy.csv"
+    if path.is_file():
+        old = pd.read_csv(path)
+        if list(old.columns) != list(COLUMNS):
+            raise ValueError(f"{path}: columns {list(old.columns)}, expected {list(COLUMNS)}")
+        table = pd.concat([old[~old["data"].isin(table["data"])], table], ignore_index=True)
+    table = table.sort_values(["data", "model"], kind="stable").reset_index(drop=True)
+    table.to_csv(path, index=False, float_format="%.4f")
+    lines = ["| model | data | cases | ADE (m) | FDE (m) |", "|---|---|---:|---:|---:|"]
+    lines += [
+        f"| {r.model} | {r.data} | {r.cases} | {r.ADE:.3f} | {r.FDE:.3f} |"
+        for r in table.itertuples()
+    ]
+    (out / "accuracy.md").write_text("\n".join(lines) + "\n")
+    return path
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m predictors.evaluate", description=__doc__)
+    parser.add_argument("--data", choices=DATASETS, required=True)
+    parser.add_argument("--data-dir", type=Path, default=None,
+                        help="evaluate on every window of these Apolloscape-format files")
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    args = parser.parse_args(argv)
+    table = evaluate(args.data, args.data_dir)
+    print(table.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    print(f"wrote {write_table(table, args.out)}")
+
+
+if __name__ == "__main__":
+    main()

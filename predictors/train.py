@@ -1,0 +1,217 @@
+"""Training of the learned predictors.
+
+``python -m predictors.train --model {grip,trajectron,lstm} --data {apolloscape,sumo-6-6,sumo-4-12}
+[--epochs N] [--seed N] [--out DIR] [--data-dir DIR] [--threads N] [--hparams JSON]``
+
+Adam with gradient-norm clipping and a cosine learning-rate schedule (per
+epoch); every training scene is rotated by a random angle and shifted by a
+random offset (both from the seed). After each epoch the focal ADE/FDE on the
+validation split is measured; the best epoch's weights are kept and saved as
+``<out>/<model>-<data>.pt`` with its model card ``<model>-<data>.json``
+(data, split, epochs, seed, parameters, training time, test ADE/FDE and the
+constant-velocity ADE/FDE on the same test cases). Same seed and threads give
+the same weights.
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import importlib
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from predictors.base import Predictor
+from predictors.baselines import ConstantVelocity
+from predictors.checkpoint import class_path, save_checkpoint
+from predictors.data import DATASETS, SceneWindows, dataset_files, horizon, load_windows
+from predictors.evaluate import accuracy, batches
+from predictors.registry import CHECKPOINT_DIR
+
+MODELS: dict[str, str] = {
+    "lstm": "predictors.baselines:LSTMPredictor",
+    "grip": "predictors.grip:GripPredictor",
+    "trajectron": "predictors.trajectron:TrajectronPredictor",
+}
+SPLIT_RULE = "sorted relative paths; index i % 5 == 3 -> val, i % 5 == 4 -> test, else train"
+SHIFT_STD = 20.0  # metres, std of the random translation of a training scene
+
+
+def build_model(model: str, P: int, F: int, dt: float, hparams: dict) -> Predictor:
+    """A fresh ``model`` (a key of :data:`MODELS`) with hyper-parameters ``hparams``.
+
+    Raises:
+        ValueError: unknown model name or hyper-parameter.
+    """
+    if model not in MODELS:
+        raise ValueError(f"unknown model {model!r}; known: {', '.join(MODELS)}")
+    module_name, class_name = MODELS[model].split(":")
+    cls = getattr(importlib.import_module(module_name), class_name)
+    try:
+        return cls(P=P, F=F, dt=dt, **hparams)
+    except TypeError as error:
+        raise ValueError(f"--hparams {hparams}: {error}") from error
+
+
+def augment(
+    batch: dict, generator: torch.Generator
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Rotate each scene about the origin by a random angle and shift it by N(0, 20 m) per axis.
+
+    Returns ``(history (B, A, P, 2), future (B, A, F, 2))`` metres; unobserved entries stay 0.
+    """
+    history, future = batch["history"], batch["future"]
+    B = history.shape[0]
+    angle = torch.rand(B, generator=generator) * (2 * math.pi)
+    shift = torch.randn(B, 1, 1, 2, generator=generator) * SHIFT_STD
+    c, s = torch.cos(angle).view(B, 1, 1), torch.sin(angle).view(B, 1, 1)
+
+    def move(x: torch.Tensor, m: torch.Tensor) -> torch.Tensor:
+        turned = torch.stack((c * x[..., 0] - s * x[..., 1], s * x[..., 0] + c * x[..., 1]), -1)
+        return torch.where(m.unsqueeze(-1), turned + shift, torch.zeros_like(x))
+
+    return move(history, batch["mask"]), move(future, batch["future_mask"])
+
+
+def _progress(iterable, **kwargs):
+    return tqdm(iterable, disable=not sys.stderr.isatty(), **kwargs)
+
+
+def fit(
+    model: Predictor,
+    train: SceneWindows,
+    val: SceneWindows,
+    epochs: int,
+    seed: int,
+    batch_size: int = 32,
+    lr: float = 2e-3,
+    clip: float = 1.0,
+) -> tuple[Predictor, list[dict]]:
+    """Train ``model`` in place and return it with the best validation epoch's weights.
+
+    Returns:
+        ``(model, history)``: one dict per epoch with the mean training loss and
+        the validation ``ADE``/``FDE`` (metres, focal agents).
+    """
+    torch.manual_seed(seed)
+    generator = torch.Generator().manual_seed(seed)
+    order_rng = np.random.default_rng(seed)
+    optimiser = torch.optim.Adam(model.parameters(), lr=lr)
+    schedule = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, T_max=max(epochs, 1))
+    log: list[dict] = []
+    best_state, best_ade = copy.deepcopy(model.state_dict()), math.inf
+    bar = _progress(range(epochs), desc=f"train {model.name}", unit="epoch")
+    for epoch in bar:
+        model.train()
+        losses = []
+        for batch in batches(train, order_rng.permutation(len(train)), batch_size):
+            history, future = augment(batch, generator)
+            loss, _ = model.training_loss(
+                history, batch["mask"], future, batch["future_mask"], batch["focal"], epoch
+            )
+            optimiser.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), clip)
+            optimiser.step()
+            losses.append(float(loss.detach()))
+        schedule.step()
+        scores = accuracy(model, val)
+        log.append({"epoch": epoch, "loss": float(np.mean(losses)), "val_ADE": scores["ADE"],
+                    "val_FDE": scores["FDE"]})
+        if scores["ADE"] < best_ade:
+            best_ade, best_state = scores["ADE"], copy.deepcopy(model.state_dict())
+        bar.set_postfix(loss=f"{log[-1]['loss']:.3f}", val_ade=f"{scores['ADE']:.3f}")
+    model.load_state_dict(best_state)
+    return model.eval(), log
+
+
+def train(
+    model: str,
+    data: str,
+    epochs: int = 20,
+    seed: int = 0,
+    out: Path = CHECKPOINT_DIR,
+    data_dir: Path | None = None,
+    hparams: dict | None = None,
+    threads: int = 1,
+    batch_size: int = 32,
+    lr: float = 2e-3,
+) -> dict:
+    """Train ``model`` on ``data``; save ``<out>/<model>-<data>.pt`` + ``.json``; return card."""
+    torch.set_num_threads(threads)
+    P, F = horizon(data)
+    splits = {s: load_windows(data, s, data_dir) for s in ("train", "val", "test")}
+    torch.manual_seed(seed)
+    net = build_model(model, P, F, 0.5, hparams or {})
+    started = time.perf_counter()
+    net, log = fit(net, splits["train"], splits["val"], epochs, seed, batch_size, lr)
+    seconds = time.perf_counter() - started
+    best = min(log, key=lambda row: row["val_ADE"]) if log else None
+    card = {
+        "name": f"{model}-{data}",
+        "model": model,
+        "class": class_path(net),
+        "config": net.config(),
+        "data": data,
+        "P": P,
+        "F": F,
+        "dt": 0.5,
+        "split": {"rule": SPLIT_RULE,
+                  **{s: dataset_files(data, s, data_dir)[1] for s in ("train", "val", "test")}},
+        "train_windows": len(splits["train"]),
+        "epochs": epochs,
+        "best_epoch": best["epoch"] if best else None,
+        "seed": seed,
+        "threads": threads,
+        "optimiser": f"Adam lr={lr}, grad-norm clip 1.0, cosine schedule, batch {batch_size} "
+                     "scenes, random rotation + N(0, 20 m) shift",
+        "parameters": int(sum(p.numel() for p in net.parameters())),
+        "training_seconds": round(seconds, 1),
+        "test": accuracy(net, splits["test"]),
+        "cv_test": accuracy(ConstantVelocity(P, F, 0.5), splits["test"]),
+        "epoch_log": log,
+        "torch": torch.__version__,
+    }
+    save_checkpoint(net, Path(out) / f"{model}-{data}.pt", card)
+    return card
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m predictors.train", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--model", choices=tuple(MODELS), required=True)
+    parser.add_argument("--data", choices=DATASETS, required=True)
+    parser.add_argument("--epochs", type=int, default=20)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", type=Path, default=CHECKPOINT_DIR)
+    parser.add_argument("--data-dir", type=Path, default=None)
+    parser.add_argument("--threads", type=int, default=1, help="torch threads (1 = deterministic)")
+    parser.add_argument("--batch-size", type=int, default=32)
+    parser.add_argument("--lr", type=float, default=2e-3)
+    parser.add_argument("--hparams", type=str, default="{}", help='JSON, e.g. \'{"hidden": 32}\'')
+    args = parser.parse_args(argv)
+    try:
+        hparams = json.loads(args.hparams)
+    except json.JSONDecodeError as error:
+        parser.error(f"--hparams is not JSON: {error}")
+    if not isinstance(hparams, dict):
+        parser.error("--hparams must be a JSON object")
+    if args.epochs < 1:
+        parser.error("--epochs must be >= 1")
+    card = train(args.model, args.data, args.epochs, args.seed, args.out, args.data_dir, hparams,
+                 args.threads, args.batch_size, args.lr)
+    print(f"{card['name']}: {card['parameters']} parameters, {card['training_seconds']} s, "
+          f"best epoch {card['best_epoch']}, test ADE {card['test']['ADE']:.3f} m "
+          f"FDE {card['test']['FDE']:.3f} m (constant velocity {card['cv_test']['ADE']:.3f} / "
+          f"{card['cv_test']['FDE']:.3f} m, {card['test']['cases']} cases)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,56 @@
+"""Accuracy measures and the evaluate CLI on the shipped excerpt."""
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import predictors
+from predictors.data import load_windows
+from predictors.evaluate import COLUMNS, accuracy, displacement_errors, main
+
+EXCERPT_DIR = Path(__file__).parent / "data"
+
+
+@pytest.fixture(scope="module")
+def windows():
+    return load_windows("apolloscape", "all", EXCERPT_DIR, cache_dir=None)
+
+
+def test_errors_follow_the_case_order(windows):
+    ade, fde = displacement_errors(predictors.load("cv"), windows, batch_size=5)
+    cases = windows.cases()
+    assert ade.shape == fde.shape == (len(cases),)
+    n, a = cases[7]
+    history = windows.history[n, a]
+    predicted = history[-1] + np.arange(1, 7)[:, None] * (history[-1] - history[-2])
+    error = np.linalg.norm(predicted - windows.future[n, a], axis=-1)
+    assert ade[7] == pytest.approx(error.mean(), rel=1e-4)
+    assert fde[7] == pytest.approx(error[-1], rel=1e-4)
+    scores = accuracy(predictors.load("cv"), windows)
+    assert scores == {"cases": len(cases), "ADE": pytest.approx(ade.mean()),
+                      "FDE": pytest.approx(fde.mean())}
+
+
+def test_horizon_mismatch_is_refused(windows):
+    with pytest.raises(ValueError, match="P=4, F=12"):
+        accuracy(predictors.load("cv-4-12"), windows)
+
+
+def test_cli_writes_and_merges_accuracy_csv(tmp_path, capsys):
+    out = tmp_path / "results"
+    out.mkdir()
+    pd.DataFrame([{"model": "old", "data": "sumo-6-6", "cases": 1, "ADE": 1.0, "FDE": 2.0},
+                  {"model": "stale", "data": "apolloscape", "cases": 1, "ADE": 1.0, "FDE": 2.0}]
+                 ).to_csv(out / "accuracy.csv", index=False)
+    main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--out", str(out)])
+    table = pd.read_csv(out / "accuracy.csv")
+    assert list(table.columns) == list(COLUMNS)
+    assert "stale" not in set(table["model"]) and "old" in set(table["model"])
+    mine = table[table["data"] == "apolloscape"].set_index("model")
+    cases = len(load_windows("apolloscape", "all", EXCERPT_DIR, cache_dir=None).cases())
+    assert "cv-6-6" in mine.index and (mine["cases"] == cases).all()
+    assert (mine["ADE"] > 0).all() and (mine["FDE"] >= mine["ADE"]).all()
+    assert "cv-6-6" in capsys.readouterr().out
+    assert "| cv-6-6 | apolloscape |" in (out / "accuracy.md").read_text()

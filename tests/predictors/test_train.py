@@ -1,0 +1,104 @@
+"""Training: the loss goes down, runs are deterministic, the CLI writes checkpoint + card."""
+
+import importlib.util
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+import predictors
+from predictors.data import load_windows
+from predictors.evaluate import batches
+from predictors.train import augment, build_model, fit, main
+
+EXCERPT_DIR = Path(__file__).parent / "data"
+LEARNED = ["lstm"] + [
+    name for name in ("grip", "trajectron")
+    if importlib.util.find_spec(f"predictors.{name}") is not None
+]
+TINY = {
+    "lstm": {"hidden": 16},
+    "grip": {"hidden": 16, "channels": 8},
+    "trajectron": {"hidden": 8, "decoder_hidden": 16, "latent": 5},
+}
+
+
+@pytest.fixture(scope="module")
+def windows():
+    return load_windows("apolloscape", "all", EXCERPT_DIR, cache_dir=None)
+
+
+def _loss(model, windows):
+    batch = next(batches(windows, np.arange(len(windows)), len(windows)))
+    model.eval()
+    with torch.no_grad():
+        loss, _ = model.training_loss(batch["history"], batch["mask"], batch["future"],
+                                      batch["future_mask"], batch["focal"], epoch=0)
+    return float(loss)
+
+
+@pytest.mark.parametrize("name", LEARNED)
+def test_a_few_epochs_reduce_the_loss(name, windows):
+    torch.manual_seed(0)
+    model = build_model(name, 6, 6, 0.5, TINY[name])
+    before = _loss(model, windows)
+    model, log = fit(model, windows, windows, epochs=3, seed=0, batch_size=6, lr=3e-3)
+    assert len(log) == 3 and not model.training
+    assert _loss(model, windows) < before
+    assert min(row["val_ADE"] for row in log) == pytest.approx(
+        predictors.evaluate.accuracy(model, windows)["ADE"], rel=1e-5
+    )  # the best epoch's weights are kept
+
+
+def test_same_seed_same_weights(windows):
+    states = []
+    for seed in (5, 5, 6):
+        torch.manual_seed(seed)
+        model = build_model("lstm", 6, 6, 0.5, {"hidden": 8})
+        fit(model, windows, windows, epochs=1, seed=seed, batch_size=4)
+        states.append(model.state_dict())
+    assert all(torch.equal(states[0][k], states[1][k]) for k in states[0])
+    assert not all(torch.equal(states[0][k], states[2][k]) for k in states[0])
+
+
+def test_augment_rotates_and_shifts_rigidly(windows):
+    batch = next(batches(windows, np.arange(3), 3))
+    history, future = augment(batch, torch.Generator().manual_seed(0))
+    mask, fmask = batch["mask"], batch["future_mask"]
+    assert (history[~mask] == 0).all() and (future[~fmask] == 0).all()
+    full = mask.all(-1) & fmask.all(-1)
+    before = torch.cat((batch["history"], batch["future"]), 2)[full]
+    after = torch.cat((history, future), 2)[full]
+    torch.testing.assert_close(
+        torch.linalg.norm(after.diff(dim=1), dim=-1), torch.linalg.norm(before.diff(dim=1), dim=-1),
+        atol=1e-3, rtol=1e-4,
+    )
+    assert not torch.allclose(after, before)
+
+
+def test_unknown_model_and_bad_hparams():
+    with pytest.raises(ValueError, match="unknown model 'gru'"):
+        build_model("gru", 6, 6, 0.5, {})
+    with pytest.raises(ValueError, match="width"):
+        build_model("lstm", 6, 6, 0.5, {"width": 3})
+
+
+def test_cli_writes_checkpoint_and_card(tmp_path):
+    data = tmp_path / "data"
+    data.mkdir()
+    for i in range(5):  # five copies: the split rule gives 3 train, 1 val, 1 test files
+        shutil.copy(EXCERPT_DIR / "result_9055_4_frame.txt", data / f"copy_{i}.txt")
+    main(["--model", "lstm", "--data", "apolloscape", "--data-dir", str(data), "--epochs", "2",
+          "--out", str(tmp_path / "out"), "--hparams", '{"hidden": 8}', "--seed", "1"])
+    card = json.loads((tmp_path / "out" / "lstm-apolloscape.json").read_text())
+    assert card["split"]["test"] == ["copy_4.txt"] and card["split"]["val"] == ["copy_3.txt"]
+    assert card["epochs"] == 2 and card["seed"] == 1 and card["parameters"] > 0
+    assert card["test"]["cases"] == card["cv_test"]["cases"] > 0
+    assert card["test"]["ADE"] > 0 and card["training_seconds"] >= 0
+    model = predictors.load(str(tmp_path / "out" / "lstm-apolloscape.pt"))
+    assert model.config()["hidden"] == 8
+    with pytest.raises(SystemExit):
+        main(["--model", "lstm", "--data", "apolloscape", "--hparams", "[1]"])
