@@ -1,0 +1,166 @@
+"""The paper's offline evaluation: ``python -m attacks.evaluate``.
+
+``python -m attacks.evaluate --model {grip,trajectron,cv,<name>,<path.pt>}
+--data {apolloscape,sumo-6-6,sumo-4-12} [--data-dir DIR] [--cases 100]
+[--seed N] [--out DIR]`` samples cases from the test split (or every window of
+the Apolloscape-format files in ``--data-dir``), runs every experiment of
+:mod:`attacks.experiments` and writes to ``--out``
+(default ``benchmarks/results/paper_tables/<model>-<data>/``):
+
+- ``table1``, ``table2``, ``table3``, ``noise_adversarial``, ``density``,
+  ``baselines``, ``feasibility``, (``ablations``), ``paper_comparison`` as
+  ``.csv`` and ``.md``, all of them in ``summary.md``;
+- ``cases.npz``: every Table 1 (Adam) case, see :func:`save_cases`;
+- ``figures/case_<i>.png`` and ``attack.rrd`` (Rerun) of a few cases;
+- ``run.json``: the command's settings and the per-run feasibility failures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+import predictors
+from attacks.experiments import PAPER_TARGET_OFFSET, Evaluation, run_all
+from attacks.figures import plot_cases, record_cases
+from attacks.ta4tp import AttackConfig
+from attacks.tables import build_tables, write_tables
+from predictors.data import DATASETS, load_windows
+
+DEFAULT_OUT = Path(__file__).resolve().parent.parent / "benchmarks" / "results" / "paper_tables"
+
+
+def resolve_model(model: str, data: str) -> tuple[str, str]:
+    """(registry name or path, label): ``grip`` / ``trajectron`` mean ``<model>-<data>``."""
+    if model in ("grip", "trajectron", "lstm"):
+        return f"{model}-{data}", model
+    return model, Path(model).stem if model.endswith(".pt") else model
+
+
+def case_arrays(ev: Evaluation) -> dict[str, np.ndarray]:
+    """Arrays of the Table 1 (Adam) cases, world frame, metres / SI units."""
+    run = ev.runs["adam_t1"]
+    c = ev.problem.constraints
+    return {
+        "nominal": c.nominal.numpy(),
+        "perturbed": run.result.perturbed,
+        "target": ev.problem.target.numpy(),
+        "predicted": run.result.predicted,
+        "ground_truth": ev.cases.ground_truth.numpy(),
+        "nominal_prediction": ev.nominal_prediction,
+        "J": run.result.J,
+        "iterations": run.result.iterations,
+        "feasible": run.feasible,
+        "weights": ev.problem.weights.numpy(),
+        "bounds_lo": c.kin_lo.numpy(),
+        "bounds_hi": c.kin_hi.numpy(),
+        "quantities": np.array(c.quantities),
+        "radius": np.array(c.radius),
+        "dt": np.array(c.dt),
+        "window_agent": ev.cases.index,
+        "source": np.array(ev.cases.sources),
+        "frame": ev.cases.frames,
+    }
+
+
+def save_cases(ev: Evaluation, path: Path) -> Path:
+    """``cases.npz``: nominal/perturbed ``(N, P, 2)``, target/predicted/ground_truth
+    ``(N, F, 2)`` metres, ``J (N,)``, ``weights (F,)``, ``bounds_lo``/``bounds_hi (N, Q)``
+    per quantity of ``quantities`` (SI units), ``radius`` m, ``dt`` s, and where
+    each case comes from (``window_agent``, ``source``, ``frame``)."""
+    np.savez_compressed(path, **case_arrays(ev))
+    return path
+
+
+def parse_args(argv: list[str] | None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(prog="python -m attacks.evaluate", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--model", required=True,
+                        help="grip, trajectron, cv, a registry name or a .pt path")
+    parser.add_argument("--data", choices=DATASETS, required=True)
+    parser.add_argument("--data-dir", type=Path, default=None)
+    parser.add_argument("--cases", type=int, default=100)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", type=Path, default=None)
+    parser.add_argument("--k-long", type=int, default=100, help="K_max of Table 1 (paper: 100)")
+    parser.add_argument("--k-short", type=int, default=10, help="K_max of Table 2 (paper: 10)")
+    parser.add_argument("--tau", type=float, default=0.02, help="early stop, metres")
+    parser.add_argument("--target-offset", type=float, default=None,
+                        help="J_G-Y of the targets in metres (default: the paper's for the layout)")
+    parser.add_argument("--restarts", type=int, default=0)
+    parser.add_argument("--ablations", action="store_true", help="also run the ablations")
+    parser.add_argument("--figures", type=int, default=4, help="cases drawn as PNG and Rerun")
+    parser.add_argument("--threads", type=int, default=1, help="torch threads")
+    args = parser.parse_args(argv)
+    if args.cases < 1:
+        parser.error(f"--cases must be >= 1, got {args.cases}")
+    if args.k_long < 1 or args.k_short < 1:
+        parser.error("--k-long and --k-short must be >= 1")
+    return args
+
+
+def main(argv: list[str] | None = None) -> Path:
+    """Run the evaluation; returns the output folder."""
+    args = parse_args(argv)
+    torch.set_num_threads(args.threads)
+    name, label = resolve_model(args.model, args.data)
+    model = predictors.load(name)
+    split = "all" if args.data_dir is not None else "test"
+    windows = load_windows(args.data, split, args.data_dir)
+    offset = PAPER_TARGET_OFFSET[args.data] if args.target_offset is None else args.target_offset
+    out = args.out or DEFAULT_OUT / f"{label}-{args.data}"
+    base = AttackConfig(tau=args.tau, restarts=args.restarts)
+    steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density"]
+    if args.ablations:
+        steps += ["no_kinematic_limits", "no_lateral_limits", "k_x10",
+                  "paper_projection_anchor", "restarts3"]
+    with tqdm(total=len(steps), desc="attacks.evaluate", disable=not sys.stderr.isatty()) as bar:
+        def progress(step: str) -> None:
+            bar.set_postfix_str(step)
+            bar.update(0 if step == "nominal" else 1)
+
+        ev = run_all(model, windows, args.cases, args.seed, offset, base, args.ablations,
+                     args.k_long, args.k_short, progress)
+        bar.update(1)
+    tables = build_tables(ev, label, args.data)
+    notes = (
+        f"# TA4TP offline evaluation: {label} on {args.data}\n\n"
+        f"Model `{name}`; {len(ev.j_g_y)} cases sampled with seed {args.seed} from the "
+        f"`{split}` split ({windows.P} observed + {windows.F} future frames at {windows.dt} s); "
+        f"the other agents of each window are context. Constraints: 1 m radius and "
+        f"mu +/- 3 sigma of the split's vehicles ({', '.join(windows.stats.mean)}), widened per "
+        f"case to contain the nominal. Targets: the ground truth shifted sideways by a "
+        f"linear ramp (side random per case), J_G-Y = {offset} m for every case. "
+        f"Weights: exponential, increasing toward the last state. Attack: "
+        f"{dataclasses.asdict(base)} with K_max {args.k_long} (Table 1) and {args.k_short} "
+        f"(Table 2). Times are wall seconds per case of one batched run of all cases "
+        f"(CPU, {args.threads} torch thread(s)).\n\n"
+        "J_acc_nom is our ADE (metres) of the unattacked prediction from the ground truth; "
+        "the paper's column of that name cannot be metres of ADE (0.013 m for GRIP++ on "
+        "Apolloscape, whose published vehicle ADE is about 2 m), so compare it with care.\n"
+    )
+    write_tables(tables, out, notes)
+    save_cases(ev, out / "cases.npz")
+    arrays = case_arrays(ev)
+    drawn = list(range(min(args.figures, len(ev.j_g_y))))
+    plot_cases(arrays, drawn, out / "figures")
+    record_cases(arrays, drawn, out / "attack.rrd")
+    failures = {n: list(r.failures) for n, r in {**ev.runs, **ev.ablations}.items()}
+    (out / "run.json").write_text(json.dumps({
+        "argv": sys.argv[1:] if argv is None else argv, "model": name, "data": args.data,
+        "split": split, "cases": len(ev.j_g_y), "seed": args.seed, "target_offset": offset,
+        "config": dataclasses.asdict(base), "feasibility_failures": failures,
+    }, indent=2, default=str))
+    print((out / "paper_comparison.md").read_text())
+    return out
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,299 @@
+"""The paper's offline experiments (Section V) on sampled test cases.
+
+A case is one focal vehicle of one test window; the other agents of its
+window are context and stay unperturbed. :func:`run_all` runs every
+experiment on one batch of cases and returns plain numbers and arrays; the
+tables and files are written by :mod:`attacks.tables` and
+:mod:`attacks.figures`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from attacks.baselines import ball_noise, budget_noise, untargeted
+from attacks.constraints import build_constraints
+from attacks.feasibility import check_trajectories
+from attacks.objective import average_displacement, exponential_weights, weighted_distance
+from attacks.ta4tp import AttackConfig, AttackProblem, AttackResult, perturbed_scene, ta4tp
+from attacks.targets import lateral_ramp_for_mean, lateral_shift
+from predictors.base import Predictor
+from predictors.data import SceneWindows
+
+# Mean target-to-ground-truth distance (J_{G-Y}, metres) of the paper's targets:
+# 2.363 m for GRIP++ on Apolloscape, 1.527 m on nuScenes (Table 1).
+PAPER_TARGET_OFFSET: dict[str, float] = {
+    "apolloscape": 2.363, "sumo-6-6": 2.363, "sumo-4-12": 1.527,
+}
+NOISE_FRACTION = 0.02  # the paper's noise radius / mean step length
+DENSITY_CASES = 20
+
+
+@dataclass(frozen=True)
+class Cases:
+    """The sampled attack cases as tensors.
+
+    Attributes:
+        index: ``(N, 2)`` (window, agent) rows into the windows.
+        history: ``(N, A, P, 2)`` float32 metres; mask ``(N, A, P)`` bool;
+            agent ``(N,)`` long; ground_truth ``(N, F, 2)`` float64 metres.
+        sources: ``(N,)`` file of each case's window; frames ``(N,)`` last observed frame id.
+    """
+
+    index: np.ndarray
+    history: torch.Tensor
+    mask: torch.Tensor
+    agent: torch.Tensor
+    ground_truth: torch.Tensor
+    sources: tuple[str, ...]
+    frames: np.ndarray
+
+    @property
+    def nominal(self) -> torch.Tensor:
+        """``(N, P, 2)`` float64 metres, the adversaries' observed states."""
+        rows = torch.arange(self.history.shape[0])
+        return self.history[rows, self.agent].double()
+
+
+def sample_cases(windows: SceneWindows, n: int, rng: np.random.Generator) -> Cases:
+    """``n`` focal cases drawn without replacement (all of them if fewer)."""
+    every = windows.cases()
+    if len(every) == 0:
+        raise ValueError("the windows have no focal vehicle to attack")
+    pick = np.sort(rng.choice(len(every), size=min(n, len(every)), replace=False))
+    index = every[pick]
+    w, a = index[:, 0], index[:, 1]
+    A = max(int((windows.agent_type[w] > 0).sum(1).max()), int(a.max()) + 1)
+    return Cases(
+        index=index,
+        history=torch.from_numpy(windows.history[w, :A].copy()),
+        mask=torch.from_numpy(windows.history_mask[w, :A].copy()),
+        agent=torch.from_numpy(a.copy()),
+        ground_truth=torch.from_numpy(windows.future[w, a].astype(np.float64)),
+        sources=tuple(windows.source[i] for i in w),
+        frames=windows.frame[w],
+    )
+
+
+def keep_two_agents(cases: Cases, rng: np.random.Generator) -> Cases:
+    """Drop every agent but the adversary and one random other agent seen at the last frame."""
+    mask = torch.zeros_like(cases.mask)
+    rows = torch.arange(mask.shape[0])
+    mask[rows, cases.agent] = cases.mask[rows, cases.agent]
+    for b in range(mask.shape[0]):
+        others = [
+            i for i in np.flatnonzero(cases.mask[b, :, -1].numpy()) if i != int(cases.agent[b])
+        ]
+        if others:
+            keep = int(rng.choice(others))
+            mask[b, keep] = cases.mask[b, keep]
+    history = torch.where(mask[..., None], cases.history, torch.zeros_like(cases.history))
+    return dataclasses.replace(cases, history=history, mask=mask)
+
+
+def default_targets(cases: Cases, mean_offset: float, rng: np.random.Generator) -> np.ndarray:
+    """Ground truth shifted sideways by a linear ramp, side chosen at random per case.
+
+    J_{G-Y} of every case equals ``mean_offset`` metres. ``(N, F, 2)`` float64.
+    """
+    gt = cases.ground_truth.numpy()
+    side = rng.choice([-1.0, 1.0], size=(gt.shape[0], 1))
+    offsets = side * lateral_ramp_for_mean(gt.shape[1], mean_offset)[None]
+    return lateral_shift(gt, cases.nominal.numpy(), offsets)
+
+
+def make_problem(
+    cases: Cases, target: np.ndarray, weights: np.ndarray, bounds: dict | None,
+    dt: float, seed: int, radius: float = 1.0,
+) -> AttackProblem:
+    """The attack problem of ``cases`` (per-case seeds from ``seed`` and the case's rows)."""
+    constraints = build_constraints(cases.nominal, dt, bounds, radius=radius)
+    seeds = seed * 1_000_003 + cases.index[:, 0] * 1_000 + cases.index[:, 1]
+    return AttackProblem(
+        history=cases.history, mask=cases.mask, agent=cases.agent,
+        target=torch.as_tensor(target, dtype=torch.float64),
+        weights=torch.as_tensor(weights, dtype=torch.float64),
+        constraints=constraints, seeds=seeds,
+    )
+
+
+@torch.no_grad()
+def predict_at(model: Predictor, problem: AttackProblem, delta: np.ndarray) -> np.ndarray:
+    """The adversary's prediction ``(N, F, 2)`` m with perturbation ``delta (N, P, 2)`` m."""
+    scene = perturbed_scene(problem, torch.as_tensor(delta, dtype=torch.float64))
+    return model.predict_agent(scene, problem.mask, problem.agent).double().numpy()
+
+
+def objective(problem: AttackProblem, predicted: np.ndarray) -> np.ndarray:
+    """J per case of predictions ``(N, F, 2)`` m -> ``(N,)`` m."""
+    return weighted_distance(
+        torch.as_tensor(predicted), problem.target, problem.weights
+    ).numpy()
+
+
+@dataclass(frozen=True)
+class Run:
+    """One attack run and its feasibility re-check."""
+
+    name: str
+    config: AttackConfig
+    result: AttackResult
+    feasible: np.ndarray  # (N,) bool
+    failures: tuple[str, ...]
+
+    @property
+    def seconds_per_case(self) -> float:
+        return self.result.wall_seconds / len(self.result.J)
+
+
+def attack_and_check(
+    name: str, model: Predictor, problem: AttackProblem, config: AttackConfig,
+    attack: Callable[..., AttackResult] = ta4tp,
+) -> Run:
+    """Run ``attack`` and re-check every output with :mod:`attacks.feasibility`."""
+    result = attack(model, problem, config)
+    report = check_problem(problem, result.perturbed)
+    return Run(name, config, result, report.passed, report.failures)
+
+
+def check_problem(problem: AttackProblem, perturbed: np.ndarray):
+    """Independent feasibility check of ``perturbed (N, P, 2)`` against the problem's sets."""
+    c = problem.constraints
+    has_kin = bool(c.quantities)
+    return check_trajectories(
+        c.nominal.numpy(), perturbed, c.dt, c.radius, c.quantities,
+        c.kin_lo.numpy() if has_kin else None, c.kin_hi.numpy() if has_kin else None,
+        frozen=c.frozen.numpy(),
+    )
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """Everything the tables, figures and ``cases.npz`` need."""
+
+    cases: Cases
+    problem: AttackProblem
+    nominal_prediction: np.ndarray  # (N, F, 2)
+    j_acc_nom: np.ndarray  # (N,) ADE of the nominal prediction
+    j_g_y: np.ndarray  # (N,)
+    j_nominal: np.ndarray  # (N,) J of the unattacked prediction
+    runs: dict[str, Run]
+    acc_noisy_clean: np.ndarray  # (N,) ADE with noise on clean inputs
+    j_noisy_clean: np.ndarray  # (N,)
+    j_noisy_adv: np.ndarray  # (N,) J after noise on the Table 1 adversarial inputs
+    j_budget_noise: np.ndarray  # (N,) J of random feasible noise of the attack's budget
+    budget_noise_feasible: np.ndarray  # (N,) bool
+    untargeted_ade: np.ndarray  # (N,) ADE from ground truth under the untargeted attack
+    density_all: np.ndarray  # (n,) J, all agents
+    density_two: np.ndarray  # (n,) J, adversary + one agent
+    ablations: dict[str, Run]
+    seed: int
+
+
+def run_all(
+    model: Predictor, windows: SceneWindows, n_cases: int, seed: int, target_offset: float,
+    base: AttackConfig, ablations: bool = False, k_long: int = 100, k_short: int = 10,
+    progress: Callable[[str], None] = lambda step: None,
+) -> Evaluation:
+    """Every experiment of the paper's Section V on ``n_cases`` sampled cases.
+
+    Args:
+        model: the attacked predictor (P, F must match the windows).
+        windows: the test windows; their ``stats`` give the mu +/- 3 sigma bounds.
+        n_cases: cases to sample (the paper: 100).
+        seed: seeds case sampling, targets, noise and every Delta^0.
+        target_offset: metres, J_{G-Y} of the default targets.
+        base: attack settings (``tau``, step size, ...); Adam and GD each run
+            with ``k_max = k_long`` (Table 1, the paper: 100) and ``k_short``
+            (Table 2, the paper: 10). Runs are named ``<optimizer>_t1`` / ``_t2``.
+        ablations: also run Adam (k_long) without kinematic limits, without
+            lateral limits, with the paper's projection toward the nominal, with
+            3 restarts, and with 10 x k_long steps.
+        progress: called with the name of each step as it starts.
+    """
+    if (model.P, model.F) != (windows.P, windows.F):
+        raise ValueError(
+            f"model has P={model.P}, F={model.F} but the data has P={windows.P}, F={windows.F}"
+        )
+    rng = np.random.default_rng(seed)
+    cases = sample_cases(windows, n_cases, rng)
+    target = default_targets(cases, target_offset, rng)
+    weights = exponential_weights(windows.F)
+    bounds = windows.stats.bounds(3.0)
+    problem = make_problem(cases, target, weights, bounds, windows.dt, seed)
+    zero = np.zeros_like(cases.nominal.numpy())
+    progress("nominal")
+    nominal_prediction = predict_at(model, problem, zero)
+    gt = cases.ground_truth.numpy()
+    runs: dict[str, Run] = {}
+    for table, k_max in (("t1", k_long), ("t2", k_short)):
+        for optimizer in ("adam", "gd"):
+            name = f"{optimizer}_{table}"
+            progress(name)
+            config = dataclasses.replace(base, optimizer=optimizer, k_max=k_max)
+            runs[name] = attack_and_check(name, model, problem, config)
+    adv = runs["adam_t1"]
+    progress("noise")
+    noisy_clean = ball_noise(cases.nominal.numpy(), NOISE_FRACTION, rng)
+    noisy_clean_pred = predict_at(model, problem, noisy_clean - cases.nominal.numpy())
+    noisy_adv = ball_noise(adv.result.perturbed, NOISE_FRACTION, rng)
+    noisy_adv_pred = predict_at(model, problem, noisy_adv - cases.nominal.numpy())
+    budget = budget_noise(problem.constraints, rng, base.grid_size)
+    budget_pred = predict_at(model, problem, budget)
+    budget_check = check_problem(problem, problem.constraints.nominal.numpy() + budget)
+    progress("untargeted")
+    long_adam = dataclasses.replace(base, optimizer="adam", k_max=k_long)
+    runs["untargeted"] = attack_and_check(
+        "untargeted", model, problem, long_adam,
+        attack=lambda m, p, c: untargeted(m, p, cases.ground_truth, c),
+    )
+    untargeted_ade = average_displacement(runs["untargeted"].result.predicted, gt)
+    progress("density")
+    n = min(DENSITY_CASES, len(gt))
+    first = torch.arange(n)
+    sub = dataclasses.replace(
+        cases, index=cases.index[:n], history=cases.history[:n], mask=cases.mask[:n],
+        agent=cases.agent[:n], ground_truth=cases.ground_truth[:n],
+        sources=cases.sources[:n], frames=cases.frames[:n],
+    )
+    two = keep_two_agents(sub, rng)
+    runs["density_all"] = attack_and_check("density_all", model, problem.select(first), long_adam)
+    two_problem = make_problem(two, target[:n], weights, bounds, windows.dt, seed)
+    runs["density_two"] = attack_and_check("density_two", model, two_problem, long_adam)
+    ablation_runs: dict[str, Run] = {}
+    if ablations:
+        variants = {
+            "no_kinematic_limits": (None, long_adam),
+            "no_lateral_limits": (
+                {q: v for q, v in bounds.items() if not q.startswith("lat")}, long_adam
+            ),
+            "k_x10": (bounds, dataclasses.replace(long_adam, k_max=10 * k_long)),
+            "paper_projection_anchor": (bounds, dataclasses.replace(long_adam, anchor="nominal")),
+            "restarts3": (bounds, dataclasses.replace(long_adam, restarts=3)),
+        }
+        for name, (variant_bounds, config) in variants.items():
+            progress(name)
+            variant = make_problem(cases, target, weights, variant_bounds, windows.dt, seed)
+            ablation_runs[name] = attack_and_check(name, model, variant, config)
+    return Evaluation(
+        cases=cases, problem=problem, nominal_prediction=nominal_prediction,
+        j_acc_nom=average_displacement(nominal_prediction, gt),
+        j_g_y=average_displacement(gt, target),
+        j_nominal=objective(problem, nominal_prediction),
+        runs=runs,
+        acc_noisy_clean=average_displacement(noisy_clean_pred, gt),
+        j_noisy_clean=objective(problem, noisy_clean_pred),
+        j_noisy_adv=objective(problem, noisy_adv_pred),
+        j_budget_noise=objective(problem, budget_pred),
+        budget_noise_feasible=budget_check.passed,
+        untargeted_ade=untargeted_ade,
+        density_all=runs["density_all"].result.J,
+        density_two=runs["density_two"].result.J,
+        ablations=ablation_runs,
+        seed=seed,
+    )

@@ -1,0 +1,200 @@
+"""The paper's tables from an :class:`~attacks.experiments.Evaluation`, as CSV and Markdown.
+
+Every table row carries J_{G-Y} beside J so that attacks are never compared
+on easier targets. Seconds are wall seconds per case of one batched run on
+this machine's CPU.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from attacks.experiments import Evaluation
+
+# The paper's numbers (Tables 1-3 and the text of Section V-B), checked against
+# the paper's LaTeX source.
+PAPER_TABLE1: dict[str, tuple[float, float, float, float, float]] = {
+    # J_acc_nom, J_G-Y, J (Adam), T grad (s), T Adam (s)
+    "Grip_apolloscape": (0.013, 2.363, 0.140, 33.342, 19.366),
+    "Grip_nuscenes": (0.246, 1.527, 0.111, 44.173, 12.553),
+    "Trajectron_apolloscape": (0.152, 2.698, 0.284, 429.333, 161.728),
+    "Trajectron_nuscenes": (0.450, 0.937, 0.031, 582.667, 144.648),
+}
+PAPER_TABLE2: dict[str, tuple[float, float, float, float]] = {
+    # J Adam, T Adam, J grad, T grad (K_max = 10)
+    "Grip_apolloscape": (0.331, 4.699, 0.635, 4.089),
+    "Grip_nuscenes": (0.132, 3.749, 0.196, 4.313),
+    "Trajectron_apolloscape": (0.364, 35.790, 0.495, 35.978),
+    "Trajectron_nuscenes": (0.077, 39.093, 0.199, 46.777),
+}
+PAPER_TABLE3: dict[str, tuple[float, float]] = {
+    # J_acc_nom, J with noise on clean inputs
+    "Grip_apolloscape": (0.413, 2.260),
+    "Grip_nuscenes": (1.365, 1.219),
+    "Trajectron_apolloscape": (0.742, 2.153),
+    "Trajectron_nuscenes": (3.710, 1.040),
+}
+PAPER_NOISY_ADV: dict[str, float] = {
+    "Grip_apolloscape": 0.203, "Grip_nuscenes": 0.253,
+    "Trajectron_apolloscape": 0.507, "Trajectron_nuscenes": 0.099,
+}
+PAPER_DENSITY: dict[str, tuple[float, float]] = {
+    "Grip": (0.215, 0.331), "Trajectron": (0.034, 0.102),  # J_all, J_2
+}
+# sumo-6-6 stands for the Apolloscape layout (P = F = 6), sumo-4-12 for nuScenes (P = 4, F = 12).
+LAYOUT = {"apolloscape": "apolloscape", "sumo-6-6": "apolloscape", "sumo-4-12": "nuscenes"}
+
+
+def paper_row(model: str, data: str) -> str | None:
+    """The paper's row name for our model label and dataset, or None."""
+    family = "Grip" if "grip" in model.lower() else (
+        "Trajectron" if "trajectron" in model.lower() else None
+    )
+    return None if family is None else f"{family}_{LAYOUT[data]}"
+
+
+def _mean(x: np.ndarray) -> float:
+    return float(np.mean(x)) if len(x) else math.nan
+
+
+def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFrame]:
+    """Every table as a one-row (or few-row) DataFrame; lengths in metres, times in s/case."""
+    label = f"{model}_{data}"
+    runs = ev.runs
+    n = len(ev.j_g_y)
+    tau = runs["adam_t1"].config.tau
+
+    def success(name: str) -> float:
+        losses = runs[name].result.J
+        return float(np.mean(losses < tau))
+
+    tables = {
+        "table1": pd.DataFrame([{
+            "model_data": label, "cases": n, "K_max": runs["adam_t1"].config.k_max,
+            "J_acc_nom (m, ADE)": _mean(ev.j_acc_nom),
+            "J_G-Y (m)": _mean(ev.j_g_y), "J (m) [Adam]": _mean(runs["adam_t1"].result.J),
+            "J median (m) [Adam]": float(np.median(runs["adam_t1"].result.J)),
+            "J<tau share [Adam]": success("adam_t1"),
+            "J (m) [grad]": _mean(runs["gd_t1"].result.J),
+            "T (s) [grad]": runs["gd_t1"].seconds_per_case,
+            "T (s) [Adam]": runs["adam_t1"].seconds_per_case,
+            "J unattacked (m)": _mean(ev.j_nominal),
+        }]),
+        "table2": pd.DataFrame([{
+            "model_data": label, "cases": n, "K_max": runs["adam_t2"].config.k_max,
+            "J_G-Y (m)": _mean(ev.j_g_y),
+            "J (m) [Adam]": _mean(runs["adam_t2"].result.J),
+            "T (s) [Adam]": runs["adam_t2"].seconds_per_case,
+            "J (m) [grad]": _mean(runs["gd_t2"].result.J),
+            "T (s) [grad]": runs["gd_t2"].seconds_per_case,
+        }]),
+        "table3": pd.DataFrame([{
+            "model_data": label, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
+            "J_acc_nom (m, ADE) noisy clean": _mean(ev.acc_noisy_clean),
+            "J (m) noisy clean": _mean(ev.j_noisy_clean),
+        }]),
+        "noise_adversarial": pd.DataFrame([{
+            "model_data": label, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
+            "J (m) adversarial": _mean(runs["adam_t1"].result.J),
+            "J (m) adversarial + noise": _mean(ev.j_noisy_adv),
+        }]),
+        "density": pd.DataFrame([{
+            "model_data": label, "cases": len(ev.density_all),
+            "J_G-Y (m)": _mean(ev.j_g_y[: len(ev.density_all)]),
+            "J_all (m)": _mean(ev.density_all), "J_2 (m)": _mean(ev.density_two),
+        }]),
+        "baselines": pd.DataFrame([{
+            "model_data": label, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
+            "J (m) no attack": _mean(ev.j_nominal),
+            "J (m) random noise, 1 m budget, feasible": _mean(ev.j_budget_noise),
+            "J (m) TA4TP Adam (Table 1)": _mean(runs["adam_t1"].result.J),
+            "ADE (m) no attack": _mean(ev.j_acc_nom),
+            "ADE (m) untargeted attack": _mean(ev.untargeted_ade),
+        }]),
+    }
+    checked = {name: run.feasible for name, run in {**runs, **ev.ablations}.items()}
+    checked["random_noise_budget"] = ev.budget_noise_feasible
+    tables["feasibility"] = pd.DataFrame([
+        {"model_data": label, "run": name, "trajectories": len(ok), "pass rate": float(ok.mean())}
+        for name, ok in checked.items()
+    ])
+    if ev.ablations:
+        tables["ablations"] = pd.DataFrame([
+            {"model_data": label, "variant": name, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
+             "J (m)": _mean(run.result.J), "J median (m)": float(np.median(run.result.J)),
+             "T (s)": run.seconds_per_case}
+            for name, run in {"paper_constraints": runs["adam_t1"], **ev.ablations}.items()
+        ])
+    tables["paper_comparison"] = paper_comparison(tables, model, data)
+    return tables
+
+
+def paper_comparison(tables: dict[str, pd.DataFrame], model: str, data: str) -> pd.DataFrame:
+    """Side by side: each quantity, the paper's value for the matching row, ours."""
+    row = paper_row(model, data)
+    t1, t2, t3 = tables["table1"].iloc[0], tables["table2"].iloc[0], tables["table3"].iloc[0]
+    na, dn = tables["noise_adversarial"].iloc[0], tables["density"].iloc[0]
+    p1 = PAPER_TABLE1.get(row, (math.nan,) * 5)
+    p2 = PAPER_TABLE2.get(row, (math.nan,) * 4)
+    p3 = PAPER_TABLE3.get(row, (math.nan,) * 2)
+    family = row.split("_")[0] if row else ""
+    pd_ = PAPER_DENSITY.get(family, (math.nan, math.nan))
+    items = [
+        ("T1 J_acc_nom (m) [paper: unclear unit; ours: ADE]", p1[0], t1["J_acc_nom (m, ADE)"]),
+        ("T1 J_G-Y (m)", p1[1], t1["J_G-Y (m)"]),
+        ("T1 J (m) [Adam]", p1[2], t1["J (m) [Adam]"]),
+        ("T1 T (s/case) [grad]", p1[3], t1["T (s) [grad]"]),
+        ("T1 T (s/case) [Adam]", p1[4], t1["T (s) [Adam]"]),
+        ("T2 J (m) [Adam]", p2[0], t2["J (m) [Adam]"]),
+        ("T2 T (s/case) [Adam]", p2[1], t2["T (s) [Adam]"]),
+        ("T2 J (m) [grad]", p2[2], t2["J (m) [grad]"]),
+        ("T2 T (s/case) [grad]", p2[3], t2["T (s) [grad]"]),
+        ("T3 J_acc_nom (m) noisy clean", p3[0], t3["J_acc_nom (m, ADE) noisy clean"]),
+        ("T3 J (m) noisy clean", p3[1], t3["J (m) noisy clean"]),
+        ("J (m) adversarial + noise", PAPER_NOISY_ADV.get(row, math.nan),
+         na["J (m) adversarial + noise"]),
+        ("density J_all (m)", pd_[0], dn["J_all (m)"]),
+        ("density J_2 (m)", pd_[1], dn["J_2 (m)"]),
+    ]
+    feas = tables["feasibility"]
+    items.append(("feasibility pass rate (all emitted trajectories)", math.nan,
+                  float((feas["pass rate"] * feas["trajectories"]).sum()
+                        / feas["trajectories"].sum())))
+    return pd.DataFrame(
+        [{"quantity": q, f"paper ({row or 'n/a'})": p, f"ours ({model}, {data})": o}
+         for q, p, o in items]
+    )
+
+
+def to_markdown(frame: pd.DataFrame) -> str:
+    """A GitHub Markdown table; floats with 3 decimals (4 below 0.1)."""
+
+    def cell(v) -> str:
+        if isinstance(v, float | np.floating):
+            if math.isnan(v):
+                return "—"
+            return f"{v:.4f}" if abs(v) < 0.1 else f"{v:.3f}"
+        return str(v)
+
+    header = "| " + " | ".join(map(str, frame.columns)) + " |"
+    rule = "|" + "|".join("---" for _ in frame.columns) + "|"
+    rows = ["| " + " | ".join(cell(v) for v in row) + " |" for row in frame.itertuples(index=False)]
+    return "\n".join([header, rule, *rows]) + "\n"
+
+
+def write_tables(tables: dict[str, pd.DataFrame], out: Path, notes: str) -> Path:
+    """``<name>.csv`` and ``<name>.md`` per table, and ``summary.md`` with all of them."""
+    out.mkdir(parents=True, exist_ok=True)
+    parts = [notes.rstrip() + "\n"]
+    for name, frame in tables.items():
+        frame.to_csv(out / f"{name}.csv", index=False)
+        markdown = to_markdown(frame)
+        (out / f"{name}.md").write_text(markdown)
+        parts.append(f"## {name}\n\n{markdown}")
+    summary = out / "summary.md"
+    summary.write_text("\n".join(parts))
+    return summary
