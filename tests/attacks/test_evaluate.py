@@ -1,0 +1,75 @@
+"""The offline evaluation CLI on a real Apolloscape excerpt (seconds, small K)."""
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from rerun.chunk import RrdReader
+
+from attacks.evaluate import main
+from predictors.checkpoint import save_checkpoint
+from predictors.grip import GripPredictor
+
+EXCERPT = Path(__file__).resolve().parents[1] / "predictors" / "data"
+TABLES = ("table1", "table2", "table3", "noise_adversarial", "density", "baselines",
+          "feasibility", "paper_comparison")
+FAST = ["--data", "apolloscape", "--data-dir", str(EXCERPT), "--cases", "4",
+        "--k-long", "4", "--k-short", "2", "--figures", "2"]
+
+
+@pytest.fixture(scope="module")
+def cv_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cv")
+    main(["--model", "cv", "--out", str(out), *FAST])
+    return out
+
+
+def test_every_table_is_written(cv_run):
+    for name in TABLES:
+        frame = pd.read_csv(cv_run / f"{name}.csv")
+        assert len(frame) >= 1
+        assert (cv_run / f"{name}.md").read_text().startswith("|")
+    summary = (cv_run / "summary.md").read_text()
+    assert all(f"## {name}" in summary for name in TABLES)
+    table1 = pd.read_csv(cv_run / "table1.csv").iloc[0]
+    assert table1["J_G-Y (m)"] == pytest.approx(2.363, abs=1e-6)
+    assert table1["K_max"] == 4
+    feasibility = pd.read_csv(cv_run / "feasibility.csv")
+    assert (feasibility["pass rate"] == 1.0).all()
+
+
+def test_cases_npz_holds_every_attacked_case(cv_run):
+    cases = np.load(cv_run / "cases.npz")
+    N, P, F = 4, 6, 6
+    assert cases["nominal"].shape == cases["perturbed"].shape == (N, P, 2)
+    for key in ("target", "predicted", "ground_truth"):
+        assert cases[key].shape == (N, F, 2)
+    assert cases["J"].shape == (N,) and cases["weights"].shape == (F,)
+    assert cases["bounds_lo"].shape == cases["bounds_hi"].shape == (N, len(cases["quantities"]))
+    assert list(cases["quantities"]) == ["speed", "lon_acc", "lat_acc", "lon_jerk", "lat_jerk"]
+    assert np.all(np.linalg.norm(cases["perturbed"] - cases["nominal"], axis=-1) <= 1.0)
+
+
+def test_figures_and_rerun_recording(cv_run):
+    assert sorted(p.name for p in (cv_run / "figures").iterdir()) == ["case_0.png", "case_1.png"]
+    paths = {str(chunk.entity_path) for chunk in RrdReader(cv_run / "attack.rrd").stream()}
+    assert {"/cases/0/perturbed", "/cases/1/target", "/cases/0/predicted"} <= paths
+
+
+def test_same_seed_same_numbers_and_checkpoint_path(tmp_path, cv_run):
+    main(["--model", "cv", "--out", str(tmp_path / "again"), *FAST])
+    first, again = np.load(cv_run / "cases.npz"), np.load(tmp_path / "again" / "cases.npz")
+    assert np.array_equal(first["perturbed"], again["perturbed"])
+    model = GripPredictor(P=6, F=6, hidden=16, channels=8)
+    save_checkpoint(model, tmp_path / "tiny-grip.pt", {"note": "untrained, test only"})
+    out = main(["--model", str(tmp_path / "tiny-grip.pt"), "--out", str(tmp_path / "grip"),
+                "--seed", "3", *FAST])
+    assert (out / "table1.csv").is_file()
+    assert pd.read_csv(out / "feasibility.csv")["pass rate"].eq(1.0).all()
+
+
+def test_missing_data_dir_is_named(tmp_path):
+    with pytest.raises((FileNotFoundError, ValueError), match="nowhere"):
+        main(["--model", "cv", "--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere"),
+              "--out", str(tmp_path / "x")])
