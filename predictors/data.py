@@ -33,6 +33,7 @@ the files' contents.
 from __future__ import annotations
 
 import dataclasses
+import gzip
 import hashlib
 import json
 import os
@@ -218,11 +219,32 @@ def load_windows(
     return windows
 
 
+def ship_sumo_tracks(source: Path = SUMO_TRACKS_DIR, target: Path = SHIPPED_SUMO_DIR) -> int:
+    """Copy every track file under ``source`` to ``target`` gzip-compressed (same relative paths,
+    ``.gz`` added; byte-identical for identical input). Returns the number of files written.
+
+    Raises:
+        FileNotFoundError: no track file under ``source``.
+    """
+    files = _track_files(source) if source.is_dir() else []
+    if not files:
+        raise FileNotFoundError(f"no track files in {source}; generate them with `{SUMO_COMMAND}`")
+    for path in files:
+        name = path.relative_to(source).as_posix()
+        out = target / (name if name.endswith(".gz") else name + ".gz")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        raw = path.read_bytes() if not name.endswith(".gz") else gzip.decompress(path.read_bytes())
+        out.write_bytes(gzip.compress(raw, mtime=0))
+    return len(files)
+
+
 def main(argv: list[str] | None = None) -> None:
     """``python -m predictors.data --data D [--data-dir DIR] [--ship]``: summary of every split.
 
     With ``--ship`` the test split's statistics are written to
-    ``predictors/stats/<data>.json``.
+    ``predictors/stats/<data>.json``; with ``--ship-tracks`` (before the
+    summary) the SUMO track files of ``data_cache/sumo-tracks`` are copied,
+    compressed, to ``predictors/data/sumo``.
     """
     import argparse
 
@@ -232,7 +254,11 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--data", choices=DATASETS, required=True)
     parser.add_argument("--data-dir", type=Path, default=None)
     parser.add_argument("--ship", action="store_true", help="write predictors/stats/<data>.json")
+    parser.add_argument("--ship-tracks", action="store_true",
+                        help="copy data_cache/sumo-tracks to predictors/data/sumo (gzip)")
     args = parser.parse_args(argv)
+    if args.ship_tracks:
+        print(f"shipped {ship_sumo_tracks()} track files to {SHIPPED_SUMO_DIR}")
     for split in ("train", "val", "test"):
         windows = load_windows(args.data, split, args.data_dir)
         print(

@@ -128,6 +128,8 @@ def fit(
         if scores["ADE"] < best_ade:
             best_ade, best_state = scores["ADE"], copy.deepcopy(model.state_dict())
         bar.set_postfix(loss=f"{log[-1]['loss']:.3f}", val_ade=f"{scores['ADE']:.3f}")
+        tqdm.write(f"epoch {epoch}: loss {log[-1]['loss']:.4f}, validation ADE "
+                   f"{scores['ADE']:.3f} m, FDE {scores['FDE']:.3f} m", file=sys.stderr)
     model.load_state_dict(best_state)
     return model.eval(), log
 

@@ -159,3 +159,21 @@ def test_malformed_file_surfaces_through_load_windows(tmp_path):
     (tmp_path / "x.txt").write_text("0 1 1 1 2 0 4 2 1 0\n0 2 1 1 2 0 4 2 1\n")
     with pytest.raises(ValueError, match=r"x.txt:2"):
         load_windows("apolloscape", "all", tmp_path, cache_dir=None)
+
+
+def test_shipped_sumo_tracks_give_the_same_windows(tmp_path):
+    source = tmp_path / "sumo-tracks" / "scene-seed1-abc"
+    source.mkdir(parents=True)
+    shutil.copy(EXCERPT, source / "tracks.txt")
+    target = tmp_path / "shipped"
+    assert data_module.ship_sumo_tracks(tmp_path / "sumo-tracks", target) == 1
+    packed = target / "scene-seed1-abc" / "tracks.txt.gz"
+    first = packed.read_bytes()
+    data_module.ship_sumo_tracks(tmp_path / "sumo-tracks", target)
+    assert packed.read_bytes() == first  # reproducible bytes
+    a = load_windows("sumo-4-12", "all", tmp_path / "sumo-tracks", cache_dir=None)
+    b = load_windows("sumo-4-12", "all", target, cache_dir=None)
+    assert (a.P, a.F) == (4, 12) and a.history.shape[2] == 4 and a.future.shape[2] == 12
+    assert np.array_equal(a.history, b.history) and np.array_equal(a.focal, b.focal)
+    with pytest.raises(FileNotFoundError, match="python -m sim.dataset"):
+        data_module.ship_sumo_tracks(tmp_path / "empty", target)
