@@ -14,6 +14,7 @@ import torch
 
 from predictors.base import Predictor
 from predictors.grip import GripPredictor
+from predictors.trajectron import TrajectronPredictor
 
 P, F, DT = 6, 6, 0.5
 
@@ -65,6 +66,7 @@ def randomise(model: Predictor, seed: int = 0) -> Predictor:
 
 MODELS: dict[str, Callable[[], Predictor]] = {
     "grip": lambda: GripPredictor(P=P, F=F, dt=DT),
+    "trajectron": lambda: TrajectronPredictor(P=P, F=F, dt=DT),
 }
 
 
@@ -178,4 +180,4 @@ def test_a_short_training_run_reduces_the_loss(name: str) -> None:
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
-    assert held_out_loss() < 0.7 * before
+    assert held_out_loss() < before - 0.3 * abs(before)
