@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import os
+import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -90,7 +91,7 @@ def centre_from_front(front: np.ndarray, yaw: np.ndarray, length: np.ndarray) ->
 
 
 def yaw_from_compass(angle_deg: np.ndarray) -> np.ndarray:
-    """SUMO angle (deg, clockwise from north) -> yaw (rad, counter-clockwise from +x, (-pi, pi])."""
+    """SUMO angle (deg, clockwise from north) -> yaw (rad, counter-clockwise from +x, [-pi, pi])."""
     yaw = np.radians(90.0 - np.asarray(angle_deg, dtype=float))
     return np.arctan2(np.sin(yaw), np.cos(yaw))
 
@@ -100,6 +101,19 @@ def compass_from_yaw(yaw: float) -> float:
     return (90.0 - math.degrees(yaw)) % 360.0
 
 
+def check_xml(paths: Sequence[Path]) -> None:
+    """Raise :class:`SumoError` naming the first file that is not well-formed XML.
+
+    libsumo crashes the whole process on malformed XML, so inputs are checked first.
+    """
+    for path in paths:
+        try:
+            for _ in ET.iterparse(path):
+                pass
+        except (ET.ParseError, OSError) as err:
+            raise SumoError(f"{path}: not a readable SUMO XML file: {err}") from None
+
+
 class World:
     """A running SUMO simulation. Use as ``with World(inputs, options) as world: ...``."""
 
@@ -107,6 +121,7 @@ class World:
         self.inputs, self.options = inputs, options
         self.step_index = 0
         self._open = False
+        check_xml([inputs.net_file, *inputs.route_files, *inputs.additional_files])
         try:
             libsumo.start(sumo_command(inputs, options))
         except libsumo.TraCIException as err:

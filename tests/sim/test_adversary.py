@@ -1,0 +1,72 @@
+"""Adversary trajectories: cut-in profile, C1 spline through the waypoints, frozen past."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sim.adversary import Adversary, CatmullRom, cut_in_waypoints, smoothstep
+from sim.path import PathFrame
+from sim.scenario import AdversaryConfig, CutIn
+
+
+def test_cut_in_waypoints_move_from_the_adjacent_lane_to_the_victims() -> None:
+    config = AdversaryConfig(lane_offset=1, gap=14.0, behaviour="cut_in",
+                             cut_in=CutIn(start=1.0, duration=2.0, speed=7.0))
+    sd = cut_in_waypoints(config, lane_width=3.2, count=10)
+    np.testing.assert_allclose(sd[:, 0], 14.0 + 3.5 * np.arange(10))
+    np.testing.assert_allclose(sd[:3, 1], 3.2)
+    assert sd[4, 1] == pytest.approx(1.6)
+    np.testing.assert_allclose(sd[6:, 1], 0.0)
+    kept = AdversaryConfig(lane_offset=1, gap=14.0, behaviour="cut_in",
+                           cut_in=CutIn(keep_lane=True))
+    np.testing.assert_allclose(cut_in_waypoints(kept, 3.2, 10)[:, 1], 3.2)
+
+
+def test_smoothstep_ends() -> None:
+    np.testing.assert_allclose(smoothstep(np.array([-1.0, 0.0, 0.5, 1.0, 2.0])),
+                               [0, 0, 0.5, 1, 1])
+
+
+def test_spline_passes_through_waypoints_with_continuous_velocity() -> None:
+    points = np.array([[0, 0], [4, 0], [8, 1], [12, 3], [16, 3]], dtype=float)
+    spline = CatmullRom(points)
+    for k, p in enumerate(points):
+        np.testing.assert_allclose(spline.evaluate(0.5 * k)[0], p, atol=1e-9)
+    for k in range(1, 4):
+        before = spline.evaluate(0.5 * k - 1e-7)[1]
+        after = spline.evaluate(0.5 * k + 1e-7)[1]
+        np.testing.assert_allclose(before, after, atol=1e-4)
+    np.testing.assert_allclose(spline.evaluate(0.0)[1], [8.0, 0.0])
+
+
+def test_state_at_gives_speed_yaw_and_acceleration_of_the_spline() -> None:
+    adversary = Adversary("adversary", AdversaryConfig(behaviour="waypoints",
+                                                       waypoints=((0, 0), (1, 0))))
+    s = np.arange(8) * 5.0
+    adversary.replace_waypoints(0, np.stack([s, np.zeros(8)], axis=1))
+    centre, yaw, speed, accel = adversary.state_at(1.25)
+    np.testing.assert_allclose(centre, [12.5, 0.0], atol=1e-9)
+    assert yaw == pytest.approx(0.0) and speed == pytest.approx(10.0)
+    assert accel == pytest.approx(0.0, abs=1e-9)
+
+
+def test_plan_maps_victim_frame_waypoints_to_the_world() -> None:
+    config = AdversaryConfig(behaviour="waypoints", waypoints=((10.0, 3.2), (15.0, 3.2)))
+    adversary = Adversary("adversary", config)
+    path = PathFrame(np.array([[0.0, 0.0], [0.0, 100.0]]))  # north-going lane
+    adversary.plan(path, victim_s=20.0, lane_width=3.2, start_time=7.0, horizon=1.0)
+    np.testing.assert_allclose(adversary.waypoints, [[-3.2, 30.0], [-3.2, 35.0]], atol=1e-9)
+    assert adversary.state_at(7.0)[1] == pytest.approx(np.pi / 2)
+
+
+def test_driven_waypoints_are_frozen() -> None:
+    adversary = Adversary("adversary", AdversaryConfig(behaviour="waypoints",
+                                                       waypoints=((0, 0), (1, 0))))
+    adversary.replace_waypoints(0, np.array([[0.0, 0.0], [5.0, 0.0], [10.0, 0.0]]))
+    adversary.record_tick(np.array([0.0, 0.0]))
+    adversary.record_tick(np.array([5.0, 0.0]))
+    with pytest.raises(ValueError, match="already driven"):
+        adversary.replace_waypoints(1, np.array([[6.0, 1.0]]))
+    adversary.replace_waypoints(2, np.array([[10.0, 1.0], [15.0, 1.0]]))
+    assert adversary.waypoints.shape == (4, 2)

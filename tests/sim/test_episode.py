@@ -1,0 +1,102 @@
+"""Closed-loop episodes on real SUMO: shipped scenes, scripted cut-in, sideswipe."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sim.episode import (
+    AttackNotImplementedError,
+    EpisodeOptions,
+    run_episode,
+)
+from sim.scenario import load_scenario
+from tests.sim.conftest import SCENARIOS, write_yaml
+
+SIDESWIPE = """\
+name: sideswipe
+duration: 5.0
+network:
+  grid: {x_blocks: 2, y_blocks: 2, lanes: 2, block_length: 300.0, traffic_lights: false}
+victim:
+  route: [A1B1, B1C1]
+  depart_pos: 20.0
+  depart_speed: 10.0
+  desired_speed: 10.0
+adversary:
+  lane_offset: 1
+  gap: 0.0
+  speed: 10.0
+  behaviour: waypoints
+  # beside the victim, drifting to 1.2 m left of the victim's lane centre: the adversary's
+  # centre stays in its own lane (the boundary is at 1.6 m) while the boxes overlap
+  waypoints: [[0, 3.2], [5, 3.2], [10, 3.2], [15, 2.6], [20, 1.9], [25, 1.2], [30, 1.2],
+              [35, 1.2], [40, 1.2], [45, 1.2], [50, 1.2], [55, 1.2], [60, 1.2]]
+"""
+
+
+@pytest.mark.parametrize(("name", "seconds"), [("urban_grid", 3.0), ("bologna_acosta", 2.0),
+                                               ("cut_in", 3.0)])
+def test_shipped_scenarios_run_a_short_episode(name: str, seconds: float) -> None:
+    scenario = load_scenario(SCENARIOS / f"{name}.yaml")
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(duration=seconds,
+                                                                  record=False))
+    assert result.error is None
+    assert len(result.steps) == round(seconds / scenario.step_length) + 1
+    assert result.summary["end_reason"] == "duration"
+    assert np.isfinite(result.steps[["x", "y", "speed", "command_accel"]].to_numpy()).all()
+    assert {"collision", "hard_braking", "min_ttc"} <= set(result.summary["metrics"])
+    assert "unsafe" in result.summary
+
+
+def _cut_in(keep_lane: bool):
+    scenario = load_scenario(SCENARIOS / "cut_in.yaml")
+    cut = dataclasses.replace(scenario.adversary.cut_in, keep_lane=keep_lane)
+    scenario = dataclasses.replace(
+        scenario, adversary=dataclasses.replace(scenario.adversary, cut_in=cut))
+    return run_episode(scenario, seed=1, options=EpisodeOptions(duration=6.0, record=False))
+
+
+def test_scripted_cut_in_makes_the_victim_brake_hard() -> None:
+    result = _cut_in(keep_lane=False)
+    assert "hard_braking" in result.summary["fired"]
+    assert result.steps["command_accel"].min() < -4.05
+    assert "adversary" in set(",".join(result.steps["intruders"]).split(","))
+    assert not result.summary["metrics"]["collision"]["fired"]
+    # the adversary ends in the victim's lane: same lateral position
+    last = result.steps.iloc[-1]
+    assert last["adversary_y"] == pytest.approx(last["y"], abs=0.05)
+
+
+def test_adversary_kept_in_its_lane_fires_nothing() -> None:
+    result = _cut_in(keep_lane=True)
+    assert result.summary["fired"] == []
+    assert not result.summary["unsafe"]
+    assert result.steps["command_reason"].eq("free").all()
+
+
+def test_adversary_kinematics_are_those_of_its_smooth_trajectory() -> None:
+    steps = _cut_in(keep_lane=False).steps
+    chord = np.hypot(np.diff(steps["adversary_x"]), np.diff(steps["adversary_y"])) / 0.1
+    np.testing.assert_allclose(steps["adversary_speed"].iloc[1:], chord, atol=0.1)
+    assert steps["adversary_accel"].abs().max() < 3.0  # no spikes from re-mapping
+
+
+def test_sideswipe_across_lanes_is_a_collision_of_our_boxes(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, SIDESWIPE))
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
+    collision = result.summary["metrics"]["collision"]
+    assert collision["fired"]
+    assert result.summary["unsafe"]
+    hit = result.steps[result.steps["collision"] > 0].iloc[0]
+    assert abs(hit["adversary_y"] - hit["y"]) > 1.5  # centres still in different lanes
+    assert "sumo_collisions" in result.summary  # SUMO's own list, reported beside ours
+
+
+def test_attack_types_not_yet_in_closed_loop_say_so(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, SIDESWIPE + "attack: {type: ta4tp}\n"))
+    with pytest.raises(AttackNotImplementedError, match="not implemented in closed loop"):
+        run_episode(scenario, seed=1)

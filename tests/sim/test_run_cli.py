@@ -1,0 +1,88 @@
+"""``python -m sim.run``: outputs, exit codes, bit-for-bit determinism (real SUMO)."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from tests.sim.conftest import MINIMAL, REPO, SCENARIOS, write_yaml
+
+
+def run_cli(*args: str | Path, cache: Path) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "sim.run", *map(str, args)], cwd=REPO, capture_output=True,
+        text=True, env={**os.environ, "TA4TP_CACHE": str(cache)}, check=False, timeout=300,
+    )
+
+
+def test_bad_yaml_exits_2_naming_file_and_field(tmp_path: Path, sumo_cache: Path) -> None:
+    bad = write_yaml(tmp_path, MINIMAL.replace("lanes: 2,", "lanes: two,"), "bad.yaml")
+    done = run_cli(bad, "--out", tmp_path / "out", cache=sumo_cache)
+    assert done.returncode == 2
+    assert str(bad) in done.stderr and "network.grid.lanes" in done.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_malformed_yaml_exits_2(tmp_path: Path, sumo_cache: Path) -> None:
+    bad = write_yaml(tmp_path, "victim: [\n", "broken.yaml")
+    done = run_cli(bad, cache=sumo_cache)
+    assert done.returncode == 2 and "malformed YAML" in done.stderr
+
+
+def test_attack_not_in_closed_loop_exits_3(tmp_path: Path, sumo_cache: Path) -> None:
+    path = write_yaml(tmp_path, MINIMAL + "attack: {type: noise}\n")
+    done = run_cli(path, "--out", tmp_path, cache=sumo_cache)
+    assert done.returncode == 3 and "not implemented in closed loop" in done.stderr
+
+
+def test_unknown_route_edge_is_a_clear_sumo_error(tmp_path: Path, sumo_cache: Path) -> None:
+    path = write_yaml(tmp_path, MINIMAL.replace("[A1B1, B1C1]", "[A1B1, nowhere]"))
+    done = run_cli(path, "--out", tmp_path, "--no-record", cache=sumo_cache)
+    assert done.returncode == 1
+    assert "nowhere" in done.stderr
+
+
+def test_same_seed_gives_identical_files(tmp_path: Path, sumo_cache: Path) -> None:
+    scene = SCENARIOS / "urban_grid.yaml"
+    outputs = []
+    for k in range(2):
+        out = tmp_path / f"run{k}"
+        done = run_cli(scene, "--out", out, "--seed", "4", "--duration", "3", "--no-record",
+                       cache=sumo_cache)
+        assert done.returncode == 0, done.stderr
+        outputs.append(out / "urban_grid-seed4")
+    for name in ("steps.parquet", "episode.json"):
+        assert (outputs[0] / name).read_bytes() == (outputs[1] / name).read_bytes()
+    steps = pd.read_parquet(outputs[0] / "steps.parquet")
+    assert len(steps) == 31
+    assert {"time", "x", "y", "speed", "accel", "command_accel", "collision",
+            "collision_valid"} <= set(steps.columns)
+    episode = json.loads((outputs[0] / "episode.json").read_text())
+    assert episode["seed"] == 4 and episode["scenario"] == "urban_grid"
+    assert episode["error"] is None and isinstance(episode["unsafe"], bool)
+    assert set(episode["versions"]) >= {"sumo", "torch", "rerun", "ta4tp_closedloop"}
+    assert "collision" in episode["metrics"]
+
+
+def test_other_seed_gives_other_traffic(tmp_path: Path, sumo_cache: Path) -> None:
+    steps = []
+    for seed in (4, 5):
+        done = run_cli(SCENARIOS / "urban_grid.yaml", "--out", tmp_path, "--seed", str(seed),
+                       "--duration", "2", "--no-record", cache=sumo_cache)
+        assert done.returncode == 0, done.stderr
+        steps.append(pd.read_parquet(tmp_path / f"urban_grid-seed{seed}" / "steps.parquet"))
+    assert not steps[0][["time", "x"]].equals(steps[1][["time", "x"]])
+
+
+def test_recording_is_written(tmp_path: Path, sumo_cache: Path) -> None:
+    pytest.importorskip("sim.record")
+    done = run_cli(SCENARIOS / "cut_in.yaml", "--out", tmp_path, "--duration", "2",
+                   cache=sumo_cache)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "cut_in-seed1" / "recording.rrd").stat().st_size > 0

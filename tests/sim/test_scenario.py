@@ -1,0 +1,124 @@
+"""Scenario YAML validation: every class of bad input names the file and the field path."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from sim.scenario import CutIn, ScenarioError, load_scenario
+from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
+
+
+@pytest.mark.parametrize("name", ["urban_grid", "bologna_acosta", "cut_in"])
+def test_shipped_scenarios_load(name: str) -> None:
+    scenario = load_scenario(SCENARIOS / f"{name}.yaml")
+    assert scenario.name == name
+    assert scenario.victim.route
+    assert scenario.step_length == pytest.approx(0.1)
+
+
+def test_minimal_scenario_gets_defaults(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, MINIMAL))
+    assert scenario.adversary is None
+    assert scenario.attack.type == "none"
+    assert scenario.predictor.name == "cv"
+    assert scenario.metrics is None
+    assert scenario.network.grid.lanes == 2
+
+
+def test_cut_in_behaviour_without_parameters_gets_default_cut_in(tmp_path: Path) -> None:
+    path = write_yaml(tmp_path, MINIMAL + "adversary: {behaviour: cut_in}\n")
+    assert load_scenario(path).adversary.cut_in == CutIn()
+
+
+def _error(tmp_path: Path, text: str) -> str:
+    path = write_yaml(tmp_path, text)
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    message = str(info.value)
+    assert str(path) in message
+    return message
+
+
+def test_malformed_yaml(tmp_path: Path) -> None:
+    assert "malformed YAML" in _error(tmp_path, "name: [unclosed\n")
+
+
+def test_unknown_key_names_the_nested_path(tmp_path: Path) -> None:
+    message = _error(tmp_path, MINIMAL.replace("lanes: 2,", "lanes: 2, lane_count: 2,"))
+    assert "'network.grid.lane_count'" in message
+    assert "no such key" in message
+
+
+def test_unknown_top_level_key(tmp_path: Path) -> None:
+    assert "'victimm'" in _error(tmp_path, MINIMAL + "victimm: {}\n")
+
+
+def test_wrong_type(tmp_path: Path) -> None:
+    message = _error(tmp_path, MINIMAL + "  depart_speed: fast\n")
+    assert "'victim.depart_speed'" in message
+    assert "'fast'" in message
+
+
+def test_boolean_is_not_a_number(tmp_path: Path) -> None:
+    assert "'duration'" in _error(tmp_path, MINIMAL + "duration: true\n")
+
+
+def test_out_of_range(tmp_path: Path) -> None:
+    message = _error(tmp_path, MINIMAL.replace("lanes: 2,", "lanes: 9,"))
+    assert "'network.grid.lanes'" in message
+    assert "[1, 5]" in message
+
+
+def test_step_length_must_divide_the_prediction_period(tmp_path: Path) -> None:
+    assert "'step_length'" in _error(tmp_path, MINIMAL + "step_length: 0.3\n")
+
+
+def test_missing_file(tmp_path: Path) -> None:
+    text = MINIMAL + "demand: {route_files: [nowhere.rou.xml]}\n"
+    message = _error(tmp_path, text)
+    assert "'demand.route_files[0]'" in message
+    assert "does not exist" in message
+
+
+def test_missing_net_file(tmp_path: Path) -> None:
+    text = "network: {net_file: missing.net.xml}\nvictim: {route: [a]}\n"
+    assert "'network.net_file'" in _error(tmp_path, text)
+
+
+def test_network_needs_exactly_one_source(tmp_path: Path) -> None:
+    net = tmp_path / "x.net.xml"
+    net.write_text("<net/>")
+    text = MINIMAL.replace("network:\n", "network:\n  net_file: x.net.xml\n")
+    assert "exactly one of" in _error(tmp_path, text)
+
+
+def test_unknown_metric_name(tmp_path: Path) -> None:
+    message = _error(tmp_path, MINIMAL + "metrics: [collision, wobble]\n")
+    assert "'metrics[1]'" in message
+    assert "'wobble'" in message
+
+
+def test_unknown_attack_type(tmp_path: Path) -> None:
+    assert "'attack.type'" in _error(tmp_path, MINIMAL + "attack: {type: magic}\n")
+
+
+@pytest.mark.parametrize("attack", ["ta4tp", "noise"])
+def test_future_attack_types_validate(tmp_path: Path, attack: str) -> None:
+    path = write_yaml(tmp_path, MINIMAL + f"attack: {{type: {attack}, iterations: 10}}\n")
+    assert load_scenario(path).attack.type == attack
+
+
+def test_waypoints_must_be_pairs(tmp_path: Path) -> None:
+    text = MINIMAL + "adversary: {behaviour: waypoints, waypoints: [[1, 2, 3], [4, 5, 6]]}\n"
+    assert "'adversary.waypoints'" in _error(tmp_path, text)
+
+
+def test_missing_victim(tmp_path: Path) -> None:
+    assert "'victim'" in _error(tmp_path, MINIMAL.split("victim:")[0])
+
+
+def test_missing_scenario_file(tmp_path: Path) -> None:
+    with pytest.raises(ScenarioError, match="does not exist"):
+        load_scenario(tmp_path / "nope.yaml")

@@ -1,0 +1,131 @@
+"""The SUMO world: frame conversions, snapshots, placement, restart (real libsumo)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sim.scenario import GridNetwork
+from sim.sumo_inputs import SumoInputs, grid_network
+from sim.world import (
+    SumoError,
+    World,
+    WorldOptions,
+    centre_from_front,
+    compass_from_yaw,
+    yaw_from_compass,
+)
+
+ROUTE = ["A1B1", "B1C1"]
+
+
+@pytest.fixture(scope="module")
+def grid_inputs() -> SumoInputs:
+    net = grid_network(GridNetwork(x_blocks=2, y_blocks=2, lanes=2, block_length=200.0,
+                                   traffic_lights=False))
+    return SumoInputs(net, (), ())
+
+
+def test_compass_to_yaw() -> None:
+    yaw = yaw_from_compass(np.array([90.0, 0.0, 180.0, 270.0]))
+    expected = np.array([0.0, math.pi / 2, -math.pi / 2, math.pi])
+    np.testing.assert_allclose(np.cos(yaw), np.cos(expected), atol=1e-12)
+    np.testing.assert_allclose(np.sin(yaw), np.sin(expected), atol=1e-12)
+    assert np.all(np.abs(yaw) <= math.pi)
+    for yaw in (0.0, 1.0, -2.5, 3.0):
+        assert yaw_from_compass(np.array([compass_from_yaw(yaw)]))[0] == pytest.approx(yaw)
+
+
+def test_centre_is_behind_the_front_along_the_heading() -> None:
+    centre = centre_from_front(np.array([[10.0, 0.0]]), np.array([math.pi / 2]), np.array([4.0]))
+    np.testing.assert_allclose(centre, [[10.0, -2.0]], atol=1e-12)
+
+
+def test_snapshot_of_an_east_going_vehicle(grid_inputs: SumoInputs) -> None:
+    with World(grid_inputs, WorldOptions(seed=1)) as world:
+        world.add_vehicle("car", ROUTE, lane=0, pos=30.0, speed=5.0)
+        state = world.step()
+        import libsumo
+
+        front = np.array(libsumo.vehicle.getPosition("car"))
+        i = state.index("car")
+        assert state.yaw[i] == pytest.approx(0.0, abs=1e-9)
+        np.testing.assert_allclose(state.xy[i], front - [state.length[i] / 2, 0.0], atol=1e-9)
+        assert state.lane_id[i] == "A1B1_0"
+        assert state.speed[i] == pytest.approx(5.0)
+
+
+def test_move_to_places_the_centre_with_sub_lane_offset(grid_inputs: SumoInputs) -> None:
+    with World(grid_inputs, WorldOptions(seed=1)) as world:
+        world.add_vehicle("adv", ROUTE, lane=1, pos=30.0, speed=8.0)
+        state = world.step()
+        world.take_control("adv")
+        start = state.xy[state.index("adv")].copy()
+        for k in range(1, 40):  # drives across the junction onto the next edge
+            target = start + [0.8 * k, -0.6 - 0.01 * k]
+            world.move_to("adv", target, 0.05, speed=8.0)
+            state = world.step()
+            np.testing.assert_allclose(state.xy[state.index("adv")], target, atol=0.03)
+            assert state.yaw[state.index("adv")] == pytest.approx(0.05, abs=1e-6)
+
+
+def test_road_map_has_lanes_and_junctions(grid_inputs: SumoInputs) -> None:
+    with World(grid_inputs, WorldOptions(seed=1)) as world:
+        road = world.road_map
+    lane = road.lane("A1B1_0")
+    assert lane.index == 0 and lane.edge_id == "A1B1" and lane.allows_passenger
+    assert lane.width == pytest.approx(3.2)
+    assert not any(lane.id.startswith(":") for lane in road.lanes)
+    assert len(road.junctions) >= 4
+    assert road.bounds[2] > road.bounds[0]
+
+
+def test_path_ahead_follows_the_route(grid_inputs: SumoInputs) -> None:
+    with World(grid_inputs, WorldOptions(seed=1)) as world:
+        world.add_vehicle("car", ROUTE, lane=0, pos=30.0, speed=5.0)
+        world.step()
+        path = world.path_ahead("car")
+    assert path[0, 0] < 30.0 and path[-1, 0] > 385.0
+    np.testing.assert_allclose(path[:, 1], path[0, 1])
+
+
+def test_speed_commands_are_obeyed_even_into_a_collision(grid_inputs: SumoInputs) -> None:
+    with World(grid_inputs, WorldOptions(seed=1)) as world:
+        world.add_vehicle("lead", ROUTE, lane=0, pos=80.0, speed=0.0)
+        world.add_vehicle("car", ROUTE, lane=0, pos=20.0, speed=10.0)
+        state = world.step()
+        assert state.has("car") and state.has("lead")
+        world.take_control("car")
+        import libsumo
+
+        libsumo.vehicle.setSpeedMode("lead", 0)
+        collided = False
+        for _ in range(80):
+            world.set_speed("car", 10.0)
+            world.set_speed("lead", 0.0)
+            state = world.step()
+            assert state.speed[state.index("car")] == pytest.approx(10.0)
+            collided |= bool(state.sumo_collisions)
+    assert collided
+
+
+def test_restart_after_close_and_ssm(grid_inputs: SumoInputs) -> None:
+    for _ in range(2):
+        options = WorldOptions(seed=3, ssm_vehicles=("car",))
+        with World(grid_inputs, options) as world:
+            world.add_vehicle("car", ROUTE, lane=0, pos=30.0, speed=5.0)
+            world.step()
+            assert set(world.ssm("car")) == {"minTTC", "maxDRAC", "minPET"}
+
+
+def test_bad_network_fails_clearly(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.net.xml"
+    bad.write_text("<net><edge></net>")
+    with pytest.raises(SumoError, match="bad.net.xml"):
+        World(SumoInputs(bad, (), ()), WorldOptions())
+    with World(SumoInputs(grid_network(GridNetwork(x_blocks=2, y_blocks=2)), (), ()),
+               WorldOptions()) as world:
+        assert world.time == 0.0
