@@ -203,9 +203,22 @@ class World:
             sumo_collisions=collisions,
         )
 
-    def vehicle_type(self, vehicle_id: str) -> str:
+    def vehicle_class(self, vehicle_id: str) -> str:
         """SUMO vehicle class of a vehicle (``passenger``, ``bus``, ``truck``...)."""
         return libsumo.vehicle.getVehicleClass(vehicle_id)
+
+    def vehicle_height(self, vehicle_id: str) -> float:
+        """Height of a vehicle, metres."""
+        return libsumo.vehicle.getHeight(vehicle_id)
+
+    def departed_ids(self) -> tuple[str, ...]:
+        """Ids of the vehicles inserted in the last step."""
+        return tuple(libsumo.simulation.getDepartedIDList())
+
+    def set_driver_imperfection(self, vehicle_id: str, sigma: float, lc_sigma: float) -> None:
+        """Car-following imperfection ``sigma`` (0..1) and lateral wandering ``lcSigma`` (m)."""
+        libsumo.vehicle.setImperfection(vehicle_id, float(sigma))
+        libsumo.vehicle.setParameter(vehicle_id, "laneChangeModel.lcSigma", str(float(lc_sigma)))
 
     def is_present(self, vehicle_id: str) -> bool:
         return vehicle_id in libsumo.vehicle.getIDList()
