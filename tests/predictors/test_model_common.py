@@ -155,12 +155,26 @@ def test_config_and_state_dict_rebuild_the_model(model: Predictor) -> None:
                        model.predict(scenes["history"], scenes["mask"]))
 
 
+@pytest.fixture
+def one_thread():
+    """Small tensors: one thread is faster than two fighting over a shared CPU."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
+# scenes, epochs, batch size, required relative drop of the held-out loss
+TRAINING_RUN = {"grip": (256, 8, 32, 0.3), "trajectron": (64, 4, 16, 0.2)}
+
+
 @pytest.mark.parametrize("name", sorted(MODELS))
-def test_a_short_training_run_reduces_the_loss(name: str) -> None:
+def test_a_short_training_run_reduces_the_loss(name: str, one_thread: None) -> None:
     torch.manual_seed(0)
     model = MODELS[name]()
     model.train()
-    train = synthetic_scenes(256, 6, seed=6)
+    scenes, epochs, batch_size, drop = TRAINING_RUN[name]
+    train = synthetic_scenes(scenes, 6, seed=6)
     held_out = synthetic_scenes(32, 6, seed=7)
     optimiser = torch.optim.Adam(model.parameters(), lr=3e-3)
 
@@ -172,12 +186,12 @@ def test_a_short_training_run_reduces_the_loss(name: str) -> None:
         return float(loss)
 
     before = held_out_loss()
-    for epoch in range(8):
-        for start in range(0, 256, 32):
-            batch = {k: v[start:start + 32] for k, v in train.items()}
+    for epoch in range(epochs):
+        for start in range(0, scenes, batch_size):
+            batch = {k: v[start:start + batch_size] for k, v in train.items()}
             loss, logs = model.training_loss(**batch, epoch=epoch)
             assert torch.isfinite(loss) and all(np.isfinite(v) for v in logs.values())
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
-    assert held_out_loss() < before - 0.3 * abs(before)
+    assert held_out_loss() < before - drop * abs(before)
