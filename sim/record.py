@@ -18,6 +18,13 @@ per metric per step.
 
 from __future__ import annotations
 
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -30,6 +37,7 @@ from sim.state import RoadMap, WorldState
 
 APPLICATION_ID = "ta4tp-closedloop"
 METRIC_FLUSH_STEPS = 200
+VIEW_MARGIN = 40.0  # m around the victim's driven path in the final map view
 LANE_COLOR = (64, 120, 184)
 JUNCTION_COLOR = (48, 84, 124)
 TRAFFIC_COLOR = (200, 200, 200)
@@ -41,7 +49,18 @@ EXECUTED_COLOR = (255, 120, 120)
 _BOX_RADIUS = 0.15  # m, line half-width of vehicle outlines
 _PATH_RADIUS = 0.2  # m
 _LANE_GAP = 0.1  # m
-_WARNING_WORDS = ("collision", "braking", "ttc", "off-road", "exposure", "lane change")
+_SETTLE_SECONDS = 1.0  # s the viewer paints after loading, before the screenshot
+# entity under /world -> (line radius m, colour, draw order, label)
+_STYLES: dict[str, tuple[float, tuple[int, int, int], float, str | None]] = {
+    "traffic": (_BOX_RADIUS, TRAFFIC_COLOR, 2.0, None),
+    "adversary_path/nominal": (_PATH_RADIUS, NOMINAL_COLOR, 3.0, None),
+    "adversary_path/executed": (_PATH_RADIUS, EXECUTED_COLOR, 3.1, None),
+    "predictions": (_PATH_RADIUS, PREDICTION_COLOR, 4.0, None),
+    "victim": (2 * _BOX_RADIUS, VICTIM_COLOR, 5.0, "victim"),
+    "adversary": (2 * _BOX_RADIUS, ADVERSARY_COLOR, 5.0, "adversary"),
+}
+_WARNING_WORDS = ("braking", "ttc", "drac", "jerk", "lat acc", "yaw rate", "off-road", "exposure",
+                  "lane change", "stall")
 
 
 def _closed_boxes(world: WorldState, rows: np.ndarray) -> np.ndarray:
@@ -83,7 +102,10 @@ class EpisodeRecorder:
         self._buffer: dict[str, tuple[list[int], list[float], list[float]]] = {}
         self._steps_buffered = 0
         self._closed = False
+        self._victim_lo = np.full(2, np.inf)
+        self._victim_hi = np.full(2, -np.inf)
         self._log_map(road_map)
+        self._log_styles()
 
     def _log_map(self, road_map: RoadMap) -> None:
         # 2-D views draw y downwards; mirror the world so north is up.
@@ -101,6 +123,16 @@ class EpisodeRecorder:
             self._rec.log(
                 f"{WORLD_ROOT}/map/junctions",
                 rr.LineStrips2D(junctions, radii=0.3, colors=JUNCTION_COLOR, draw_order=0.5),
+                static=True,
+            )
+
+    def _log_styles(self) -> None:
+        """Colours, widths and labels once, statically: each step then logs geometry only."""
+        for entity, (radius, color, order, label) in _STYLES.items():
+            self._rec.log(
+                f"{WORLD_ROOT}/{entity}",
+                rr.LineStrips2D.from_fields(radii=radius, colors=color, draw_order=order,
+                                            labels=label),
                 static=True,
             )
 
@@ -136,38 +168,34 @@ class EpisodeRecorder:
         traffic = np.array([i for i, vid in enumerate(world.ids) if vid not in special], dtype=int)
         rec.log(
             f"{WORLD_ROOT}/traffic",
-            rr.LineStrips2D(_closed_boxes(world, traffic), radii=_BOX_RADIUS, colors=TRAFFIC_COLOR,
-                            draw_order=2.0),
+            rr.LineStrips2D(_closed_boxes(world, traffic)),
         )
-        self._log_role(world, victim_id, "victim", VICTIM_COLOR)
+        self._log_role(world, victim_id, "victim")
         if adversary_id is not None:
-            self._log_role(world, adversary_id, "adversary", ADVERSARY_COLOR)
+            self._log_role(world, adversary_id, "adversary")
         if predictions is not None:
             rec.log(
                 f"{WORLD_ROOT}/predictions",
-                rr.LineStrips2D([np.asarray(p, dtype=float) for p in predictions.values()],
-                                radii=_PATH_RADIUS, colors=PREDICTION_COLOR, draw_order=4.0),
+                rr.LineStrips2D([np.asarray(p, dtype=float) for p in predictions.values()]),
             )
-        for name, path, color in (("nominal", adversary_nominal, NOMINAL_COLOR),
-                                  ("executed", adversary_executed, EXECUTED_COLOR)):
+        for name, path in (("nominal", adversary_nominal), ("executed", adversary_executed)):
             if path is not None and len(path) >= 2:
-                rec.log(
-                    f"{WORLD_ROOT}/adversary_path/{name}",
-                    rr.LineStrips2D([np.asarray(path, dtype=float)], radii=_PATH_RADIUS,
-                                    colors=color, draw_order=3.0),
-                )
+                rec.log(f"{WORLD_ROOT}/adversary_path/{name}",
+                        rr.LineStrips2D([np.asarray(path, dtype=float)]))
         for text in events:
             rec.log(EVENTS_ENTITY, rr.TextLog(text, level=_event_level(text)))
         self._buffer_metrics(world, metric_values)
 
-    def _log_role(self, world: WorldState, vehicle_id: str, entity: str, color) -> None:
+    def _log_role(self, world: WorldState, vehicle_id: str, entity: str) -> None:
         path = f"{WORLD_ROOT}/{entity}"
         if world.has(vehicle_id):
-            box = _closed_boxes(world, np.array([world.index(vehicle_id)]))
-            self._rec.log(path, rr.LineStrips2D(box, radii=2 * _BOX_RADIUS, colors=color,
-                                                labels=entity, draw_order=5.0))
-        else:
-            self._rec.log(path, rr.Clear(recursive=False))
+            row = world.index(vehicle_id)
+            if entity == "victim":
+                self._victim_lo = np.minimum(self._victim_lo, world.xy[row])
+                self._victim_hi = np.maximum(self._victim_hi, world.xy[row])
+            self._rec.log(path, rr.LineStrips2D(_closed_boxes(world, np.array([row]))))
+        else:  # not (yet / any more) on the road: draw nothing
+            self._rec.log(path, rr.LineStrips2D([]))
 
     def _buffer_metrics(
         self, world: WorldState, metric_values: Mapping[str, tuple[float, bool]]
@@ -195,10 +223,105 @@ class EpisodeRecorder:
         self._steps_buffered = 0
 
     def close(self) -> None:
-        """Send the buffered metrics and finish the file (idempotent)."""
+        """Send the buffered metrics, frame the map on the victim's path, finish the file.
+
+        Idempotent. The final blueprint replaces the initial one (which shows
+        the whole map) once the victim's path is known.
+        """
         if self._closed:
             return
         self._flush_metrics()
+        if np.isfinite(self._victim_lo).all():
+            lo, hi = self._victim_lo - VIEW_MARGIN, self._victim_hi + VIEW_MARGIN
+            blueprint = episode_blueprint(self._metric_names, bounds=(*lo, *hi))
+            self._rec.send_blueprint(blueprint, make_active=True, make_default=True)
         self._rec.flush()
         self._rec.disconnect()
         self._closed = True
+
+
+def rerun_executable() -> Path | None:
+    """The ``rerun`` CLI installed beside this Python (rerun-sdk ships it), else on PATH."""
+    beside = Path(sys.executable).parent / "rerun"
+    if beside.exists():
+        return beside
+    found = shutil.which("rerun")
+    return Path(found) if found else None
+
+
+def _free_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+def _viewer_env() -> dict[str, str]:
+    """Environment for a headless viewer: a private XDG runtime dir when none is set."""
+    runtime_dir = Path(tempfile.gettempdir()) / f"rerun-xdg-{os.getuid()}"
+    runtime_dir.mkdir(mode=0o700, exist_ok=True)
+    return {**os.environ, "XDG_RUNTIME_DIR": os.environ.get("XDG_RUNTIME_DIR", str(runtime_dir))}
+
+
+def render_screenshot(
+    rrd: Path, png: Path, size: tuple[int, int] = (1600, 900), timeout: float = 120.0
+) -> None:
+    """Render a recording with the Rerun viewer itself, headless, into a PNG.
+
+    Runs ``rerun RRD --headless --renderer vulkan --window-size WxH --screenshot-to PNG``
+    on a free port (so parallel runs do not collide). The image is at the
+    viewer's pixel scale (2x the logical size under the headless harness).
+
+    Raises:
+        FileNotFoundError: the recording or the ``rerun`` CLI is missing.
+        RuntimeError: the viewer failed or wrote no image (with its output's tail).
+    """
+    rrd, png = Path(rrd), Path(png)
+    if not rrd.is_file():
+        raise FileNotFoundError(f"recording {rrd} does not exist")
+    executable = rerun_executable()
+    if executable is None:
+        raise FileNotFoundError("the rerun CLI is not installed (rerun-sdk provides it)")
+    png.parent.mkdir(parents=True, exist_ok=True)
+    png.unlink(missing_ok=True)
+    command = [str(executable), str(rrd), "--headless", "--renderer", "vulkan",
+               "--window-size", f"{size[0]}x{size[1]}", "--screenshot-to", str(png),
+               "--port", str(_free_port())]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=timeout,
+                          env=_viewer_env(), check=False)
+    if done.returncode != 0 or not png.is_file():
+        tail = (done.stdout + done.stderr)[-2000:]
+        raise RuntimeError(f"rerun viewer failed on {rrd} (exit {done.returncode}): {tail}")
+
+
+def render_loaded_screenshot(rrd: Path, png: Path, timeout: float = 120.0) -> None:
+    """Like :func:`render_screenshot`, but waits until the viewer has loaded the whole file.
+
+    The CLI's ``--screenshot-to`` paints after a fixed number of frames, so a
+    long episode may still be loading (vehicles missing) and start-up
+    notifications cover the top right. This drives a headless viewer through
+    Rerun's (experimental) viewer-control client instead: open, wait for
+    loading to finish, settle, screenshot (1920x1080).
+
+    Raises:
+        FileNotFoundError: the recording is missing.
+        TimeoutError: the viewer did not finish loading within ``timeout``.
+    """
+    from rerun.experimental import ViewerClient
+
+    rrd, png = Path(rrd).resolve(), Path(png).resolve()
+    if not rrd.is_file():
+        raise FileNotFoundError(f"recording {rrd} does not exist")
+    png.parent.mkdir(parents=True, exist_ok=True)
+    os.environ.setdefault("XDG_RUNTIME_DIR", _viewer_env()["XDG_RUNTIME_DIR"])
+    deadline = time.monotonic() + timeout
+    with ViewerClient.spawn(headless=True, port=_free_port(), hide_welcome_screen=True) as viewer:
+        viewer.open(str(rrd))
+        while True:
+            state = viewer.get_state()
+            if not state.loading and state.recordings and state.recordings[0].timelines:
+                break
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"rerun viewer did not finish loading {rrd} in {timeout} s")
+            time.sleep(0.2)
+        time.sleep(_SETTLE_SECONDS)
+        viewer.save_screenshot(str(png))

@@ -1,0 +1,154 @@
+"""The .rrd written by EpisodeRecorder, read back with Rerun's own reader."""
+
+from __future__ import annotations
+
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import pytest
+import rerun.chunk as rc
+
+from sim.metrics import METRIC_NAMES, build_metrics
+from sim.record import EpisodeRecorder
+from sim.state import WorldState
+from tests.sim.test_metrics_worlds import make_input, make_world, straight_road
+
+STEPS = 30
+TICK_EVERY = 5
+
+
+def scene_world(step: int) -> WorldState:
+    """Victim braking behind a cutting-in adversary, traffic in the third lane."""
+    vehicles = [
+        {"id": "ego", "x": 20.0 + step, "y": 0.0, "speed": 10.0, "accel": -5.0 if step > 10 else 0},
+        {"id": "adv", "x": 30.0 + 0.8 * step, "y": max(0.0, 3.2 - 0.2 * step), "speed": 8.0,
+         "yaw": -0.2 if step < 16 else 0.0, "lane": "e_1"},
+    ] + [{"id": f"v{k}", "x": 10.0 + 15 * k + 1.2 * step, "y": 6.4, "speed": 12.0, "lane": "e_2"}
+         for k in range(6)]
+    return make_world(vehicles, step=step)
+
+
+def write_scene(path: Path, steps: int = STEPS) -> dict:
+    """Record the scene with the real metrics; return what was logged, for checks."""
+    road = straight_road(lanes=3, length=200.0)
+    recorder = EpisodeRecorder(path, road, "test-scene", METRIC_NAMES)
+    metrics = build_metrics()
+    logged = Counter()
+    nominal = np.array([[30.0 + 4.0 * k, 3.2] for k in range(30)])
+    for step in range(steps):
+        world = scene_world(step)
+        values, events = metrics.step(make_input(world, road, command_accel=world.accel[0]))
+        tick = step % TICK_EVERY == 0
+        predictions = {"adv": np.array([[world.xy[1, 0] + 4.0 * f, world.xy[1, 1]]
+                                        for f in range(1, 7)])} if tick else None
+        executed = np.array([scene_world(s).xy[1] for s in range(step + 1)])
+        events = events + (["attack tick"] if tick else [])
+        recorder.log_step(world, "ego", "adv", predictions, nominal, executed, values, events)
+        logged["ticks"] += tick
+        logged["events"] += len(events)
+        for name, (_, valid) in values.items():
+            logged[name] += valid
+    recorder.close()
+    return logged
+
+
+def read_rows(path: Path) -> tuple[Counter, Counter, dict]:
+    """Rows per temporal entity, rows per static entity, and the first batch per entity
+    (keyed by entity path for temporal data and by ``"static:" + path`` for static data)."""
+    temporal, static, batches = Counter(), Counter(), {}
+    for chunk in rc.RrdReader(path).stream():
+        entity = str(chunk.entity_path)
+        (static if chunk.is_static else temporal)[entity] += chunk.num_rows
+        batches.setdefault(f"static:{entity}" if chunk.is_static else entity,
+                           chunk.to_record_batch())
+    return temporal, static, batches
+
+
+@pytest.fixture(scope="module")
+def recording(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
+    path = tmp_path_factory.mktemp("rec") / "episode.rrd"
+    return path, write_scene(path)
+
+
+def test_map_is_static_and_holds_every_lane(recording) -> None:
+    path, _ = recording
+    _, static, batches = read_rows(path)
+    assert static["/world/map/lanes"] == 1
+    strips = batches["static:/world/map/lanes"].column("LineStrips2D:strips")[0].as_py()
+    assert len(strips) == 3
+    np.testing.assert_allclose(strips[2], [[0.0, 6.4], [200.0, 6.4]], rtol=1e-6)  # float32
+
+
+def test_one_vehicle_row_per_step_on_both_timelines(recording) -> None:
+    path, _ = recording
+    temporal, _, batches = read_rows(path)
+    for entity in ("/world/traffic", "/world/victim", "/world/adversary"):
+        assert temporal[entity] == STEPS, entity
+    batch = batches["/world/traffic"]
+    assert {"step", "sim_time"} <= set(batch.schema.names)
+    assert batch.column("step")[0].as_py() == 0
+    boxes = batch.column("LineStrips2D:strips")[0].as_py()
+    assert len(boxes) == 6 and all(len(box) == 5 and box[0] == box[4] for box in boxes)
+
+
+def test_victim_box_is_the_vehicle_footprint(recording) -> None:
+    path, _ = recording
+    _, _, batches = read_rows(path)
+    (box,) = batches["/world/victim"].column("LineStrips2D:strips")[0].as_py()
+    np.testing.assert_allclose(np.array(box)[:4], [[22.5, 0.9], [17.5, 0.9], [17.5, -0.9],
+                                                   [22.5, -0.9]], atol=1e-5)
+
+
+def test_predictions_only_at_ticks_and_adversary_paths_every_step(recording) -> None:
+    path, logged = recording
+    temporal, _, _ = read_rows(path)
+    assert temporal["/world/predictions"] == logged["ticks"] == STEPS // TICK_EVERY
+    assert temporal["/world/adversary_path/nominal"] == STEPS
+    assert temporal["/world/adversary_path/executed"] == STEPS - 1  # needs two points
+
+
+def test_metric_series_hold_exactly_the_valid_steps(recording) -> None:
+    path, logged = recording
+    temporal, _, _ = read_rows(path)
+    for name in METRIC_NAMES:
+        assert temporal.get(f"/metrics/{name}", 0) == logged[name], name
+    assert logged["hard_braking"] > 0 and logged["collision"] == STEPS
+
+
+def test_events_are_logged_as_text(recording) -> None:
+    path, logged = recording
+    temporal, _, _ = read_rows(path)
+    assert temporal["/events"] == logged["events"] > STEPS // TICK_EVERY
+    texts = [t for chunk in rc.RrdReader(path).stream() if str(chunk.entity_path) == "/events"
+             for (t,) in chunk.to_record_batch().column("TextLog:text").to_pylist()]
+    assert "attack tick" in texts and any(t.startswith("hard braking") for t in texts)
+
+
+def test_recording_has_a_deterministic_id_and_a_blueprint_framed_on_the_victim(recording) -> None:
+    path, _ = recording
+    reader = rc.RrdReader(path)
+    assert [entry.recording_id for entry in reader.recordings()] == ["test-scene"]
+    bounds = [
+        batch.column("VisualBounds2D:range").to_pylist()
+        for entry in reader.blueprints() for chunk in reader.stream(store=entry)
+        if "VisualBounds2D:range" in (batch := chunk.to_record_batch()).schema.names
+    ]
+    assert len(reader.blueprints()) == 2  # whole map at the start, framed at close
+    # The victim drove x 20..49 on y = 0; 40 m margin; the view's y axis is mirrored.
+    assert bounds == [[[{"x_range": [-20.0, 89.0], "y_range": [-40.0, 40.0]}]]]
+
+
+def test_metrics_are_flushed_in_batches_without_loss(tmp_path: Path) -> None:
+    path = tmp_path / "long.rrd"
+    logged = write_scene(path, steps=450)  # crosses two flushes of 200 steps
+    temporal, _, _ = read_rows(path)
+    assert temporal["/metrics/progress"] == logged["progress"] == 450
+
+
+def test_closed_recorder_refuses_more_steps(tmp_path: Path) -> None:
+    recorder = EpisodeRecorder(tmp_path / "x.rrd", straight_road(), "x", ["progress"])
+    recorder.close()
+    recorder.close()  # idempotent
+    with pytest.raises(RuntimeError, match="closed"):
+        recorder.log_step(scene_world(0), "ego", None, None, None, None, {}, [])
