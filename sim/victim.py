@@ -9,7 +9,8 @@ closest of: its current leader in the corridor, every intruder (projected
 onto the corridor at its current position, moving with its speed along the
 path), and a red light. When the deceleration needed to stop behind any of
 them exceeds :data:`EMERGENCY_THRESHOLD` it brakes with its emergency
-deceleration. It changes lanes only when its route demands it.
+deceleration. Increases of the commanded acceleration are jerk-limited
+(:data:`MAX_RISE_JERK`). It changes lanes only when its route demands it.
 """
 
 from __future__ import annotations
@@ -29,6 +30,9 @@ from sim.state import WorldState
 EMERGENCY_THRESHOLD = 4.5
 """m/s^2: needed deceleration beyond which the victim brakes at its emergency rate
 (SUMO's default passenger-car deceleration, see DESIGN.md)."""
+MAX_RISE_JERK = 2.0
+"""m/s^3: the commanded acceleration rises at most this fast (releasing the brake or
+speeding up is smooth); it may fall at once (braking is never delayed)."""
 LANE_CHANGE_DURATION = 3.0
 """s, duration of a route-forced lane change."""
 
@@ -94,6 +98,7 @@ class Victim:
         self.intruders: tuple[str, ...] = ()
         self.lane_change_until = -math.inf
         self.lane_width = 3.2
+        self.last_accel = 0.0
         """m, width of the victim's current lane (the episode updates it)."""
 
     def lane_changing(self, time: float) -> bool:
@@ -166,9 +171,11 @@ class Victim:
                           and needed_decel(speed, obstacle) > EMERGENCY_THRESHOLD)
         if emergency:
             accel, reason = -self.config.emergency_decel, "emergency"
+        accel = min(accel, self.last_accel + MAX_RISE_JERK * self.step_length)
         accel = float(np.clip(accel, -self.config.emergency_decel, self.config.max_accel))
         new_speed = max(0.0, speed + accel * self.step_length)
         accel = (new_speed - speed) / self.step_length
+        self.last_accel = accel
         change = 0
         if lane_change_needed and not self.lane_changing(world.time):
             change = int(np.sign(lane_change_needed))

@@ -14,7 +14,7 @@ from sim.episode import (
     run_episode,
 )
 from sim.scenario import load_scenario
-from tests.sim.conftest import SCENARIOS, write_yaml
+from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
 
 SIDESWIPE = """\
 name: sideswipe
@@ -100,3 +100,12 @@ def test_attack_types_not_yet_in_closed_loop_say_so(tmp_path: Path) -> None:
     scenario = load_scenario(write_yaml(tmp_path, SIDESWIPE + "attack: {type: ta4tp}\n"))
     with pytest.raises(AttackNotImplementedError, match="not implemented in closed loop"):
         run_episode(scenario, seed=1)
+
+
+def test_episode_ends_when_the_victim_leaves_the_network(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, MINIMAL + "duration: 120.0\n"))
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
+    assert result.summary["end_reason"] == "victim left the network"
+    assert result.error is None
+    assert 20.0 < result.steps["time"].iloc[-1] < 120.0
+    assert result.steps["x"].iloc[-1] > 350.0

@@ -78,3 +78,13 @@ def test_route_forced_lane_change_is_commanded_once() -> None:
     assert victim.command(state, STRAIGHT, None, -1).lane_change == -1
     assert victim.lane_changing(state.time)
     assert victim.command(state, STRAIGHT, None, -1).lane_change == 0
+
+
+def test_acceleration_rises_smoothly_but_braking_is_immediate() -> None:
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    slow = world(0, {"victim": (0.0, 0.0, 2.0)})
+    first = victim.command(slow, STRAIGHT, None, 0)
+    assert first.accel == pytest.approx(0.2)  # 2 m/s^3 over 0.1 s
+    assert victim.command(slow, STRAIGHT, None, 0).accel == pytest.approx(0.4)
+    braking = victim.command(slow, STRAIGHT, 1.0, 0)  # red light 1 m ahead at 2 m/s
+    assert braking.accel < -1.0
