@@ -70,19 +70,37 @@ class _GraphBlock(nn.Module):
         self.neighbour_term = nn.Linear(channels, channels, bias=False)
         self.temporal = nn.Conv1d(channels, channels, kernel_size=3, padding=1)
 
-    def forward(self, h: torch.Tensor, adjacency: torch.Tensor) -> torch.Tensor:
-        """``h (B, A, T, C)``, ``adjacency (B, A, A)`` row-normalised -> ``(B, A, T, C)``."""
-        B, A, T, C = h.shape
+    def forward(
+        self, h: torch.Tensor, adjacency: torch.Tensor, rows: torch.Tensor | None = None
+    ) -> torch.Tensor:
+        """``h (B, A, T, C)``, ``adjacency (B, A, A)`` row-normalised -> ``(B, A, T, C)``,
+        or only the agents ``rows (B, R)`` -> ``(B, R, T, C)`` (the last block needs no more)."""
+        if rows is not None:
+            pick = rows.unsqueeze(-1)
+            own = gather_agents(h, pick)[:, :, 0]
+            adjacency = adjacency.gather(1, pick.expand(*rows.shape, adjacency.shape[-1]))
+        else:
+            own = h
+        B, A, T, C = own.shape
         mixed = torch.einsum("bij,bjtc->bitc", adjacency, h)
-        g = torch.relu(self.self_term(h) + self.neighbour_term(mixed))
-        t = self.temporal(g.reshape(B * A, T, C).transpose(1, 2)).transpose(1, 2)
-        return h + torch.relu(t).reshape(B, A, T, C)
+        g = torch.relu(self.self_term(own) + self.neighbour_term(mixed))
+        # the kernel-3, zero-padded convolution as one matmul over stacked shifts
+        # (faster than Conv1d's backward for these small tensors)
+        zero = g.new_zeros(B, A, 1, C)
+        shifted = torch.stack(
+            (torch.cat((zero, g[:, :, :-1]), 2), g, torch.cat((g[:, :, 1:], zero), 2)), dim=-1
+        )  # (B, A, T, C, 3)
+        weight = self.temporal.weight.reshape(C, 3 * C)
+        t = nn.functional.linear(shifted.reshape(B, A, T, 3 * C), weight, self.temporal.bias)
+        return own + torch.relu(t)
 
 
 class _HeadsGRUCell(nn.Module):
     """``heads`` independent GRU cells evaluated with one batched matmul each.
 
-    Input ``x (heads, N, I)``, state ``h (heads, N, H)`` -> new state ``(heads, N, H)``.
+    Input ``x (heads, N, I)`` is projected by the caller with ``w_input (heads, I, 3H)``
+    and ``b_input``, so constant parts of the input are projected only once; state
+    ``h (heads, N, H)`` -> new state ``(heads, N, H)``.
     """
 
     def __init__(self, heads: int, input_size: int, hidden: int) -> None:
@@ -97,8 +115,8 @@ class _HeadsGRUCell(nn.Module):
         self.b_input = uniform(heads, 1, 3 * hidden)
         self.b_state = uniform(heads, 1, 3 * hidden)
 
-    def forward(self, x: torch.Tensor, h: torch.Tensor) -> torch.Tensor:
-        gi = torch.baddbmm(self.b_input, x, self.w_input)
+    def step(self, gi: torch.Tensor, h: torch.Tensor) -> torch.Tensor:
+        """Input gates already projected ``gi (heads, N, 3H)``, state ``h`` -> new state."""
         gh = torch.baddbmm(self.b_state, h, self.w_state)
         i_r, i_z, i_n = gi.chunk(3, dim=-1)
         h_r, h_z, h_n = gh.chunk(3, dim=-1)
@@ -187,11 +205,11 @@ class GripPredictor(Predictor):
         weights = neighbour_weights(anchor, present, self.radius)
         adjacency = weights / (1.0 + weights.sum(-1, keepdim=True))
         h = self.embed(features)
-        for block in self.blocks:
+        for block in self.blocks[:-1]:
             h = block(h, adjacency)
         B, R = rows.shape
+        h_rows = self.blocks[-1](h, adjacency, rows).reshape(B * R, self.P, self.channels)
         pick = rows.reshape(B, R, 1)
-        h_rows = gather_agents(h, pick).reshape(B * R, self.P, self.channels)
         f_rows = gather_agents(features, pick).reshape(B * R, self.P, _IN_CHANNELS)
         _, state = self.encoder(torch.cat((h_rows, f_rows), dim=-1))
         start = gather_agents(last_velocity, pick).reshape(B * R, 2) / self.speed_scale
@@ -207,10 +225,13 @@ class GripPredictor(Predictor):
         N = state.shape[0]
         h = torch.tanh(self.init_state(state)).reshape(N, self.heads, self.hidden).transpose(0, 1)
         context = state.unsqueeze(0).expand(self.heads, N, self.hidden)
+        cell = self.decoder
+        constant = torch.baddbmm(cell.b_input, context, cell.w_input[:, 2:])  # projected once
+        w_previous = cell.w_input[:, :2]
         previous = start.unsqueeze(0).expand(self.heads, N, 2)
         outputs = []
         for _ in range(self.F):
-            h = self.decoder(torch.cat((previous, context), dim=-1), h)
+            h = cell.step(constant + torch.bmm(previous, w_previous), h)
             previous = previous + torch.baddbmm(self.out_b, h, self.out_w)
             outputs.append(previous)
         return torch.stack(outputs, dim=2).mean(0)
