@@ -10,10 +10,11 @@ Entities (2-D, metres, world frame):
 - ``metrics/<name>``: one scalar series per metric (valid steps only).
 - ``events``: text log (collisions, hard brakes, attack ticks).
 
-Timelines: ``step`` (sequence) and ``sim_time`` (duration, seconds). Metric
-values are buffered and sent as columns every :data:`METRIC_FLUSH_STEPS` steps
-and at :meth:`EpisodeRecorder.close`, which is much cheaper than one log call
-per metric per step.
+Timelines: ``step`` (sequence) and ``sim_time`` (duration, seconds). Vehicle
+boxes and metric values are buffered and sent as columns every
+:data:`FLUSH_STEPS` steps and at :meth:`EpisodeRecorder.close` (about 20x
+cheaper than one log call per entity per step); adversary paths are logged
+when they change.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ from sim.metrics.boxes import box_corners
 from sim.state import RoadMap, WorldState
 
 APPLICATION_ID = "ta4tp-closedloop"
-METRIC_FLUSH_STEPS = 200
+FLUSH_STEPS = 200
 VIEW_MARGIN = 40.0  # m around the victim's driven path in the final map view
 LANE_COLOR = (64, 120, 184)
 JUNCTION_COLOR = (48, 84, 124)
@@ -99,7 +100,10 @@ class EpisodeRecorder:
         self._rec.set_log_tick_enabled(False)
         self._rec.save(self.path, default_blueprint=episode_blueprint(self._metric_names))
         self._rec.send_recording_name(recording_name)
-        self._buffer: dict[str, tuple[list[int], list[float], list[float]]] = {}
+        # entity -> (steps, times, per-step values), sent as columns by _flush
+        self._boxes: dict[str, tuple[list[int], list[float], list[np.ndarray]]] = {}
+        self._scalars: dict[str, tuple[list[int], list[float], list[float]]] = {}
+        self._last_paths: dict[str, np.ndarray] = {}
         self._steps_buffered = 0
         self._closed = False
         self._victim_lo = np.full(2, np.inf)
@@ -166,60 +170,75 @@ class EpisodeRecorder:
         rec.set_time("sim_time", duration=world.time)
         special = {victim_id, adversary_id}
         traffic = np.array([i for i, vid in enumerate(world.ids) if vid not in special], dtype=int)
-        rec.log(
-            f"{WORLD_ROOT}/traffic",
-            rr.LineStrips2D(_closed_boxes(world, traffic)),
-        )
-        self._log_role(world, victim_id, "victim")
+        self._buffer_boxes(world, "traffic", traffic)
+        self._buffer_boxes(world, "victim", self._rows_of(world, victim_id))
+        if world.has(victim_id):
+            xy = world.xy[world.index(victim_id)]
+            self._victim_lo, self._victim_hi = np.minimum(self._victim_lo, xy), np.maximum(
+                self._victim_hi, xy)
         if adversary_id is not None:
-            self._log_role(world, adversary_id, "adversary")
+            self._buffer_boxes(world, "adversary", self._rows_of(world, adversary_id))
         if predictions is not None:
             rec.log(
                 f"{WORLD_ROOT}/predictions",
                 rr.LineStrips2D([np.asarray(p, dtype=float) for p in predictions.values()]),
             )
         for name, path in (("nominal", adversary_nominal), ("executed", adversary_executed)):
-            if path is not None and len(path) >= 2:
-                rec.log(f"{WORLD_ROOT}/adversary_path/{name}",
-                        rr.LineStrips2D([np.asarray(path, dtype=float)]))
+            self._log_path_if_changed(name, path)
         for text in events:
             rec.log(EVENTS_ENTITY, rr.TextLog(text, level=_event_level(text)))
-        self._buffer_metrics(world, metric_values)
-
-    def _log_role(self, world: WorldState, vehicle_id: str, entity: str) -> None:
-        path = f"{WORLD_ROOT}/{entity}"
-        if world.has(vehicle_id):
-            row = world.index(vehicle_id)
-            if entity == "victim":
-                self._victim_lo = np.minimum(self._victim_lo, world.xy[row])
-                self._victim_hi = np.maximum(self._victim_hi, world.xy[row])
-            self._rec.log(path, rr.LineStrips2D(_closed_boxes(world, np.array([row]))))
-        else:  # not (yet / any more) on the road: draw nothing
-            self._rec.log(path, rr.LineStrips2D([]))
-
-    def _buffer_metrics(
-        self, world: WorldState, metric_values: Mapping[str, tuple[float, bool]]
-    ) -> None:
         for name, (value, valid) in metric_values.items():
             if valid and np.isfinite(value):
-                steps, times, values = self._buffer.setdefault(name, ([], [], []))
+                self._scalars.setdefault(name, ([], [], []))
+                steps, times, values = self._scalars[name]
                 steps.append(world.step)
                 times.append(world.time)
                 values.append(float(value))
         self._steps_buffered += 1
-        if self._steps_buffered >= METRIC_FLUSH_STEPS:
-            self._flush_metrics()
+        if self._steps_buffered >= FLUSH_STEPS:
+            self._flush()
 
-    def _flush_metrics(self) -> None:
-        for name, (steps, times, values) in self._buffer.items():
-            if steps:
-                self._rec.send_columns(
-                    f"{METRICS_ROOT}/{name}",
-                    indexes=[rr.TimeColumn("step", sequence=steps),
-                             rr.TimeColumn("sim_time", duration=times)],
-                    columns=rr.Scalars.columns(scalars=values),
-                )
-        self._buffer.clear()
+    @staticmethod
+    def _rows_of(world: WorldState, vehicle_id: str) -> np.ndarray:
+        """World rows of one vehicle: one row, or none while it is not on the road."""
+        return np.array([world.index(vehicle_id)] if world.has(vehicle_id) else [], dtype=int)
+
+    def _buffer_boxes(self, world: WorldState, entity: str, rows: np.ndarray) -> None:
+        steps, times, boxes = self._boxes.setdefault(entity, ([], [], []))
+        steps.append(world.step)
+        times.append(world.time)
+        boxes.append(_closed_boxes(world, rows))
+
+    def _log_path_if_changed(self, name: str, path: np.ndarray | None) -> None:
+        """Log an adversary path when it differs from the last one logged (2 points or more)."""
+        if path is None or len(path) < 2:
+            return
+        path = np.asarray(path, dtype=float)
+        last = self._last_paths.get(name)
+        if last is not None and last.shape == path.shape and np.array_equal(last, path):
+            return
+        self._last_paths[name] = path.copy()
+        self._rec.log(f"{WORLD_ROOT}/adversary_path/{name}", rr.LineStrips2D([path]))
+
+    def _flush(self) -> None:
+        """Send the buffered boxes and metric values as columns (one chunk per entity)."""
+        for entity, (steps, times, boxes) in self._boxes.items():
+            self._rec.send_columns(
+                f"{WORLD_ROOT}/{entity}",
+                indexes=[rr.TimeColumn("step", sequence=steps),
+                         rr.TimeColumn("sim_time", duration=times)],
+                columns=rr.LineStrips2D.columns(strips=np.concatenate(boxes)).partition(
+                    [len(b) for b in boxes]),
+            )
+        for name, (steps, times, values) in self._scalars.items():
+            self._rec.send_columns(
+                f"{METRICS_ROOT}/{name}",
+                indexes=[rr.TimeColumn("step", sequence=steps),
+                         rr.TimeColumn("sim_time", duration=times)],
+                columns=rr.Scalars.columns(scalars=values),
+            )
+        self._boxes.clear()
+        self._scalars.clear()
         self._steps_buffered = 0
 
     def close(self) -> None:
@@ -230,7 +249,7 @@ class EpisodeRecorder:
         """
         if self._closed:
             return
-        self._flush_metrics()
+        self._flush()
         if np.isfinite(self._victim_lo).all():
             lo, hi = self._victim_lo - VIEW_MARGIN, self._victim_hi + VIEW_MARGIN
             blueprint = episode_blueprint(self._metric_names, bounds=(*lo, *hi))

@@ -100,12 +100,12 @@ def test_victim_box_is_the_vehicle_footprint(recording) -> None:
                                                    [22.5, -0.9]], atol=1e-5)
 
 
-def test_predictions_only_at_ticks_and_adversary_paths_every_step(recording) -> None:
+def test_predictions_at_ticks_and_adversary_paths_when_they_change(recording) -> None:
     path, logged = recording
     temporal, _, _ = read_rows(path)
     assert temporal["/world/predictions"] == logged["ticks"] == STEPS // TICK_EVERY
-    assert temporal["/world/adversary_path/nominal"] == STEPS
-    assert temporal["/world/adversary_path/executed"] == STEPS - 1  # needs two points
+    assert temporal["/world/adversary_path/nominal"] == 1  # the same path every step
+    assert temporal["/world/adversary_path/executed"] == STEPS - 1  # grows; needs two points
 
 
 def test_metric_series_hold_exactly_the_valid_steps(recording) -> None:
@@ -144,6 +144,17 @@ def test_metrics_are_flushed_in_batches_without_loss(tmp_path: Path) -> None:
     logged = write_scene(path, steps=450)  # crosses two flushes of 200 steps
     temporal, _, _ = read_rows(path)
     assert temporal["/metrics/progress"] == logged["progress"] == 450
+
+
+def test_absent_victim_gets_empty_rows(tmp_path: Path) -> None:
+    recorder = EpisodeRecorder(tmp_path / "absent.rrd", straight_road(), "absent", [])
+    for step in range(3):
+        recorder.log_step(scene_world(step), "not-here", None, None, None, None, {}, [])
+    recorder.close()
+    temporal, _, batches = read_rows(tmp_path / "absent.rrd")
+    assert temporal["/world/victim"] == 3 and "/world/adversary" not in temporal
+    assert batches["/world/victim"].column("LineStrips2D:strips").to_pylist() == [[], [], []]
+    assert len(batches["/world/traffic"].column("LineStrips2D:strips")[0].as_py()) == 8
 
 
 def test_closed_recorder_refuses_more_steps(tmp_path: Path) -> None:

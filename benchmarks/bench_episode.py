@@ -1,0 +1,135 @@
+"""Speed of a closed-loop episode with the Rerun recording on and off, per shipped scene.
+
+Runs ``sim.episode.run_episode`` for ``--duration`` simulated seconds (300 by
+default) on every scene in ``scenarios/``, once with the recording and once
+without, and times the parts by wrapping their methods for the run: SUMO
+(``World.step``: simulation step + snapshot), metrics (``MetricSet.step``) and
+recording (``EpisodeRecorder`` construction, ``log_step``, ``close``). The
+loop time is the episode's step loop (after warm-up and insertion). Prints a
+Markdown table and writes it to ``benchmarks/results/episode_speed.md`` and
+``.csv``.
+
+Usage: ``python benchmarks/bench_episode.py [--duration 300] [--scenes urban_grid ...]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import os
+import platform
+import tempfile
+import time
+from collections import defaultdict
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+import pandas as pd
+
+import sim.episode
+from sim.episode import EpisodeOptions, run_episode
+from sim.metrics.metric_set import MetricSet
+from sim.record import EpisodeRecorder
+from sim.scenario import load_scenario
+from sim.world import World
+
+REPO = Path(__file__).resolve().parents[1]
+RESULTS = REPO / "benchmarks" / "results" / "episode_speed"
+TIMED = {
+    "loop": (sim.episode._Loop, "run"),
+    "sumo": (World, "step"),
+    "metrics": (MetricSet, "step"),
+    "record": (EpisodeRecorder, "log_step"),
+    "record_open": (EpisodeRecorder, "__init__"),
+    "record_close": (EpisodeRecorder, "close"),
+}
+
+
+@contextmanager
+def timed_methods() -> Iterator[dict[str, float]]:
+    """Accumulate wall seconds spent in each method of :data:`TIMED` while active."""
+    totals: dict[str, float] = defaultdict(float)
+    originals = {}
+    for key, (owner, name) in TIMED.items():
+        original = getattr(owner, name)
+        originals[key] = original
+
+        @functools.wraps(original)
+        def wrapper(*args, _original=original, _key=key, **kwargs):
+            start = time.perf_counter()
+            try:
+                return _original(*args, **kwargs)
+            finally:
+                totals[_key] += time.perf_counter() - start
+
+        setattr(owner, name, wrapper)
+    try:
+        yield totals
+    finally:
+        for key, (owner, name) in TIMED.items():
+            setattr(owner, name, originals[key])
+
+
+def run_once(scene: Path, duration: float, record: bool) -> dict[str, object]:
+    scenario = load_scenario(scene)
+    with tempfile.TemporaryDirectory() as out, timed_methods() as totals:
+        started = time.perf_counter()
+        result = run_episode(scenario, scenario.seed,
+                             EpisodeOptions(duration=duration, out_dir=Path(out), record=record))
+        wall = time.perf_counter() - started
+        rrd = Path(out) / "recording.rrd"
+        size_mb = rrd.stat().st_size / 1e6 if rrd.exists() else 0.0
+    steps = int(result.summary["steps"])
+    simulated = float(result.summary["simulated_seconds"])
+    loop = totals["loop"]
+    recording = totals["record"] + totals["record_open"] + totals["record_close"]
+    return {
+        "scene": scenario.name, "record": record, "steps": steps, "simulated_s": simulated,
+        "end": result.summary["end_reason"], "wall_s": wall, "loop_s": loop,
+        "steps_per_s": steps / loop, "realtime_factor": simulated / loop,
+        "sumo_ms_per_step": 1e3 * totals["sumo"] / steps,
+        "metrics_ms_per_step": 1e3 * totals["metrics"] / steps,
+        "record_ms_per_step": 1e3 * totals["record"] / steps,
+        "record_close_s": totals["record_close"],
+        "record_share": recording / (loop + totals["record_open"] + totals["record_close"]),
+        "rrd_mb": size_mb,
+    }
+
+
+def markdown_table(table: pd.DataFrame) -> str:
+    """Markdown table of ``table``, floats to 3 significant digits."""
+    def cell(value: object) -> str:
+        return f"{value:.3g}" if isinstance(value, float) else str(value)
+
+    lines = ["| " + " | ".join(table.columns) + " |", "|" + "---|" * len(table.columns)]
+    lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in table.itertuples(False)]
+    return "\n".join(lines)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--duration", type=float, default=300.0, help="simulated seconds")
+    parser.add_argument("--scenes", nargs="*", default=None, help="scene names (default: all)")
+    args = parser.parse_args()
+    scenes = sorted((REPO / "scenarios").glob("*.yaml"))
+    if args.scenes:
+        scenes = [s for s in scenes if s.stem in args.scenes]
+    rows = [run_once(scene, args.duration, record) for scene in scenes for record in (True, False)]
+    table = pd.DataFrame(rows)
+    header = (
+        f"Closed-loop episode speed, {args.duration:.0f} s simulated per scene "
+        f"(step 0.1 s, predictor as in the scene). Machine: {platform.processor() or 'cpu'}, "
+        f"{os.cpu_count()} cores, Python {platform.python_version()}. Loop = the step loop after "
+        "warm-up/insertion; realtime_factor = simulated_s / loop_s; record_share = recording "
+        "time (open + log_step + close) over loop + open + close.\n\n"
+    )
+    text = header + markdown_table(table) + "\n"
+    print(text)
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    RESULTS.with_suffix(".md").write_text(text)
+    table.to_csv(RESULTS.with_suffix(".csv"), index=False)
+
+
+if __name__ == "__main__":
+    main()
