@@ -148,7 +148,7 @@ def _simulate(name: str, scene: Path, inputs, params: DatasetParams, step_length
         frame = 0
         warmup_steps = round(params.warmup / step_length)
         while frame < frames_total:
-            world.step()
+            world.advance()
             step += 1
             for vid in world.departed_ids():
                 world.set_driver_imperfection(vid, params.sigma, params.lc_sigma)

@@ -115,7 +115,7 @@ class _Loop:
         """Warm up to the victim's departure, insert victim and adversary, return the snapshot."""
         v = self.scenario.victim
         while self.world.time < v.depart - 1e-9:
-            self.world.step()
+            self.world.advance()
         self.world.add_vehicle(VICTIM_ID, v.route, v.lane, v.depart_pos, v.depart_speed)
         if self.adversary is not None:
             a = self.scenario.adversary

@@ -170,13 +170,17 @@ class World:
         (xmin, ymin), (xmax, ymax) = libsumo.simulation.getNetBoundary()
         return RoadMap(tuple(lanes), junctions, (xmin, ymin, xmax, ymax))
 
-    def step(self) -> WorldState:
-        """Advance one step and return the new snapshot."""
+    def advance(self) -> None:
+        """Advance one step without taking a snapshot."""
         try:
             libsumo.simulationStep()
         except libsumo.TraCIException as err:
             raise SumoError(f"SUMO step {self.step_index + 1} failed: {err}") from None
         self.step_index += 1
+
+    def step(self) -> WorldState:
+        """Advance one step and return the new snapshot."""
+        self.advance()
         return self.snapshot()
 
     def snapshot(self, ids: Sequence[str] | None = None) -> WorldState:

@@ -11,6 +11,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from sim.run import main
 from tests.sim.conftest import MINIMAL, REPO, SCENARIOS, write_yaml
 
 
@@ -29,23 +30,29 @@ def test_bad_yaml_exits_2_naming_file_and_field(tmp_path: Path, sumo_cache: Path
     assert not (tmp_path / "out").exists()
 
 
-def test_malformed_yaml_exits_2(tmp_path: Path, sumo_cache: Path) -> None:
+def test_malformed_yaml_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     bad = write_yaml(tmp_path, "victim: [\n", "broken.yaml")
-    done = run_cli(bad, cache=sumo_cache)
-    assert done.returncode == 2 and "malformed YAML" in done.stderr
+    assert main([str(bad)]) == 2
+    assert "malformed YAML" in capsys.readouterr().err
 
 
-def test_attack_not_in_closed_loop_exits_3(tmp_path: Path, sumo_cache: Path) -> None:
+def test_bad_option_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    path = write_yaml(tmp_path, MINIMAL)
+    assert main([str(path), "--duration", "-3", "--out", str(tmp_path)]) == 2
+    assert "--duration" in capsys.readouterr().err
+
+
+def test_attack_not_in_closed_loop_exits_3(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     path = write_yaml(tmp_path, MINIMAL + "attack: {type: noise}\n")
-    done = run_cli(path, "--out", tmp_path, cache=sumo_cache)
-    assert done.returncode == 3 and "not implemented in closed loop" in done.stderr
+    assert main([str(path), "--out", str(tmp_path)]) == 3
+    assert "not implemented in closed loop" in capsys.readouterr().err
 
 
-def test_unknown_route_edge_is_a_clear_sumo_error(tmp_path: Path, sumo_cache: Path) -> None:
+def test_unknown_route_edge_is_a_clear_sumo_error(tmp_path: Path,
+                                                  capsys: pytest.CaptureFixture) -> None:
     path = write_yaml(tmp_path, MINIMAL.replace("[A1B1, B1C1]", "[A1B1, nowhere]"))
-    done = run_cli(path, "--out", tmp_path, "--no-record", cache=sumo_cache)
-    assert done.returncode == 1
-    assert "nowhere" in done.stderr
+    assert main([str(path), "--out", str(tmp_path), "--no-record"]) == 1
+    assert "nowhere" in capsys.readouterr().err
 
 
 def test_same_seed_gives_identical_files(tmp_path: Path, sumo_cache: Path) -> None:
@@ -59,6 +66,7 @@ def test_same_seed_gives_identical_files(tmp_path: Path, sumo_cache: Path) -> No
         outputs.append(out / "urban_grid-seed4")
     for name in ("steps.parquet", "episode.json"):
         assert (outputs[0] / name).read_bytes() == (outputs[1] / name).read_bytes()
+    assert not (outputs[0] / "recording.rrd").exists()  # --no-record
     steps = pd.read_parquet(outputs[0] / "steps.parquet")
     assert len(steps) == 31
     assert {"time", "x", "y", "speed", "accel", "command_accel", "collision",
@@ -70,19 +78,15 @@ def test_same_seed_gives_identical_files(tmp_path: Path, sumo_cache: Path) -> No
     assert "collision" in episode["metrics"]
 
 
-def test_other_seed_gives_other_traffic(tmp_path: Path, sumo_cache: Path) -> None:
+def test_other_seed_gives_other_traffic(tmp_path: Path) -> None:
     steps = []
     for seed in (4, 5):
-        done = run_cli(SCENARIOS / "urban_grid.yaml", "--out", tmp_path, "--seed", str(seed),
-                       "--duration", "2", "--no-record", cache=sumo_cache)
-        assert done.returncode == 0, done.stderr
+        assert main([str(SCENARIOS / "urban_grid.yaml"), "--out", str(tmp_path), "--seed",
+                     str(seed), "--duration", "2", "--no-record"]) == 0
         steps.append(pd.read_parquet(tmp_path / f"urban_grid-seed{seed}" / "steps.parquet"))
     assert not steps[0][["time", "x"]].equals(steps[1][["time", "x"]])
 
 
-def test_recording_is_written(tmp_path: Path, sumo_cache: Path) -> None:
-    pytest.importorskip("sim.record")
-    done = run_cli(SCENARIOS / "cut_in.yaml", "--out", tmp_path, "--duration", "2",
-                   cache=sumo_cache)
-    assert done.returncode == 0, done.stderr
+def test_recording_is_written(tmp_path: Path) -> None:
+    assert main([str(SCENARIOS / "cut_in.yaml"), "--out", str(tmp_path), "--duration", "2"]) == 0
     assert (tmp_path / "cut_in-seed1" / "recording.rrd").stat().st_size > 0
