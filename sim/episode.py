@@ -47,7 +47,8 @@ class EpisodeOptions:
 
     Attributes:
         duration: s after the victim's insertion (None: the scenario's).
-        out_dir: where the recording and SUMO's SSM file go (None: nothing written).
+        out_dir: where the recording, SUMO's SSM file and SUMO's log go (None: nothing
+            written).
         record: write ``recording.rrd`` into ``out_dir``.
         progress: called with the simulated seconds done after each step.
     """
@@ -256,9 +257,11 @@ def run_episode(scenario: Scenario, seed: int, options: EpisodeOptions | None = 
     predictor = load_predictor(scenario)
     inputs = build_inputs(scenario, seed)
     duration = options.duration if options.duration is not None else scenario.duration
-    ssm_file = options.out_dir / "sumo-ssm.xml" if options.out_dir else None
+    out = options.out_dir
     world_options = WorldOptions(seed=seed, step_length=scenario.step_length,
-                                 ssm_vehicles=(VICTIM_ID,), ssm_file=ssm_file)
+                                 ssm_vehicles=(VICTIM_ID,),
+                                 ssm_file=out / "sumo-ssm.xml" if out else None,
+                                 log_file=out / "sumo.log" if out else None)
     with World(inputs, world_options) as world:
         loop = _Loop(scenario, world, predictor, options, duration)
         state = loop.insert()

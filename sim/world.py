@@ -46,6 +46,7 @@ class WorldOptions:
         ssm_vehicles: ids that get the SSM device (a cross-check of our metrics).
         ssm_file: where SUMO writes its SSM output (``os.devnull`` when None).
         lateral_resolution: m, enables the sub-lane model when set.
+        log_file: SUMO's messages and warnings go there (None: warnings off).
         extra_args: further SUMO command-line arguments.
     """
 
@@ -54,6 +55,7 @@ class WorldOptions:
     ssm_vehicles: tuple[str, ...] = ()
     ssm_file: Path | None = None
     lateral_resolution: float | None = None
+    log_file: Path | None = None
     extra_args: tuple[str, ...] = ()
 
 
@@ -64,9 +66,12 @@ def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
         "--seed", str(options.seed), "--step-length", str(options.step_length),
         "--collision.action", "warn", "--collision.mingap-factor", "0",
         "--collision.check-junctions", "true", "--time-to-teleport", "-1",
-        "--threads", "1", "--no-step-log", "true", "--no-warnings", "true",
-        "--duration-log.disable", "true",
+        "--threads", "1", "--no-step-log", "true", "--duration-log.disable", "true",
     ]
+    if options.log_file is None:
+        args += ["--no-warnings", "true"]
+    else:
+        args += ["--log", str(options.log_file)]
     if inputs.route_files:
         args += ["--route-files", ",".join(map(str, inputs.route_files))]
     if inputs.additional_files:
@@ -115,18 +120,27 @@ def check_xml(paths: Sequence[Path]) -> None:
 
 
 class World:
-    """A running SUMO simulation. Use as ``with World(inputs, options) as world: ...``."""
+    """A running SUMO simulation. Use as ``with World(inputs, options) as world: ...``.
+
+    libsumo holds one simulation per process: a second World while one is open
+    raises :class:`SumoError`.
+    """
+
+    _running = False
 
     def __init__(self, inputs: SumoInputs, options: WorldOptions) -> None:
         self.inputs, self.options = inputs, options
         self.step_index = 0
         self._open = False
+        if World._running:
+            raise SumoError("a SUMO simulation is already running in this process (libsumo "
+                            "allows one); close it first")
         check_xml([inputs.net_file, *inputs.route_files, *inputs.additional_files])
         try:
             libsumo.start(sumo_command(inputs, options))
         except libsumo.TraCIException as err:
             raise SumoError(f"SUMO failed to start on {inputs.net_file}: {err}") from None
-        self._open = True
+        self._open = World._running = True
         self.road_map = self._read_road_map()
 
     def __enter__(self) -> World:
@@ -138,7 +152,7 @@ class World:
     def close(self) -> None:
         """Close SUMO (idempotent)."""
         if self._open:
-            self._open = False
+            self._open = World._running = False
             libsumo.close()
 
     @property

@@ -109,3 +109,12 @@ def test_episode_ends_when_the_victim_leaves_the_network(tmp_path: Path) -> None
     assert result.error is None
     assert 20.0 < result.steps["time"].iloc[-1] < 120.0
     assert result.steps["x"].iloc[-1] > 350.0
+
+
+def test_scripted_cut_in_causes_no_sumo_warning(tmp_path: Path) -> None:
+    scenario = load_scenario(SCENARIOS / "cut_in.yaml")
+    run_episode(scenario, seed=1, options=EpisodeOptions(out_dir=tmp_path, record=False))
+    log = (tmp_path / "sumo.log").read_text()
+    assert "Simulation ended" in log
+    assert "Warning" not in log.replace("does not supply vehicle parameter", "")
+    assert "emergency" not in log.lower()

@@ -129,3 +129,10 @@ def test_bad_network_fails_clearly(tmp_path: Path) -> None:
     with World(SumoInputs(grid_network(GridNetwork(x_blocks=2, y_blocks=2)), (), ()),
                WorldOptions()) as world:
         assert world.time == 0.0
+
+
+def test_one_simulation_per_process(grid_inputs: SumoInputs) -> None:
+    with World(grid_inputs, WorldOptions()), pytest.raises(SumoError, match="already running"):
+        World(grid_inputs, WorldOptions())
+    with World(grid_inputs, WorldOptions()) as world:
+        assert world.step().step == 1
