@@ -70,6 +70,19 @@ def _closed_boxes(world: WorldState, rows: np.ndarray) -> np.ndarray:
     return np.concatenate([corners, corners[:, :1]], axis=1)
 
 
+def _strips_column(rows: list[np.ndarray | list[np.ndarray]]):
+    """One LineStrips2D column with a row per entry of ``rows`` (arrays ``(n, K, 2)`` or lists).
+
+    Rows that are arrays of one strip shape are concatenated in one go (fast);
+    anything else goes through Rerun's per-strip conversion.
+    """
+    if all(isinstance(r, np.ndarray) for r in rows) and len({r.shape[1:] for r in rows}) == 1:
+        flat = np.concatenate(rows)
+    else:
+        flat = [np.asarray(strip, dtype=float) for row in rows for strip in row]
+    return rr.LineStrips2D.columns(strips=flat).partition([len(row) for row in rows])
+
+
 def _event_level(text: str) -> str:
     lowered = text.lower()
     if "collision" in lowered:
@@ -101,7 +114,7 @@ class EpisodeRecorder:
         self._rec.save(self.path, default_blueprint=episode_blueprint(self._metric_names))
         self._rec.send_recording_name(recording_name)
         # entity -> (steps, times, per-step values), sent as columns by _flush
-        self._boxes: dict[str, tuple[list[int], list[float], list[np.ndarray]]] = {}
+        self._strips: dict[str, tuple[list[int], list[float], list]] = {}
         self._scalars: dict[str, tuple[list[int], list[float], list[float]]] = {}
         self._last_paths: dict[str, np.ndarray] = {}
         self._steps_buffered = 0
@@ -165,9 +178,6 @@ class EpisodeRecorder:
         """
         if self._closed:
             raise RuntimeError(f"recorder for {self.path} is closed")
-        rec = self._rec
-        rec.set_time("step", sequence=world.step)
-        rec.set_time("sim_time", duration=world.time)
         special = {victim_id, adversary_id}
         traffic = np.array([i for i, vid in enumerate(world.ids) if vid not in special], dtype=int)
         self._buffer_boxes(world, "traffic", traffic)
@@ -179,14 +189,16 @@ class EpisodeRecorder:
         if adversary_id is not None:
             self._buffer_boxes(world, "adversary", self._rows_of(world, adversary_id))
         if predictions is not None:
-            rec.log(
-                f"{WORLD_ROOT}/predictions",
-                rr.LineStrips2D([np.asarray(p, dtype=float) for p in predictions.values()]),
-            )
-        for name, path in (("nominal", adversary_nominal), ("executed", adversary_executed)):
-            self._log_path_if_changed(name, path)
-        for text in events:
-            rec.log(EVENTS_ENTITY, rr.TextLog(text, level=_event_level(text)))
+            strips = [np.asarray(p, dtype=float) for p in predictions.values()]
+            same = len({strip.shape for strip in strips}) == 1
+            self._buffer_strips(world, "predictions", np.stack(strips) if same else strips)
+        self._log_path_if_changed(world, "nominal", adversary_nominal)
+        self._log_path_if_changed(world, "executed", adversary_executed)
+        if events:
+            self._rec.set_time("step", sequence=world.step)
+            self._rec.set_time("sim_time", duration=world.time)
+            for text in events:
+                self._rec.log(EVENTS_ENTITY, rr.TextLog(text, level=_event_level(text)))
         for name, (value, valid) in metric_values.items():
             if valid and np.isfinite(value):
                 self._scalars.setdefault(name, ([], [], []))
@@ -204,13 +216,19 @@ class EpisodeRecorder:
         return np.array([world.index(vehicle_id)] if world.has(vehicle_id) else [], dtype=int)
 
     def _buffer_boxes(self, world: WorldState, entity: str, rows: np.ndarray) -> None:
-        steps, times, boxes = self._boxes.setdefault(entity, ([], [], []))
+        self._buffer_strips(world, entity, _closed_boxes(world, rows))
+
+    def _buffer_strips(
+        self, world: WorldState, entity: str, strips: np.ndarray | list[np.ndarray]
+    ) -> None:
+        """Queue one row of line strips: ``(n, K, 2)`` array or a list of ``(K_i, 2)``."""
+        steps, times, rows = self._strips.setdefault(entity, ([], [], []))
         steps.append(world.step)
         times.append(world.time)
-        boxes.append(_closed_boxes(world, rows))
+        rows.append(strips)
 
-    def _log_path_if_changed(self, name: str, path: np.ndarray | None) -> None:
-        """Log an adversary path when it differs from the last one logged (2 points or more)."""
+    def _log_path_if_changed(self, world: WorldState, name: str, path: np.ndarray | None) -> None:
+        """Queue an adversary path when it differs from the last one (2 points or more)."""
         if path is None or len(path) < 2:
             return
         path = np.asarray(path, dtype=float)
@@ -218,17 +236,16 @@ class EpisodeRecorder:
         if last is not None and last.shape == path.shape and np.array_equal(last, path):
             return
         self._last_paths[name] = path.copy()
-        self._rec.log(f"{WORLD_ROOT}/adversary_path/{name}", rr.LineStrips2D([path]))
+        self._buffer_strips(world, f"adversary_path/{name}", path[None])
 
     def _flush(self) -> None:
         """Send the buffered boxes and metric values as columns (one chunk per entity)."""
-        for entity, (steps, times, boxes) in self._boxes.items():
+        for entity, (steps, times, rows) in self._strips.items():
             self._rec.send_columns(
                 f"{WORLD_ROOT}/{entity}",
                 indexes=[rr.TimeColumn("step", sequence=steps),
                          rr.TimeColumn("sim_time", duration=times)],
-                columns=rr.LineStrips2D.columns(strips=np.concatenate(boxes)).partition(
-                    [len(b) for b in boxes]),
+                columns=_strips_column(rows),
             )
         for name, (steps, times, values) in self._scalars.items():
             self._rec.send_columns(
@@ -237,7 +254,7 @@ class EpisodeRecorder:
                          rr.TimeColumn("sim_time", duration=times)],
                 columns=rr.Scalars.columns(scalars=values),
             )
-        self._boxes.clear()
+        self._strips.clear()
         self._scalars.clear()
         self._steps_buffered = 0
 
