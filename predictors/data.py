@@ -37,6 +37,7 @@ import gzip
 import hashlib
 import json
 import os
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -219,23 +220,36 @@ def load_windows(
     return windows
 
 
-def ship_sumo_tracks(source: Path = SUMO_TRACKS_DIR, target: Path = SHIPPED_SUMO_DIR) -> int:
-    """Copy every track file under ``source`` to ``target`` gzip-compressed (same relative paths,
-    ``.gz`` added; byte-identical for identical input). Returns the number of files written.
+def ship_sumo_tracks(
+    source: Path = SUMO_TRACKS_DIR, target: Path = SHIPPED_SUMO_DIR, pattern: str = "*"
+) -> int:
+    """Copy the track files of the run folders ``source/<pattern>`` to ``target``, gzip-compressed.
+
+    Relative paths are kept with ``.gz`` added (byte-identical output for
+    identical input); each folder's ``meta.json`` (the generator's
+    parameters) is copied as is. Returns the number of track files written.
 
     Raises:
-        FileNotFoundError: no track file under ``source``.
+        FileNotFoundError: no track file matches.
     """
-    files = _track_files(source) if source.is_dir() else []
-    if not files:
-        raise FileNotFoundError(f"no track files in {source}; generate them with `{SUMO_COMMAND}`")
-    for path in files:
-        name = path.relative_to(source).as_posix()
-        out = target / (name if name.endswith(".gz") else name + ".gz")
-        out.parent.mkdir(parents=True, exist_ok=True)
-        raw = path.read_bytes() if not name.endswith(".gz") else gzip.decompress(path.read_bytes())
-        out.write_bytes(gzip.compress(raw, mtime=0))
-    return len(files)
+    folders = sorted(p for p in Path(source).glob(pattern) if p.is_dir())
+    count = 0
+    for folder in folders:
+        for path in _track_files(folder):
+            name = path.relative_to(source).as_posix()
+            out = target / (name if name.endswith(".gz") else name + ".gz")
+            out.parent.mkdir(parents=True, exist_ok=True)
+            raw = path.read_bytes()
+            out.write_bytes(gzip.compress(gzip.decompress(raw) if name.endswith(".gz") else raw,
+                                          mtime=0))
+            count += 1
+        if (folder / "meta.json").is_file():
+            shutil.copyfile(folder / "meta.json", target / folder.name / "meta.json")
+    if count == 0:
+        raise FileNotFoundError(
+            f"no track files in {source}/{pattern}; generate them with `{SUMO_COMMAND}`"
+        )
+    return count
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -243,8 +257,8 @@ def main(argv: list[str] | None = None) -> None:
 
     With ``--ship`` the test split's statistics are written to
     ``predictors/stats/<data>.json``; with ``--ship-tracks`` (before the
-    summary) the SUMO track files of ``data_cache/sumo-tracks`` are copied,
-    compressed, to ``predictors/data/sumo``.
+    summary) the SUMO track folders ``data_cache/sumo-tracks/PATTERN`` are
+    copied, compressed, to ``predictors/data/sumo``.
     """
     import argparse
 
@@ -254,11 +268,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--data", choices=DATASETS, required=True)
     parser.add_argument("--data-dir", type=Path, default=None)
     parser.add_argument("--ship", action="store_true", help="write predictors/stats/<data>.json")
-    parser.add_argument("--ship-tracks", action="store_true",
-                        help="copy data_cache/sumo-tracks to predictors/data/sumo (gzip)")
+    parser.add_argument("--ship-tracks", nargs="?", const="*", default=None, metavar="PATTERN",
+                        help="copy data_cache/sumo-tracks/PATTERN to predictors/data/sumo (gzip)")
     args = parser.parse_args(argv)
-    if args.ship_tracks:
-        print(f"shipped {ship_sumo_tracks()} track files to {SHIPPED_SUMO_DIR}")
+    if args.ship_tracks is not None:
+        count = ship_sumo_tracks(pattern=args.ship_tracks)
+        print(f"shipped {count} track files to {SHIPPED_SUMO_DIR}")
     for split in ("train", "val", "test"):
         windows = load_windows(args.data, split, args.data_dir)
         print(

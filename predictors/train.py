@@ -93,8 +93,12 @@ def fit(
     batch_size: int = 32,
     lr: float = 2e-3,
     clip: float = 1.0,
+    windows_per_epoch: int | None = None,
 ) -> tuple[Predictor, list[dict]]:
     """Train ``model`` in place and return it with the best validation epoch's weights.
+
+    Each epoch visits the training windows in a random order, or a random
+    ``windows_per_epoch`` of them (without replacement) when given.
 
     Returns:
         ``(model, history)``: one dict per epoch with the mean training loss and
@@ -111,7 +115,8 @@ def fit(
     for epoch in bar:
         model.train()
         losses = []
-        for batch in batches(train, order_rng.permutation(len(train)), batch_size):
+        order = order_rng.permutation(len(train))[:windows_per_epoch]
+        for batch in batches(train, order, batch_size):
             history, future = augment(batch, generator)
             loss, _ = model.training_loss(
                 history, batch["mask"], future, batch["future_mask"], batch["focal"], epoch
@@ -145,15 +150,25 @@ def train(
     threads: int = 1,
     batch_size: int = 32,
     lr: float = 2e-3,
+    windows_per_epoch: int | None = None,
+    val_windows: int | None = None,
 ) -> dict:
-    """Train ``model`` on ``data``; save ``<out>/<model>-<data>.pt`` + ``.json``; return card."""
+    """Train ``model`` on ``data``; save ``<out>/<model>-<data>.pt`` + ``.json``; return card.
+
+    ``val_windows`` keeps that many evenly spaced validation windows for the
+    per-epoch model selection (all by default); the test split is always whole.
+    """
     torch.set_num_threads(threads)
     P, F = horizon(data)
     splits = {s: load_windows(data, s, data_dir) for s in ("train", "val", "test")}
+    if val_windows is not None and val_windows < len(splits["val"]):
+        pick = np.linspace(0, len(splits["val"]) - 1, val_windows).round().astype(int)
+        splits["val"] = splits["val"].subset(np.unique(pick))
     torch.manual_seed(seed)
     net = build_model(model, P, F, 0.5, hparams or {})
     started = time.perf_counter()
-    net, log = fit(net, splits["train"], splits["val"], epochs, seed, batch_size, lr)
+    net, log = fit(net, splits["train"], splits["val"], epochs, seed, batch_size, lr,
+                   windows_per_epoch=windows_per_epoch)
     seconds = time.perf_counter() - started
     best = min(log, key=lambda row: row["val_ADE"]) if log else None
     card = {
@@ -168,6 +183,8 @@ def train(
         "split": {"rule": SPLIT_RULE,
                   **{s: dataset_files(data, s, data_dir)[1] for s in ("train", "val", "test")}},
         "train_windows": len(splits["train"]),
+        "windows_per_epoch": windows_per_epoch or len(splits["train"]),
+        "val_windows": len(splits["val"]),
         "epochs": epochs,
         "best_epoch": best["epoch"] if best else None,
         "seed": seed,
@@ -197,6 +214,10 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--threads", type=int, default=1, help="torch threads (1 = deterministic)")
     parser.add_argument("--batch-size", type=int, default=32)
     parser.add_argument("--lr", type=float, default=2e-3)
+    parser.add_argument("--windows-per-epoch", type=int, default=None,
+                        help="random training windows per epoch (default: all)")
+    parser.add_argument("--val-windows", type=int, default=None,
+                        help="evenly spaced validation windows for model selection (default: all)")
     parser.add_argument("--hparams", type=str, default="{}", help='JSON, e.g. \'{"hidden": 32}\'')
     args = parser.parse_args(argv)
     try:
@@ -205,10 +226,12 @@ def main(argv: list[str] | None = None) -> None:
         parser.error(f"--hparams is not JSON: {error}")
     if not isinstance(hparams, dict):
         parser.error("--hparams must be a JSON object")
-    if args.epochs < 1:
-        parser.error("--epochs must be >= 1")
+    for name in ("epochs", "windows_per_epoch", "val_windows", "batch_size", "threads"):
+        value = getattr(args, name)
+        if value is not None and value < 1:
+            parser.error(f"--{name.replace('_', '-')} must be >= 1")
     card = train(args.model, args.data, args.epochs, args.seed, args.out, args.data_dir, hparams,
-                 args.threads, args.batch_size, args.lr)
+                 args.threads, args.batch_size, args.lr, args.windows_per_epoch, args.val_windows)
     print(f"{card['name']}: {card['parameters']} parameters, {card['training_seconds']} s, "
           f"best epoch {card['best_epoch']}, test ADE {card['test']['ADE']:.3f} m "
           f"FDE {card['test']['FDE']:.3f} m (constant velocity {card['cv_test']['ADE']:.3f} / "

@@ -165,13 +165,18 @@ def test_shipped_sumo_tracks_give_the_same_windows(tmp_path):
     source = tmp_path / "sumo-tracks" / "scene-seed1-abc"
     source.mkdir(parents=True)
     shutil.copy(EXCERPT, source / "tracks.txt")
+    (source / "meta.json").write_text("{}")
+    (tmp_path / "sumo-tracks" / "other-seed1-def").mkdir()
+    shutil.copy(EXCERPT, tmp_path / "sumo-tracks" / "other-seed1-def" / "tracks.txt")
     target = tmp_path / "shipped"
-    assert data_module.ship_sumo_tracks(tmp_path / "sumo-tracks", target) == 1
+    assert data_module.ship_sumo_tracks(tmp_path / "sumo-tracks", target, "scene-*") == 1
+    assert (target / "scene-seed1-abc" / "meta.json").is_file()
+    assert not (target / "other-seed1-def").exists()
     packed = target / "scene-seed1-abc" / "tracks.txt.gz"
     first = packed.read_bytes()
-    data_module.ship_sumo_tracks(tmp_path / "sumo-tracks", target)
+    data_module.ship_sumo_tracks(tmp_path / "sumo-tracks", target, "scene-*")
     assert packed.read_bytes() == first  # reproducible bytes
-    a = load_windows("sumo-4-12", "all", tmp_path / "sumo-tracks", cache_dir=None)
+    a = load_windows("sumo-4-12", "all", source, cache_dir=None)
     b = load_windows("sumo-4-12", "all", target, cache_dir=None)
     assert (a.P, a.F) == (4, 12) and a.history.shape[2] == 4 and a.future.shape[2] == 12
     assert np.array_equal(a.history, b.history) and np.array_equal(a.focal, b.focal)

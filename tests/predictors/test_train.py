@@ -92,13 +92,17 @@ def test_cli_writes_checkpoint_and_card(tmp_path):
     for i in range(5):  # five copies: the split rule gives 3 train, 1 val, 1 test files
         shutil.copy(EXCERPT_DIR / "result_9055_4_frame.txt", data / f"copy_{i}.txt")
     main(["--model", "lstm", "--data", "apolloscape", "--data-dir", str(data), "--epochs", "2",
-          "--out", str(tmp_path / "out"), "--hparams", '{"hidden": 8}', "--seed", "1"])
+          "--out", str(tmp_path / "out"), "--hparams", '{"hidden": 8}', "--seed", "1",
+          "--windows-per-epoch", "5", "--val-windows", "3"])
     card = json.loads((tmp_path / "out" / "lstm-apolloscape.json").read_text())
     assert card["split"]["test"] == ["copy_4.txt"] and card["split"]["val"] == ["copy_3.txt"]
     assert card["epochs"] == 2 and card["seed"] == 1 and card["parameters"] > 0
+    assert card["windows_per_epoch"] == 5 and card["val_windows"] == 3
     assert card["test"]["cases"] == card["cv_test"]["cases"] > 0
     assert card["test"]["ADE"] > 0 and card["training_seconds"] >= 0
     model = predictors.load(str(tmp_path / "out" / "lstm-apolloscape.pt"))
     assert model.config()["hidden"] == 8
     with pytest.raises(SystemExit):
         main(["--model", "lstm", "--data", "apolloscape", "--hparams", "[1]"])
+    with pytest.raises(SystemExit):
+        main(["--model", "lstm", "--data", "apolloscape", "--windows-per-epoch", "0"])
