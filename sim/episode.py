@@ -23,9 +23,9 @@ from sim.adversary import Adversary
 from sim.history import AgentHistory
 from sim.metrics import MetricInput, build_metrics
 from sim.path import PathFrame
-from sim.scenario import Scenario
+from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
-from sim.sumo_inputs import build_inputs
+from sim.sumo_inputs import SumoInputs, build_inputs, edge_lane_counts
 from sim.victim import Victim
 from sim.world import SumoError, World, WorldOptions
 
@@ -85,6 +85,24 @@ def check_attack(scenario: Scenario) -> None:
             f"{scenario.file}: field 'attack.type': {scenario.attack.type!r} is validated but "
             "not implemented in closed loop yet; use 'none'"
         )
+
+
+def check_route(scenario: Scenario, inputs: SumoInputs) -> None:
+    """Raise :class:`ScenarioError` if the victim's route or lanes are not in the network."""
+    lanes = edge_lane_counts(inputs.net_file)
+    for i, edge in enumerate(scenario.victim.route):
+        if edge not in lanes:
+            raise ScenarioError(f"{scenario.file}: field 'victim.route[{i}]': expected an edge "
+                                f"of {inputs.net_file.name}, got {edge!r}")
+    first = lanes[scenario.victim.route[0]]
+    wanted = {"victim.lane": scenario.victim.lane}
+    if scenario.adversary is not None:
+        wanted["adversary.lane_offset"] = scenario.victim.lane + scenario.adversary.lane_offset
+    for where, lane in wanted.items():
+        if not 0 <= lane < first:
+            raise ScenarioError(f"{scenario.file}: field '{where}': the first route edge "
+                                f"{scenario.victim.route[0]!r} has lanes 0..{first - 1}, "
+                                f"so lane {lane} does not exist")
 
 
 def _lane_width(world: WorldState, road_map_widths: dict[str, float], vid: str) -> float:
@@ -250,12 +268,14 @@ def run_episode(scenario: Scenario, seed: int, options: EpisodeOptions | None = 
     Raises:
         AttackNotImplementedError: the scenario's attack does not run in closed loop yet.
         ValueError: the predictor cannot be loaded.
+        ScenarioError: the victim's route or lanes are not in the network.
         SumoError: SUMO fails before the victim is on the road (nothing to keep).
     """
     options = options or EpisodeOptions()
     check_attack(scenario)
     predictor = load_predictor(scenario)
     inputs = build_inputs(scenario, seed)
+    check_route(scenario, inputs)
     duration = options.duration if options.duration is not None else scenario.duration
     out = options.out_dir
     world_options = WorldOptions(seed=seed, step_length=scenario.step_length,

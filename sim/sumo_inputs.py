@@ -15,6 +15,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -110,6 +111,17 @@ def random_trips(net_file: Path, trips: RandomTrips, seed: int) -> Path:
         ], "randomTrips.py")
 
     return _build_cached("trips", params, build, "trips.rou.xml")
+
+
+def edge_lane_counts(net_file: Path) -> dict[str, int]:
+    """Non-internal edge id -> number of lanes, read from a ``.net.xml``."""
+    counts: dict[str, int] = {}
+    for _, element in ET.iterparse(net_file):
+        if element.tag == "edge" and element.get("function") != "internal":
+            counts[element.get("id")] = sum(1 for child in element if child.tag == "lane")
+        if element.tag in ("edge", "junction", "connection"):
+            element.clear()
+    return counts
 
 
 def build_inputs(scenario: Scenario, seed: int) -> SumoInputs:

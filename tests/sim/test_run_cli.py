@@ -48,11 +48,18 @@ def test_attack_not_in_closed_loop_exits_3(tmp_path: Path, capsys: pytest.Captur
     assert "not implemented in closed loop" in capsys.readouterr().err
 
 
-def test_unknown_route_edge_is_a_clear_sumo_error(tmp_path: Path,
-                                                  capsys: pytest.CaptureFixture) -> None:
+def test_unknown_route_edge_exits_2_before_sumo(tmp_path: Path,
+                                                capsys: pytest.CaptureFixture) -> None:
     path = write_yaml(tmp_path, MINIMAL.replace("[A1B1, B1C1]", "[A1B1, nowhere]"))
-    assert main([str(path), "--out", str(tmp_path), "--no-record"]) == 1
-    assert "nowhere" in capsys.readouterr().err
+    assert main([str(path), "--out", str(tmp_path), "--no-record"]) == 2
+    err = capsys.readouterr().err
+    assert "'victim.route[1]'" in err and "'nowhere'" in err
+
+
+def test_missing_lane_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    path = write_yaml(tmp_path, MINIMAL + "adversary: {lane_offset: 2}\n")
+    assert main([str(path), "--out", str(tmp_path), "--no-record"]) == 2
+    assert "'adversary.lane_offset'" in capsys.readouterr().err
 
 
 def test_same_seed_gives_identical_files(tmp_path: Path, sumo_cache: Path) -> None:
