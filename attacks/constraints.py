@@ -239,8 +239,10 @@ def obstacle_distance(obstacles: Obstacles, points: torch.Tensor) -> torch.Tenso
     return signed.amin(-1)
 
 
-def state_violations(constraints: Constraints, delta: torch.Tensor) -> torch.Tensor:
-    """Which states break a constraint, charged to the last state it involves.
+def state_violations(
+    constraints: Constraints, delta: torch.Tensor, charge: str = "newest"
+) -> torch.Tensor:
+    """Which states break a constraint, charged to the newest (or oldest) state it involves.
 
     Args:
         constraints: the sets C_n.
@@ -248,7 +250,8 @@ def state_violations(constraints: Constraints, delta: torch.Tensor) -> torch.Ten
 
     Returns:
         ``(..., B, P)`` bool; True where a constraint whose newest state is n
-        fails (with the projection's inner :data:`MARGIN`).
+        (``charge="newest"``; or oldest, ``charge="oldest"``) fails, with the
+        projection's inner :data:`MARGIN`.
     """
     c = constraints
     positions = c.nominal + delta
@@ -259,8 +262,9 @@ def state_violations(constraints: Constraints, delta: torch.Tensor) -> torch.Ten
         for j, q in enumerate(c.quantities):
             v = values[q]
             out = (v < c.kin_lo[:, j, None] + MARGIN) | (v > c.kin_hi[:, j, None] - MARGIN)
-            offset = LAST_STATE_OFFSET[q]
-            bad[..., offset:] |= out
+            span = out.shape[-1]
+            offset = LAST_STATE_OFFSET[q] if charge == "newest" else 0
+            bad[..., offset : offset + span] |= out
     if c.corridor is not None or c.obstacles is not None:
         lead = positions.shape[:-3]
         flat = positions.reshape(-1, c.B, c.P, 2).transpose(0, 1).reshape(c.B, -1, 2)

@@ -94,7 +94,8 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--tau", type=float, default=0.02, help="early stop, metres")
     parser.add_argument("--target-offset", type=float, default=None,
                         help="J_G-Y of the targets in metres (default: the paper's for the layout)")
-    parser.add_argument("--restarts", type=int, default=0)
+    parser.add_argument("--runs", type=int, default=4,
+                        help="Table 1's K_max steps split into this many random starts")
     parser.add_argument("--ablations", action="store_true", help="also run the ablations")
     parser.add_argument("--figures", type=int, default=4, help="cases drawn as PNG and Rerun")
     parser.add_argument("--threads", type=int, default=1, help="torch threads")
@@ -116,18 +117,18 @@ def main(argv: list[str] | None = None) -> Path:
     windows = load_windows(args.data, split, args.data_dir)
     offset = PAPER_TARGET_OFFSET[args.data] if args.target_offset is None else args.target_offset
     out = args.out or DEFAULT_OUT / f"{label}-{args.data}"
-    base = AttackConfig(tau=args.tau, restarts=args.restarts)
+    base = AttackConfig(tau=args.tau)
     steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density"]
     if args.ablations:
         steps += ["no_kinematic_limits", "no_lateral_limits", "k_x10",
-                  "paper_projection_anchor", "restarts3"]
+                  "paper_projection_anchor", "one_run_of_k_long", "smooth_basis"]
     with tqdm(total=len(steps), desc="attacks.evaluate", disable=not sys.stderr.isatty()) as bar:
         def progress(step: str) -> None:
             bar.set_postfix_str(step)
             bar.update(0 if step == "nominal" else 1)
 
         ev = run_all(model, windows, args.cases, args.seed, offset, base, args.ablations,
-                     args.k_long, args.k_short, progress)
+                     args.k_long, args.k_short, args.runs, progress)
         bar.update(1)
     tables = build_tables(ev, label, args.data)
     notes = (
@@ -139,8 +140,10 @@ def main(argv: list[str] | None = None) -> Path:
         f"case to contain the nominal. Targets: the ground truth shifted sideways by a "
         f"linear ramp (side random per case), J_G-Y = {offset} m for every case. "
         f"Weights: exponential, increasing toward the last state. Attack: "
-        f"{dataclasses.asdict(base)} with K_max {args.k_long} (Table 1) and {args.k_short} "
-        f"(Table 2). Times are wall seconds per case of one batched run of all cases "
+        f"{dataclasses.asdict(base)}; Table 1: K_max = {args.k_long} steps in total per case, "
+        f"as {args.runs} run(s) of {args.k_long // args.runs} steps from different random "
+        f"Delta^0 (a new run only for cases still above tau); Table 2: one run of "
+        f"{args.k_short} steps. Times are wall seconds per case of one batched run of all cases "
         f"(CPU, {args.threads} torch thread(s)).\n\n"
         "J_acc_nom is our ADE (metres) of the unattacked prediction from the ground truth; "
         "the paper's column of that name cannot be metres of ADE (0.013 m for GRIP++ on "
@@ -156,7 +159,8 @@ def main(argv: list[str] | None = None) -> Path:
     (out / "run.json").write_text(json.dumps({
         "argv": sys.argv[1:] if argv is None else argv, "model": name, "data": args.data,
         "split": split, "cases": len(ev.j_g_y), "seed": args.seed, "target_offset": offset,
-        "config": dataclasses.asdict(base), "feasibility_failures": failures,
+        "config": dataclasses.asdict(base), "runs": args.runs, "k_long": args.k_long,
+        "k_short": args.k_short, "feasibility_failures": failures,
     }, indent=2, default=str))
     print((out / "paper_comparison.md").read_text())
     return out

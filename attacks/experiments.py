@@ -198,7 +198,7 @@ class Evaluation:
 def run_all(
     model: Predictor, windows: SceneWindows, n_cases: int, seed: int, target_offset: float,
     base: AttackConfig, ablations: bool = False, k_long: int = 100, k_short: int = 10,
-    progress: Callable[[str], None] = lambda step: None,
+    long_runs: int = 1, progress: Callable[[str], None] = lambda step: None,
 ) -> Evaluation:
     """Every experiment of the paper's Section V on ``n_cases`` sampled cases.
 
@@ -211,9 +211,14 @@ def run_all(
         base: attack settings (``tau``, step size, ...); Adam and GD each run
             with ``k_max = k_long`` (Table 1, the paper: 100) and ``k_short``
             (Table 2, the paper: 10). Runs are named ``<optimizer>_t1`` / ``_t2``.
-        ablations: also run Adam (k_long) without kinematic limits, without
-            lateral limits, with the paper's projection toward the nominal, with
-            3 restarts, and with 10 x k_long steps.
+        long_runs: the k_long steps of Table 1 (and of the density, untargeted
+            and ablation runs) are split into this many runs of k_long //
+            long_runs steps from different random Delta^0 (restarts only for
+            cases still above tau); 1 = one run of k_long steps.
+        ablations: also run Table 1's Adam setting without kinematic limits,
+            without lateral limits, with 10 x the steps per run, with the
+            paper's projection toward the nominal, as one run of k_long steps,
+            and in the smooth basis.
         progress: called with the name of each step as it starts.
     """
     if (model.P, model.F) != (windows.P, windows.F):
@@ -231,11 +236,15 @@ def run_all(
     nominal_prediction = predict_at(model, problem, zero)
     gt = cases.ground_truth.numpy()
     runs: dict[str, Run] = {}
-    for table, k_max in (("t1", k_long), ("t2", k_short)):
+    if long_runs < 1 or k_long % long_runs:
+        raise ValueError(f"long_runs={long_runs} must divide k_long={k_long}")
+    settings = {"t1": (k_long // long_runs, long_runs - 1), "t2": (k_short, 0)}
+    for table, (k_max, restarts) in settings.items():
         for optimizer in ("adam", "gd"):
             name = f"{optimizer}_{table}"
             progress(name)
-            config = dataclasses.replace(base, optimizer=optimizer, k_max=k_max)
+            config = dataclasses.replace(base, optimizer=optimizer, k_max=k_max,
+                                         restarts=restarts)
             runs[name] = attack_and_check(name, model, problem, config)
     adv = runs["adam_t1"]
     progress("noise")
@@ -247,7 +256,7 @@ def run_all(
     budget_pred = predict_at(model, problem, budget)
     budget_check = check_problem(problem, problem.constraints.nominal.numpy() + budget)
     progress("untargeted")
-    long_adam = dataclasses.replace(base, optimizer="adam", k_max=k_long)
+    long_adam = runs["adam_t1"].config
     runs["untargeted"] = attack_and_check(
         "untargeted", model, problem, long_adam,
         attack=lambda m, p, c: untargeted(m, p, cases.ground_truth, c),
@@ -272,9 +281,12 @@ def run_all(
             "no_lateral_limits": (
                 {q: v for q, v in bounds.items() if not q.startswith("lat")}, long_adam
             ),
-            "k_x10": (bounds, dataclasses.replace(long_adam, k_max=10 * k_long)),
+            "k_x10": (bounds, dataclasses.replace(long_adam, k_max=10 * long_adam.k_max)),
             "paper_projection_anchor": (bounds, dataclasses.replace(long_adam, anchor="nominal")),
-            "restarts3": (bounds, dataclasses.replace(long_adam, restarts=3)),
+            "one_run_of_k_long": (
+                bounds, dataclasses.replace(long_adam, k_max=k_long, restarts=0)
+            ),
+            "smooth_basis": (bounds, dataclasses.replace(long_adam, basis="smooth")),
         }
         for name, (variant_bounds, config) in variants.items():
             progress(name)

@@ -7,14 +7,15 @@ possible) or zero (the paper's literal ``theta o Delta``). Three stages:
 
 1. exact projection onto the convex per-state parts: frozen states are set to
    their anchor (zero), and each state is clipped into its radius disk;
-2. a greedy line search from the oldest to the newest state: ``theta_n`` is the
-   largest value of a grid in [0, 1] for which every constraint whose newest
-   state is n holds, given the already chosen older states. Kinematics couple
-   up to four consecutive states, so this can dead-end (no grid value works
-   because older states already moved);
-3. a guarantee: if the greedy result is infeasible, all thetas are scaled by a
-   common factor s in [0, 1] found by bisection that keeps the lower end
-   feasible (s = 0 is the anchor itself).
+2. two greedy line searches, one from the oldest to the newest state and one
+   back: ``theta_n`` is the largest value of a grid in [0, 1] for which every
+   constraint whose newest (oldest) state is n holds, given the states already
+   chosen. Of the two, the feasible one with the larger sum of thetas (eq. 4's
+   objective) is kept. Kinematics couple up to four consecutive states, so a
+   pass can dead-end (no grid value works because its neighbours moved);
+3. a guarantee: if the greedy result is infeasible, all thetas are scaled by
+   the largest common factor s of a grid in [0, 1] (tried in one batched call)
+   for which the whole trajectory is feasible; s = 0 is the anchor itself.
 
 The returned perturbation is feasible whenever the anchor is. Vectorised over
 the batch: no Python loop over cases.
@@ -26,7 +27,7 @@ import torch
 
 from attacks.constraints import RADIUS_SHRINK, Constraints, is_feasible, state_violations
 
-BISECTION_STEPS = 12
+SCALE_GRID = 17  # common scale factors tried when the greedy pass dead-ends
 
 
 def clip_to_radius(constraints: Constraints, delta: torch.Tensor) -> torch.Tensor:
@@ -39,17 +40,23 @@ def clip_to_radius(constraints: Constraints, delta: torch.Tensor) -> torch.Tenso
 
 
 def _greedy_thetas(
-    constraints: Constraints, anchor: torch.Tensor, step: torch.Tensor, grid: torch.Tensor
+    constraints: Constraints, anchor: torch.Tensor, step: torch.Tensor, grid: torch.Tensor,
+    newest_first: bool,
 ) -> torch.Tensor:
-    """Oldest-to-newest line search: ``(B, P, 2)`` twice -> theta ``(B, P)``."""
+    """Greedy line search state by state: ``(B, P, 2)`` twice -> theta ``(B, P)``.
+
+    Oldest to newest (each state checks the constraints it is the newest state
+    of) or newest to oldest (those it is the oldest state of).
+    """
     B, P, _ = anchor.shape
     theta = torch.zeros(B, P, dtype=anchor.dtype)
     current = anchor.clone()
     G = grid.shape[0]
-    for n in range(P):
+    charge = "oldest" if newest_first else "newest"
+    for n in reversed(range(P)) if newest_first else range(P):
         trial = current.expand(G, B, P, 2).clone()
         trial[:, :, n] = anchor[None, :, n] + grid[:, None, None] * step[None, :, n]
-        ok = ~state_violations(constraints, trial)[..., n]  # (G, B)
+        ok = ~state_violations(constraints, trial, charge)[..., n]  # (G, B)
         first_ok = torch.where(ok.any(0), ok.float().argmax(0), torch.full((B,), G - 1))
         theta[:, n] = grid[first_ok]
         current[:, n] = anchor[:, n] + theta[:, n, None] * step[:, n]
@@ -82,18 +89,24 @@ def project(
         return candidate, theta
     sub = constraints.select(todo)
     grid = torch.linspace(1.0, 0.0, grid_size, dtype=candidate.dtype)
-    sub_theta = _greedy_thetas(sub, anchor[todo], step[todo], grid)
-    lo = torch.zeros(todo.numel(), dtype=candidate.dtype)
-    hi = torch.ones_like(lo)
-    greedy_ok = is_feasible(sub, anchor[todo] + sub_theta[..., None] * step[todo])
-    lo = torch.where(greedy_ok, hi, lo)
-    for _ in range(BISECTION_STEPS):
-        if bool(greedy_ok.all()):
-            break
-        mid = 0.5 * (lo + hi)
-        trial = anchor[todo] + (mid[:, None] * sub_theta)[..., None] * step[todo]
-        ok = is_feasible(sub, trial) | greedy_ok
-        lo = torch.where(ok, mid, lo)
-        hi = torch.where(ok, hi, mid)
-    theta[todo] = lo[:, None] * sub_theta
+    sub_anchor, sub_step = anchor[todo], step[todo]
+    passes = []
+    for newest_first in (False, True):
+        pass_theta = _greedy_thetas(sub, sub_anchor, sub_step, grid, newest_first)
+        pass_ok = is_feasible(sub, sub_anchor + pass_theta[..., None] * sub_step)
+        passes.append((pass_theta, pass_ok))
+    (old_theta, old_ok), (new_theta, new_ok) = passes
+    # eq. 4: keep the feasible pass with the larger sum of thetas
+    take_new = new_ok & (~old_ok | (new_theta.sum(-1) > old_theta.sum(-1)))
+    sub_theta = torch.where(take_new[:, None], new_theta, old_theta)
+    greedy_ok = old_ok | new_ok
+    scale = torch.ones(todo.numel(), dtype=candidate.dtype)
+    stuck = torch.nonzero(~greedy_ok).squeeze(-1)
+    if stuck.numel():
+        factors = torch.linspace(1.0, 0.0, SCALE_GRID, dtype=candidate.dtype)[1:]
+        scaled = (factors[:, None, None] * sub_theta[stuck])[..., None] * step[todo][stuck]
+        ok = is_feasible(sub.select(stuck), anchor[todo][stuck] + scaled)  # (G, b)
+        ok[-1] = True  # s = 0: the anchor, feasible by assumption
+        scale[stuck] = factors[ok.float().argmax(0)]
+    theta[todo] = scale[:, None] * sub_theta
     return anchor + theta[..., None] * step, theta

@@ -25,6 +25,7 @@ from predictors.base import Predictor
 OPTIMIZERS = ("adam", "gd")
 SCHEDULES = ("constant", "cosine")
 ANCHORS = ("previous", "nominal")
+BASES = ("positions", "smooth")
 _RESTART_SEED_STRIDE = 1_000_003
 
 
@@ -47,6 +48,12 @@ class AttackConfig:
             most of the step) or ``nominal`` (the paper's theta o Delta).
         betas: Adam's moment decay rates.
         grid_size: theta values tried per state by the projection.
+        basis: what the optimiser's coordinates are: ``positions`` (Delta
+            itself, the paper) or ``smooth`` (Delta = T z with T the
+            piecewise-linear basis of :func:`smooth_basis`: a translation, a
+            linear drift and hinges whose second differences are single
+            acceleration impulses; Adam's per-coordinate steps then bend the
+            history smoothly instead of shaking single states).
     """
 
     optimizer: str = "adam"
@@ -60,12 +67,14 @@ class AttackConfig:
     anchor: str = "previous"
     betas: tuple[float, float] = (0.9, 0.999)
     grid_size: int = 9
+    basis: str = "positions"
 
     def __post_init__(self) -> None:
         checks = {
             "optimizer": self.optimizer in OPTIMIZERS,
             "schedule": self.schedule in SCHEDULES,
             "anchor": self.anchor in ANCHORS,
+            "basis": self.basis in BASES,
             "k_max": self.k_max >= 0,
             "lr": self.lr > 0,
             "init_radius": self.init_radius >= 0,
@@ -164,6 +173,24 @@ def random_init(problem: AttackProblem, radius: float, restart: int) -> torch.Te
     return out
 
 
+def smooth_basis(P: int) -> torch.Tensor:
+    """``(P, P)`` float64 invertible basis, columns scaled to max |.| = 1.
+
+    Column 0 is 1 (translation), column 1 is n (linear drift), column k >= 2 is
+    the hinge max(0, n - k + 1) (second difference: one impulse at state k - 1).
+    """
+    n = torch.arange(P, dtype=torch.float64)
+    columns = [torch.ones(P, dtype=torch.float64), n]
+    columns += [(n - k + 1).clamp(min=0.0) for k in range(2, P)]
+    basis = torch.stack(columns[:P], 1)
+    return basis / basis.abs().amax(0).clamp(min=1e-12)
+
+
+def basis_matrix(config: AttackConfig, P: int) -> torch.Tensor:
+    """T with Delta = T z: identity for ``positions``, :func:`smooth_basis` for ``smooth``."""
+    return torch.eye(P, dtype=torch.float64) if config.basis == "positions" else smooth_basis(P)
+
+
 def _run_once(
     model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig, restart: int
 ) -> dict[str, torch.Tensor]:
@@ -174,6 +201,7 @@ def _run_once(
     best_delta, best_J = delta.clone(), torch.full((B,), math.inf, dtype=torch.float64)
     best_pred = torch.zeros_like(problem.target)
     moment1, moment2 = torch.zeros_like(delta), torch.zeros_like(delta)
+    T = basis_matrix(config, c.P)
     iterations = torch.full((B,), config.k_max, dtype=torch.long)
     stop_seconds = torch.zeros(B, dtype=torch.float64)
     active = torch.arange(B)
@@ -205,15 +233,17 @@ def _run_once(
         if active.numel() == 0:
             break
         lr = config.step_size(k)
+        grad = torch.einsum("pq,bpc->bqc", T, grad)  # gradient w.r.t. z, Delta = T z
         if config.optimizer == "adam":
             b1, b2 = config.betas
             moment1[active] = b1 * moment1[active] + (1 - b1) * grad
             moment2[active] = b2 * moment2[active] + (1 - b2) * grad**2
             m_hat = moment1[active] / (1 - b1 ** (k + 1))
             v_hat = moment2[active] / (1 - b2 ** (k + 1))
-            candidate = x - lr * m_hat / (torch.sqrt(v_hat) + 1e-8)
+            dz = lr * m_hat / (torch.sqrt(v_hat) + 1e-8)
         else:
-            candidate = x - lr * grad
+            dz = lr * grad
+        candidate = x - torch.einsum("pq,bqc->bpc", T, dz)
         sub_c = c.select(active)
         anchor = x if config.anchor == "previous" else torch.zeros_like(x)
         delta[active], _ = project(sub_c, anchor, candidate, config.grid_size)

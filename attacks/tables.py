@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from attacks.experiments import Evaluation
+from attacks.ta4tp import AttackConfig
 
 # The paper's numbers (Tables 1-3 and the text of Section V-B), checked against
 # the paper's LaTeX source.
@@ -57,6 +58,11 @@ def paper_row(model: str, data: str) -> str | None:
     return None if family is None else f"{family}_{LAYOUT[data]}"
 
 
+def _budget(config: AttackConfig) -> int:
+    """Gradient steps per case at most, over all runs."""
+    return config.k_max * (config.restarts + 1)
+
+
 def _mean(x: np.ndarray) -> float:
     return float(np.mean(x)) if len(x) else math.nan
 
@@ -74,7 +80,8 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
 
     tables = {
         "table1": pd.DataFrame([{
-            "model_data": label, "cases": n, "K_max": runs["adam_t1"].config.k_max,
+            "model_data": label, "cases": n, "K_max": _budget(runs["adam_t1"].config),
+            "runs": runs["adam_t1"].config.restarts + 1,
             "J_acc_nom (m, ADE)": _mean(ev.j_acc_nom),
             "J_G-Y (m)": _mean(ev.j_g_y), "J (m) [Adam]": _mean(runs["adam_t1"].result.J),
             "J median (m) [Adam]": float(np.median(runs["adam_t1"].result.J)),
@@ -85,7 +92,7 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
             "J unattacked (m)": _mean(ev.j_nominal),
         }]),
         "table2": pd.DataFrame([{
-            "model_data": label, "cases": n, "K_max": runs["adam_t2"].config.k_max,
+            "model_data": label, "cases": n, "K_max": _budget(runs["adam_t2"].config),
             "J_G-Y (m)": _mean(ev.j_g_y),
             "J (m) [Adam]": _mean(runs["adam_t2"].result.J),
             "T (s) [Adam]": runs["adam_t2"].seconds_per_case,
@@ -125,6 +132,7 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
     if ev.ablations:
         tables["ablations"] = pd.DataFrame([
             {"model_data": label, "variant": name, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
+             "K_max": _budget(run.config), "runs": run.config.restarts + 1,
              "J (m)": _mean(run.result.J), "J median (m)": float(np.median(run.result.J)),
              "T (s)": run.seconds_per_case}
             for name, run in {"paper_constraints": runs["adam_t1"], **ev.ablations}.items()

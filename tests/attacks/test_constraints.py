@@ -93,3 +93,13 @@ def test_nan_nominal_rejected():
     nominal[0, 2, 0] = float("nan")
     with pytest.raises(ValueError, match="NaN"):
         build_constraints(nominal, 0.5, BOUNDS)
+
+
+def test_violation_can_be_charged_to_the_oldest_state():
+    t = np.arange(6) * 0.5
+    nominal = torch.tensor(np.stack([10 * t, 0 * t], -1)[None])
+    c = build_constraints(nominal, 0.5, {"lat_acc": (-2.0, 2.0)})
+    delta = torch.zeros(1, 6, 2, dtype=torch.float64)
+    delta[0, 5, 1] = 0.9  # lat_acc over states 3..5
+    assert state_violations(c, delta, charge="oldest")[0].tolist() == [False] * 3 + [True, False,
+                                                                                     False]

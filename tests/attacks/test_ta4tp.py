@@ -5,7 +5,7 @@ import pytest
 import torch
 
 from attacks.constraints import is_feasible
-from attacks.ta4tp import AttackConfig, perturbed_scene, ta4tp
+from attacks.ta4tp import AttackConfig, perturbed_scene, smooth_basis, ta4tp
 from tests.attacks.helpers import LinearPredictor, scene_problem
 
 P, F = 6, 6
@@ -105,3 +105,18 @@ def test_non_finite_loss_is_reported(model):
 def test_bad_config_is_named(field):
     with pytest.raises(ValueError, match=next(iter(field))):
         AttackConfig(**field)
+
+
+def test_smooth_basis_is_invertible_and_scaled():
+    T = smooth_basis(6)
+    assert torch.linalg.matrix_rank(T) == 6
+    assert torch.allclose(T.abs().amax(0), torch.ones(6, dtype=torch.float64))
+    assert torch.allclose(T[:, 0], torch.ones(6, dtype=torch.float64))
+
+
+def test_smooth_basis_attack_reduces_loss_and_stays_feasible(model):
+    problem = _reachable_problem(model, 7)
+    start = ta4tp(model, problem, AttackConfig(k_max=0, basis="smooth"))
+    end = ta4tp(model, problem, AttackConfig(k_max=60, basis="smooth", tau=0.0))
+    assert np.all(end.J < start.J)
+    assert is_feasible(problem.constraints, torch.tensor(end.delta)).all()

@@ -1,0 +1,105 @@
+"""Speed of TA4TP: batched vs one case at a time vs the model's own floor.
+
+``python benchmarks/bench_attack.py [--models grip-apolloscape trajectron-apolloscape]
+[--data apolloscape] [--cases 100] [--k 100] [--single 10] [--threads 1]``
+
+For each model, on the same sampled test cases and targets as the evaluation:
+
+- floor: K x (forward + backward of ``predict_agent`` on the whole batch), the
+  time no attack on this model can beat; per case = / cases;
+- batched: one TA4TP run of all cases (Adam, K steps, no early stop: tau = 0),
+  and the same with the evaluation's tau = 0.02;
+- single: the first ``--single`` cases attacked one at a time (tau = 0).
+
+Prints a Markdown table and writes ``benchmarks/results/attack_speed.{md,csv}``.
+Wall seconds on this machine's CPU with ``--threads`` torch threads.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import torch
+
+import predictors
+from attacks.experiments import PAPER_TARGET_OFFSET, default_targets, make_problem, sample_cases
+from attacks.objective import exponential_weights
+from attacks.ta4tp import AttackConfig, perturbed_scene, ta4tp
+from attacks.tables import to_markdown
+from predictors.data import load_windows
+
+RESULTS = Path(__file__).resolve().parent / "results"
+
+
+def floor_seconds(model, problem, k: int, repeats: int = 20) -> float:
+    """Seconds of ``k`` forward+backward passes of the batch (timed over ``repeats``)."""
+    x = torch.zeros_like(problem.constraints.nominal, requires_grad=True)
+    start = time.perf_counter()
+    for _ in range(repeats):
+        pred = model.predict_agent(perturbed_scene(problem, x), problem.mask, problem.agent)
+        torch.autograd.grad(pred.sum(), x)
+    return (time.perf_counter() - start) / repeats * k
+
+
+def bench_model(name: str, data: str, cases: int, k: int, single: int, seed: int) -> dict:
+    model = predictors.load(name)
+    windows = load_windows(data, "test")
+    rng = np.random.default_rng(seed)
+    sampled = sample_cases(windows, cases, rng)
+    target = default_targets(sampled, PAPER_TARGET_OFFSET[data], rng)
+    problem = make_problem(sampled, target, exponential_weights(windows.F),
+                           windows.stats.bounds(3.0), windows.dt, seed)
+    n = len(sampled.agent)
+    config = AttackConfig(k_max=k, tau=0.0)
+    floor = floor_seconds(model, problem, k)
+    batched = ta4tp(model, problem, config)
+    early = ta4tp(model, problem, dataclasses.replace(config, tau=0.02))
+    m = min(single, n)
+    start = time.perf_counter()
+    for b in range(m):
+        ta4tp(model, problem.select(torch.tensor([b])), config)
+    single_s = (time.perf_counter() - start) / m
+    return {
+        "model": name, "data": data, "cases": n, "K": k,
+        "floor (ms/case)": 1e3 * floor / n,
+        "batched (ms/case)": 1e3 * batched.wall_seconds / n,
+        "batched / floor": batched.wall_seconds / floor,
+        "batched, tau=0.02 (ms/case)": 1e3 * early.wall_seconds / n,
+        f"one at a time (ms/case, {m} cases)": 1e3 * single_s,
+        "one at a time / batched": single_s / (batched.wall_seconds / n),
+    }
+
+
+def main(argv: list[str] | None = None) -> pd.DataFrame:
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--models", nargs="+",
+                        default=["grip-apolloscape", "trajectron-apolloscape"])
+    parser.add_argument("--data", default="apolloscape")
+    parser.add_argument("--cases", type=int, default=100)
+    parser.add_argument("--k", type=int, default=100)
+    parser.add_argument("--single", type=int, default=10)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--out", type=Path, default=RESULTS)
+    args = parser.parse_args(argv)
+    torch.set_num_threads(args.threads)
+    rows = [bench_model(m, args.data, args.cases, args.k, args.single, args.seed)
+            for m in args.models]
+    table = pd.DataFrame(rows)
+    args.out.mkdir(parents=True, exist_ok=True)
+    table.to_csv(args.out / "attack_speed.csv", index=False)
+    text = (f"# TA4TP speed ({args.threads} torch thread(s), CPU, wall time)\n\n"
+            + to_markdown(table))
+    (args.out / "attack_speed.md").write_text(text)
+    print(text)
+    return table
+
+
+if __name__ == "__main__":
+    main()
