@@ -25,7 +25,7 @@ from sim.metrics import MetricInput, build_metrics
 from sim.path import PathFrame
 from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
-from sim.sumo_inputs import SumoInputs, build_inputs, edge_lane_counts
+from sim.sumo_inputs import SumoInputs, build_inputs, edge_lane_counts, vehicle_depart
 from sim.victim import Victim
 from sim.world import SumoError, World, WorldOptions
 
@@ -87,8 +87,27 @@ def check_attack(scenario: Scenario) -> None:
         )
 
 
-def check_route(scenario: Scenario, inputs: SumoInputs) -> None:
-    """Raise :class:`ScenarioError` if the victim's route or lanes are not in the network."""
+def victim_id(scenario: Scenario) -> str:
+    """The victim's SUMO id: the taken-over demand vehicle's, else :data:`VICTIM_ID`."""
+    return scenario.victim.vehicle or VICTIM_ID
+
+
+def check_route(scenario: Scenario, inputs: SumoInputs) -> float | None:
+    """Check the victim against the network and demand before SUMO starts.
+
+    Returns:
+        The departure time (s) of the taken-over demand vehicle, or None.
+
+    Raises:
+        ScenarioError: the route's edges or lanes, or the demand vehicle, do not exist.
+    """
+    if scenario.victim.vehicle is not None:
+        depart = vehicle_depart(inputs.route_files, scenario.victim.vehicle)
+        if depart is None:
+            raise ScenarioError(f"{scenario.file}: field 'victim.vehicle': expected the id of a "
+                                f"vehicle or trip of the demand with a numeric depart, got "
+                                f"{scenario.victim.vehicle!r}")
+        return depart
     lanes = edge_lane_counts(inputs.net_file)
     for i, edge in enumerate(scenario.victim.route):
         if edge not in lanes:
@@ -103,6 +122,7 @@ def check_route(scenario: Scenario, inputs: SumoInputs) -> None:
             raise ScenarioError(f"{scenario.file}: field '{where}': the first route edge "
                                 f"{scenario.victim.route[0]!r} has lanes 0..{first - 1}, "
                                 f"so lane {lane} does not exist")
+    return None
 
 
 def _lane_width(world: WorldState, road_map_widths: dict[str, float], vid: str) -> float:
@@ -118,7 +138,8 @@ class _Loop:
         self.step_length = scenario.step_length
         self.steps_per_tick = round(PREDICTION_DT / self.step_length)
         self.duration = duration
-        self.victim = Victim(VICTIM_ID, scenario.victim, predictor, self.step_length)
+        self.vid = victim_id(scenario)
+        self.victim = Victim(self.vid, scenario.victim, predictor, self.step_length)
         self.history = AgentHistory(predictor.P, scenario.victim.neighbour_radius)
         config = scenario.adversary
         self.adversary = Adversary(ADVERSARY_ID, config) if config is not None else None
@@ -130,29 +151,50 @@ class _Loop:
         self.recorder = None
         self.end_reason = "duration"
 
-    def insert(self) -> WorldState:
-        """Warm up to the victim's departure, insert victim and adversary, return the snapshot."""
-        v = self.scenario.victim
-        while self.world.time < v.depart - 1e-9:
-            self.world.advance()
-        self.world.add_vehicle(VICTIM_ID, v.route, v.lane, v.depart_pos, v.depart_speed)
-        if self.adversary is not None:
-            a = self.scenario.adversary
-            self.world.add_vehicle(ADVERSARY_ID, v.route, v.lane + a.lane_offset,
-                                   v.depart_pos + a.gap, a.speed)
+    def _wait_for(self, ids: tuple[str, ...], what: str) -> WorldState:
         deadline = self.world.time + INSERTION_TIMEOUT
         state = self.world.step()
-        while not state.has(VICTIM_ID) or (self.adversary and not state.has(ADVERSARY_ID)):
+        while not all(state.has(vid) for vid in ids):
             if self.world.time > deadline:
-                raise SumoError(f"victim/adversary could not be inserted on {v.route[0]!r} "
-                                f"within {INSERTION_TIMEOUT} s (lane or position occupied?)")
+                raise SumoError(f"{what} not in the network within {INSERTION_TIMEOUT} s of "
+                                "its departure (lane or position occupied?)")
             state = self.world.step()
-        self.world.take_control(VICTIM_ID)
+        return state
+
+    def insert(self, vehicle_depart: float | None) -> WorldState:
+        """Warm up, insert (or take over) the victim and insert the adversary.
+
+        Args:
+            vehicle_depart: s, departure of the taken-over demand vehicle (None: we insert
+                a new victim on its route).
+
+        Returns:
+            The snapshot with the victim (and adversary) on the road.
+        """
+        v = self.scenario.victim
+        start = max(v.depart, vehicle_depart or 0.0)
+        while self.world.time < start - self.step_length - 1e-9:
+            self.world.advance()
+        if v.vehicle is None:
+            route, lane, pos = v.route, v.lane, v.depart_pos
+            self.world.add_vehicle(self.vid, route, lane, pos, v.depart_speed)
+            state = self._wait_for((self.vid,), f"victim on {route[0]!r}")
+        else:
+            state = self._wait_for((self.vid,), f"demand vehicle {self.vid!r}")
+            route = self.world.route_ahead(self.vid)
+            lane = int(state.lane_index[state.index(self.vid)])
+            pos = self.world.lane_position(self.vid)
+        if self.adversary is not None:
+            a = self.scenario.adversary
+            self.world.add_vehicle(ADVERSARY_ID, route, lane + a.lane_offset, pos + a.gap,
+                                   a.speed)
+            state = self._wait_for((self.vid, ADVERSARY_ID), "adversary")
+        self.world.take_control(self.vid)
         if self.adversary is not None and self.adversary.scripted:
             self.world.take_control(ADVERSARY_ID)
-            path = PathFrame(self.world.path_ahead(VICTIM_ID))
-            victim_s = path.to_frame(state.xy[state.index(VICTIM_ID)])[0, 0]
-            self.adversary.plan(path, victim_s, _lane_width(state, self.widths, VICTIM_ID),
+            path = PathFrame(self.world.path_ahead(self.vid))
+            victim_s = path.to_frame(state.xy[state.index(self.vid)])[0, 0]
+            self.adversary.plan(path, victim_s, _lane_width(state, self.widths, self.vid),
                                 state.time, self.duration + 1.0)
             self._place_adversary(state.time)
             state = self.world.snapshot()
@@ -178,23 +220,23 @@ class _Loop:
         start = state.time
         total = round(self.duration / self.step_length)
         for n in range(total + 1):
-            if not state.has(VICTIM_ID):
+            if not state.has(self.vid):
                 self.end_reason = "victim left the network"
                 return
             tick = n % self.steps_per_tick == 0
-            path = PathFrame(self.world.path_ahead(VICTIM_ID))
-            self.victim.lane_width = _lane_width(state, self.widths, VICTIM_ID)
+            path = PathFrame(self.world.path_ahead(self.vid))
+            self.victim.lane_width = _lane_width(state, self.widths, self.vid)
             if tick:
                 self.history.push(state)
                 self.victim.predict(self.history, state, path)
-                self.ssm = self.world.ssm(VICTIM_ID)
+                self.ssm = self.world.ssm(self.vid)
                 if self.adversary is not None and state.has(ADVERSARY_ID):
                     self.adversary.record_tick(state.xy[state.index(ADVERSARY_ID)])
-            command = self.victim.command(state, path, self.world.red_light_distance(VICTIM_ID),
-                                          self.world.lane_change_needed(VICTIM_ID))
+            command = self.victim.command(state, path, self.world.red_light_distance(self.vid),
+                                          self.world.lane_change_needed(self.vid))
             changing = self.victim.lane_changing(state.time)
             values, events = self.metrics.step(MetricInput(
-                world=state, road_map=self.world.road_map, victim_id=VICTIM_ID,
+                world=state, road_map=self.world.road_map, victim_id=self.vid,
                 adversary_id=ADVERSARY_ID if self.adversary else None,
                 victim_command_accel=command.accel, victim_lane_changing=changing,
                 dt=self.step_length,
@@ -212,7 +254,7 @@ class _Loop:
 
     def _log(self, state: WorldState, command, changing: bool,
              values: dict[str, tuple[float, bool]]) -> None:
-        i = state.index(VICTIM_ID)
+        i = state.index(self.vid)
         row = {
             "step": state.step, "time": state.time,
             "x": state.xy[i, 0], "y": state.xy[i, 1], "yaw": state.yaw[i],
@@ -235,15 +277,15 @@ class _Loop:
             nominal = np.array(adversary.nominal).reshape(-1, 2)
             executed = np.array(adversary.executed).reshape(-1, 2)
         self.recorder.log_step(
-            state, VICTIM_ID, ADVERSARY_ID if adversary else None,
+            state, self.vid, ADVERSARY_ID if adversary else None,
             self.victim.predictions if tick else None, nominal, executed, values, events,
         )
 
     def _apply(self, state: WorldState, command) -> None:
-        self.world.set_speed(VICTIM_ID, command.speed)
+        self.world.set_speed(self.vid, command.speed)
         if command.lane_change:
-            lane = int(state.lane_index[state.index(VICTIM_ID)]) + command.lane_change
-            self.world.change_lane(VICTIM_ID, lane, 3.0)
+            lane = int(state.lane_index[state.index(self.vid)]) + command.lane_change
+            self.world.change_lane(self.vid, lane, 3.0)
         if self.adversary is not None and self.adversary.scripted and state.has(ADVERSARY_ID):
             self._place_adversary(state.time + self.step_length)
 
@@ -251,6 +293,7 @@ class _Loop:
         aggregates = self.metrics.episode(self.ssm)
         collisions = sorted({row["sumo_collisions"] for row in self.rows} - {""})
         return {
+            "victim_id": self.vid,
             "end_reason": "error" if error else self.end_reason,
             "steps": len(self.rows),
             "simulated_seconds": (self.rows[-1]["time"] - self.rows[0]["time"]) if self.rows
@@ -275,16 +318,16 @@ def run_episode(scenario: Scenario, seed: int, options: EpisodeOptions | None = 
     check_attack(scenario)
     predictor = load_predictor(scenario)
     inputs = build_inputs(scenario, seed)
-    check_route(scenario, inputs)
+    demand_depart = check_route(scenario, inputs)
     duration = options.duration if options.duration is not None else scenario.duration
     out = options.out_dir
     world_options = WorldOptions(seed=seed, step_length=scenario.step_length,
-                                 ssm_vehicles=(VICTIM_ID,),
+                                 ssm_vehicles=(victim_id(scenario),),
                                  ssm_file=out / "sumo-ssm.xml" if out else None,
                                  log_file=out / "sumo.log" if out else None)
     with World(inputs, world_options) as world:
         loop = _Loop(scenario, world, predictor, options, duration)
-        state = loop.insert()
+        state = loop.insert(demand_depart)
         error = None
         try:
             if options.record and options.out_dir is not None:

@@ -68,9 +68,14 @@ class DemandConfig:
 class VictimConfig:
     """The prediction-aware vehicle under test, inserted by us.
 
+    Exactly one of ``route`` (we insert a new vehicle) or ``vehicle`` (we take
+    over a vehicle of the demand when it departs) is set.
+
     Attributes:
         route: edge ids it drives.
-        depart: insertion time, s (traffic warms up before).
+        vehicle: id of a demand vehicle to take over.
+        depart: insertion time, s (traffic warms up before); with ``vehicle``, the
+            earliest time it is taken over.
         lane: lane index on the first edge (0 = rightmost).
         depart_pos: metres from the start of the first edge (front bumper).
         depart_speed: m/s.
@@ -84,7 +89,8 @@ class VictimConfig:
         lookahead: m, length of the path corridor checked for intrusions.
     """
 
-    route: tuple[str, ...]
+    route: tuple[str, ...] = ()
+    vehicle: str | None = None
     depart: float = 0.0
     lane: int = 0
     depart_pos: float = 10.0
@@ -353,12 +359,15 @@ def _demand(f: _Fields | None) -> DemandConfig:
 
 
 def _victim(f: _Fields) -> VictimConfig:
-    route = f.texts("route")
-    if not route:
-        f.fail(f.where("route"), "a non-empty list of edge ids (required)")
-    d = VictimConfig(route=route)
+    route = f.texts("route") or ()
+    vehicle = f.text("vehicle") if f.has("vehicle") else None
+    f.raw("vehicle")
+    if bool(route) == (vehicle is not None):
+        f.fail(f.path, "exactly one of 'route' (a non-empty list of edge ids) or 'vehicle'")
+    d = VictimConfig()
     victim = VictimConfig(
         route=route,
+        vehicle=vehicle,
         depart=f.non_negative("depart", d.depart),
         lane=f.integer("lane", d.lane, 0, 9),
         depart_pos=f.non_negative("depart_pos", d.depart_pos),
@@ -495,7 +504,7 @@ def load_scenario(path: str | Path) -> Scenario:
         top.fail("network", "a mapping with 'grid' or 'net_file' (required)")
     victim = top.sub("victim")
     if victim is None:
-        top.fail("victim", "a mapping with at least 'route' (required)")
+        top.fail("victim", "a mapping with 'route' or 'vehicle' (required)")
     scenario = Scenario(
         name=top.text("name", path.stem),
         file=path,

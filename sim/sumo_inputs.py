@@ -124,6 +124,20 @@ def edge_lane_counts(net_file: Path) -> dict[str, int]:
     return counts
 
 
+def vehicle_depart(route_files: tuple[Path, ...], vehicle_id: str) -> float | None:
+    """Departure time (s) of ``vehicle_id`` (a ``<vehicle>`` or ``<trip>``), None when absent."""
+    for path in route_files:
+        for _, element in ET.iterparse(path):
+            if element.tag in ("vehicle", "trip") and element.get("id") == vehicle_id:
+                try:
+                    return float(element.get("depart", "0"))
+                except ValueError:
+                    return None
+            if element.tag in ("vehicle", "trip", "flow", "route"):
+                element.clear()
+    return None
+
+
 def build_inputs(scenario: Scenario, seed: int) -> SumoInputs:
     """Network and demand files for ``scenario`` run with ``seed`` (building what is missing)."""
     network = scenario.network

@@ -253,6 +253,15 @@ class World:
         except libsumo.TraCIException as err:
             raise SumoError(f"cannot add vehicle {vehicle_id!r} on {list(edges)}: {err}") from None
 
+    def route_ahead(self, vehicle_id: str) -> tuple[str, ...]:
+        """The edges of the vehicle's route from its current edge on."""
+        route = libsumo.vehicle.getRoute(vehicle_id)
+        return tuple(route[max(libsumo.vehicle.getRouteIndex(vehicle_id), 0):])
+
+    def lane_position(self, vehicle_id: str) -> float:
+        """Metres of the front bumper along the current lane."""
+        return libsumo.vehicle.getLanePosition(vehicle_id)
+
     def take_control(self, vehicle_id: str) -> None:
         """From now on SUMO obeys our speed commands and changes no lane by itself."""
         libsumo.vehicle.setSpeedMode(vehicle_id, SPEED_MODE_OBEY)

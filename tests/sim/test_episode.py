@@ -13,7 +13,7 @@ from sim.episode import (
     EpisodeOptions,
     run_episode,
 )
-from sim.scenario import load_scenario
+from sim.scenario import ScenarioError, load_scenario
 from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
 
 SIDESWIPE = """\
@@ -118,3 +118,30 @@ def test_scripted_cut_in_causes_no_sumo_warning(tmp_path: Path) -> None:
     assert "Simulation ended" in log
     assert "Warning" not in log.replace("does not supply vehicle parameter", "")
     assert "emergency" not in log.lower()
+
+
+TAKE_OVER = """\
+name: take_over
+duration: 3.0
+network:
+  grid: {x_blocks: 3, y_blocks: 3, lanes: 2, block_length: 200.0, traffic_lights: true}
+demand:
+  random_trips: {period: 1.0, end: 100.0}
+victim:
+  vehicle: "12"
+  depart: 5.0
+"""
+
+
+def test_victim_can_be_a_vehicle_of_the_demand(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, TAKE_OVER))
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
+    assert result.error is None and result.summary["victim_id"] == "12"
+    assert result.steps["time"].iloc[0] == pytest.approx(12.0, abs=0.15)  # one trip per period
+    assert len(result.steps) == 31
+
+
+def test_unknown_demand_vehicle_is_a_scenario_error(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, TAKE_OVER.replace('"12"', "nobody")))
+    with pytest.raises(ScenarioError, match="'victim.vehicle'"):
+        run_episode(scenario, seed=1)
