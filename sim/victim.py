@@ -65,11 +65,14 @@ class Obstacle:
 
 
 def idm_accel(config: VictimConfig, speed: float, obstacle: Obstacle | None) -> float:
-    """IDM acceleration, m/s^2, toward ``desired_speed`` and behind ``obstacle``."""
+    """IDM acceleration, m/s^2, toward ``desired_speed`` and behind ``obstacle``.
+
+    An obstacle with negative speed along the path (oncoming, crossing) counts as standing.
+    """
     free = config.max_accel * (1.0 - (speed / config.desired_speed) ** 4)
     if obstacle is None:
         return free
-    dv = speed - obstacle.speed
+    dv = speed - max(obstacle.speed, 0.0)
     desired_gap = config.min_gap + max(
         0.0,
         speed * config.time_headway
@@ -79,8 +82,12 @@ def idm_accel(config: VictimConfig, speed: float, obstacle: Obstacle | None) -> 
 
 
 def needed_decel(speed: float, obstacle: Obstacle) -> float:
-    """Constant deceleration (m/s^2, positive) that stops the closing before the gap closes."""
-    dv = speed - obstacle.speed
+    """Constant deceleration (m/s^2, positive) that stops the closing before the gap closes.
+
+    An obstacle coming toward the victim (negative speed along the path) counts as
+    standing: braking can only stop the victim, not undo the other's motion.
+    """
+    dv = speed - max(obstacle.speed, 0.0)
     if dv <= 0:
         return 0.0
     return dv * dv / (2.0 * max(obstacle.gap, 0.1))

@@ -34,6 +34,9 @@ def test_idm_free_road_and_following() -> None:
     assert idm_accel(CONFIG, 10.0, Obstacle(5.0, 0.0, "leader")) < -CONFIG.emergency_decel
     assert needed_decel(10.0, Obstacle(10.0, 0.0, "leader")) == pytest.approx(5.0)
     assert needed_decel(5.0, Obstacle(10.0, 8.0, "leader")) == 0.0
+    assert needed_decel(0.0, Obstacle(5.0, -10.0, "intruder")) == 0.0  # stopped: nothing to do
+    oncoming, standing = Obstacle(20.0, -10.0, "intruder"), Obstacle(20.0, 0.0, "intruder")
+    assert idm_accel(CONFIG, 8.0, oncoming) == idm_accel(CONFIG, 8.0, standing)
 
 
 def _victim_after(lateral_per_tick: float) -> tuple[Victim, WorldState]:
