@@ -108,8 +108,10 @@ def main(argv: list[str] | None = None) -> int:
         bar.n = round(seconds, 1)
         bar.refresh()
 
-    options = EpisodeOptions(duration=duration, out_dir=run_dir,
-                             record=scenario.output.record and not args.no_record,
+    record = scenario.output.record and not args.no_record
+    if not record:  # a recording left by an earlier run would not match the new tables
+        (run_dir / "recording.rrd").unlink(missing_ok=True)
+    options = EpisodeOptions(duration=duration, out_dir=run_dir, record=record,
                              progress=progress)
     started = time.perf_counter()
     try:

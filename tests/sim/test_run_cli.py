@@ -94,6 +94,10 @@ def test_other_seed_gives_other_traffic(tmp_path: Path) -> None:
     assert not steps[0][["time", "x"]].equals(steps[1][["time", "x"]])
 
 
-def test_recording_is_written(tmp_path: Path) -> None:
-    assert main([str(SCENARIOS / "cut_in.yaml"), "--out", str(tmp_path), "--duration", "2"]) == 0
-    assert (tmp_path / "cut_in-seed1" / "recording.rrd").stat().st_size > 0
+def test_recording_is_written_and_removed_by_a_run_without(tmp_path: Path) -> None:
+    args = [str(SCENARIOS / "cut_in.yaml"), "--out", str(tmp_path), "--duration", "2"]
+    assert main(args) == 0
+    recording = tmp_path / "cut_in-seed1" / "recording.rrd"
+    assert recording.stat().st_size > 0
+    assert main([*args, "--no-record"]) == 0
+    assert not recording.exists()
