@@ -3,8 +3,11 @@
 Runs ``sim.episode.run_episode`` for ``--duration`` simulated seconds (300 by
 default) on every scene in ``scenarios/``, once with the recording and once
 without, and times the parts by wrapping their methods for the run: SUMO
-(``World.step``: simulation step + snapshot), metrics (``MetricSet.step``) and
-recording (``EpisodeRecorder`` construction, ``log_step``, ``close``). The
+(``World.step``: simulation step + snapshot), the victim's route geometry
+(``World.path_ahead``), SSM reads, history, prediction and command (``Victim``),
+metrics (``MetricSet.step``) and recording (``EpisodeRecorder`` construction,
+``log_step``, ``close``); times are per simulation step of the loop, ``other``
+is the rest of the loop (path frames, command application, bookkeeping). The
 loop time is the episode's step loop (after warm-up and insertion). Prints a
 Markdown table and writes it to ``benchmarks/results/episode_speed.md`` and
 ``.csv``.
@@ -29,9 +32,11 @@ import pandas as pd
 
 import sim.episode
 from sim.episode import EpisodeOptions, run_episode
+from sim.history import AgentHistory
 from sim.metrics.metric_set import MetricSet
 from sim.record import EpisodeRecorder
 from sim.scenario import load_scenario
+from sim.victim import Victim
 from sim.world import World
 
 REPO = Path(__file__).resolve().parents[1]
@@ -39,6 +44,11 @@ RESULTS = REPO / "benchmarks" / "results" / "episode_speed"
 TIMED = {
     "loop": (sim.episode._Loop, "run"),
     "sumo": (World, "step"),
+    "path_ahead": (World, "path_ahead"),
+    "ssm": (World, "ssm"),
+    "history": (AgentHistory, "push"),
+    "predict": (Victim, "predict"),
+    "command": (Victim, "command"),
     "metrics": (MetricSet, "step"),
     "record": (EpisodeRecorder, "log_step"),
     "record_open": (EpisodeRecorder, "__init__"),
@@ -83,14 +93,14 @@ def run_once(scene: Path, duration: float, record: bool) -> dict[str, object]:
     steps = int(result.summary["steps"])
     simulated = float(result.summary["simulated_seconds"])
     loop = totals["loop"]
+    parts = ("sumo", "path_ahead", "ssm", "history", "predict", "command", "metrics", "record")
     recording = totals["record"] + totals["record_open"] + totals["record_close"]
     return {
         "scene": scenario.name, "record": record, "steps": steps, "simulated_s": simulated,
         "end": result.summary["end_reason"], "wall_s": wall, "loop_s": loop,
         "steps_per_s": steps / loop, "realtime_factor": simulated / loop,
-        "sumo_ms_per_step": 1e3 * totals["sumo"] / steps,
-        "metrics_ms_per_step": 1e3 * totals["metrics"] / steps,
-        "record_ms_per_step": 1e3 * totals["record"] / steps,
+        **{f"{part}_ms_per_step": 1e3 * totals[part] / steps for part in parts},
+        "other_ms_per_step": 1e3 * (loop - sum(totals[part] for part in parts)) / steps,
         "record_close_s": totals["record_close"],
         "record_share": recording / (loop + totals["record_open"] + totals["record_close"]),
         "rrd_mb": size_mb,
