@@ -26,13 +26,15 @@ from sim.path import PathFrame
 from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
 from sim.sumo_inputs import SumoInputs, build_inputs, edge_lane_counts, vehicle_depart
-from sim.victim import Victim
+from sim.victim import LANE_CHANGE_DURATION, Victim
 from sim.world import SumoError, World, WorldOptions
 
 VICTIM_ID = "victim"
 ADVERSARY_ID = "adversary"
 PREDICTION_DT = 0.5
 """s between prediction ticks (2 Hz, the predictors' rate)."""
+DEFAULT_LANE_WIDTH = 3.2
+"""m, SUMO's default lane width, used where a lane is not in the road map (junctions)."""
 INSERTION_TIMEOUT = 30.0
 """s of simulated time to wait for the victim's insertion."""
 
@@ -61,7 +63,14 @@ class EpisodeOptions:
 
 @dataclass
 class EpisodeResult:
-    """Steps table (one row per simulation step), summary dict, and the error if any."""
+    """One episode's outcome.
+
+    Attributes:
+        steps: one row per simulation step of the victim (see ``sim.run``).
+        summary: JSON-ready episode aggregates (metrics, verdict, events, end reason).
+        error: SUMO's error when the episode ended early, else None.
+        predictions: the victim's last predictions, neighbour id -> ``(F, 2)`` metres.
+    """
 
     steps: pd.DataFrame
     summary: dict
@@ -126,7 +135,8 @@ def check_route(scenario: Scenario, inputs: SumoInputs) -> float | None:
 
 
 def _lane_width(world: WorldState, road_map_widths: dict[str, float], vid: str) -> float:
-    return road_map_widths.get(world.lane_id[world.index(vid)], 3.2)
+    """m, width of ``vid``'s lane (SUMO's default 3.2 m inside junctions)."""
+    return road_map_widths.get(world.lane_id[world.index(vid)], DEFAULT_LANE_WIDTH)
 
 
 class _Loop:
@@ -285,7 +295,7 @@ class _Loop:
         self.world.set_speed(self.vid, command.speed)
         if command.lane_change:
             lane = int(state.lane_index[state.index(self.vid)]) + command.lane_change
-            self.world.change_lane(self.vid, lane, 3.0)
+            self.world.change_lane(self.vid, lane, LANE_CHANGE_DURATION)
         if self.adversary is not None and self.adversary.scripted and state.has(ADVERSARY_ID):
             self._place_adversary(state.time + self.step_length)
 
