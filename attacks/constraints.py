@@ -111,6 +111,8 @@ class Constraints:
 
     def select(self, index: torch.Tensor) -> Constraints:
         """The constraints of cases ``index`` ``(b,)`` long, in that order."""
+        if index.numel() == self.B and bool((index == torch.arange(self.B)).all()):
+            return self
 
         def pick(x):
             return None if x is None else x[index]
@@ -239,32 +241,25 @@ def obstacle_distance(obstacles: Obstacles, points: torch.Tensor) -> torch.Tenso
     return signed.amin(-1)
 
 
-def state_violations(
-    constraints: Constraints, delta: torch.Tensor, charge: str = "newest"
-) -> torch.Tensor:
-    """Which states break a constraint, charged to the newest (or oldest) state it involves.
+def charged_violations(
+    constraints: Constraints, delta: torch.Tensor
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Which states break a constraint, charged to the newest and to the oldest state it involves.
 
     Args:
         constraints: the sets C_n.
         delta: ``(..., B, P, 2)`` metres, perturbations (leading dims broadcast).
 
     Returns:
-        ``(..., B, P)`` bool; True where a constraint whose newest state is n
-        (``charge="newest"``; or oldest, ``charge="oldest"``) fails, with the
-        projection's inner :data:`MARGIN`.
+        ``(newest, oldest)``, each ``(..., B, P)`` bool: True at n where a
+        constraint whose newest (resp. oldest) state is n fails, with the
+        projection's inner :data:`MARGIN`. Per-state constraints (radius,
+        frozen, corridor, obstacles) appear in both.
     """
     c = constraints
     positions = c.nominal + delta
     bad = torch.linalg.norm(delta, dim=-1) > c.radius
     bad = bad | (c.frozen & (delta != 0).any(-1))
-    if c.quantities:
-        values = kinematics(positions, c.dt)
-        for j, q in enumerate(c.quantities):
-            v = values[q]
-            out = (v < c.kin_lo[:, j, None] + MARGIN) | (v > c.kin_hi[:, j, None] - MARGIN)
-            span = out.shape[-1]
-            offset = LAST_STATE_OFFSET[q] if charge == "newest" else 0
-            bad[..., offset : offset + span] |= out
     if c.corridor is not None or c.obstacles is not None:
         lead = positions.shape[:-3]
         flat = positions.reshape(-1, c.B, c.P, 2).transpose(0, 1).reshape(c.B, -1, 2)
@@ -278,7 +273,24 @@ def state_violations(
             geo_bad |= obstacle_distance(c.obstacles, flat) < need + MARGIN
         geo_bad = geo_bad.reshape(c.B, -1, c.P).transpose(0, 1).reshape(*lead, c.B, c.P)
         bad = bad | geo_bad
-    return bad
+    newest, oldest = bad, bad.clone()
+    if c.quantities:
+        values = kinematics(positions, c.dt)
+        for j, q in enumerate(c.quantities):
+            v = values[q]
+            out = (v < c.kin_lo[:, j, None] + MARGIN) | (v > c.kin_hi[:, j, None] - MARGIN)
+            span, offset = out.shape[-1], LAST_STATE_OFFSET[q]
+            newest[..., offset : offset + span] |= out
+            oldest[..., :span] |= out
+    return newest, oldest
+
+
+def state_violations(
+    constraints: Constraints, delta: torch.Tensor, charge: str = "newest"
+) -> torch.Tensor:
+    """``(..., B, P)`` bool: :func:`charged_violations` for one ``charge`` (newest/oldest)."""
+    newest, oldest = charged_violations(constraints, delta)
+    return newest if charge == "newest" else oldest
 
 
 def is_feasible(constraints: Constraints, delta: torch.Tensor) -> torch.Tensor:

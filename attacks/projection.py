@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import torch
 
-from attacks.constraints import RADIUS_SHRINK, Constraints, is_feasible, state_violations
+from attacks.constraints import RADIUS_SHRINK, Constraints, charged_violations, is_feasible
 
 SCALE_GRID = 17  # common scale factors tried when the greedy pass dead-ends
 
@@ -40,26 +40,30 @@ def clip_to_radius(constraints: Constraints, delta: torch.Tensor) -> torch.Tenso
 
 
 def _greedy_thetas(
-    constraints: Constraints, anchor: torch.Tensor, step: torch.Tensor, grid: torch.Tensor,
-    newest_first: bool,
+    constraints: Constraints, anchor: torch.Tensor, step: torch.Tensor, grid: torch.Tensor
 ) -> torch.Tensor:
-    """Greedy line search state by state: ``(B, P, 2)`` twice -> theta ``(B, P)``.
+    """Both greedy line searches at once: ``(B, P, 2)`` twice -> theta ``(2, B, P)``.
 
-    Oldest to newest (each state checks the constraints it is the newest state
-    of) or newest to oldest (those it is the oldest state of).
+    Pass 0 goes oldest to newest (state n checks the constraints it is the
+    newest state of), pass 1 newest to oldest (those it is the oldest state
+    of); their i-th states are handled in the same batched call.
     """
     B, P, _ = anchor.shape
-    theta = torch.zeros(B, P, dtype=anchor.dtype)
-    current = anchor.clone()
     G = grid.shape[0]
-    charge = "oldest" if newest_first else "newest"
-    for n in reversed(range(P)) if newest_first else range(P):
-        trial = current.expand(G, B, P, 2).clone()
-        trial[:, :, n] = anchor[None, :, n] + grid[:, None, None] * step[None, :, n]
-        ok = ~state_violations(constraints, trial, charge)[..., n]  # (G, B)
-        first_ok = torch.where(ok.any(0), ok.float().argmax(0), torch.full((B,), G - 1))
-        theta[:, n] = grid[first_ok]
-        current[:, n] = anchor[:, n] + theta[:, n, None] * step[:, n]
+    theta = torch.zeros(2, B, P, dtype=anchor.dtype)
+    current = anchor.expand(2, B, P, 2).clone()
+    rows = torch.arange(B)
+    for i in range(P):
+        states = (i, P - 1 - i)
+        trial = current[:, None].expand(2, G, B, P, 2).clone()
+        for p, n in enumerate(states):
+            trial[p, :, :, n] = anchor[None, :, n] + grid[:, None, None] * step[None, :, n]
+        newest, oldest = charged_violations(constraints, trial)
+        for p, n in enumerate(states):
+            ok = ~(newest if p == 0 else oldest)[p, :, :, n]  # (G, B)
+            first_ok = torch.where(ok.any(0), ok.float().argmax(0), torch.full((B,), G - 1))
+            theta[p, :, n] = grid[first_ok]
+            current[p, rows, n] = anchor[:, n] + theta[p, :, n, None] * step[:, n]
     return theta
 
 
@@ -90,12 +94,9 @@ def project(
     sub = constraints.select(todo)
     grid = torch.linspace(1.0, 0.0, grid_size, dtype=candidate.dtype)
     sub_anchor, sub_step = anchor[todo], step[todo]
-    passes = []
-    for newest_first in (False, True):
-        pass_theta = _greedy_thetas(sub, sub_anchor, sub_step, grid, newest_first)
-        pass_ok = is_feasible(sub, sub_anchor + pass_theta[..., None] * sub_step)
-        passes.append((pass_theta, pass_ok))
-    (old_theta, old_ok), (new_theta, new_ok) = passes
+    both = _greedy_thetas(sub, sub_anchor, sub_step, grid)  # (2, b, P)
+    both_ok = is_feasible(sub, sub_anchor + both[..., None] * sub_step)  # (2, b)
+    (old_theta, new_theta), (old_ok, new_ok) = both, both_ok
     # eq. 4: keep the feasible pass with the larger sum of thetas
     take_new = new_ok & (~old_ok | (new_theta.sum(-1) > old_theta.sum(-1)))
     sub_theta = torch.where(take_new[:, None], new_theta, old_theta)

@@ -120,7 +120,10 @@ class AttackProblem:
     seeds: np.ndarray
 
     def select(self, index: torch.Tensor) -> AttackProblem:
-        """The problem of cases ``index`` ``(b,)`` long."""
+        """The problem of cases ``index`` ``(b,)`` long (itself if that is every case in order)."""
+        everything = torch.arange(self.agent.numel())
+        if index.numel() == everything.numel() and bool((index == everything).all()):
+            return self
         return AttackProblem(
             self.history[index], self.mask[index], self.agent[index], self.target[index],
             self.weights, self.constraints.select(index), self.seeds[index.numpy()],
