@@ -329,14 +329,17 @@ def render_screenshot(
         raise RuntimeError(f"rerun viewer failed on {rrd} (exit {done.returncode}): {tail}")
 
 
-def render_loaded_screenshot(rrd: Path, png: Path, timeout: float = 120.0) -> None:
+def render_loaded_screenshot(
+    rrd: Path, png: Path, at_time: float | None = None, timeout: float = 120.0
+) -> None:
     """Like :func:`render_screenshot`, but waits until the viewer has loaded the whole file.
 
     The CLI's ``--screenshot-to`` paints after a fixed number of frames, so a
     long episode may still be loading (vehicles missing) and start-up
     notifications cover the top right. This drives a headless viewer through
     Rerun's (experimental) viewer-control client instead: open, wait for
-    loading to finish, settle, screenshot (1920x1080).
+    loading to finish, optionally pause at ``at_time`` (``sim_time`` seconds),
+    settle, screenshot (1920x1080).
 
     Raises:
         FileNotFoundError: the recording is missing.
@@ -359,5 +362,7 @@ def render_loaded_screenshot(rrd: Path, png: Path, timeout: float = 120.0) -> No
             if time.monotonic() > deadline:
                 raise TimeoutError(f"rerun viewer did not finish loading {rrd} in {timeout} s")
             time.sleep(0.2)
+        if at_time is not None:
+            viewer.set_time("sim_time", duration=at_time, play_state="paused")
         time.sleep(_SETTLE_SECONDS)
         viewer.save_screenshot(str(png))
