@@ -22,7 +22,6 @@ from __future__ import annotations
 import os
 import shutil
 import socket
-import subprocess
 import sys
 import tempfile
 import time
@@ -285,64 +284,35 @@ def rerun_executable() -> Path | None:
     return Path(found) if found else None
 
 
-def _free_port() -> int:
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        return probe.getsockname()[1]
-
-
-def _viewer_env() -> dict[str, str]:
+def viewer_env() -> dict[str, str]:
     """Environment for a headless viewer: a private XDG runtime dir when none is set."""
     runtime_dir = Path(tempfile.gettempdir()) / f"rerun-xdg-{os.getuid()}"
     runtime_dir.mkdir(mode=0o700, exist_ok=True)
     return {**os.environ, "XDG_RUNTIME_DIR": os.environ.get("XDG_RUNTIME_DIR", str(runtime_dir))}
 
 
-def render_screenshot(
-    rrd: Path, png: Path, size: tuple[int, int] = (1600, 900), timeout: float = 120.0
-) -> None:
-    """Render a recording with the Rerun viewer itself, headless, into a PNG.
+def free_port() -> int:
+    """A TCP port free on localhost right now (for a private viewer)."""
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
 
-    Runs ``rerun RRD --headless --renderer vulkan --window-size WxH --screenshot-to PNG``
-    on a free port (so parallel runs do not collide). The image is at the
-    viewer's pixel scale (2x the logical size under the headless harness).
+
+def render_screenshot(
+    rrd: Path, png: Path, at_time: float | None = None, timeout: float = 120.0
+) -> None:
+    """Render a recording with the Rerun viewer itself, headless, into a PNG (1920x1080).
+
+    Spawns ``rerun --headless`` (software Vulkan works) on a free port through
+    Rerun's (experimental) viewer-control client, opens the file, waits until
+    it is fully loaded, optionally pauses at ``at_time`` (``sim_time`` seconds;
+    default: the viewer follows to the last step), lets it paint, and saves a
+    screenshot. The CLI's ``rerun FILE --headless --screenshot-to PNG`` paints
+    after a fixed number of frames instead, so on a busy machine it shows a
+    half-loaded recording.
 
     Raises:
         FileNotFoundError: the recording or the ``rerun`` CLI is missing.
-        RuntimeError: the viewer failed or wrote no image (with its output's tail).
-    """
-    rrd, png = Path(rrd), Path(png)
-    if not rrd.is_file():
-        raise FileNotFoundError(f"recording {rrd} does not exist")
-    executable = rerun_executable()
-    if executable is None:
-        raise FileNotFoundError("the rerun CLI is not installed (rerun-sdk provides it)")
-    png.parent.mkdir(parents=True, exist_ok=True)
-    png.unlink(missing_ok=True)
-    command = [str(executable), str(rrd), "--headless", "--renderer", "vulkan",
-               "--window-size", f"{size[0]}x{size[1]}", "--screenshot-to", str(png),
-               "--port", str(_free_port())]
-    done = subprocess.run(command, capture_output=True, text=True, timeout=timeout,
-                          env=_viewer_env(), check=False)
-    if done.returncode != 0 or not png.is_file():
-        tail = (done.stdout + done.stderr)[-2000:]
-        raise RuntimeError(f"rerun viewer failed on {rrd} (exit {done.returncode}): {tail}")
-
-
-def render_loaded_screenshot(
-    rrd: Path, png: Path, at_time: float | None = None, timeout: float = 120.0
-) -> None:
-    """Like :func:`render_screenshot`, but waits until the viewer has loaded the whole file.
-
-    The CLI's ``--screenshot-to`` paints after a fixed number of frames, so a
-    long episode may still be loading (vehicles missing) and start-up
-    notifications cover the top right. This drives a headless viewer through
-    Rerun's (experimental) viewer-control client instead: open, wait for
-    loading to finish, optionally pause at ``at_time`` (``sim_time`` seconds),
-    settle, screenshot (1920x1080).
-
-    Raises:
-        FileNotFoundError: the recording is missing.
         TimeoutError: the viewer did not finish loading within ``timeout``.
     """
     from rerun.experimental import ViewerClient
@@ -350,10 +320,14 @@ def render_loaded_screenshot(
     rrd, png = Path(rrd).resolve(), Path(png).resolve()
     if not rrd.is_file():
         raise FileNotFoundError(f"recording {rrd} does not exist")
+    executable = rerun_executable()
+    if executable is None:
+        raise FileNotFoundError("the rerun CLI is not installed (rerun-sdk provides it)")
     png.parent.mkdir(parents=True, exist_ok=True)
-    os.environ.setdefault("XDG_RUNTIME_DIR", _viewer_env()["XDG_RUNTIME_DIR"])
+    os.environ.setdefault("XDG_RUNTIME_DIR", viewer_env()["XDG_RUNTIME_DIR"])
     deadline = time.monotonic() + timeout
-    with ViewerClient.spawn(headless=True, port=_free_port(), hide_welcome_screen=True) as viewer:
+    with ViewerClient.spawn(headless=True, port=free_port(), hide_welcome_screen=True,
+                            executable_path=str(executable)) as viewer:
         viewer.open(str(rrd))
         while True:
             state = viewer.get_state()

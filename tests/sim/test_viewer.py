@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -13,11 +14,13 @@ from sim.record import (
     LANE_COLOR,
     VICTIM_COLOR,
     EpisodeRecorder,
-    render_loaded_screenshot,
+    free_port,
     render_screenshot,
     rerun_executable,
+    viewer_env,
 )
 from sim.state import RoadMap
+from tests.sim.test_metrics_worlds import straight_road
 from tests.sim.test_record import scene_world, write_scene
 
 pytestmark = pytest.mark.skipif(rerun_executable() is None, reason="rerun CLI not installed")
@@ -39,10 +42,10 @@ def scene_rrd(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def test_viewer_renders_the_map_and_both_roles(scene_rrd: Path, tmp_path: Path) -> None:
     png = tmp_path / "scene.png"
     render_screenshot(scene_rrd, png)
-    assert Image.open(png).size == (3200, 1800)  # 1600x900 logical at 2x
-    assert count_colour(png, LANE_COLOR) > 50_000  # three 200 m lanes fill the map view
-    assert count_colour(png, VICTIM_COLOR) > 50
-    assert count_colour(png, ADVERSARY_COLOR) > 50
+    assert Image.open(png).size == (1920, 1080)
+    assert count_colour(png, LANE_COLOR) > 20_000  # three 200 m lanes fill the map view
+    assert count_colour(png, VICTIM_COLOR) > 30
+    assert count_colour(png, ADVERSARY_COLOR) > 30
 
 
 def test_a_recording_without_lanes_has_no_lane_pixels(tmp_path: Path) -> None:
@@ -53,14 +56,38 @@ def test_a_recording_without_lanes_has_no_lane_pixels(tmp_path: Path) -> None:
     png = tmp_path / "empty.png"
     render_screenshot(tmp_path / "empty.rrd", png)
     assert count_colour(png, LANE_COLOR) == 0
-    assert count_colour(png, VICTIM_COLOR) > 50
+    assert count_colour(png, VICTIM_COLOR) > 30
 
 
-def test_loaded_screenshot_waits_for_the_whole_file(scene_rrd: Path, tmp_path: Path) -> None:
-    png = tmp_path / "loaded.png"
-    render_loaded_screenshot(scene_rrd, png)
-    assert count_colour(png, LANE_COLOR) > 50_000
-    assert count_colour(png, VICTIM_COLOR) > 50
+def test_screenshot_at_a_chosen_time(tmp_path: Path) -> None:
+    recorder = EpisodeRecorder(tmp_path / "late.rrd", straight_road(lanes=3), "late", [])
+    for step in range(20):  # the victim enters at step 10
+        victim = "ego" if step >= 10 else "not-yet"
+        recorder.log_step(scene_world(step), victim, "adv", None, None, None, {}, [])
+    recorder.close()
+    before = tmp_path / "before.png"
+    render_screenshot(tmp_path / "late.rrd", before, at_time=0.5)
+    # Rendered (the map is there), but at 0.5 s the victim is not on the road yet;
+    # without at_time the viewer follows to the end and shows it (the test above).
+    assert count_colour(before, LANE_COLOR) > 20_000
+    assert count_colour(before, VICTIM_COLOR) == 0
+
+
+def test_cli_screenshot_command_renders_the_map(scene_rrd: Path, tmp_path: Path) -> None:
+    """``rerun FILE --headless --renderer vulkan --screenshot-to PNG``, the plain CLI.
+
+    It paints after a fixed number of frames, so only the static map is
+    checked (the rest may still be loading on a busy machine).
+    """
+    png = tmp_path / "cli.png"
+    command = [str(rerun_executable()), str(scene_rrd), "--headless", "--renderer", "vulkan",
+               "--window-size", "1600x900", "--screenshot-to", str(png), "--port", str(free_port())]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=120, env=viewer_env(),
+                          check=False)
+    assert done.returncode == 0, (done.stdout + done.stderr)[-2000:]
+    image = np.asarray(Image.open(png).convert("RGB"))
+    assert image.shape == (1800, 3200, 3) and image.std() > 10  # not blank
+    assert count_colour(png, LANE_COLOR) > 20_000
 
 
 def test_missing_recording_is_a_clear_error(tmp_path: Path) -> None:
