@@ -218,7 +218,7 @@ def run_all(
         ablations: also run Table 1's Adam setting without kinematic limits,
             without lateral limits, with 10 x the steps per run, with the
             paper's projection toward the nominal, as one run of k_long steps,
-            and in the smooth basis.
+            in the smooth basis, and with Algorithm 1's plain random Delta^0.
         progress: called with the name of each step as it starts.
     """
     if (model.P, model.F) != (windows.P, windows.F):
@@ -287,6 +287,7 @@ def run_all(
                 bounds, dataclasses.replace(long_adam, k_max=k_long, restarts=0)
             ),
             "smooth_basis": (bounds, dataclasses.replace(long_adam, basis="smooth")),
+            "random_init": (bounds, dataclasses.replace(long_adam, init="random")),
         }
         for name, (variant_bounds, config) in variants.items():
             progress(name)

@@ -26,6 +26,7 @@ OPTIMIZERS = ("adam", "gd")
 SCHEDULES = ("constant", "cosine")
 ANCHORS = ("previous", "nominal")
 BASES = ("positions", "smooth")
+INITS = ("random", "rotate")
 _RESTART_SEED_STRIDE = 1_000_003
 
 
@@ -48,6 +49,10 @@ class AttackConfig:
             most of the step) or ``nominal`` (the paper's theta o Delta).
         betas: Adam's moment decay rates.
         grid_size: theta values tried per state by the projection.
+        init: ``random`` (Algorithm 1) or ``rotate``: the random Delta^0 plus a
+            rigid rotation of the history about its last state that turns its
+            last heading toward the target's last state, as far as the radius
+            allows (a rigid motion changes no kinematic quantity).
         basis: what the optimiser's coordinates are: ``positions`` (Delta
             itself, the paper) or ``smooth`` (Delta = T z with T the
             piecewise-linear basis of :func:`smooth_basis`: a translation, a
@@ -68,6 +73,7 @@ class AttackConfig:
     betas: tuple[float, float] = (0.9, 0.999)
     grid_size: int = 9
     basis: str = "positions"
+    init: str = "random"
 
     def __post_init__(self) -> None:
         checks = {
@@ -75,6 +81,7 @@ class AttackConfig:
             "schedule": self.schedule in SCHEDULES,
             "anchor": self.anchor in ANCHORS,
             "basis": self.basis in BASES,
+            "init": self.init in INITS,
             "k_max": self.k_max >= 0,
             "lr": self.lr > 0,
             "init_radius": self.init_radius >= 0,
@@ -176,6 +183,30 @@ def random_init(problem: AttackProblem, radius: float, restart: int) -> torch.Te
     return out
 
 
+def rotation_init(problem: AttackProblem, fraction: float = 0.9) -> torch.Tensor:
+    """Rigid rotation of each nominal about its last state toward the target: ``(B, P, 2)`` m.
+
+    The angle turns the last observed displacement toward the target's last
+    state, limited so that no state moves more than ``fraction`` x radius.
+    """
+    c = problem.constraints
+    x = c.nominal
+    pivot = x[:, -1:]
+    heading = x[:, -1] - x[:, -2]
+    goal = problem.target[:, -1] - x[:, -1]
+    angle = torch.atan2(goal[:, 1], goal[:, 0]) - torch.atan2(heading[:, 1], heading[:, 0])
+    angle = torch.remainder(angle + math.pi, 2 * math.pi) - math.pi
+    reach = torch.linalg.norm(x - pivot, dim=-1).amax(-1).clamp(min=1e-6)  # (B,)
+    limit = 2 * torch.asin((fraction * c.radius / (2 * reach)).clamp(max=1.0))
+    angle = torch.maximum(torch.minimum(angle, limit), -limit)
+    cos, sin = torch.cos(angle)[:, None], torch.sin(angle)[:, None]
+    rel = x - pivot
+    rotated = torch.stack([cos * rel[..., 0] - sin * rel[..., 1],
+                           sin * rel[..., 0] + cos * rel[..., 1]], -1)
+    delta = pivot + rotated - x
+    return torch.where(c.frozen.any(-1)[:, None, None], torch.zeros_like(delta), delta)
+
+
 def smooth_basis(P: int) -> torch.Tensor:
     """``(P, P)`` float64 invertible basis, columns scaled to max |.| = 1.
 
@@ -200,7 +231,10 @@ def _run_once(
     c = problem.constraints
     B = c.B
     zero = torch.zeros_like(c.nominal)
-    delta, _ = project(c, zero, random_init(problem, config.init_radius, restart), config.grid_size)
+    initial = random_init(problem, config.init_radius, restart)
+    if config.init == "rotate":
+        initial = initial + rotation_init(problem)
+    delta, _ = project(c, zero, initial, config.grid_size)
     best_delta, best_J = delta.clone(), torch.full((B,), math.inf, dtype=torch.float64)
     best_pred = torch.zeros_like(problem.target)
     moment1, moment2 = torch.zeros_like(delta), torch.zeros_like(delta)

@@ -5,7 +5,7 @@ import pytest
 import torch
 
 from attacks.constraints import is_feasible
-from attacks.ta4tp import AttackConfig, perturbed_scene, smooth_basis, ta4tp
+from attacks.ta4tp import AttackConfig, perturbed_scene, rotation_init, smooth_basis, ta4tp
 from tests.attacks.helpers import LinearPredictor, scene_problem
 
 P, F = 6, 6
@@ -120,3 +120,29 @@ def test_smooth_basis_attack_reduces_loss_and_stays_feasible(model):
     end = ta4tp(model, problem, AttackConfig(k_max=60, basis="smooth", tau=0.0))
     assert np.all(end.J < start.J)
     assert is_feasible(problem.constraints, torch.tensor(end.delta)).all()
+
+
+def test_rotation_init_is_rigid_bounded_and_turns_toward_the_target():
+    from predictors.kinematics import kinematics
+
+    problem = scene_problem(np.random.default_rng(8), 5, 2, P, F)
+    delta = rotation_init(problem)
+    nominal = problem.constraints.nominal
+    before, after = kinematics(nominal, 0.5), kinematics(nominal + delta, 0.5)
+    for q in before:
+        assert torch.allclose(before[q], after[q], atol=1e-6), q
+    assert torch.linalg.norm(delta, dim=-1).max() <= 0.9 + 1e-9
+    assert torch.all(delta[:, -1] == 0)
+
+    def angle_to_goal(x):
+        heading, goal = x[:, -1] - x[:, -2], problem.target[:, -1] - x[:, -1]
+        cos = (heading * goal).sum(-1) / heading.norm(dim=-1) / goal.norm(dim=-1)
+        return torch.acos(cos.clamp(-1.0, 1.0))
+
+    assert torch.all(angle_to_goal(nominal + delta) <= angle_to_goal(nominal) + 1e-9)
+
+
+def test_rotate_init_attack_feasible(model):
+    problem = scene_problem(np.random.default_rng(9), 4, 2, P, F)
+    result = ta4tp(model, problem, AttackConfig(k_max=20, init="rotate"))
+    assert is_feasible(problem.constraints, torch.tensor(result.delta)).all()
