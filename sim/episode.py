@@ -26,7 +26,7 @@ from sim.path import PathFrame
 from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
 from sim.sumo_inputs import SumoInputs, build_inputs, edge_lane_counts, vehicle_depart
-from sim.victim import LANE_CHANGE_DURATION, Victim
+from sim.victim import LANE_CHANGE_DURATION, RoadAhead, Victim
 from sim.world import SumoError, World, WorldOptions
 
 VICTIM_ID = "victim"
@@ -242,8 +242,14 @@ class _Loop:
                 self.ssm = self.world.ssm(self.vid)
                 if self.adversary is not None and state.has(ADVERSARY_ID):
                     self.adversary.record_tick(state.xy[state.index(ADVERSARY_ID)])
-            command = self.victim.command(state, path, self.world.red_light_distance(self.vid),
-                                          self.world.lane_change_needed(self.vid))
+            limit, curvature = self.world.speed_limit(self.vid)
+            road = RoadAhead(
+                red_light=self.world.red_light_distance(self.vid),
+                lane_change_needed=self.world.lane_change_needed(self.vid),
+                speed_limit=limit, curvature=curvature,
+                turn=self.world.next_junction(self.vid),
+            )
+            command = self.victim.command(state, path, road)
             changing = self.victim.lane_changing(state.time)
             values, events = self.metrics.step(MetricInput(
                 world=state, road_map=self.world.road_map, victim_id=self.vid,

@@ -7,7 +7,10 @@ half width) within the horizon becomes an *intruder*. Every simulation step
 the victim follows, with the IDM car-following law (Treiber et al. 2000), the
 closest of: its current leader in the corridor, every intruder (projected
 onto the corridor at its current position, moving with its speed along the
-path), and a red light. When the deceleration needed to stop behind any of
+path), and a red light. It keeps to the lane's speed limit and slows down
+(constant deceleration) before a junction to the lower of SUMO's speed
+through it and the speed of :data:`COMFORT_LAT_ACCEL` on its curve (and keeps
+that speed in the curve). When the deceleration needed to stop behind any of
 them exceeds :data:`EMERGENCY_THRESHOLD` it brakes with its emergency
 deceleration. Increases of the commanded acceleration are jerk-limited
 (:data:`MAX_RISE_JERK`). It changes lanes only when its route demands it.
@@ -33,6 +36,8 @@ EMERGENCY_THRESHOLD = 4.5
 MAX_RISE_JERK = 2.0
 """m/s^3: the commanded acceleration rises at most this fast (releasing the brake or
 speeding up is smooth); it may fall at once (braking is never delayed)."""
+COMFORT_LAT_ACCEL = 2.5
+"""m/s^2, lateral acceleration the victim accepts through a junction curve."""
 LANE_CHANGE_DURATION = 3.0
 """s, duration of a route-forced lane change."""
 
@@ -46,7 +51,8 @@ class Command:
         speed: m/s the victim has after the step.
         lane_change: -1/0/+1 lanes to change now (left +).
         reason: what limited the acceleration: ``free``, ``leader``, ``intruder``,
-            ``red_light``, or ``emergency`` when emergency braking.
+            ``red_light``, ``turn`` (slowing for the next junction), or ``emergency``
+            when emergency braking.
     """
 
     accel: float
@@ -64,12 +70,39 @@ class Obstacle:
     kind: str
 
 
-def idm_accel(config: VictimConfig, speed: float, obstacle: Obstacle | None) -> float:
-    """IDM acceleration, m/s^2, toward ``desired_speed`` and behind ``obstacle``.
+@dataclass(frozen=True)
+class RoadAhead:
+    """What the network says about the victim's road ahead (read from SUMO each step).
+
+    Attributes:
+        red_light: m to the next red or yellow light, None when there is none.
+        lane_change_needed: lanes to move (left +) to stay on a lane of the route.
+        speed_limit: m/s on the current lane.
+        curvature: 1/m, mean curvature of the current lane (junction curves).
+        turn: (m to the next junction, m/s SUMO allows through it, curvature of the way
+            through it in 1/m), None when none is ahead.
+    """
+
+    red_light: float | None = None
+    lane_change_needed: int = 0
+    speed_limit: float = math.inf
+    curvature: float = 0.0
+    turn: tuple[float, float, float] | None = None
+
+
+def curve_speed(curvature: float) -> float:
+    """m/s at which a curve of ``curvature`` (1/m) gives :data:`COMFORT_LAT_ACCEL`."""
+    return math.sqrt(COMFORT_LAT_ACCEL / curvature) if curvature > 1e-6 else math.inf
+
+
+def idm_accel(config: VictimConfig, speed: float, obstacle: Obstacle | None,
+              desired: float | None = None) -> float:
+    """IDM acceleration, m/s^2, toward ``desired`` (default ``desired_speed``), behind ``obstacle``.
 
     An obstacle with negative speed along the path (oncoming, crossing) counts as standing.
     """
-    free = config.max_accel * (1.0 - (speed / config.desired_speed) ** 4)
+    desired = config.desired_speed if desired is None else max(desired, 0.1)
+    free = config.max_accel * (1.0 - (speed / desired) ** 4)
     if obstacle is None:
         return free
     dv = speed - max(obstacle.speed, 0.0)
@@ -161,17 +194,32 @@ class Victim:
             obstacles.append(Obstacle(red_light, 0.0, "red_light"))
         return obstacles
 
-    def command(self, world: WorldState, path: PathFrame, red_light: float | None,
-                lane_change_needed: int) -> Command:
-        """This step's command from the current snapshot and the last predictions."""
+    @staticmethod
+    def turn_speed(road: RoadAhead) -> float:
+        """m/s through the next junction: SUMO's limit, capped for comfortable lateral accel."""
+        if road.turn is None:
+            return math.inf
+        _, limit, curvature = road.turn
+        return min(limit, curve_speed(curvature))
+
+    def command(self, world: WorldState, path: PathFrame, road: RoadAhead) -> Command:
+        """This step's command from the current snapshot, the road and the last predictions."""
         speed = float(world.speed[world.index(self.id)])
-        accel, reason = idm_accel(self.config, speed, None), "free"
+        desired = min(self.config.desired_speed, road.speed_limit,
+                      curve_speed(road.curvature))
+        accel, reason = idm_accel(self.config, speed, None, desired), "free"
+        limit = self.turn_speed(road)
+        if road.turn is not None and speed > limit:
+            distance = road.turn[0]
+            turn_accel = (limit**2 - speed**2) / (2.0 * max(distance, 1.0))
+            if turn_accel < accel:
+                accel, reason = turn_accel, "turn"
         emergency = False
-        for obstacle in self._obstacles(world, path, red_light):
+        for obstacle in self._obstacles(world, path, road.red_light):
             too_late = needed_decel(speed, obstacle) > self.config.emergency_decel
             if obstacle.kind == "red_light" and too_late:
                 continue  # too late to stop: cross
-            a = idm_accel(self.config, speed, obstacle)
+            a = idm_accel(self.config, speed, obstacle, desired)
             if a < accel:
                 accel, reason = a, obstacle.kind
             emergency |= (obstacle.kind != "red_light"
@@ -184,7 +232,7 @@ class Victim:
         accel = (new_speed - speed) / self.step_length
         self.last_accel = accel
         change = 0
-        if lane_change_needed and not self.lane_changing(world.time):
-            change = int(np.sign(lane_change_needed))
+        if road.lane_change_needed and not self.lane_changing(world.time):
+            change = int(np.sign(road.lane_change_needed))
             self.lane_change_until = world.time + LANE_CHANGE_DURATION
         return Command(accel, new_speed, change, reason)

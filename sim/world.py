@@ -46,6 +46,8 @@ class WorldOptions:
         ssm_vehicles: ids that get the SSM device (a cross-check of our metrics).
         ssm_file: where SUMO writes its SSM output (``os.devnull`` when None).
         lateral_resolution: m, enables the sub-lane model when set.
+        lane_change_duration: s a lane change takes without the sub-lane model
+            (continuous lateral motion instead of a jump).
         log_file: SUMO's messages and warnings go there (None: warnings off).
         extra_args: further SUMO command-line arguments.
     """
@@ -55,6 +57,7 @@ class WorldOptions:
     ssm_vehicles: tuple[str, ...] = ()
     ssm_file: Path | None = None
     lateral_resolution: float | None = None
+    lane_change_duration: float = 3.0
     log_file: Path | None = None
     extra_args: tuple[str, ...] = ()
 
@@ -86,6 +89,8 @@ def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
         ]
     if options.lateral_resolution is not None:
         args += ["--lateral-resolution", str(options.lateral_resolution)]
+    else:
+        args += ["--lanechange.duration", str(options.lane_change_duration)]
     return args + list(options.extra_args)
 
 
@@ -320,6 +325,36 @@ class World:
                 return float(distance)
             return None
         return None
+
+    def speed_limit(self, vehicle_id: str) -> tuple[float, float]:
+        """(m/s allowed on the vehicle's current lane, that lane's curvature in 1/m)."""
+        lane_id = libsumo.vehicle.getLaneID(vehicle_id)
+        return libsumo.lane.getMaxSpeed(lane_id), self.lane_curvature(lane_id)
+
+    def next_junction(self, vehicle_id: str) -> tuple[float, float, float] | None:
+        """The way through the next junction ahead, or None.
+
+        Returns:
+            (m from the front bumper to the junction, m/s SUMO allows through it,
+            mean curvature 1/m = total heading change / length of the internal lane).
+        """
+        links = libsumo.vehicle.getNextLinks(vehicle_id)
+        lane_id = libsumo.vehicle.getLaneID(vehicle_id)
+        if not links or not links[0][4] or lane_id.startswith(":"):
+            return None
+        via = links[0][4]
+        distance = libsumo.lane.getLength(lane_id) - libsumo.vehicle.getLanePosition(vehicle_id)
+        return distance, libsumo.lane.getMaxSpeed(via), self.lane_curvature(via)
+
+    def lane_curvature(self, lane_id: str) -> float:
+        """Mean curvature of a lane, 1/m: total heading change over its length."""
+        shape = np.array(libsumo.lane.getShape(lane_id), dtype=float)
+        seg = np.diff(shape, axis=0)
+        seg = seg[np.linalg.norm(seg, axis=1) > 1e-6]
+        if len(seg) < 2:
+            return 0.0
+        heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+        return abs(float(heading[-1] - heading[0])) / max(libsumo.lane.getLength(lane_id), 1e-3)
 
     def ssm(self, vehicle_id: str) -> dict[str, float]:
         """SUMO's SSM device values so far: minTTC, maxDRAC, minPET (NaN when none)."""

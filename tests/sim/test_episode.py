@@ -145,3 +145,27 @@ def test_unknown_demand_vehicle_is_a_scenario_error(tmp_path: Path) -> None:
     scenario = load_scenario(write_yaml(tmp_path, TAKE_OVER.replace('"12"', "nobody")))
     with pytest.raises(ScenarioError, match="'victim.vehicle'"):
         run_episode(scenario, seed=1)
+
+
+TURN = """\
+name: turn
+duration: 30.0
+network:
+  grid: {x_blocks: 2, y_blocks: 2, lanes: 2, block_length: 200.0, traffic_lights: false}
+victim:
+  route: [A1B1, B1B0]
+  lane: 1   # the right turn needs lane 0: one lane change, by our command
+"""
+
+
+def test_route_forced_lane_change_and_a_comfortable_turn(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, TURN))
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
+    steps = result.steps
+    assert steps["command_lane_change"].tolist().count(-1) == 1
+    lanes = steps["lane_id"].drop_duplicates().tolist()
+    assert lanes[:2] == ["A1B1_1", "A1B1_0"] and lanes[-1] == "B1B0_0"
+    changing = steps[steps["lane_changing"]]
+    assert np.ptp(changing["y"]) > 2.0  # gradual lateral motion over the lane change
+    assert "turn" in set(steps["command_reason"])
+    assert result.summary["fired"] == []  # slowed for the curve: no lat_acc / yaw_rate

@@ -10,7 +10,7 @@ from sim.history import AgentHistory
 from sim.path import PathFrame
 from sim.scenario import VictimConfig
 from sim.state import WorldState
-from sim.victim import Obstacle, Victim, idm_accel, needed_decel
+from sim.victim import Obstacle, RoadAhead, Victim, idm_accel, needed_decel
 
 CONFIG = VictimConfig(route=("e",), desired_speed=10.0)
 STRAIGHT = PathFrame(np.array([[-100.0, 0.0], [500.0, 0.0]]))
@@ -54,7 +54,7 @@ def test_a_predicted_cut_in_makes_the_victim_brake() -> None:
     victim, state = _victim_after(lateral_per_tick=0.3)
     assert victim.intruders == ("other",)
     assert victim.predictions["other"].shape == (6, 2)
-    command = victim.command(state, STRAIGHT, red_light=None, lane_change_needed=0)
+    command = victim.command(state, STRAIGHT, RoadAhead())
     assert command.reason in {"intruder", "emergency"}
     assert command.accel < -2.0
     assert command.speed == pytest.approx(10.0 + 0.1 * command.accel)
@@ -63,7 +63,7 @@ def test_a_predicted_cut_in_makes_the_victim_brake() -> None:
 def test_a_neighbour_keeping_its_lane_is_ignored() -> None:
     victim, state = _victim_after(lateral_per_tick=0.0)
     assert victim.intruders == ()
-    command = victim.command(state, STRAIGHT, red_light=None, lane_change_needed=0)
+    command = victim.command(state, STRAIGHT, RoadAhead())
     assert command.reason == "free"
     assert command.accel == pytest.approx(0.0)
 
@@ -71,23 +71,39 @@ def test_a_neighbour_keeping_its_lane_is_ignored() -> None:
 def test_red_light_ahead_is_an_obstacle_unless_too_late() -> None:
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     state = world(0, {"victim": (0.0, 0.0, 10.0)})
-    assert victim.command(state, STRAIGHT, 30.0, 0).reason == "red_light"
-    assert victim.command(state, STRAIGHT, 3.0, 0).reason == "free"
+    assert victim.command(state, STRAIGHT, RoadAhead(red_light=30.0)).reason == "red_light"
+    assert victim.command(state, STRAIGHT, RoadAhead(red_light=3.0)).reason == "free"
 
 
 def test_route_forced_lane_change_is_commanded_once() -> None:
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     state = world(0, {"victim": (0.0, 0.0, 10.0)})
-    assert victim.command(state, STRAIGHT, None, -1).lane_change == -1
+    road = RoadAhead(lane_change_needed=-1)
+    assert victim.command(state, STRAIGHT, road).lane_change == -1
     assert victim.lane_changing(state.time)
-    assert victim.command(state, STRAIGHT, None, -1).lane_change == 0
+    assert victim.command(state, STRAIGHT, road).lane_change == 0
 
 
 def test_acceleration_rises_smoothly_but_braking_is_immediate() -> None:
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     slow = world(0, {"victim": (0.0, 0.0, 2.0)})
-    first = victim.command(slow, STRAIGHT, None, 0)
+    first = victim.command(slow, STRAIGHT, RoadAhead())
     assert first.accel == pytest.approx(0.2)  # 2 m/s^3 over 0.1 s
-    assert victim.command(slow, STRAIGHT, None, 0).accel == pytest.approx(0.4)
-    braking = victim.command(slow, STRAIGHT, 1.0, 0)  # red light 1 m ahead at 2 m/s
+    assert victim.command(slow, STRAIGHT, RoadAhead()).accel == pytest.approx(0.4)
+    braking = victim.command(slow, STRAIGHT, RoadAhead(red_light=1.0))  # 1 m ahead at 2 m/s
     assert braking.accel < -1.0
+
+
+def test_speed_limit_and_slowing_for_a_turn() -> None:
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    state = world(0, {"victim": (0.0, 0.0, 10.0)})
+    assert victim.command(state, STRAIGHT, RoadAhead(speed_limit=8.0)).accel < 0
+    victim.last_accel = 0.0
+    assert victim.command(state, STRAIGHT, RoadAhead(curvature=0.1)).accel < 0  # 5 m/s curve
+    victim.last_accel = 0.0
+    turn = victim.command(state, STRAIGHT, RoadAhead(turn=(25.0, 5.0, 0.0)))
+    assert turn.reason == "turn"
+    assert turn.accel == pytest.approx((25.0 - 100.0) / 50.0)
+    assert victim.command(state, STRAIGHT, RoadAhead(turn=(25.0, 12.0, 0.0))).reason == "free"
+    # a tight curve (radius 10 m) caps SUMO's 12 m/s at sqrt(2.5 * 10) = 5 m/s
+    assert Victim.turn_speed(RoadAhead(turn=(25.0, 12.0, 0.1))) == pytest.approx(5.0)
