@@ -23,6 +23,16 @@ def edge_of(lane_id: str) -> str:
     return lane_id.rsplit("_", 1)[0]
 
 
+def is_lane_change(previous: str, lane: str) -> bool:
+    """Whether moving from lane ``previous`` to ``lane`` changes lanes on one normal edge.
+
+    Internal (junction) lanes, whose ids start with ``:``, never count.
+    """
+    if not previous or not lane or lane == previous or ":" in (previous[0], lane[0]):
+        return False
+    return edge_of(lane) == edge_of(previous)
+
+
 class UnsafeLaneChange(Metric):
     """Min TTC to the new leader / follower during and after a lane change, s."""
 
@@ -37,7 +47,7 @@ class UnsafeLaneChange(Metric):
 
     def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
         lane = inp.world.lane_id[ctx.victim]
-        if self._lane and lane and lane != self._lane and edge_of(lane) == edge_of(self._lane):
+        if self._lane is not None and is_lane_change(self._lane, lane):
             self._changed_at = ctx.time
             self._changes += 1
         if lane:

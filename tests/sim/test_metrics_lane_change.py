@@ -1,6 +1,8 @@
 import numpy as np
+import pytest
 
 from sim.metrics import build_metrics
+from sim.metrics.lane_change import is_lane_change
 from tests.sim.test_metrics_worlds import make_input, make_world
 
 
@@ -41,3 +43,13 @@ def test_measured_while_the_planner_reports_a_lane_change() -> None:
     assert not valid and np.isnan(value)  # follower in the other lane, no conflict yet
     _, out = _change(follower_x=45.0, follower_speed=30.0)
     assert out[2][0]["unsafe_lane_change"][1]
+
+
+@pytest.mark.parametrize(
+    ("previous", "lane", "expected"),
+    [("e_0", "e_1", True), ("e_1", "e_0", True), ("e_0", "e_0", False), ("e_0", "f_0", False),
+     (":J1_0_0", ":J1_0_1", False), ("e_0", ":J1_0_0", False), ("", "e_1", False),
+     ("A1B1_0", "A1B1_1", True)],
+)
+def test_lane_change_detection(previous, lane, expected) -> None:
+    assert is_lane_change(previous, lane) is expected
