@@ -36,15 +36,17 @@ def write_scene(path: Path, steps: int = STEPS) -> dict:
     metrics = build_metrics()
     logged = Counter()
     nominal = np.array([[30.0 + 4.0 * k, 3.2] for k in range(30)])
+    executed: list[np.ndarray] = []
     for step in range(steps):
         world = scene_world(step)
+        executed.append(world.xy[1])
         values, events = metrics.step(make_input(world, road, command_accel=world.accel[0]))
         tick = step % TICK_EVERY == 0
         predictions = {"adv": np.array([[world.xy[1, 0] + 4.0 * f, world.xy[1, 1]]
                                         for f in range(1, 7)])} if tick else None
-        executed = np.array([scene_world(s).xy[1] for s in range(step + 1)])
         events = events + (["attack tick"] if tick else [])
-        recorder.log_step(world, "ego", "adv", predictions, nominal, executed, values, events)
+        recorder.log_step(world, "ego", "adv", predictions, nominal, np.array(executed), values,
+                          events)
         logged["ticks"] += tick
         logged["events"] += len(events)
         for name, (_, valid) in values.items():
