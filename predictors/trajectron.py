@@ -120,6 +120,9 @@ class TrajectronPredictor(Predictor):
             normalisation.
         omega_scale (rad/s), control_acc_scale (m/s²): scale of the controls.
         kl_center, kl_width: epochs, the sigmoid KL-annealing schedule.
+        max_speed: m/s; agents with a faster step anywhere in their observed history or
+            future are not learned from (tracking outliers: the Apolloscape tracks have
+            speeds above 100 m/s, which would dominate a Gaussian likelihood).
     """
 
     name = "trajectron"
@@ -140,6 +143,7 @@ class TrajectronPredictor(Predictor):
         control_acc_scale: float = 3.0,
         kl_center: float = 3.0,
         kl_width: float = 1.0,
+        max_speed: float = 40.0,
     ) -> None:
         super().__init__()
         self.P, self.F, self.dt = int(P), int(F), float(dt)
@@ -149,6 +153,7 @@ class TrajectronPredictor(Predictor):
         self.acc_scale, self.omega_scale = float(acc_scale), float(omega_scale)
         self.control_acc_scale = float(control_acc_scale)
         self.kl_center, self.kl_width = float(kl_center), float(kl_width)
+        self.max_speed = float(max_speed)
         H = self.hidden
         self.history_encoder = nn.LSTM(_STATE, H, batch_first=True)
         self.edge_encoder = nn.LSTM(2 * _STATE, H, batch_first=True)
@@ -176,7 +181,7 @@ class TrajectronPredictor(Predictor):
             "latent": self.latent, "position_scale": self.position_scale,
             "speed_scale": self.speed_scale, "acc_scale": self.acc_scale,
             "omega_scale": self.omega_scale, "control_acc_scale": self.control_acc_scale,
-            "kl_center": self.kl_center, "kl_width": self.kl_width,
+            "kl_center": self.kl_center, "kl_width": self.kl_width, "max_speed": self.max_speed,
         }
 
     # -- encoders ------------------------------------------------------------------------------
@@ -385,6 +390,18 @@ class TrajectronPredictor(Predictor):
         """
         return self._most_likely(history, mask, agent.reshape(-1, 1))[:, 0]
 
+    def _plausible(
+        self, history: torch.Tensor, mask: torch.Tensor, future: torch.Tensor,
+        future_mask: torch.Tensor,
+    ) -> torch.Tensor:
+        """``(B, A)`` bool: no observed step (history then future) faster than ``max_speed``."""
+        positions = torch.cat((history, future), dim=2).detach()
+        seen = torch.cat((mask, future_mask), dim=2)
+        both = seen[..., 1:] & seen[..., :-1]
+        step = ((positions[..., 1:, :] - positions[..., :-1, :]) ** 2).sum(-1)
+        step = torch.where(both, step, torch.zeros_like(step))
+        return (step <= (self.max_speed * self.dt) ** 2).all(-1)
+
     def kl_weight(self, epoch: int) -> float:
         """Sigmoid KL annealing: ~0 at epoch 0, 0.5 at ``kl_center``, -> 1."""
         return 1.0 / (1.0 + math.exp(-(epoch - self.kl_center) / self.kl_width))
@@ -394,7 +411,8 @@ class TrajectronPredictor(Predictor):
         future_mask: torch.Tensor, focal: torch.Tensor, epoch: int,
     ) -> tuple[torch.Tensor, dict[str, float]]:
         """Negative ELBO per future step, averaged over agents observed at the last frame
-        with a full future (every such agent, not only focal ones).
+        with a full future and no step faster than ``max_speed`` (every such agent, not
+        only focal ones).
 
         Args:
             history ``(B, A, P, 2)`` m, mask ``(B, A, P)`` bool, future ``(B, A, F, 2)`` m,
@@ -406,7 +424,8 @@ class TrajectronPredictor(Predictor):
             posterior's best mode mean (m), ``agents``.
         """
         B, A = mask.shape[:2]
-        learn = (future_mask.all(-1) & mask[..., -1]).reshape(B * A)
+        learn = (future_mask.all(-1) & mask[..., -1]
+                 & self._plausible(history, mask, future, future_mask)).reshape(B * A)
         rows = torch.arange(A, device=mask.device).expand(B, A)
         enc = self._encode(history, mask, rows)
         x = enc["x"].reshape(B * A, -1)[learn]

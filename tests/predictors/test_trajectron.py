@@ -102,3 +102,18 @@ def test_standing_agent_has_finite_gradients() -> None:
     out = model.predict_agent(history, torch.ones(1, 2, P, dtype=torch.bool), torch.tensor([0]))
     out.sum().backward()
     assert torch.isfinite(out).all() and torch.isfinite(history.grad).all()
+
+
+def test_agents_faster_than_max_speed_are_not_learned_from() -> None:
+    model = _model(max_speed=40.0)
+    scenes = synthetic_scenes(2, 6, seed=23)
+    outlier = {k: v.clone() for k, v in scenes.items()}
+    outlier["future"][0, 0, 3:] += 100.0  # a 100 m tracking jump: 200 m/s
+    ignored = {k: v.clone() for k, v in scenes.items()}
+    ignored["future_mask"][0, 0] = False
+    with torch.no_grad():
+        with_jump, _ = model.training_loss(**outlier, epoch=5)
+        without, _ = model.training_loss(**ignored, epoch=5)
+        honest, _ = model.training_loss(**scenes, epoch=5)
+    torch.testing.assert_close(with_jump, without)
+    assert not torch.isclose(honest, without)
