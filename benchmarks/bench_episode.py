@@ -34,6 +34,7 @@ import sim.episode
 from sim.episode import EpisodeOptions, run_episode
 from sim.history import AgentHistory
 from sim.metrics.metric_set import MetricSet
+from sim.metrics.registry import REGISTRY
 from sim.record import EpisodeRecorder
 from sim.scenario import load_scenario
 from sim.victim import Victim
@@ -53,6 +54,7 @@ TIMED = {
     "record": (EpisodeRecorder, "log_step"),
     "record_open": (EpisodeRecorder, "__init__"),
     "record_close": (EpisodeRecorder, "close"),
+    **{f"metric:{name}": (cls, "update") for name, cls in REGISTRY.items()},
 }
 
 
@@ -63,7 +65,7 @@ def timed_methods() -> Iterator[dict[str, float]]:
     originals = {}
     for key, (owner, name) in TIMED.items():
         original = getattr(owner, name)
-        originals[key] = original
+        originals[key] = (original, name in vars(owner))
 
         @functools.wraps(original)
         def wrapper(*args, _original=original, _key=key, **kwargs):
@@ -78,7 +80,11 @@ def timed_methods() -> Iterator[dict[str, float]]:
         yield totals
     finally:
         for key, (owner, name) in TIMED.items():
-            setattr(owner, name, originals[key])
+            original, own = originals[key]
+            if own:
+                setattr(owner, name, original)
+            else:  # inherited: drop the wrapper to expose the base class's method again
+                delattr(owner, name)
 
 
 def run_once(scene: Path, duration: float, record: bool) -> dict[str, object]:
@@ -104,6 +110,7 @@ def run_once(scene: Path, duration: float, record: bool) -> dict[str, object]:
         "record_close_s": totals["record_close"],
         "record_share": recording / (loop + totals["record_open"] + totals["record_close"]),
         "rrd_mb": size_mb,
+        **{f"{key}_us": 1e6 * totals[key] / steps for key in TIMED if key.startswith("metric:")},
     }
 
 
@@ -134,7 +141,15 @@ def main() -> None:
         "warm-up/insertion; realtime_factor = simulated_s / loop_s; record_share = recording "
         "time (open + log_step + close) over loop + open + close.\n\n"
     )
-    text = header + markdown_table(table) + "\n"
+    metric_columns = [c for c in table.columns if c.startswith("metric:")]
+    per_metric = table[table["record"]][["scene", *metric_columns]].rename(
+        columns={c: c.removeprefix("metric:").removesuffix("_us") for c in metric_columns})
+    text = (
+        header + markdown_table(table.drop(columns=metric_columns)) + "\n\n"
+        "Per-metric cost, microseconds per step (recording-on runs; the shared per-step "
+        "neighbourhood context is in MetricSet.step, i.e. metrics_ms_per_step minus these):\n\n"
+        + markdown_table(per_metric) + "\n"
+    )
     print(text)
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.with_suffix(".md").write_text(text)
