@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from sim.metrics import METRIC_NAMES, MetricInput, build_metrics
+from sim.metrics.base import Threshold
 from sim.metrics.verdict import UNSAFE_METRICS, is_unsafe
 from tests.sim.test_metrics_worlds import make_input, make_world
 
@@ -84,3 +85,10 @@ def test_fifty_vehicles_give_every_column() -> None:
                           "ego", None, 0.0, False, 0.1) for s in range(20)]
     values = [metrics.step(inp)[0] for inp in inputs]
     assert len(values) == 20 and set(values[0]) == set(METRIC_NAMES)
+
+
+def test_threshold_operators_and_bad_operator() -> None:
+    assert Threshold("<=", 0.95, "x").fires(0.95) and not Threshold("<", 0.95, "x").fires(0.95)
+    assert Threshold(">", 3.0, "x").fires(3.1) and not Threshold(">", 3.0, "x").fires(3.0)
+    with pytest.raises(ValueError, match="'=<'"):
+        Threshold("=<", 1.0, "x")
