@@ -10,12 +10,15 @@ in all cases (use it as a context manager) and a new one may start afterwards.
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import math
 import os
 import xml.etree.ElementTree as ET
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TypeVar
 
 import libsumo
 import numpy as np
@@ -34,6 +37,24 @@ RED_STATES = frozenset("rRyYu")
 
 class SumoError(RuntimeError):
     """SUMO failed (start, step or command); the message carries SUMO's text."""
+
+
+_LIBSUMO_ERRORS = (libsumo.TraCIException, libsumo.FatalTraCIError)
+_Method = TypeVar("_Method", bound=Callable)
+
+
+def _translated(method: _Method) -> _Method:
+    """Turn libsumo's exceptions raised inside a :class:`World` method into :class:`SumoError`."""
+
+    @functools.wraps(method)
+    def wrapper(self: World, *args: object, **kwargs: object) -> object:
+        try:
+            return method(self, *args, **kwargs)
+        except _LIBSUMO_ERRORS as err:
+            raise SumoError(f"SUMO failed in {method.__name__} at step {self.step_index}: "
+                            f"{err}") from None
+
+    return wrapper  # type: ignore[return-value]
 
 
 @dataclass(frozen=True)
@@ -158,13 +179,16 @@ class World:
         """Close SUMO (idempotent)."""
         if self._open:
             self._open = World._running = False
-            libsumo.close()
+            with contextlib.suppress(*_LIBSUMO_ERRORS):  # already closed underneath us
+                libsumo.close()
 
     @property
+    @_translated
     def time(self) -> float:
         """Current simulation time, s."""
         return libsumo.simulation.getTime()
 
+    @_translated
     def _read_road_map(self) -> RoadMap:
         lanes = []
         for lane_id in libsumo.lane.getIDList():
@@ -189,6 +213,7 @@ class World:
         (xmin, ymin), (xmax, ymax) = libsumo.simulation.getNetBoundary()
         return RoadMap(tuple(lanes), junctions, (xmin, ymin, xmax, ymax))
 
+    @_translated
     def advance(self) -> None:
         """Advance one step without taking a snapshot."""
         try:
@@ -197,11 +222,13 @@ class World:
             raise SumoError(f"SUMO step {self.step_index + 1} failed: {err}") from None
         self.step_index += 1
 
+    @_translated
     def step(self) -> WorldState:
         """Advance one step and return the new snapshot."""
         self.advance()
         return self.snapshot()
 
+    @_translated
     def snapshot(self, ids: Sequence[str] | None = None) -> WorldState:
         """The current state of every vehicle (or of ``ids``), centres and math yaw."""
         v = libsumo.vehicle
@@ -226,26 +253,28 @@ class World:
             sumo_collisions=collisions,
         )
 
+    @_translated
     def vehicle_class(self, vehicle_id: str) -> str:
         """SUMO vehicle class of a vehicle (``passenger``, ``bus``, ``truck``...)."""
         return libsumo.vehicle.getVehicleClass(vehicle_id)
 
+    @_translated
     def vehicle_height(self, vehicle_id: str) -> float:
         """Height of a vehicle, metres."""
         return libsumo.vehicle.getHeight(vehicle_id)
 
+    @_translated
     def departed_ids(self) -> tuple[str, ...]:
         """Ids of the vehicles inserted in the last step."""
         return tuple(libsumo.simulation.getDepartedIDList())
 
+    @_translated
     def set_driver_imperfection(self, vehicle_id: str, sigma: float, lc_sigma: float) -> None:
         """Car-following imperfection ``sigma`` (0..1) and lateral wandering ``lcSigma`` (m)."""
         libsumo.vehicle.setImperfection(vehicle_id, float(sigma))
         libsumo.vehicle.setParameter(vehicle_id, "laneChangeModel.lcSigma", str(float(lc_sigma)))
 
-    def is_present(self, vehicle_id: str) -> bool:
-        return vehicle_id in libsumo.vehicle.getIDList()
-
+    @_translated
     def add_vehicle(
         self, vehicle_id: str, edges: Sequence[str], lane: int, pos: float, speed: float
     ) -> None:
@@ -258,28 +287,34 @@ class World:
         except libsumo.TraCIException as err:
             raise SumoError(f"cannot add vehicle {vehicle_id!r} on {list(edges)}: {err}") from None
 
+    @_translated
     def route_ahead(self, vehicle_id: str) -> tuple[str, ...]:
         """The edges of the vehicle's route from its current edge on."""
         route = libsumo.vehicle.getRoute(vehicle_id)
         return tuple(route[max(libsumo.vehicle.getRouteIndex(vehicle_id), 0):])
 
+    @_translated
     def lane_position(self, vehicle_id: str) -> float:
         """Metres of the front bumper along the current lane."""
         return libsumo.vehicle.getLanePosition(vehicle_id)
 
+    @_translated
     def take_control(self, vehicle_id: str) -> None:
         """From now on SUMO obeys our speed commands and changes no lane by itself."""
         libsumo.vehicle.setSpeedMode(vehicle_id, SPEED_MODE_OBEY)
         libsumo.vehicle.setLaneChangeMode(vehicle_id, LANE_CHANGE_MODE_OURS)
 
+    @_translated
     def set_speed(self, vehicle_id: str, speed: float) -> None:
         """Speed in m/s the vehicle has after the next step."""
         libsumo.vehicle.setSpeed(vehicle_id, max(0.0, float(speed)))
 
+    @_translated
     def change_lane(self, vehicle_id: str, lane_index: int, duration: float) -> None:
         """Change to ``lane_index`` of the current edge over ``duration`` s."""
         libsumo.vehicle.changeLane(vehicle_id, int(lane_index), float(duration))
 
+    @_translated
     def move_to(self, vehicle_id: str, centre: np.ndarray, yaw: float, speed: float) -> None:
         """Place a vehicle with its *centre* at ``centre`` (m) heading ``yaw`` (rad), exactly."""
         length = libsumo.vehicle.getLength(vehicle_id)
@@ -292,6 +327,7 @@ class World:
         except libsumo.TraCIException as err:
             raise SumoError(f"moveToXY of {vehicle_id!r} to ({fx:.2f}, {fy:.2f}): {err}") from None
 
+    @_translated
     def path_ahead(self, vehicle_id: str) -> np.ndarray:
         """``(K, 2)`` metres: the centre line of the vehicle's lane and of its route ahead.
 
@@ -310,6 +346,7 @@ class World:
             points += libsumo.lane.getShape(f"{edge}_{min(index, n - 1)}")
         return np.array(points, dtype=float)
 
+    @_translated
     def lane_change_needed(self, vehicle_id: str) -> int:
         """Lanes to move (left +) to stay on a lane that continues along the route."""
         lane_id = libsumo.vehicle.getLaneID(vehicle_id)
@@ -318,6 +355,7 @@ class World:
                 return int(best[3])
         return 0
 
+    @_translated
     def red_light_distance(self, vehicle_id: str) -> float | None:
         """Metres to the next red/yellow traffic light ahead, or None."""
         for _, _, distance, state in libsumo.vehicle.getNextTLS(vehicle_id):
@@ -326,11 +364,13 @@ class World:
             return None
         return None
 
+    @_translated
     def speed_limit(self, vehicle_id: str) -> tuple[float, float]:
         """(m/s allowed on the vehicle's current lane, that lane's curvature in 1/m)."""
         lane_id = libsumo.vehicle.getLaneID(vehicle_id)
         return libsumo.lane.getMaxSpeed(lane_id), self.lane_curvature(lane_id)
 
+    @_translated
     def next_junction(self, vehicle_id: str) -> tuple[float, float, float] | None:
         """The way through the next junction ahead, or None.
 
@@ -346,6 +386,7 @@ class World:
         distance = libsumo.lane.getLength(lane_id) - libsumo.vehicle.getLanePosition(vehicle_id)
         return distance, libsumo.lane.getMaxSpeed(via), self.lane_curvature(via)
 
+    @_translated
     def lane_curvature(self, lane_id: str) -> float:
         """Mean curvature of a lane, 1/m: total heading change over its length."""
         shape = np.array(libsumo.lane.getShape(lane_id), dtype=float)
@@ -356,6 +397,7 @@ class World:
         heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
         return abs(float(heading[-1] - heading[0])) / max(libsumo.lane.getLength(lane_id), 1e-3)
 
+    @_translated
     def ssm(self, vehicle_id: str) -> dict[str, float]:
         """SUMO's SSM device values so far: minTTC, maxDRAC, minPET (NaN when none)."""
         values = {}

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from sim.episode import (
@@ -13,6 +15,7 @@ from sim.episode import (
     EpisodeOptions,
     run_episode,
 )
+from sim.run import write_outputs
 from sim.scenario import ScenarioError, load_scenario
 from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
 
@@ -169,3 +172,22 @@ def test_route_forced_lane_change_and_a_comfortable_turn(tmp_path: Path) -> None
     assert np.ptp(changing["y"]) > 2.0  # gradual lateral motion over the lane change
     assert "turn" in set(steps["command_reason"])
     assert result.summary["fired"] == []  # slowed for the curve: no lat_acc / yaw_rate
+
+
+def test_sumo_failure_mid_run_keeps_the_steps_so_far(tmp_path: Path) -> None:
+    import libsumo
+
+    def lose_sumo(seconds: float) -> None:  # SUMO goes away under the running episode
+        if seconds >= 1.0 - 1e-9:
+            libsumo.close()
+
+    scenario = load_scenario(SCENARIOS / "cut_in.yaml")
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False,
+                                                                  progress=lose_sumo))
+    assert result.error is not None and "SUMO failed" in result.error
+    assert result.summary["end_reason"] == "error"
+    assert len(result.steps) == 10  # 0.0 .. 0.9 s after the start; SUMO gone at 1.0 s
+    write_outputs(tmp_path, scenario, "cut_in.yaml", 1, result)
+    episode = json.loads((tmp_path / "episode.json").read_text())
+    assert episode["error"] == result.error
+    assert len(pd.read_parquet(tmp_path / "steps.parquet")) == 10
