@@ -117,12 +117,12 @@ def main(argv: list[str] | None = None) -> Path:
     windows = load_windows(args.data, split, args.data_dir)
     offset = PAPER_TARGET_OFFSET[args.data] if args.target_offset is None else args.target_offset
     out = args.out or DEFAULT_OUT / f"{label}-{args.data}"
-    base = AttackConfig(tau=args.tau, init="rotate")
+    base = AttackConfig(tau=args.tau)
     steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density"]
     if args.ablations:
         steps += ["no_kinematic_limits", "no_lateral_limits", "k_x10",
                   "paper_projection_anchor", "one_run_of_k_long", "smooth_basis",
-                  "random_init"]
+                  "random_init", "standard_adam"]
     with tqdm(total=len(steps), desc="attacks.evaluate", disable=not sys.stderr.isatty()) as bar:
         def progress(step: str) -> None:
             bar.set_postfix_str(step)

@@ -218,7 +218,8 @@ def run_all(
         ablations: also run Table 1's Adam setting without kinematic limits,
             without lateral limits, with 10 x the steps per run, with the
             paper's projection toward the nominal, as one run of k_long steps,
-            in the smooth basis, and with Algorithm 1's plain random Delta^0.
+            in the smooth basis, with Algorithm 1's plain random Delta^0, and
+            with the standard Adam (per-coordinate scale, betas 0.9/0.999).
         progress: called with the name of each step as it starts.
     """
     if (model.P, model.F) != (windows.P, windows.F):
@@ -288,6 +289,8 @@ def run_all(
             ),
             "smooth_basis": (bounds, dataclasses.replace(long_adam, basis="smooth")),
             "random_init": (bounds, dataclasses.replace(long_adam, init="random")),
+            "standard_adam": (bounds, dataclasses.replace(
+                long_adam, adam_scale="coordinate", betas=(0.9, 0.999))),
         }
         for name, (variant_bounds, config) in variants.items():
             progress(name)

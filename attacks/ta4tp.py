@@ -27,6 +27,7 @@ SCHEDULES = ("constant", "cosine")
 ANCHORS = ("previous", "nominal")
 BASES = ("positions", "smooth")
 INITS = ("random", "rotate")
+ADAM_SCALES = ("coordinate", "case")
 _RESTART_SEED_STRIDE = 1_000_003
 
 
@@ -53,6 +54,10 @@ class AttackConfig:
             rigid rotation of the history about its last state that turns its
             last heading toward the target's last state, as far as the radius
             allows (a rigid motion changes no kinematic quantity).
+        adam_scale: Adam's second moment per ``coordinate`` (the standard
+            Adam: sign-like steps) or one per ``case`` (the mean squared
+            gradient of the case: steps keep the gradient's direction, and
+            only their size adapts).
         basis: what the optimiser's coordinates are: ``positions`` (Delta
             itself, the paper) or ``smooth`` (Delta = T z with T the
             piecewise-linear basis of :func:`smooth_basis`: a translation, a
@@ -70,10 +75,11 @@ class AttackConfig:
     init_radius: float = 0.1
     restarts: int = 0
     anchor: str = "previous"
-    betas: tuple[float, float] = (0.9, 0.999)
+    betas: tuple[float, float] = (0.5, 0.9)
     grid_size: int = 9
     basis: str = "positions"
-    init: str = "random"
+    init: str = "rotate"
+    adam_scale: str = "case"
 
     def __post_init__(self) -> None:
         checks = {
@@ -82,6 +88,7 @@ class AttackConfig:
             "anchor": self.anchor in ANCHORS,
             "basis": self.basis in BASES,
             "init": self.init in INITS,
+            "adam_scale": self.adam_scale in ADAM_SCALES,
             "k_max": self.k_max >= 0,
             "lr": self.lr > 0,
             "init_radius": self.init_radius >= 0,
@@ -274,7 +281,10 @@ def _run_once(
         if config.optimizer == "adam":
             b1, b2 = config.betas
             moment1[active] = b1 * moment1[active] + (1 - b1) * grad
-            moment2[active] = b2 * moment2[active] + (1 - b2) * grad**2
+            square = grad**2
+            if config.adam_scale == "case":
+                square = square.mean((1, 2), keepdim=True).expand_as(grad)
+            moment2[active] = b2 * moment2[active] + (1 - b2) * square
             m_hat = moment1[active] / (1 - b1 ** (k + 1))
             v_hat = moment2[active] / (1 - b2 ** (k + 1))
             dz = lr * m_hat / (torch.sqrt(v_hat) + 1e-8)

@@ -146,3 +146,18 @@ def test_rotate_init_attack_feasible(model):
     problem = scene_problem(np.random.default_rng(9), 4, 2, P, F)
     result = ta4tp(model, problem, AttackConfig(k_max=20, init="rotate"))
     assert is_feasible(problem.constraints, torch.tensor(result.delta)).all()
+
+
+def test_per_case_adam_step_keeps_the_gradient_direction(model):
+    problem = scene_problem(np.random.default_rng(10), 3, 2, P, F, bounds=None)
+    config = AttackConfig(k_max=0, lr=0.01, adam_scale="case")
+    start = torch.tensor(ta4tp(model, problem, config).delta)
+    x = start.clone().requires_grad_(True)
+    pred = model.predict_agent(perturbed_scene(problem, x), problem.mask, problem.agent)
+    loss = torch.sqrt(((pred.double() - problem.target) ** 2).sum(-1) + 1e-12)
+    (grad,) = torch.autograd.grad((loss * problem.weights).sum(), x)
+    step = torch.tensor(ta4tp(model, problem, dataclasses.replace(config, k_max=1)).delta) - start
+    cosine = (step * -grad).sum((1, 2)) / step.norm(dim=(1, 2)) / grad.norm(dim=(1, 2))
+    assert torch.allclose(cosine, torch.ones(3, dtype=torch.float64), atol=1e-6)
+    rms = step.pow(2).mean((1, 2)).sqrt()
+    assert torch.allclose(rms, torch.full((3,), 0.01, dtype=torch.float64), rtol=1e-3)
