@@ -160,6 +160,9 @@ class _Loop:
         self.ssm: dict[str, float] | None = None
         self.recorder = None
         self.end_reason = "duration"
+        self.adversary_start_gap: float | None = None
+        """m along the victim's path from victim to adversary centre when both are on the road
+        (SUMO may delay an insertion, so it can differ from ``adversary.gap``)."""
 
     def _wait_for(self, ids: tuple[str, ...], what: str) -> WorldState:
         deadline = self.world.time + INSERTION_TIMEOUT
@@ -185,20 +188,26 @@ class _Loop:
         start = max(v.depart, vehicle_depart or 0.0)
         while self.world.time < start - self.step_length - 1e-9:
             self.world.advance()
-        if v.vehicle is None:
-            route, lane, pos = v.route, v.lane, v.depart_pos
-            self.world.add_vehicle(self.vid, route, lane, pos, v.depart_speed)
-            state = self._wait_for((self.vid,), f"victim on {route[0]!r}")
+        a = self.scenario.adversary
+        if v.vehicle is None:  # both inserted together at the configured places
+            self.world.add_vehicle(self.vid, v.route, v.lane, v.depart_pos, v.depart_speed)
+            if a is not None:
+                self.world.add_vehicle(ADVERSARY_ID, v.route, v.lane + a.lane_offset,
+                                       v.depart_pos + a.gap, a.speed)
+            state = self._wait_for((self.vid,), f"victim on {v.route[0]!r}")
         else:
             state = self._wait_for((self.vid,), f"demand vehicle {self.vid!r}")
-            route = self.world.route_ahead(self.vid)
-            lane = int(state.lane_index[state.index(self.vid)])
-            pos = self.world.lane_position(self.vid)
-        if self.adversary is not None:
-            a = self.scenario.adversary
-            self.world.add_vehicle(ADVERSARY_ID, route, lane + a.lane_offset, pos + a.gap,
-                                   a.speed)
+            if a is not None:  # relative to where the taken-over vehicle is now
+                lane = int(state.lane_index[state.index(self.vid)])
+                self.world.add_vehicle(ADVERSARY_ID, self.world.route_ahead(self.vid),
+                                       lane + a.lane_offset,
+                                       self.world.lane_position(self.vid) + a.gap, a.speed)
+        if a is not None:
             state = self._wait_for((self.vid, ADVERSARY_ID), "adversary")
+            path = PathFrame(self.world.path_ahead(self.vid))
+            s_victim, s_adversary = path.to_frame(
+                state.xy[[state.index(self.vid), state.index(ADVERSARY_ID)]])[:, 0]
+            self.adversary_start_gap = float(s_adversary - s_victim)
         self.world.take_control(self.vid)
         if self.adversary is not None and self.adversary.scripted:
             self.world.take_control(ADVERSARY_ID)
@@ -310,6 +319,7 @@ class _Loop:
         collisions = sorted({row["sumo_collisions"] for row in self.rows} - {""})
         return {
             "victim_id": self.vid,
+            "adversary_start_gap": self.adversary_start_gap,
             "end_reason": "error" if error else self.end_reason,
             "steps": len(self.rows),
             "simulated_seconds": (self.rows[-1]["time"] - self.rows[0]["time"]) if self.rows

@@ -53,6 +53,7 @@ def test_shipped_scenarios_run_a_short_episode(name: str, seconds: float) -> Non
     assert np.isfinite(result.steps[["x", "y", "speed", "command_accel"]].to_numpy()).all()
     assert {"collision", "hard_braking", "min_ttc"} <= set(result.summary["metrics"])
     assert "unsafe" in result.summary
+    assert result.summary["adversary_start_gap"] == pytest.approx(scenario.adversary.gap, abs=1.0)
 
 
 def _cut_in(keep_lane: bool):
