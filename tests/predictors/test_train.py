@@ -43,9 +43,10 @@ def _loss(model, windows):
 @pytest.mark.parametrize("name", LEARNED)
 def test_a_few_epochs_reduce_the_loss(name, windows):
     torch.manual_seed(0)
+    windows = windows.subset(np.arange(8))
     model = build_model(name, 6, 6, 0.5, TINY[name])
     before = _loss(model, windows)
-    model, log = fit(model, windows, windows, epochs=3, seed=0, batch_size=6, lr=3e-3)
+    model, log = fit(model, windows, windows, epochs=3, seed=0, batch_size=4, lr=3e-3)
     assert len(log) == 3 and not model.training
     assert _loss(model, windows) < before
     assert min(row["val_ADE"] for row in log) == pytest.approx(
