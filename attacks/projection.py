@@ -40,26 +40,32 @@ def clip_to_radius(constraints: Constraints, delta: torch.Tensor) -> torch.Tenso
 
 
 def _greedy_thetas(
-    constraints: Constraints, anchor: torch.Tensor, step: torch.Tensor, grid: torch.Tensor
+    constraints: Constraints, anchor: torch.Tensor, step: torch.Tensor, grid: torch.Tensor,
+    first: int, last: int,
 ) -> torch.Tensor:
     """Both greedy line searches at once: ``(B, P, 2)`` twice -> theta ``(2, B, P)``.
 
-    Pass 0 goes oldest to newest (state n checks the constraints it is the
-    newest state of), pass 1 newest to oldest (those it is the oldest state
-    of); their i-th states are handled in the same batched call.
+    Pass 0 goes oldest to newest from state ``first`` (state n checks the
+    constraints it is the newest state of), pass 1 newest to oldest from state
+    ``last`` (those it is the oldest state of); states before ``first`` (after
+    ``last``) break nothing of their pass at the full step and keep theta = 1.
+    One batched call per step handles one state of each pass.
     """
     B, P, _ = anchor.shape
     G = grid.shape[0]
-    theta = torch.zeros(2, B, P, dtype=anchor.dtype)
-    current = anchor.expand(2, B, P, 2).clone()
+    theta = torch.ones(2, B, P, dtype=anchor.dtype)
+    current = (anchor + step).expand(2, B, P, 2).clone()
+    current[0, :, first:] = anchor[:, first:]
+    current[1, :, : last + 1] = anchor[:, : last + 1]
     rows = torch.arange(B)
-    for i in range(P):
-        states = (i, P - 1 - i)
+    for i in range(max(P - first, last + 1)):
+        states = [(0, first + i), (1, last - i)]
+        states = [(p, n) for p, n in states if 0 <= n < P]
         trial = current[:, None].expand(2, G, B, P, 2).clone()
-        for p, n in enumerate(states):
+        for p, n in states:
             trial[p, :, :, n] = anchor[None, :, n] + grid[:, None, None] * step[None, :, n]
         newest, oldest = charged_violations(constraints, trial)
-        for p, n in enumerate(states):
+        for p, n in states:
             ok = ~(newest if p == 0 else oldest)[p, :, :, n]  # (G, B)
             first_ok = torch.where(ok.any(0), ok.float().argmax(0), torch.full((B,), G - 1))
             theta[p, :, n] = grid[first_ok]
@@ -88,13 +94,18 @@ def project(
     candidate = clip_to_radius(constraints, candidate)
     step = candidate - anchor
     theta = torch.ones(candidate.shape[:2], dtype=candidate.dtype)
-    todo = torch.nonzero(~is_feasible(constraints, candidate)).squeeze(-1)
+    newest, oldest = charged_violations(constraints, candidate)
+    todo = torch.nonzero(newest.any(-1)).squeeze(-1)
     if todo.numel() == 0:
         return candidate, theta
+    P = candidate.shape[1]
+    states = torch.arange(P)
+    first = int(torch.where(newest[todo], states, P).amin())
+    last = int(torch.where(oldest[todo], states, -1).amax())
     sub = constraints.select(todo)
     grid = torch.linspace(1.0, 0.0, grid_size, dtype=candidate.dtype)
     sub_anchor, sub_step = anchor[todo], step[todo]
-    both = _greedy_thetas(sub, sub_anchor, sub_step, grid)  # (2, b, P)
+    both = _greedy_thetas(sub, sub_anchor, sub_step, grid, first, last)  # (2, b, P)
     both_ok = is_feasible(sub, sub_anchor + both[..., None] * sub_step)  # (2, b)
     (old_theta, new_theta), (old_ok, new_ok) = both, both_ok
     # eq. 4: keep the feasible pass with the larger sum of thetas
