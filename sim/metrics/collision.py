@@ -59,7 +59,12 @@ class Collision(Metric):
 
     def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
         world = inp.world
-        hits = np.flatnonzero(boxes_overlap(ctx.victim_box[None], ctx.near_boxes))
+        # Only boxes whose circumscribed circles meet can overlap.
+        radius = 0.5 * np.hypot(world.length, world.width)
+        close = np.flatnonzero(
+            np.hypot(ctx.lon, ctx.lat) < radius[ctx.near] + radius[ctx.victim]
+        )
+        hits = close[boxes_overlap(ctx.victim_box[None], ctx.near_boxes[close])]
         for k in hits:
             other = world.ids[ctx.near[k]]
             if other in self._partners:

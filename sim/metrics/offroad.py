@@ -31,13 +31,19 @@ class DrivableArea:
         polygons = [p for p in polygons if not p.is_empty]
         if not polygons:
             raise ValueError("road map has no lane or junction polygons to drive on")
+        shapely.prepare(polygons)
+        self._polygons = polygons
         self._tree = shapely.STRtree(polygons)
+        self._last_hit = 0  # polygon that held the last query's points (vehicles stay put)
 
     def distance_outside(self, points: np.ndarray) -> np.ndarray:
         """``(K,)`` metres from each of ``points (K, 2)`` to the area (0 inside)."""
-        _, distance = self._tree.query_nearest(
+        if shapely.contains_xy(self._polygons[self._last_hit], points[:, 0], points[:, 1]).all():
+            return np.zeros(len(points))
+        hit, distance = self._tree.query_nearest(
             shapely.points(points), return_distance=True, all_matches=False
         )
+        self._last_hit = int(hit[1][0])
         return distance
 
 

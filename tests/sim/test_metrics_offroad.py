@@ -44,3 +44,17 @@ def test_junction_polygon_counts_as_drivable() -> None:
 def test_empty_road_map_is_a_clear_error() -> None:
     with pytest.raises(ValueError, match="no lane or junction"):
         _offroad(0.0, RoadMap((), (), (0.0, 0.0, 1.0, 1.0)))
+
+
+def test_one_episode_moving_between_lane_junction_and_off_road() -> None:
+    road = straight_road(lanes=1, length=40.0)
+    junction = np.array([[40.0, -10.0], [60.0, -10.0], [60.0, 10.0], [40.0, 10.0]])
+    road = RoadMap(road.lanes, (junction,), (0.0, -10.0, 60.0, 10.0))
+    metrics = build_metrics(["offroad"])
+    path = [(20.0, 0.0), (50.0, 5.0), (50.0, 12.0), (20.0, 0.0), (20.0, -1.6)]
+    values = [
+        metrics.step(make_input(make_world([{"id": "ego", "x": x, "y": y}], step=k), road))[0]
+        for k, (x, y) in enumerate(path)
+    ]
+    distances = [value for (value, _) in (v["offroad"] for v in values)]
+    assert distances == pytest.approx([0.0, 0.0, 2.9, 0.0, 0.9])
