@@ -5,7 +5,7 @@ name                   unit    per-step value (valid when)                   fir
 =====================  ======  ============================================  ================
 collision              count   vehicles whose oriented box overlaps ours     >= 1
 collision_sumo         flag    SUMO's collision list names the victim        >= 1
-min_ttc                s       CV box TTC to agents ahead/crossing (conflict) <= 0.95 (nuPlan)
+min_ttc                s       CV box TTC, agents ahead/crossing (conflict)  <= 0.95 (nuPlan)
 drac                   m/s^2   0.5 dv^2 / gap to the leader (leader exists)  > 3.0 (SSM)
 hard_braking           m/s^2   0.5 s mean acceleration (window full)         < -4.05 (nuPlan)
 emergency_braking      m/s^2   same signal                                   < -4.5 (decel)
