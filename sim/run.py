@@ -5,9 +5,10 @@ Runs one closed-loop episode headless and writes into ``DIR/<name>-seed<N>/``:
 per simulation step of the victim) and ``episode.json`` (scenario, seed,
 versions, every episode metric, the ``unsafe`` verdict; no wall-clock fields,
 so the same seed gives identical files), plus SUMO's own ``sumo.log`` and SSM
-output ``sumo-ssm.xml`` (cross-checks; these carry SUMO's timestamps). Exit codes: 0 done, 1 SUMO failed
-mid-run (partial results written, ``error`` in episode.json), 2 invalid
-scenario or options, 3 attack not implemented in closed loop yet.
+output ``sumo-ssm.xml`` (cross-checks; these carry SUMO's timestamps).
+Exit codes: 0 done, 1 SUMO failed (mid-run: partial results written, ``error``
+in episode.json), 2 invalid scenario or options, 3 attack not implemented in
+closed loop yet.
 """
 
 from __future__ import annotations

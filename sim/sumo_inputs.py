@@ -16,6 +16,7 @@ import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -56,7 +57,7 @@ def _run_tool(args: list[str], what: str) -> None:
         raise BuildError(f"{what} failed (exit {done.returncode}): {done.stderr.strip()[-2000:]}")
 
 
-def _build_cached(kind: str, params: dict, build: callable, filename: str) -> Path:
+def _build_cached(kind: str, params: dict, build: Callable[[Path], None], filename: str) -> Path:
     """Return ``<cache>/<kind>-<hash>/<filename>``, building it atomically when missing."""
     target_dir = cache_root() / f"{kind}-{content_hash({**params, 'sumo': SUMO_VERSION})}"
     target = target_dir / filename
