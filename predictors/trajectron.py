@@ -29,8 +29,8 @@ only; velocities and accelerations are finite differences inside the model.
   agent's speed at the start): ``phi_{k} = phi_{k-1} + ω dt``,
   ``s_{k} = s_{k-1} + a dt``, ``p_k = p_{k-1} + s_k (cos phi_k, sin phi_k) dt``.
   The control covariance is propagated to positions by linearising these
-  dynamics (as Trajectron++ integrates its Gaussian mixture), giving a
-  Gaussian over every future position.
+  dynamics (as Trajectron++ integrates its Gaussian mixture), plus an
+  isotropic tracking noise, giving a Gaussian over every future position.
 - **Training** (:meth:`TrajectronPredictor.training_loss`): the negative
   ELBO ``-sum_z q(z|x,y) log p(y|x,z) + beta KL(q || p)``, with the
   expectation taken exactly over the 25 latent values (no sampling) and the
@@ -65,7 +65,6 @@ from predictors.scene_frame import (
 
 _STATE = 9  # relative position, velocity, acceleration (2 each) + 3 validity flags
 _FUTURE_STATE = 5  # relative position, velocity (2 each) + validity flag
-_POSITION_FLOOR = 0.01  # m^2 added to each position variance (numerical floor)
 
 
 class _LatentProjection(nn.Module):
@@ -123,6 +122,10 @@ class TrajectronPredictor(Predictor):
         max_speed: m/s; agents with a faster step anywhere in their observed history or
             future are not learned from (tracking outliers: the Apolloscape tracks have
             speeds above 100 m/s, which would dominate a Gaussian likelihood).
+        position_noise: m, standard deviation of an isotropic tracking noise added to
+            every predicted position covariance: a unicycle cannot move sideways, so
+            without it the lateral jitter of slow, noisily tracked agents dominates
+            the likelihood.
     """
 
     name = "trajectron"
@@ -144,6 +147,7 @@ class TrajectronPredictor(Predictor):
         kl_center: float = 3.0,
         kl_width: float = 1.0,
         max_speed: float = 40.0,
+        position_noise: float = 0.5,
     ) -> None:
         super().__init__()
         self.P, self.F, self.dt = int(P), int(F), float(dt)
@@ -153,7 +157,7 @@ class TrajectronPredictor(Predictor):
         self.acc_scale, self.omega_scale = float(acc_scale), float(omega_scale)
         self.control_acc_scale = float(control_acc_scale)
         self.kl_center, self.kl_width = float(kl_center), float(kl_width)
-        self.max_speed = float(max_speed)
+        self.max_speed, self.position_noise = float(max_speed), float(position_noise)
         H = self.hidden
         self.history_encoder = nn.LSTM(_STATE, H, batch_first=True)
         self.edge_encoder = nn.LSTM(2 * _STATE, H, batch_first=True)
@@ -182,6 +186,7 @@ class TrajectronPredictor(Predictor):
             "speed_scale": self.speed_scale, "acc_scale": self.acc_scale,
             "omega_scale": self.omega_scale, "control_acc_scale": self.control_acc_scale,
             "kl_center": self.kl_center, "kl_width": self.kl_width, "max_speed": self.max_speed,
+            "position_noise": self.position_noise,
         }
 
     # -- encoders ------------------------------------------------------------------------------
@@ -348,7 +353,8 @@ class TrajectronPredictor(Predictor):
             speeds, heading: ``(..., F)``; control_cov: ``(..., F, 2, 2)``.
 
         Returns:
-            ``(..., F, 2, 2)`` m², position covariance at each future step (+ floor).
+            ``(..., F, 2, 2)`` m², position covariance at each future step, plus the
+            tracking noise ``position_noise**2`` on the diagonal.
         """
         c, s = torch.cos(heading), torch.sin(heading)
         d_omega = torch.stack((-speeds * s, speeds * c), -1)  # (..., F, 2)
@@ -360,7 +366,8 @@ class TrajectronPredictor(Predictor):
         causal = torch.ones(F, F, dtype=torch.bool, device=M.device).tril()
         J = J * causal[:, :, None, None].to(M.dtype)
         cov = torch.einsum("...tjab,...jbc,...tjdc->...tad", J, control_cov, J)
-        return cov + _POSITION_FLOOR * torch.eye(2, dtype=M.dtype, device=M.device)
+        noise = self.position_noise**2 * torch.eye(2, dtype=M.dtype, device=M.device)
+        return cov + noise
 
     # -- Predictor interface -------------------------------------------------------------------
 
@@ -425,19 +432,17 @@ class TrajectronPredictor(Predictor):
         """
         B, A = mask.shape[:2]
         learn = (future_mask.all(-1) & mask[..., -1]
-                 & self._plausible(history, mask, future, future_mask)).reshape(B * A)
-        rows = torch.arange(A, device=mask.device).expand(B, A)
-        enc = self._encode(history, mask, rows)
-        x = enc["x"].reshape(B * A, -1)[learn]
-        anchor = enc["anchor"].reshape(B * A, 2)[learn]
-        unit = enc["unit"].reshape(B * A, 2)[learn]
-        speed = enc["speed"].reshape(B * A)[learn]
-        target = future.reshape(B * A, self.F, 2)[learn]
-        N, Z = x.shape[0], self.latent
+                 & self._plausible(history, mask, future, future_mask))
+        scene, agent = learn.nonzero(as_tuple=True)  # one row per learned agent, its scene
+        N, Z = scene.shape[0], self.latent
         beta = self.kl_weight(epoch)
         if N == 0:
-            zero = x.sum() * 0.0
+            zero = sum(p.sum() for p in self.parameters()) * 0.0
             return zero, {"nll": 0.0, "kl": 0.0, "beta": beta, "ade": 0.0, "agents": 0.0}
+        enc = self._encode(history[scene], mask[scene], agent.unsqueeze(-1))  # as predict_agent
+        x, anchor, unit = enc["x"][:, 0], enc["anchor"][:, 0], enc["unit"][:, 0]
+        speed = enc["speed"][:, 0]
+        target = future[scene, agent]  # (N, F, 2)
         y = self._encode_future(target, torch.ones_like(target[..., 0], dtype=torch.bool),
                                 anchor, unit)
         log_p = torch.log_softmax(self.prior(x), -1)  # (N, Z)

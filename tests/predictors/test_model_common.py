@@ -195,3 +195,11 @@ def test_a_short_training_run_reduces_the_loss(name: str, one_thread: None) -> N
             loss.backward()
             optimiser.step()
     assert held_out_loss() < before - drop * abs(before)
+
+
+def test_batch_without_learnable_agents_gives_zero_loss(model: Predictor) -> None:
+    scenes = synthetic_scenes(2, 4, seed=8)
+    scenes["future_mask"][:, :, -1] = False
+    loss, logs = model.training_loss(**scenes, epoch=0)
+    loss.backward()
+    assert float(loss) == 0.0 and logs["agents"] == 0.0

@@ -78,7 +78,8 @@ def test_position_covariance_is_the_linearised_control_covariance() -> None:
     jac = torch.autograd.functional.jacobian(positions, mean).reshape(F, 2, F, 2)
     expected = torch.einsum("tajb,jbc,tdjc->tad", jac, control_cov, jac)
     _, speeds, heading = model._integrate(mean, speed)
-    got = model._position_covariance(speeds, heading, control_cov) - 0.01 * torch.eye(2)
+    got = model._position_covariance(speeds, heading, control_cov)
+    got = got - model.position_noise**2 * torch.eye(2)
     torch.testing.assert_close(got, expected, rtol=1e-4, atol=1e-6)
 
 
