@@ -10,13 +10,15 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import predictors
+import predictors.registry
 from sim.episode import (
     AttackNotImplementedError,
     EpisodeOptions,
     run_episode,
 )
 from sim.run import write_outputs
-from sim.scenario import ScenarioError, load_scenario
+from sim.scenario import PredictorConfig, ScenarioError, load_scenario
 from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
 
 SIDESWIPE = """\
@@ -192,3 +194,13 @@ def test_sumo_failure_mid_run_keeps_the_steps_so_far(tmp_path: Path) -> None:
     episode = json.loads((tmp_path / "episode.json").read_text())
     assert episode["error"] == result.error
     assert len(pd.read_parquet(tmp_path / "steps.parquet")) == 10
+
+
+@pytest.mark.parametrize("name", ["cv-4-12", *predictors.registry.shipped()])
+def test_the_victim_runs_with_every_shipped_predictor(name: str) -> None:
+    scenario = load_scenario(SCENARIOS / "cut_in.yaml")
+    scenario = dataclasses.replace(scenario, predictor=PredictorConfig(name=name))
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(duration=2.0, record=False))
+    assert result.error is None
+    predictor = predictors.load(name)
+    assert result.predictions["adversary"].shape == (predictor.F, 2)
