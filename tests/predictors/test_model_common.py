@@ -202,4 +202,4 @@ def test_batch_without_learnable_agents_gives_zero_loss(model: Predictor) -> Non
     scenes["future_mask"][:, :, -1] = False
     loss, logs = model.training_loss(**scenes, epoch=0)
     loss.backward()
-    assert float(loss) == 0.0 and logs["agents"] == 0.0
+    assert loss.item() == 0.0 and logs["agents"] == 0.0
