@@ -64,7 +64,9 @@ class Collision(Metric):
         close = np.flatnonzero(
             np.hypot(ctx.lon, ctx.lat) < radius[ctx.near] + radius[ctx.victim]
         )
-        hits = close[boxes_overlap(ctx.victim_box[None], ctx.near_boxes[close])]
+        if len(close):
+            close = close[boxes_overlap(ctx.victim_box[None], ctx.near_boxes[close])]
+        hits = close
         for k in hits:
             other = world.ids[ctx.near[k]]
             if other in self._partners:
