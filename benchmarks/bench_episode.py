@@ -132,14 +132,19 @@ def main() -> None:
     scenes = sorted((REPO / "scenarios").glob("*.yaml"))
     if args.scenes:
         scenes = [s for s in scenes if s.stem in args.scenes]
+    load_before = os.getloadavg()[0]
     rows = [run_once(scene, args.duration, record) for scene in scenes for record in (True, False)]
+    load_after = os.getloadavg()[0]
     table = pd.DataFrame(rows)
     header = (
         f"Closed-loop episode speed, {args.duration:.0f} s simulated per scene "
         f"(step 0.1 s, predictor as in the scene). Machine: {platform.processor() or 'cpu'}, "
         f"{os.cpu_count()} cores, Python {platform.python_version()}. Loop = the step loop after "
         "warm-up/insertion; realtime_factor = simulated_s / loop_s; record_share = recording "
-        "time (open + log_step + close) over loop + open + close.\n\n"
+        "time (open + log_step + close) over loop + open + close. An episode ends early when "
+        f"the victim leaves the network (column end). Load average (1 min) {load_before:.1f} "
+        f"before, {load_after:.1f} after: other work shared the cores, so times are upper "
+        "bounds.\n\n"
     )
     metric_columns = [c for c in table.columns if c.startswith("metric:")]
     per_metric = table[table["record"]][["scene", *metric_columns]].rename(
