@@ -213,8 +213,7 @@ def main(argv: list[str] | None = None) -> int:
     bar = tqdm(total=params.duration, unit="sim s", disable=not sys.stderr.isatty())
 
     def progress(seconds: float) -> None:
-        bar.n = seconds
-        bar.refresh()
+        bar.update(seconds - bar.n)  # redraws at most every mininterval
 
     started = time.perf_counter()
     try:

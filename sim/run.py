@@ -107,8 +107,7 @@ def main(argv: list[str] | None = None) -> int:
                bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}]")
 
     def progress(seconds: float) -> None:
-        bar.n = round(seconds, 1)
-        bar.refresh()
+        bar.update(round(seconds, 1) - bar.n)  # redraws at most every mininterval
 
     record = scenario.output.record and not args.no_record
     if not record:  # a recording left by an earlier run would not match the new tables

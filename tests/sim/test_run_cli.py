@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import subprocess
@@ -101,3 +102,20 @@ def test_recording_is_written_and_removed_by_a_run_without(tmp_path: Path) -> No
     assert recording.stat().st_size > 0
     assert main([*args, "--no-record"]) == 0
     assert not recording.exists()
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_progress_bar_only_on_a_terminal(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                         capsys: pytest.CaptureFixture) -> None:
+    args = [str(SCENARIOS / "cut_in.yaml"), "--out", str(tmp_path), "--duration", "2",
+            "--no-record"]
+    assert main(args) == 0
+    assert "sim s" not in capsys.readouterr().err  # not a TTY: no bar
+    terminal = _Terminal()
+    monkeypatch.setattr(sys, "stderr", terminal)
+    assert main(args) == 0
+    assert "2.0/2.0 sim s" in terminal.getvalue()
