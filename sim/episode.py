@@ -202,27 +202,26 @@ class _Loop:
                 self.world.add_vehicle(ADVERSARY_ID, self.world.route_ahead(self.vid),
                                        lane + a.lane_offset,
                                        self.world.lane_position(self.vid) + a.gap, a.speed)
-        if a is not None:
-            state = self._wait_for((self.vid, ADVERSARY_ID), "adversary")
-            path = PathFrame(self.world.path_ahead(self.vid))
-            s_victim, s_adversary = path.to_frame(
-                state.xy[[state.index(self.vid), state.index(ADVERSARY_ID)]])[:, 0]
-            self.adversary_start_gap = float(s_adversary - s_victim)
+        if a is None:
+            self.world.take_control(self.vid)
+            return state
+        state = self._wait_for((self.vid, ADVERSARY_ID), "adversary")
         self.world.take_control(self.vid)
-        if self.adversary is not None and self.adversary.scripted:
+        path = PathFrame(self.world.path_ahead(self.vid))
+        s_victim, s_adversary = path.to_frame(
+            state.xy[[state.index(self.vid), state.index(ADVERSARY_ID)]])[:, 0]
+        self.adversary_start_gap = float(s_adversary - s_victim)
+        if self.adversary.scripted:
             self.world.take_control(ADVERSARY_ID)
-            path = PathFrame(self.world.path_ahead(self.vid))
-            victim_s = path.to_frame(state.xy[state.index(self.vid)])[0, 0]
-            self.adversary.plan(path, victim_s, _lane_width(state, self.widths, self.vid),
+            self.adversary.plan(path, s_victim, _lane_width(state, self.widths, self.vid),
                                 state.time, self.duration + 1.0)
             self._place_adversary(state.time)
             state = self.world.snapshot()
         return state
 
-    def _place_adversary(self, time: float) -> dict[str, float]:
-        centre, yaw, speed, accel = self.adversary.state_at(time)
+    def _place_adversary(self, time: float) -> None:
+        centre, yaw, speed, _ = self.adversary.state_at(time)
         self.world.move_to(ADVERSARY_ID, centre, yaw, speed)
-        return {"x": centre[0], "y": centre[1], "yaw": yaw, "speed": speed, "accel": accel}
 
     def _adversary_row(self, state: WorldState) -> dict[str, float]:
         if self.adversary is None or not state.has(ADVERSARY_ID):
