@@ -9,9 +9,12 @@ import numpy as np
 import pytest
 import rerun.chunk as rc
 
+from sim.episode import EpisodeOptions, run_episode
 from sim.metrics import METRIC_NAMES, build_metrics
 from sim.record import EpisodeRecorder
+from sim.scenario import load_scenario
 from sim.state import WorldState
+from tests.sim.conftest import SCENARIOS
 from tests.sim.test_metrics_worlds import make_input, make_world, straight_road
 
 STEPS = 30
@@ -165,3 +168,17 @@ def test_closed_recorder_refuses_more_steps(tmp_path: Path) -> None:
     recorder.close()  # idempotent
     with pytest.raises(RuntimeError, match="closed"):
         recorder.log_step(scene_world(0), "ego", None, None, None, None, {}, [])
+
+
+def test_real_sumo_episode_recording_matches_its_steps_table(tmp_path: Path) -> None:
+    scenario = load_scenario(SCENARIOS / "cut_in.yaml")
+    result = run_episode(scenario, 1, EpisodeOptions(duration=3.0, out_dir=tmp_path))
+    steps = result.steps
+    temporal, static, _ = read_rows(tmp_path / "recording.rrd")
+    assert static["/world/map/lanes"] == 1
+    for entity in ("/world/traffic", "/world/victim", "/world/adversary"):
+        assert temporal[entity] == len(steps) == 31, entity
+    assert temporal["/world/predictions"] == 7  # 2 Hz over 3 s, ticks at 0, 0.5, ..., 3 s
+    for name in ("collision", "min_ttc", "hard_braking", "progress"):
+        assert temporal.get(f"/metrics/{name}", 0) == int(steps[f"{name}_valid"].sum()), name
+    assert temporal.get("/events", 0) == len(result.summary["events"])
