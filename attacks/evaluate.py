@@ -8,7 +8,8 @@ the Apolloscape-format files in ``--data-dir``), runs every experiment of
 (default ``benchmarks/results/paper_tables/<model>-<data>/``):
 
 - ``table1``, ``table2``, ``table3``, ``noise_adversarial``, ``density``,
-  ``baselines``, ``feasibility``, (``ablations``), ``paper_comparison`` as
+  ``target_variants``, ``baselines``, ``feasibility``, (``ablations``),
+  ``paper_comparison`` as
   ``.csv`` and ``.md``, all of them in ``summary.md``;
 - ``cases.npz``: every Table 1 (Adam) case, see :func:`save_cases`;
 - ``figures/case_<i>.png`` and ``attack.rrd`` (Rerun) of a few cases;
@@ -118,7 +119,8 @@ def main(argv: list[str] | None = None) -> Path:
     offset = PAPER_TARGET_OFFSET[args.data] if args.target_offset is None else args.target_offset
     out = args.out or DEFAULT_OUT / f"{label}-{args.data}"
     base = AttackConfig(tau=args.tau)
-    steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density"]
+    steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density",
+             "prediction_target"]
     if args.ablations:
         steps += ["no_kinematic_limits", "no_lateral_limits", "k_x10",
                   "paper_projection_anchor", "one_run_of_k_long", "smooth_basis",

@@ -21,7 +21,7 @@ from attacks.constraints import build_constraints
 from attacks.feasibility import check_trajectories
 from attacks.objective import average_displacement, exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, AttackProblem, AttackResult, perturbed_scene, ta4tp
-from attacks.targets import lateral_ramp_for_mean, lateral_shift
+from attacks.targets import heading, lateral_ramp_for_mean, lateral_shift
 from predictors.base import Predictor
 from predictors.data import SceneWindows
 
@@ -105,6 +105,13 @@ def default_targets(cases: Cases, mean_offset: float, rng: np.random.Generator) 
     side = rng.choice([-1.0, 1.0], size=(gt.shape[0], 1))
     offsets = side * lateral_ramp_for_mean(gt.shape[1], mean_offset)[None]
     return lateral_shift(gt, cases.nominal.numpy(), offsets)
+
+
+def side_of(target: np.ndarray, reference: np.ndarray, history: np.ndarray) -> np.ndarray:
+    """+1 where ``target`` lies left of ``reference`` (at the last state), else -1: ``(N,)``."""
+    unit = heading(history)
+    offset = target[:, -1] - reference[:, -1]
+    return np.where(unit[:, 0] * offset[:, 1] - unit[:, 1] * offset[:, 0] >= 0, 1.0, -1.0)
 
 
 def make_problem(
@@ -191,6 +198,7 @@ class Evaluation:
     untargeted_ade: np.ndarray  # (N,) ADE from ground truth under the untargeted attack
     density_all: np.ndarray  # (n,) J, all agents
     density_two: np.ndarray  # (n,) J, adversary + one agent
+    prediction_target: np.ndarray  # (N, F, 2) the same ramp applied to the nominal prediction
     ablations: dict[str, Run]
     seed: int
 
@@ -275,6 +283,16 @@ def run_all(
     runs["density_all"] = attack_and_check("density_all", model, problem.select(first), long_adam)
     two_problem = make_problem(two, target[:n], weights, bounds, windows.dt, seed)
     runs["density_two"] = attack_and_check("density_two", model, two_problem, long_adam)
+    progress("prediction_target")
+    from_prediction = lateral_shift(
+        nominal_prediction, cases.nominal.numpy(),
+        side_of(target, gt, cases.nominal.numpy())[:, None]
+        * lateral_ramp_for_mean(windows.F, target_offset)[None],
+    )
+    prediction_problem = make_problem(cases, from_prediction, weights, bounds, windows.dt, seed)
+    runs["prediction_target"] = attack_and_check(
+        "prediction_target", model, prediction_problem, long_adam
+    )
     ablation_runs: dict[str, Run] = {}
     if ablations:
         variants = {
@@ -310,6 +328,7 @@ def run_all(
         untargeted_ade=untargeted_ade,
         density_all=runs["density_all"].result.J,
         density_two=runs["density_two"].result.J,
+        prediction_target=from_prediction,
         ablations=ablation_runs,
         seed=seed,
     )

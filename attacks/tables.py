@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from attacks.experiments import Evaluation
+from attacks.objective import average_displacement
 from attacks.ta4tp import AttackConfig
 
 # The paper's numbers (Tables 1-3 and the text of Section V-B), checked against
@@ -86,6 +87,9 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
             "J_G-Y (m)": _mean(ev.j_g_y), "J (m) [Adam]": _mean(runs["adam_t1"].result.J),
             "J median (m) [Adam]": float(np.median(runs["adam_t1"].result.J)),
             "J<tau share [Adam]": success("adam_t1"),
+            "J (m) [Adam], cases with J_acc_nom < 1 m": _mean(
+                runs["adam_t1"].result.J[ev.j_acc_nom < 1.0]),
+            "cases with J_acc_nom < 1 m": int((ev.j_acc_nom < 1.0).sum()),
             "J (m) [grad]": _mean(runs["gd_t1"].result.J),
             "T (s) [grad]": runs["gd_t1"].seconds_per_case,
             "T (s) [Adam]": runs["adam_t1"].seconds_per_case,
@@ -114,6 +118,21 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
             "J_G-Y (m)": _mean(ev.j_g_y[: len(ev.density_all)]),
             "J_all (m)": _mean(ev.density_all), "J_2 (m)": _mean(ev.density_two),
         }]),
+        "target_variants": pd.DataFrame([
+            {"model_data": label, "target": "ground truth + lateral ramp (default)", "cases": n,
+             "J_G-Y (m)": _mean(ev.j_g_y),
+             "J_P-Y (m), from the unattacked prediction": _mean(ev.j_nominal),
+             "J (m) [Adam]": _mean(runs["adam_t1"].result.J),
+             "J median (m) [Adam]": float(np.median(runs["adam_t1"].result.J))},
+            {"model_data": label, "target": "unattacked prediction + the same ramp", "cases": n,
+             "J_G-Y (m)": _mean(average_displacement(ev.cases.ground_truth.numpy(),
+                                                     ev.prediction_target)),
+             "J_P-Y (m), from the unattacked prediction": _mean(
+                 (np.linalg.norm(ev.nominal_prediction - ev.prediction_target, axis=-1)
+                  * ev.problem.weights.numpy()).sum(-1)),
+             "J (m) [Adam]": _mean(runs["prediction_target"].result.J),
+             "J median (m) [Adam]": float(np.median(runs["prediction_target"].result.J))},
+        ]),
         "baselines": pd.DataFrame([{
             "model_data": label, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
             "J (m) no attack": _mean(ev.j_nominal),

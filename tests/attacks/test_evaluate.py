@@ -12,7 +12,8 @@ from predictors.checkpoint import save_checkpoint
 from predictors.grip import GripPredictor
 
 EXCERPT = Path(__file__).resolve().parents[1] / "predictors" / "data"
-TABLES = ("table1", "table2", "table3", "noise_adversarial", "density", "baselines",
+TABLES = ("table1", "table2", "table3", "noise_adversarial", "density", "target_variants",
+          "baselines",
           "feasibility", "paper_comparison")
 FAST = ["--data", "apolloscape", "--data-dir", str(EXCERPT), "--cases", "4",
         "--k-long", "4", "--k-short", "2", "--runs", "2", "--figures", "2"]
