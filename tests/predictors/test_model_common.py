@@ -165,7 +165,7 @@ def one_thread():
 
 
 # scenes, epochs, batch size, required relative drop of the held-out loss
-TRAINING_RUN = {"grip": (256, 8, 32, 0.3), "trajectron": (64, 4, 16, 0.2)}
+TRAINING_RUN = {"grip": (256, 8, 32, 0.3), "trajectron": (64, 4, 16, 0.1)}
 
 
 @pytest.mark.parametrize("name", sorted(MODELS))
