@@ -76,7 +76,7 @@ class AttackConfig:
     restarts: int = 0
     anchor: str = "previous"
     betas: tuple[float, float] = (0.5, 0.9)
-    grid_size: int = 9
+    grid_size: int = 5
     basis: str = "positions"
     init: str = "rotate"
     adam_scale: str = "case"

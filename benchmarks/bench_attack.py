@@ -8,7 +8,8 @@ For each model, on the same sampled test cases and targets as the evaluation:
 - floor: K x (forward + backward of ``predict_agent`` on the whole batch), the
   time no attack on this model can beat; per case = / cases;
 - batched: one TA4TP run of all cases (Adam, K steps, no early stop: tau = 0),
-  and the same with the evaluation's tau = 0.02;
+  and the same with the evaluation's tau = 0.02 (best of 2 runs each, after a
+  warm-up);
 - single: the first ``--single`` cases attacked one at a time (tau = 0).
 
 Prints a Markdown table and writes ``benchmarks/results/attack_speed.{md,csv}``.
@@ -37,13 +38,21 @@ RESULTS = Path(__file__).resolve().parent / "results"
 
 
 def floor_seconds(model, problem, k: int, repeats: int = 20) -> float:
-    """Seconds of ``k`` forward+backward passes of the batch (timed over ``repeats``)."""
+    """Seconds of ``k`` forward+backward passes of the batch (best of 2 x ``repeats``)."""
     x = torch.zeros_like(problem.constraints.nominal, requires_grad=True)
-    start = time.perf_counter()
-    for _ in range(repeats):
-        pred = model.predict_agent(perturbed_scene(problem, x), problem.mask, problem.agent)
-        torch.autograd.grad(pred.sum(), x)
-    return (time.perf_counter() - start) / repeats * k
+    best = float("inf")
+    for _ in range(2):
+        start = time.perf_counter()
+        for _ in range(repeats):
+            pred = model.predict_agent(perturbed_scene(problem, x), problem.mask, problem.agent)
+            torch.autograd.grad(pred.sum(), x)
+        best = min(best, (time.perf_counter() - start) / repeats * k)
+    return best
+
+
+def attack_seconds(model, problem, config: AttackConfig, repeats: int = 2) -> float:
+    """Wall seconds of one TA4TP run of the batch, best of ``repeats``."""
+    return min(ta4tp(model, problem, config).wall_seconds for _ in range(repeats))
 
 
 def bench_model(name: str, data: str, cases: int, k: int, single: int, seed: int) -> dict:
@@ -56,9 +65,10 @@ def bench_model(name: str, data: str, cases: int, k: int, single: int, seed: int
                            windows.stats.bounds(3.0), windows.dt, seed)
     n = len(sampled.agent)
     config = AttackConfig(k_max=k, tau=0.0)
+    ta4tp(model, problem, dataclasses.replace(config, k_max=2))  # warm-up
     floor = floor_seconds(model, problem, k)
-    batched = ta4tp(model, problem, config)
-    early = ta4tp(model, problem, dataclasses.replace(config, tau=0.02))
+    batched = attack_seconds(model, problem, config)
+    early = attack_seconds(model, problem, dataclasses.replace(config, tau=0.02))
     m = min(single, n)
     start = time.perf_counter()
     for b in range(m):
@@ -67,11 +77,11 @@ def bench_model(name: str, data: str, cases: int, k: int, single: int, seed: int
     return {
         "model": name, "data": data, "cases": n, "K": k,
         "floor (ms/case)": 1e3 * floor / n,
-        "batched (ms/case)": 1e3 * batched.wall_seconds / n,
-        "batched / floor": batched.wall_seconds / floor,
-        "batched, tau=0.02 (ms/case)": 1e3 * early.wall_seconds / n,
+        "batched (ms/case)": 1e3 * batched / n,
+        "batched / floor": batched / floor,
+        "batched, tau=0.02 (ms/case)": 1e3 * early / n,
         f"one at a time (ms/case, {m} cases)": 1e3 * single_s,
-        "one at a time / batched": single_s / (batched.wall_seconds / n),
+        "one at a time / batched": single_s / (batched / n),
     }
 
 
