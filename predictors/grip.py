@@ -280,16 +280,21 @@ class GripPredictor(Predictor):
         """
         del epoch
         learn = future_mask.all(-1) & mask[..., -1]
-        predicted = self.predict(history, mask)
-        target = torch.where(future_mask.unsqueeze(-1), future, predicted.detach())
-        error = torch.sqrt(((predicted - target) ** 2).sum(-1) + 1e-6)  # (B, A, F)
-        weight = learn.to(error.dtype)
+        # decode only the learned agents: their indices first in each scene, padded
+        R = max(int(learn.sum(1).max()), 1) if learn.numel() else 1
+        rows = torch.argsort((~learn).to(torch.int8), dim=1, stable=True)[:, :R]  # (B, R)
+        row_learn = learn.gather(1, rows)
+        predicted = self._scene(history, mask, rows)  # (B, R, F, 2)
+        pick = rows.unsqueeze(-1)
+        error = torch.sqrt(((predicted - gather_agents(future, pick)[:, :, 0]) ** 2).sum(-1)
+                           + 1e-6)  # (B, R, F)
+        error = torch.where(row_learn.unsqueeze(-1), error, torch.zeros_like(error))
+        weight = row_learn.to(error.dtype)
         count = weight.sum().clamp(min=1.0)
         ade = (error.mean(-1) * weight).sum() / count
         fde = (error[..., -1] * weight).sum() / count
-        focal_w = (focal & learn).to(error.dtype)
+        focal_w = (focal.gather(1, rows) & row_learn).to(error.dtype)
         focal_ade = (error.mean(-1) * focal_w).sum() / focal_w.sum().clamp(min=1.0)
         logs = {"ade": ade.item(), "fde": fde.item(), "focal_ade": focal_ade.item(),
                 "agents": weight.sum().item()}
         return ade, logs
-
