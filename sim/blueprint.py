@@ -2,7 +2,8 @@
 
 Layout: the map (``/world``) on the left; on the right the event log above
 tabs of time-series plots, one tab per unit so values of one scale share a
-plot; the time panel follows the newest step.
+plot, each showing the last :data:`PLOT_WINDOW` seconds up to the time cursor;
+the time panel follows the newest step.
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import rerun.blueprint as rrb
+from rerun.encodings import TimeRange
 
 from sim.metrics.registry import REGISTRY
 
@@ -19,6 +21,8 @@ EVENTS_ENTITY = "events"
 _TAB_OF_UNIT = {"s": "TTC (s)", "m/s^2": "acceleration (m/s^2)", "m/s^3": "jerk (m/s^3)",
                 "rad/s": "yaw rate (rad/s)", "m": "distance (m)"}
 _OTHER_TAB = "collisions and flags"
+PLOT_WINDOW = 30.0
+"""s of ``sim_time`` each metric plot shows, ending at the time cursor."""
 
 
 def metric_tabs(metric_names: Sequence[str]) -> dict[str, list[str]]:
@@ -49,10 +53,14 @@ def episode_blueprint(
             x_range=(bounds[0], bounds[2]), y_range=(bounds[1], bounds[3])
         ),
     )
+    window = rrb.TimeAxis(view_range=TimeRange(
+        start=rrb.TimeRangeBoundary.cursor_relative(seconds=-PLOT_WINDOW),
+        end=rrb.TimeRangeBoundary.cursor_relative(seconds=0.0),
+    ))
     plots = [
         rrb.TimeSeriesView(
             origin=f"/{METRICS_ROOT}", name=title,
-            contents=[f"/{METRICS_ROOT}/{name}" for name in names],
+            contents=[f"/{METRICS_ROOT}/{name}" for name in names], axis_x=window,
         )
         for title, names in metric_tabs(metric_names).items()
     ]

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import rerun.chunk as rc
 
+from sim.blueprint import PLOT_WINDOW
 from sim.episode import EpisodeOptions, run_episode
 from sim.metrics import METRIC_NAMES, build_metrics
 from sim.record import EpisodeRecorder
@@ -142,6 +143,19 @@ def test_recording_has_a_deterministic_id_and_a_blueprint_framed_on_the_victim(r
     assert len(reader.blueprints()) == 2  # whole map at the start, framed at close
     # The victim drove x 20..49 on y = 0; 40 m margin; the view's y axis is mirrored.
     assert bounds == [[[{"x_range": [-20.0, 89.0], "y_range": [-40.0, 40.0]}]]]
+
+
+def test_metric_plots_show_a_trailing_window_of_the_episode(recording) -> None:
+    path, _ = recording
+    reader = rc.RrdReader(path)
+    ranges = [
+        batch.column("TimeAxis:view_range").to_pylist()
+        for entry in reader.blueprints() for chunk in reader.stream(store=entry)
+        if "TimeAxis:view_range" in (batch := chunk.to_record_batch()).schema.names
+    ]
+    # every time-series tab, in both blueprints: the last PLOT_WINDOW s up to the cursor (ns)
+    window = {"start": -round(PLOT_WINDOW * 1e9), "end": 0}
+    assert ranges and all(r == [[window]] for r in ranges)
 
 
 def test_metrics_are_flushed_in_batches_without_loss(tmp_path: Path) -> None:
