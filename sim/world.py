@@ -158,6 +158,7 @@ class World:
         self.inputs, self.options = inputs, options
         self.step_index = 0
         self._open = False
+        self._paths: dict[tuple[str, int, tuple[str, ...]], np.ndarray] = {}
         if World._running:
             raise SumoError("a SUMO simulation is already running in this process (libsumo "
                             "allows one); close it first")
@@ -329,21 +330,54 @@ class World:
 
     @_translated
     def path_ahead(self, vehicle_id: str) -> np.ndarray:
-        """``(K, 2)`` metres: the centre line of the vehicle's lane and of its route ahead.
+        """``(K, 2)`` metres: the centre line the vehicle drives along its route ahead.
 
-        Starts at the beginning of the current lane; the following edges use the
-        same lane index (clamped to their lane count). Junction interiors are
-        bridged by straight segments.
+        Starts at the beginning of its current lane (normal or junction-internal) and
+        follows SUMO's lane connections: through each junction along the internal lanes
+        of the link to the next route edge, preferring the lane with the vehicle's lane
+        index. Where the current lane has no link to the next edge (a lane change is
+        due), a straight segment bridges to that edge's lane of the same index (clamped
+        to its lane count). A route that repeats an edge (a loop) is followed to just
+        before the first repetition. Paths are cached per (lane, route position).
         """
         v = libsumo.vehicle
         lane_id = v.getLaneID(vehicle_id)
-        points = list(libsumo.lane.getShape(lane_id)) if lane_id else [v.getPosition(vehicle_id)]
-        index = max(v.getLaneIndex(vehicle_id), 0)
-        route = v.getRoute(vehicle_id)
-        start = v.getRouteIndex(vehicle_id) + (0 if lane_id.startswith(":") else 1)
-        for edge in route[max(start, 0):]:
-            n = libsumo.edge.getLaneNumber(edge)
-            points += libsumo.lane.getShape(f"{edge}_{min(index, n - 1)}")
+        if not lane_id:
+            return np.array([v.getPosition(vehicle_id)], dtype=float)
+        key = (lane_id, v.getRouteIndex(vehicle_id), v.getRoute(vehicle_id))
+        if key not in self._paths:
+            self._paths[key] = self._route_path(lane_id, key[2][max(key[1], 0) + 1:],
+                                                max(v.getLaneIndex(vehicle_id), 0))
+        return self._paths[key]
+
+    def _route_path(self, lane_id: str, edges: Sequence[str], index: int) -> np.ndarray:
+        """Centre line from the start of ``lane_id`` along ``edges`` (see :meth:`path_ahead`)."""
+        lane = libsumo.lane
+        points = list(lane.getShape(lane_id))
+        while lane_id.startswith(":"):  # inside a junction: on to the next normal lane
+            links = lane.getLinks(lane_id)
+            if not links:
+                return np.array(points, dtype=float)
+            lane_id = links[0][0]
+            points += lane.getShape(lane_id)
+        seen = {lane.getEdgeID(lane_id)}
+        for edge in edges[1:] if edges and edges[0] in seen else edges:
+            if edge in seen:
+                break
+            seen.add(edge)
+            links = [link for link in lane.getLinks(lane_id) if lane.getEdgeID(link[0]) == edge]
+            if not links:
+                lane_id = f"{edge}_{min(index, libsumo.edge.getLaneNumber(edge) - 1)}"
+                points += lane.getShape(lane_id)
+                continue
+            target, _, _, _, via = min(
+                links, key=lambda link: abs(int(link[0].rsplit("_", 1)[1]) - index))[:5]
+            while via:
+                points += lane.getShape(via)
+                via = next((link[0] for link in lane.getLinks(via) if link[0].startswith(":")),
+                           "")
+            lane_id = target
+            points += lane.getShape(lane_id)
         return np.array(points, dtype=float)
 
     @_translated

@@ -92,6 +92,53 @@ def test_path_ahead_follows_the_route(grid_inputs: SumoInputs) -> None:
     np.testing.assert_allclose(path[:, 1], path[0, 1])
 
 
+def _headings(path: np.ndarray) -> np.ndarray:
+    seg = np.diff(path, axis=0)
+    seg = seg[np.linalg.norm(seg, axis=1) > 1e-6]
+    return np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+
+
+def test_path_ahead_turns_along_the_junction_lanes_and_never_backtracks(
+        grid_inputs: SumoInputs) -> None:
+    import libsumo
+
+    turn = ["A1B1", "B1B0"]  # east, then right (south) at B1
+    with World(grid_inputs, WorldOptions(seed=1)) as world:
+        world.add_vehicle("car", turn, lane=0, pos=150.0, speed=10.0)
+        world.step()
+        world.take_control("car")
+        path = world.path_ahead("car")
+        (via,) = [link[4] for link in libsumo.lane.getLinks("A1B1_0") if link[0] == "B1B0_0"]
+        via_shape = np.array(libsumo.lane.getShape(via))
+        inside = None
+        for _ in range(100):  # drive into the junction and read the path there
+            world.set_speed("car", 8.0)
+            state = world.step()
+            if state.lane_id[state.index("car")].startswith(":"):
+                inside = world.path_ahead("car")
+                break
+    # the curve through the junction is SUMO's internal lane, not a straight bridge
+    assert all(np.min(np.linalg.norm(path - point, axis=1)) < 1e-9 for point in via_shape)
+    assert inside is not None and inside[-1, 1] < path[0, 1] - 150.0  # on to the south edge
+    assert _headings(path)[0] == pytest.approx(0.0, abs=1e-6)  # east
+    for p in (path, inside):  # ends south, turning in small steps, never back
+        h = _headings(p)
+        assert h[-1] == pytest.approx(-math.pi / 2, abs=0.05)
+        assert np.all(np.abs(np.diff(h)) < math.pi / 4)
+
+
+def test_path_ahead_of_a_loop_stops_before_the_first_repeated_edge(
+        grid_inputs: SumoInputs) -> None:
+    loop = ["A1B1", "B1B0", "B0A0", "A0A1"]  # clockwise around a block: right turns
+    with World(grid_inputs, WorldOptions(seed=1)) as world:
+        world.add_vehicle("car", loop * 3, lane=0, pos=30.0, speed=5.0)
+        world.step()
+        path = world.path_ahead("car")
+    h = _headings(path)
+    assert h[-1] - h[0] == pytest.approx(-3 * math.pi / 2, abs=0.05)  # three right turns
+    assert np.linalg.norm(np.diff(path, axis=0), axis=1).sum() < 800.0  # one lap at most
+
+
 def test_speed_commands_are_obeyed_even_into_a_collision(grid_inputs: SumoInputs) -> None:
     with World(grid_inputs, WorldOptions(seed=1)) as world:
         world.add_vehicle("lead", ROUTE, lane=0, pos=80.0, speed=0.0)
