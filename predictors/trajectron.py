@@ -233,11 +233,8 @@ class TrajectronPredictor(Predictor):
         B, R = rows.shape
         P = self.P
 
-        def pick(values: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
-            return gather_agents(values, index)
-
         me = rows.unsqueeze(-1)  # (B, R, 1)
-        my = [pick(v, me)[:, :, 0] for v in
+        my = [gather_agents(v, me)[:, :, 0] for v in
               (positions, mask, velocity, vel_valid, acceleration, acc_valid, anchor, unit)]
         own = self._states(*my[:6], my[6], my[7])  # (B, R, P, 9)
         _, (h_own, _) = self.history_encoder(own.reshape(B * R, P, _STATE))
@@ -245,8 +242,8 @@ class TrajectronPredictor(Predictor):
 
         index, valid = nearest_within(anchor, present, rows, self.radius, include_centre=False)
         K = index.shape[-1]
-        nb = [pick(v, index) for v in (positions, mask, velocity, vel_valid, acceleration,
-                                       acc_valid)]
+        nb = [gather_agents(v, index) for v in (positions, mask, velocity, vel_valid,
+                                                acceleration, acc_valid)]
         origin = my[6].unsqueeze(2).expand(B, R, K, 2)
         frame = my[7].unsqueeze(2).expand(B, R, K, 2)
         theirs = self._states(*nb, origin, frame)  # (B, R, K, P, 9)
