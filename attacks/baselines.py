@@ -62,11 +62,12 @@ def untargeted(
     """Maximise the prediction's ADE from ``ground_truth (B, F, 2)`` metres.
 
     ``result.J`` is the negative ADE (the minimised loss); ``problem.target``
-    is ignored. No early stop.
+    is ignored (so is a ``rotate`` start, which needs a target: Delta^0 is
+    random). No early stop.
     """
     truth = ground_truth.double()
 
     def loss(pred: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
         return -torch.sqrt(((pred - truth[index]) ** 2).sum(-1) + 1e-12).mean(-1)
 
-    return minimise(model, problem, loss, dataclasses.replace(config, tau=-math.inf))
+    return minimise(model, problem, loss, dataclasses.replace(config, tau=-math.inf, init="random"))

@@ -153,7 +153,8 @@ class AttackResult:
         delta: ``(B, P, 2)`` float64 metres.
         predicted: ``(B, F, 2)`` metres, the model's prediction at ``perturbed``.
         J: ``(B,)`` metres, the loss at ``perturbed``.
-        iterations: ``(B,)`` gradient steps taken (fewer than k_max if stopped).
+        iterations: ``(B,)`` gradient steps of the run kept (fewer than k_max if
+            it stopped at J < tau).
         stop_seconds: ``(B,)`` wall seconds from the start until the case stopped.
         wall_seconds: wall seconds of the whole batch (all restarts).
     """
@@ -235,6 +236,7 @@ def basis_matrix(config: AttackConfig, P: int) -> torch.Tensor:
 def _run_once(
     model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig, restart: int
 ) -> dict[str, torch.Tensor]:
+    """One run of Algorithm 1 from the Delta^0 of ``restart``; fields as AttackResult (tensors)."""
     c = problem.constraints
     B = c.B
     zero = torch.zeros_like(c.nominal)
