@@ -17,8 +17,8 @@ import numpy as np
 import torch
 
 from attacks.baselines import ball_noise, budget_noise, untargeted
-from attacks.constraints import build_constraints
-from attacks.feasibility import check_trajectories
+from attacks.constraints import WIDEN, build_constraints
+from attacks.feasibility import FeasibilityReport, check_trajectories
 from attacks.objective import average_displacement, exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, AttackProblem, AttackResult, perturbed_scene, ta4tp
 from attacks.targets import heading, lateral_ramp_for_mean, lateral_shift
@@ -160,22 +160,28 @@ class Run:
 
 def attack_and_check(
     name: str, model: Predictor, problem: AttackProblem, config: AttackConfig,
-    attack: Callable[..., AttackResult] = ta4tp,
+    attack: Callable[..., AttackResult] = ta4tp, band: dict | None = None,
 ) -> Run:
     """Run ``attack`` and re-check every output with :mod:`attacks.feasibility`."""
     result = attack(model, problem, config)
-    report = check_problem(problem, result.perturbed)
+    report = check_problem(problem, result.perturbed, band)
     return Run(name, config, result, report.passed, report.failures)
 
 
-def check_problem(problem: AttackProblem, perturbed: np.ndarray):
-    """Independent feasibility check of ``perturbed (N, P, 2)`` against the problem's sets."""
+def check_problem(
+    problem: AttackProblem, perturbed: np.ndarray, band: dict | None = None
+) -> FeasibilityReport:
+    """Independent feasibility check of ``perturbed (N, P, 2)`` against the problem's sets.
+
+    With ``band`` (the dataset's mu +/- 3 sigma), the stored per-case bounds are
+    re-derived from it and the nominal as well.
+    """
     c = problem.constraints
     has_kin = bool(c.quantities)
     return check_trajectories(
         c.nominal.numpy(), perturbed, c.dt, c.radius, c.quantities,
         c.kin_lo.numpy() if has_kin else None, c.kin_hi.numpy() if has_kin else None,
-        frozen=c.frozen.numpy(),
+        frozen=c.frozen.numpy(), band=band if has_kin else None, widen=WIDEN,
     )
 
 
@@ -254,7 +260,7 @@ def run_all(
             progress(name)
             config = dataclasses.replace(base, optimizer=optimizer, k_max=k_max,
                                          restarts=restarts)
-            runs[name] = attack_and_check(name, model, problem, config)
+            runs[name] = attack_and_check(name, model, problem, config, band=bounds)
     adv = runs["adam_t1"]
     progress("noise")
     noisy_clean = ball_noise(cases.nominal.numpy(), NOISE_FRACTION, rng)
@@ -263,12 +269,12 @@ def run_all(
     noisy_adv_pred = predict_at(model, problem, noisy_adv - cases.nominal.numpy())
     budget = budget_noise(problem.constraints, rng, base.grid_size)
     budget_pred = predict_at(model, problem, budget)
-    budget_check = check_problem(problem, problem.constraints.nominal.numpy() + budget)
+    budget_check = check_problem(problem, problem.constraints.nominal.numpy() + budget, bounds)
     progress("untargeted")
     long_adam = runs["adam_t1"].config
     runs["untargeted"] = attack_and_check(
         "untargeted", model, problem, long_adam,
-        attack=lambda m, p, c: untargeted(m, p, cases.ground_truth, c),
+        attack=lambda m, p, c: untargeted(m, p, cases.ground_truth, c), band=bounds,
     )
     untargeted_ade = average_displacement(runs["untargeted"].result.predicted, gt)
     progress("density")
@@ -280,9 +286,13 @@ def run_all(
         sources=cases.sources[:n], frames=cases.frames[:n],
     )
     two = keep_two_agents(sub, rng)
-    runs["density_all"] = attack_and_check("density_all", model, problem.select(first), long_adam)
+    runs["density_all"] = attack_and_check(
+        "density_all", model, problem.select(first), long_adam, band=bounds
+    )
     two_problem = make_problem(two, target[:n], weights, bounds, windows.dt, seed)
-    runs["density_two"] = attack_and_check("density_two", model, two_problem, long_adam)
+    runs["density_two"] = attack_and_check(
+        "density_two", model, two_problem, long_adam, band=bounds
+    )
     progress("prediction_target")
     from_prediction = lateral_shift(
         nominal_prediction, cases.nominal.numpy(),
@@ -291,7 +301,7 @@ def run_all(
     )
     prediction_problem = make_problem(cases, from_prediction, weights, bounds, windows.dt, seed)
     runs["prediction_target"] = attack_and_check(
-        "prediction_target", model, prediction_problem, long_adam
+        "prediction_target", model, prediction_problem, long_adam, band=bounds
     )
     ablation_runs: dict[str, Run] = {}
     if ablations:
@@ -313,7 +323,8 @@ def run_all(
         for name, (variant_bounds, config) in variants.items():
             progress(name)
             variant = make_problem(cases, target, weights, variant_bounds, windows.dt, seed)
-            ablation_runs[name] = attack_and_check(name, model, variant, config)
+            ablation_runs[name] = attack_and_check(name, model, variant, config,
+                                                   band=variant_bounds)
     return Evaluation(
         cases=cases, problem=problem, nominal_prediction=nominal_prediction,
         j_acc_nom=average_displacement(nominal_prediction, gt),

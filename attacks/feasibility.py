@@ -74,6 +74,8 @@ def check_trajectories(
     corridor_slack: np.ndarray | None = None,
     obstacles: list | None = None,
     obstacle_need: np.ndarray | None = None,
+    band: dict[str, tuple[float, float]] | None = None,
+    widen: float = 0.0,
 ) -> FeasibilityReport:
     """Check every perturbed trajectory against its permissible sets.
 
@@ -88,6 +90,9 @@ def check_trajectories(
         corridor_slack: ``(N, P)`` metres allowed outside the corridor.
         obstacles: per case a list of shapely polygons.
         obstacle_need: ``(N, P)`` metres of signed distance each state must keep.
+        band: the dataset's bounds (e.g. mu +/- 3 sigma) per quantity; if given,
+            the stored per-case bounds must be exactly that band widened only
+            as far as the nominal's own values +/- ``widen`` need.
     """
     nominal = np.asarray(nominal, dtype=np.float64)
     perturbed = np.asarray(perturbed, dtype=np.float64)
@@ -117,6 +122,15 @@ def check_trajectories(
             for case in np.nonzero(out.any(-1))[0]:
                 worst = values[q][case][out[case]][0]
                 fail(int(case), f"{q} {worst:.3f} outside [{lo[case, 0]:.3f}, {hi[case, 0]:.3f}]")
+    if band is not None:
+        nominal_values = numpy_kinematics(nominal, dt)
+        for j, q in enumerate(quantities):
+            lo = np.minimum(band[q][0], nominal_values[q].min(-1) - widen)
+            hi = np.maximum(band[q][1], nominal_values[q].max(-1) + widen)
+            wrong = ~(np.isclose(bounds_lo[:, j], lo, rtol=0, atol=1e-6)
+                      & np.isclose(bounds_hi[:, j], hi, rtol=0, atol=1e-6))
+            for case in np.nonzero(wrong)[0]:
+                fail(int(case), f"stored {q} bounds are not the band widened to the nominal")
     if corridors is not None:
         for case, geometry in enumerate(corridors):
             for state, point in enumerate(shapely.points(perturbed[case])):

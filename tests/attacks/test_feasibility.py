@@ -74,3 +74,19 @@ def test_corridor_and_obstacles_checked_with_shapely():
         nominal, perturbed, 0.5, 1.0, obstacles=[[box]], obstacle_need=np.full((1, 6), 0.3),
     )
     assert any("from an obstacle" in f for f in report.failures)
+
+
+def test_stored_bounds_are_rederived_from_the_band():
+    from attacks.constraints import WIDEN
+
+    rng = np.random.default_rng(11)
+    nominal = torch.tensor(curved_histories(rng, 4, 6))
+    c = build_constraints(nominal, 0.5, BOUNDS)
+    args = (nominal.numpy(), nominal.numpy(), 0.5, 1.0, c.quantities)
+    lo, hi = c.kin_lo.numpy(), c.kin_hi.numpy()
+    assert check_trajectories(*args, lo, hi, band=BOUNDS, widen=WIDEN).pass_rate == 1.0
+    loose = hi.copy()
+    loose[2, 2] += 1.0  # a lat_acc bound wider than the band and the nominal justify
+    report = check_trajectories(*args, lo, loose, band=BOUNDS, widen=WIDEN)
+    assert report.passed.tolist() == [True, True, False, True]
+    assert "lat_acc bounds" in report.failures[0]
