@@ -78,3 +78,16 @@ def test_standing_agent_has_finite_gradients() -> None:
     out = model.predict_agent(history, torch.ones(1, 2, P, dtype=torch.bool), torch.tensor([0]))
     out.sum().backward()
     assert torch.isfinite(out).all() and torch.isfinite(history.grad).all()
+
+
+def test_predict_agent_equals_predict_when_the_ball_excludes_graph_neighbours() -> None:
+    torch.manual_seed(0)
+    model = randomise(GripPredictor(P=P, F=F, dt=DT, graph_layers=2)).eval()
+    t = torch.arange(P, dtype=torch.float32) * DT
+    lane = torch.stack((6.0 * t, torch.zeros_like(t)), -1)
+    # 7 agents 8 m apart: the 20 m ball around agent 0 holds agents 0-2 of a connected chain
+    history = torch.stack([lane + torch.tensor([0.0, 8.0 * k]) for k in range(7)]).unsqueeze(0)
+    mask = torch.ones(1, 7, P, dtype=torch.bool)
+    for agent in (0, 3):
+        fast = model.predict_agent(history, mask, torch.tensor([agent]))
+        torch.testing.assert_close(fast, model.predict(history, mask)[:, agent], rtol=0, atol=1e-5)
