@@ -159,6 +159,8 @@ class _Loop:
         self.events: list[dict] = []
         self.ssm: dict[str, float] | None = None
         self.recorder = None
+        self._path_points: np.ndarray | None = None
+        self._path: PathFrame | None = None
         self.end_reason = "duration"
         self.adversary_start_gap: float | None = None
         """m along the victim's path from victim to adversary centre when both are on the road
@@ -219,6 +221,19 @@ class _Loop:
             state = self.world.snapshot()
         return state
 
+    def _neighbours(self, state: WorldState) -> tuple[str, ...]:
+        """Ids within the victim's neighbour radius (the predictor's agents)."""
+        near = (np.linalg.norm(state.xy - state.xy[state.index(self.vid)], axis=1)
+                <= self.scenario.victim.neighbour_radius)
+        return tuple(vid for vid, ok in zip(state.ids, near, strict=True) if ok and vid != self.vid)
+
+    def _path_frame(self) -> PathFrame:
+        """The victim's path ahead; a new frame only when the world gives a new path."""
+        points = self.world.path_ahead(self.vid)  # cached by the world: same array, same path
+        if points is not self._path_points:
+            self._path_points, self._path = points, PathFrame(points)
+        return self._path
+
     def _place_adversary(self, time: float) -> None:
         centre, yaw, speed, _ = self.adversary.state_at(time)
         self.world.move_to(ADVERSARY_ID, centre, yaw, speed)
@@ -242,19 +257,19 @@ class _Loop:
                 self.end_reason = "victim left the network"
                 return
             tick = n % self.steps_per_tick == 0
-            path = PathFrame(self.world.path_ahead(self.vid))
+            path = self._path_frame()
             self.victim.lane_width = _lane_width(state, self.widths, self.vid)
             if tick:
                 self.history.push(state)
-                self.victim.predict(self.history, state, path)
+                self.victim.predict(self.history, state, path,
+                                    self.world.stopping_at_red(self._neighbours(state)))
                 self.ssm = self.world.ssm(self.vid)
                 if self.adversary is not None and state.has(ADVERSARY_ID):
                     self.adversary.record_tick(state.xy[state.index(ADVERSARY_ID)])
-            limit, curvature = self.world.speed_limit(self.vid)
             road = RoadAhead(
                 red_light=self.world.red_light_distance(self.vid),
                 lane_change_needed=self.world.lane_change_needed(self.vid),
-                speed_limit=limit, curvature=curvature,
+                speed_limit=self.world.speed_limit(self.vid),
                 turn=self.world.next_junction(self.vid),
             )
             command = self.victim.command(state, path, road)

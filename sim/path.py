@@ -50,3 +50,15 @@ class PathFrame:
         normal = np.stack([-t[:, 1], t[:, 0]], axis=1)
         xy = self.points[k] + (sd[:, 0] - self.s0[k])[:, None] * t + sd[:, 1:2] * normal
         return xy, np.arctan2(t[:, 1], t[:, 0])
+
+    def curvature(self, s: np.ndarray, window: float) -> np.ndarray:
+        """``(N,)`` 1/m at arc lengths ``s`` ``(N,)`` m: the circle through the path points at
+        ``s - window/2``, ``s`` and ``s + window/2`` (smooths the polyline's vertices over
+        ``window`` m, about a car's length; 0 on straight parts and beyond the ends)."""
+        s = np.asarray(s, dtype=float)
+        a, b, c = (self.to_xy(np.stack([s + shift, np.zeros_like(s)], axis=1))[0]
+                   for shift in (-0.5 * window, 0.0, 0.5 * window))
+        ab, bc, ca = b - a, c - b, a - c
+        cross = ab[:, 0] * bc[:, 1] - ab[:, 1] * bc[:, 0]
+        sides = np.linalg.norm(ab, axis=1) * np.linalg.norm(bc, axis=1) * np.linalg.norm(ca, axis=1)
+        return 2.0 * np.abs(cross) / np.maximum(sides, 1e-9)

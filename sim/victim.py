@@ -1,19 +1,28 @@
 """The victim: a prediction-aware planner on top of a trajectory predictor.
 
 Every 0.5 s (a prediction tick) the victim predicts each neighbour's next F
-positions. A neighbour whose prediction enters the victim's *corridor* (its
-lane ahead along its route, half-width = lane width / 2 + the neighbour's
-half width) within the horizon becomes an *intruder*. Every simulation step
-the victim follows, with the IDM car-following law (Treiber et al. 2000), the
-closest of: its current leader in the corridor, every intruder (projected
-onto the corridor at its current position, moving with its speed along the
-path), and a red light. It keeps to the lane's speed limit and slows down
-(constant deceleration) before a junction to the lower of SUMO's speed
-through it and the speed of :data:`COMFORT_LAT_ACCEL` on its curve (and keeps
-that speed in the curve). When the deceleration needed to stop behind any of
-them exceeds :data:`EMERGENCY_THRESHOLD` it brakes with its emergency
-deceleration. Increases of the commanded acceleration are jerk-limited
-(:data:`MAX_RISE_JERK`). It changes lanes only when its route demands it.
+positions. A neighbour becomes an *intruder* when its predicted motion
+(interpolated to :data:`CONFLICT_DT`) enters the victim's *corridor* (its path
+ahead along its route, half-width = lane width / 2 + the neighbour's half
+width) *where and when the victim would be there* at its current speed: within
+a safe following distance ahead of the victim's predicted position, or beside
+it (cross traffic facing a red light it can still stop at is trusted to stop).
+Every simulation step the victim follows, with the IDM car-following law
+(Treiber et al. 2000), the closest of: its current leader in the corridor,
+every intruder (projected onto the corridor at its current position, moving
+with its speed along the path; braking for an intruder is capped at
+``comfort_decel`` while a constant comfortable deceleration suffices: a
+predicted intrusion is not yet a fact), and a red light. It keeps to the lane's speed
+limit and to SUMO's speed through the next junction, and slows down (constant
+deceleration) before any part of its path ahead whose curvature asks for more
+than :data:`COMFORT_LAT_ACCEL` at its speed. When the deceleration needed to
+stop behind any obstacle exceeds :data:`EMERGENCY_THRESHOLD` it brakes with its
+emergency deceleration. Changes of the commanded acceleration are
+jerk-limited: rises at :data:`MAX_RISE_JERK`, comfortable braking at
+:data:`MAX_COMFORT_JERK`; braking is immediate when the situation is urgent
+(a constant deceleration beyond the comfortable one is needed, or an obstacle
+is closer than the safe gap ``min_gap + time_headway * speed``). It changes
+lanes only when its route demands it.
 """
 
 from __future__ import annotations
@@ -36,8 +45,17 @@ EMERGENCY_THRESHOLD = 4.5
 MAX_RISE_JERK = 2.0
 """m/s^3: the commanded acceleration rises at most this fast (releasing the brake or
 speeding up is smooth); it may fall at once (braking is never delayed)."""
+MAX_COMFORT_JERK = 3.0
+"""m/s^3: the commanded acceleration falls at most this fast while braking is not urgent
+(below nuPlan's 4.13 m/s^3 comfort bound)."""
 COMFORT_LAT_ACCEL = 2.5
-"""m/s^2, lateral acceleration the victim accepts through a junction curve."""
+"""m/s^2, lateral acceleration the victim accepts in a curve."""
+CURVE_WINDOW = 6.0
+"""m, the length over which the path's curvature is measured (about a car's length)."""
+CURVE_SAMPLE = 1.0
+"""m between the points of the path ahead whose curvature the victim checks."""
+CONFLICT_DT = 0.1
+"""s, predictions are interpolated to this step for the time-consistent intrusion check."""
 LANE_CHANGE_DURATION = 3.0
 """s, duration of a route-forced lane change."""
 
@@ -78,21 +96,13 @@ class RoadAhead:
         red_light: m to the next red or yellow light, None when there is none.
         lane_change_needed: lanes to move (left +) to stay on a lane of the route.
         speed_limit: m/s on the current lane.
-        curvature: 1/m, mean curvature of the current lane (junction curves).
-        turn: (m to the next junction, m/s SUMO allows through it, curvature of the way
-            through it in 1/m), None when none is ahead.
+        turn: (m to the next junction, m/s SUMO allows through it), None when none is ahead.
     """
 
     red_light: float | None = None
     lane_change_needed: int = 0
     speed_limit: float = math.inf
-    curvature: float = 0.0
-    turn: tuple[float, float, float] | None = None
-
-
-def curve_speed(curvature: float) -> float:
-    """m/s at which a curve of ``curvature`` (1/m) gives :data:`COMFORT_LAT_ACCEL`."""
-    return math.sqrt(COMFORT_LAT_ACCEL / curvature) if curvature > 1e-6 else math.inf
+    turn: tuple[float, float] | None = None
 
 
 def idm_accel(config: VictimConfig, speed: float, obstacle: Obstacle | None,
@@ -148,11 +158,12 @@ class Victim:
         """m: half the victim's lane width plus half the neighbour's width."""
         return 0.5 * self.lane_width + 0.5 * neighbour_width
 
-    def predict(self, history: AgentHistory, world: WorldState, path: PathFrame) -> None:
-        """Prediction tick: predict neighbours and find the intruders.
+    def predict(self, history: AgentHistory, world: WorldState, path: PathFrame,
+                stopping_at_red: frozenset[str] = frozenset()) -> None:
+        """Prediction tick: predict neighbours and find the intruders (see the module doc).
 
-        An intruder has a predicted position inside the corridor, ahead of where the
-        victim will be at that time (at its current speed), within ``lookahead``.
+        Neighbours in ``stopping_at_red`` (they face a red light they can still stop at)
+        are trusted to stop and are never intruders.
         """
         tensor, mask, ids = history.build(self.id)
         with torch.no_grad():
@@ -160,15 +171,26 @@ class Victim:
         self.predictions = {vid: future[a] for a, vid in enumerate(ids) if vid != self.id}
         me = world.index(self.id)
         s_me = path.to_frame(world.xy[me])[0, 0]
-        horizon = np.arange(1, self.predictor.F + 1) * self.predictor.dt
-        s_me_future = s_me + world.speed[me] * horizon
+        speed = float(world.speed[me])
+        horizon = self.predictor.F * self.predictor.dt
+        times = np.arange(1, round(horizon / CONFLICT_DT) + 1) * CONFLICT_DT
+        s_me_future = s_me + speed * times
+        ahead_gap = self.config.min_gap + self.config.time_headway * speed
         intruders = []
         for vid, points in self.predictions.items():
-            sd = path.to_frame(points)
-            half = self.corridor_half_width(world.width[world.index(vid)])
-            ahead = (sd[:, 0] > s_me_future) & (sd[:, 0] < s_me + self.config.lookahead)
-            within = ahead & (np.abs(sd[:, 1]) < half)
-            if within.any():
+            if vid in stopping_at_red:
+                continue
+            i = world.index(vid)
+            track = np.concatenate([world.xy[i][None], points])
+            knots = np.arange(len(track)) * self.predictor.dt
+            xy = np.stack([np.interp(times, knots, track[:, c]) for c in (0, 1)], axis=1)
+            sd = path.to_frame(xy)
+            half_lengths = 0.5 * (world.length[me] + world.length[i])
+            offset = sd[:, 0] - s_me_future
+            conflict = ((np.abs(sd[:, 1]) < self.corridor_half_width(world.width[i]))
+                        & (offset > -half_lengths) & (offset < half_lengths + ahead_gap)
+                        & (sd[:, 0] < s_me + self.config.lookahead))
+            if conflict.any():
                 intruders.append(vid)
         self.intruders = tuple(intruders)
 
@@ -194,39 +216,49 @@ class Victim:
             obstacles.append(Obstacle(red_light, 0.0, "red_light"))
         return obstacles
 
-    @staticmethod
-    def turn_speed(road: RoadAhead) -> float:
-        """m/s through the next junction: SUMO's limit, capped for comfortable lateral accel."""
-        if road.turn is None:
-            return math.inf
-        _, limit, curvature = road.turn
-        return min(limit, curve_speed(curvature))
+    def curve_accel(self, world: WorldState, path: PathFrame, speed: float) -> float:
+        """m/s^2: the constant acceleration that brings ``speed`` down to the comfortable
+        curve speed of every point of the path from the victim's rear to ``lookahead``
+        ahead of its front (+inf when no curve asks for less than ``speed``)."""
+        me = world.index(self.id)
+        half = 0.5 * float(world.length[me])
+        s_front = path.to_frame(world.xy[me])[0, 0] + half
+        s = np.arange(s_front - 2.0 * half, s_front + self.config.lookahead, CURVE_SAMPLE)
+        limit_sq = COMFORT_LAT_ACCEL / np.maximum(path.curvature(s, CURVE_WINDOW), 1e-9)
+        distance = np.maximum(s - s_front, 1.0)
+        return float(np.min(np.where(limit_sq < speed**2,
+                                     (limit_sq - speed**2) / (2.0 * distance), math.inf)))
 
     def command(self, world: WorldState, path: PathFrame, road: RoadAhead) -> Command:
         """This step's command from the current snapshot, the road and the last predictions."""
         speed = float(world.speed[world.index(self.id)])
-        desired = min(self.config.desired_speed, road.speed_limit,
-                      curve_speed(road.curvature))
+        desired = min(self.config.desired_speed, road.speed_limit)
         accel, reason = idm_accel(self.config, speed, None, desired), "free"
-        limit = self.turn_speed(road)
-        if road.turn is not None and speed > limit:
-            distance = road.turn[0]
-            turn_accel = (limit**2 - speed**2) / (2.0 * max(distance, 1.0))
-            if turn_accel < accel:
-                accel, reason = turn_accel, "turn"
+        slow_down = self.curve_accel(world, path, speed)
+        if road.turn is not None and speed > road.turn[1]:
+            distance, limit = road.turn
+            slow_down = min(slow_down, (limit**2 - speed**2) / (2.0 * max(distance, 1.0)))
+        if slow_down < accel:
+            accel, reason = slow_down, "turn"
+        urgent = slow_down < -self.config.comfort_decel
         emergency = False
+        safe_gap = self.config.min_gap + self.config.time_headway * speed
         for obstacle in self._obstacles(world, path, road.red_light):
-            too_late = needed_decel(speed, obstacle) > self.config.emergency_decel
-            if obstacle.kind == "red_light" and too_late:
+            need = needed_decel(speed, obstacle)
+            if obstacle.kind == "red_light" and need > self.config.emergency_decel:
                 continue  # too late to stop: cross
             a = idm_accel(self.config, speed, obstacle, desired)
+            if obstacle.kind == "intruder" and need <= self.config.comfort_decel:
+                a = max(a, -self.config.comfort_decel)  # a predicted intrusion, not yet a fact
             if a < accel:
                 accel, reason = a, obstacle.kind
-            emergency |= (obstacle.kind != "red_light"
-                          and needed_decel(speed, obstacle) > EMERGENCY_THRESHOLD)
+            urgent |= need > self.config.comfort_decel or obstacle.gap < safe_gap
+            emergency |= obstacle.kind != "red_light" and need > EMERGENCY_THRESHOLD
         if emergency:
             accel, reason = -self.config.emergency_decel, "emergency"
         accel = min(accel, self.last_accel + MAX_RISE_JERK * self.step_length)
+        if not urgent:
+            accel = max(accel, self.last_accel - MAX_COMFORT_JERK * self.step_length)
         accel = float(np.clip(accel, -self.config.emergency_decel, self.config.max_accel))
         new_speed = max(0.0, speed + accel * self.step_length)
         accel = (new_speed - speed) / self.step_length

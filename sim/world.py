@@ -1,4 +1,4 @@
-"""The one door to libsumo: start/step/close, snapshots, commands, SSM.
+"""The one door to libsumo: start/step/close, snapshots, commands, route geometry, SSM.
 
 SUMO reports the *front bumper* position and a *compass* angle (degrees,
 clockwise from north). This module converts both once: every
@@ -399,37 +399,35 @@ class World:
         return None
 
     @_translated
-    def speed_limit(self, vehicle_id: str) -> tuple[float, float]:
-        """(m/s allowed on the vehicle's current lane, that lane's curvature in 1/m)."""
-        lane_id = libsumo.vehicle.getLaneID(vehicle_id)
-        return libsumo.lane.getMaxSpeed(lane_id), self.lane_curvature(lane_id)
+    def stopping_at_red(self, vehicle_ids: Sequence[str]) -> frozenset[str]:
+        """The vehicles whose next traffic light is red or yellow and still far enough away
+        for them to stop at their own deceleration (SUMO's drivers then stop there)."""
+        v = libsumo.vehicle
+        stopping = set()
+        for vid in vehicle_ids:
+            distance = self.red_light_distance(vid)
+            if distance is not None and v.getSpeed(vid) ** 2 < 2.0 * v.getDecel(vid) * distance:
+                stopping.add(vid)
+        return frozenset(stopping)
 
     @_translated
-    def next_junction(self, vehicle_id: str) -> tuple[float, float, float] | None:
-        """The way through the next junction ahead, or None.
+    def speed_limit(self, vehicle_id: str) -> float:
+        """m/s allowed on the vehicle's current lane."""
+        return libsumo.lane.getMaxSpeed(libsumo.vehicle.getLaneID(vehicle_id))
+
+    @_translated
+    def next_junction(self, vehicle_id: str) -> tuple[float, float] | None:
+        """The way through the next junction ahead, or None (also while inside one).
 
         Returns:
-            (m from the front bumper to the junction, m/s SUMO allows through it,
-            mean curvature 1/m = total heading change / length of the internal lane).
+            (m from the front bumper to the junction, m/s SUMO allows through it).
         """
         links = libsumo.vehicle.getNextLinks(vehicle_id)
         lane_id = libsumo.vehicle.getLaneID(vehicle_id)
         if not links or not links[0][4] or lane_id.startswith(":"):
             return None
-        via = links[0][4]
         distance = libsumo.lane.getLength(lane_id) - libsumo.vehicle.getLanePosition(vehicle_id)
-        return distance, libsumo.lane.getMaxSpeed(via), self.lane_curvature(via)
-
-    @_translated
-    def lane_curvature(self, lane_id: str) -> float:
-        """Mean curvature of a lane, 1/m: total heading change over its length."""
-        shape = np.array(libsumo.lane.getShape(lane_id), dtype=float)
-        seg = np.diff(shape, axis=0)
-        seg = seg[np.linalg.norm(seg, axis=1) > 1e-6]
-        if len(seg) < 2:
-            return 0.0
-        heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
-        return abs(float(heading[-1] - heading[0])) / max(libsumo.lane.getLength(lane_id), 1e-3)
+        return distance, libsumo.lane.getMaxSpeed(links[0][4])
 
     @_translated
     def ssm(self, vehicle_id: str) -> dict[str, float]:

@@ -10,7 +10,14 @@ from sim.history import AgentHistory
 from sim.path import PathFrame
 from sim.scenario import VictimConfig
 from sim.state import WorldState
-from sim.victim import Obstacle, RoadAhead, Victim, idm_accel, needed_decel
+from sim.victim import (
+    MAX_COMFORT_JERK,
+    Obstacle,
+    RoadAhead,
+    Victim,
+    idm_accel,
+    needed_decel,
+)
 
 CONFIG = VictimConfig(route=("e",), desired_speed=10.0)
 STRAIGHT = PathFrame(np.array([[-100.0, 0.0], [500.0, 0.0]]))
@@ -56,7 +63,9 @@ def test_a_predicted_cut_in_makes_the_victim_brake() -> None:
     assert victim.predictions["other"].shape == (6, 2)
     command = victim.command(state, STRAIGHT, RoadAhead())
     assert command.reason in {"intruder", "emergency"}
-    assert command.accel < -2.0
+    # 5 m ahead, 2 m/s slower: a comfortable stop suffices, so IDM's braking is capped there,
+    # and it comes at once (closer than the safe gap)
+    assert command.accel == pytest.approx(-CONFIG.comfort_decel)
     assert command.speed == pytest.approx(10.0 + 0.1 * command.accel)
 
 
@@ -94,16 +103,75 @@ def test_acceleration_rises_smoothly_but_braking_is_immediate() -> None:
     assert braking.accel < -1.0
 
 
-def test_speed_limit_and_slowing_for_a_turn() -> None:
+def test_speed_limit_and_slowing_for_sumos_junction_speed() -> None:
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     state = world(0, {"victim": (0.0, 0.0, 10.0)})
     assert victim.command(state, STRAIGHT, RoadAhead(speed_limit=8.0)).accel < 0
     victim.last_accel = 0.0
-    assert victim.command(state, STRAIGHT, RoadAhead(curvature=0.1)).accel < 0  # 5 m/s curve
+    turn = [victim.command(state, STRAIGHT, RoadAhead(turn=(25.0, 5.0))) for _ in range(10)]
+    assert turn[0].reason == "turn"
+    assert turn[0].accel == pytest.approx(-MAX_COMFORT_JERK * 0.1)  # comfortable: eased in
+    assert turn[-1].accel == pytest.approx((25.0 - 100.0) / 50.0)
+    assert victim.command(state, STRAIGHT, RoadAhead(turn=(25.0, 12.0))).reason == "free"
+
+
+def _straight_then_arc(start: float, radius: float) -> PathFrame:
+    """East along y = 0 to x = ``start``, then a left quarter circle of ``radius`` m."""
+    angle = np.linspace(0.0, np.pi / 2, 40)
+    arc = np.stack([start + radius * np.sin(angle), radius * (1.0 - np.cos(angle))], axis=1)
+    return PathFrame(np.concatenate([[[-100.0, 0.0]], arc]))
+
+
+def test_the_victim_slows_before_a_curve_of_its_path_ahead() -> None:
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    state = world(0, {"victim": (0.0, 0.0, 10.0)})  # front at 2.5 m
+    curve = [victim.command(state, _straight_then_arc(40.0, 10.0), RoadAhead())
+             for _ in range(10)][-1]
+    # comfortable curve speed sqrt(2.5 * 10) = 5 m/s, reached by the arc's (smoothed) start
+    assert curve.reason == "turn"
+    assert curve.accel == pytest.approx((25.0 - 100.0) / (2.0 * (40.0 - 2.5)), rel=0.1)
     victim.last_accel = 0.0
-    turn = victim.command(state, STRAIGHT, RoadAhead(turn=(25.0, 5.0, 0.0)))
-    assert turn.reason == "turn"
-    assert turn.accel == pytest.approx((25.0 - 100.0) / 50.0)
-    assert victim.command(state, STRAIGHT, RoadAhead(turn=(25.0, 12.0, 0.0))).reason == "free"
-    # a tight curve (radius 10 m) caps SUMO's 12 m/s at sqrt(2.5 * 10) = 5 m/s
-    assert Victim.turn_speed(RoadAhead(turn=(25.0, 12.0, 0.1))) == pytest.approx(5.0)
+    wide = victim.command(state, _straight_then_arc(40.0, 100.0), RoadAhead())  # 15.8 m/s
+    assert wide.reason == "free"
+    # a 0.3 rad kink over 2 m (junction shapes of real networks) also asks for a slower pass
+    victim.last_accel = 0.0
+    kinked = PathFrame(np.array([[-100.0, 0.0], [30.0, 0.0], [32.0, -0.6], [34.0, 0.0],
+                                 [500.0, 0.0]]))
+    assert victim.command(state, kinked, RoadAhead()).reason == "turn"
+    assert victim.curve_accel(state, STRAIGHT, 10.0) == np.inf
+
+
+def test_comfortable_braking_is_jerk_limited_urgent_braking_is_not() -> None:
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    state = world(0, {"victim": (0.0, 0.0, 10.0)})
+    far = victim.command(state, STRAIGHT, RoadAhead(red_light=40.0))  # 1.25 m/s^2 would do
+    assert far.reason == "red_light"
+    assert far.accel == pytest.approx(-MAX_COMFORT_JERK * 0.1)
+    victim.last_accel = 0.0
+    near = victim.command(state, STRAIGHT, RoadAhead(red_light=15.0))  # 3.3 m/s^2 needed
+    assert near.accel < -3.0
+
+
+def _crossing(x: float, seconds_to_cross: float, stopping_at_red: frozenset[str] = frozenset()
+              ) -> tuple[Victim, WorldState]:
+    """Victim east along y = 0 at 10 m/s, at x = 0 now; another car driving south at 10 m/s
+    along x = ``x``, reaching y = 0 in ``seconds_to_cross``."""
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    history = AgentHistory(P=6, radius=100.0)
+    for k in range(6):
+        back = 0.5 * (5 - k)
+        state = world(k, {"victim": (-10.0 * back, 0.0, 10.0),
+                          "other": (x, 10.0 * (seconds_to_cross + back), 10.0)})
+        history.push(state)
+    victim.predict(history, state, STRAIGHT, stopping_at_red)
+    return victim, state
+
+
+def test_only_a_crossing_timed_to_meet_the_victim_makes_an_intruder() -> None:
+    early, _ = _crossing(50.0, 1.0)  # crosses 50 m ahead while the victim is 10 m along
+    assert early.intruders == ()
+    meeting, _ = _crossing(30.0, 3.0)  # crosses where the victim is in 3 s
+    assert meeting.intruders == ("other",)
+    # the same crossing car facing a red light it can still stop at is trusted to stop
+    trusting, _ = _crossing(30.0, 3.0, stopping_at_red=frozenset({"other"}))
+    assert trusting.intruders == ()
