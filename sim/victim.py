@@ -54,6 +54,9 @@ CURVE_WINDOW = 6.0
 """m, the length over which the path's curvature is measured (about a car's length)."""
 CURVE_SAMPLE = 1.0
 """m between the points of the path ahead whose curvature the victim checks."""
+CURVE_REACTION = 1.0
+"""s: a curve closer than this many seconds at the current speed (or under the car) is
+reached over this time, so a small excess speed in a curve is corrected gently."""
 CONFLICT_DT = 0.1
 """s, predictions are interpolated to this step for the time-consistent intrusion check."""
 LANE_CHANGE_DURATION = 3.0
@@ -225,7 +228,7 @@ class Victim:
         s_front = path.to_frame(world.xy[me])[0, 0] + half
         s = np.arange(s_front - 2.0 * half, s_front + self.config.lookahead, CURVE_SAMPLE)
         limit_sq = COMFORT_LAT_ACCEL / np.maximum(path.curvature(s, CURVE_WINDOW), 1e-9)
-        distance = np.maximum(s - s_front, 1.0)
+        distance = np.maximum(s - s_front, max(CURVE_REACTION * speed, 1.0))
         return float(np.min(np.where(limit_sq < speed**2,
                                      (limit_sq - speed**2) / (2.0 * distance), math.inf)))
 
