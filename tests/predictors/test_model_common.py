@@ -104,7 +104,7 @@ def test_predict_agent_equals_gathered_predict(model: Predictor) -> None:
     agent = torch.tensor([0, 3, 7, 8, 1])  # 7 partially observed, 8 padding
     full = model.predict(scenes["history"], scenes["mask"])[torch.arange(5), agent]
     fast = model.predict_agent(scenes["history"], scenes["mask"], agent)
-    torch.testing.assert_close(fast, full, rtol=0, atol=1e-5)
+    torch.testing.assert_close(fast, full, rtol=1e-6, atol=1e-5)  # float32 at ~1 km
 
 
 def _three_agent_scene() -> tuple[torch.Tensor, torch.Tensor]:
@@ -203,3 +203,22 @@ def test_batch_without_learnable_agents_gives_zero_loss(model: Predictor) -> Non
     loss, logs = model.training_loss(**scenes, epoch=0)
     loss.backward()
     assert loss.item() == 0.0 and logs["agents"] == 0.0
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_nuscenes_like_horizon_p4_f12(name: str) -> None:
+    torch.manual_seed(0)
+    cls = type(MODELS[name]())
+    model = randomise(cls(P=4, F=12, dt=DT)).eval()
+    scenes = synthetic_scenes(3, 6, seed=9, P=4, F=12)
+    history = scenes["history"].requires_grad_(True)
+    agent = torch.tensor([0, 2, 4])
+    full = model.predict(history, scenes["mask"])
+    fast = model.predict_agent(history, scenes["mask"], agent)
+    assert full.shape == (3, 6, 12, 2)
+    # world coordinates up to ~1 km: float32 rounding of the anchor addition is ~1e-7 relative
+    torch.testing.assert_close(fast, full[torch.arange(3), agent], rtol=1e-6, atol=1e-5)
+    fast.sum().backward()
+    assert torch.isfinite(history.grad).all() and history.grad.abs().sum() > 0
+    loss, _ = model.training_loss(**scenes, epoch=0)
+    assert torch.isfinite(loss)
