@@ -67,6 +67,15 @@ _STATE = 9  # relative position, velocity, acceleration (2 each) + 3 validity fl
 _FUTURE_STATE = 5  # relative position, velocity (2 each) + validity flag
 
 
+def _matmul2(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """Product of batches of 2x2 matrices ``(..., 2, 2)`` by elementwise arithmetic
+    (much faster than a batched matmul of millions of tiny matrices)."""
+    a00, a01, a10, a11 = a[..., 0, 0], a[..., 0, 1], a[..., 1, 0], a[..., 1, 1]
+    b00, b01, b10, b11 = b[..., 0, 0], b[..., 0, 1], b[..., 1, 0], b[..., 1, 1]
+    return torch.stack((torch.stack((a00 * b00 + a01 * b10, a00 * b01 + a01 * b11), -1),
+                        torch.stack((a10 * b00 + a11 * b10, a10 * b01 + a11 * b11), -1)), -2)
+
+
 class _LatentProjection(nn.Module):
     """Affine map of ``[x, onehot(z)]`` stored as ``w_x (x_dim, H)``, ``w_z (latent, H)``, ``b``."""
 
@@ -360,11 +369,17 @@ class TrajectronPredictor(Predictor):
         d_acc = torch.stack((c, s), -1)
         M = torch.stack((d_omega, d_acc), -1) * self.dt**2  # (..., F, 2 rows, 2 cols)
         C = torch.cat((torch.zeros_like(M[..., :1, :, :]), torch.cumsum(M, dim=-3)), dim=-3)
-        F = self.F
-        J = C[..., 1:, None, :, :] - C[..., None, :F, :, :]  # (..., T, j, 2, 2)
-        causal = torch.ones(F, F, dtype=torch.bool, device=M.device).tril()
-        J = J * causal[:, :, None, None].to(M.dtype)
-        cov = torch.einsum("...tjab,...jbc,...tjdc->...tad", J, control_cov, J)
+        # sum_{j<T} (C_T - C_j) S_j (C_T - C_j)^T expanded into prefix sums over j (O(F)):
+        # C_T A_T C_T^T - C_T B_T - B_T^T C_T^T + D_T, A = sum S_j, B = sum S_j C_j^T,
+        # D = sum C_j S_j C_j^T
+        C_T, C_j = C[..., 1:, :, :], C[..., :-1, :, :]
+        S_Cj = _matmul2(control_cov, C_j.transpose(-1, -2))
+        A = torch.cumsum(control_cov, dim=-3)
+        B = torch.cumsum(S_Cj, dim=-3)
+        D = torch.cumsum(_matmul2(C_j, S_Cj), dim=-3)
+        C_T_B = _matmul2(C_T, B)
+        cov = _matmul2(_matmul2(C_T, A), C_T.transpose(-1, -2))
+        cov = cov - C_T_B - C_T_B.transpose(-1, -2) + D
         noise = self.position_noise**2 * torch.eye(2, dtype=M.dtype, device=M.device)
         return cov + noise
 
