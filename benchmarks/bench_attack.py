@@ -8,8 +8,8 @@ For each model, on the same sampled test cases and targets as the evaluation:
 - floor: K x (forward + backward of ``predict_agent`` on the whole batch), the
   time no attack on this model can beat; per case = / cases;
 - batched: one TA4TP run of all cases (Adam, K steps, no early stop: tau = 0),
-  and the same with the evaluation's tau = 0.02 (best of 2 runs each, after a
-  warm-up);
+  and the same with the evaluation's tau = 0.02 (best of 3 runs each, after a
+  warm-up; the floor is best of 3 as well: the CPU is shared);
 - single: the first ``--single`` cases attacked one at a time (tau = 0).
 
 Prints a Markdown table and writes ``benchmarks/results/attack_speed.{md,csv}``.
@@ -38,10 +38,10 @@ RESULTS = Path(__file__).resolve().parent / "results"
 
 
 def floor_seconds(model, problem, k: int, repeats: int = 20) -> float:
-    """Seconds of ``k`` forward+backward passes of the batch (best of 2 x ``repeats``)."""
+    """Seconds of ``k`` forward+backward passes of the batch (best of 3 x ``repeats``)."""
     x = torch.zeros_like(problem.constraints.nominal, requires_grad=True)
     best = float("inf")
-    for _ in range(2):
+    for _ in range(3):
         start = time.perf_counter()
         for _ in range(repeats):
             pred = model.predict_agent(perturbed_scene(problem, x), problem.mask, problem.agent)
@@ -50,7 +50,7 @@ def floor_seconds(model, problem, k: int, repeats: int = 20) -> float:
     return best
 
 
-def attack_seconds(model, problem, config: AttackConfig, repeats: int = 2) -> float:
+def attack_seconds(model, problem, config: AttackConfig, repeats: int = 3) -> float:
     """Wall seconds of one TA4TP run of the batch, best of ``repeats``."""
     return min(ta4tp(model, problem, config).wall_seconds for _ in range(repeats))
 
