@@ -286,9 +286,9 @@ class GripPredictor(Predictor):
         row_learn = learn.gather(1, rows)
         predicted = self._scene(history, mask, rows)  # (B, R, F, 2)
         pick = rows.unsqueeze(-1)
-        error = torch.sqrt(((predicted - gather_agents(future, pick)[:, :, 0]) ** 2).sum(-1)
-                           + 1e-6)  # (B, R, F)
-        error = torch.where(row_learn.unsqueeze(-1), error, torch.zeros_like(error))
+        target = torch.where(row_learn[..., None, None], gather_agents(future, pick)[:, :, 0],
+                             predicted.detach())  # no arithmetic on unobserved futures
+        error = torch.sqrt(((predicted - target) ** 2).sum(-1) + 1e-6)  # (B, R, F)
         weight = row_learn.to(error.dtype)
         count = weight.sum().clamp(min=1.0)
         ade = (error.mean(-1) * weight).sum() / count

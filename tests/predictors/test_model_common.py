@@ -99,6 +99,18 @@ def test_garbage_in_masked_entries_changes_nothing_and_gives_no_nan(model: Predi
     assert (garbage.grad[~mask] == 0).all()
 
 
+def test_garbage_in_unobserved_futures_gives_finite_training_gradients(model: Predictor) -> None:
+    scenes = synthetic_scenes(3, 6, seed=10)
+    scenes["future_mask"][:, 1, 3:] = False
+    scenes["future"][~scenes["future_mask"]] = torch.tensor([3e38, -3e38])
+    history = scenes["history"].requires_grad_(True)
+    model.train()
+    loss, _ = model.training_loss(**scenes, epoch=2)
+    loss.backward()
+    assert torch.isfinite(loss) and torch.isfinite(history.grad).all()
+    assert all(torch.isfinite(p.grad).all() for p in model.parameters() if p.grad is not None)
+
+
 def test_predict_agent_equals_gathered_predict(model: Predictor) -> None:
     scenes = synthetic_scenes(5, 9, seed=3)
     agent = torch.tensor([0, 3, 7, 8, 1])  # 7 partially observed, 8 padding
