@@ -21,6 +21,7 @@ All tensors are float64; ``B`` cases, ``P`` observed states.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import torch
@@ -241,6 +242,20 @@ def obstacle_distance(obstacles: Obstacles, points: torch.Tensor) -> torch.Tenso
     return signed.amin(-1)
 
 
+@functools.cache
+def _charge_maps(quantities: tuple[str, ...], P: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """``(Q (P-1), P)`` 0/1 maps from quantity values to the newest / oldest state involved."""
+    T = P - 1
+    newest = torch.zeros(len(quantities), T, P, dtype=torch.float32)
+    oldest = torch.zeros_like(newest)
+    for j, q in enumerate(quantities):
+        offset = LAST_STATE_OFFSET[q]
+        for i in range(P - offset):
+            newest[j, i, i + offset] = 1.0
+            oldest[j, i, i] = 1.0
+    return newest.reshape(-1, P), oldest.reshape(-1, P)
+
+
 def charged_violations(
     constraints: Constraints, delta: torch.Tensor
 ) -> tuple[torch.Tensor, torch.Tensor]:
@@ -273,16 +288,19 @@ def charged_violations(
             geo_bad |= obstacle_distance(c.obstacles, flat) < need + MARGIN
         geo_bad = geo_bad.reshape(c.B, -1, c.P).transpose(0, 1).reshape(*lead, c.B, c.P)
         bad = bad | geo_bad
-    newest, oldest = bad, bad.clone()
-    if c.quantities:
-        values = kinematics(positions, c.dt)
-        for j, q in enumerate(c.quantities):
-            v = values[q]
-            out = (v < c.kin_lo[:, j, None] + MARGIN) | (v > c.kin_hi[:, j, None] - MARGIN)
-            span, offset = out.shape[-1], LAST_STATE_OFFSET[q]
-            newest[..., offset : offset + span] |= out
-            oldest[..., :span] |= out
-    return newest, oldest
+    if not c.quantities:
+        return bad, bad
+    values = kinematics(positions, c.dt)
+    T = c.P - 1
+    # (..., B, Q, P-1), NaN-padded (NaN never counts as a violation)
+    stacked = torch.stack(
+        [torch.nn.functional.pad(values[q], (0, T - values[q].shape[-1]), value=float("nan"))
+         for q in c.quantities], -2,
+    )
+    out = (stacked < c.kin_lo[..., None] + MARGIN) | (stacked > c.kin_hi[..., None] - MARGIN)
+    to_newest, to_oldest = _charge_maps(c.quantities, c.P)
+    out = out.to(to_newest.dtype).flatten(-2)
+    return bad | (out @ to_newest > 0), bad | (out @ to_oldest > 0)
 
 
 def state_violations(
