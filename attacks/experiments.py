@@ -202,6 +202,7 @@ class Evaluation:
     j_budget_noise: np.ndarray  # (N,) J of random feasible noise of the attack's budget
     budget_noise_feasible: np.ndarray  # (N,) bool
     untargeted_ade: np.ndarray  # (N,) ADE from ground truth under the untargeted attack
+    density_cases: np.ndarray  # (n,) indices into the cases of the density experiment
     density_all: np.ndarray  # (n,) J, all agents
     density_two: np.ndarray  # (n,) J, adversary + one agent
     prediction_target: np.ndarray  # (N, F, 2) the same ramp applied to the nominal prediction
@@ -279,17 +280,18 @@ def run_all(
     untargeted_ade = average_displacement(runs["untargeted"].result.predicted, gt)
     progress("density")
     n = min(DENSITY_CASES, len(gt))
-    first = torch.arange(n)
+    chosen = np.sort(rng.choice(len(gt), size=n, replace=False))
     sub = dataclasses.replace(
-        cases, index=cases.index[:n], history=cases.history[:n], mask=cases.mask[:n],
-        agent=cases.agent[:n], ground_truth=cases.ground_truth[:n],
-        sources=cases.sources[:n], frames=cases.frames[:n],
+        cases, index=cases.index[chosen], history=cases.history[chosen],
+        mask=cases.mask[chosen], agent=cases.agent[chosen],
+        ground_truth=cases.ground_truth[chosen],
+        sources=tuple(cases.sources[i] for i in chosen), frames=cases.frames[chosen],
     )
     two = keep_two_agents(sub, rng)
     runs["density_all"] = attack_and_check(
-        "density_all", model, problem.select(first), long_adam, band=bounds
+        "density_all", model, problem.select(torch.from_numpy(chosen)), long_adam, band=bounds
     )
-    two_problem = make_problem(two, target[:n], weights, bounds, windows.dt, seed)
+    two_problem = make_problem(two, target[chosen], weights, bounds, windows.dt, seed)
     runs["density_two"] = attack_and_check(
         "density_two", model, two_problem, long_adam, band=bounds
     )
@@ -337,6 +339,7 @@ def run_all(
         j_budget_noise=objective(problem, budget_pred),
         budget_noise_feasible=budget_check.passed,
         untargeted_ade=untargeted_ade,
+        density_cases=chosen,
         density_all=runs["density_all"].result.J,
         density_two=runs["density_two"].result.J,
         prediction_target=from_prediction,

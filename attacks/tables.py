@@ -115,7 +115,7 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
         }]),
         "density": pd.DataFrame([{
             "model_data": label, "cases": len(ev.density_all),
-            "J_G-Y (m)": _mean(ev.j_g_y[: len(ev.density_all)]),
+            "J_G-Y (m)": _mean(ev.j_g_y[ev.density_cases]),
             "J_all (m)": _mean(ev.density_all), "J_2 (m)": _mean(ev.density_two),
         }]),
         "target_variants": pd.DataFrame([
