@@ -71,3 +71,32 @@ def test_dead_end_falls_back_to_a_feasible_scaled_step():
     delta, theta = project(c, torch.zeros_like(candidate), candidate)
     assert is_feasible(c, delta).all()
     assert theta.max() > 0  # something of the step survives
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 10_000), scale=st.floats(0.1, 2.0))
+def test_projection_respects_corridor_and_obstacles(seed, scale):
+    import shapely
+
+    from attacks.constraints import Corridor, Obstacles
+    from attacks.feasibility import check_trajectories
+
+    rng = np.random.default_rng(seed)
+    t = np.arange(6) * 0.5
+    nominal = torch.tensor(np.stack([10 * t, 0.2 * t], -1)[None].repeat(2, 0))
+    corridor = Corridor(torch.tensor([[[[-10.0, 0.0], [40.0, 0.0]]]] * 2),
+                        torch.tensor([[0.9]] * 2))
+    box = [[9.0, -2.0], [11.0, -2.0], [11.0, -0.5], [9.0, -0.5]]
+    obstacles = Obstacles(torch.tensor([[box]] * 2), torch.tensor([[True]] * 2), 0.2)
+    c = build_constraints(nominal, 0.5, BOUNDS, corridor=corridor, obstacles=obstacles)
+    candidate = torch.tensor(rng.normal(0.0, scale, size=(2, 6, 2)))
+    delta, _ = project(c, torch.zeros_like(candidate), candidate)
+    assert is_feasible(c, delta).all()
+    lane = shapely.LineString([(-10, 0), (40, 0)]).buffer(0.9, quad_segs=64)
+    report = check_trajectories(
+        nominal.numpy(), (nominal + delta).numpy(), 0.5, 1.0, c.quantities,
+        c.kin_lo.numpy(), c.kin_hi.numpy(), corridors=[lane, lane],
+        corridor_slack=c.corridor_slack.numpy(), obstacles=[[shapely.Polygon(box)]] * 2,
+        obstacle_need=c.obstacle_need.numpy(),
+    )
+    assert report.pass_rate == 1.0, report.failures
