@@ -81,17 +81,15 @@ class _GraphBlock(nn.Module):
             adjacency = adjacency.gather(1, pick.expand(*rows.shape, adjacency.shape[-1]))
         else:
             own = h
-        B, A, T, C = own.shape
+        C = own.shape[-1]
         mixed = torch.einsum("bij,bjtc->bitc", adjacency, h)
         g = torch.relu(self.self_term(own) + self.neighbour_term(mixed))
-        # the kernel-3, zero-padded convolution as one matmul over stacked shifts
-        # (faster than Conv1d's backward for these small tensors)
-        zero = g.new_zeros(B, A, 1, C)
-        shifted = torch.stack(
-            (torch.cat((zero, g[:, :, :-1]), 2), g, torch.cat((g[:, :, 1:], zero), 2)), dim=-1
-        )  # (B, A, T, C, 3)
-        weight = self.temporal.weight.reshape(C, 3 * C)
-        t = nn.functional.linear(shifted.reshape(B, A, T, 3 * C), weight, self.temporal.bias)
+        # the kernel-3, zero-padded convolution as one matmul for the three taps, whose
+        # outputs are shifted in time and summed (faster than Conv1d for these small tensors)
+        taps = nn.functional.linear(g, self.temporal.weight.permute(2, 0, 1).reshape(3 * C, C))
+        before, now, after = taps.split(C, dim=-1)  # taps applied to frames t-1, t, t+1
+        t = (now + self.temporal.bias + nn.functional.pad(before[..., :-1, :], (0, 0, 1, 0))
+             + nn.functional.pad(after[..., 1:, :], (0, 0, 0, 1)))
         return own + torch.relu(t)
 
 

@@ -91,3 +91,17 @@ def test_predict_agent_equals_predict_when_the_ball_excludes_graph_neighbours() 
     for agent in (0, 3):
         fast = model.predict_agent(history, mask, torch.tensor([agent]))
         torch.testing.assert_close(fast, model.predict(history, mask)[:, agent], rtol=0, atol=1e-5)
+
+
+def test_graph_block_temporal_step_is_the_kernel_3_convolution() -> None:
+    torch.manual_seed(0)
+    block = GripPredictor(P=P, F=F, dt=DT).blocks[0]
+    h = torch.randn(2, 4, P, 32)
+    adjacency = torch.rand(2, 4, 4)
+    mixed = torch.einsum("bij,bjtc->bitc", adjacency, h)
+    g = torch.relu(block.self_term(h) + block.neighbour_term(mixed))
+    conv = block.temporal(g.reshape(8, P, 32).transpose(1, 2)).transpose(1, 2).reshape(2, 4, P, 32)
+    torch.testing.assert_close(block(h, adjacency), h + torch.relu(conv), rtol=0, atol=1e-5)
+    rows = torch.tensor([[2], [0]])
+    torch.testing.assert_close(block(h, adjacency, rows)[:, 0],
+                               block(h, adjacency)[torch.arange(2), rows[:, 0]], rtol=0, atol=1e-6)
