@@ -1,10 +1,10 @@
-# A scripted cut-in on an empty straight 2-lane road: the adversary, 14 m ahead in the
-# left lane at 7 m/s, moves into the victim's lane between 1 s and 3 s.
+# A scripted cut-in on an empty straight 2-lane road (3 km, room for 300 s): the adversary,
+# 14 m ahead in the left lane at 7 m/s, moves into the victim's lane between 1 s and 3 s.
 name: cut_in
 seed: 1
 duration: 10.0
 network:
-  grid: {x_blocks: 4, y_blocks: 2, lanes: 2, block_length: 300.0, traffic_lights: false}
+  grid: {x_blocks: 4, y_blocks: 2, lanes: 2, block_length: 750.0, traffic_lights: false}
 victim:
   route: [A1B1, B1C1, C1D1, D1E1]
   lane: 0

@@ -8,7 +8,11 @@ network:
 demand:
   random_trips: {period: 1.5, end: 3600.0, fringe_factor: 5.0, min_distance: 300.0}
 victim:
-  route: [A1B1, B1C1, C1D1, D1E1, E1F1]   # straight east across the grid
+  # east along row 1, then clockwise laps (right turns only) through rows 0-1, then east out
+  # of the grid: 5 km, long enough for a 300 s episode
+  route: [A1B1, B1C1, C1D1, D1E1, E1E0, E0D0, D0C0, C0B0, B0A0, A0A1,
+          A1B1, B1C1, C1D1, D1E1, E1E0, E0D0, D0C0, C0B0, B0A0, A0A1,
+          A1B1, B1C1, C1D1, D1E1, E1F1]
   depart: 60.0        # traffic warms up for 60 s first
   lane: 0
   depart_pos: 20.0

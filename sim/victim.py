@@ -10,9 +10,11 @@ it (cross traffic facing a red light it can still stop at is trusted to stop).
 Every simulation step the victim follows, with the IDM car-following law
 (Treiber et al. 2000), the closest of: its current leader in the corridor,
 every intruder (projected onto the corridor at its current position, moving
-with its speed along the path; braking for an intruder is capped at
-``comfort_decel`` while a constant comfortable deceleration suffices: a
-predicted intrusion is not yet a fact), and a red light. It keeps to the lane's speed
+with its speed along the path), and a red light. For intruders and red lights
+it brakes no harder than the constant deceleration that stops the closing in
+time, or ``comfort_decel`` if that is more (IDM over-brakes at small gaps; a
+predicted intrusion is not yet a fact); it crosses a light that turned red or
+yellow too late to stop at :data:`EMERGENCY_THRESHOLD`. It keeps to the lane's speed
 limit and to SUMO's speed through the next junction, and slows down (constant
 deceleration) before any part of its path ahead whose curvature asks for more
 than :data:`COMFORT_LAT_ACCEL` at its speed. When the deceleration needed to
@@ -220,17 +222,26 @@ class Victim:
         return obstacles
 
     def curve_accel(self, world: WorldState, path: PathFrame, speed: float) -> float:
-        """m/s^2: the constant acceleration that brings ``speed`` down to the comfortable
-        curve speed of every point of the path from the victim's rear to ``lookahead``
-        ahead of its front (+inf when no curve asks for less than ``speed``)."""
+        """m/s^2, the most the victim may accelerate for the curves of its path.
+
+        The comfortable curve speed (lateral :data:`COMFORT_LAT_ACCEL`) of every point from
+        the victim's rear to ``lookahead`` ahead of its front bounds the speed: a point
+        farther than :data:`CURVE_REACTION` s ahead whose curve speed is below ``speed``
+        asks for the constant deceleration that reaches it there; a nearer one (or one
+        under the car) bounds the acceleration to reach its curve speed in that time,
+        so the victim neither overshoots in a curve nor brakes hard in it. Very large
+        where the road is straight.
+        """
         me = world.index(self.id)
         half = 0.5 * float(world.length[me])
         s_front = path.to_frame(world.xy[me])[0, 0] + half
         s = np.arange(s_front - 2.0 * half, s_front + self.config.lookahead, CURVE_SAMPLE)
         limit_sq = COMFORT_LAT_ACCEL / np.maximum(path.curvature(s, CURVE_WINDOW), 1e-9)
-        distance = np.maximum(s - s_front, max(CURVE_REACTION * speed, 1.0))
-        return float(np.min(np.where(limit_sq < speed**2,
-                                     (limit_sq - speed**2) / (2.0 * distance), math.inf)))
+        reach = max(CURVE_REACTION * speed, 1.0)
+        near = s - s_front <= reach
+        bound = np.where(near | (limit_sq < speed**2),
+                         (limit_sq - speed**2) / (2.0 * np.maximum(s - s_front, reach)), math.inf)
+        return float(np.min(bound))
 
     def command(self, world: WorldState, path: PathFrame, road: RoadAhead) -> Command:
         """This step's command from the current snapshot, the road and the last predictions."""
@@ -248,11 +259,11 @@ class Victim:
         safe_gap = self.config.min_gap + self.config.time_headway * speed
         for obstacle in self._obstacles(world, path, road.red_light):
             need = needed_decel(speed, obstacle)
-            if obstacle.kind == "red_light" and need > self.config.emergency_decel:
-                continue  # too late to stop: cross
+            if obstacle.kind == "red_light" and need > EMERGENCY_THRESHOLD:
+                continue  # too late to stop at a normal driver's deceleration: cross
             a = idm_accel(self.config, speed, obstacle, desired)
-            if obstacle.kind == "intruder" and need <= self.config.comfort_decel:
-                a = max(a, -self.config.comfort_decel)  # a predicted intrusion, not yet a fact
+            if obstacle.kind != "leader":  # IDM over-brakes at small gaps
+                a = max(a, -max(self.config.comfort_decel, need))
             if a < accel:
                 accel, reason = a, obstacle.kind
             urgent |= need > self.config.comfort_decel or obstacle.gap < safe_gap

@@ -332,23 +332,51 @@ class World:
     def path_ahead(self, vehicle_id: str) -> np.ndarray:
         """``(K, 2)`` metres: the centre line the vehicle drives along its route ahead.
 
-        Starts at the beginning of its current lane (normal or junction-internal) and
-        follows SUMO's lane connections: through each junction along the internal lanes
-        of the link to the next route edge, preferring the lane with the vehicle's lane
-        index. Where the current lane has no link to the next edge (a lane change is
-        due), a straight segment bridges to that edge's lane of the same index (clamped
-        to its lane count). A route that repeats an edge (a loop) is followed to just
-        before the first repetition. Paths are cached per (lane, route position).
+        Starts on the lane it came from (the previous route edge's lane and the internal
+        lanes into the current one, so a curve the car's rear is still in stays on the
+        path), then its current lane (normal or junction-internal), and follows SUMO's
+        lane connections: through each junction along the internal lanes of the link to
+        the next route edge, preferring the lane with the vehicle's lane index. Where
+        the current lane has no link to the next edge (a lane change is due), a straight
+        segment bridges to that edge's lane of the same index (clamped to its lane
+        count). A route that repeats an edge (a loop) is followed to just before the
+        first repetition. Paths are cached per (lane, route position).
         """
         v = libsumo.vehicle
         lane_id = v.getLaneID(vehicle_id)
         if not lane_id:
             return np.array([v.getPosition(vehicle_id)], dtype=float)
-        key = (lane_id, v.getRouteIndex(vehicle_id), v.getRoute(vehicle_id))
-        if key not in self._paths:
-            self._paths[key] = self._route_path(lane_id, key[2][max(key[1], 0) + 1:],
-                                                max(v.getLaneIndex(vehicle_id), 0))
+        route_index, route = v.getRouteIndex(vehicle_id), v.getRoute(vehicle_id)
+        key = (lane_id, route_index, route)
+        if key not in self._paths:  # inside a junction the route index is the edge before it
+            back = route_index if lane_id.startswith(":") else route_index - 1
+            previous = route[back] if back >= 0 else None
+            self._paths[key] = np.concatenate([
+                self._way_in(previous, lane_id).reshape(-1, 2),
+                self._route_path(lane_id, route[max(route_index, 0) + 1:],
+                                 max(v.getLaneIndex(vehicle_id), 0)),
+            ])
         return self._paths[key]
+
+    def _way_in(self, edge: str | None, lane_id: str) -> np.ndarray:
+        """``(K, 2)`` metres: a lane of ``edge`` and the internal lanes leading from it to
+        ``lane_id`` (empty when ``edge`` is None or has no such link)."""
+        if edge is None:
+            return np.empty((0, 2))
+        lane = libsumo.lane
+        for index in range(libsumo.edge.getLaneNumber(edge)):
+            start = f"{edge}_{index}"
+            for target, *_, via in (link[:5] for link in lane.getLinks(start)):
+                chain = []
+                while via:
+                    chain.append(via)
+                    via = next((link[0] for link in lane.getLinks(via)
+                                if link[0].startswith(":")), "")
+                if target == lane_id or lane_id in chain:
+                    inside = chain[:chain.index(lane_id)] if lane_id in chain else chain
+                    shapes = [lane.getShape(start)] + [lane.getShape(c) for c in inside]
+                    return np.array([point for shape in shapes for point in shape], dtype=float)
+        return np.empty((0, 2))
 
     def _route_path(self, lane_id: str, edges: Sequence[str], index: int) -> np.ndarray:
         """Centre line from the start of ``lane_id`` along ``edges`` (see :meth:`path_ahead`)."""

@@ -82,6 +82,11 @@ def test_red_light_ahead_is_an_obstacle_unless_too_late() -> None:
     state = world(0, {"victim": (0.0, 0.0, 10.0)})
     assert victim.command(state, STRAIGHT, RoadAhead(red_light=30.0)).reason == "red_light"
     assert victim.command(state, STRAIGHT, RoadAhead(red_light=3.0)).reason == "free"
+    # a light turning 20 m ahead: stop at the constant 2.5 m/s^2 that suffices, not IDM's harder
+    victim.last_accel = 0.0
+    assert victim.command(state, STRAIGHT, RoadAhead(red_light=20.0)).accel == pytest.approx(-2.5)
+    # 10 m ahead would need 5 m/s^2, beyond a normal driver's 4.5: cross
+    assert victim.command(state, STRAIGHT, RoadAhead(red_light=10.0)).reason == "free"
 
 
 def test_route_forced_lane_change_is_commanded_once() -> None:
@@ -138,7 +143,13 @@ def test_the_victim_slows_before_a_curve_of_its_path_ahead() -> None:
     kinked = PathFrame(np.array([[-100.0, 0.0], [30.0, 0.0], [32.0, -0.6], [34.0, 0.0],
                                  [500.0, 0.0]]))
     assert victim.command(state, kinked, RoadAhead()).reason == "turn"
-    assert victim.curve_accel(state, STRAIGHT, 10.0) == np.inf
+    assert victim.curve_accel(state, STRAIGHT, 10.0) > 1e3
+    # slow, 40 m before the tight arc: free to speed up now and brake later
+    slow = world(0, {"victim": (0.0, 0.0, 1.0)})
+    assert victim.curve_accel(slow, _straight_then_arc(40.0, 10.0), 1.0) > 1e3
+    # in the arc at its curve speed: no more acceleration than what keeps it there
+    assert victim.curve_accel(slow, _straight_then_arc(-10.0, 10.0), 5.0) == pytest.approx(
+        0.0, abs=0.3)
 
 
 def test_comfortable_braking_is_jerk_limited_urgent_braking_is_not() -> None:

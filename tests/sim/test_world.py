@@ -110,18 +110,25 @@ def test_path_ahead_turns_along_the_junction_lanes_and_never_backtracks(
         path = world.path_ahead("car")
         (via,) = [link[4] for link in libsumo.lane.getLinks("A1B1_0") if link[0] == "B1B0_0"]
         via_shape = np.array(libsumo.lane.getShape(via))
-        inside = None
-        for _ in range(100):  # drive into the junction and read the path there
+        libsumo_start = np.array(libsumo.lane.getShape("A1B1_0")[0])
+        inside = after = None
+        for _ in range(100):  # drive through the junction, reading the path inside and after
             world.set_speed("car", 8.0)
             state = world.step()
-            if state.lane_id[state.index("car")].startswith(":"):
+            lane = state.lane_id[state.index("car")]
+            if lane.startswith(":") and inside is None:
                 inside = world.path_ahead("car")
+            if lane == "B1B0_0":
+                after = world.path_ahead("car")
                 break
     # the curve through the junction is SUMO's internal lane, not a straight bridge
     assert all(np.min(np.linalg.norm(path - point, axis=1)) < 1e-9 for point in via_shape)
     assert inside is not None and inside[-1, 1] < path[0, 1] - 150.0  # on to the south edge
     assert _headings(path)[0] == pytest.approx(0.0, abs=1e-6)  # east
-    for p in (path, inside):  # ends south, turning in small steps, never back
+    # after the junction the path still starts on the way in: the car's rear is in the curve
+    assert after is not None and np.allclose(after[0], libsumo_start)
+    assert all(np.min(np.linalg.norm(after - point, axis=1)) < 1e-9 for point in via_shape)
+    for p in (path, inside, after):  # ends south, turning in small steps, never back
         h = _headings(p)
         assert h[-1] == pytest.approx(-math.pi / 2, abs=0.05)
         assert np.all(np.abs(np.diff(h)) < math.pi / 4)
