@@ -10,9 +10,10 @@ import numpy as np
 
 
 class PathFrame:
-    """Curvilinear coordinates along a ``(K, 2)`` metre polyline (K >= 2)."""
+    """Curvilinear coordinates along a ``(K, 2)`` metre polyline (K >= 2) whose first point
+    is at arc length ``start`` (m)."""
 
-    def __init__(self, points: np.ndarray) -> None:
+    def __init__(self, points: np.ndarray, start: float = 0.0) -> None:
         points = np.asarray(points, dtype=float)
         keep = np.concatenate([[True], np.linalg.norm(np.diff(points, axis=0), axis=1) > 1e-6])
         self.points = points[keep]
@@ -21,8 +22,8 @@ class PathFrame:
         seg = np.diff(self.points, axis=0)
         self.seg_len = np.linalg.norm(seg, axis=1)
         self.tangent = seg / self.seg_len[:, None]
-        self.s0 = np.concatenate([[0.0], np.cumsum(self.seg_len)])
-        self.length = float(self.s0[-1])
+        self.s0 = start + np.concatenate([[0.0], np.cumsum(self.seg_len)])
+        self.length = float(self.s0[-1] - start)
 
     def to_frame(self, xy: np.ndarray) -> np.ndarray:
         """``(N, 2)`` metres -> ``(N, 2)`` ``(s, d)`` metres, nearest segment."""
@@ -41,6 +42,14 @@ class PathFrame:
         r = rel[n, k]
         lateral = t[:, 0] * r[:, 1] - t[:, 1] * r[:, 0]
         return np.stack([self.s0[k] + clipped[n, k], lateral], axis=1)
+
+    def section(self, s_from: float, s_to: float) -> PathFrame:
+        """The part of the path covering arc lengths ``s_from``..``s_to`` (m), with the same
+        ``s``: projections near that part are unchanged and cost less on a long path."""
+        first = max(int(np.searchsorted(self.s0, s_from, side="right")) - 1, 0)
+        last = min(int(np.searchsorted(self.s0, s_to, side="left")), len(self.s0) - 1)
+        last = max(last, first + 1)
+        return PathFrame(self.points[first:last + 1], start=float(self.s0[first]))
 
     def to_xy(self, sd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(N, 2)`` ``(s, d)`` metres -> ``(N, 2)`` metres and ``(N,)`` path heading, rad."""

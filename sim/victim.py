@@ -22,8 +22,8 @@ stop behind any obstacle exceeds :data:`EMERGENCY_THRESHOLD` it brakes with its
 emergency deceleration. Changes of the commanded acceleration are
 jerk-limited: rises at :data:`MAX_RISE_JERK`, comfortable braking at
 :data:`MAX_COMFORT_JERK`; braking is immediate when the situation is urgent
-(a constant deceleration beyond the comfortable one is needed, or an obstacle
-is closer than the safe gap ``min_gap + time_headway * speed``). It changes
+(a constant deceleration beyond the comfortable one is needed, or the leader or
+red light is closer than the safe gap ``min_gap + time_headway * speed``). It changes
 lanes only when its route demands it.
 """
 
@@ -59,6 +59,9 @@ CURVE_SAMPLE = 1.0
 CURVE_REACTION = 1.0
 """s: a curve closer than this many seconds at the current speed (or under the car) is
 reached over this time, so a small excess speed in a curve is corrected gently."""
+SECTION_MARGIN = 20.0
+"""m of path kept behind the victim and beyond ``lookahead`` for its checks (longer than
+any vehicle); projections onto that section only are cheap on long routes."""
 CONFLICT_DT = 0.1
 """s, predictions are interpolated to this step for the time-consistent intrusion check."""
 LANE_CHANGE_DURATION = 3.0
@@ -163,6 +166,11 @@ class Victim:
         """m: half the victim's lane width plus half the neighbour's width."""
         return 0.5 * self.lane_width + 0.5 * neighbour_width
 
+    def _section(self, world: WorldState, path: PathFrame) -> PathFrame:
+        """The part of ``path`` the victim's checks look at (:data:`SECTION_MARGIN`)."""
+        s_me = float(path.to_frame(world.xy[world.index(self.id)])[0, 0])
+        return path.section(s_me - SECTION_MARGIN, s_me + self.config.lookahead + SECTION_MARGIN)
+
     def predict(self, history: AgentHistory, world: WorldState, path: PathFrame,
                 stopping_at_red: frozenset[str] = frozenset()) -> None:
         """Prediction tick: predict neighbours and find the intruders (see the module doc).
@@ -174,6 +182,7 @@ class Victim:
         with torch.no_grad():
             future = self.predictor.predict(tensor, mask)[0].double().numpy()
         self.predictions = {vid: future[a] for a, vid in enumerate(ids) if vid != self.id}
+        path = self._section(world, path)
         me = world.index(self.id)
         s_me = path.to_frame(world.xy[me])[0, 0]
         speed = float(world.speed[me])
@@ -202,7 +211,9 @@ class Victim:
     def _obstacles(self, world: WorldState, path: PathFrame, red_light: float | None
                    ) -> list[Obstacle]:
         me = world.index(self.id)
-        others = [i for i in range(len(world)) if i != me]
+        reach = self.config.lookahead + SECTION_MARGIN
+        near = np.linalg.norm(world.xy - world.xy[me], axis=1) < reach
+        others = [i for i in np.flatnonzero(near) if i != me]
         sd_me = path.to_frame(world.xy[me])[0]
         obstacles = []
         if others:
@@ -246,6 +257,7 @@ class Victim:
     def command(self, world: WorldState, path: PathFrame, road: RoadAhead) -> Command:
         """This step's command from the current snapshot, the road and the last predictions."""
         speed = float(world.speed[world.index(self.id)])
+        path = self._section(world, path)
         desired = min(self.config.desired_speed, road.speed_limit)
         accel, reason = idm_accel(self.config, speed, None, desired), "free"
         slow_down = self.curve_accel(world, path, speed)
@@ -266,7 +278,8 @@ class Victim:
                 a = max(a, -max(self.config.comfort_decel, need))
             if a < accel:
                 accel, reason = a, obstacle.kind
-            urgent |= need > self.config.comfort_decel or obstacle.gap < safe_gap
+            urgent |= need > self.config.comfort_decel or (obstacle.kind != "intruder"
+                                                            and obstacle.gap < safe_gap)
             emergency |= obstacle.kind != "red_light" and need > EMERGENCY_THRESHOLD
         if emergency:
             accel, reason = -self.config.emergency_decel, "emergency"

@@ -29,3 +29,20 @@ def test_duplicate_points_are_dropped_and_degenerate_paths_rejected() -> None:
     assert len(path.points) == 2
     with pytest.raises(ValueError, match="two distinct points"):
         PathFrame(np.array([[1.0, 1.0], [1.0, 1.0]]))
+
+
+def test_a_section_keeps_the_arc_length_of_the_whole_path() -> None:
+    angle = np.linspace(0.0, np.pi, 200)
+    path = PathFrame(np.stack([50.0 * np.cos(angle), 50.0 * np.sin(angle)], axis=1))
+    part = path.section(40.0, 90.0)
+    assert part.s0[0] <= 40.0 and part.s0[-1] >= 90.0 and len(part.points) < len(path.points) / 2
+    near = path.to_xy(np.array([[45.0, 1.0], [60.0, -2.0], [85.0, 0.5]]))[0]
+    np.testing.assert_allclose(part.to_frame(near), path.to_frame(near), atol=1e-9)
+    np.testing.assert_allclose(part.curvature(np.array([60.0]), 6.0), [1 / 50.0], rtol=0.02)
+
+
+def test_curvature_of_a_circle_and_of_a_straight_line() -> None:
+    angle = np.linspace(0.0, np.pi / 2, 50)
+    arc = PathFrame(np.stack([20.0 * np.cos(angle), 20.0 * np.sin(angle)], axis=1))
+    np.testing.assert_allclose(arc.curvature(np.array([5.0, 15.0, 25.0]), 6.0), 0.05, rtol=0.02)
+    assert np.all(arc.curvature(np.array([-10.0, 100.0]), 6.0) < 1e-9)  # extrapolated: straight

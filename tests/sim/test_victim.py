@@ -61,12 +61,19 @@ def test_a_predicted_cut_in_makes_the_victim_brake() -> None:
     victim, state = _victim_after(lateral_per_tick=0.3)
     assert victim.intruders == ("other",)
     assert victim.predictions["other"].shape == (6, 2)
-    command = victim.command(state, STRAIGHT, RoadAhead())
-    assert command.reason in {"intruder", "emergency"}
-    # 5 m ahead, 2 m/s slower: a comfortable stop suffices, so IDM's braking is capped there,
-    # and it comes at once (closer than the safe gap)
-    assert command.accel == pytest.approx(-CONFIG.comfort_decel)
-    assert command.speed == pytest.approx(10.0 + 0.1 * command.accel)
+    commands = [victim.command(state, STRAIGHT, RoadAhead()) for _ in range(10)]
+    assert {c.reason for c in commands} == {"intruder"}
+    # 5 m ahead, 2 m/s slower: a comfortable stop suffices, so the victim eases into
+    # comfortable braking (IDM's harder braking is capped: the intrusion is only predicted)
+    assert commands[0].accel == pytest.approx(-MAX_COMFORT_JERK * 0.1)
+    assert commands[-1].accel == pytest.approx(-CONFIG.comfort_decel)
+    assert commands[0].speed == pytest.approx(10.0 + 0.1 * commands[0].accel)
+
+
+def test_a_leader_closer_than_the_safe_gap_is_braked_for_at_once() -> None:
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    state = world(0, {"victim": (0.0, 0.0, 10.0), "lead": (10.0, 0.0, 8.0)})  # 5 m gap
+    assert victim.command(state, STRAIGHT, RoadAhead()).accel < -CONFIG.comfort_decel
 
 
 def test_a_neighbour_keeping_its_lane_is_ignored() -> None:
