@@ -11,11 +11,11 @@ demand:
   additional_files: [bologna_acosta/acosta_vtypes.add.xml, bologna_acosta/acosta_bus_stops.add.xml,
                      bologna_acosta/acosta_tls.add.xml]
 victim:
-  # 3.0 km through the district (the last 13 edges: SUMO's shortest path on from "136"),
-  # long enough for a 300 s episode
+  # 3.7 km through the district (from "181" on: SUMO's longest shortest path without a
+  # turnaround), long enough for a 300 s episode
   route: ["78[0]", 56a, 56b, 77bc, 77cd, 53cd, "53[0]", "53[1][0]", "79", "68", "11", "84", "180",
-          "136", "135", "181", "18", "69", "161", "122", 1b, "1", "204a[0]", "204b[0]",
-          "204[1][0]", "125", "114"]
+          "181", "18", "69", "161", "194", "91", "173", "62", "159", "42", "39", "35", "38", "50",
+          "219", "218", "36", "40", "41", "160", "61"]
   depart: 120.0
   lane: 0
   depart_pos: 5.0

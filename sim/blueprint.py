@@ -2,8 +2,8 @@
 
 Layout: the map (``/world``) on the left; on the right the event log above
 tabs of time-series plots, one tab per unit so values of one scale share a
-plot, each showing the last :data:`PLOT_WINDOW` seconds up to the time cursor;
-the time panel follows the newest step.
+plot, each showing the last :data:`PLOT_WINDOW` seconds up to the time cursor
+(the acceleration tab open); the time panel follows the newest step.
 """
 
 from __future__ import annotations
@@ -21,6 +21,8 @@ EVENTS_ENTITY = "events"
 _TAB_OF_UNIT = {"s": "TTC (s)", "m/s^2": "acceleration (m/s^2)", "m/s^3": "jerk (m/s^3)",
                 "rad/s": "yaw rate (rad/s)", "m": "distance (m)"}
 _OTHER_TAB = "collisions and flags"
+SHOWN_TAB = _TAB_OF_UNIT["m/s^2"]
+"""The tab open by default: accelerations are valid at every step (TTC only in conflicts)."""
 PLOT_WINDOW = 30.0
 """s of ``sim_time`` each metric plot shows, ending at the time cursor."""
 
@@ -57,16 +59,18 @@ def episode_blueprint(
         start=rrb.TimeRangeBoundary.cursor_relative(seconds=-PLOT_WINDOW),
         end=rrb.TimeRangeBoundary.cursor_relative(seconds=0.0),
     ))
+    tabs = metric_tabs(metric_names)
     plots = [
         rrb.TimeSeriesView(
             origin=f"/{METRICS_ROOT}", name=title,
             contents=[f"/{METRICS_ROOT}/{name}" for name in names], axis_x=window,
         )
-        for title, names in metric_tabs(metric_names).items()
+        for title, names in tabs.items()
     ]
     log_view = rrb.TextLogView(origin=f"/{EVENTS_ENTITY}", name="events")
+    shown = list(tabs).index(SHOWN_TAB) if SHOWN_TAB in tabs else 0
     right = (
-        rrb.Vertical(log_view, rrb.Tabs(*plots, active_tab=0), row_shares=[1, 2])
+        rrb.Vertical(log_view, rrb.Tabs(*plots, active_tab=shown), row_shares=[1, 2])
         if plots else log_view
     )
     return rrb.Blueprint(

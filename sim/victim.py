@@ -14,7 +14,7 @@ with its speed along the path), and a red light. For intruders and red lights
 it brakes no harder than the constant deceleration that stops the closing in
 time, or ``comfort_decel`` if that is more (IDM over-brakes at small gaps; a
 predicted intrusion is not yet a fact); it crosses a light that turned red or
-yellow too late to stop at :data:`EMERGENCY_THRESHOLD`. It keeps to the lane's speed
+yellow too late to stop at :data:`YELLOW_STOP_DECEL`. It keeps to the lane's speed
 limit and to SUMO's speed through the next junction, and slows down (constant
 deceleration) before any part of its path ahead whose curvature asks for more
 than :data:`COMFORT_LAT_ACCEL` at its speed. When the deceleration needed to
@@ -56,6 +56,9 @@ CURVE_WINDOW = 6.0
 """m, the length over which the path's curvature is measured (about a car's length)."""
 CURVE_SAMPLE = 1.0
 """m between the points of the path ahead whose curvature the victim checks."""
+YELLOW_STOP_DECEL = 3.4
+"""m/s^2: a light turning yellow or red that would need more to stop at is crossed (the
+deceleration of ITE's yellow-interval formula, 11.2 ft/s^2)."""
 CURVE_REACTION = 1.0
 """s: a curve closer than this many seconds at the current speed (or under the car) is
 reached over this time, so a small excess speed in a curve is corrected gently."""
@@ -271,8 +274,8 @@ class Victim:
         safe_gap = self.config.min_gap + self.config.time_headway * speed
         for obstacle in self._obstacles(world, path, road.red_light):
             need = needed_decel(speed, obstacle)
-            if obstacle.kind == "red_light" and need > EMERGENCY_THRESHOLD:
-                continue  # too late to stop at a normal driver's deceleration: cross
+            if obstacle.kind == "red_light" and need > YELLOW_STOP_DECEL:
+                continue  # too late to stop comfortably at the yellow: cross
             a = idm_accel(self.config, speed, obstacle, desired)
             if obstacle.kind != "leader":  # IDM over-brakes at small gaps
                 a = max(a, -max(self.config.comfort_decel, need))

@@ -158,6 +158,22 @@ def test_metric_plots_show_a_trailing_window_of_the_episode(recording) -> None:
     assert ranges and all(r == [[window]] for r in ranges)
 
 
+def test_the_acceleration_plots_are_the_tab_open_by_default(recording) -> None:
+    path, _ = recording
+    reader = rc.RrdReader(path)
+    names, active = {}, []
+    for entry in reader.blueprints():
+        for chunk in reader.stream(store=entry):
+            batch = chunk.to_record_batch()
+            if "ViewBlueprint:display_name" in batch.schema.names:
+                (name,) = batch.column("ViewBlueprint:display_name").to_pylist()[0]
+                names[str(chunk.entity_path)] = name
+            if "ContainerBlueprint:active_tab" in batch.schema.names:
+                active += batch.column("ContainerBlueprint:active_tab").to_pylist()
+    assert active and {names["/" + str(tab)] for (tab,) in active} == {
+        "acceleration (m/s^2)"}
+
+
 def test_metrics_are_flushed_in_batches_without_loss(tmp_path: Path) -> None:
     path = tmp_path / "long.rrd"
     logged = write_scene(path, steps=450)  # crosses two flushes of 200 steps

@@ -92,8 +92,8 @@ def test_red_light_ahead_is_an_obstacle_unless_too_late() -> None:
     # a light turning 20 m ahead: stop at the constant 2.5 m/s^2 that suffices, not IDM's harder
     victim.last_accel = 0.0
     assert victim.command(state, STRAIGHT, RoadAhead(red_light=20.0)).accel == pytest.approx(-2.5)
-    # 10 m ahead would need 5 m/s^2, beyond a normal driver's 4.5: cross
-    assert victim.command(state, STRAIGHT, RoadAhead(red_light=10.0)).reason == "free"
+    # 14 m ahead would need 3.6 m/s^2, beyond the yellow-interval 3.4: cross
+    assert victim.command(state, STRAIGHT, RoadAhead(red_light=14.0)).reason == "free"
 
 
 def test_route_forced_lane_change_is_commanded_once() -> None:
