@@ -98,8 +98,6 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--runs", type=int, default=4,
                         help="Table 1's K_max steps split into this many random starts")
     parser.add_argument("--ablations", action="store_true", help="also run the ablations")
-    parser.add_argument("--buckets", type=int, default=2,
-                        help="attack in this many groups of similar scene size (same results)")
     parser.add_argument("--figures", type=int, default=4, help="cases drawn as PNG and Rerun")
     parser.add_argument("--threads", type=int, default=1, help="torch threads")
     args = parser.parse_args(argv)
@@ -133,7 +131,7 @@ def main(argv: list[str] | None = None) -> Path:
             bar.update(0 if step == "nominal" else 1)
 
         ev = run_all(model, windows, args.cases, args.seed, offset, base, args.ablations,
-                     args.k_long, args.k_short, args.runs, args.buckets, progress)
+                     args.k_long, args.k_short, args.runs, progress)
         bar.update(1)
     tables = build_tables(ev, label, args.data)
     notes = (
@@ -149,8 +147,7 @@ def main(argv: list[str] | None = None) -> Path:
         f"as {args.runs} run(s) of {args.k_long // args.runs} steps from different random "
         f"Delta^0 (a new run only for cases still above tau); Table 2: one run of "
         f"{args.k_short} steps. Times are wall seconds per case of one batched run of all cases "
-        f"(in {args.buckets} group(s) of similar scene size; CPU, {args.threads} torch "
-        f"thread(s), shared with other jobs).\n\n"
+        f"(CPU, {args.threads} torch thread(s)).\n\n"
         "J_acc_nom is our ADE (metres) of the unattacked prediction from the ground truth; "
         "the paper's column of that name cannot be metres of ADE (0.013 m for GRIP++ on "
         "Apolloscape, whose published vehicle ADE is about 2 m), so compare it with care.\n"
@@ -166,7 +163,7 @@ def main(argv: list[str] | None = None) -> Path:
         "argv": sys.argv[1:] if argv is None else argv, "model": name, "data": args.data,
         "split": split, "cases": len(ev.j_g_y), "seed": args.seed, "target_offset": offset,
         "config": dataclasses.asdict(base), "runs": args.runs, "k_long": args.k_long,
-        "k_short": args.k_short, "buckets": args.buckets, "feasibility_failures": failures,
+        "k_short": args.k_short, "feasibility_failures": failures,
     }, indent=2, default=str))
     print((out / "paper_comparison.md").read_text())
     return out

@@ -213,7 +213,7 @@ class Evaluation:
 def run_all(
     model: Predictor, windows: SceneWindows, n_cases: int, seed: int, target_offset: float,
     base: AttackConfig, ablations: bool = False, k_long: int = 100, k_short: int = 10,
-    long_runs: int = 1, buckets: int = 1, progress: Callable[[str], None] = lambda step: None,
+    long_runs: int = 1, progress: Callable[[str], None] = lambda step: None,
 ) -> Evaluation:
     """Every experiment of the paper's Section V on ``n_cases`` sampled cases.
 
@@ -235,8 +235,6 @@ def run_all(
             paper's projection toward the nominal, as one run of k_long steps,
             in the smooth basis, with Algorithm 1's plain random Delta^0, and
             with the standard Adam (per-coordinate scale, betas 0.9/0.999).
-        buckets: run each attack in this many groups of cases of similar scene
-            size, each without padding agents (same results, less model time).
         progress: called with the name of each step as it starts.
     """
     if (model.P, model.F) != (windows.P, windows.F):
@@ -250,10 +248,6 @@ def run_all(
     bounds = windows.stats.bounds(3.0)
     problem = make_problem(cases, target, weights, bounds, windows.dt, seed)
     zero = np.zeros_like(cases.nominal.numpy())
-
-    def attack(m: Predictor, p: AttackProblem, c: AttackConfig) -> AttackResult:
-        return ta4tp(m, p, c, buckets=buckets)
-
     progress("nominal")
     nominal_prediction = predict_at(model, problem, zero)
     gt = cases.ground_truth.numpy()
@@ -267,7 +261,7 @@ def run_all(
             progress(name)
             config = dataclasses.replace(base, optimizer=optimizer, k_max=k_max,
                                          restarts=restarts)
-            runs[name] = attack_and_check(name, model, problem, config, attack, bounds)
+            runs[name] = attack_and_check(name, model, problem, config, band=bounds)
     adv = runs["adam_t1"]
     progress("noise")
     noisy_clean = ball_noise(cases.nominal.numpy(), NOISE_FRACTION, rng)
@@ -295,11 +289,11 @@ def run_all(
     )
     two = keep_two_agents(sub, rng)
     runs["density_all"] = attack_and_check(
-        "density_all", model, problem.select(torch.from_numpy(chosen)), long_adam, attack, bounds
+        "density_all", model, problem.select(torch.from_numpy(chosen)), long_adam, band=bounds
     )
     two_problem = make_problem(two, target[chosen], weights, bounds, windows.dt, seed)
     runs["density_two"] = attack_and_check(
-        "density_two", model, two_problem, long_adam, attack, bounds
+        "density_two", model, two_problem, long_adam, band=bounds
     )
     progress("prediction_target")
     from_prediction = lateral_shift(
@@ -309,7 +303,7 @@ def run_all(
     )
     prediction_problem = make_problem(cases, from_prediction, weights, bounds, windows.dt, seed)
     runs["prediction_target"] = attack_and_check(
-        "prediction_target", model, prediction_problem, long_adam, attack, bounds
+        "prediction_target", model, prediction_problem, long_adam, band=bounds
     )
     ablation_runs: dict[str, Run] = {}
     if ablations:
@@ -331,8 +325,8 @@ def run_all(
         for name, (variant_bounds, config) in variants.items():
             progress(name)
             variant = make_problem(cases, target, weights, variant_bounds, windows.dt, seed)
-            ablation_runs[name] = attack_and_check(name, model, variant, config, attack,
-                                                   variant_bounds)
+            ablation_runs[name] = attack_and_check(name, model, variant, config,
+                                                   band=variant_bounds)
     return Evaluation(
         cases=cases, problem=problem, nominal_prediction=nominal_prediction,
         j_acc_nom=average_displacement(nominal_prediction, gt),

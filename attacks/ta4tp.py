@@ -9,7 +9,6 @@ perturbation is the best feasible iterate of each case (lowest J seen).
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -350,56 +349,12 @@ def minimise(
     )
 
 
-def trim_agents(problem: AttackProblem) -> AttackProblem:
-    """The problem without trailing agent slots that no case of the batch uses."""
-    used = problem.mask.any(-1).any(0)  # (A,)
-    A = max(int(torch.nonzero(used).max()) + 1 if used.any() else 1, int(problem.agent.max()) + 1)
-    return dataclasses.replace(problem, history=problem.history[:, :A], mask=problem.mask[:, :A])
+def ta4tp(model: Predictor, problem: AttackProblem, config: AttackConfig) -> AttackResult:
+    """The targeted attack: minimise J = sum_m w_m ||P~_m - Y_m||_2 per case."""
+    target = problem.target.double()
+    weights = problem.weights.double()
 
+    def loss(pred: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
+        return weighted_distance(pred, target[index], weights)
 
-def in_buckets(
-    run: Callable[[AttackProblem], AttackResult], problem: AttackProblem, buckets: int
-) -> AttackResult:
-    """``run`` on groups of cases of similar scene size, each trimmed to its agents.
-
-    Padding agents cost model time; grouping the cases by their number of
-    agents and trimming each group's padding saves it. Per-case results are
-    the same as one batch (cases are independent); ``wall_seconds`` is the
-    sum over the groups and ``stop_seconds`` count from the first group's start.
-    """
-    if buckets <= 1:
-        return run(problem)
-    size = problem.mask.any(-1).sum(-1)
-    order = torch.argsort(size, stable=True)
-    parts = [g.sort().values for g in torch.tensor_split(order, buckets) if g.numel()]
-    merged: dict[str, np.ndarray] = {}
-    wall = 0.0
-    for index in parts:
-        result = run(trim_agents(problem.select(index)))
-        for field in ("perturbed", "delta", "predicted", "J", "iterations", "stop_seconds"):
-            value = getattr(result, field)
-            if field not in merged:
-                merged[field] = np.zeros((problem.agent.numel(), *value.shape[1:]), value.dtype)
-            merged[field][index.numpy()] = value + (wall if field == "stop_seconds" else 0)
-        wall += result.wall_seconds
-    return AttackResult(**merged, wall_seconds=wall)
-
-
-def ta4tp(
-    model: Predictor, problem: AttackProblem, config: AttackConfig, buckets: int = 1
-) -> AttackResult:
-    """The targeted attack: minimise J = sum_m w_m ||P~_m - Y_m||_2 per case.
-
-    ``buckets`` > 1 runs the cases in that many groups of similar scene size
-    (:func:`in_buckets`): same results, less padding.
-    """
-
-    def run(part: AttackProblem) -> AttackResult:
-        target, weights = part.target.double(), part.weights.double()
-
-        def loss(pred: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
-            return weighted_distance(pred, target[index], weights)
-
-        return minimise(model, part, loss, config)
-
-    return in_buckets(run, problem, buckets)
+    return minimise(model, problem, loss, config)

@@ -10,8 +10,6 @@ For each model, on the same sampled test cases and targets as the evaluation:
 - batched: one TA4TP run of all cases (Adam, K steps, no early stop: tau = 0),
   and the same with the evaluation's tau = 0.02 (best of 3 runs each, after a
   warm-up; the floor is best of 3 as well: the CPU is shared);
-- bucketed: the batch as 2 groups of similar scene size, each without padding
-  agents (``ta4tp(..., buckets=2)``, the evaluation's setting);
 - single: the first ``--single`` cases attacked one at a time (tau = 0).
 
 Prints a Markdown table and writes ``benchmarks/results/attack_speed.{md,csv}``.
@@ -52,11 +50,9 @@ def floor_seconds(model, problem, k: int, repeats: int = 20) -> float:
     return best
 
 
-def attack_seconds(
-    model, problem, config: AttackConfig, repeats: int = 3, buckets: int = 1
-) -> float:
+def attack_seconds(model, problem, config: AttackConfig, repeats: int = 3) -> float:
     """Wall seconds of one TA4TP run of the batch, best of ``repeats``."""
-    return min(ta4tp(model, problem, config, buckets).wall_seconds for _ in range(repeats))
+    return min(ta4tp(model, problem, config).wall_seconds for _ in range(repeats))
 
 
 def bench_model(name: str, data: str, cases: int, k: int, single: int, seed: int) -> dict:
@@ -73,7 +69,6 @@ def bench_model(name: str, data: str, cases: int, k: int, single: int, seed: int
     floor = floor_seconds(model, problem, k)
     batched = attack_seconds(model, problem, config)
     early = attack_seconds(model, problem, dataclasses.replace(config, tau=0.02))
-    bucketed = attack_seconds(model, problem, config, buckets=2)
     m = min(single, n)
     start = time.perf_counter()
     for b in range(m):
@@ -85,8 +80,6 @@ def bench_model(name: str, data: str, cases: int, k: int, single: int, seed: int
         "batched (ms/case)": 1e3 * batched / n,
         "batched / floor": batched / floor,
         "batched, tau=0.02 (ms/case)": 1e3 * early / n,
-        "batched, 2 scene-size groups (ms/case)": 1e3 * bucketed / n,
-        "2 groups / floor": bucketed / floor,
         f"one at a time (ms/case, {m} cases)": 1e3 * single_s,
         "one at a time / batched": single_s / (batched / n),
     }

@@ -161,23 +161,3 @@ def test_per_case_adam_step_keeps_the_gradient_direction(model):
     assert torch.allclose(cosine, torch.ones(3, dtype=torch.float64), atol=1e-6)
     rms = step.pow(2).mean((1, 2)).sqrt()
     assert torch.allclose(rms, torch.full((3,), 0.01, dtype=torch.float64), rtol=1e-3)
-
-
-@pytest.mark.parametrize("kind", ["linear", "graph"])
-def test_buckets_give_the_same_results(model, kind):
-    if kind == "graph":  # an interaction model: trimming padding must not change it
-        from predictors.grip import GripPredictor
-
-        torch.manual_seed(0)
-        model = GripPredictor(P=P, F=F, hidden=16, channels=8, radius=200.0).eval()
-    problem = scene_problem(np.random.default_rng(12), 6, 4, P, F)
-    mask = problem.mask.clone()
-    mask[:3, 2:] = False  # three small scenes: agents 2, 3 absent
-    history = torch.where(mask[..., None], problem.history, torch.zeros_like(problem.history))
-    problem = dataclasses.replace(problem, mask=mask, history=history)
-    config = AttackConfig(k_max=15, tau=0.0)
-    whole = ta4tp(model, problem, config)
-    split = ta4tp(model, problem, config, buckets=2)
-    assert np.allclose(whole.J, split.J, atol=1e-6)
-    assert np.allclose(whole.perturbed, split.perturbed, atol=1e-6)
-    assert np.array_equal(whole.iterations, split.iterations)
