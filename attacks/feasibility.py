@@ -9,7 +9,10 @@ case which constraint failed.
 
 from __future__ import annotations
 
+import argparse
+import sys
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import shapely
@@ -146,3 +149,37 @@ def check_trajectories(
                     if sd < obstacle_need[case, state]:
                         fail(case, f"state {state} {sd:.4f} m from an obstacle")
     return FeasibilityReport(passed=passed, failures=tuple(failures))
+
+
+def check_cases_file(path: Path) -> FeasibilityReport:
+    """Re-check a ``cases.npz`` written by ``python -m attacks.evaluate``."""
+    try:
+        cases = np.load(path)
+        arrays = {key: cases[key] for key in (
+            "nominal", "perturbed", "dt", "radius", "quantities", "bounds_lo", "bounds_hi")}
+    except (OSError, KeyError, ValueError) as error:
+        raise ValueError(f"{path}: not a cases.npz of attacks.evaluate ({error})") from error
+    return check_trajectories(
+        arrays["nominal"], arrays["perturbed"], float(arrays["dt"]), float(arrays["radius"]),
+        tuple(str(q) for q in arrays["quantities"]), arrays["bounds_lo"], arrays["bounds_hi"],
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m attacks.feasibility CASES.npz ...``: pass rate per file; exit 1 if any fails."""
+    parser = argparse.ArgumentParser(prog="python -m attacks.feasibility", description=main.__doc__)
+    parser.add_argument("files", type=Path, nargs="+")
+    args = parser.parse_args(argv)
+    status = 0
+    for path in args.files:
+        report = check_cases_file(path)
+        print(f"{path}: {report.passed.sum()}/{report.passed.size} feasible "
+              f"({100 * report.pass_rate:.1f} %)")
+        for line in report.failures:
+            print(f"  {line}")
+        status |= int(report.pass_rate < 1.0)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())

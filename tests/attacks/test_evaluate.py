@@ -74,3 +74,15 @@ def test_missing_data_dir_is_named(tmp_path):
     with pytest.raises((FileNotFoundError, ValueError), match="nowhere"):
         main(["--model", "cv", "--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere"),
               "--out", str(tmp_path / "x")])
+
+
+def test_stored_cases_recheck_from_the_file(cv_run, tmp_path):
+    from attacks.feasibility import main as recheck
+
+    assert recheck([str(cv_run / "cases.npz")]) == 0
+    cases = dict(np.load(cv_run / "cases.npz"))
+    cases["perturbed"] = cases["perturbed"] + np.array([1.5, 0.0])  # every state 1.5 m away
+    np.savez(tmp_path / "bad.npz", **cases)
+    assert recheck([str(tmp_path / "bad.npz")]) == 1
+    with pytest.raises(ValueError, match="not a cases.npz"):
+        recheck([str(tmp_path / "missing.npz")])
