@@ -45,6 +45,7 @@ import torch
 from torch import nn
 
 from predictors.base import Predictor
+from predictors.gru import gru_update
 from predictors.scene_frame import (
     clean_positions,
     finite_differences,
@@ -115,13 +116,7 @@ class _HeadsGRUCell(nn.Module):
 
     def step(self, gi: torch.Tensor, h: torch.Tensor) -> torch.Tensor:
         """Input gates already projected ``gi (heads, N, 3H)``, state ``h`` -> new state."""
-        gh = torch.baddbmm(self.b_state, h, self.w_state)
-        i_r, i_z, i_n = gi.chunk(3, dim=-1)
-        h_r, h_z, h_n = gh.chunk(3, dim=-1)
-        r = torch.sigmoid(i_r + h_r)
-        z = torch.sigmoid(i_z + h_z)
-        n = torch.tanh(i_n + r * h_n)
-        return (1.0 - z) * n + z * h
+        return gru_update(gi, torch.baddbmm(self.b_state, h, self.w_state), h)
 
 
 class GripPredictor(Predictor):

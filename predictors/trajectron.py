@@ -50,6 +50,7 @@ import torch
 from torch import nn
 
 from predictors.base import Predictor
+from predictors.gru import gru_update
 from predictors.scene_frame import (
     clean_positions,
     finite_differences,
@@ -106,13 +107,7 @@ class _FactorisedGRUCell(nn.Module):
         self.w_state, self.b_state = uniform(hidden, 3 * hidden), uniform(3 * hidden)
 
     def forward(self, input_gates: torch.Tensor, h: torch.Tensor) -> torch.Tensor:
-        state_gates = h @ self.w_state + self.b_state
-        i_r, i_z, i_n = input_gates.chunk(3, dim=-1)
-        h_r, h_z, h_n = state_gates.chunk(3, dim=-1)
-        r = torch.sigmoid(i_r + h_r)
-        update = torch.sigmoid(i_z + h_z)
-        n = torch.tanh(i_n + r * h_n)
-        return (1.0 - update) * n + update * h
+        return gru_update(input_gates, h @ self.w_state + self.b_state, h)
 
 
 class TrajectronPredictor(Predictor):
