@@ -127,6 +127,8 @@ def main(argv: list[str] | None = None) -> None:
                         help="evaluate on every window of these Apolloscape-format files")
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     args = parser.parse_args(argv)
+    if args.data_dir is not None and not args.data_dir.is_dir():
+        parser.error(f"--data-dir {args.data_dir}: no such folder")
     table = evaluate(args.data, args.data_dir)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     print(f"wrote {write_table(table, args.out)}")

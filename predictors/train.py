@@ -220,6 +220,8 @@ def main(argv: list[str] | None = None) -> None:
                         help="evenly spaced validation windows for model selection (default: all)")
     parser.add_argument("--hparams", type=str, default="{}", help='JSON, e.g. \'{"hidden": 32}\'')
     args = parser.parse_args(argv)
+    if args.data_dir is not None and not args.data_dir.is_dir():
+        parser.error(f"--data-dir {args.data_dir}: no such folder")
     try:
         hparams = json.loads(args.hparams)
     except json.JSONDecodeError as error:

@@ -70,10 +70,21 @@ def test_same_seed_same_numbers_and_checkpoint_path(tmp_path, cv_run):
     assert pd.read_csv(out / "feasibility.csv")["pass rate"].eq(1.0).all()
 
 
-def test_missing_data_dir_is_named(tmp_path):
-    with pytest.raises((FileNotFoundError, ValueError), match="nowhere"):
+def test_missing_data_dir_is_named(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exit_info:
         main(["--model", "cv", "--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere"),
               "--out", str(tmp_path / "x")])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert "--data-dir" in err and "nowhere: no such folder" in err
+
+
+def test_unknown_model_is_a_clear_error(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--model", "nosuch", "--out", str(tmp_path / "x"), *FAST])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert "error: --model nosuch: unknown predictor 'nosuch'" in err and "Traceback" not in err
 
 
 def test_stored_cases_recheck_from_the_file(cv_run, tmp_path):

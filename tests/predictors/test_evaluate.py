@@ -54,3 +54,10 @@ def test_cli_writes_and_merges_accuracy_csv(tmp_path, capsys):
     assert (mine["ADE"] > 0).all() and (mine["FDE"] >= mine["ADE"]).all()
     assert "cv-6-6" in capsys.readouterr().out
     assert "| cv-6-6 | apolloscape |" in (out / "accuracy.md").read_text()
+
+
+def test_cli_names_a_missing_data_dir(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere")])
+    assert exit_info.value.code == 2
+    assert "nowhere: no such folder" in capsys.readouterr().err

@@ -107,3 +107,6 @@ def test_cli_writes_checkpoint_and_card(tmp_path):
         main(["--model", "lstm", "--data", "apolloscape", "--hparams", "[1]"])
     with pytest.raises(SystemExit):
         main(["--model", "lstm", "--data", "apolloscape", "--windows-per-epoch", "0"])
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--model", "lstm", "--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere")])
+    assert exit_info.value.code == 2
