@@ -166,13 +166,18 @@ def check_cases_file(path: Path) -> FeasibilityReport:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m attacks.feasibility CASES.npz ...``: pass rate per file; exit 1 if any fails."""
+    """``python -m attacks.feasibility CASES.npz ...``: pass rate per file; exit 1 if any fails,
+    2 if a file is not a readable cases.npz."""
     parser = argparse.ArgumentParser(prog="python -m attacks.feasibility", description=main.__doc__)
     parser.add_argument("files", type=Path, nargs="+")
     args = parser.parse_args(argv)
     status = 0
     for path in args.files:
-        report = check_cases_file(path)
+        try:
+            report = check_cases_file(path)
+        except ValueError as error:
+            print(f"error: {error}", file=sys.stderr)
+            return 2
         print(f"{path}: {report.passed.sum()}/{report.passed.size} feasible "
               f"({100 * report.pass_rate:.1f} %)")
         for line in report.failures:

@@ -87,7 +87,7 @@ def test_unknown_model_is_a_clear_error(tmp_path, capsys):
     assert "error: --model nosuch: unknown predictor 'nosuch'" in err and "Traceback" not in err
 
 
-def test_stored_cases_recheck_from_the_file(cv_run, tmp_path):
+def test_stored_cases_recheck_from_the_file(cv_run, tmp_path, capsys):
     from attacks.feasibility import main as recheck
 
     assert recheck([str(cv_run / "cases.npz")]) == 0
@@ -95,5 +95,5 @@ def test_stored_cases_recheck_from_the_file(cv_run, tmp_path):
     cases["perturbed"] = cases["perturbed"] + np.array([1.5, 0.0])  # every state 1.5 m away
     np.savez(tmp_path / "bad.npz", **cases)
     assert recheck([str(tmp_path / "bad.npz")]) == 1
-    with pytest.raises(ValueError, match="not a cases.npz"):
-        recheck([str(tmp_path / "missing.npz")])
+    assert recheck([str(tmp_path / "missing.npz")]) == 2
+    assert "missing.npz: not a cases.npz" in capsys.readouterr().err
