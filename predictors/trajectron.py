@@ -432,7 +432,8 @@ class TrajectronPredictor(Predictor):
 
         Args:
             history ``(B, A, P, 2)`` m, mask ``(B, A, P)`` bool, future ``(B, A, F, 2)`` m,
-            future_mask ``(B, A, F)`` bool, focal ``(B, A)`` bool (logged only),
+            future_mask ``(B, A, F)`` bool, focal ``(B, A)`` bool (unused here; the
+            training loop's common signature),
             epoch: sets the KL weight (:meth:`kl_weight`).
 
         Returns:
