@@ -105,8 +105,6 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
         parser.error(f"--cases must be >= 1, got {args.cases}")
     if args.k_long < 1 or args.k_short < 1:
         parser.error("--k-long and --k-short must be >= 1")
-    if args.data_dir is not None and not args.data_dir.is_dir():
-        parser.error(f"--data-dir {args.data_dir}: no such folder")
     return args
 
 
@@ -121,7 +119,11 @@ def main(argv: list[str] | None = None) -> Path:
         print(f"error: --model {args.model}: {error}", file=sys.stderr)
         raise SystemExit(2) from None
     split = "all" if args.data_dir is not None else "test"
-    windows = load_windows(args.data, split, args.data_dir)
+    try:
+        windows = load_windows(args.data, split, args.data_dir)
+    except (ValueError, FileNotFoundError) as error:
+        print(f"error: --data {args.data}: {error}", file=sys.stderr)
+        raise SystemExit(2) from None
     offset = PAPER_TARGET_OFFSET[args.data] if args.target_offset is None else args.target_offset
     out = args.out or DEFAULT_OUT / f"{label}-{args.data}"
     base = AttackConfig(tau=args.tau)

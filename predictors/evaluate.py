@@ -21,7 +21,7 @@ import pandas as pd
 import torch
 
 from predictors.base import Predictor
-from predictors.data import DATASETS, SceneWindows, horizon, load_windows
+from predictors.data import DATASETS, SceneWindows, dataset_files, horizon, load_windows
 from predictors.registry import CHECKPOINT_DIR, load
 
 COLUMNS: tuple[str, ...] = ("model", "data", "cases", "ADE", "FDE")
@@ -127,8 +127,10 @@ def main(argv: list[str] | None = None) -> None:
                         help="evaluate on every window of these Apolloscape-format files")
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     args = parser.parse_args(argv)
-    if args.data_dir is not None and not args.data_dir.is_dir():
-        parser.error(f"--data-dir {args.data_dir}: no such folder")
+    try:
+        dataset_files(args.data, "all" if args.data_dir is not None else "test", args.data_dir)
+    except (FileNotFoundError, ValueError) as error:
+        parser.error(f"--data {args.data}: {error}")
     table = evaluate(args.data, args.data_dir)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     print(f"wrote {write_table(table, args.out)}")

@@ -220,8 +220,11 @@ def main(argv: list[str] | None = None) -> None:
                         help="evenly spaced validation windows for model selection (default: all)")
     parser.add_argument("--hparams", type=str, default="{}", help='JSON, e.g. \'{"hidden": 32}\'')
     args = parser.parse_args(argv)
-    if args.data_dir is not None and not args.data_dir.is_dir():
-        parser.error(f"--data-dir {args.data_dir}: no such folder")
+    try:
+        for split in ("train", "val", "test"):
+            dataset_files(args.data, split, args.data_dir)
+    except (FileNotFoundError, ValueError) as error:
+        parser.error(f"--data {args.data}: {error}")
     try:
         hparams = json.loads(args.hparams)
     except json.JSONDecodeError as error:

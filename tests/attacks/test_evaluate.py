@@ -76,7 +76,14 @@ def test_missing_data_dir_is_named(tmp_path, capsys):
               "--out", str(tmp_path / "x")])
     assert exit_info.value.code == 2
     err = capsys.readouterr().err
-    assert "--data-dir" in err and "nowhere: no such folder" in err
+    assert "data folder not found" in err and "nowhere" in err
+    (tmp_path / "bad.txt").write_text("1 2 3\n")  # a malformed track file
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--model", "cv", "--data", "apolloscape", "--data-dir", str(tmp_path),
+              "--out", str(tmp_path / "x")])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: --data apolloscape: ") and "bad.txt" in err
 
 
 def test_unknown_model_is_a_clear_error(tmp_path, capsys):

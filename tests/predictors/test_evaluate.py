@@ -60,4 +60,8 @@ def test_cli_names_a_missing_data_dir(tmp_path, capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(["--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere")])
     assert exit_info.value.code == 2
-    assert "nowhere: no such folder" in capsys.readouterr().err
+    assert "data folder not found" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--data", "apolloscape", "--data-dir", str(tmp_path)])  # a folder without tracks
+    assert exit_info.value.code == 2
+    assert "no *.txt or *.txt.gz track files" in capsys.readouterr().err
