@@ -18,7 +18,7 @@ import numpy as np
 import torch
 
 from attacks.constraints import Constraints
-from attacks.objective import weighted_distance
+from attacks.objective import check_weights, weighted_distance
 from attacks.projection import project
 from predictors.base import Predictor
 
@@ -132,6 +132,9 @@ class AttackProblem:
     weights: torch.Tensor
     constraints: Constraints
     seeds: np.ndarray
+
+    def __post_init__(self) -> None:
+        check_weights(self.weights.detach().cpu().numpy(), self.target.shape[1])
 
     def select(self, index: torch.Tensor) -> AttackProblem:
         """The problem of cases ``index`` ``(b,)`` long (itself if that is every case in order)."""

@@ -101,6 +101,13 @@ def test_non_finite_loss_is_reported(model):
         ta4tp(model, dataclasses.replace(problem, target=bad), AttackConfig(k_max=3))
 
 
+@pytest.mark.parametrize("weights", [[0.5, 0.5], [2.0] + [-0.2] * 5, [0.1] * 6])
+def test_problem_with_bad_weights_is_refused(weights):
+    problem = scene_problem(np.random.default_rng(6), 2, 2, P, F)
+    with pytest.raises(ValueError, match="weights must"):
+        dataclasses.replace(problem, weights=torch.tensor(weights, dtype=torch.float64))
+
+
 @pytest.mark.parametrize("field", [{"optimizer": "sgd"}, {"lr": 0.0}, {"anchor": "x"}])
 def test_bad_config_is_named(field):
     with pytest.raises(ValueError, match=next(iter(field))):
