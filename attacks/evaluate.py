@@ -23,6 +23,7 @@ import dataclasses
 import json
 import sys
 from pathlib import Path
+from typing import NoReturn
 
 import numpy as np
 import torch
@@ -108,6 +109,12 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     return args
 
 
+def input_error(message: str) -> NoReturn:
+    """Bad input: print ``error: message`` on stderr and exit with status 2."""
+    print(f"error: {message}", file=sys.stderr)
+    raise SystemExit(2)
+
+
 def main(argv: list[str] | None = None) -> Path:
     """Run the evaluation; returns the output folder."""
     args = parse_args(argv)
@@ -116,14 +123,15 @@ def main(argv: list[str] | None = None) -> Path:
     try:
         model = predictors.load(name)
     except (ValueError, FileNotFoundError) as error:
-        print(f"error: --model {args.model}: {error}", file=sys.stderr)
-        raise SystemExit(2) from None
+        input_error(f"--model {args.model}: {error}")
     split = "all" if args.data_dir is not None else "test"
     try:
         windows = load_windows(args.data, split, args.data_dir)
     except (ValueError, FileNotFoundError) as error:
-        print(f"error: --data {args.data}: {error}", file=sys.stderr)
-        raise SystemExit(2) from None
+        input_error(f"--data {args.data}: {error}")
+    if (model.P, model.F) != (windows.P, windows.F):
+        input_error(f"--model {args.model} has P={model.P}, F={model.F} but --data {args.data} "
+                    f"has P={windows.P}, F={windows.F}")
     offset = PAPER_TARGET_OFFSET[args.data] if args.target_offset is None else args.target_offset
     out = args.out or DEFAULT_OUT / f"{label}-{args.data}"
     base = AttackConfig(tau=args.tau)

@@ -86,6 +86,14 @@ def test_missing_data_dir_is_named(tmp_path, capsys):
     assert err.startswith("error: --data apolloscape: ") and "bad.txt" in err
 
 
+def test_model_of_another_horizon_is_a_clear_error(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--model", "cv-4-12", "--out", str(tmp_path / "x"), *FAST])
+    assert exit_info.value.code == 2
+    assert "--model cv-4-12 has P=4, F=12 but --data apolloscape has P=6, F=6" in (
+        capsys.readouterr().err)
+
+
 def test_unknown_model_is_a_clear_error(tmp_path, capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(["--model", "nosuch", "--out", str(tmp_path / "x"), *FAST])
