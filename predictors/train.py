@@ -56,7 +56,7 @@ def build_model(model: str, P: int, F: int, dt: float, hparams: dict) -> Predict
     cls = getattr(importlib.import_module(module_name), class_name)
     try:
         return cls(P=P, F=F, dt=dt, **hparams)
-    except TypeError as error:
+    except (TypeError, ValueError) as error:
         raise ValueError(f"--hparams {hparams}: {error}") from error
 
 
@@ -221,20 +221,24 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--hparams", type=str, default="{}", help='JSON, e.g. \'{"hidden": 32}\'')
     args = parser.parse_args(argv)
     try:
-        for split in ("train", "val", "test"):
-            dataset_files(args.data, split, args.data_dir)
-    except (FileNotFoundError, ValueError) as error:
-        parser.error(f"--data {args.data}: {error}")
-    try:
         hparams = json.loads(args.hparams)
     except json.JSONDecodeError as error:
         parser.error(f"--hparams is not JSON: {error}")
     if not isinstance(hparams, dict):
         parser.error("--hparams must be a JSON object")
+    try:
+        build_model(args.model, *horizon(args.data), 0.5, hparams)
+    except ValueError as error:
+        parser.error(str(error))
     for name in ("epochs", "windows_per_epoch", "val_windows", "batch_size", "threads"):
         value = getattr(args, name)
         if value is not None and value < 1:
             parser.error(f"--{name.replace('_', '-')} must be >= 1")
+    try:
+        for split in ("train", "val", "test"):
+            dataset_files(args.data, split, args.data_dir)
+    except (FileNotFoundError, ValueError) as error:
+        parser.error(f"--data {args.data}: {error}")
     card = train(args.model, args.data, args.epochs, args.seed, args.out, args.data_dir, hparams,
                  args.threads, args.batch_size, args.lr, args.windows_per_epoch, args.val_windows)
     print(f"{card['name']}: {card['parameters']} parameters, {card['training_seconds']} s, "

@@ -110,3 +110,8 @@ def test_cli_writes_checkpoint_and_card(tmp_path):
     with pytest.raises(SystemExit) as exit_info:
         main(["--model", "lstm", "--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere")])
     assert exit_info.value.code == 2
+    for bad in ('{"width": 3}', '{"hidden": -1}'):  # unknown / out-of-range hyper-parameter
+        with pytest.raises(SystemExit) as exit_info:
+            main(["--model", "lstm", "--data", "apolloscape", "--data-dir", str(data),
+                  "--hparams", bad])
+        assert exit_info.value.code == 2
