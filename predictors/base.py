@@ -59,3 +59,19 @@ class Predictor(nn.Module):
 
     def forward(self, history: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         return self.predict(history, mask)
+
+
+def check_horizon(model: Predictor, P: int, F: int, what: str = "the data") -> None:
+    """Refuse a model whose observed/predicted frame counts differ from the data's.
+
+    Args:
+        model: the predictor (its ``P`` and ``F``, frames at ``dt`` s).
+        P: observed frames of the data.
+        F: future frames of the data.
+        what: how the message names the data (e.g. ``"--data sumo-4-12"``).
+
+    Raises:
+        ValueError: ``model has P=.., F=.. but <what> has P=.., F=..``.
+    """
+    if (model.P, model.F) != (P, F):
+        raise ValueError(f"model has P={model.P}, F={model.F} but {what} has P={P}, F={F}")

@@ -60,6 +60,22 @@ def _resolve(name: str, source: Path) -> type[Predictor]:
     return cls
 
 
+def _load_failure(error: Exception) -> str:
+    """One line saying why ``torch.load`` failed, without its ``weights_only`` advice.
+
+    For a refused unpickling the line is the unpickler's own reason (what
+    follows ``WeightsUnpickler error:``), else the first sentence of the
+    error's first non-empty line; the exception type leads
+    (``UnpicklingError: Unsupported operand 110``, ``EOFError``).
+    """
+    text = str(error)
+    _, marker, reason = text.partition("WeightsUnpickler error:")
+    lines = [line.strip() for line in (reason if marker else text).splitlines() if line.strip()]
+    if not lines:
+        return type(error).__name__
+    return f"{type(error).__name__}: {lines[0].split('. ')[0].removesuffix('.')}"
+
+
 def load_checkpoint(path: Path) -> Predictor:
     """Rebuild the predictor saved at ``path``, in eval mode.
 
@@ -74,7 +90,9 @@ def load_checkpoint(path: Path) -> Predictor:
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as error:  # torch raises several types for corrupt files
-        raise CheckpointError(f"{path}: not a readable checkpoint: {error}") from error
+        raise CheckpointError(
+            f"{path}: not a predictor checkpoint (torch.load failed: {_load_failure(error)})"
+        ) from error
     if not isinstance(payload, dict):
         raise CheckpointError(f"{path}: not a checkpoint dictionary")
     missing = [k for k in ("class", "config", "state_dict") if k not in payload]

@@ -13,15 +13,17 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from collections.abc import Iterator
 from pathlib import Path
+from typing import NoReturn
 
 import numpy as np
 import pandas as pd
 import torch
 
-from predictors.base import Predictor
-from predictors.data import DATASETS, SceneWindows, dataset_files, horizon, load_windows
+from predictors.base import Predictor, check_horizon
+from predictors.data import DATASETS, SceneWindows, horizon, load_windows
 from predictors.registry import CHECKPOINT_DIR, load
 
 COLUMNS: tuple[str, ...] = ("model", "data", "cases", "ADE", "FDE")
@@ -57,10 +59,7 @@ def displacement_errors(
     Raises:
         ValueError: the model's P/F differ from the windows'.
     """
-    if (model.P, model.F) != (windows.P, windows.F):
-        raise ValueError(
-            f"model has P={model.P}, F={model.F} but the windows have P={windows.P}, F={windows.F}"
-        )
+    check_horizon(model, windows.P, windows.F)
     was_training = model.training
     model.eval()
     ade, fde = [], []
@@ -90,9 +89,11 @@ def shipped_for(data: str) -> list[str]:
     return names
 
 
-def evaluate(data: str, data_dir: Path | None = None) -> pd.DataFrame:
-    """Table (columns :data:`COLUMNS`) of every shipped model for ``data`` and constant velocity."""
-    windows = load_windows(data, "all" if data_dir is not None else "test", data_dir)
+def evaluate(data: str, windows: SceneWindows) -> pd.DataFrame:
+    """Table (columns :data:`COLUMNS`) of every shipped model for ``data`` and constant velocity.
+
+    ``windows`` are the scene windows to score (e.g. the test split of ``data``).
+    """
     P, F = horizon(data)
     rows = []
     for name in [*shipped_for(data), f"cv-{P}-{F}"]:
@@ -120,6 +121,12 @@ def write_table(table: pd.DataFrame, out: Path) -> Path:
     return path
 
 
+def input_error(message: str) -> NoReturn:
+    """Bad input of a CLI: print ``error: message`` on stderr and exit with status 2."""
+    print(f"error: {message}", file=sys.stderr)
+    raise SystemExit(2)
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m predictors.evaluate", description=__doc__)
     parser.add_argument("--data", choices=DATASETS, required=True)
@@ -127,11 +134,12 @@ def main(argv: list[str] | None = None) -> None:
                         help="evaluate on every window of these Apolloscape-format files")
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     args = parser.parse_args(argv)
-    try:
-        dataset_files(args.data, "all" if args.data_dir is not None else "test", args.data_dir)
+    try:  # a missing folder, a malformed track file (file:line in the message), no window
+        windows = load_windows(args.data, "all" if args.data_dir is not None else "test",
+                               args.data_dir)
     except (FileNotFoundError, ValueError) as error:
-        parser.error(f"--data {args.data}: {error}")
-    table = evaluate(args.data, args.data_dir)
+        input_error(f"--data {args.data}: {error}")
+    table = evaluate(args.data, windows)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     print(f"wrote {write_table(table, args.out)}")
 

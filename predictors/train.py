@@ -32,7 +32,7 @@ from predictors.base import Predictor
 from predictors.baselines import ConstantVelocity
 from predictors.checkpoint import class_path, save_checkpoint
 from predictors.data import DATASETS, SceneWindows, dataset_files, horizon, load_windows
-from predictors.evaluate import accuracy, batches
+from predictors.evaluate import accuracy, batches, input_error
 from predictors.registry import CHECKPOINT_DIR
 
 MODELS: dict[str, str] = {
@@ -139,9 +139,30 @@ def fit(
     return model.eval(), log
 
 
+def load_splits(
+    data: str, data_dir: Path | None = None, val_windows: int | None = None
+) -> dict[str, SceneWindows]:
+    """The ``train``, ``val`` and ``test`` windows of ``data`` (see :func:`load_windows`).
+
+    ``val_windows`` keeps that many evenly spaced validation windows for the
+    per-epoch model selection (all by default); the test split is always whole.
+
+    Raises:
+        FileNotFoundError: the data is missing.
+        ValueError: a split without files or windows, or a malformed track file
+            (the message names file and line).
+    """
+    splits = {s: load_windows(data, s, data_dir) for s in ("train", "val", "test")}
+    if val_windows is not None and val_windows < len(splits["val"]):
+        pick = np.linspace(0, len(splits["val"]) - 1, val_windows).round().astype(int)
+        splits["val"] = splits["val"].subset(np.unique(pick))
+    return splits
+
+
 def train(
     model: str,
     data: str,
+    splits: dict[str, SceneWindows],
     epochs: int = 20,
     seed: int = 0,
     out: Path = CHECKPOINT_DIR,
@@ -151,19 +172,14 @@ def train(
     batch_size: int = 32,
     lr: float = 2e-3,
     windows_per_epoch: int | None = None,
-    val_windows: int | None = None,
 ) -> dict:
     """Train ``model`` on ``data``; save ``<out>/<model>-<data>.pt`` + ``.json``; return card.
 
-    ``val_windows`` keeps that many evenly spaced validation windows for the
-    per-epoch model selection (all by default); the test split is always whole.
+    ``splits`` are the windows of :func:`load_splits` for ``data`` and
+    ``data_dir`` (the folder whose split rule the card records).
     """
     torch.set_num_threads(threads)
     P, F = horizon(data)
-    splits = {s: load_windows(data, s, data_dir) for s in ("train", "val", "test")}
-    if val_windows is not None and val_windows < len(splits["val"]):
-        pick = np.linspace(0, len(splits["val"]) - 1, val_windows).round().astype(int)
-        splits["val"] = splits["val"].subset(np.unique(pick))
     torch.manual_seed(seed)
     net = build_model(model, P, F, 0.5, hparams or {})
     started = time.perf_counter()
@@ -234,13 +250,12 @@ def main(argv: list[str] | None = None) -> None:
         value = getattr(args, name)
         if value is not None and value < 1:
             parser.error(f"--{name.replace('_', '-')} must be >= 1")
-    try:
-        for split in ("train", "val", "test"):
-            dataset_files(args.data, split, args.data_dir)
+    try:  # a missing folder or split, a malformed track file (file:line in the message)
+        splits = load_splits(args.data, args.data_dir, args.val_windows)
     except (FileNotFoundError, ValueError) as error:
-        parser.error(f"--data {args.data}: {error}")
-    card = train(args.model, args.data, args.epochs, args.seed, args.out, args.data_dir, hparams,
-                 args.threads, args.batch_size, args.lr, args.windows_per_epoch, args.val_windows)
+        input_error(f"--data {args.data}: {error}")
+    card = train(args.model, args.data, splits, args.epochs, args.seed, args.out, args.data_dir,
+                 hparams, args.threads, args.batch_size, args.lr, args.windows_per_epoch)
     print(f"{card['name']}: {card['parameters']} parameters, {card['training_seconds']} s, "
           f"best epoch {card['best_epoch']}, test ADE {card['test']['ADE']:.3f} m "
           f"FDE {card['test']['FDE']:.3f} m (constant velocity {card['cv_test']['ADE']:.3f} / "

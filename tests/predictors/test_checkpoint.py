@@ -45,10 +45,6 @@ def test_round_trip_gives_identical_outputs(tmp_path):
 def test_bad_checkpoints_name_the_file(tmp_path):
     with pytest.raises(FileNotFoundError, match="nope.pt"):
         predictors.load(str(tmp_path / "nope.pt"))
-    junk = tmp_path / "junk.pt"
-    junk.write_bytes(b"not a checkpoint")
-    with pytest.raises(CheckpointError, match="junk.pt"):
-        load_checkpoint(junk)
     model = _model()
     foreign = tmp_path / "foreign.pt"
     torch.save({"class": "os:system", "config": {}, "state_dict": {}}, foreign)
@@ -59,6 +55,27 @@ def test_bad_checkpoints_name_the_file(tmp_path):
                 "state_dict": model.state_dict()}, wrong)
     with pytest.raises(CheckpointError, match="do not fit LSTMPredictor"):
         load_checkpoint(wrong)
+
+
+def test_a_file_that_is_no_checkpoint_is_one_short_line_naming_it(tmp_path):
+    junk = tmp_path / "junk.pt"
+    junk.write_bytes(bytes(range(256)) * 4)  # random bytes
+    text = tmp_path / "notes.txt"
+    text.write_text("these are\nnot weights\n")
+    empty = tmp_path / "empty.pt"
+    empty.write_bytes(b"")
+    truncated = tmp_path / "truncated.pt"
+    save_checkpoint(_model(), truncated, {})
+    truncated.write_bytes(truncated.read_bytes()[:300])  # a zip archive cut short
+    for path, reason in ((junk, "UnpicklingError: Unsupported operand"), (text, "Error: "),
+                         (empty, "EOFError"), (truncated, "RuntimeError: ")):
+        with pytest.raises(CheckpointError) as info:
+            predictors.load(path)
+        message = str(info.value)
+        assert message.startswith(f"{path}: not a predictor checkpoint (torch.load failed: ")
+        assert reason in message and message.endswith(")")
+        assert "\n" not in message and "weights_only" not in message
+        assert len(message) - len(str(path)) < 150  # torch's advice is left out
 
 
 def test_constant_velocity_names_and_unknown_name():

@@ -60,8 +60,34 @@ def test_cli_names_a_missing_data_dir(tmp_path, capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(["--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere")])
     assert exit_info.value.code == 2
-    assert "data folder not found" in capsys.readouterr().err
+    assert capsys.readouterr().err.startswith("error: --data apolloscape: data folder not found")
     with pytest.raises(SystemExit) as exit_info:
         main(["--data", "apolloscape", "--data-dir", str(tmp_path)])  # a folder without tracks
     assert exit_info.value.code == 2
     assert "no *.txt or *.txt.gz track files" in capsys.readouterr().err
+
+
+def test_cli_malformed_track_file_is_an_error_line_naming_file_and_line(tmp_path, capsys):
+    data = tmp_path / "data"
+    data.mkdir()
+    lines = (EXCERPT_DIR / "result_9055_4_frame.txt").read_text().splitlines()
+    bad = data / "result_bad.txt"
+    bad.write_text("\n".join(lines[:20] + [lines[20] + " 7"] + lines[21:]) + "\n")  # 11 fields
+    out = tmp_path / "results"
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--data", "apolloscape", "--data-dir", str(data), "--out", str(out)])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: --data apolloscape: {bad}:21: expected 10 fields")
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert not out.exists()
+
+
+def test_cli_data_without_a_window_is_an_error_line(tmp_path, capsys):
+    track = "".join(f"{t} 1 1 {10.0 + 5 * t} 5.0 0 4.0 1.8 1.5 0.0\n" for t in range(8))
+    (tmp_path / "short.txt").write_text(track)  # 8 frames: fewer than P + F = 12
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--data", "apolloscape", "--data-dir", str(tmp_path), "--out", str(tmp_path)])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: --data apolloscape: {tmp_path}: no window of P=6, F=6")

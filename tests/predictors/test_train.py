@@ -115,3 +115,22 @@ def test_cli_writes_checkpoint_and_card(tmp_path):
             main(["--model", "lstm", "--data", "apolloscape", "--data-dir", str(data),
                   "--hparams", bad])
         assert exit_info.value.code == 2
+
+
+def test_cli_malformed_track_file_is_an_error_line_naming_file_and_line(tmp_path, capsys):
+    data = tmp_path / "data"
+    data.mkdir()
+    for i in range(5):
+        shutil.copy(EXCERPT_DIR / "result_9055_4_frame.txt", data / f"copy_{i}.txt")
+    bad = data / "copy_0.txt"
+    lines = bad.read_text().splitlines()
+    lines[9] = lines[9].replace(lines[9].split()[3], "12,5", 1)  # x is not a number on line 10
+    bad.write_text("\n".join(lines) + "\n")
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--model", "lstm", "--data", "apolloscape", "--data-dir", str(data),
+              "--out", str(tmp_path / "out"), "--epochs", "1"])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: --data apolloscape: {bad}:10: field x is not a number")
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert not (tmp_path / "out").exists()  # stopped before any training

@@ -9,9 +9,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import torch
 
 import predictors
 import predictors.registry
+from predictors.baselines import ConstantVelocity
 from sim.episode import (
     AttackNotImplementedError,
     EpisodeOptions,
@@ -197,10 +199,28 @@ def test_sumo_failure_mid_run_keeps_the_steps_so_far(tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize("name", ["cv-4-12", *predictors.registry.shipped()])
-def test_the_victim_runs_with_every_shipped_predictor(name: str) -> None:
+def test_the_victim_runs_with_every_shipped_predictor(name: str, tmp_path: Path) -> None:
     scenario = load_scenario(SCENARIOS / "cut_in.yaml")
     scenario = dataclasses.replace(scenario, predictor=PredictorConfig(name=name))
-    result = run_episode(scenario, seed=1, options=EpisodeOptions(duration=2.0, record=False))
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(duration=3.0, record=False))
     assert result.error is None
     predictor = predictors.load(name)
-    assert result.predictions["adversary"].shape == (predictor.F, 2)
+    assert list(result.predictions) == ["adversary"]  # the only neighbour on the empty road
+    logged = result.predictions["adversary"]
+    assert logged.shape == (predictor.F, 2) and np.isfinite(logged).all()
+    # the last tick (3.0 s) predicted from the last P ticks, 0.5 s = 5 steps apart, of the
+    # victim (agent 0) and the adversary (agent 1), both seen in every frame
+    ticks = result.steps.iloc[len(result.steps) - 1 - 5 * np.arange(predictor.P)[::-1]]
+    assert np.allclose(np.diff(ticks["time"]), 0.5)
+    history = torch.tensor(np.stack([ticks[["x", "y"]].to_numpy(),
+                                     ticks[["adversary_x", "adversary_y"]].to_numpy()]),
+                           dtype=torch.float32)[None]
+    mask = torch.ones(1, 2, predictor.P, dtype=torch.bool)
+    with torch.no_grad():
+        expected = predictor.predict(history, mask)[0, 1].double().numpy()
+        constant = ConstantVelocity(predictor.P, predictor.F, 0.5).predict(history, mask)
+    np.testing.assert_allclose(logged, expected, atol=1e-4)  # this predictor, this history
+    if not name.startswith("cv"):  # a learned model is not constant velocity in disguise
+        assert np.abs(logged - constant[0, 1].double().numpy()).max() > 0.1
+    write_outputs(tmp_path, scenario, "cut_in.yaml", 1, result)
+    assert json.loads((tmp_path / "episode.json").read_text())["predictor"] == name

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from sim.metrics import MetricInput, build_metrics
 from sim.scenario import GridNetwork
 from sim.sumo_inputs import SumoInputs, grid_network
 from sim.world import (
@@ -167,12 +168,57 @@ def test_speed_commands_are_obeyed_even_into_a_collision(grid_inputs: SumoInputs
 
 
 def test_restart_after_close_and_ssm(grid_inputs: SumoInputs) -> None:
+    """Twice (SUMO restarts after a close): "victim" at 10 m/s closes in on "lead" at 4 m/s.
+
+    The SSM vehicle is named like every episode's victim: libsumo keeps the first
+    run's ``--device.ssm.explicit`` ids for the whole process (see the next test).
+    """
     for _ in range(2):
-        options = WorldOptions(seed=3, ssm_vehicles=("car",))
+        options = WorldOptions(seed=3, ssm_vehicles=("victim",))
         with World(grid_inputs, options) as world:
-            world.add_vehicle("car", ROUTE, lane=0, pos=30.0, speed=5.0)
+            world.add_vehicle("lead", ROUTE, lane=0, pos=100.0, speed=4.0)
+            world.add_vehicle("victim", ROUTE, lane=0, pos=30.0, speed=10.0)
             world.step()
-            assert set(world.ssm("car")) == {"minTTC", "maxDRAC", "minPET"}
+            world.take_control("victim")
+            world.take_control("lead")
+            ssm = world.ssm("victim")  # 64 m apart: beyond the SSM device's 50 m range
+            assert set(ssm) == {"minTTC", "maxDRAC", "minPET"}
+            assert all(math.isnan(value) for value in ssm.values())
+            metrics = build_metrics(["min_ttc"])
+            ttc, drac, box_ttc = [], [], []
+            for _ in range(90):  # the bumper gap shrinks from 64 m to 10 m at 6 m/s
+                world.set_speed("victim", 10.0)
+                world.set_speed("lead", 4.0)
+                state = world.step()
+                me, lead = state.index("victim"), state.index("lead")
+                gap = (world.lane_position("lead") - state.length[lead]
+                       - world.lane_position("victim"))
+                closing = state.speed[me] - state.speed[lead]
+                assert closing == pytest.approx(6.0)
+                ttc.append(gap / closing)
+                drac.append(closing**2 / (2.0 * gap))
+                (value, valid), = metrics.step(MetricInput(
+                    world=state, road_map=world.road_map, victim_id="victim", adversary_id=None,
+                    victim_command_accel=0.0, victim_lane_changing=False, dt=0.1))[0].values()
+                if valid:
+                    box_ttc.append(value)
+            ssm = world.ssm("victim")
+        assert ssm["minTTC"] == pytest.approx(min(ttc), abs=0.01)  # SUMO rounds to 0.01
+        assert ssm["maxDRAC"] == pytest.approx(max(drac), abs=0.01)
+        assert math.isnan(ssm["minPET"])  # a following conflict: no crossing, no PET
+        # our box TTC: the first 0.1 s step with overlapping boxes, so up to 0.1 s later
+        assert 0.0 <= min(box_ttc) - ssm["minTTC"] <= 0.1 + 0.01
+
+
+@pytest.mark.xfail(strict=True, reason="libsumo 1.28 keeps the first run's SSM vehicle ids; "
+                   "WorldOptions.ssm_vehicles of a later World in the process are ignored")
+def test_a_later_world_gets_its_own_ssm_vehicles(grid_inputs: SumoInputs) -> None:
+    for vid in ("victim", "car"):
+        with World(grid_inputs, WorldOptions(ssm_vehicles=(vid,))) as world:
+            world.add_vehicle("lead", ROUTE, lane=0, pos=60.0, speed=0.0)
+            world.add_vehicle(vid, ROUTE, lane=0, pos=30.0, speed=10.0)
+            world.step()
+            assert math.isfinite(world.ssm(vid)["minTTC"])  # 24 m to a standing car at 10 m/s
 
 
 def test_bad_network_fails_clearly(tmp_path: Path) -> None:

@@ -1,0 +1,17 @@
+"""The shared checks of the Predictor interface."""
+
+import pytest
+
+from predictors.base import check_horizon
+from predictors.baselines import ConstantVelocity
+
+
+def test_check_horizon_passes_equal_and_names_both_horizons_otherwise():
+    model = ConstantVelocity(P=4, F=12, dt=0.5)
+    check_horizon(model, 4, 12)  # equal: no error
+    with pytest.raises(ValueError) as info:
+        check_horizon(model, 6, 6)
+    assert str(info.value) == "model has P=4, F=12 but the data has P=6, F=6"
+    for P, F in ((4, 6), (6, 12)):  # either count alone differing is refused
+        with pytest.raises(ValueError, match="--data sumo-6-6 has"):
+            check_horizon(model, P, F, "--data sumo-6-6")
