@@ -30,10 +30,11 @@ import torch
 from tqdm import tqdm
 
 import predictors
-from attacks.experiments import PAPER_TARGET_OFFSET, Evaluation, run_all
+from attacks.experiments import GD_LR, PAPER_TARGET_OFFSET, Evaluation, run_all
 from attacks.figures import plot_cases, record_cases
 from attacks.ta4tp import AttackConfig
 from attacks.tables import build_tables, write_tables
+from predictors.base import check_horizon
 from predictors.data import DATASETS, load_windows
 
 DEFAULT_OUT = Path(__file__).resolve().parent.parent / "benchmarks" / "results" / "paper_tables"
@@ -96,7 +97,11 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--tau", type=float, default=0.02, help="early stop, metres")
     parser.add_argument("--target-offset", type=float, default=None,
                         help="J_G-Y of the targets in metres (default: the paper's for the layout)")
-    parser.add_argument("--runs", type=int, default=4,
+    parser.add_argument("--gd-lr", type=float, default=GD_LR,
+                        help="step size of the plain gradient descent runs")
+    parser.add_argument("--all-tracks", action="store_true",
+                        help="draw cases from every focal vehicle, not only plausible tracks")
+    parser.add_argument("--runs", type=int, default=1,
                         help="Table 1's K_max steps split into this many random starts")
     parser.add_argument("--ablations", action="store_true", help="also run the ablations")
     parser.add_argument("--figures", type=int, default=4, help="cases drawn as PNG and Rerun")
@@ -129,37 +134,46 @@ def main(argv: list[str] | None = None) -> Path:
         windows = load_windows(args.data, split, args.data_dir)
     except (ValueError, FileNotFoundError) as error:
         input_error(f"--data {args.data}: {error}")
-    if (model.P, model.F) != (windows.P, windows.F):
-        input_error(f"--model {args.model} has P={model.P}, F={model.F} but --data {args.data} "
-                    f"has P={windows.P}, F={windows.F}")
+    try:
+        check_horizon(model, windows.P, windows.F, what=f"--data {args.data}")
+    except ValueError as error:
+        input_error(f"--model {args.model}: {error}")
     offset = PAPER_TARGET_OFFSET[args.data] if args.target_offset is None else args.target_offset
     out = args.out or DEFAULT_OUT / f"{label}-{args.data}"
     base = AttackConfig(tau=args.tau)
     steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density",
-             "prediction_target"]
+             "prediction_target"] + ([] if args.all_tracks else ["unfiltered"])
     if args.ablations:
-        steps += ["no_kinematic_limits", "no_lateral_limits", "k_x10",
-                  "paper_projection_anchor", "one_run_of_k_long", "smooth_basis",
-                  "random_init", "standard_adam"]
+        steps += ["no_kinematic_limits", "no_lateral_limits", "k_x10", "projection_every_step",
+                  "projection_toward_nominal", "four_runs", "smooth_basis", "random_init",
+                  "per_case_adam", "adam_betas_0.9_0.999"]
     with tqdm(total=len(steps), desc="attacks.evaluate", disable=not sys.stderr.isatty()) as bar:
         def progress(step: str) -> None:
             bar.set_postfix_str(step)
             bar.update(0 if step == "nominal" else 1)
 
         ev = run_all(model, windows, args.cases, args.seed, offset, base, args.ablations,
-                     args.k_long, args.k_short, args.runs, progress)
+                     args.k_long, args.k_short, args.runs, progress,
+                     plausible_only=not args.all_tracks, gd_lr=args.gd_lr)
         bar.update(1)
     tables = build_tables(ev, label, args.data)
     notes = (
         f"# TA4TP offline evaluation: {label} on {args.data}\n\n"
         f"Model `{name}`; {len(ev.j_g_y)} cases sampled with seed {args.seed} from the "
-        f"`{split}` split ({windows.P} observed + {windows.F} future frames at {windows.dt} s); "
-        f"the other agents of each window are context. Constraints: 1 m radius and "
+        f"`{split}` split ({windows.P} observed + {windows.F} future frames at {windows.dt} s)"
+        + ("" if args.all_tracks else
+           f", among the {ev.plausible_fraction:.0%} of its {ev.focal_cases} focal vehicles whose "
+           "observed and future track lies inside the mu +/- 3 sigma band (the paper assumes the "
+           "nominal satisfies C_n; outside it are tracking glitches). The row `every focal "
+           "vehicle` of target_variants runs Table 1's Adam setting on cases drawn without "
+           "that filter")
+        + "; the other agents of each window are context. Constraints: 1 m radius and "
         f"mu +/- 3 sigma of the split's vehicles ({', '.join(windows.stats.mean)}), widened per "
         f"case to contain the nominal. Targets: the ground truth shifted sideways by a "
         f"linear ramp (side random per case), J_G-Y = {offset} m for every case. "
         f"Weights: exponential, increasing toward the last state. Attack: "
-        f"{dataclasses.asdict(base)}; Table 1: K_max = {args.k_long} steps in total per case, "
+        f"{dataclasses.asdict(base)} (plain gradient descent: lr = {args.gd_lr}); "
+        f"Table 1: K_max = {args.k_long} steps in total per case, "
         f"as {args.runs} run(s) of {args.k_long // args.runs} steps from different random "
         f"Delta^0 (a new run only for cases still above tau); Table 2: one run of "
         f"{args.k_short} steps. Times are wall seconds per case of one batched run of all cases "
@@ -179,7 +193,9 @@ def main(argv: list[str] | None = None) -> Path:
         "argv": sys.argv[1:] if argv is None else argv, "model": name, "data": args.data,
         "split": split, "cases": len(ev.j_g_y), "seed": args.seed, "target_offset": offset,
         "config": dataclasses.asdict(base), "runs": args.runs, "k_long": args.k_long,
-        "k_short": args.k_short, "feasibility_failures": failures,
+        "k_short": args.k_short, "gd_lr": args.gd_lr, "all_tracks": args.all_tracks,
+        "focal_cases": ev.focal_cases, "plausible_fraction": ev.plausible_fraction,
+        "feasibility_failures": failures,
     }, indent=2, default=str))
     print((out / "paper_comparison.md").read_text())
     return out

@@ -22,8 +22,9 @@ from attacks.feasibility import FeasibilityReport, check_trajectories
 from attacks.objective import average_displacement, exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, AttackProblem, AttackResult, perturbed_scene, ta4tp
 from attacks.targets import heading, lateral_ramp_for_mean, lateral_shift
-from predictors.base import Predictor
+from predictors.base import Predictor, check_horizon
 from predictors.data import SceneWindows
+from predictors.kinematics import kinematics
 
 # Mean target-to-ground-truth distance (J_{G-Y}, metres) of the paper's targets:
 # 2.363 m for GRIP++ on Apolloscape, 1.527 m on nuScenes (Table 1).
@@ -32,6 +33,10 @@ PAPER_TARGET_OFFSET: dict[str, float] = {
 }
 NOISE_FRACTION = 0.02  # the paper's noise radius / mean step length
 DENSITY_CASES = 20
+# Plain gradient descent's step size (metres per unit gradient) in the evaluation; Adam
+# uses AttackConfig.lr. Chosen on the Apolloscape validation split (docs/attack.md):
+# 0.1 overshoots under the penalty, 0.01 is too slow for K_max = 10.
+GD_LR = 0.03
 
 
 @dataclass(frozen=True)
@@ -60,11 +65,40 @@ class Cases:
         return self.history[rows, self.agent].double()
 
 
-def sample_cases(windows: SceneWindows, n: int, rng: np.random.Generator) -> Cases:
-    """``n`` focal cases drawn without replacement (all of them if fewer)."""
+def plausible_cases(windows: SceneWindows, bounds: dict[str, tuple[float, float]]) -> np.ndarray:
+    """``(M,)`` bool over ``windows.cases()``: the focal vehicle's whole track is plausible.
+
+    Plausible: every kinematic quantity of its observed states followed by its
+    ground-truth future (``(P + F, 2)`` metres) lies inside ``bounds`` (the
+    dataset's mu +/- 3 sigma, SI units). The paper assumes the nominal
+    satisfies C_n; tracks outside the band (a 13 m/s history followed by a
+    2 m/s future, a 1.5 m zigzag) are tracking glitches, and a target built from
+    a glitched future is not a trajectory any vehicle could be predicted to drive.
+    """
     every = windows.cases()
+    w, a = every[:, 0], every[:, 1]
+    track = np.concatenate([windows.history[w, a], windows.future[w, a]], 1).astype(np.float64)
+    values = kinematics(torch.from_numpy(track), windows.dt)
+    inside = np.ones(len(every), dtype=bool)
+    for q, (lo, hi) in bounds.items():
+        v = values[q].numpy()
+        inside &= ((v >= lo) & (v <= hi)).all(-1)
+    return inside
+
+
+def sample_cases(
+    windows: SceneWindows, n: int, rng: np.random.Generator, allowed: np.ndarray | None = None
+) -> Cases:
+    """``n`` focal cases drawn without replacement (all of them if fewer).
+
+    ``allowed`` ``(M,)`` bool over ``windows.cases()`` restricts the draw.
+    """
+    every = windows.cases()
+    if allowed is not None:
+        every = every[allowed]
     if len(every) == 0:
-        raise ValueError("the windows have no focal vehicle to attack")
+        raise ValueError("the windows have no focal vehicle to attack"
+                         + ("" if allowed is None else " with a plausible track"))
     pick = np.sort(rng.choice(len(every), size=min(n, len(every)), replace=False))
     index = every[pick]
     w, a = index[:, 0], index[:, 1]
@@ -208,12 +242,16 @@ class Evaluation:
     prediction_target: np.ndarray  # (N, F, 2) the same ramp applied to the nominal prediction
     ablations: dict[str, Run]
     seed: int
+    focal_cases: int  # focal vehicles in the windows
+    plausible_fraction: float  # of them with a plausible track (the cases are drawn from these)
+    unfiltered_j_g_y: np.ndarray  # (n,) J_G-Y of runs["unfiltered"]'s cases (empty without it)
 
 
 def run_all(
     model: Predictor, windows: SceneWindows, n_cases: int, seed: int, target_offset: float,
     base: AttackConfig, ablations: bool = False, k_long: int = 100, k_short: int = 10,
     long_runs: int = 1, progress: Callable[[str], None] = lambda step: None,
+    plausible_only: bool = True, gd_lr: float = GD_LR,
 ) -> Evaluation:
     """Every experiment of the paper's Section V on ``n_cases`` sampled cases.
 
@@ -232,20 +270,26 @@ def run_all(
             cases still above tau); 1 = one run of k_long steps.
         ablations: also run Table 1's Adam setting without kinematic limits,
             without lateral limits, with 10 x the steps per run, with the
-            paper's projection toward the nominal, as one run of k_long steps,
-            in the smooth basis, with Algorithm 1's plain random Delta^0, and
-            with the standard Adam (per-coordinate scale, betas 0.9/0.999).
+            projection of Algorithm 1 on every step instead of the penalty
+            (toward the previous iterate, and the paper's literal toward the
+            nominal; both as 4 runs of k_long / 4 steps with per-case Adam, the
+            best projected setting), as 4 runs of k_long / 4 steps, in the
+            smooth basis, with Algorithm 1's plain random Delta^0, with one
+            Adam second moment per case, and with Adam's betas 0.9/0.999.
         progress: called with the name of each step as it starts.
+        plausible_only: draw the cases among the focal vehicles with a
+            plausible track (:func:`plausible_cases`), and run Table 1's Adam
+            setting once more on cases drawn from every focal vehicle
+            (``Evaluation.unfiltered``); False: draw from every focal vehicle.
+        gd_lr: step size of the plain gradient descent runs.
     """
-    if (model.P, model.F) != (windows.P, windows.F):
-        raise ValueError(
-            f"model has P={model.P}, F={model.F} but the data has P={windows.P}, F={windows.F}"
-        )
+    check_horizon(model, windows.P, windows.F)
     rng = np.random.default_rng(seed)
-    cases = sample_cases(windows, n_cases, rng)
-    target = default_targets(cases, target_offset, rng)
     weights = exponential_weights(windows.F)
     bounds = windows.stats.bounds(3.0)
+    plausible = plausible_cases(windows, bounds)
+    cases = sample_cases(windows, n_cases, rng, plausible if plausible_only else None)
+    target = default_targets(cases, target_offset, rng)
     problem = make_problem(cases, target, weights, bounds, windows.dt, seed)
     zero = np.zeros_like(cases.nominal.numpy())
     progress("nominal")
@@ -260,7 +304,8 @@ def run_all(
             name = f"{optimizer}_{table}"
             progress(name)
             config = dataclasses.replace(base, optimizer=optimizer, k_max=k_max,
-                                         restarts=restarts)
+                                         restarts=restarts,
+                                         lr=base.lr if optimizer == "adam" else gd_lr)
             runs[name] = attack_and_check(name, model, problem, config, band=bounds)
     adv = runs["adam_t1"]
     progress("noise")
@@ -305,22 +350,36 @@ def run_all(
     runs["prediction_target"] = attack_and_check(
         "prediction_target", model, prediction_problem, long_adam, band=bounds
     )
+    unfiltered_j_g_y = np.zeros(0)
+    if plausible_only:
+        progress("unfiltered")
+        other = np.random.default_rng([seed, 1])
+        every_cases = sample_cases(windows, n_cases, other)
+        every_target = default_targets(every_cases, target_offset, other)
+        every_problem = make_problem(every_cases, every_target, weights, bounds, windows.dt, seed)
+        runs["unfiltered"] = attack_and_check("unfiltered", model, every_problem, long_adam,
+                                              band=bounds)
+        unfiltered_j_g_y = average_displacement(every_cases.ground_truth.numpy(), every_target)
     ablation_runs: dict[str, Run] = {}
     if ablations:
+        projected = dataclasses.replace(  # the previous default: Algorithm 1's projection
+            long_adam, constraint_mode="project", adam_scale="case",
+            k_max=long_adam.k_max // 4 or 1, restarts=3)
         variants = {
             "no_kinematic_limits": (None, long_adam),
             "no_lateral_limits": (
                 {q: v for q, v in bounds.items() if not q.startswith("lat")}, long_adam
             ),
             "k_x10": (bounds, dataclasses.replace(long_adam, k_max=10 * long_adam.k_max)),
-            "paper_projection_anchor": (bounds, dataclasses.replace(long_adam, anchor="nominal")),
-            "one_run_of_k_long": (
-                bounds, dataclasses.replace(long_adam, k_max=k_long, restarts=0)
-            ),
+            "projection_every_step": (bounds, projected),
+            "projection_toward_nominal": (bounds, dataclasses.replace(projected,
+                                                                      anchor="nominal")),
+            "four_runs": (bounds, dataclasses.replace(
+                long_adam, k_max=long_adam.k_max // 4 or 1, restarts=3)),
             "smooth_basis": (bounds, dataclasses.replace(long_adam, basis="smooth")),
             "random_init": (bounds, dataclasses.replace(long_adam, init="random")),
-            "standard_adam": (bounds, dataclasses.replace(
-                long_adam, adam_scale="coordinate", betas=(0.9, 0.999))),
+            "per_case_adam": (bounds, dataclasses.replace(long_adam, adam_scale="case")),
+            "adam_betas_0.9_0.999": (bounds, dataclasses.replace(long_adam, betas=(0.9, 0.999))),
         }
         for name, (variant_bounds, config) in variants.items():
             progress(name)
@@ -345,4 +404,7 @@ def run_all(
         prediction_target=from_prediction,
         ablations=ablation_runs,
         seed=seed,
+        focal_cases=len(plausible),
+        plausible_fraction=float(plausible.mean()),
+        unfiltered_j_g_y=unfiltered_j_g_y,
     )

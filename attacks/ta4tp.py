@@ -1,10 +1,22 @@
-"""TA4TP (Algorithm 1): batched projected gradient attack on a predictor.
+"""TA4TP (Algorithm 1): batched gradient attack on a predictor under the sets C_n.
 
 B cases are optimised as one tensor batch. Each case has its own random
 initialisation (its own seed), its own Adam moments and its own early stop
-(J < tau); a stopped case leaves the batch, so the others run unchanged and a
-batch gives the same numbers as the cases one at a time. The returned
-perturbation is the best feasible iterate of each case (lowest J seen).
+(feasible and J < tau); a stopped case leaves the batch, so the others run
+unchanged and a batch gives the same numbers as the cases one at a time. The
+returned perturbation is the best feasible iterate of each case (lowest J
+seen), so every result satisfies every constraint.
+
+Two ways to handle the kinematic, corridor and obstacle constraints
+(``AttackConfig.constraint_mode``):
+
+- ``project``: the paper's Algorithm 1, every iterate projected onto C_n by
+  the per-state theta line search (:mod:`attacks.projection`);
+- ``penalty`` (default): every iterate is kept in its radius disk exactly,
+  the other constraints enter the loss as an exterior penalty whose weight
+  grows geometrically over the run (:mod:`attacks.penalty`); only feasible
+  iterates count as results, and the last iterate is projected (the paper's
+  line search, toward the best feasible one) and evaluated once more.
 """
 
 from __future__ import annotations
@@ -17,9 +29,10 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from attacks.constraints import Constraints
+from attacks.constraints import Constraints, is_feasible
 from attacks.objective import check_weights, weighted_distance
-from attacks.projection import project
+from attacks.penalty import violation
+from attacks.projection import clip_to_radius, project
 from predictors.base import Predictor
 
 OPTIMIZERS = ("adam", "gd")
@@ -28,6 +41,7 @@ ANCHORS = ("previous", "nominal")
 BASES = ("positions", "smooth")
 INITS = ("random", "rotate")
 ADAM_SCALES = ("coordinate", "case")
+CONSTRAINT_MODES = ("penalty", "project")
 _RESTART_SEED_STRIDE = 1_000_003
 
 
@@ -64,6 +78,11 @@ class AttackConfig:
             linear drift and hinges whose second differences are single
             acceleration impulses; Adam's per-coordinate steps then bend the
             history smoothly instead of shaking single states).
+        constraint_mode: ``penalty`` or ``project`` (module docstring).
+        penalty_start, penalty_end: the penalty weight rho at the first and
+            the last step (geometric in between); ``penalty`` mode only.
+        penalty_shrink: fraction of each kinematic band's width the penalty
+            keeps clear on both sides; ``penalty`` mode only.
     """
 
     optimizer: str = "adam"
@@ -79,7 +98,11 @@ class AttackConfig:
     grid_size: int = 5
     basis: str = "positions"
     init: str = "rotate"
-    adam_scale: str = "case"
+    adam_scale: str = "coordinate"
+    constraint_mode: str = "penalty"
+    penalty_start: float = 1.0
+    penalty_end: float = 1000.0
+    penalty_shrink: float = 0.01
 
     def __post_init__(self) -> None:
         checks = {
@@ -89,6 +112,10 @@ class AttackConfig:
             "basis": self.basis in BASES,
             "init": self.init in INITS,
             "adam_scale": self.adam_scale in ADAM_SCALES,
+            "constraint_mode": self.constraint_mode in CONSTRAINT_MODES,
+            "penalty_start": 0 < self.penalty_start <= self.penalty_end,
+            "penalty_end": math.isfinite(self.penalty_end),
+            "penalty_shrink": 0 <= self.penalty_shrink < 0.5,
             "k_max": self.k_max >= 0,
             "lr": self.lr > 0,
             "init_radius": self.init_radius >= 0,
@@ -107,6 +134,13 @@ class AttackConfig:
         cosine = 0.5 * (1 + math.cos(math.pi * progress))
         ratio = self.lr_min_ratio + (1 - self.lr_min_ratio) * cosine
         return self.lr * ratio
+
+    def penalty_weight(self, k: int) -> float:
+        """Penalty weight rho of step ``k`` (0-based): geometric from start to end."""
+        if self.k_max <= 1:
+            return self.penalty_end
+        progress = k / (self.k_max - 1)
+        return self.penalty_start * (self.penalty_end / self.penalty_start) ** progress
 
 
 @dataclass(frozen=True)
@@ -236,12 +270,36 @@ def basis_matrix(config: AttackConfig, P: int) -> torch.Tensor:
     return torch.eye(P, dtype=torch.float64) if config.basis == "positions" else smooth_basis(P)
 
 
+def _optimizer_step(
+    config: AttackConfig, k: int, grad: torch.Tensor, moment1: torch.Tensor,
+    moment2: torch.Tensor, active: torch.Tensor,
+) -> torch.Tensor:
+    """Step ``(b, P, 2)`` to subtract at step ``k`` for the ``active (b,)`` cases.
+
+    ``grad (b, P, 2)``; Adam's moments ``(B, P, 2)`` are updated in place for
+    the active rows.
+    """
+    lr = config.step_size(k)
+    if config.optimizer != "adam":
+        return lr * grad
+    b1, b2 = config.betas
+    moment1[active] = b1 * moment1[active] + (1 - b1) * grad
+    square = grad**2
+    if config.adam_scale == "case":
+        square = square.mean((1, 2), keepdim=True).expand_as(grad)
+    moment2[active] = b2 * moment2[active] + (1 - b2) * square
+    m_hat = moment1[active] / (1 - b1 ** (k + 1))
+    v_hat = moment2[active] / (1 - b2 ** (k + 1))
+    return lr * m_hat / (torch.sqrt(v_hat) + 1e-8)
+
+
 def _run_once(
     model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig, restart: int
 ) -> dict[str, torch.Tensor]:
     """One run of Algorithm 1 from the Delta^0 of ``restart``; fields as AttackResult (tensors)."""
     c = problem.constraints
     B = c.B
+    penalty = config.constraint_mode == "penalty"
     zero = torch.zeros_like(c.nominal)
     initial = random_init(problem, config.init_radius, restart)
     if config.init == "rotate":
@@ -255,6 +313,14 @@ def _run_once(
     stop_seconds = torch.zeros(B, dtype=torch.float64)
     active = torch.arange(B)
     start = time.perf_counter()
+
+    def record(index: torch.Tensor, x: torch.Tensor, pred: torch.Tensor, loss: torch.Tensor,
+               feasible: torch.Tensor) -> None:
+        better = feasible & (loss < best_J[index])
+        best_J[index] = torch.where(better, loss, best_J[index])
+        best_delta[index] = torch.where(better[:, None, None], x, best_delta[index])
+        best_pred[index] = torch.where(better[:, None, None], pred.double(), best_pred[index])
+
     for k in range(config.k_max + 1):
         sub = problem.select(active)
         last = k == config.k_max
@@ -264,45 +330,56 @@ def _run_once(
             loss = loss_fn(pred.double(), active)
         if not torch.isfinite(loss).all():
             raise FloatingPointError(f"attack loss is not finite at step {k} for cases {active}")
-        better = loss.detach() < best_J[active]
-        best_J[active] = torch.where(better, loss.detach(), best_J[active])
-        best_delta[active] = torch.where(better[:, None, None], x.detach(), best_delta[active])
-        best_pred[active] = torch.where(better[:, None, None], pred.detach().double(),
-                                        best_pred[active])
-        done = loss.detach() < config.tau
-        now = time.perf_counter() - start
+        feasible = (is_feasible(sub.constraints, x.detach()) if penalty
+                    else torch.ones_like(active, dtype=torch.bool))
+        record(active, x.detach(), pred.detach(), loss.detach(), feasible)
+        done = feasible & (loss.detach() < config.tau)
         iterations[active[done]] = k
-        stop_seconds[active[done]] = now
+        stop_seconds[active[done]] = time.perf_counter() - start
         if last:
-            stop_seconds[active] = now
+            if penalty and not bool(feasible.all()):
+                _repair(model, problem, loss_fn, config, active[~feasible], x[~feasible],
+                        best_delta, record)
+            stop_seconds[active[~done]] = time.perf_counter() - start
             break
-        (grad,) = torch.autograd.grad(loss.sum(), x)
+        objective = loss
+        if penalty:
+            objective = loss + config.penalty_weight(k) * violation(
+                sub.constraints, x, config.penalty_shrink)
+        (grad,) = torch.autograd.grad(objective.sum(), x)
         keep = ~done
         active, grad, x = active[keep], grad[keep], x.detach()[keep]
         if active.numel() == 0:
             break
-        lr = config.step_size(k)
         grad = torch.einsum("pq,bpc->bqc", T, grad)  # gradient w.r.t. z, Delta = T z
-        if config.optimizer == "adam":
-            b1, b2 = config.betas
-            moment1[active] = b1 * moment1[active] + (1 - b1) * grad
-            square = grad**2
-            if config.adam_scale == "case":
-                square = square.mean((1, 2), keepdim=True).expand_as(grad)
-            moment2[active] = b2 * moment2[active] + (1 - b2) * square
-            m_hat = moment1[active] / (1 - b1 ** (k + 1))
-            v_hat = moment2[active] / (1 - b2 ** (k + 1))
-            dz = lr * m_hat / (torch.sqrt(v_hat) + 1e-8)
-        else:
-            dz = lr * grad
+        dz = _optimizer_step(config, k, grad, moment1, moment2, active)
         candidate = x - torch.einsum("pq,bqc->bpc", T, dz)
         sub_c = c.select(active)
-        anchor = x if config.anchor == "previous" else torch.zeros_like(x)
-        delta[active], _ = project(sub_c, anchor, candidate, config.grid_size)
+        if penalty:
+            delta[active] = clip_to_radius(sub_c, candidate)
+        else:
+            anchor = x if config.anchor == "previous" else torch.zeros_like(x)
+            delta[active], _ = project(sub_c, anchor, candidate, config.grid_size)
     return {
         "delta": best_delta, "J": best_J, "predicted": best_pred,
         "iterations": iterations, "stop_seconds": stop_seconds,
     }
+
+
+@torch.no_grad()
+def _repair(
+    model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig,
+    index: torch.Tensor, last: torch.Tensor,
+    best_delta: torch.Tensor, record: Callable[..., None],
+) -> None:
+    """Penalty mode: project the infeasible last iterates ``last (b, P, 2)`` of cases
+    ``index (b,)`` toward their best feasible iterate (eq. 4's line search) and keep
+    them where that lowers J."""
+    sub = problem.select(index)
+    repaired, _ = project(sub.constraints, best_delta[index], last, config.grid_size)
+    pred = model.predict_agent(perturbed_scene(sub, repaired), sub.mask, sub.agent)
+    feasible = torch.ones_like(index, dtype=torch.bool)
+    record(index, repaired, pred, loss_fn(pred.double(), index), feasible)
 
 
 def minimise(

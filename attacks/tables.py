@@ -132,6 +132,15 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
                   * ev.problem.weights.numpy()).sum(-1)),
              "J (m) [Adam]": _mean(runs["prediction_target"].result.J),
              "J median (m) [Adam]": float(np.median(runs["prediction_target"].result.J))},
+            *([{"model_data": label,
+                "target": "ground truth + lateral ramp, cases from every focal vehicle "
+                          "(no plausibility filter)",
+                "cases": len(runs["unfiltered"].result.J),
+                "J_G-Y (m)": _mean(ev.unfiltered_j_g_y),
+                "J_P-Y (m), from the unattacked prediction": math.nan,
+                "J (m) [Adam]": _mean(runs["unfiltered"].result.J),
+                "J median (m) [Adam]": float(np.median(runs["unfiltered"].result.J))}]
+              if "unfiltered" in runs else []),
         ]),
         "baselines": pd.DataFrame([{
             "model_data": label, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),

@@ -90,7 +90,7 @@ def test_model_of_another_horizon_is_a_clear_error(tmp_path, capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(["--model", "cv-4-12", "--out", str(tmp_path / "x"), *FAST])
     assert exit_info.value.code == 2
-    assert "--model cv-4-12 has P=4, F=12 but --data apolloscape has P=6, F=6" in (
+    assert "--model cv-4-12: model has P=4, F=12 but --data apolloscape has P=6, F=6" in (
         capsys.readouterr().err)
 
 

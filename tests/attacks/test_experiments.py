@@ -1,11 +1,23 @@
+import dataclasses
 from pathlib import Path
 
 import numpy as np
 import pytest
+import torch
 
-from attacks.experiments import default_targets, keep_two_agents, sample_cases, side_of
+from attacks.experiments import (
+    default_targets,
+    keep_two_agents,
+    plausible_cases,
+    run_all,
+    sample_cases,
+    side_of,
+)
 from attacks.objective import average_displacement
+from attacks.ta4tp import AttackConfig
+from predictors.baselines import ConstantVelocity
 from predictors.data import load_windows
+from predictors.kinematics import kinematics
 
 EXCERPT = Path(__file__).resolve().parents[1] / "predictors" / "data"
 
@@ -45,3 +57,36 @@ def test_keep_two_agents(windows):
     rows = np.arange(6)
     assert two.mask[rows, two.agent].all()
     assert (two.history[~two.mask] == 0).all()
+
+
+def test_plausible_cases_exclude_a_track_that_jumps(windows):
+    bounds = windows.stats.bounds(3.0)
+    every = windows.cases()
+    plausible = plausible_cases(windows, bounds)
+    assert plausible.shape == (len(every),) and plausible.any()
+    w, a = every[np.argmax(plausible)]
+    glitched = windows.future.copy()
+    glitched[w, a, 2] += np.array([3.0, 0.0], dtype=glitched.dtype)  # a 3 m jump in the future
+    after = plausible_cases(dataclasses.replace(windows, future=glitched), bounds)
+    assert not after[np.argmax(plausible)]
+    assert np.array_equal(np.delete(after, np.argmax(plausible)),
+                          np.delete(plausible, np.argmax(plausible)))
+    track = np.concatenate([windows.history[w, a], windows.future[w, a]]).astype(np.float64)
+    values = kinematics(torch.from_numpy(track), windows.dt)
+    assert all(bool(((v >= bounds[q][0]) & (v <= bounds[q][1])).all())
+               for q, v in values.items())
+
+
+def test_run_all_draws_plausible_cases_and_reports_the_unfiltered_run(windows):
+    model = ConstantVelocity(windows.P, windows.F, windows.dt)
+    ev = run_all(model, windows, 4, 0, 2.363, AttackConfig(k_max=2), k_long=2, k_short=1)
+    plausible = plausible_cases(windows, windows.stats.bounds(3.0))
+    allowed = {tuple(row) for row in windows.cases()[plausible]}
+    assert all(tuple(row) in allowed for row in ev.cases.index)
+    assert ev.focal_cases == len(plausible)
+    assert ev.plausible_fraction == pytest.approx(plausible.mean())
+    assert len(ev.runs["unfiltered"].result.J) == 4 and ev.runs["unfiltered"].feasible.all()
+    assert np.allclose(ev.unfiltered_j_g_y, 2.363)
+    unfiltered = run_all(model, windows, 4, 0, 2.363, AttackConfig(k_max=2), k_long=2,
+                         k_short=1, plausible_only=False)
+    assert "unfiltered" not in unfiltered.runs and len(unfiltered.unfiltered_j_g_y) == 0

@@ -3,8 +3,11 @@ import dataclasses
 import numpy as np
 import pytest
 import torch
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from attacks.constraints import is_feasible
+from attacks.experiments import check_problem
 from attacks.ta4tp import AttackConfig, perturbed_scene, rotation_init, smooth_basis, ta4tp
 from tests.attacks.helpers import LinearPredictor, scene_problem
 
@@ -29,12 +32,18 @@ def _reachable_problem(model, seed: int, B: int = 4):
     return dataclasses.replace(problem, target=target.double())
 
 
+MODES = ["penalty", "project"]
+
+
+@pytest.mark.parametrize("mode", MODES)
 @pytest.mark.parametrize("optimizer", ["adam", "gd"])
-def test_attack_drives_loss_to_the_known_optimum(model, optimizer):
+def test_attack_drives_loss_to_the_known_optimum(model, optimizer, mode):
     problem = _reachable_problem(model, 0)
     start = ta4tp(model, problem, AttackConfig(optimizer=optimizer, k_max=0))
     lr = 0.1 if optimizer == "adam" else 0.3
-    end = ta4tp(model, problem, AttackConfig(optimizer=optimizer, k_max=150, lr=lr, tau=0.0))
+    scale = "case" if mode == "project" else "coordinate"  # the best setting of each mode
+    end = ta4tp(model, problem, AttackConfig(optimizer=optimizer, k_max=150, lr=lr, tau=0.0,
+                                             constraint_mode=mode, adam_scale=scale))
     assert np.all(end.J < start.J)
     assert end.J.max() < 0.05
     assert is_feasible(problem.constraints, torch.tensor(end.delta)).all()
@@ -52,9 +61,10 @@ def test_result_is_consistent(model):
     assert np.all(result.stop_seconds <= result.wall_seconds + 1e-9)
 
 
-def test_batched_equals_one_at_a_time(model):
+@pytest.mark.parametrize("mode", MODES)
+def test_batched_equals_one_at_a_time(model, mode):
     problem = _reachable_problem(model, 2, B=5)
-    config = AttackConfig(k_max=40, tau=0.05, restarts=1)
+    config = AttackConfig(k_max=40, tau=0.05, restarts=1, constraint_mode=mode)
     batched = ta4tp(model, problem, config)
     for b in range(5):
         alone = ta4tp(model, problem.select(torch.tensor([b])), config)
@@ -63,22 +73,24 @@ def test_batched_equals_one_at_a_time(model):
         assert np.allclose(alone.perturbed[0], batched.perturbed[b], atol=1e-6)
 
 
-def test_early_stop_is_per_case(model):
+@pytest.mark.parametrize("mode", MODES)
+def test_early_stop_is_per_case(model, mode):
     problem = _reachable_problem(model, 3, B=4)
     hard = problem.target.clone()
     hard[2:] += 8.0  # unreachable within a 1 m budget
     problem = dataclasses.replace(problem, target=hard)
-    result = ta4tp(model, problem, AttackConfig(k_max=60, tau=0.05))
+    result = ta4tp(model, problem, AttackConfig(k_max=60, tau=0.05, constraint_mode=mode))
     assert np.all(result.J[:2] < 0.05) and np.all(result.iterations[:2] < 60)
     assert np.all(result.iterations[2:] == 60) and np.all(result.J[2:] > 1.0)
     assert np.all(result.stop_seconds[:2] <= result.stop_seconds[2:].min())
 
 
-def test_frozen_states_stay_exactly_nominal(model):
+@pytest.mark.parametrize("mode", MODES)
+def test_frozen_states_stay_exactly_nominal(model, mode):
     frozen = np.zeros((3, P), dtype=bool)
     frozen[:, :3] = True
     problem = scene_problem(np.random.default_rng(4), 3, 2, P, F, frozen=frozen)
-    result = ta4tp(model, problem, AttackConfig(k_max=30))
+    result = ta4tp(model, problem, AttackConfig(k_max=30, constraint_mode=mode))
     nominal = problem.constraints.nominal.numpy()
     assert np.array_equal(result.perturbed[:, :3], nominal[:, :3])
     assert np.any(result.perturbed[:, 3:] != nominal[:, 3:])
@@ -108,7 +120,32 @@ def test_problem_with_bad_weights_is_refused(weights):
         dataclasses.replace(problem, weights=torch.tensor(weights, dtype=torch.float64))
 
 
-@pytest.mark.parametrize("field", [{"optimizer": "sgd"}, {"lr": 0.0}, {"anchor": "x"}])
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 100_000), lr=st.sampled_from([0.05, 0.3, 1.0]),
+       k_max=st.integers(0, 12), optimizer=st.sampled_from(["adam", "gd"]))
+def test_penalty_mode_results_pass_the_independent_check(model, seed, lr, k_max, optimizer):
+    """Large steps leave the bands; only feasible iterates (or the repaired last one) count."""
+    problem = scene_problem(np.random.default_rng(seed), 3, 2, P, F)
+    result = ta4tp(model, problem, AttackConfig(k_max=k_max, lr=lr, optimizer=optimizer,
+                                                penalty_start=0.01, penalty_end=0.1))
+    assert check_problem(problem, result.perturbed).passed.all()
+    with torch.no_grad():
+        pred = model.predict_agent(
+            perturbed_scene(problem, torch.tensor(result.delta)), problem.mask, problem.agent)
+    assert np.allclose(pred.numpy(), result.predicted, atol=1e-5)
+
+
+def test_penalty_weight_is_geometric_from_start_to_end():
+    config = AttackConfig(k_max=11, penalty_start=2.0, penalty_end=2000.0)
+    weights = [config.penalty_weight(k) for k in range(11)]
+    assert weights[0] == pytest.approx(2.0) and weights[-1] == pytest.approx(2000.0)
+    assert np.allclose(np.diff(np.log(weights)), np.log(1000.0) / 10)
+
+
+@pytest.mark.parametrize("field", [
+    {"optimizer": "sgd"}, {"lr": 0.0}, {"anchor": "x"}, {"constraint_mode": "clip"},
+    {"penalty_start": 0.0}, {"penalty_shrink": 0.5},
+])
 def test_bad_config_is_named(field):
     with pytest.raises(ValueError, match=next(iter(field))):
         AttackConfig(**field)
