@@ -30,7 +30,7 @@ import torch
 from tqdm import tqdm
 
 import predictors
-from attacks.experiments import GD_LR, PAPER_TARGET_OFFSET, Evaluation, run_all
+from attacks.experiments import PAPER_TARGET_OFFSET, RUN_SETTINGS, Evaluation, run_all
 from attacks.figures import plot_cases, record_cases
 from attacks.ta4tp import AttackConfig
 from attacks.tables import build_tables, write_tables
@@ -97,8 +97,6 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--tau", type=float, default=0.02, help="early stop, metres")
     parser.add_argument("--target-offset", type=float, default=None,
                         help="J_G-Y of the targets in metres (default: the paper's for the layout)")
-    parser.add_argument("--gd-lr", type=float, default=GD_LR,
-                        help="step size of the plain gradient descent runs")
     parser.add_argument("--all-tracks", action="store_true",
                         help="draw cases from every focal vehicle, not only plausible tracks")
     parser.add_argument("--runs", type=int, default=1,
@@ -154,7 +152,7 @@ def main(argv: list[str] | None = None) -> Path:
 
         ev = run_all(model, windows, args.cases, args.seed, offset, base, args.ablations,
                      args.k_long, args.k_short, args.runs, progress,
-                     plausible_only=not args.all_tracks, gd_lr=args.gd_lr)
+                     plausible_only=not args.all_tracks)
         bar.update(1)
     tables = build_tables(ev, label, args.data)
     notes = (
@@ -172,7 +170,7 @@ def main(argv: list[str] | None = None) -> Path:
         f"case to contain the nominal. Targets: the ground truth shifted sideways by a "
         f"linear ramp (side random per case), J_G-Y = {offset} m for every case. "
         f"Weights: exponential, increasing toward the last state. Attack: "
-        f"{dataclasses.asdict(base)} (plain gradient descent: lr = {args.gd_lr}); "
+        f"{dataclasses.asdict(base)}, with per run {RUN_SETTINGS}; "
         f"Table 1: K_max = {args.k_long} steps in total per case, "
         f"as {args.runs} run(s) of {args.k_long // args.runs} steps from different random "
         f"Delta^0 (a new run only for cases still above tau); Table 2: one run of "
@@ -193,7 +191,7 @@ def main(argv: list[str] | None = None) -> Path:
         "argv": sys.argv[1:] if argv is None else argv, "model": name, "data": args.data,
         "split": split, "cases": len(ev.j_g_y), "seed": args.seed, "target_offset": offset,
         "config": dataclasses.asdict(base), "runs": args.runs, "k_long": args.k_long,
-        "k_short": args.k_short, "gd_lr": args.gd_lr, "all_tracks": args.all_tracks,
+        "k_short": args.k_short, "run_settings": RUN_SETTINGS, "all_tracks": args.all_tracks,
         "focal_cases": ev.focal_cases, "plausible_fraction": ev.plausible_fraction,
         "feasibility_failures": failures,
     }, indent=2, default=str))

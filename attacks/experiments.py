@@ -33,10 +33,16 @@ PAPER_TARGET_OFFSET: dict[str, float] = {
 }
 NOISE_FRACTION = 0.02  # the paper's noise radius / mean step length
 DENSITY_CASES = 20
-# Plain gradient descent's step size (metres per unit gradient) in the evaluation; Adam
-# uses AttackConfig.lr. Chosen on the Apolloscape validation split (docs/attack.md):
-# 0.1 overshoots under the penalty, 0.01 is too slow for K_max = 10.
-GD_LR = 0.03
+# Settings of each run of Tables 1 and 2 on top of the base AttackConfig: step size lr
+# (Adam: metres per step; GD: metres per unit gradient) and GD's trust region max_step
+# (metres per state and step), chosen on the validation splits for both models
+# (docs/attack.md). Ten Adam steps need longer ones to travel the ~1 m the perturbation
+# may use; plain GD's step grows with the stiff penalty of SUMO's tight bands and needs
+# the limit (Adam's steps are already about lr long).
+RUN_SETTINGS: dict[str, dict[str, float]] = {
+    "adam_t1": {"lr": 0.1}, "adam_t2": {"lr": 0.15},
+    "gd_t1": {"lr": 0.03, "max_step": 0.1}, "gd_t2": {"lr": 0.05, "max_step": 0.1},
+}
 
 
 @dataclass(frozen=True)
@@ -251,7 +257,7 @@ def run_all(
     model: Predictor, windows: SceneWindows, n_cases: int, seed: int, target_offset: float,
     base: AttackConfig, ablations: bool = False, k_long: int = 100, k_short: int = 10,
     long_runs: int = 1, progress: Callable[[str], None] = lambda step: None,
-    plausible_only: bool = True, gd_lr: float = GD_LR,
+    plausible_only: bool = True, run_settings: dict[str, dict[str, float]] | None = None,
 ) -> Evaluation:
     """Every experiment of the paper's Section V on ``n_cases`` sampled cases.
 
@@ -281,7 +287,9 @@ def run_all(
             plausible track (:func:`plausible_cases`), and run Table 1's Adam
             setting once more on cases drawn from every focal vehicle
             (``Evaluation.unfiltered``); False: draw from every focal vehicle.
-        gd_lr: step size of the plain gradient descent runs.
+        run_settings: AttackConfig fields per run name (``adam_t1``, ``gd_t1``,
+            ``adam_t2``, ``gd_t2``); default :data:`RUN_SETTINGS`. The other
+            runs use Table 1's Adam setting.
     """
     check_horizon(model, windows.P, windows.F)
     rng = np.random.default_rng(seed)
@@ -299,13 +307,13 @@ def run_all(
     if long_runs < 1 or k_long % long_runs:
         raise ValueError(f"long_runs={long_runs} must divide k_long={k_long}")
     settings = {"t1": (k_long // long_runs, long_runs - 1), "t2": (k_short, 0)}
+    settings_of = {**RUN_SETTINGS, **(run_settings or {})}
     for table, (k_max, restarts) in settings.items():
         for optimizer in ("adam", "gd"):
             name = f"{optimizer}_{table}"
             progress(name)
             config = dataclasses.replace(base, optimizer=optimizer, k_max=k_max,
-                                         restarts=restarts,
-                                         lr=base.lr if optimizer == "adam" else gd_lr)
+                                         restarts=restarts, **settings_of[name])
             runs[name] = attack_and_check(name, model, problem, config, band=bounds)
     adv = runs["adam_t1"]
     progress("noise")

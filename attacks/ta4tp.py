@@ -83,6 +83,10 @@ class AttackConfig:
             the last step (geometric in between); ``penalty`` mode only.
         penalty_shrink: fraction of each kinematic band's width the penalty
             keeps clear on both sides; ``penalty`` mode only.
+        max_step: metres; each state's step is shortened to at most this
+            length (a trust region: the penalty of a tight band is stiff, and
+            plain GD's step, proportional to the gradient, would jump out of
+            every band); None: no limit.
     """
 
     optimizer: str = "adam"
@@ -103,6 +107,7 @@ class AttackConfig:
     penalty_start: float = 1.0
     penalty_end: float = 1000.0
     penalty_shrink: float = 0.01
+    max_step: float | None = None
 
     def __post_init__(self) -> None:
         checks = {
@@ -116,6 +121,7 @@ class AttackConfig:
             "penalty_start": 0 < self.penalty_start <= self.penalty_end,
             "penalty_end": math.isfinite(self.penalty_end),
             "penalty_shrink": 0 <= self.penalty_shrink < 0.5,
+            "max_step": self.max_step is None or self.max_step > 0,
             "k_max": self.k_max >= 0,
             "lr": self.lr > 0,
             "init_radius": self.init_radius >= 0,
@@ -281,7 +287,7 @@ def _optimizer_step(
     """
     lr = config.step_size(k)
     if config.optimizer != "adam":
-        return lr * grad
+        return _limit(lr * grad, config.max_step)
     b1, b2 = config.betas
     moment1[active] = b1 * moment1[active] + (1 - b1) * grad
     square = grad**2
@@ -290,7 +296,15 @@ def _optimizer_step(
     moment2[active] = b2 * moment2[active] + (1 - b2) * square
     m_hat = moment1[active] / (1 - b1 ** (k + 1))
     v_hat = moment2[active] / (1 - b2 ** (k + 1))
-    return lr * m_hat / (torch.sqrt(v_hat) + 1e-8)
+    return _limit(lr * m_hat / (torch.sqrt(v_hat) + 1e-8), config.max_step)
+
+
+def _limit(step: torch.Tensor, max_step: float | None) -> torch.Tensor:
+    """Shorten each state's step ``(b, P, 2)`` m to at most ``max_step`` m (None: unchanged)."""
+    if max_step is None:
+        return step
+    norm = torch.linalg.norm(step, dim=-1, keepdim=True)
+    return step * torch.clamp(max_step / norm.clamp(min=1e-300), max=1.0)
 
 
 def _run_once(
@@ -321,6 +335,10 @@ def _run_once(
         best_delta[index] = torch.where(better[:, None, None], x, best_delta[index])
         best_pred[index] = torch.where(better[:, None, None], pred.double(), best_pred[index])
 
+    with torch.no_grad():  # no perturbation is feasible: the attack never does worse
+        pred = model.predict_agent(perturbed_scene(problem, zero), problem.mask, problem.agent)
+        record(active, zero, pred, loss_fn(pred.double(), active),
+               torch.ones(B, dtype=torch.bool))
     for k in range(config.k_max + 1):
         sub = problem.select(active)
         last = k == config.k_max

@@ -90,3 +90,12 @@ def test_run_all_draws_plausible_cases_and_reports_the_unfiltered_run(windows):
     unfiltered = run_all(model, windows, 4, 0, 2.363, AttackConfig(k_max=2), k_long=2,
                          k_short=1, plausible_only=False)
     assert "unfiltered" not in unfiltered.runs and len(unfiltered.unfiltered_j_g_y) == 0
+
+
+def test_run_settings_reach_each_table_run(windows):
+    model = ConstantVelocity(windows.P, windows.F, windows.dt)
+    ev = run_all(model, windows, 2, 0, 2.363, AttackConfig(k_max=2), k_long=2, k_short=1,
+                 plausible_only=False, run_settings={"gd_t2": {"lr": 0.5, "max_step": 0.2}})
+    assert ev.runs["gd_t2"].config.lr == 0.5 and ev.runs["gd_t2"].config.max_step == 0.2
+    assert ev.runs["gd_t1"].config.max_step == 0.1  # the default RUN_SETTINGS
+    assert ev.runs["adam_t2"].config.k_max == 1 and ev.runs["adam_t1"].config.lr == 0.1

@@ -194,7 +194,7 @@ def test_rotate_init_attack_feasible(model):
 
 def test_per_case_adam_step_keeps_the_gradient_direction(model):
     problem = scene_problem(np.random.default_rng(10), 3, 2, P, F, bounds=None)
-    config = AttackConfig(k_max=0, lr=0.01, adam_scale="case")
+    config = AttackConfig(k_max=0, lr=0.01, adam_scale="case", init="random", init_radius=0.0)
     start = torch.tensor(ta4tp(model, problem, config).delta)
     x = start.clone().requires_grad_(True)
     pred = model.predict_agent(perturbed_scene(problem, x), problem.mask, problem.agent)
@@ -205,3 +205,30 @@ def test_per_case_adam_step_keeps_the_gradient_direction(model):
     assert torch.allclose(cosine, torch.ones(3, dtype=torch.float64), atol=1e-6)
     rms = step.pow(2).mean((1, 2)).sqrt()
     assert torch.allclose(rms, torch.full((3,), 0.01, dtype=torch.float64), rtol=1e-3)
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_result_is_never_worse_than_no_perturbation(model, mode):
+    """A start that hurts (a far-off random Delta^0, one step) still returns J <= J(0)."""
+    problem = scene_problem(np.random.default_rng(11), 4, 2, P, F)
+    with torch.no_grad():
+        pred = model.predict_agent(problem.history, problem.mask, problem.agent)
+    unattacked = torch.sqrt(((pred.double() - problem.target) ** 2).sum(-1) + 1e-12)
+    unattacked = (unattacked * problem.weights).sum(-1).numpy()
+    config = AttackConfig(k_max=1, init="random", init_radius=1.0, lr=1e-6, tau=0.0,
+                          constraint_mode=mode)
+    result = ta4tp(model, problem, config)
+    assert (result.J - unattacked <= 1e-9).all()
+
+
+@pytest.mark.parametrize("optimizer", ["adam", "gd"])
+def test_max_step_limits_every_state_step(model, optimizer):
+    problem = scene_problem(np.random.default_rng(12), 3, 2, P, F, bounds=None)
+    base = AttackConfig(k_max=0, optimizer=optimizer, init="random", init_radius=0.0, tau=0.0)
+    start = ta4tp(model, problem, base).delta
+    free = ta4tp(model, problem, dataclasses.replace(base, k_max=1, lr=50.0)).delta - start
+    limited = ta4tp(model, problem, dataclasses.replace(base, k_max=1, lr=50.0,
+                                                        max_step=0.05)).delta - start
+    assert np.linalg.norm(free, axis=-1).max() > 0.05
+    assert np.linalg.norm(limited, axis=-1).max() <= 0.05 + 1e-9
+    assert np.linalg.norm(limited, axis=-1).max() > 0.04
