@@ -33,15 +33,18 @@ PAPER_TARGET_OFFSET: dict[str, float] = {
 }
 NOISE_FRACTION = 0.02  # the paper's noise radius / mean step length
 DENSITY_CASES = 20
-# Settings of each run of Tables 1 and 2 on top of the base AttackConfig: step size lr
-# (Adam: metres per step; GD: metres per unit gradient) and GD's trust region max_step
-# (metres per state and step), chosen on the validation splits for both models
-# (docs/attack.md). Ten Adam steps need longer ones to travel the ~1 m the perturbation
-# may use; plain GD's step grows with the stiff penalty of SUMO's tight bands and needs
-# the limit (Adam's steps are already about lr long).
-RUN_SETTINGS: dict[str, dict[str, float]] = {
-    "adam_t1": {"lr": 0.1}, "adam_t2": {"lr": 0.15},
-    "gd_t1": {"lr": 0.03, "max_step": 0.1}, "gd_t2": {"lr": 0.05, "max_step": 0.1},
+# Settings of each run of Tables 1 and 2 on top of the base AttackConfig, chosen on the
+# validation splits for both models (docs/attack.md): step size lr (Adam: metres per
+# step; GD: metres per unit gradient), GD's trust region max_step (metres per state and
+# step: plain GD's step grows with the stiff penalty of SUMO's tight bands; Adam's steps
+# are already about lr long) and the constraint mode. Ten steps need longer Adam steps to
+# travel the ~1 m the perturbation may use, and every one of them must count: Table 2
+# projects every iterate and keeps the penalty as a barrier (project_penalty).
+RUN_SETTINGS: dict[str, dict[str, float | str]] = {
+    "adam_t1": {"lr": 0.1},
+    "gd_t1": {"lr": 0.03, "max_step": 0.1},
+    "adam_t2": {"lr": 0.15, "constraint_mode": "project_penalty"},
+    "gd_t2": {"lr": 0.05, "max_step": 0.1, "constraint_mode": "project_penalty"},
 }
 
 
@@ -257,7 +260,7 @@ def run_all(
     model: Predictor, windows: SceneWindows, n_cases: int, seed: int, target_offset: float,
     base: AttackConfig, ablations: bool = False, k_long: int = 100, k_short: int = 10,
     long_runs: int = 1, progress: Callable[[str], None] = lambda step: None,
-    plausible_only: bool = True, run_settings: dict[str, dict[str, float]] | None = None,
+    plausible_only: bool = True, run_settings: dict[str, dict[str, float | str]] | None = None,
 ) -> Evaluation:
     """Every experiment of the paper's Section V on ``n_cases`` sampled cases.
 
@@ -279,7 +282,8 @@ def run_all(
             projection of Algorithm 1 on every step instead of the penalty
             (toward the previous iterate, and the paper's literal toward the
             nominal; both as 4 runs of k_long / 4 steps with per-case Adam, the
-            best projected setting), as 4 runs of k_long / 4 steps, in the
+            best projected setting), projected on every step with the penalty
+            kept as a barrier (Table 2's mode), as 4 runs of k_long / 4 steps, in the
             smooth basis, with Algorithm 1's plain random Delta^0, with one
             Adam second moment per case, and with Adam's betas 0.9/0.999.
         progress: called with the name of each step as it starts.
@@ -382,6 +386,8 @@ def run_all(
             "projection_every_step": (bounds, projected),
             "projection_toward_nominal": (bounds, dataclasses.replace(projected,
                                                                       anchor="nominal")),
+            "project_penalty": (bounds, dataclasses.replace(long_adam,
+                                                            constraint_mode="project_penalty")),
             "four_runs": (bounds, dataclasses.replace(
                 long_adam, k_max=long_adam.k_max // 4 or 1, restarts=3)),
             "smooth_basis": (bounds, dataclasses.replace(long_adam, basis="smooth")),

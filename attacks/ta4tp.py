@@ -12,6 +12,10 @@ Two ways to handle the kinematic, corridor and obstacle constraints
 
 - ``project``: the paper's Algorithm 1, every iterate projected onto C_n by
   the per-state theta line search (:mod:`attacks.projection`);
+- ``project_penalty``: every iterate projected as in ``project``, and the
+  penalty added to the loss as well: a projected state sits on the edge of its
+  band, inside the penalty's shrunk band, so the penalty's gradient pushes it
+  back in and the next projection cuts less of the step (best for short runs);
 - ``penalty`` (default): every iterate is kept in its radius disk exactly,
   the other constraints enter the loss as an exterior penalty whose weight
   grows geometrically over the run (:mod:`attacks.penalty`); only feasible
@@ -41,7 +45,7 @@ ANCHORS = ("previous", "nominal")
 BASES = ("positions", "smooth")
 INITS = ("random", "rotate")
 ADAM_SCALES = ("coordinate", "case")
-CONSTRAINT_MODES = ("penalty", "project")
+CONSTRAINT_MODES = ("penalty", "project", "project_penalty")
 _RESTART_SEED_STRIDE = 1_000_003
 
 
@@ -78,11 +82,12 @@ class AttackConfig:
             linear drift and hinges whose second differences are single
             acceleration impulses; Adam's per-coordinate steps then bend the
             history smoothly instead of shaking single states).
-        constraint_mode: ``penalty`` or ``project`` (module docstring).
+        constraint_mode: ``penalty``, ``project`` or ``project_penalty`` (module
+            docstring).
         penalty_start, penalty_end: the penalty weight rho at the first and
-            the last step (geometric in between); ``penalty`` mode only.
+            the last step (geometric in between); not used by ``project``.
         penalty_shrink: fraction of each kinematic band's width the penalty
-            keeps clear on both sides; ``penalty`` mode only.
+            keeps clear on both sides; not used by ``project``.
         max_step: metres; each state's step is shortened to at most this
             length (a trust region: the penalty of a tight band is stiff, and
             plain GD's step, proportional to the gradient, would jump out of
@@ -313,7 +318,8 @@ def _run_once(
     """One run of Algorithm 1 from the Delta^0 of ``restart``; fields as AttackResult (tensors)."""
     c = problem.constraints
     B = c.B
-    penalty = config.constraint_mode == "penalty"
+    penalty = config.constraint_mode == "penalty"  # iterates may leave the bands
+    penalised = config.constraint_mode != "project"  # the loss carries the penalty
     zero = torch.zeros_like(c.nominal)
     initial = random_init(problem, config.init_radius, restart)
     if config.init == "rotate":
@@ -361,7 +367,7 @@ def _run_once(
             stop_seconds[active[~done]] = time.perf_counter() - start
             break
         objective = loss
-        if penalty:
+        if penalised:
             objective = loss + config.penalty_weight(k) * violation(
                 sub.constraints, x, config.penalty_shrink)
         (grad,) = torch.autograd.grad(objective.sum(), x)

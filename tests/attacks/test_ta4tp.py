@@ -32,7 +32,7 @@ def _reachable_problem(model, seed: int, B: int = 4):
     return dataclasses.replace(problem, target=target.double())
 
 
-MODES = ["penalty", "project"]
+MODES = ["penalty", "project", "project_penalty"]
 
 
 @pytest.mark.parametrize("mode", MODES)
@@ -122,12 +122,14 @@ def test_problem_with_bad_weights_is_refused(weights):
 
 @settings(max_examples=25, deadline=None)
 @given(seed=st.integers(0, 100_000), lr=st.sampled_from([0.05, 0.3, 1.0]),
-       k_max=st.integers(0, 12), optimizer=st.sampled_from(["adam", "gd"]))
-def test_penalty_mode_results_pass_the_independent_check(model, seed, lr, k_max, optimizer):
+       k_max=st.integers(0, 12), optimizer=st.sampled_from(["adam", "gd"]),
+       mode=st.sampled_from(MODES))
+def test_results_pass_the_independent_check(model, seed, lr, k_max, optimizer, mode):
     """Large steps leave the bands; only feasible iterates (or the repaired last one) count."""
     problem = scene_problem(np.random.default_rng(seed), 3, 2, P, F)
     result = ta4tp(model, problem, AttackConfig(k_max=k_max, lr=lr, optimizer=optimizer,
-                                                penalty_start=0.01, penalty_end=0.1))
+                                                penalty_start=0.01, penalty_end=0.1,
+                                                constraint_mode=mode))
     assert check_problem(problem, result.perturbed).passed.all()
     with torch.no_grad():
         pred = model.predict_agent(
