@@ -3,10 +3,12 @@
 ``python benchmarks/bench_attack.py [--models grip-apolloscape trajectron-apolloscape]
 [--data apolloscape] [--cases 100] [--k 100] [--single 10] [--threads 1]``
 
-For each model, on the same sampled test cases and targets as the evaluation:
+For each model, on the same sampled test cases (plausible tracks) and targets as
+the evaluation:
 
-- floor: K x (forward + backward of ``predict_agent`` on the whole batch), the
-  time no attack on this model can beat; per case = / cases;
+- floor: K x (forward + backward of ``predict_agent`` on the whole batch, the
+  backward pass from the attack's own loss J), the time no attack on this
+  model can beat; per case = / cases;
 - batched: one TA4TP run of all cases (Adam, K steps, no early stop: tau = 0),
   and the same with the evaluation's tau = 0.02 (best of 3 runs each, after a
   warm-up; the floor is best of 3 as well: the CPU is shared);
@@ -28,8 +30,14 @@ import pandas as pd
 import torch
 
 import predictors
-from attacks.experiments import PAPER_TARGET_OFFSET, default_targets, make_problem, sample_cases
-from attacks.objective import exponential_weights
+from attacks.experiments import (
+    PAPER_TARGET_OFFSET,
+    default_targets,
+    make_problem,
+    plausible_cases,
+    sample_cases,
+)
+from attacks.objective import exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, perturbed_scene, ta4tp
 from attacks.tables import to_markdown
 from predictors.data import load_windows
@@ -40,12 +48,13 @@ RESULTS = Path(__file__).resolve().parent / "results"
 def floor_seconds(model, problem, k: int, repeats: int = 20) -> float:
     """Seconds of ``k`` forward+backward passes of the batch (best of 3 x ``repeats``)."""
     x = torch.zeros_like(problem.constraints.nominal, requires_grad=True)
+    target, weights = problem.target.double(), problem.weights.double()
     best = float("inf")
     for _ in range(3):
         start = time.perf_counter()
         for _ in range(repeats):
             pred = model.predict_agent(perturbed_scene(problem, x), problem.mask, problem.agent)
-            torch.autograd.grad(pred.sum(), x)
+            torch.autograd.grad(weighted_distance(pred.double(), target, weights).sum(), x)
         best = min(best, (time.perf_counter() - start) / repeats * k)
     return best
 
@@ -59,10 +68,11 @@ def bench_model(name: str, data: str, cases: int, k: int, single: int, seed: int
     model = predictors.load(name)
     windows = load_windows(data, "test")
     rng = np.random.default_rng(seed)
-    sampled = sample_cases(windows, cases, rng)
+    bounds = windows.stats.bounds(3.0)
+    sampled = sample_cases(windows, cases, rng, plausible_cases(windows, bounds))
     target = default_targets(sampled, PAPER_TARGET_OFFSET[data], rng)
-    problem = make_problem(sampled, target, exponential_weights(windows.F),
-                           windows.stats.bounds(3.0), windows.dt, seed)
+    problem = make_problem(sampled, target, exponential_weights(windows.F), bounds, windows.dt,
+                           seed)
     n = len(sampled.agent)
     config = AttackConfig(k_max=k, tau=0.0)
     ta4tp(model, problem, dataclasses.replace(config, k_max=2))  # warm-up

@@ -74,14 +74,15 @@ class _GraphBlock(nn.Module):
     def forward(
         self, h: torch.Tensor, adjacency: torch.Tensor, rows: torch.Tensor | None = None
     ) -> torch.Tensor:
-        """``h (B, A, T, C)``, ``adjacency (B, A, A)`` row-normalised -> ``(B, A, T, C)``,
-        or only the agents ``rows (B, R)`` -> ``(B, R, T, C)`` (the last block needs no more)."""
+        """``h (B, A, T, C)``, ``adjacency (B, A, A)`` row-normalised -> ``(B, A, T, C)``;
+        or only the agents ``rows (B, R)`` -> ``(B, R, T, C)`` (the last block needs no more);
+        or, with ``adjacency (B, R, A)`` and no ``rows``, only the first R agents."""
         if rows is not None:
             pick = rows.unsqueeze(-1)
             own = gather_agents(h, pick)[:, :, 0]
             adjacency = adjacency.gather(1, pick.expand(*rows.shape, adjacency.shape[-1]))
         else:
-            own = h
+            own = h[:, : adjacency.shape[1]]
         C = own.shape[-1]
         mixed = torch.einsum("bij,bjtc->bitc", adjacency, h)
         g = torch.relu(self.self_term(own) + self.neighbour_term(mixed))
@@ -191,17 +192,29 @@ class GripPredictor(Predictor):
         return features, anchor, unit, last_velocity, mask.any(-1)
 
     def _scene(
-        self, history: torch.Tensor, mask: torch.Tensor, rows: torch.Tensor
+        self, history: torch.Tensor, mask: torch.Tensor, rows: torch.Tensor,
+        prefix: list[int] | None = None,
     ) -> torch.Tensor:
-        """Graph over the whole (sub-)scene; decode agents ``rows (B, R)`` -> ``(B, R, F, 2)`` m."""
+        """Graph over the whole (sub-)scene; decode agents ``rows (B, R)`` -> ``(B, R, F, 2)`` m.
+
+        ``prefix``: one count per graph block, each block computed for the first
+        that many agents only (the last count must be 1 and ``rows`` the first
+        agent); exact when the agents are sorted by distance from the first and
+        every agent block l needs lies within the previous block's prefix.
+        """
         features, anchor, unit, last_velocity, present = self._features(history, mask)
         weights = neighbour_weights(anchor, present, self.radius)
         adjacency = weights / (1.0 + weights.sum(-1, keepdim=True))
         h = self.embed(features)
-        for block in self.blocks[:-1]:
-            h = block(h, adjacency)
         B, R = rows.shape
-        h_rows = self.blocks[-1](h, adjacency, rows).reshape(B * R, self.P, self.channels)
+        if prefix is None:
+            for block in self.blocks[:-1]:
+                h = block(h, adjacency)
+            h = self.blocks[-1](h, adjacency, rows)
+        else:
+            for block, count in zip(self.blocks, prefix, strict=True):
+                h = block(h, adjacency[:, :count, : h.shape[1]])
+        h_rows = h.reshape(B * R, self.P, self.channels)
         pick = rows.reshape(B, R, 1)
         f_rows = gather_agents(features, pick).reshape(B * R, self.P, _IN_CHANNELS)
         _, state = self.encoder(torch.cat((h_rows, f_rows), dim=-1))
@@ -244,7 +257,10 @@ class GripPredictor(Predictor):
 
         Equal to ``predict(history, mask)[range(B), agent]`` (up to float rounding):
         every agent that can influence the target through ``graph_layers`` hops
-        is within that distance.
+        is within that distance. The sub-scene is sorted by distance from the
+        target, and graph block l (of L) is computed only for the agents within
+        ``(L - 1 - l) * radius`` of it: the others cannot reach the target in the
+        remaining hops.
         """
         _, anchor = clean_positions(history, mask)
         index, valid = nearest_within(
@@ -254,8 +270,15 @@ class GripPredictor(Predictor):
         index, valid = index[:, 0], valid[:, 0]  # (B, K), target first
         sub_history = gather_agents(history, index.unsqueeze(1))[:, 0]
         sub_mask = gather_agents(mask, index.unsqueeze(1))[:, 0] & valid.unsqueeze(-1)
+        sub_anchor = anchor.detach().gather(1, index.unsqueeze(-1).expand(-1, -1, 2))
+        d2 = ((sub_anchor - sub_anchor[:, :1]) ** 2).sum(-1)  # (B, K), ascending
+        prefix = [
+            max(int(((d2 < ((self.graph_layers - 1 - layer) * self.radius) ** 2) & valid)
+                    .sum(-1).max()), 1)
+            for layer in range(self.graph_layers)
+        ]
         rows = torch.zeros_like(agent).reshape(-1, 1)
-        return self._scene(sub_history, sub_mask, rows)[:, 0]
+        return self._scene(sub_history, sub_mask, rows, prefix)[:, 0]
 
     def training_loss(
         self, history: torch.Tensor, mask: torch.Tensor, future: torch.Tensor,

@@ -93,6 +93,22 @@ def test_predict_agent_equals_predict_when_the_ball_excludes_graph_neighbours() 
         torch.testing.assert_close(fast, model.predict(history, mask)[:, agent], rtol=0, atol=1e-5)
 
 
+def test_predict_agent_equals_predict_with_three_layers_and_unsorted_agents() -> None:
+    """Blocks are computed on distance prefixes of the sub-scene: exact for any depth and
+    for agents stored in any order (the sub-scene is sorted by distance first)."""
+    torch.manual_seed(1)
+    model = randomise(GripPredictor(P=P, F=F, dt=DT, graph_layers=3)).eval()
+    t = torch.arange(P, dtype=torch.float32) * DT
+    lane = torch.stack((6.0 * t, torch.zeros_like(t)), -1)
+    gaps = [24.0, 0.0, 16.0, 8.0, 9.5, 31.0, 4.0]  # a chain of hops, shuffled
+    history = torch.stack([lane + torch.tensor([1.0, g]) for g in gaps]).unsqueeze(0)
+    mask = torch.ones(1, len(gaps), P, dtype=torch.bool)
+    full = model.predict(history, mask)
+    for agent in range(len(gaps)):
+        fast = model.predict_agent(history, mask, torch.tensor([agent]))
+        torch.testing.assert_close(fast, full[:, agent], rtol=0, atol=1e-5)
+
+
 def test_graph_block_temporal_step_is_the_kernel_3_convolution() -> None:
     torch.manual_seed(0)
     block = GripPredictor(P=P, F=F, dt=DT).blocks[0]
