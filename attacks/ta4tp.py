@@ -5,7 +5,8 @@ initialisation (its own seed), its own Adam moments and its own early stop
 (feasible and J < tau); a stopped case leaves the batch, so the others run
 unchanged and a batch gives the same numbers as the cases one at a time. The
 returned perturbation is the best feasible iterate of each case (lowest J
-seen), so every result satisfies every constraint.
+seen, the unperturbed input included), so every result satisfies every
+constraint and is never worse than no perturbation.
 
 Two ways to handle the kinematic, corridor and obstacle constraints
 (``AttackConfig.constraint_mode``):
@@ -341,7 +342,7 @@ def _run_once(
         best_delta[index] = torch.where(better[:, None, None], x, best_delta[index])
         best_pred[index] = torch.where(better[:, None, None], pred.double(), best_pred[index])
 
-    with torch.no_grad():  # no perturbation is feasible: the attack never does worse
+    with torch.no_grad():  # zero perturbation is always feasible: never return worse than it
         pred = model.predict_agent(perturbed_scene(problem, zero), problem.mask, problem.agent)
         record(active, zero, pred, loss_fn(pred.double(), active),
                torch.ones(B, dtype=torch.bool))
