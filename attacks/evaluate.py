@@ -142,9 +142,10 @@ def main(argv: list[str] | None = None) -> Path:
     steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density",
              "prediction_target"] + ([] if args.all_tracks else ["unfiltered"])
     if args.ablations:
-        steps += ["no_kinematic_limits", "no_lateral_limits", "k_x10", "projection_every_step",
-                  "projection_toward_nominal", "project_penalty", "four_runs", "smooth_basis",
-                  "random_init", "per_case_adam", "adam_betas_0.9_0.999"]
+        steps += ["no_kinematic_limits", "any_history", "no_lateral_limits", "k_x10",
+                  "projection_every_step", "projection_toward_nominal", "project_penalty",
+                  "four_runs", "smooth_basis", "random_init", "per_case_adam",
+                  "adam_betas_0.9_0.999"]
     with tqdm(total=len(steps), desc="attacks.evaluate", disable=not sys.stderr.isatty()) as bar:
         def progress(step: str) -> None:
             bar.set_postfix_str(step)

@@ -33,6 +33,9 @@ PAPER_TARGET_OFFSET: dict[str, float] = {
 }
 NOISE_FRACTION = 0.02  # the paper's noise radius / mean step length
 DENSITY_CASES = 20
+# The "any history" ablation: a 20 m radius and no kinematic bound, 3 x the steps at 3 x
+# the step size, which measures how close the model's output can get to the targets at all.
+ANY_HISTORY_RADIUS = 20.0
 # Settings of each run of Tables 1 and 2 on top of the base AttackConfig, chosen on the
 # validation splits for both models (docs/attack.md): step size lr (Adam: metres per
 # step; GD: metres per unit gradient), GD's trust region max_step (metres per state and
@@ -278,6 +281,9 @@ def run_all(
             long_runs steps from different random Delta^0 (restarts only for
             cases still above tau); 1 = one run of k_long steps.
         ablations: also run Table 1's Adam setting without kinematic limits,
+            with any history at all (20 m radius, no kinematic limit, 3 x the
+            steps at 3 x the step size: how near the model's output gets to
+            the targets),
             without lateral limits, with 10 x the steps per run, with the
             projection of Algorithm 1 on every step instead of the penalty
             (toward the previous iterate, and the paper's literal toward the
@@ -379,6 +385,8 @@ def run_all(
             k_max=long_adam.k_max // 4 or 1, restarts=3)
         variants = {
             "no_kinematic_limits": (None, long_adam),
+            "any_history": (None, dataclasses.replace(long_adam, k_max=3 * long_adam.k_max,
+                                                      lr=3 * long_adam.lr)),
             "no_lateral_limits": (
                 {q: v for q, v in bounds.items() if not q.startswith("lat")}, long_adam
             ),
@@ -397,7 +405,9 @@ def run_all(
         }
         for name, (variant_bounds, config) in variants.items():
             progress(name)
-            variant = make_problem(cases, target, weights, variant_bounds, windows.dt, seed)
+            radius = ANY_HISTORY_RADIUS if name == "any_history" else 1.0
+            variant = make_problem(cases, target, weights, variant_bounds, windows.dt, seed,
+                                   radius=radius)
             ablation_runs[name] = attack_and_check(name, model, variant, config,
                                                    band=variant_bounds)
     return Evaluation(
