@@ -380,9 +380,9 @@ def run_all(
         unfiltered_j_g_y = average_displacement(every_cases.ground_truth.numpy(), every_target)
     ablation_runs: dict[str, Run] = {}
     if ablations:
+        quarter = max(k_long // 4, 1)
         projected = dataclasses.replace(  # the previous default: Algorithm 1's projection
-            long_adam, constraint_mode="project", adam_scale="case",
-            k_max=long_adam.k_max // 4 or 1, restarts=3)
+            long_adam, constraint_mode="project", adam_scale="case", k_max=quarter, restarts=3)
         variants = {
             "no_kinematic_limits": (None, long_adam),
             "any_history": (None, dataclasses.replace(long_adam, k_max=3 * long_adam.k_max,
@@ -396,8 +396,7 @@ def run_all(
                                                                       anchor="nominal")),
             "project_penalty": (bounds, dataclasses.replace(long_adam,
                                                             constraint_mode="project_penalty")),
-            "four_runs": (bounds, dataclasses.replace(
-                long_adam, k_max=long_adam.k_max // 4 or 1, restarts=3)),
+            "four_runs": (bounds, dataclasses.replace(long_adam, k_max=quarter, restarts=3)),
             "smooth_basis": (bounds, dataclasses.replace(long_adam, basis="smooth")),
             "random_init": (bounds, dataclasses.replace(long_adam, init="random")),
             "per_case_adam": (bounds, dataclasses.replace(long_adam, adam_scale="case")),

@@ -34,7 +34,8 @@ def violation(constraints: Constraints, delta: torch.Tensor, shrink: float) -> t
             clear on both sides.
 
     Returns:
-        ``(B,)`` dimensionless, differentiable w.r.t. ``delta``.
+        ``(B,)``, differentiable w.r.t. ``delta``: the kinematic terms are
+        dimensionless (in units of sigma), corridor and obstacle terms m^2.
     """
     c = constraints
     positions = c.nominal + delta
@@ -49,8 +50,11 @@ def violation(constraints: Constraints, delta: torch.Tensor, shrink: float) -> t
             v = values[q]
             outside = torch.relu(v - hi[:, j : j + 1]) + torch.relu(lo[:, j : j + 1] - v)
             total = total + ((outside / scale[:, j : j + 1]) ** 2).sum(-1)
-    if c.corridor is not None:
-        outside = torch.relu(corridor_excess(c.corridor, positions) - c.corridor_slack + MARGIN)
+    if c.corridor is not None:  # a case with only padding segments has no corridor (inf slack)
+        slack = c.corridor_slack
+        excess = corridor_excess(c.corridor, positions)
+        outside = torch.where(torch.isfinite(slack), torch.relu(excess - slack + MARGIN),
+                              torch.zeros_like(excess))
         total = total + (outside**2).sum(-1)
     if c.obstacles is not None:
         inside = torch.relu(c.obstacle_need + MARGIN - obstacle_distance(c.obstacles, positions))

@@ -89,10 +89,10 @@ class AttackConfig:
             the last step (geometric in between); not used by ``project``.
         penalty_shrink: fraction of each kinematic band's width the penalty
             keeps clear on both sides; not used by ``project``.
-        max_step: metres; each state's step is shortened to at most this
-            length (a trust region: the penalty of a tight band is stiff, and
-            plain GD's step, proportional to the gradient, would jump out of
-            every band); None: no limit.
+        max_step: metres; each state's step (in positions, after the basis)
+            is shortened to at most this length (a trust region: the penalty
+            of a tight band is stiff, and plain GD's step, proportional to the
+            gradient, would jump out of every band); None: no limit.
     """
 
     optimizer: str = "adam"
@@ -293,7 +293,7 @@ def _optimizer_step(
     """
     lr = config.step_size(k)
     if config.optimizer != "adam":
-        return _limit(lr * grad, config.max_step)
+        return lr * grad
     b1, b2 = config.betas
     moment1[active] = b1 * moment1[active] + (1 - b1) * grad
     square = grad**2
@@ -302,7 +302,7 @@ def _optimizer_step(
     moment2[active] = b2 * moment2[active] + (1 - b2) * square
     m_hat = moment1[active] / (1 - b1 ** (k + 1))
     v_hat = moment2[active] / (1 - b2 ** (k + 1))
-    return _limit(lr * m_hat / (torch.sqrt(v_hat) + 1e-8), config.max_step)
+    return lr * m_hat / (torch.sqrt(v_hat) + 1e-8)
 
 
 def _limit(step: torch.Tensor, max_step: float | None) -> torch.Tensor:
@@ -326,7 +326,7 @@ def _run_once(
     if config.init == "rotate":
         initial = initial + rotation_init(problem)
     delta, _ = project(c, zero, initial, config.grid_size)
-    best_delta, best_J = delta.clone(), torch.full((B,), math.inf, dtype=torch.float64)
+    best_delta, best_J = zero.clone(), torch.full((B,), math.inf, dtype=torch.float64)
     best_pred = torch.zeros_like(problem.target)
     moment1, moment2 = torch.zeros_like(delta), torch.zeros_like(delta)
     T = basis_matrix(config, c.P)
@@ -337,6 +337,8 @@ def _run_once(
 
     def record(index: torch.Tensor, x: torch.Tensor, pred: torch.Tensor, loss: torch.Tensor,
                feasible: torch.Tensor) -> None:
+        """Keep, for cases ``index (b,)``, the iterates ``x (b, P, 2)`` m with predictions
+        ``pred (b, F, 2)`` m that are ``feasible (b,)`` and lower ``loss (b,)`` m."""
         better = feasible & (loss < best_J[index])
         best_J[index] = torch.where(better, loss, best_J[index])
         best_delta[index] = torch.where(better[:, None, None], x, best_delta[index])
@@ -358,7 +360,7 @@ def _run_once(
         feasible = (is_feasible(sub.constraints, x.detach()) if penalty
                     else torch.ones_like(active, dtype=torch.bool))
         record(active, x.detach(), pred.detach(), loss.detach(), feasible)
-        done = feasible & (loss.detach() < config.tau)
+        done = best_J[active] < config.tau  # a feasible iterate (or Delta = 0) is good enough
         iterations[active[done]] = k
         stop_seconds[active[done]] = time.perf_counter() - start
         if last:
@@ -378,7 +380,7 @@ def _run_once(
             break
         grad = torch.einsum("pq,bpc->bqc", T, grad)  # gradient w.r.t. z, Delta = T z
         dz = _optimizer_step(config, k, grad, moment1, moment2, active)
-        candidate = x - torch.einsum("pq,bqc->bpc", T, dz)
+        candidate = x - _limit(torch.einsum("pq,bqc->bpc", T, dz), config.max_step)
         sub_c = c.select(active)
         if penalty:
             delta[active] = clip_to_radius(sub_c, candidate)
@@ -410,7 +412,8 @@ def _repair(
 def minimise(
     model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig
 ) -> AttackResult:
-    """Projected-gradient minimisation of ``loss_fn`` over feasible perturbations.
+    """Gradient minimisation of ``loss_fn`` over feasible perturbations (penalty or
+    projection, ``config.constraint_mode``).
 
     Restart r runs again, from another random Delta^0, only the cases whose
     loss is still >= tau; each case keeps its best run.

@@ -212,6 +212,8 @@ class GripPredictor(Predictor):
                 h = block(h, adjacency)
             h = self.blocks[-1](h, adjacency, rows)
         else:
+            if prefix[-1] != 1 or R != 1 or bool(rows.any()):
+                raise ValueError(f"prefix {prefix} needs one row, the first agent, last count 1")
             for block, count in zip(self.blocks, prefix, strict=True):
                 h = block(h, adjacency[:, :count, : h.shape[1]])
         h_rows = h.reshape(B * R, self.P, self.channels)

@@ -1,7 +1,7 @@
 import numpy as np
 import torch
 
-from attacks.constraints import Corridor, build_constraints
+from attacks.constraints import Corridor, Obstacles, build_constraints
 from attacks.penalty import violation
 from predictors.kinematics import kinematics
 from tests.attacks.helpers import BOUNDS, curved_histories
@@ -65,3 +65,29 @@ def test_corridor_excess_is_penalised_in_metres():
     assert violation(c, inside, 0.0)[0] == 0
     assert torch.isclose(violation(c, outside, 0.0)[0], torch.tensor(0.5**2, dtype=torch.float64),
                          atol=1e-2)
+
+
+def test_padding_corridor_gives_no_penalty_and_no_nan():
+    nominal = torch.tensor([[[float(i), 0.0] for i in range(6)]] * 2, dtype=torch.float64)
+    segments = torch.tensor([[[[0.0, 0.0], [10.0, 0.0]]]] * 2, dtype=torch.float64)
+    half = torch.tensor([[1.5], [-float("inf")]], dtype=torch.float64)  # case 1: padding only
+    c = build_constraints(nominal, 0.5, None, radius=3.0, corridor=Corridor(segments, half))
+    delta = torch.zeros_like(nominal)
+    delta[:, 5, 1] = 2.0
+    x = delta.clone().requires_grad_(True)
+    value = violation(c, x, 0.0)
+    (grad,) = torch.autograd.grad(value.sum(), x)
+    assert torch.isfinite(value).all() and torch.isfinite(grad).all()
+    assert value[0] > 0 and value[1] == 0
+
+
+def test_obstacle_intrusion_is_penalised():
+    nominal = torch.tensor([[[float(i), 0.0] for i in range(6)]], dtype=torch.float64)
+    box = torch.tensor([[[[4.5, 1.0], [5.5, 1.0], [5.5, 2.0], [4.5, 2.0]]]], dtype=torch.float64)
+    c = build_constraints(nominal, 0.5, None, radius=3.0,
+                          obstacles=Obstacles(box, torch.tensor([[True]]), 0.3))
+    clear = torch.zeros_like(nominal)
+    inside = torch.zeros_like(nominal)
+    inside[0, 5, 1] = 1.5  # (5, 1.5): inside the box
+    assert violation(c, clear, 0.0)[0] == 0
+    assert violation(c, inside, 0.0)[0] > 0.5**2

@@ -223,10 +223,12 @@ def test_result_is_never_worse_than_no_perturbation(model, mode):
     assert (result.J - unattacked <= 1e-9).all()
 
 
+@pytest.mark.parametrize("basis", ["positions", "smooth"])
 @pytest.mark.parametrize("optimizer", ["adam", "gd"])
-def test_max_step_limits_every_state_step(model, optimizer):
+def test_max_step_limits_every_state_step(model, optimizer, basis):
     problem = scene_problem(np.random.default_rng(12), 3, 2, P, F, bounds=None)
-    base = AttackConfig(k_max=0, optimizer=optimizer, init="random", init_radius=0.0, tau=0.0)
+    base = AttackConfig(k_max=0, optimizer=optimizer, init="random", init_radius=0.0, tau=0.0,
+                        basis=basis)
     start = ta4tp(model, problem, base).delta
     free = ta4tp(model, problem, dataclasses.replace(base, k_max=1, lr=50.0)).delta - start
     limited = ta4tp(model, problem, dataclasses.replace(base, k_max=1, lr=50.0,
@@ -234,3 +236,39 @@ def test_max_step_limits_every_state_step(model, optimizer):
     assert np.linalg.norm(free, axis=-1).max() > 0.05
     assert np.linalg.norm(limited, axis=-1).max() <= 0.05 + 1e-9
     assert np.linalg.norm(limited, axis=-1).max() > 0.04
+
+
+def test_batched_equals_one_at_a_time_when_the_last_iterate_is_repaired(model, monkeypatch):
+    """A weak penalty and long steps leave the last iterates outside the bands."""
+    import attacks.ta4tp as module
+
+    problem = scene_problem(np.random.default_rng(13), 5, 2, P, F)
+    config = AttackConfig(k_max=8, lr=0.6, tau=0.0, penalty_start=1e-3, penalty_end=1e-2)
+    repaired = []
+    original = module._repair
+
+    def counting(*args):
+        repaired.append(args[4].numel())  # the cases whose last iterate is infeasible
+        return original(*args)
+
+    monkeypatch.setattr(module, "_repair", counting)
+    batched = ta4tp(model, problem, config)
+    alone = [ta4tp(model, problem.select(torch.tensor([b])), config) for b in range(5)]
+    assert repaired and repaired[0] > 0  # the batched run repaired some last iterates
+    for b in range(5):
+        assert np.allclose(alone[b].J[0], batched.J[b], atol=1e-6)
+        assert np.allclose(alone[b].perturbed[0], batched.perturbed[b], atol=1e-6)
+    assert check_problem(problem, batched.perturbed).passed.all()
+
+
+def test_a_case_already_below_tau_unperturbed_stops_at_once(model):
+    problem = _reachable_problem(model, 14, B=3)
+    with torch.no_grad():
+        pred = model.predict_agent(problem.history, problem.mask, problem.agent)
+    target = problem.target.clone()
+    target[0] = pred[0].double()  # case 0: the unattacked prediction is the target
+    result = ta4tp(model, dataclasses.replace(problem, target=target),
+                   AttackConfig(k_max=30, tau=0.01))
+    assert result.iterations[0] == 0 and result.J[0] < 0.01
+    assert np.all(result.delta[0] == 0)
+    assert np.all(result.iterations[1:] > 0)

@@ -109,6 +109,23 @@ def test_predict_agent_equals_predict_with_three_layers_and_unsorted_agents() ->
         torch.testing.assert_close(fast, full[:, agent], rtol=0, atol=1e-5)
 
 
+def test_predict_agent_equals_predict_for_batches_with_partial_observations() -> None:
+    """Rows of one batch have different neighbourhoods (the prefix counts are batch maxima);
+    agents are partially observed, one never, and some targets miss the last frame."""
+    torch.manual_seed(2)
+    scenes = synthetic_scenes(4, 9, seed=21)
+    history, mask = scenes["history"], scenes["mask"].clone()
+    mask[1, 3, -1] = False  # a target not observed at the last frame
+    mask[2, 5] = False  # an agent never observed
+    for layers in (2, 3):
+        model = randomise(GripPredictor(P=P, F=F, dt=DT, graph_layers=layers)).eval()
+        full = model.predict(history, mask)
+        for agent in ((0, 3, 1, 2), (3, 0, 4, 6)):
+            rows = torch.tensor(agent)
+            fast = model.predict_agent(history, mask, rows)
+            torch.testing.assert_close(fast, full[torch.arange(4), rows], rtol=0, atol=2e-5)
+
+
 def test_graph_block_temporal_step_is_the_kernel_3_convolution() -> None:
     torch.manual_seed(0)
     block = GripPredictor(P=P, F=F, dt=DT).blocks[0]
