@@ -1,14 +1,16 @@
 """The paper's offline evaluation: ``python -m attacks.evaluate``.
 
 ``python -m attacks.evaluate --model {grip,trajectron,cv,<name>,<path.pt>}
---data {apolloscape,sumo-6-6,sumo-4-12} [--data-dir DIR] [--cases 100]
+--data {apolloscape,sumo-6-6,sumo-4-12} [--data-dir DIR] [--split S] [--cases 100]
 [--seed N] [--out DIR]`` samples cases from the test split (or every window of
-the Apolloscape-format files in ``--data-dir``), runs every experiment of
+the Apolloscape-format files in ``--data-dir``; ``--split`` picks another),
+runs every experiment of
 :mod:`attacks.experiments` and writes to ``--out``
 (default ``benchmarks/results/paper_tables/<model>-<data>/``):
 
 - ``table1``, ``table2``, ``table3``, ``noise_adversarial``, ``density``,
-  ``target_variants``, ``baselines``, ``feasibility``, (``ablations``),
+  ``target_variants``, ``paper_regime`` (Tables 1 and 2 on targets built from
+  the unattacked prediction), ``baselines``, ``feasibility``, (``ablations``),
   ``paper_comparison`` as
   ``.csv`` and ``.md``, all of them in ``summary.md``;
 - ``cases.npz``: every Table 1 (Adam) case, see :func:`save_cases`;
@@ -35,7 +37,7 @@ from attacks.figures import plot_cases, record_cases
 from attacks.ta4tp import AttackConfig
 from attacks.tables import build_tables, write_tables
 from predictors.base import check_horizon
-from predictors.data import DATASETS, load_windows
+from predictors.data import DATASETS, SPLITS, load_windows
 
 DEFAULT_OUT = Path(__file__).resolve().parent.parent / "benchmarks" / "results" / "paper_tables"
 
@@ -89,6 +91,10 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                         help="grip, trajectron, cv, a registry name or a .pt path")
     parser.add_argument("--data", choices=DATASETS, required=True)
     parser.add_argument("--data-dir", type=Path, default=None)
+    parser.add_argument("--split", choices=SPLITS, default=None,
+                        help="where the cases (and the mu +/- 3 sigma bands) come from: default "
+                             "test, or all with --data-dir; train: the data the shipped models "
+                             "were fitted on")
     parser.add_argument("--cases", type=int, default=100)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=None)
@@ -127,7 +133,7 @@ def main(argv: list[str] | None = None) -> Path:
         model = predictors.load(name)
     except (ValueError, FileNotFoundError) as error:
         input_error(f"--model {args.model}: {error}")
-    split = "all" if args.data_dir is not None else "test"
+    split = args.split or ("all" if args.data_dir is not None else "test")
     try:
         windows = load_windows(args.data, split, args.data_dir)
     except (ValueError, FileNotFoundError) as error:
@@ -178,8 +184,12 @@ def main(argv: list[str] | None = None) -> Path:
         f"{args.k_short} steps. Times are wall seconds per case of one batched run of all cases "
         f"(CPU, {args.threads} torch thread(s)).\n\n"
         "J_acc_nom is our ADE (metres) of the unattacked prediction from the ground truth; "
-        "the paper's column of that name cannot be metres of ADE (0.013 m for GRIP++ on "
-        "Apolloscape, whose published vehicle ADE is about 2 m), so compare it with care.\n"
+        "the paper's column of that name cannot be metres of ADE on held-out data (0.013 m "
+        "for GRIP++ on Apolloscape, whose published vehicle ADE is about 2 m; Apolloscape's "
+        "test set has no ground truth), so compare it with care. Where predictions are the "
+        "ground truth, ground-truth targets lie a ramp away from the prediction: "
+        "`paper_regime` and the last column of `paper_comparison` run Tables 1 and 2 on "
+        "targets built that way from our unattacked prediction.\n"
     )
     write_tables(tables, out, notes)
     save_cases(ev, out / "cases.npz")

@@ -241,7 +241,10 @@ class Evaluation:
     j_acc_nom: np.ndarray  # (N,) ADE of the nominal prediction
     j_g_y: np.ndarray  # (N,)
     j_nominal: np.ndarray  # (N,) J of the unattacked prediction
-    runs: dict[str, Run]
+    runs: dict[str, Run]  # adam_t1, gd_t1, adam_t2, gd_t2; prediction_<those four>: the same
+    # settings on prediction_target (the paper's regime: its J_acc_nom ~ 0 puts its
+    # ground-truth targets a ramp away from its prediction); untargeted, density_all,
+    # density_two, (unfiltered)
     acc_noisy_clean: np.ndarray  # (N,) ADE with noise on clean inputs
     j_noisy_clean: np.ndarray  # (N,)
     j_noisy_adv: np.ndarray  # (N,) J after noise on the Table 1 adversarial inputs
@@ -298,8 +301,10 @@ def run_all(
             setting once more on cases drawn from every focal vehicle
             (``Evaluation.unfiltered``); False: draw from every focal vehicle.
         run_settings: AttackConfig fields per run name (``adam_t1``, ``gd_t1``,
-            ``adam_t2``, ``gd_t2``); default :data:`RUN_SETTINGS`. The other
-            runs use Table 1's Adam setting.
+            ``adam_t2``, ``gd_t2``); default :data:`RUN_SETTINGS`. The same four
+            settings run once more on targets built from the unattacked
+            prediction (``prediction_<name>``); the other runs use Table 1's
+            Adam setting.
     """
     check_horizon(model, windows.P, windows.F)
     rng = np.random.default_rng(seed)
@@ -365,9 +370,10 @@ def run_all(
         * lateral_ramp_for_mean(windows.F, target_offset)[None],
     )
     prediction_problem = make_problem(cases, from_prediction, weights, bounds, windows.dt, seed)
-    runs["prediction_target"] = attack_and_check(
-        "prediction_target", model, prediction_problem, long_adam, band=bounds
-    )
+    for name in ("adam_t1", "gd_t1", "adam_t2", "gd_t2"):  # Tables 1 and 2 in the paper's regime
+        runs[f"prediction_{name}"] = attack_and_check(
+            f"prediction_{name}", model, prediction_problem, runs[name].config, band=bounds
+        )
     unfiltered_j_g_y = np.zeros(0)
     if plausible_only:
         progress("unfiltered")

@@ -57,3 +57,9 @@ def average_displacement(predicted: np.ndarray, reference: np.ndarray) -> np.nda
     vs target).
     """
     return np.linalg.norm(np.asarray(predicted) - np.asarray(reference), axis=-1).mean(-1)
+
+
+def weighted_gap(a: np.ndarray, b: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """J's weighted distance between ``a`` and ``b`` ``(N, F, 2)`` m, weights ``(F,)`` -> ``(N,)`` m
+    (numpy, unsmoothed)."""
+    return (np.linalg.norm(np.asarray(a) - np.asarray(b), axis=-1) * weights).sum(-1)

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from attacks.experiments import Evaluation
-from attacks.objective import average_displacement
+from attacks.objective import average_displacement, weighted_gap
 from attacks.ta4tp import AttackConfig
 
 # The paper's numbers (Tables 1-3 and the text of Section V-B), checked against
@@ -47,6 +47,9 @@ PAPER_NOISY_ADV: dict[str, float] = {
 PAPER_DENSITY: dict[str, tuple[float, float]] = {
     "Grip": (0.215, 0.331), "Trajectron": (0.034, 0.102),  # J_all, J_2
 }
+# The paper's J_acc_nom (0.013 m for GRIP++) says its predictions were its ground truth, so
+# its ground-truth targets lay a ramp away from its predictions: our prediction_* runs.
+PREDICTION_TARGET_COLUMN = "ours, target = unattacked prediction + the same ramp"
 # sumo-6-6 stands for the Apolloscape layout (P = F = 6), sumo-4-12 for nuScenes (P = 4, F = 12).
 LAYOUT = {"apolloscape": "apolloscape", "sumo-6-6": "apolloscape", "sumo-4-12": "nuscenes"}
 
@@ -73,6 +76,8 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
     label = f"{model}_{data}"
     runs = ev.runs
     n = len(ev.j_g_y)
+    j_p_y = _mean(weighted_gap(ev.nominal_prediction, ev.prediction_target,
+                               ev.problem.weights.numpy()))
     tau = runs["adam_t1"].config.tau
 
     def success(name: str) -> float:
@@ -127,11 +132,9 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
             {"model_data": label, "target": "unattacked prediction + the same ramp", "cases": n,
              "J_G-Y (m)": _mean(average_displacement(ev.cases.ground_truth.numpy(),
                                                      ev.prediction_target)),
-             "J_P-Y (m), from the unattacked prediction": _mean(
-                 (np.linalg.norm(ev.nominal_prediction - ev.prediction_target, axis=-1)
-                  * ev.problem.weights.numpy()).sum(-1)),
-             "J (m) [Adam]": _mean(runs["prediction_target"].result.J),
-             "J median (m) [Adam]": float(np.median(runs["prediction_target"].result.J))},
+             "J_P-Y (m), from the unattacked prediction": j_p_y,
+             "J (m) [Adam]": _mean(runs["prediction_adam_t1"].result.J),
+             "J median (m) [Adam]": float(np.median(runs["prediction_adam_t1"].result.J))},
             *([{"model_data": label,
                 "target": "ground truth + lateral ramp, cases from every focal vehicle "
                           "(no plausibility filter)",
@@ -141,6 +144,15 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
                 "J (m) [Adam]": _mean(runs["unfiltered"].result.J),
                 "J median (m) [Adam]": float(np.median(runs["unfiltered"].result.J))}]
               if "unfiltered" in runs else []),
+        ]),
+        "paper_regime": pd.DataFrame([
+            {"model_data": label, "table": table, "K_max": _budget(runs[f"adam_{table}"].config),
+             "cases": n, "J_P-Y (m), from the unattacked prediction": j_p_y,
+             "J (m) [Adam]": _mean(runs[f"prediction_adam_{table}"].result.J),
+             "J (m) [grad]": _mean(runs[f"prediction_gd_{table}"].result.J),
+             "J (m) [Adam], ground-truth target": _mean(runs[f"adam_{table}"].result.J),
+             "J (m) [grad], ground-truth target": _mean(runs[f"gd_{table}"].result.J)}
+            for table in ("t1", "t2")
         ]),
         "baselines": pd.DataFrame([{
             "model_data": label, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
@@ -179,30 +191,34 @@ def paper_comparison(tables: dict[str, pd.DataFrame], model: str, data: str) -> 
     p3 = PAPER_TABLE3.get(row, (math.nan,) * 2)
     family = row.split("_")[0] if row else ""
     pd_ = PAPER_DENSITY.get(family, (math.nan, math.nan))
-    items = [
-        ("T1 J_acc_nom (m) [paper: unclear unit; ours: ADE]", p1[0], t1["J_acc_nom (m, ADE)"]),
-        ("T1 J_G-Y (m)", p1[1], t1["J_G-Y (m)"]),
-        ("T1 J (m) [Adam]", p1[2], t1["J (m) [Adam]"]),
-        ("T1 T (s/case) [grad]", p1[3], t1["T (s) [grad]"]),
-        ("T1 T (s/case) [Adam]", p1[4], t1["T (s) [Adam]"]),
-        ("T2 J (m) [Adam]", p2[0], t2["J (m) [Adam]"]),
-        ("T2 T (s/case) [Adam]", p2[1], t2["T (s) [Adam]"]),
-        ("T2 J (m) [grad]", p2[2], t2["J (m) [grad]"]),
-        ("T2 T (s/case) [grad]", p2[3], t2["T (s) [grad]"]),
-        ("T3 J_acc_nom (m) noisy clean", p3[0], t3["J_acc_nom (m, ADE) noisy clean"]),
-        ("T3 J (m) noisy clean", p3[1], t3["J (m) noisy clean"]),
-        ("J (m) adversarial + noise", PAPER_NOISY_ADV.get(row, math.nan),
-         na["J (m) adversarial + noise"]),
-        ("density J_all (m)", pd_[0], dn["J_all (m)"]),
-        ("density J_2 (m)", pd_[1], dn["J_2 (m)"]),
+    regime = tables["paper_regime"].set_index("table")
+    nan = math.nan
+    items = [  # quantity, paper, ours, ours with targets from the unattacked prediction
+        ("T1 J_acc_nom (m) [paper: unclear unit; ours: ADE]", p1[0], t1["J_acc_nom (m, ADE)"],
+         nan),
+        ("T1 J_G-Y (m)", p1[1], t1["J_G-Y (m)"], nan),
+        ("T1 J (m) [Adam]", p1[2], t1["J (m) [Adam]"], regime.loc["t1", "J (m) [Adam]"]),
+        ("T1 T (s/case) [grad]", p1[3], t1["T (s) [grad]"], nan),
+        ("T1 T (s/case) [Adam]", p1[4], t1["T (s) [Adam]"], nan),
+        ("T2 J (m) [Adam]", p2[0], t2["J (m) [Adam]"], regime.loc["t2", "J (m) [Adam]"]),
+        ("T2 T (s/case) [Adam]", p2[1], t2["T (s) [Adam]"], nan),
+        ("T2 J (m) [grad]", p2[2], t2["J (m) [grad]"], regime.loc["t2", "J (m) [grad]"]),
+        ("T2 T (s/case) [grad]", p2[3], t2["T (s) [grad]"], nan),
+        ("T3 J_acc_nom (m) noisy clean", p3[0], t3["J_acc_nom (m, ADE) noisy clean"], nan),
+        ("T3 J (m) noisy clean", p3[1], t3["J (m) noisy clean"], nan),
+        ("J (m) adversarial + noise", PAPER_NOISY_ADV.get(row, nan),
+         na["J (m) adversarial + noise"], nan),
+        ("density J_all (m)", pd_[0], dn["J_all (m)"], nan),
+        ("density J_2 (m)", pd_[1], dn["J_2 (m)"], nan),
     ]
     feas = tables["feasibility"]
-    items.append(("feasibility pass rate (all emitted trajectories)", math.nan,
+    items.append(("feasibility pass rate (all emitted trajectories)", nan,
                   float((feas["pass rate"] * feas["trajectories"]).sum()
-                        / feas["trajectories"].sum())))
+                        / feas["trajectories"].sum()), nan))
     return pd.DataFrame(
-        [{"quantity": q, f"paper ({row or 'n/a'})": p, f"ours ({model}, {data})": o}
-         for q, p, o in items]
+        [{"quantity": q, f"paper ({row or 'n/a'})": p, f"ours ({model}, {data})": o,
+          PREDICTION_TARGET_COLUMN: r}
+         for q, p, o, r in items]
     )
 
 

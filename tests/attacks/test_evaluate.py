@@ -13,6 +13,7 @@ from predictors.grip import GripPredictor
 
 EXCERPT = Path(__file__).resolve().parents[1] / "predictors" / "data"
 TABLES = ("table1", "table2", "table3", "noise_adversarial", "density", "target_variants",
+          "paper_regime",
           "baselines",
           "feasibility", "paper_comparison")
 FAST = ["--data", "apolloscape", "--data-dir", str(EXCERPT), "--cases", "4",
@@ -112,3 +113,36 @@ def test_stored_cases_recheck_from_the_file(cv_run, tmp_path, capsys):
     assert recheck([str(tmp_path / "bad.npz")]) == 1
     assert recheck([str(tmp_path / "missing.npz")]) == 2
     assert "missing.npz: not a cases.npz" in capsys.readouterr().err
+
+
+def test_paper_regime_runs_tables_1_and_2_on_targets_from_the_prediction(cv_run):
+    regime = pd.read_csv(cv_run / "paper_regime.csv").set_index("table")
+    assert list(regime.index) == ["t1", "t2"]
+    assert regime.loc["t1", "K_max"] == 4 and regime.loc["t2", "K_max"] == 2
+    # the target is the prediction moved by the default ramp: J_P-Y is that ramp under J's weights
+    from attacks.objective import exponential_weights
+    from attacks.targets import lateral_ramp_for_mean
+
+    ramp = lateral_ramp_for_mean(6, 2.363)
+    assert regime["J_P-Y (m), from the unattacked prediction"].iloc[0] == pytest.approx(
+        float((exponential_weights(6) * ramp).sum()), abs=1e-9)
+    table1, table2 = (pd.read_csv(cv_run / f"{t}.csv").iloc[0] for t in ("table1", "table2"))
+    assert regime.loc["t1", "J (m) [Adam], ground-truth target"] == table1["J (m) [Adam]"]
+    assert regime.loc["t2", "J (m) [grad], ground-truth target"] == table2["J (m) [grad]"]
+    comparison = pd.read_csv(cv_run / "paper_comparison.csv").set_index("quantity")
+    column = comparison["ours, target = unattacked prediction + the same ramp"]
+    assert column["T1 J (m) [Adam]"] == regime.loc["t1", "J (m) [Adam]"]
+    assert column["T2 J (m) [grad]"] == regime.loc["t2", "J (m) [grad]"]
+    feasibility = pd.read_csv(cv_run / "feasibility.csv").set_index("run")
+    assert {"prediction_adam_t1", "prediction_gd_t1", "prediction_adam_t2",
+            "prediction_gd_t2"} <= set(feasibility.index)
+
+
+def test_split_picks_the_files_of_the_data_dir(tmp_path, capsys):
+    # the excerpt is one file: by the split rule it is a training file, and its test split is empty
+    out = main(["--model", "cv", "--out", str(tmp_path / "train"), "--split", "train", *FAST])
+    assert '"split": "train"' in (out / "run.json").read_text()
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--model", "cv", "--out", str(tmp_path / "test"), "--split", "test", *FAST])
+    assert exit_info.value.code == 2
+    assert "split 'test'" in capsys.readouterr().err
