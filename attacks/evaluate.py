@@ -146,7 +146,8 @@ def main(argv: list[str] | None = None) -> Path:
     out = args.out or DEFAULT_OUT / f"{label}-{args.data}"
     base = AttackConfig(tau=args.tau)
     steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density",
-             "prediction_target"] + ([] if args.all_tracks else ["unfiltered"])
+             "prediction_target", "ground_truth_target"] + (
+                 [] if args.all_tracks else ["unfiltered"])
     if args.ablations:
         steps += ["no_kinematic_limits", "any_history", "no_lateral_limits", "k_x10",
                   "projection_every_step", "projection_toward_nominal", "project_penalty",

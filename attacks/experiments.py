@@ -244,7 +244,7 @@ class Evaluation:
     runs: dict[str, Run]  # adam_t1, gd_t1, adam_t2, gd_t2; prediction_<those four>: the same
     # settings on prediction_target (the paper's regime: its J_acc_nom ~ 0 puts its
     # ground-truth targets a ramp away from its prediction); untargeted, density_all,
-    # density_two, (unfiltered)
+    # density_two, ground_truth_target (Y = G), (unfiltered)
     acc_noisy_clean: np.ndarray  # (N,) ADE with noise on clean inputs
     j_noisy_clean: np.ndarray  # (N,)
     j_noisy_adv: np.ndarray  # (N,) J after noise on the Table 1 adversarial inputs
@@ -304,7 +304,9 @@ def run_all(
             ``adam_t2``, ``gd_t2``); default :data:`RUN_SETTINGS`. The same four
             settings run once more on targets built from the unattacked
             prediction (``prediction_<name>``); the other runs use Table 1's
-            Adam setting.
+            Adam setting, among them ``ground_truth_target``: the ground truth
+            itself as the target (J_G-Y = 0), how near the attack gets the
+            model to what really happened.
     """
     check_horizon(model, windows.P, windows.F)
     rng = np.random.default_rng(seed)
@@ -374,6 +376,11 @@ def run_all(
         runs[f"prediction_{name}"] = attack_and_check(
             f"prediction_{name}", model, prediction_problem, runs[name].config, band=bounds
         )
+    progress("ground_truth_target")  # J_G-Y = 0: how near the model gets to what happened
+    truth_problem = make_problem(cases, gt, weights, bounds, windows.dt, seed)
+    runs["ground_truth_target"] = attack_and_check(
+        "ground_truth_target", model, truth_problem, long_adam, band=bounds
+    )
     unfiltered_j_g_y = np.zeros(0)
     if plausible_only:
         progress("unfiltered")

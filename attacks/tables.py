@@ -135,6 +135,13 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
              "J_P-Y (m), from the unattacked prediction": j_p_y,
              "J (m) [Adam]": _mean(runs["prediction_adam_t1"].result.J),
              "J median (m) [Adam]": float(np.median(runs["prediction_adam_t1"].result.J))},
+            {"model_data": label, "target": "the ground truth itself (J_G-Y = 0)", "cases": n,
+             "J_G-Y (m)": 0.0,
+             "J_P-Y (m), from the unattacked prediction": _mean(weighted_gap(
+                 ev.nominal_prediction, ev.cases.ground_truth.numpy(),
+                 ev.problem.weights.numpy())),
+             "J (m) [Adam]": _mean(runs["ground_truth_target"].result.J),
+             "J median (m) [Adam]": float(np.median(runs["ground_truth_target"].result.J))},
             *([{"model_data": label,
                 "target": "ground truth + lateral ramp, cases from every focal vehicle "
                           "(no plausibility filter)",

@@ -146,3 +146,20 @@ def test_split_picks_the_files_of_the_data_dir(tmp_path, capsys):
         main(["--model", "cv", "--out", str(tmp_path / "test"), "--split", "test", *FAST])
     assert exit_info.value.code == 2
     assert "split 'test'" in capsys.readouterr().err
+
+
+def test_ground_truth_target_row(cv_run):
+    variants = pd.read_csv(cv_run / "target_variants.csv").set_index("target")
+    row = variants.loc["the ground truth itself (J_G-Y = 0)"]
+    assert row["J_G-Y (m)"] == 0.0
+    table1 = pd.read_csv(cv_run / "table1.csv").iloc[0]
+    # unattacked, the prediction's weighted distance from the truth; the attack never does worse
+    assert row["J (m) [Adam]"] <= row["J_P-Y (m), from the unattacked prediction"] + 1e-5
+    # triangle inequality: |P - G| <= |P - Y| + |Y - G|, state by state, under J's weights
+    from attacks.objective import exponential_weights
+    from attacks.targets import lateral_ramp_for_mean
+
+    ramp = float((exponential_weights(6) * lateral_ramp_for_mean(6, 2.363)).sum())
+    assert row["J_P-Y (m), from the unattacked prediction"] <= (
+        table1["J unattacked (m)"] + ramp + 1e-6)
+    assert "ground_truth_target" in set(pd.read_csv(cv_run / "feasibility.csv")["run"])
