@@ -22,6 +22,7 @@ All tensors are float64; ``B`` cases, ``P`` observed states.
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import torch
@@ -240,6 +241,28 @@ def obstacle_distance(obstacles: Obstacles, points: torch.Tensor) -> torch.Tenso
     signed = torch.where(inside, -edge_distance, edge_distance)
     signed = torch.where(obstacles.valid[:, None], signed, torch.full_like(signed, float("inf")))
     return signed.amin(-1)
+
+
+def band_step(constraints: Constraints) -> torch.Tensor:
+    """``(B,)`` float64 metres: how far one state may move alone before a kinematic band stops it.
+
+    Moving one state by d changes a k-th finite difference of the positions by
+    at most C(k, floor(k/2)) d / dt^k (speed k = 1, accelerations 2, jerks 3:
+    1, 2 and 3 d / dt^k), so a band of half width h allows about
+    d = h dt^k / C(k, floor(k/2)); the smallest over the bounded quantities, at
+    most the radius (the radius alone without kinematic bounds). A yardstick
+    for step sizes (the attack's steps are given in this unit), not a
+    constraint: the quantities are magnitudes in a moving frame, so the move
+    that really breaks a band can be longer.
+    """
+    step = torch.full((constraints.B,), float(constraints.radius), dtype=torch.float64)
+    if not constraints.quantities:
+        return step
+    half_width = (constraints.kin_hi - constraints.kin_lo).double() / 2  # (B, Q)
+    for j, q in enumerate(constraints.quantities):
+        k = LAST_STATE_OFFSET[q]
+        step = torch.minimum(step, half_width[:, j] * constraints.dt**k / math.comb(k, k // 2))
+    return step
 
 
 @functools.cache

@@ -37,17 +37,19 @@ DENSITY_CASES = 20
 # the step size, which measures how close the model's output can get to the targets at all.
 ANY_HISTORY_RADIUS = 20.0
 # Settings of each run of Tables 1 and 2 on top of the base AttackConfig, chosen on the
-# validation splits for both models (docs/attack.md): step size lr (Adam: metres per
-# step; GD: metres per unit gradient), GD's trust region max_step (metres per state and
-# step: plain GD's step grows with the stiff penalty of SUMO's tight bands; Adam's steps
-# are already about lr long) and the constraint mode. Ten steps need longer Adam steps to
-# travel the ~1 m the perturbation may use, and every one of them must count: Table 2
-# projects every iterate and keeps the penalty as a barrier (project_penalty).
+# validation splits for both models (docs/attack.md): step size lr and GD's trust region
+# max_step, both in units of each case's band step (attacks.constraints.band_step: 0.56 m
+# on Apolloscape, so these are the 0.1 / 0.15 m Adam steps and GD's 0.03 and 0.05 m per
+# unit gradient and 0.1 m limit tuned there, and 0.14 m on SUMO's tighter bands; plain
+# GD's step grows with the stiff penalty of tight bands, Adam's steps are already about lr
+# long), and the constraint mode. Ten steps need longer Adam steps to travel the ~1 m the
+# perturbation may use, and every one of them must count: Table 2 projects every iterate
+# and keeps the penalty as a barrier (project_penalty).
 RUN_SETTINGS: dict[str, dict[str, float | str]] = {
-    "adam_t1": {"lr": 0.1},
-    "gd_t1": {"lr": 0.03, "max_step": 0.1},
-    "adam_t2": {"lr": 0.15, "constraint_mode": "project_penalty"},
-    "gd_t2": {"lr": 0.05, "max_step": 0.1, "constraint_mode": "project_penalty"},
+    "adam_t1": {"lr": 0.18},
+    "gd_t1": {"lr": 0.054, "max_step": 0.18},
+    "adam_t2": {"lr": 0.27, "constraint_mode": "project_penalty"},
+    "gd_t2": {"lr": 0.09, "max_step": 0.18, "constraint_mode": "project_penalty"},
 }
 
 
@@ -162,16 +164,17 @@ def side_of(target: np.ndarray, reference: np.ndarray, history: np.ndarray) -> n
 
 def make_problem(
     cases: Cases, target: np.ndarray, weights: np.ndarray, bounds: dict | None,
-    dt: float, seed: int, radius: float = 1.0,
+    dt: float, seed: int, radius: float = 1.0, step_scale: torch.Tensor | None = None,
 ) -> AttackProblem:
-    """The attack problem of ``cases`` (per-case seeds from ``seed`` and the case's rows)."""
+    """The attack problem of ``cases`` (per-case seeds from ``seed`` and the case's rows);
+    ``step_scale (N,)`` metres per step unit, None: the band step of its constraints."""
     constraints = build_constraints(cases.nominal, dt, bounds, radius=radius)
     seeds = seed * 1_000_003 + cases.index[:, 0] * 1_000 + cases.index[:, 1]
     return AttackProblem(
         history=cases.history, mask=cases.mask, agent=cases.agent,
         target=torch.as_tensor(target, dtype=torch.float64),
         weights=torch.as_tensor(weights, dtype=torch.float64),
-        constraints=constraints, seeds=seeds,
+        constraints=constraints, seeds=seeds, step_scale=step_scale,
     )
 
 
@@ -415,11 +418,12 @@ def run_all(
             "per_case_adam": (bounds, dataclasses.replace(long_adam, adam_scale="case")),
             "adam_betas_0.9_0.999": (bounds, dataclasses.replace(long_adam, betas=(0.9, 0.999))),
         }
+        paper_steps = problem.scale()  # every variant takes the paper constraints' steps
         for name, (variant_bounds, config) in variants.items():
             progress(name)
             radius = ANY_HISTORY_RADIUS if name == "any_history" else 1.0
             variant = make_problem(cases, target, weights, variant_bounds, windows.dt, seed,
-                                   radius=radius)
+                                   radius=radius, step_scale=paper_steps)
             ablation_runs[name] = attack_and_check(name, model, variant, config,
                                                    band=variant_bounds)
     return Evaluation(

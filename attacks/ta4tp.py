@@ -34,7 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from attacks.constraints import Constraints, is_feasible
+from attacks.constraints import Constraints, band_step, is_feasible
 from attacks.objective import check_weights, weighted_distance
 from attacks.penalty import violation
 from attacks.projection import clip_to_radius, project
@@ -58,7 +58,12 @@ class AttackConfig:
         optimizer: ``adam`` or ``gd`` (plain gradient descent, eq. 3).
         k_max: maximum number of gradient steps per case.
         tau: metres; a case stops as soon as its J is below.
-        lr: step size; Adam: metres per step; GD: metres per unit gradient.
+        lr: step size in units of the case's step scale
+            (:attr:`AttackProblem.step_scale`, by default the band step of
+            :func:`attacks.constraints.band_step`: how far one state may move
+            before a kinematic band stops it, 0.56 m on Apolloscape, 0.14 m on
+            SUMO): Adam: about ``lr`` scales per coordinate and step; GD:
+            ``lr`` scales per unit gradient.
         schedule: ``constant`` or ``cosine`` decay from ``lr`` to
             ``lr * lr_min_ratio`` over ``k_max`` steps.
         lr_min_ratio: final step size over initial for ``cosine``.
@@ -89,7 +94,7 @@ class AttackConfig:
             the last step (geometric in between); not used by ``project``.
         penalty_shrink: fraction of each kinematic band's width the penalty
             keeps clear on both sides; not used by ``project``.
-        max_step: metres; each state's step (in positions, after the basis)
+        max_step: step scales; each state's step (in positions, after the basis)
             is shortened to at most this length (a trust region: the penalty
             of a tight band is stiff, and plain GD's step, proportional to the
             gradient, would jump out of every band); None: no limit.
@@ -98,7 +103,7 @@ class AttackConfig:
     optimizer: str = "adam"
     k_max: int = 100
     tau: float = 0.02
-    lr: float = 0.1
+    lr: float = 0.18
     schedule: str = "cosine"
     lr_min_ratio: float = 0.05
     init_radius: float = 0.1
@@ -169,6 +174,10 @@ class AttackProblem:
         constraints: the sets C_n; ``constraints.nominal`` is the adversary's
             nominal ``(B, P, 2)``.
         seeds: ``(B,)`` int, one seed per case (random Delta^0).
+        step_scale: ``(B,)`` metres per unit of ``AttackConfig.lr`` and
+            ``max_step``; None: :func:`attacks.constraints.band_step` of the
+            constraints (steps sized to what the kinematic bands allow, so
+            one setting serves loose and tight bands alike).
     """
 
     history: torch.Tensor
@@ -178,9 +187,21 @@ class AttackProblem:
     weights: torch.Tensor
     constraints: Constraints
     seeds: np.ndarray
+    step_scale: torch.Tensor | None = None
 
     def __post_init__(self) -> None:
         check_weights(self.weights.detach().cpu().numpy(), self.target.shape[1])
+        if self.step_scale is not None and not (
+            self.step_scale.shape == (self.agent.numel(),) and bool((self.step_scale > 0).all())
+        ):
+            raise ValueError(f"step_scale must be (B,) = ({self.agent.numel()},) positive metres, "
+                             f"got shape {tuple(self.step_scale.shape)}")
+
+    def scale(self) -> torch.Tensor:
+        """``(B,)`` float64 metres per unit of step size (``step_scale`` or the band step)."""
+        if self.step_scale is None:
+            return band_step(self.constraints)
+        return self.step_scale.double()
 
     def select(self, index: torch.Tensor) -> AttackProblem:
         """The problem of cases ``index`` ``(b,)`` long (itself if that is every case in order)."""
@@ -190,6 +211,7 @@ class AttackProblem:
         return AttackProblem(
             self.history[index], self.mask[index], self.agent[index], self.target[index],
             self.weights, self.constraints.select(index), self.seeds[index.numpy()],
+            None if self.step_scale is None else self.step_scale[index],
         )
 
 
@@ -305,12 +327,12 @@ def _optimizer_step(
     return lr * m_hat / (torch.sqrt(v_hat) + 1e-8)
 
 
-def _limit(step: torch.Tensor, max_step: float | None) -> torch.Tensor:
-    """Shorten each state's step ``(b, P, 2)`` m to at most ``max_step`` m (None: unchanged)."""
+def _limit(step: torch.Tensor, max_step: torch.Tensor | None) -> torch.Tensor:
+    """Shorten each state's step ``(b, P, 2)`` m to at most ``max_step (b,)`` m (None: no limit)."""
     if max_step is None:
         return step
     norm = torch.linalg.norm(step, dim=-1, keepdim=True)
-    return step * torch.clamp(max_step / norm.clamp(min=1e-300), max=1.0)
+    return step * torch.clamp(max_step[:, None, None] / norm.clamp(min=1e-300), max=1.0)
 
 
 def _run_once(
@@ -330,6 +352,7 @@ def _run_once(
     best_pred = torch.zeros_like(problem.target)
     moment1, moment2 = torch.zeros_like(delta), torch.zeros_like(delta)
     T = basis_matrix(config, c.P)
+    scale = problem.scale()  # (B,) metres per unit of lr and max_step
     iterations = torch.full((B,), config.k_max, dtype=torch.long)
     stop_seconds = torch.zeros(B, dtype=torch.float64)
     active = torch.arange(B)
@@ -380,7 +403,9 @@ def _run_once(
             break
         grad = torch.einsum("pq,bpc->bqc", T, grad)  # gradient w.r.t. z, Delta = T z
         dz = _optimizer_step(config, k, grad, moment1, moment2, active)
-        candidate = x - _limit(torch.einsum("pq,bqc->bpc", T, dz), config.max_step)
+        step = torch.einsum("pq,bqc->bpc", T, dz) * scale[active][:, None, None]
+        candidate = x - _limit(step, None if config.max_step is None
+                               else config.max_step * scale[active])
         sub_c = c.select(active)
         if penalty:
             delta[active] = clip_to_radius(sub_c, candidate)

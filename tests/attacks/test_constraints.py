@@ -7,6 +7,7 @@ from hypothesis import strategies as st
 from attacks.constraints import (
     Corridor,
     Obstacles,
+    band_step,
     build_constraints,
     is_feasible,
     state_violations,
@@ -103,3 +104,20 @@ def test_violation_can_be_charged_to_the_oldest_state():
     delta[0, 5, 1] = 0.9  # lat_acc over states 3..5
     assert state_violations(c, delta, charge="oldest")[0].tolist() == [False] * 3 + [True, False,
                                                                                      False]
+
+
+def test_band_step_is_how_far_one_state_moves_before_a_band_stops_it():
+    dt, h = 0.5, 2.0
+    straight = torch.stack([torch.arange(6.0) * 5.0, torch.zeros(6)], -1)[None].double()
+    c = build_constraints(straight, dt, {"lon_acc": (-h, h)}, radius=1.0)
+    step = float(band_step(c)[0])
+    assert step == pytest.approx(h * dt**2 / 2)  # a second difference moves by 2 d / dt^2
+    for factor, feasible in ((0.99, True), (1.01, False)):
+        delta = torch.zeros_like(straight)
+        delta[0, 3, 0] = factor * step  # one interior state, along the track
+        assert bool(is_feasible(c, delta)[0]) is feasible
+    jerk = build_constraints(straight, dt, {"lon_acc": (-h, h), "lat_jerk": (-1.0, 1.0)})
+    assert float(band_step(jerk)[0]) == pytest.approx(1.0 * dt**3 / 3)  # the smaller one
+    loose = build_constraints(straight, dt, {"lon_acc": (-100.0, 100.0)}, radius=1.0)
+    assert float(band_step(loose)[0]) == 1.0  # at most the radius
+    assert float(band_step(build_constraints(straight, dt, None, radius=3.0))[0]) == 3.0

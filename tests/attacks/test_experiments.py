@@ -6,6 +6,7 @@ import pytest
 import torch
 
 from attacks.experiments import (
+    RUN_SETTINGS,
     default_targets,
     keep_two_agents,
     plausible_cases,
@@ -97,5 +98,6 @@ def test_run_settings_reach_each_table_run(windows):
     ev = run_all(model, windows, 2, 0, 2.363, AttackConfig(k_max=2), k_long=2, k_short=1,
                  plausible_only=False, run_settings={"gd_t2": {"lr": 0.5, "max_step": 0.2}})
     assert ev.runs["gd_t2"].config.lr == 0.5 and ev.runs["gd_t2"].config.max_step == 0.2
-    assert ev.runs["gd_t1"].config.max_step == 0.1  # the default RUN_SETTINGS
-    assert ev.runs["adam_t2"].config.k_max == 1 and ev.runs["adam_t1"].config.lr == 0.1
+    assert ev.runs["gd_t1"].config.max_step == RUN_SETTINGS["gd_t1"]["max_step"]
+    assert ev.runs["adam_t2"].config.k_max == 1
+    assert ev.runs["adam_t1"].config.lr == RUN_SETTINGS["adam_t1"]["lr"]

@@ -272,3 +272,18 @@ def test_a_case_already_below_tau_unperturbed_stops_at_once(model):
     assert result.iterations[0] == 0 and result.J[0] < 0.01
     assert np.all(result.delta[0] == 0)
     assert np.all(result.iterations[1:] > 0)
+
+
+def test_steps_are_in_units_of_the_step_scale(model):
+    problem = scene_problem(np.random.default_rng(14), 3, 2, P, F, bounds=None)  # scale: 1 m
+    config = AttackConfig(k_max=1, init="random", init_radius=0.0, tau=0.0, lr=0.05,
+                          schedule="constant")
+    metres = ta4tp(model, problem, config).delta  # Adam's first step: lr per coordinate
+    half = dataclasses.replace(problem, step_scale=torch.full((3,), 0.5, dtype=torch.float64))
+    halved = ta4tp(model, half, config).delta
+    moved = np.abs(metres) > 1e-6
+    assert moved.mean() > 0.9
+    np.testing.assert_allclose(np.abs(metres[moved]), 0.05, rtol=1e-4)
+    np.testing.assert_allclose(halved, metres / 2, atol=1e-9)
+    with pytest.raises(ValueError, match="step_scale"):
+        dataclasses.replace(problem, step_scale=torch.ones(2, dtype=torch.float64))
