@@ -31,6 +31,7 @@ from predictors.kinematics import QUANTITIES, kinematics
 
 WIDEN = 2e-3
 MARGIN = 1e-3
+MIN_BAND_STEP = 0.01  # of the radius: the smallest band step (band_step)
 RADIUS_SHRINK = 1e-6  # relative: the projection clips to radius * (1 - RADIUS_SHRINK)
 
 # Index of the last state each kinematic quantity depends on, relative to the
@@ -250,19 +251,22 @@ def band_step(constraints: Constraints) -> torch.Tensor:
     at most C(k, floor(k/2)) d / dt^k (speed k = 1, accelerations 2, jerks 3:
     1, 2 and 3 d / dt^k), so a band of half width h allows about
     d = h dt^k / C(k, floor(k/2)); the smallest over the bounded quantities, at
-    most the radius (the radius alone without kinematic bounds). A yardstick
-    for step sizes (the attack's steps are given in this unit), not a
-    constraint: the quantities are magnitudes in a moving frame, so the move
-    that really breaks a band can be longer.
+    most the radius (the radius alone without kinematic bounds) and at least
+    ``MIN_BAND_STEP`` of it (a band of nearly zero width, e.g. data without any
+    lateral jerk, would otherwise stop every step). A yardstick for step sizes
+    (the attack's steps are given in this unit), not a constraint: the
+    quantities are magnitudes in a moving frame, so the move that really breaks
+    a band can be longer.
     """
-    step = torch.full((constraints.B,), float(constraints.radius), dtype=torch.float64)
+    radius = float(constraints.radius)
+    step = torch.full((constraints.B,), radius, dtype=torch.float64)
     if not constraints.quantities:
         return step
     half_width = (constraints.kin_hi - constraints.kin_lo).double() / 2  # (B, Q)
     for j, q in enumerate(constraints.quantities):
         k = LAST_STATE_OFFSET[q]
         step = torch.minimum(step, half_width[:, j] * constraints.dt**k / math.comb(k, k // 2))
-    return step
+    return step.clamp(min=MIN_BAND_STEP * radius)
 
 
 @functools.cache

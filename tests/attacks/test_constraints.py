@@ -121,3 +121,5 @@ def test_band_step_is_how_far_one_state_moves_before_a_band_stops_it():
     loose = build_constraints(straight, dt, {"lon_acc": (-100.0, 100.0)}, radius=1.0)
     assert float(band_step(loose)[0]) == 1.0  # at most the radius
     assert float(band_step(build_constraints(straight, dt, None, radius=3.0))[0]) == 3.0
+    no_lateral_jerk = build_constraints(straight, dt, {"lat_jerk": (0.0, 0.0)}, radius=1.0)
+    assert float(band_step(no_lateral_jerk)[0]) == pytest.approx(0.01)  # the floor, not ~1e-4
