@@ -3,7 +3,8 @@
 Scripted trajectories are 2 Hz waypoints (the predictor's rate) in the world
 frame, interpolated to the simulation step by a uniform Catmull-Rom spline
 (C1: continuous position and velocity, so no jumps SUMO would flag) and
-placed with ``moveToXY`` every step, keeping sub-lane lateral offsets. The
+placed with ``moveToXY`` every step, keeping sub-lane lateral offsets; after
+the last waypoint the adversary keeps its final velocity. The
 adversary's speed, yaw and acceleration come from that spline, never from
 SUMO's getters. :meth:`Adversary.replace_waypoints` is where perturbed
 (attacked) waypoints enter; waypoints already driven are frozen.
@@ -57,7 +58,15 @@ class CatmullRom:
         self.duration = (len(points) - 1) * dt
 
     def evaluate(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Position (m), velocity (m/s) and acceleration (m/s^2) vectors at ``t`` s."""
+        """Position (m), velocity (m/s) and acceleration (m/s^2) vectors at ``t`` s.
+
+        Past the last waypoint (``t > duration``) the motion goes on at the
+        spline's final velocity (zero acceleration), so a script that ends
+        before the episode neither freezes in place nor jumps in speed.
+        """
+        if t > self.duration:
+            end, velocity, _ = self.evaluate(self.duration)
+            return end + velocity * (t - self.duration), velocity, np.zeros(2)
         u_total = min(max(t / self.dt, 0.0), len(self.points) - 3 - 1e-9)
         k = int(u_total)
         u = u_total - k

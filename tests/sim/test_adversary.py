@@ -40,6 +40,19 @@ def test_spline_passes_through_waypoints_with_continuous_velocity() -> None:
     np.testing.assert_allclose(spline.evaluate(0.0)[1], [8.0, 0.0])
 
 
+def test_past_the_last_waypoint_the_motion_goes_on_at_the_final_velocity() -> None:
+    points = np.array([[0, 0], [4, 0], [8, 1], [12, 3]], dtype=float)
+    spline = CatmullRom(points)  # 1.5 s long; final velocity (12 - 8, 3 - 1) / 0.5
+    end, velocity, _ = spline.evaluate(1.5)
+    np.testing.assert_allclose(velocity, [8.0, 4.0], atol=1e-6)
+    later, later_velocity, later_accel = spline.evaluate(3.5)
+    np.testing.assert_allclose(later, end + 2.0 * velocity, atol=1e-9)
+    np.testing.assert_allclose(later_velocity, velocity)
+    np.testing.assert_allclose(later_accel, 0.0)
+    just_after = spline.evaluate(1.5 + 1e-7)[0]
+    np.testing.assert_allclose(just_after, end, atol=1e-5)  # no jump at the end
+
+
 def test_state_at_gives_speed_yaw_and_acceleration_of_the_spline() -> None:
     adversary = Adversary("adversary", AdversaryConfig(behaviour="waypoints",
                                                        waypoints=((0, 0), (1, 0))))
