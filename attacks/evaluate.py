@@ -6,7 +6,9 @@
 the Apolloscape-format files in ``--data-dir``; ``--split`` picks another),
 runs every experiment of
 :mod:`attacks.experiments` and writes to ``--out``
-(default ``benchmarks/results/paper_tables/<model>-<data>/``):
+(default ``benchmarks/results/paper_tables/<model>-<data>/``, or
+``paper_tables/<split>_split/<model>-<data>/`` with a ``--split`` other than the
+default):
 
 - ``table1``, ``table2``, ``table3``, ``noise_adversarial``, ``density``,
   ``target_variants``, ``paper_regime`` (Tables 1 and 2 on targets built from
@@ -84,6 +86,13 @@ def save_cases(ev: Evaluation, path: Path) -> Path:
     return path
 
 
+def default_out(label: str, data: str, split: str | None) -> Path:
+    """``paper_tables/<label>-<data>/``, or ``paper_tables/<split>_split/<label>-<data>/``
+    for a split other than the default (so it never overwrites the shipped tables)."""
+    folder = DEFAULT_OUT if split is None else DEFAULT_OUT / f"{split}_split"
+    return folder / f"{label}-{data}"
+
+
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(prog="python -m attacks.evaluate", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -133,7 +142,8 @@ def main(argv: list[str] | None = None) -> Path:
         model = predictors.load(name)
     except (ValueError, FileNotFoundError) as error:
         input_error(f"--model {args.model}: {error}")
-    split = args.split or ("all" if args.data_dir is not None else "test")
+    default_split = "all" if args.data_dir is not None else "test"
+    split = args.split or default_split
     try:
         windows = load_windows(args.data, split, args.data_dir)
     except (ValueError, FileNotFoundError) as error:
@@ -143,7 +153,7 @@ def main(argv: list[str] | None = None) -> Path:
     except ValueError as error:
         input_error(f"--model {args.model}: {error}")
     offset = PAPER_TARGET_OFFSET[args.data] if args.target_offset is None else args.target_offset
-    out = args.out or DEFAULT_OUT / f"{label}-{args.data}"
+    out = args.out or default_out(label, args.data, None if split == default_split else split)
     base = AttackConfig(tau=args.tau)
     steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density",
              "prediction_target", "ground_truth_target"] + (

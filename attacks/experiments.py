@@ -39,8 +39,9 @@ ANY_HISTORY_RADIUS = 20.0
 # Settings of each run of Tables 1 and 2 on top of the base AttackConfig, chosen on the
 # validation splits for both models (docs/attack.md): step size lr and GD's trust region
 # max_step, both in units of each case's band step (attacks.constraints.band_step: 0.56 m
-# on Apolloscape, so these are the 0.1 / 0.15 m Adam steps and GD's 0.03 and 0.05 m per
-# unit gradient and 0.1 m limit tuned there, and 0.14 m on SUMO's tighter bands; plain
+# on the Apolloscape validation split, so these are the 0.1 / 0.15 m Adam steps and GD's
+# 0.03 and 0.05 m per unit gradient and 0.1 m limit tuned there; 0.49 m on its test split,
+# whose lateral-jerk band is narrower, and 0.14 m on SUMO's tighter bands; plain
 # GD's step grows with the stiff penalty of tight bands, Adam's steps are already about lr
 # long), and the constraint mode. Ten steps need longer Adam steps to travel the ~1 m the
 # perturbation may use, and every one of them must count: Table 2 projects every iterate

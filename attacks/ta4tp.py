@@ -61,8 +61,10 @@ class AttackConfig:
         lr: step size in units of the case's step scale
             (:attr:`AttackProblem.step_scale`, by default the band step of
             :func:`attacks.constraints.band_step`: how far one state may move
-            before a kinematic band stops it, 0.56 m on Apolloscape, 0.14 m on
-            SUMO): Adam: about ``lr`` scales per coordinate and step; GD:
+            before a kinematic band stops it; the bands are each split's own
+            mu +/- 3 sigma: 0.56 m on Apolloscape's validation split, 0.49 m on
+            its test split, 0.14 m on SUMO): Adam: about ``lr`` scales per
+            coordinate and step; GD:
             ``lr`` scales per unit gradient.
         schedule: ``constant`` or ``cosine`` decay from ``lr`` to
             ``lr * lr_min_ratio`` over ``k_max`` steps.

@@ -138,6 +138,16 @@ def test_paper_regime_runs_tables_1_and_2_on_targets_from_the_prediction(cv_run)
             "prediction_gd_t2"} <= set(feasibility.index)
 
 
+def test_another_split_never_overwrites_the_default_tables(tmp_path, monkeypatch):
+    import attacks.evaluate as evaluate
+
+    monkeypatch.setattr(evaluate, "DEFAULT_OUT", tmp_path)
+    out = main(["--model", "cv", "--split", "train", *FAST])  # no --out
+    assert out == tmp_path / "train_split" / "cv-apolloscape"
+    assert (out / "table1.csv").is_file() and not (tmp_path / "cv-apolloscape").exists()
+    assert evaluate.default_out("cv", "apolloscape", None) == tmp_path / "cv-apolloscape"
+
+
 def test_split_picks_the_files_of_the_data_dir(tmp_path, capsys):
     # the excerpt is one file: by the split rule it is a training file, and its test split is empty
     out = main(["--model", "cv", "--out", str(tmp_path / "train"), "--split", "train", *FAST])

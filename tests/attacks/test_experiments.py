@@ -9,13 +9,14 @@ from attacks.experiments import (
     RUN_SETTINGS,
     default_targets,
     keep_two_agents,
+    make_problem,
     plausible_cases,
     run_all,
     sample_cases,
     side_of,
 )
 from attacks.objective import average_displacement
-from attacks.ta4tp import AttackConfig
+from attacks.ta4tp import AttackConfig, ta4tp
 from predictors.baselines import ConstantVelocity
 from predictors.data import load_windows
 from predictors.kinematics import kinematics
@@ -101,3 +102,22 @@ def test_run_settings_reach_each_table_run(windows):
     assert ev.runs["gd_t1"].config.max_step == RUN_SETTINGS["gd_t1"]["max_step"]
     assert ev.runs["adam_t2"].config.k_max == 1
     assert ev.runs["adam_t1"].config.lr == RUN_SETTINGS["adam_t1"]["lr"]
+    for name in ("adam_t1", "gd_t1", "adam_t2", "gd_t2"):  # the paper's regime: same settings
+        assert ev.runs[f"prediction_{name}"].config == ev.runs[name].config
+
+
+def test_ablations_that_drop_bounds_keep_the_paper_constraints_steps(windows):
+    model = ConstantVelocity(windows.P, windows.F, windows.dt)
+    ev = run_all(model, windows, 3, 0, 2.363, AttackConfig(), ablations=True, k_long=4,
+                 k_short=1, plausible_only=False)
+    paper_steps = ev.problem.scale()
+    assert torch.all(paper_steps < 1.0)  # the bands set it, so dropping them would change it
+    run = ev.ablations["no_kinematic_limits"]
+    variant = make_problem(ev.cases, ev.problem.target.numpy(), ev.problem.weights.numpy(),
+                           None, windows.dt, ev.seed, step_scale=paper_steps)
+    again = ta4tp(model, variant, run.config)
+    np.testing.assert_array_equal(again.delta, run.result.delta)
+    own_steps = ta4tp(model, make_problem(ev.cases, ev.problem.target.numpy(),
+                                          ev.problem.weights.numpy(), None, windows.dt,
+                                          ev.seed), run.config)
+    assert not np.allclose(own_steps.delta, run.result.delta)

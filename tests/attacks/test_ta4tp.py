@@ -6,7 +6,7 @@ import torch
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from attacks.constraints import is_feasible
+from attacks.constraints import band_step, is_feasible
 from attacks.experiments import check_problem
 from attacks.ta4tp import AttackConfig, perturbed_scene, rotation_init, smooth_basis, ta4tp
 from tests.attacks.helpers import LinearPredictor, scene_problem
@@ -287,3 +287,44 @@ def test_steps_are_in_units_of_the_step_scale(model):
     np.testing.assert_allclose(halved, metres / 2, atol=1e-9)
     with pytest.raises(ValueError, match="step_scale"):
         dataclasses.replace(problem, step_scale=torch.ones(2, dtype=torch.float64))
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_batched_equals_one_at_a_time_with_per_case_step_scales(model, mode):
+    problem = _reachable_problem(model, 15, B=5)
+    problem = dataclasses.replace(
+        problem, step_scale=torch.tensor([0.2, 1.0, 0.5, 2.0, 0.05], dtype=torch.float64))
+    config = AttackConfig(k_max=30, tau=0.05, restarts=1, constraint_mode=mode, max_step=0.5)
+    batched = ta4tp(model, problem, config)
+    assert len(set(batched.iterations.tolist())) > 1  # cases stop at different steps
+    for b in range(5):
+        alone = ta4tp(model, problem.select(torch.tensor([b])), config)
+        assert alone.iterations[0] == batched.iterations[b]
+        assert np.allclose(alone.perturbed[0], batched.perturbed[b], atol=1e-6)
+
+
+def test_default_step_scale_is_the_band_step(model):
+    problem = scene_problem(np.random.default_rng(16), 3, 2, P, F)  # with kinematic bounds
+    scale = band_step(problem.constraints)
+    assert torch.all(scale < 1.0)  # the bands, not the radius, set it here
+    torch.testing.assert_close(problem.scale(), scale)
+    config = AttackConfig(k_max=5)
+    default = ta4tp(model, problem, config)
+    explicit = ta4tp(model, dataclasses.replace(problem, step_scale=scale), config)
+    metres = ta4tp(model, dataclasses.replace(
+        problem, step_scale=torch.ones(3, dtype=torch.float64)), config)
+    np.testing.assert_array_equal(default.delta, explicit.delta)
+    assert not np.allclose(default.delta, metres.delta)
+
+
+@pytest.mark.parametrize("optimizer", ["adam", "gd"])
+def test_max_step_is_in_units_of_the_step_scale(model, optimizer):
+    problem = scene_problem(np.random.default_rng(17), 3, 2, P, F, bounds=None)
+    scale = torch.tensor([0.5, 1.0, 2.0], dtype=torch.float64)
+    problem = dataclasses.replace(problem, step_scale=scale)
+    base = AttackConfig(k_max=0, optimizer=optimizer, init="random", init_radius=0.0, tau=0.0)
+    start = ta4tp(model, problem, base).delta
+    step = ta4tp(model, problem, dataclasses.replace(base, k_max=1, lr=50.0,
+                                                     max_step=0.1)).delta - start
+    longest = np.linalg.norm(step, axis=-1).max(-1)  # (3,) m
+    np.testing.assert_allclose(longest, 0.1 * scale.numpy(), rtol=1e-6)
