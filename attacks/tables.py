@@ -15,6 +15,7 @@ import pandas as pd
 
 from attacks.experiments import Evaluation
 from attacks.objective import average_displacement, weighted_gap
+from attacks.statistics import bootstrap_mean_ci, paired_difference
 from attacks.ta4tp import AttackConfig
 
 # The paper's numbers (Tables 1-3 and the text of Section V-B), checked against
@@ -161,6 +162,7 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
              "J (m) [grad], ground-truth target": _mean(runs[f"gd_{table}"].result.J)}
             for table in ("t1", "t2")
         ]),
+        "uncertainty": uncertainty(ev, label),
         "baselines": pd.DataFrame([{
             "model_data": label, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
             "J (m) no attack": _mean(ev.j_nominal),
@@ -186,6 +188,33 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
         ])
     tables["paper_comparison"] = paper_comparison(tables, model, data)
     return tables
+
+
+UNCERTAIN_RUNS = ("adam_t1", "gd_t1", "adam_t2", "gd_t2", "prediction_adam_t1",
+                  "prediction_gd_t1", "prediction_adam_t2", "prediction_gd_t2",
+                  "ground_truth_target")
+
+
+def uncertainty(ev: Evaluation, label: str) -> pd.DataFrame:
+    """J̄ of each run with its 95 % bootstrap interval over the cases, and Adam - GD per
+    table paired on the same cases (mean difference, interval, share of cases Adam wins)."""
+    n = len(ev.j_g_y)
+    rows = []
+    for name in UNCERTAIN_RUNS:
+        losses = ev.runs[name].result.J
+        low, high = bootstrap_mean_ci(losses, ev.seed)
+        rows.append({"model_data": label, "quantity": f"J {name}", "cases": n,
+                     "mean (m)": float(np.mean(losses)), "95% low (m)": low,
+                     "95% high (m)": high, "share of cases Adam < GD": math.nan})
+    for prefix in ("", "prediction_"):
+        for table in ("t1", "t2"):
+            adam, gd = (ev.runs[f"{prefix}{opt}_{table}"].result.J for opt in ("adam", "gd"))
+            d = paired_difference(adam, gd, ev.seed)
+            rows.append({"model_data": label, "quantity": f"J {prefix}adam_{table} - "
+                         f"J {prefix}gd_{table} (paired)", "cases": n, "mean (m)": d["mean"],
+                         "95% low (m)": d["low"], "95% high (m)": d["high"],
+                         "share of cases Adam < GD": d["share a < b"]})
+    return pd.DataFrame(rows)
 
 
 def paper_comparison(tables: dict[str, pd.DataFrame], model: str, data: str) -> pd.DataFrame:

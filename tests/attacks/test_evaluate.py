@@ -13,7 +13,7 @@ from predictors.grip import GripPredictor
 
 EXCERPT = Path(__file__).resolve().parents[1] / "predictors" / "data"
 TABLES = ("table1", "table2", "table3", "noise_adversarial", "density", "target_variants",
-          "paper_regime",
+          "paper_regime", "uncertainty",
           "baselines",
           "feasibility", "paper_comparison")
 FAST = ["--data", "apolloscape", "--data-dir", str(EXCERPT), "--cases", "4",
@@ -173,3 +173,15 @@ def test_ground_truth_target_row(cv_run):
     assert row["J_P-Y (m), from the unattacked prediction"] <= (
         table1["J unattacked (m)"] + ramp + 1e-6)
     assert "ground_truth_target" in set(pd.read_csv(cv_run / "feasibility.csv")["run"])
+
+
+def test_uncertainty_table_brackets_the_means_and_pairs_adam_with_gd(cv_run):
+    rows = pd.read_csv(cv_run / "uncertainty.csv").set_index("quantity")
+    table1, table2 = (pd.read_csv(cv_run / f"{t}.csv").iloc[0] for t in ("table1", "table2"))
+    adam = rows.loc["J adam_t1"]
+    assert adam["mean (m)"] == pytest.approx(table1["J (m) [Adam]"])
+    assert adam["95% low (m)"] <= adam["mean (m)"] <= adam["95% high (m)"]
+    paired = rows.loc["J adam_t2 - J gd_t2 (paired)"]
+    assert paired["mean (m)"] == pytest.approx(table2["J (m) [Adam]"] - table2["J (m) [grad]"])
+    assert 0.0 <= paired["share of cases Adam < GD"] <= 1.0
+    assert "J prediction_adam_t1 - J prediction_gd_t1 (paired)" in rows.index
