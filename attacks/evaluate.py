@@ -173,6 +173,7 @@ def main(argv: list[str] | None = None) -> Path:
                      plausible_only=not args.all_tracks)
         bar.update(1)
     tables = build_tables(ev, label, args.data)
+    band_step_mean = float(ev.problem.scale().mean())
     notes = (
         f"# TA4TP offline evaluation: {label} on {args.data}\n\n"
         f"Model `{name}`; {len(ev.j_g_y)} cases sampled with seed {args.seed} from the "
@@ -188,7 +189,9 @@ def main(argv: list[str] | None = None) -> Path:
         f"case to contain the nominal. Targets: the ground truth shifted sideways by a "
         f"linear ramp (side random per case), J_G-Y = {offset} m for every case. "
         f"Weights: exponential, increasing toward the last state. Attack: "
-        f"{dataclasses.asdict(base)}, with per run {RUN_SETTINGS}; "
+        f"{dataclasses.asdict(base)}, with per run {RUN_SETTINGS}; lr and max_step are in "
+        f"units of each case's band step (attacks.constraints.band_step; mean over these "
+        f"cases {band_step_mean:.3f} m); "
         f"Table 1: K_max = {args.k_long} steps in total per case, "
         f"as {args.runs} run(s) of {args.k_long // args.runs} steps from different random "
         f"Delta^0 (a new run only for cases still above tau); Table 2: one run of "
@@ -215,6 +218,7 @@ def main(argv: list[str] | None = None) -> Path:
         "config": dataclasses.asdict(base), "runs": args.runs, "k_long": args.k_long,
         "k_short": args.k_short, "run_settings": RUN_SETTINGS, "all_tracks": args.all_tracks,
         "focal_cases": ev.focal_cases, "plausible_fraction": ev.plausible_fraction,
+        "band_step_mean_m": band_step_mean,
         "feasibility_failures": failures,
     }, indent=2, default=str))
     print((out / "paper_comparison.md").read_text())

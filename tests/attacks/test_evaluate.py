@@ -1,5 +1,6 @@
 """The offline evaluation CLI on a real Apolloscape excerpt (seconds, small K)."""
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +35,9 @@ def test_every_table_is_written(cv_run):
         assert (cv_run / f"{name}.md").read_text().startswith("|")
     summary = (cv_run / "summary.md").read_text()
     assert all(f"## {name}" in summary for name in TABLES)
+    assert "units of each case's band step" in summary
+    band_step = json.loads((cv_run / "run.json").read_text())["band_step_mean_m"]
+    assert 0.01 <= band_step <= 1.0 and f"{band_step:.3f} m" in summary
     table1 = pd.read_csv(cv_run / "table1.csv").iloc[0]
     assert table1["J_G-Y (m)"] == pytest.approx(2.363, abs=1e-6)
     assert table1["K_max"] == 4
