@@ -25,7 +25,13 @@ from sim.metrics import MetricInput, build_metrics
 from sim.path import PathFrame
 from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
-from sim.sumo_inputs import SumoInputs, build_inputs, edge_lane_counts, vehicle_depart
+from sim.sumo_inputs import (
+    SumoInputs,
+    build_inputs,
+    edge_lane_counts,
+    edge_lengths,
+    vehicle_depart,
+)
 from sim.victim import LANE_CHANGE_DURATION, RoadAhead, Victim
 from sim.world import SumoError, World, WorldOptions
 
@@ -131,7 +137,27 @@ def check_route(scenario: Scenario, inputs: SumoInputs) -> float | None:
             raise ScenarioError(f"{scenario.file}: field '{where}': the first route edge "
                                 f"{scenario.victim.route[0]!r} has lanes 0..{first - 1}, "
                                 f"so lane {lane} does not exist")
+    check_depart_positions(scenario, edge_lengths(inputs.net_file)[scenario.victim.route[0]])
     return None
+
+
+def check_depart_positions(scenario: Scenario, length: float) -> None:
+    """Victim and adversary must be inserted on the first route edge, ``length`` m long.
+
+    Raises:
+        ScenarioError: ``victim.depart_pos`` or ``victim.depart_pos + adversary.gap``
+            lies outside [0, length] (SUMO would never insert the vehicle).
+    """
+    victim = scenario.victim
+    edge = victim.route[0]
+    places = {"victim.depart_pos": (victim.depart_pos, f"{victim.depart_pos:g} m")}
+    if scenario.adversary is not None:
+        position = victim.depart_pos + scenario.adversary.gap
+        places["adversary.gap"] = (position, f"victim.depart_pos + gap = {position:g} m")
+    for where, (position, what) in places.items():
+        if not 0.0 <= position <= length:
+            raise ScenarioError(f"{scenario.file}: field '{where}': {what} is not on the first "
+                                f"route edge {edge!r} (0..{length:g} m), where it is inserted")
 
 
 def _lane_width(world: WorldState, road_map_widths: dict[str, float], vid: str) -> float:

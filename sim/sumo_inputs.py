@@ -125,6 +125,19 @@ def edge_lane_counts(net_file: Path) -> dict[str, int]:
     return counts
 
 
+def edge_lengths(net_file: Path) -> dict[str, float]:
+    """Non-internal edge id -> length in metres (its first lane's), read from a ``.net.xml``."""
+    lengths: dict[str, float] = {}
+    for _, element in ET.iterparse(net_file):
+        if element.tag == "edge" and element.get("function") != "internal":
+            lane = next((child for child in element if child.tag == "lane"), None)
+            if lane is not None:
+                lengths[element.get("id")] = float(lane.get("length", "nan"))
+        if element.tag in ("edge", "junction", "connection"):
+            element.clear()
+    return lengths
+
+
 def vehicle_depart(route_files: tuple[Path, ...], vehicle_id: str) -> float | None:
     """Departure time (s) of ``vehicle_id`` (a ``<vehicle>`` or ``<trip>``), None when absent."""
     for path in route_files:

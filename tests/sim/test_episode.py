@@ -155,6 +155,38 @@ def test_unknown_demand_vehicle_is_a_scenario_error(tmp_path: Path) -> None:
         run_episode(scenario, seed=1)
 
 
+SHORT_EDGE = """\
+name: short_edge
+duration: 2.0
+network:
+  grid: {x_blocks: 2, y_blocks: 2, lanes: 2, block_length: 100.0, traffic_lights: false}
+victim:
+  route: [A0B0]
+  depart_pos: 10.0
+adversary:
+  gap: 120.0
+"""
+
+
+@pytest.mark.parametrize(("old", "new", "field"), [
+    ("gap: 120.0", "gap: 120.0", "'adversary.gap'"),
+    ("gap: 120.0", "gap: -20.0", "'adversary.gap'"),
+    ("depart_pos: 10.0", "depart_pos: 95.0", "'victim.depart_pos'"),
+])
+def test_insertion_beyond_the_first_edge_is_a_scenario_error(tmp_path: Path, old, new,
+                                                             field) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, SHORT_EDGE.replace(old, new)))
+    with pytest.raises(ScenarioError, match=f"{field}.*not on the first route edge 'A0B0'"):
+        run_episode(scenario, seed=1)
+
+
+def test_insertion_on_the_first_edge_runs(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, SHORT_EDGE.replace("gap: 120.0", "gap: 30.0")))
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
+    assert result.error is None and result.summary["adversary_start_gap"] == pytest.approx(
+        30.0, abs=0.5)
+
+
 TURN = """\
 name: turn
 duration: 30.0

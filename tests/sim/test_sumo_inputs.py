@@ -9,6 +9,7 @@ from sim.sumo_inputs import (
     cache_root,
     content_hash,
     edge_lane_counts,
+    edge_lengths,
     grid_network,
     random_trips,
     vehicle_depart,
@@ -33,6 +34,9 @@ def test_grid_is_built_once_per_parameter_set(sumo_cache: Path) -> None:
     counts = edge_lane_counts(net)
     assert counts["A0B0"] == 2 and counts["B1A1"] == 2
     assert not any(edge.startswith(":") for edge in counts)
+    lengths = edge_lengths(net)
+    assert set(lengths) == set(counts)
+    assert 50.0 < lengths["A0B0"] < 100.0  # a 100 m block less the junctions
 
 
 def test_random_trips_depend_on_the_seed_and_are_cached(sumo_cache: Path) -> None:
