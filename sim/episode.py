@@ -30,6 +30,7 @@ from sim.sumo_inputs import (
     build_inputs,
     edge_lane_counts,
     edge_lengths,
+    edge_successors,
     vehicle_depart,
 )
 from sim.victim import LANE_CHANGE_DURATION, RoadAhead, Victim
@@ -128,6 +129,14 @@ def check_route(scenario: Scenario, inputs: SumoInputs) -> float | None:
         if edge not in lanes:
             raise ScenarioError(f"{scenario.file}: field 'victim.route[{i}]': expected an edge "
                                 f"of {inputs.net_file.name}, got {edge!r}")
+    route = scenario.victim.route
+    successors = edge_successors(inputs.net_file)
+    for i in range(1, len(route)):
+        if route[i] not in successors.get(route[i - 1], set()):
+            raise ScenarioError(f"{scenario.file}: field 'victim.route[{i}]': {route[i]!r} does "
+                                f"not follow {route[i - 1]!r} (no connection from it in "
+                                f"{inputs.net_file.name}; SUMO would silently drive another "
+                                f"route)")
     first = lanes[scenario.victim.route[0]]
     wanted = {"victim.lane": scenario.victim.lane}
     if scenario.adversary is not None:
@@ -227,9 +236,16 @@ class _Loop:
             state = self._wait_for((self.vid,), f"demand vehicle {self.vid!r}")
             if a is not None:  # relative to where the taken-over vehicle is now
                 lane = int(state.lane_index[state.index(self.vid)])
+                position = self.world.lane_position(self.vid) + a.gap
+                length = self.world.lane_length(self.vid)
+                if not 0.0 <= position <= length:  # SUMO reads a negative position from the end
+                    raise ScenarioError(
+                        f"{self.scenario.file}: field 'adversary.gap': the taken-over vehicle "
+                        f"{self.vid!r} is at {position - a.gap:.1f} m of its {length:.1f} m lane "
+                        f"at {state.time:.1f} s, so the adversary {a.gap:g} m from it would not "
+                        f"be on that lane, where it is inserted")
                 self.world.add_vehicle(ADVERSARY_ID, self.world.route_ahead(self.vid),
-                                       lane + a.lane_offset,
-                                       self.world.lane_position(self.vid) + a.gap, a.speed)
+                                       lane + a.lane_offset, position, a.speed)
         if a is None:
             self.world.take_control(self.vid)
             return state

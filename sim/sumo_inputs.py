@@ -138,6 +138,19 @@ def edge_lengths(net_file: Path) -> dict[str, float]:
     return lengths
 
 
+def edge_successors(net_file: Path) -> dict[str, set[str]]:
+    """Edge id -> the edges a vehicle can drive onto from it (its ``<connection>`` s)."""
+    successors: dict[str, set[str]] = {}
+    for _, element in ET.iterparse(net_file):
+        if element.tag == "connection":
+            source, sink = element.get("from"), element.get("to")
+            if not source.startswith(":") and not sink.startswith(":"):
+                successors.setdefault(source, set()).add(sink)
+        if element.tag in ("edge", "junction", "connection"):
+            element.clear()
+    return successors
+
+
 def vehicle_depart(route_files: tuple[Path, ...], vehicle_id: str) -> float | None:
     """Departure time (s) of ``vehicle_id`` (a ``<vehicle>`` or ``<trip>``), None when absent."""
     for path in route_files:

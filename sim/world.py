@@ -300,6 +300,11 @@ class World:
         return libsumo.vehicle.getLanePosition(vehicle_id)
 
     @_translated
+    def lane_length(self, vehicle_id: str) -> float:
+        """Metres, length of the vehicle's current lane."""
+        return libsumo.lane.getLength(libsumo.vehicle.getLaneID(vehicle_id))
+
+    @_translated
     def take_control(self, vehicle_id: str) -> None:
         """From now on SUMO obeys our speed commands and changes no lane by itself."""
         libsumo.vehicle.setSpeedMode(vehicle_id, SPEED_MODE_OBEY)

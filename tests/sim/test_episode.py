@@ -149,6 +149,13 @@ def test_victim_can_be_a_vehicle_of_the_demand(tmp_path: Path) -> None:
     assert len(result.steps) == 31
 
 
+def test_adversary_off_the_taken_over_vehicles_lane_is_a_scenario_error(tmp_path: Path) -> None:
+    behind = TAKE_OVER + "adversary:\n  gap: -500.0\n"  # SUMO would read it from the lane's end
+    scenario = load_scenario(write_yaml(tmp_path, behind))
+    with pytest.raises(ScenarioError, match="'adversary.gap': the taken-over vehicle '12'"):
+        run_episode(scenario, seed=1)
+
+
 def test_unknown_demand_vehicle_is_a_scenario_error(tmp_path: Path) -> None:
     scenario = load_scenario(write_yaml(tmp_path, TAKE_OVER.replace('"12"', "nobody")))
     with pytest.raises(ScenarioError, match="'victim.vehicle'"):
@@ -177,6 +184,13 @@ def test_insertion_beyond_the_first_edge_is_a_scenario_error(tmp_path: Path, old
                                                              field) -> None:
     scenario = load_scenario(write_yaml(tmp_path, SHORT_EDGE.replace(old, new)))
     with pytest.raises(ScenarioError, match=f"{field}.*not on the first route edge 'A0B0'"):
+        run_episode(scenario, seed=1)
+
+
+def test_a_route_whose_edges_do_not_connect_is_a_scenario_error(tmp_path: Path) -> None:
+    broken = SHORT_EDGE.replace("route: [A0B0]", "route: [A0B0, A1B1]").replace("120.0", "30.0")
+    scenario = load_scenario(write_yaml(tmp_path, broken))
+    with pytest.raises(ScenarioError, match="'victim.route\\[1\\]': 'A1B1' does not follow"):
         run_episode(scenario, seed=1)
 
 

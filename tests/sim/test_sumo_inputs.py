@@ -10,6 +10,7 @@ from sim.sumo_inputs import (
     content_hash,
     edge_lane_counts,
     edge_lengths,
+    edge_successors,
     grid_network,
     random_trips,
     vehicle_depart,
@@ -37,6 +38,8 @@ def test_grid_is_built_once_per_parameter_set(sumo_cache: Path) -> None:
     lengths = edge_lengths(net)
     assert set(lengths) == set(counts)
     assert 50.0 < lengths["A0B0"] < 100.0  # a 100 m block less the junctions
+    successors = edge_successors(net)
+    assert {"B0C0", "B0B1"} <= successors["A0B0"] and "A1B1" not in successors["A0B0"]
 
 
 def test_random_trips_depend_on_the_seed_and_are_cached(sumo_cache: Path) -> None:
