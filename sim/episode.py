@@ -28,9 +28,7 @@ from sim.state import WorldState
 from sim.sumo_inputs import (
     SumoInputs,
     build_inputs,
-    edge_lane_counts,
-    edge_lengths,
-    edge_successors,
+    network_facts,
     vehicle_depart,
 )
 from sim.victim import LANE_CHANGE_DURATION, RoadAhead, Victim
@@ -44,6 +42,10 @@ DEFAULT_LANE_WIDTH = 3.2
 """m, SUMO's default lane width, used where a lane is not in the road map (junctions)."""
 INSERTION_TIMEOUT = 30.0
 """s of simulated time to wait for the victim's insertion."""
+START_GAP_TOLERANCE = 2.0
+"""m: how far the adversary's measured start gap may be from ``adversary.gap`` (curved first
+edges and lane offsets change the along-path distance a little; a delayed insertion, while
+the victim drives on, changes it a lot)."""
 
 
 class AttackNotImplementedError(NotImplementedError):
@@ -115,8 +117,15 @@ def check_route(scenario: Scenario, inputs: SumoInputs) -> float | None:
         The departure time (s) of the taken-over demand vehicle, or None.
 
     Raises:
-        ScenarioError: the route's edges or lanes, or the demand vehicle, do not exist.
+        ScenarioError: the network file is not a network; the route's edges do not exist
+            or do not connect for a passenger car; a lane does not exist or forbids
+            passenger cars; a depart position is off the first edge; the demand vehicle
+            does not exist.
     """
+    try:
+        net = network_facts(inputs.net_file)
+    except ValueError as err:
+        raise ScenarioError(f"{scenario.file}: field 'network': {err}") from None
     if scenario.victim.vehicle is not None:
         depart = vehicle_depart(inputs.route_files, scenario.victim.vehicle)
         if depart is None:
@@ -124,29 +133,31 @@ def check_route(scenario: Scenario, inputs: SumoInputs) -> float | None:
                                 f"vehicle or trip of the demand with a numeric depart, got "
                                 f"{scenario.victim.vehicle!r}")
         return depart
-    lanes = edge_lane_counts(inputs.net_file)
-    for i, edge in enumerate(scenario.victim.route):
-        if edge not in lanes:
+    route = scenario.victim.route
+    for i, edge in enumerate(route):
+        if edge not in net.lanes:
             raise ScenarioError(f"{scenario.file}: field 'victim.route[{i}]': expected an edge "
                                 f"of {inputs.net_file.name}, got {edge!r}")
-    route = scenario.victim.route
-    successors = edge_successors(inputs.net_file)
     for i in range(1, len(route)):
-        if route[i] not in successors.get(route[i - 1], set()):
+        if route[i] not in net.successors.get(route[i - 1], set()):
             raise ScenarioError(f"{scenario.file}: field 'victim.route[{i}]': {route[i]!r} does "
-                                f"not follow {route[i - 1]!r} (no connection from it in "
-                                f"{inputs.net_file.name}; SUMO would silently drive another "
-                                f"route)")
-    first = lanes[scenario.victim.route[0]]
+                                f"not follow {route[i - 1]!r} for a passenger car (no connection "
+                                f"between lanes it may use in {inputs.net_file.name}; SUMO would "
+                                f"drive another route or refuse it)")
+    first = net.lanes[route[0]]
     wanted = {"victim.lane": scenario.victim.lane}
     if scenario.adversary is not None:
         wanted["adversary.lane_offset"] = scenario.victim.lane + scenario.adversary.lane_offset
     for where, lane in wanted.items():
-        if not 0 <= lane < first:
+        if not 0 <= lane < len(first):
             raise ScenarioError(f"{scenario.file}: field '{where}': the first route edge "
-                                f"{scenario.victim.route[0]!r} has lanes 0..{first - 1}, "
+                                f"{route[0]!r} has lanes 0..{len(first) - 1}, "
                                 f"so lane {lane} does not exist")
-    check_depart_positions(scenario, edge_lengths(inputs.net_file)[scenario.victim.route[0]])
+        if not first[lane]:
+            raise ScenarioError(f"{scenario.file}: field '{where}': lane {lane} of the first "
+                                f"route edge {route[0]!r} forbids passenger cars (allowed: "
+                                f"{[i for i, ok in enumerate(first) if ok]})")
+    check_depart_positions(scenario, net.lengths[route[0]])
     return None
 
 
@@ -236,6 +247,12 @@ class _Loop:
             state = self._wait_for((self.vid,), f"demand vehicle {self.vid!r}")
             if a is not None:  # relative to where the taken-over vehicle is now
                 lane = int(state.lane_index[state.index(self.vid)])
+                lanes = self.world.lane_count(self.vid)
+                if not 0 <= lane + a.lane_offset < lanes:
+                    raise ScenarioError(
+                        f"{self.scenario.file}: field 'adversary.lane_offset': the taken-over "
+                        f"vehicle {self.vid!r} is in lane {lane} of {lanes} at "
+                        f"{state.time:.1f} s, so lane {lane + a.lane_offset} does not exist")
                 position = self.world.lane_position(self.vid) + a.gap
                 length = self.world.lane_length(self.vid)
                 if not 0.0 <= position <= length:  # SUMO reads a negative position from the end
@@ -255,6 +272,14 @@ class _Loop:
         s_victim, s_adversary = path.to_frame(
             state.xy[[state.index(self.vid), state.index(ADVERSARY_ID)]])[:, 0]
         self.adversary_start_gap = float(s_adversary - s_victim)
+        if abs(self.adversary_start_gap - a.gap) > START_GAP_TOLERANCE:
+            moved = (f"victim and adversary entered {self.adversary_start_gap:.1f} m apart "
+                     f"instead of adversary.gap = {a.gap:g} m (SUMO delays a vehicle whose "
+                     "place is taken, and the other drives on meanwhile)")
+            if self.adversary.scripted:  # its first waypoint would be a jump through traffic
+                raise ScenarioError(f"{self.scenario.file}: field 'adversary.gap': {moved}; "
+                                    "choose another gap, lane_offset or victim.depart")
+            self.events.append({"time": state.time, "text": moved})
         if self.adversary.scripted:
             self.world.take_control(ADVERSARY_ID)
             self.adversary.plan(path, s_victim, _lane_width(state, self.widths, self.vid),

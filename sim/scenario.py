@@ -10,6 +10,7 @@ was expected, before SUMO starts. The schema is documented in
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,6 +20,13 @@ import yaml
 
 ATTACK_TYPES = ("none", "ta4tp", "noise")
 ADVERSARY_BEHAVIOURS = ("nominal", "waypoints", "cut_in")
+MAX_WAYPOINT_SPEED = 70.0
+"""m/s, the most two consecutive ``adversary.waypoints`` may imply (the grid's speed bound)."""
+_PLAIN_NAME = re.compile(r"[A-Za-z0-9_.-]+")
+"""What ``name`` may be: it names the output folder ``<out>/<name>-seed<seed>``."""
+_TAKEN_OVER_KEEPS = {"route": "route", "lane": "lane", "depart_pos": "departure position",
+                     "depart_speed": "departure speed"}
+"""``victim`` fields -> what the taken-over ``victim.vehicle`` keeps of its own instead."""
 
 
 class ScenarioError(ValueError):
@@ -69,7 +77,8 @@ class VictimConfig:
     """The prediction-aware vehicle under test, inserted by us.
 
     Exactly one of ``route`` (we insert a new vehicle) or ``vehicle`` (we take
-    over a vehicle of the demand when it departs) is set.
+    over a vehicle of the demand when it departs) is set; with ``vehicle``,
+    ``lane``, ``depart_pos`` and ``depart_speed`` keep their defaults, unused.
 
     Attributes:
         route: edge ids it drives.
@@ -129,7 +138,8 @@ class AdversaryConfig:
     Attributes:
         lane_offset: lanes to the left (+) or right (-) of the victim's lane.
         gap: m ahead (+) or behind (-) of the victim, along the lane, centre to centre.
-        speed: m/s at insertion.
+        speed: m/s at insertion (SUMO's departSpeed); a scripted behaviour drives
+            at its own speed from the first placement on.
         behaviour: ``nominal`` (SUMO drives it), ``waypoints`` or ``cut_in`` (we drive it).
         waypoints: 2 Hz ``(s, d)`` points in metres: ``s`` along the victim's lane from
             the victim's insertion position, ``d`` lateral offset (left +) from its centre.
@@ -207,7 +217,10 @@ class _Fields:
         self.used: set[str] = set()
 
     def fail(self, where: str, expected: str) -> None:
-        raise ScenarioError(f"{self.file}: field '{where}': expected {expected}")
+        self.refuse(where, f"expected {expected}")
+
+    def refuse(self, where: str, reason: str) -> None:
+        raise ScenarioError(f"{self.file}: field '{where}': {reason}")
 
     def where(self, key: str) -> str:
         return f"{self.path}.{key}" if self.path else key
@@ -362,6 +375,11 @@ def _victim(f: _Fields) -> VictimConfig:
     route = f.texts("route") or ()
     vehicle = f.text("vehicle") if f.has("vehicle") else None
     f.raw("vehicle")
+    if vehicle is not None:
+        for key, kept in _TAKEN_OVER_KEEPS.items():
+            if f.has(key):
+                f.refuse(f.where(key), f"not used with '{f.where('vehicle')}' (the taken-over "
+                                       f"vehicle keeps its own {kept}); remove it")
     if bool(route) == (vehicle is not None):
         f.fail(f.path, "exactly one of 'route' (a non-empty list of edge ids) or 'vehicle'")
     d = VictimConfig()
@@ -399,6 +417,14 @@ def _waypoints(f: _Fields) -> tuple[tuple[float, float], ...]:
     )
     if not ok or len(value) < 2:
         f.fail(f.where("waypoints"), "a list of at least two [s, d] pairs of finite numbers")
+    from sim.adversary import WAYPOINT_DT
+
+    for i in range(1, len(value)):
+        speed = math.dist(value[i - 1], value[i]) / WAYPOINT_DT
+        if speed > MAX_WAYPOINT_SPEED:
+            f.refuse(f"{f.where('waypoints')}[{i}]",
+                     f"implies {speed:g} m/s from the previous point ({WAYPOINT_DT:g} s apart); "
+                     f"at most {MAX_WAYPOINT_SPEED:g} m/s")
     return tuple((float(s), float(d)) for s, d in value)
 
 
@@ -407,6 +433,10 @@ def _adversary(f: _Fields | None) -> AdversaryConfig | None:
         return None
     d = AdversaryConfig()
     behaviour = f.text("behaviour", d.behaviour, ADVERSARY_BEHAVIOURS)
+    for key in ("waypoints", "cut_in"):
+        if f.has(key) and behaviour != key:
+            f.refuse(f.where(key), f"only used with behaviour: {key}, but behaviour is "
+                                   f"{behaviour}; remove it")
     cut = f.sub("cut_in")
     cut_in = None
     if cut is not None:
@@ -466,6 +496,9 @@ def _metrics(f: _Fields) -> tuple[str, ...] | None:
         return None
     from sim.metrics import METRIC_NAMES
 
+    if not names:
+        f.fail("metrics", f"at least one name of sim.metrics.METRIC_NAMES "
+                          f"({', '.join(METRIC_NAMES)}), got []")
     for i, name in enumerate(names):
         if name not in METRIC_NAMES:
             f.fail(f"metrics[{i}]", f"one of {', '.join(METRIC_NAMES)}, got {name!r}")
@@ -505,8 +538,12 @@ def load_scenario(path: str | Path) -> Scenario:
     victim = top.sub("victim")
     if victim is None:
         top.fail("victim", "a mapping with 'route' or 'vehicle' (required)")
+    name = top.text("name", path.stem)
+    if top.has("name") and (not _PLAIN_NAME.fullmatch(name) or name in (".", "..")):
+        top.fail("name", f"a plain file name (letters, digits, '-', '_', '.'; not '.' or '..'; "
+                         f"it names the output folder <out>/<name>-seed<seed>), got {name!r}")
     scenario = Scenario(
-        name=top.text("name", path.stem),
+        name=name,
         file=path,
         seed=top.integer("seed", 0, 0, 2**31 - 1),
         duration=top.positive("duration", 60.0),

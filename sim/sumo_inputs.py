@@ -114,41 +114,70 @@ def random_trips(net_file: Path, trips: RandomTrips, seed: int) -> Path:
     return _build_cached("trips", params, build, "trips.rou.xml")
 
 
-def edge_lane_counts(net_file: Path) -> dict[str, int]:
-    """Non-internal edge id -> number of lanes, read from a ``.net.xml``."""
-    counts: dict[str, int] = {}
-    for _, element in ET.iterparse(net_file):
-        if element.tag == "edge" and element.get("function") != "internal":
-            counts[element.get("id")] = sum(1 for child in element if child.tag == "lane")
-        if element.tag in ("edge", "junction", "connection"):
-            element.clear()
-    return counts
+@dataclass(frozen=True)
+class NetworkFacts:
+    """What the scenario checks need from a ``.net.xml`` (non-internal edges only).
+
+    Attributes:
+        lanes: edge id -> per lane index, whether a passenger car may use it (our
+            victim and adversary are passenger cars).
+        lengths: edge id -> metres (its first lane's length).
+        successors: edge id -> the edges a passenger car can drive onto from it
+            (``<connection>`` s between lanes it may use).
+    """
+
+    lanes: dict[str, tuple[bool, ...]]
+    lengths: dict[str, float]
+    successors: dict[str, set[str]]
 
 
-def edge_lengths(net_file: Path) -> dict[str, float]:
-    """Non-internal edge id -> length in metres (its first lane's), read from a ``.net.xml``."""
+def _passenger_allowed(lane: ET.Element) -> bool:
+    """SUMO's lane permissions: ``allow`` wins over ``disallow``; neither: everything."""
+    allow, disallow = lane.get("allow"), lane.get("disallow")
+    if allow is not None:
+        return bool({"passenger", "all"} & set(allow.split()))
+    return disallow is None or not {"passenger", "all"} & set(disallow.split())
+
+
+def network_facts(net_file: Path) -> NetworkFacts:
+    """Read lanes, lengths and passenger-car connections of a ``.net.xml``.
+
+    Raises:
+        ValueError: the file is not XML or its root is not a SUMO ``<net>``.
+    """
+    lanes: dict[str, tuple[bool, ...]] = {}
     lengths: dict[str, float] = {}
-    for _, element in ET.iterparse(net_file):
-        if element.tag == "edge" and element.get("function") != "internal":
-            lane = next((child for child in element if child.tag == "lane"), None)
-            if lane is not None:
-                lengths[element.get("id")] = float(lane.get("length", "nan"))
-        if element.tag in ("edge", "junction", "connection"):
-            element.clear()
-    return lengths
-
-
-def edge_successors(net_file: Path) -> dict[str, set[str]]:
-    """Edge id -> the edges a vehicle can drive onto from it (its ``<connection>`` s)."""
+    connections: list[tuple[str, int, str, int]] = []
+    root_seen = False
+    try:
+        for event, element in ET.iterparse(net_file, events=("start", "end")):
+            if event == "start":
+                if not root_seen and element.tag != "net":
+                    raise ValueError(f"{net_file}: not a SUMO network (its root element is "
+                                     f"<{element.tag}>, not <net>)")
+                root_seen = True
+                continue
+            if element.tag == "edge" and element.get("function") != "internal":
+                own = [child for child in element if child.tag == "lane"]
+                lanes[element.get("id")] = tuple(_passenger_allowed(lane) for lane in own)
+                if own:
+                    lengths[element.get("id")] = float(own[0].get("length", "nan"))
+            elif element.tag == "connection":
+                source, sink = element.get("from"), element.get("to")
+                if not source.startswith(":") and not sink.startswith(":"):
+                    connections.append((source, int(element.get("fromLane", "0")),
+                                        sink, int(element.get("toLane", "0"))))
+            if element.tag in ("edge", "junction", "connection"):
+                element.clear()
+    except ET.ParseError as err:
+        raise ValueError(f"{net_file}: not a SUMO network ({err})") from None
     successors: dict[str, set[str]] = {}
-    for _, element in ET.iterparse(net_file):
-        if element.tag == "connection":
-            source, sink = element.get("from"), element.get("to")
-            if not source.startswith(":") and not sink.startswith(":"):
-                successors.setdefault(source, set()).add(sink)
-        if element.tag in ("edge", "junction", "connection"):
-            element.clear()
-    return successors
+    for source, from_lane, sink, to_lane in connections:
+        usable = lanes.get(source, ()), lanes.get(sink, ())
+        if from_lane < len(usable[0]) and to_lane < len(usable[1]) \
+                and usable[0][from_lane] and usable[1][to_lane]:
+            successors.setdefault(source, set()).add(sink)
+    return NetworkFacts(lanes, lengths, successors)
 
 
 def vehicle_depart(route_files: tuple[Path, ...], vehicle_id: str) -> float | None:

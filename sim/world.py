@@ -305,6 +305,11 @@ class World:
         return libsumo.lane.getLength(libsumo.vehicle.getLaneID(vehicle_id))
 
     @_translated
+    def lane_count(self, vehicle_id: str) -> int:
+        """Lanes of the vehicle's current edge."""
+        return libsumo.edge.getLaneNumber(libsumo.vehicle.getRoadID(vehicle_id))
+
+    @_translated
     def take_control(self, vehicle_id: str) -> None:
         """From now on SUMO obeys our speed commands and changes no lane by itself."""
         libsumo.vehicle.setSpeedMode(vehicle_id, SPEED_MODE_OBEY)

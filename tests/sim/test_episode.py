@@ -270,3 +270,75 @@ def test_the_victim_runs_with_every_shipped_predictor(name: str, tmp_path: Path)
         assert np.abs(logged - constant[0, 1].double().numpy()).max() > 0.1
     write_outputs(tmp_path, scenario, "cut_in.yaml", 1, result)
     assert json.loads((tmp_path / "episode.json").read_text())["predictor"] == name
+
+
+BLOCKED = """\
+name: blocked
+duration: 2.0
+network:
+  grid: {x_blocks: 3, y_blocks: 2, lanes: 2, block_length: 200.0, traffic_lights: false}
+demand:
+  route_files: [blocker.rou.xml]
+victim:
+  route: [A0B0, B0C0]
+  depart: 1.0
+  depart_pos: 10.0
+  depart_speed: 10.0
+adversary:
+  lane_offset: 1
+  gap: 30.0
+  behaviour: BEHAVIOUR
+"""
+BLOCKER = """\
+<routes>
+  <route id="r" edges="A0B0 B0C0"/>
+  <vehicle id="blocker" route="r" depart="0" departLane="1" departPos="40" departSpeed="0">
+    <stop lane="A0B0_1" endPos="41" duration="4"/>
+  </vehicle>
+</routes>
+"""
+
+
+@pytest.mark.parametrize("behaviour", ["cut_in", "nominal"])
+def test_a_delayed_adversary_is_refused_when_scripted_and_reported_when_nominal(
+        tmp_path: Path, behaviour: str) -> None:
+    """A car stands where the adversary should enter: SUMO inserts it seconds late."""
+    (tmp_path / "blocker.rou.xml").write_text(BLOCKER)
+    scenario = load_scenario(write_yaml(tmp_path, BLOCKED.replace("BEHAVIOUR", behaviour)))
+    if behaviour == "cut_in":  # its first waypoint would be a jump through the victim
+        with pytest.raises(ScenarioError, match="'adversary.gap': victim and adversary "
+                                                "entered -?[0-9.]+ m apart instead of"):
+            run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
+        return
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
+    assert result.summary["adversary_start_gap"] < 0  # behind the victim, not 30 m ahead
+    assert "instead of adversary.gap = 30 m" in result.summary["events"][0]["text"]
+
+
+def test_lanes_that_forbid_passenger_cars_are_scenario_errors(tmp_path: Path) -> None:
+    net = (SCENARIOS / "bologna_acosta" / "acosta_buslanes.net.xml").as_posix()
+    base = f"name: bus\nnetwork: {{net_file: {net}}}\nvictim:\n  route: ROUTE\n  lane: LANE\n"
+    cases = [("['109[1][0]+20003']", "0", "'victim.lane': lane 0 of the first route edge "
+              "'109[1][0]+20003' forbids passenger cars (allowed: [1])"),
+             ("['110', '185']", "0", "'victim.route[1]': '185' does not follow '110' for "
+              "a passenger car")]
+    for route, lane, message in cases:
+        scenario = load_scenario(write_yaml(tmp_path, base.replace("ROUTE", route)
+                                            .replace("LANE", lane)))
+        with pytest.raises(ScenarioError) as error:
+            run_episode(scenario, seed=1)
+        assert message in str(error.value)
+
+
+def test_a_network_file_that_is_not_a_network_is_a_scenario_error(tmp_path: Path) -> None:
+    (tmp_path / "demand.rou.xml").write_text("<routes/>")
+    text = "name: wrong\nnetwork: {net_file: demand.rou.xml}\nvictim: {route: [a]}\n"
+    with pytest.raises(ScenarioError, match="field 'network': .*not a SUMO network"):
+        run_episode(load_scenario(write_yaml(tmp_path, text)), seed=1)
+
+
+def test_take_over_with_an_adversary_lane_that_does_not_exist(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, TAKE_OVER + "adversary:\n  lane_offset: 3\n"))
+    with pytest.raises(ScenarioError, match="'adversary.lane_offset': the taken-over vehicle "
+                                            "'12' is in lane [01] of 2"):
+        run_episode(scenario, seed=1)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from sim.scenario import CutIn, ScenarioError, load_scenario
+from sim.scenario import MAX_WAYPOINT_SPEED, CutIn, ScenarioError, load_scenario
 from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
 
 
@@ -113,6 +113,53 @@ def test_future_attack_types_validate(tmp_path: Path, attack: str) -> None:
 def test_waypoints_must_be_pairs(tmp_path: Path) -> None:
     text = MINIMAL + "adversary: {behaviour: waypoints, waypoints: [[1, 2, 3], [4, 5, 6]]}\n"
     assert "'adversary.waypoints'" in _error(tmp_path, text)
+
+
+@pytest.mark.parametrize(("adversary", "field"), [
+    ("{waypoints: [[0, 0], [5, 0]]}", "waypoints"),  # behaviour nominal by default
+    ("{behaviour: cut_in, waypoints: [[0, 0], [5, 0]]}", "waypoints"),
+    ("{cut_in: {speed: 7.0}}", "cut_in"),
+    ("{behaviour: waypoints, waypoints: [[0, 0], [5, 0]], cut_in: {speed: 7.0}}", "cut_in"),
+])
+def test_parameters_of_another_behaviour_are_refused(tmp_path: Path, adversary: str,
+                                                     field: str) -> None:
+    message = _error(tmp_path, MINIMAL + f"adversary: {adversary}\n")
+    assert f"'adversary.{field}': only used with behaviour: {field}" in message
+
+
+def test_waypoints_faster_than_the_speed_bound_are_refused(tmp_path: Path) -> None:
+    text = MINIMAL + "adversary: {behaviour: waypoints, waypoints: [[0, 0], %s]}\n"
+    ok = write_yaml(tmp_path, text % "[35, 0]")  # 35 m in 0.5 s: exactly the bound
+    assert load_scenario(ok).adversary.waypoints[1] == (35.0, 0.0)
+    message = _error(tmp_path, text % "[1986, 0], [1990, 0]")
+    assert ("'adversary.waypoints[1]': implies 3972 m/s from the previous point (0.5 s apart); "
+            f"at most {MAX_WAYPOINT_SPEED:g} m/s") in message
+
+
+def test_empty_metrics_list_is_refused(tmp_path: Path) -> None:
+    message = _error(tmp_path, MINIMAL + "metrics: []\n")
+    assert "'metrics': expected at least one name of sim.metrics.METRIC_NAMES" in message
+
+
+@pytest.mark.parametrize("name", ["../escaped", "a/b", "a\\b", "..", ".", "my scene"])
+def test_name_must_be_a_plain_file_name(tmp_path: Path, name: str) -> None:
+    message = _error(tmp_path, MINIMAL.replace("name: minimal", f"name: '{name}'"))
+    assert "'name': expected a plain file name" in message
+
+
+TAKE_OVER = MINIMAL.replace("  route: [A1B1, B1C1]\n", '  vehicle: "12"\n  depart: 5.0\n')
+
+
+@pytest.mark.parametrize(("key", "value", "kept"), [
+    ("route", "[A1B1]", "route"), ("route", "[]", "route"), ("lane", "1", "lane"),
+    ("depart_pos", "5.0", "departure position"), ("depart_speed", "3.0", "departure speed"),
+])
+def test_taken_over_vehicle_refuses_what_it_keeps_of_its_own(tmp_path: Path, key: str,
+                                                              value: str, kept: str) -> None:
+    assert load_scenario(write_yaml(tmp_path, TAKE_OVER)).victim.vehicle == "12"
+    message = _error(tmp_path, TAKE_OVER + f"  {key}: {value}\n")
+    assert f"'victim.{key}': not used with 'victim.vehicle'" in message
+    assert f"(the taken-over vehicle keeps its own {kept}); remove it" in message
 
 
 def test_missing_victim(tmp_path: Path) -> None:

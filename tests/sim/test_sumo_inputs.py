@@ -4,14 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 from sim.scenario import GridNetwork, RandomTrips
 from sim.sumo_inputs import (
     cache_root,
     content_hash,
-    edge_lane_counts,
-    edge_lengths,
-    edge_successors,
     grid_network,
+    network_facts,
     random_trips,
     vehicle_depart,
 )
@@ -32,14 +32,13 @@ def test_grid_is_built_once_per_parameter_set(sumo_cache: Path) -> None:
     assert grid_network(GRID) == net and net.stat().st_mtime_ns == stamp  # reused
     other = grid_network(GridNetwork(x_blocks=2, y_blocks=2, lanes=1, block_length=100.0))
     assert other != net
-    counts = edge_lane_counts(net)
-    assert counts["A0B0"] == 2 and counts["B1A1"] == 2
-    assert not any(edge.startswith(":") for edge in counts)
-    lengths = edge_lengths(net)
-    assert set(lengths) == set(counts)
-    assert 50.0 < lengths["A0B0"] < 100.0  # a 100 m block less the junctions
-    successors = edge_successors(net)
-    assert {"B0C0", "B0B1"} <= successors["A0B0"] and "A1B1" not in successors["A0B0"]
+    facts = network_facts(net)
+    assert facts.lanes["A0B0"] == (True, True) and len(facts.lanes["B1A1"]) == 2
+    assert not any(edge.startswith(":") for edge in facts.lanes)
+    assert set(facts.lengths) == set(facts.lanes)
+    assert 50.0 < facts.lengths["A0B0"] < 100.0  # a 100 m block less the junctions
+    assert {"B0C0", "B0B1"} <= facts.successors["A0B0"]
+    assert "A1B1" not in facts.successors["A0B0"]
 
 
 def test_random_trips_depend_on_the_seed_and_are_cached(sumo_cache: Path) -> None:
@@ -55,6 +54,19 @@ def test_random_trips_depend_on_the_seed_and_are_cached(sumo_cache: Path) -> Non
 
 def test_shipped_bologna_files_are_readable() -> None:
     folder = SCENARIOS / "bologna_acosta"
-    counts = edge_lane_counts(folder / "acosta_buslanes.net.xml")
-    assert len(counts) == 178 and counts["78[0]"] == 1  # 178 non-internal edges
+    facts = network_facts(folder / "acosta_buslanes.net.xml")
+    assert len(facts.lanes) == 178 and facts.lanes["78[0]"] == (True,)  # non-internal edges
+    assert facts.lanes["109[1][0]+20003"] == (False, True)  # a bus lane, then a car lane
+    assert "185" not in facts.successors.get("110", set())  # only buses may drive on there
     assert vehicle_depart((folder / "acosta_first20min.rou.xml",), "Costa_12_1") == 2.0
+
+
+def test_a_file_that_is_not_a_network_is_refused(tmp_path: Path) -> None:
+    routes = tmp_path / "demand.rou.xml"
+    routes.write_text("<routes><vehicle id='a' depart='0'/></routes>")
+    with pytest.raises(ValueError, match="not a SUMO network .*<routes>"):
+        network_facts(routes)
+    broken = tmp_path / "broken.net.xml"
+    broken.write_text("<net><edge id='a'>")
+    with pytest.raises(ValueError, match="not a SUMO network"):
+        network_facts(broken)
