@@ -38,5 +38,6 @@ def load(name_or_path: str | Path) -> Predictor:
         return load_checkpoint(Path(text))
     if (CHECKPOINT_DIR / f"{text}.pt").is_file():
         return load_checkpoint(CHECKPOINT_DIR / f"{text}.pt")
-    known = ", ".join(["cv", "cv-P-F", *shipped()])
-    raise ValueError(f"unknown predictor {text!r}; known: {known} or a path to a .pt file")
+    known = ", ".join(["cv", *shipped()])
+    raise ValueError(f"unknown predictor {text!r}; known: {known}, cv-<P>-<F> with integers "
+                     "(e.g. cv-4-12) or a path to a .pt file")

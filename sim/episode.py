@@ -30,6 +30,7 @@ from sim.sumo_inputs import (
     build_inputs,
     network_facts,
     vehicle_depart,
+    xml_error,
 )
 from sim.victim import LANE_CHANGE_DURATION, RoadAhead, Victim
 from sim.world import SumoError, World, WorldOptions
@@ -126,6 +127,12 @@ def check_route(scenario: Scenario, inputs: SumoInputs) -> float | None:
         net = network_facts(inputs.net_file)
     except ValueError as err:
         raise ScenarioError(f"{scenario.file}: field 'network': {err}") from None
+    for field_name in ("route_files", "additional_files"):
+        for i, path in enumerate(getattr(scenario.demand, field_name)):
+            error = xml_error(path)
+            if error is not None:
+                raise ScenarioError(f"{scenario.file}: field 'demand.{field_name}[{i}]': "
+                                    f"{path} is not well-formed XML ({error})")
     if scenario.victim.vehicle is not None:
         depart = vehicle_depart(inputs.route_files, scenario.victim.vehicle)
         if depart is None:
@@ -212,13 +219,14 @@ class _Loop:
         """m along the victim's path from victim to adversary centre when both are on the road
         (SUMO may delay an insertion, so it can differ from ``adversary.gap``)."""
 
-    def _wait_for(self, ids: tuple[str, ...], what: str) -> WorldState:
+    def _wait_for(self, ids: tuple[str, ...], what: str,
+                  hint: str = "lane or position occupied?") -> WorldState:
         deadline = self.world.time + INSERTION_TIMEOUT
         state = self.world.step()
         while not all(state.has(vid) for vid in ids):
             if self.world.time > deadline:
                 raise SumoError(f"{what} not in the network within {INSERTION_TIMEOUT} s of "
-                                "its departure (lane or position occupied?)")
+                                f"its departure ({hint})")
             state = self.world.step()
         return state
 
@@ -244,7 +252,10 @@ class _Loop:
                                        v.depart_pos + a.gap, a.speed)
             state = self._wait_for((self.vid,), f"victim on {v.route[0]!r}")
         else:
-            state = self._wait_for((self.vid,), f"demand vehicle {self.vid!r}")
+            state = self._wait_for(
+                (self.vid,), f"demand vehicle {self.vid!r}",
+                "it may have left the network before victim.depart, or its route files list "
+                "vehicles out of departure order, or its place is occupied")
             if a is not None:  # relative to where the taken-over vehicle is now
                 lane = int(state.lane_index[state.index(self.vid)])
                 lanes = self.world.lane_count(self.vid)

@@ -180,6 +180,16 @@ def network_facts(net_file: Path) -> NetworkFacts:
     return NetworkFacts(lanes, lengths, successors)
 
 
+def xml_error(path: Path) -> str | None:
+    """The parse error of an XML file (line and column), None when it is well-formed."""
+    try:
+        for _ in ET.iterparse(path):
+            pass
+    except ET.ParseError as err:
+        return str(err)
+    return None
+
+
 def vehicle_depart(route_files: tuple[Path, ...], vehicle_id: str) -> float | None:
     """Departure time (s) of ``vehicle_id`` (a ``<vehicle>`` or ``<trip>``), None when absent."""
     for path in route_files:

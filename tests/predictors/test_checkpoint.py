@@ -82,7 +82,7 @@ def test_constant_velocity_names_and_unknown_name():
     assert isinstance(predictors.load("cv"), ConstantVelocity)
     cv = predictors.load("cv-4-12")
     assert (cv.P, cv.F, cv.dt) == (4, 12, 0.5)
-    with pytest.raises(ValueError, match="unknown predictor 'gripp'.*cv-P-F"):
+    with pytest.raises(ValueError, match="unknown predictor 'gripp'.*cv-<P>-<F>"):
         predictors.load("gripp")
 
 

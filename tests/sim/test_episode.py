@@ -21,6 +21,7 @@ from sim.episode import (
 )
 from sim.run import write_outputs
 from sim.scenario import PredictorConfig, ScenarioError, load_scenario
+from sim.world import SumoError
 from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
 
 SIDESWIPE = """\
@@ -342,3 +343,18 @@ def test_take_over_with_an_adversary_lane_that_does_not_exist(tmp_path: Path) ->
     with pytest.raises(ScenarioError, match="'adversary.lane_offset': the taken-over vehicle "
                                             "'12' is in lane [01] of 2"):
         run_episode(scenario, seed=1)
+
+
+def test_a_truncated_route_file_is_a_scenario_error(tmp_path: Path) -> None:
+    (tmp_path / "blocker.rou.xml").write_text(BLOCKER[:60])  # cut off mid-file
+    scenario = load_scenario(write_yaml(tmp_path, BLOCKED.replace("BEHAVIOUR", "nominal")))
+    with pytest.raises(ScenarioError, match=r"'demand.route_files\[0\]': .*blocker.rou.xml is "
+                                            "not well-formed XML"):
+        run_episode(scenario, seed=1)
+
+
+def test_a_demand_vehicle_that_already_left_is_explained(tmp_path: Path) -> None:
+    late = TAKE_OVER.replace("depart: 5.0", "depart: 300.0")  # vehicle 12 left long before
+    with pytest.raises(SumoError, match="demand vehicle '12' not in the network .*may have left "
+                                        "the network before victim.depart"):
+        run_episode(load_scenario(write_yaml(tmp_path, late)), seed=1)
