@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import math
 import sys
 from pathlib import Path
 from typing import NoReturn
@@ -124,6 +125,16 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
         parser.error(f"--cases must be >= 1, got {args.cases}")
     if args.k_long < 1 or args.k_short < 1:
         parser.error("--k-long and --k-short must be >= 1")
+    if args.runs < 1 or args.k_long % args.runs:
+        parser.error(f"--runs must be >= 1 and divide --k-long ({args.k_long}), got {args.runs}")
+    if args.threads < 1:
+        parser.error(f"--threads must be >= 1, got {args.threads}")
+    if args.target_offset is not None and not (
+            math.isfinite(args.target_offset) and args.target_offset > 0):
+        parser.error(f"--target-offset must be a finite number of metres > 0, "
+                     f"got {args.target_offset}")
+    if args.figures < 0:
+        parser.error(f"--figures must be >= 0, got {args.figures}")
     return args
 
 
@@ -172,6 +183,11 @@ def main(argv: list[str] | None = None) -> Path:
                      args.k_long, args.k_short, args.runs, progress,
                      plausible_only=not args.all_tracks)
         bar.update(1)
+    shortfall = ""
+    if len(ev.j_g_y) < args.cases:
+        shortfall = (f" Only {len(ev.j_g_y)} of the {args.cases} cases asked for: that is every "
+                     f"eligible focal vehicle of the split.")
+        print(f"note: {shortfall.strip()}", file=sys.stderr)
     tables = build_tables(ev, label, args.data)
     band_step_mean = float(ev.problem.scale().mean())
     notes = (
@@ -196,7 +212,7 @@ def main(argv: list[str] | None = None) -> Path:
         f"as {args.runs} run(s) of {args.k_long // args.runs} steps from different random "
         f"Delta^0 (a new run only for cases still above tau); Table 2: one run of "
         f"{args.k_short} steps. Times are wall seconds per case of one batched run of all cases "
-        f"(CPU, {args.threads} torch thread(s)).\n\n"
+        f"(CPU, {args.threads} torch thread(s)).{shortfall}\n\n"
         "J_acc_nom is our ADE (metres) of the unattacked prediction from the ground truth; "
         "the paper's column of that name cannot be metres of ADE on held-out data (0.013 m "
         "for GRIP++ on Apolloscape, whose published vehicle ADE is about 2 m; Apolloscape's "

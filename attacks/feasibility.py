@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -157,8 +158,19 @@ def check_cases_file(path: Path) -> FeasibilityReport:
         cases = np.load(path)
         arrays = {key: cases[key] for key in (
             "nominal", "perturbed", "dt", "radius", "quantities", "bounds_lo", "bounds_hi")}
-    except (OSError, KeyError, ValueError) as error:
+    except (OSError, KeyError, ValueError, zipfile.BadZipFile, EOFError) as error:
         raise ValueError(f"{path}: not a cases.npz of attacks.evaluate ({error})") from error
+    for key in ("nominal", "perturbed", "dt", "radius", "bounds_lo", "bounds_hi"):
+        if not np.all(np.isfinite(arrays[key])):  # NaN compares False: it would pass every check
+            raise ValueError(f"{path}: field {key!r} holds NaN or inf")
+    N, P = arrays["nominal"].shape[:2]
+    Q = len(arrays["quantities"])
+    expected = {"nominal": (N, P, 2), "perturbed": (N, P, 2), "bounds_lo": (N, Q),
+                "bounds_hi": (N, Q)}
+    for key, shape in expected.items():
+        if arrays[key].shape != shape:
+            raise ValueError(f"{path}: field {key!r} has shape {arrays[key].shape}, expected "
+                             f"{shape} (from nominal and quantities)")
     return check_trajectories(
         arrays["nominal"], arrays["perturbed"], float(arrays["dt"]), float(arrays["radius"]),
         tuple(str(q) for q in arrays["quantities"]), arrays["bounds_lo"], arrays["bounds_hi"],

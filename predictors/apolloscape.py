@@ -53,10 +53,20 @@ class Tracks:
 
 
 def _open_text(path: Path) -> list[str]:
-    if path.name.endswith(".gz"):
-        with gzip.open(path, "rt", encoding="utf-8") as handle:
-            return handle.read().splitlines()
-    return path.read_text(encoding="utf-8").splitlines()
+    """The file's lines (gunzipped for ``.gz``).
+
+    Raises:
+        TrackFormatError: not UTF-8 text, or a broken gzip stream (the message names the file).
+    """
+    try:
+        if path.name.endswith(".gz"):
+            with gzip.open(path, "rt", encoding="utf-8") as handle:
+                return handle.read().splitlines()
+        return path.read_text(encoding="utf-8").splitlines()
+    except UnicodeDecodeError as err:
+        raise TrackFormatError(f"{path}: not UTF-8 text ({err})") from None
+    except (OSError, EOFError) as err:  # gzip.BadGzipFile is an OSError
+        raise TrackFormatError(f"{path}: not a readable gzip file ({err})") from None
 
 
 def _integer(value: float, name: str, where: str) -> int:
@@ -117,6 +127,11 @@ def read_tracks(path: Path) -> Tracks:
         rows.append((frame, object_id, object_type, values[3], values[4]))
     if not rows:
         raise TrackFormatError(f"{path}: no data lines")
+    frames = np.unique([row[0] for row in rows])
+    if len(frames) > 1 and np.diff(frames).min() > 1:
+        raise TrackFormatError(
+            f"{path}: frame ids step by at least {np.diff(frames).min()} (e.g. {frames[0]}, "
+            f"{frames[1]}); expected consecutive frame ids, one every {DT} s")
     rows.sort(key=lambda row: (row[0], row[1]))
     table = np.array([row[:3] for row in rows], dtype=np.int64)
     return Tracks(

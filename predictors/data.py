@@ -38,6 +38,7 @@ import hashlib
 import json
 import os
 import shutil
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -45,6 +46,9 @@ import numpy as np
 from predictors.apolloscape import DT, read_tracks
 from predictors.stats import KinematicStats, compute_stats, load_stats
 from predictors.windows import SceneWindows, file_windows, stack_windows
+
+FLOAT32_SAFE_COORDINATE = 1.0e5
+"""m: beyond this distance from the origin float32 positions are coarser than ~1 cm."""
 
 __all__ = [
     "DATASETS", "SPLITS", "KinematicStats", "SceneWindows", "dataset_files", "horizon",
@@ -78,8 +82,15 @@ def _check_name(data: str) -> None:
 
 
 def _track_files(folder: Path) -> list[Path]:
+    """``*.txt`` and ``*.txt.gz`` under ``folder``, sorted; hidden files and folders (a
+    leading ``.``: editor checkpoints, macOS ``._`` forks) are not data and are skipped."""
+
+    def hidden(p: Path) -> bool:
+        return any(part.startswith(".") for part in p.relative_to(folder).parts)
+
     return sorted(
-        (p for p in folder.rglob("*") if p.is_file() and p.name.endswith((".txt", ".txt.gz"))),
+        (p for p in folder.rglob("*")
+         if p.is_file() and p.name.endswith((".txt", ".txt.gz")) and not hidden(p)),
         key=lambda p: p.relative_to(folder).as_posix(),
     )
 
@@ -209,14 +220,31 @@ def load_windows(
         key = _cache_key(data, split, folder, files)
         cache_path = Path(cache_dir) / f"{data}-{split}-{key}.npz"
         if cache_path.is_file() and cache_path.with_suffix(".stats.json").is_file():
-            return _load(cache_path, P, F)
+            return _warn_if_far(_load(cache_path, P, F), folder)
     all_tracks = [dataclasses.replace(read_tracks(folder / name), source=name) for name in files]
+    where = f"{folder} ({split} split: {len(files)} file(s), {', '.join(files[:3])}" + (
+        ", ...)" if len(files) > 3 else ")")
     parts = [file_windows(tracks, P, F, DT) for tracks in all_tracks]
-    windows = stack_windows(parts, P, F, DT, compute_stats(all_tracks, DT))
+    try:
+        stats = compute_stats(all_tracks, DT)
+    except ValueError as err:
+        raise ValueError(f"{where}: {err}") from None
+    windows = stack_windows(parts, P, F, DT, stats)
     if len(windows) == 0:
-        raise ValueError(f"{folder}: no window of P={P}, F={F} frames with a moving vehicle")
+        raise ValueError(f"{where}: no window of P={P}, F={F} frames with a moving vehicle")
     if cache_path is not None:
         _save(windows, cache_path)
+    return _warn_if_far(windows, folder)
+
+
+def _warn_if_far(windows: SceneWindows, folder: Path) -> SceneWindows:
+    """Warn when positions lie so far from the origin that float32 loses centimetres."""
+    reach = float(max(np.abs(windows.history).max(), np.abs(windows.future).max()))
+    if reach > FLOAT32_SAFE_COORDINATE:
+        warnings.warn(f"{folder}: positions reach {reach:.0f} m from the origin; windows hold "
+                      f"float32, whose resolution there is {np.spacing(np.float32(reach)):.3g} m; "
+                      "translate the data near the origin for centimetre-exact results",
+                      stacklevel=3)
     return windows
 
 

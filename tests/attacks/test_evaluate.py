@@ -117,6 +117,20 @@ def test_stored_cases_recheck_from_the_file(cv_run, tmp_path, capsys):
     assert recheck([str(tmp_path / "bad.npz")]) == 1
     assert recheck([str(tmp_path / "missing.npz")]) == 2
     assert "missing.npz: not a cases.npz" in capsys.readouterr().err
+    corrupt = dict(np.load(cv_run / "cases.npz"))
+    corrupt["nominal"] = corrupt["nominal"].copy()
+    corrupt["nominal"][0, 0, 0] = np.nan  # NaN compares False: it passed every check
+    np.savez(tmp_path / "nan.npz", **corrupt)
+    assert recheck([str(tmp_path / "nan.npz")]) == 2
+    assert "field 'nominal' holds NaN or inf" in capsys.readouterr().err
+    short = dict(np.load(cv_run / "cases.npz"))
+    short["perturbed"] = short["perturbed"][:2]
+    np.savez(tmp_path / "short.npz", **short)
+    assert recheck([str(tmp_path / "short.npz")]) == 2
+    assert "short.npz: field 'perturbed' has shape" in capsys.readouterr().err
+    (tmp_path / "truncated.npz").write_bytes((cv_run / "cases.npz").read_bytes()[:300])
+    assert recheck([str(tmp_path / "truncated.npz")]) == 2
+    assert "truncated.npz: not a cases.npz" in capsys.readouterr().err
 
 
 def test_paper_regime_runs_tables_1_and_2_on_targets_from_the_prediction(cv_run):
@@ -189,3 +203,25 @@ def test_uncertainty_table_brackets_the_means_and_pairs_adam_with_gd(cv_run):
     assert paired["mean (m)"] == pytest.approx(table2["J (m) [Adam]"] - table2["J (m) [grad]"])
     assert 0.0 <= paired["share of cases Adam < GD"] <= 1.0
     assert "J prediction_adam_t1 - J prediction_gd_t1 (paired)" in rows.index
+
+
+@pytest.mark.parametrize(("option", "value", "message"), [
+    ("--runs", "3", "--runs must be >= 1 and divide --k-long (4)"),
+    ("--threads", "0", "--threads must be >= 1"),
+    ("--target-offset", "nan", "--target-offset must be a finite number of metres > 0"),
+    ("--target-offset", "-1", "--target-offset must be a finite number of metres > 0"),
+])
+def test_bad_options_stop_before_any_work(tmp_path, capsys, option, value, message):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--model", "cv", "--out", str(tmp_path / "x"), *FAST, option, value])
+    assert exit_info.value.code == 2
+    assert message in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()
+
+
+def test_fewer_eligible_cases_than_asked_is_said(tmp_path, capsys):
+    out = main(["--model", "cv", "--out", str(tmp_path / "many"), *FAST, "--cases", "1000"])
+    n = len(np.load(out / "cases.npz")["J"])
+    assert n < 1000
+    assert f"Only {n} of the 1000 cases asked for" in (out / "summary.md").read_text()
+    assert f"note: Only {n} of the 1000 cases" in capsys.readouterr().err

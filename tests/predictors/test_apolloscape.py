@@ -58,3 +58,26 @@ def test_missing_and_empty_files(tmp_path):
     empty.write_text("\n")
     with pytest.raises(TrackFormatError, match="no data lines"):
         read_tracks(empty)
+
+
+def test_unreadable_bytes_name_the_file(tmp_path):
+    latin = tmp_path / "latin.txt"
+    latin.write_bytes(GOOD.encode() + "0 2 1 1 20.0 0.0 4.0 2.0 1.5 0.1 \xb0\n".encode("latin-1"))
+    with pytest.raises(TrackFormatError, match=f"{latin}: not UTF-8 text"):
+        read_tracks(latin)
+    broken = tmp_path / "broken.txt.gz"
+    broken.write_bytes(b"notgzip")
+    with pytest.raises(TrackFormatError, match=f"{broken}: not a readable gzip file"):
+        read_tracks(broken)
+    truncated = tmp_path / "truncated.txt.gz"
+    truncated.write_bytes(gzip.compress(EXCERPT.read_bytes())[:500])
+    with pytest.raises(TrackFormatError, match=f"{truncated}: not a readable gzip file"):
+        read_tracks(truncated)
+
+
+def test_frame_ids_that_skip_frames_are_refused(tmp_path):
+    stepped = tmp_path / "stepped.txt"
+    lines = [line.split() for line in EXCERPT.read_text().splitlines() if line.strip()]
+    stepped.write_text("".join(" ".join([str(2 * int(p[0]))] + p[1:]) + "\n" for p in lines))
+    with pytest.raises(TrackFormatError, match="frame ids step by at least 2"):
+        read_tracks(stepped)

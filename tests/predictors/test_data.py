@@ -182,3 +182,34 @@ def test_shipped_sumo_tracks_give_the_same_windows(tmp_path):
     assert np.array_equal(a.history, b.history) and np.array_equal(a.focal, b.focal)
     with pytest.raises(FileNotFoundError, match="python -m sim.dataset"):
         data_module.ship_sumo_tracks(tmp_path / "empty", target)
+
+
+def test_hidden_files_and_folders_are_not_data(tmp_path):
+    shutil.copy(EXCERPT_DIR / "result_9055_4_frame.txt", tmp_path / "a.txt")
+    (tmp_path / ".ipynb_checkpoints").mkdir()
+    shutil.copy(tmp_path / "a.txt", tmp_path / ".ipynb_checkpoints" / "a-checkpoint.txt")
+    (tmp_path / "._a.txt").write_bytes(b"\x00\x05\x16\x07 mac resource fork \xb0")
+    _, files = data_module.dataset_files("apolloscape", "all", tmp_path)
+    assert files == ["a.txt"]
+
+
+def test_far_coordinates_are_warned_about(tmp_path):
+    lines = [line.split() for line in (EXCERPT_DIR / "result_9055_4_frame.txt").read_text()
+             .splitlines() if line.strip()]
+    shifted = "".join(" ".join(p[:3] + [str(float(p[3]) + 450_000.0),
+                                        str(float(p[4]) + 4_400_000.0)] + p[5:]) + "\n"
+                      for p in lines)  # UTM-like
+    (tmp_path / "utm.txt").write_text(shifted)
+    for cache in (tmp_path / "cache", tmp_path / "cache"):  # computed, then from the cache
+        with pytest.warns(UserWarning, match="positions reach 44[0-9]{5} m .* resolution there "
+                                             "is 0.5 m"):
+            load_windows("apolloscape", "all", tmp_path, cache_dir=cache)
+
+
+def test_stats_errors_name_the_folder_and_split(tmp_path):
+    lines = (EXCERPT_DIR / "result_9055_4_frame.txt").read_text().splitlines()
+    pedestrians = "".join(" ".join(p[:2] + ["3"] + p[3:]) + "\n"
+                          for p in (line.split() for line in lines if line.strip()))
+    (tmp_path / "peds.txt").write_text(pedestrians)
+    with pytest.raises(ValueError, match=r"all split: 1 file\(s\), peds.txt\): kinematic stats"):
+        load_windows("apolloscape", "all", tmp_path, cache_dir=None)

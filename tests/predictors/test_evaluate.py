@@ -90,4 +90,5 @@ def test_cli_data_without_a_window_is_an_error_line(tmp_path, capsys):
         main(["--data", "apolloscape", "--data-dir", str(tmp_path), "--out", str(tmp_path)])
     assert exit_info.value.code == 2
     err = capsys.readouterr().err
-    assert err.startswith(f"error: --data apolloscape: {tmp_path}: no window of P=6, F=6")
+    assert err.startswith(f"error: --data apolloscape: {tmp_path} (all split: 1 file(s), "
+                          "short.txt): no window of P=6, F=6")
