@@ -66,7 +66,8 @@ _ROOT = _PACKAGE.parent
 APOLLOSCAPE_DIR = _ROOT.parent / "shared" / "data" / "apolloscape" / "prediction_train"
 SHIPPED_SUMO_DIR = _PACKAGE / "data" / "sumo"
 SUMO_TRACKS_DIR = _ROOT / "data_cache" / "sumo-tracks"
-CACHE_DIR = _ROOT / "data_cache" / "windows"
+CACHE_DIR = Path(os.environ.get("TA4TP_CACHE", _ROOT / "data_cache")) / "windows"
+"""Window cache: ``$TA4TP_CACHE/windows/`` (default ``<repository>/data_cache/windows/``)."""
 SUMO_COMMAND = "python -m sim.dataset"
 
 

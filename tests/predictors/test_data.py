@@ -1,7 +1,10 @@
 """Scene windows, split rule, kinematic stats and the dataset cache."""
 
 import json
+import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -213,3 +216,10 @@ def test_stats_errors_name_the_folder_and_split(tmp_path):
     (tmp_path / "peds.txt").write_text(pedestrians)
     with pytest.raises(ValueError, match=r"all split: 1 file\(s\), peds.txt\): kinematic stats"):
         load_windows("apolloscape", "all", tmp_path, cache_dir=None)
+
+
+def test_window_cache_follows_ta4tp_cache(tmp_path):
+    code = "import predictors.data as d; print(d.CACHE_DIR)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         env={**os.environ, "TA4TP_CACHE": str(tmp_path)}).stdout
+    assert out.strip() == str(tmp_path / "windows")
