@@ -101,14 +101,30 @@ def evaluate(data: str, windows: SceneWindows) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=list(COLUMNS))
 
 
+def existing_table(out: Path) -> pd.DataFrame | None:
+    """``out/accuracy.csv`` if it exists (None if not).
+
+    Raises:
+        ValueError: it is not an accuracy table of this tool (other columns, unreadable).
+    """
+    path = out / "accuracy.csv"
+    if not path.is_file():
+        return None
+    try:
+        old = pd.read_csv(path)
+    except (ValueError, pd.errors.ParserError) as err:
+        raise ValueError(f"{path}: not a readable CSV ({err})") from None
+    if list(old.columns) != list(COLUMNS):
+        raise ValueError(f"{path}: columns {list(old.columns)}, expected {list(COLUMNS)}")
+    return old
+
+
 def write_table(table: pd.DataFrame, out: Path) -> Path:
     """Merge ``table`` into ``out/accuracy.csv`` (replacing rows of its datasets); write a .md."""
     out.mkdir(parents=True, exist_ok=True)
     path = out / "accuracy.csv"
-    if path.is_file():
-        old = pd.read_csv(path)
-        if list(old.columns) != list(COLUMNS):
-            raise ValueError(f"{path}: columns {list(old.columns)}, expected {list(COLUMNS)}")
+    old = existing_table(out)
+    if old is not None:
         table = pd.concat([old[~old["data"].isin(table["data"])], table], ignore_index=True)
     table = table.sort_values(["data", "model"], kind="stable").reset_index(drop=True)
     table.to_csv(path, index=False, float_format="%.4f")
@@ -134,6 +150,10 @@ def main(argv: list[str] | None = None) -> None:
                         help="evaluate on every window of these Apolloscape-format files")
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     args = parser.parse_args(argv)
+    try:  # before the evaluation: the table it would merge into must be ours
+        existing_table(args.out)
+    except ValueError as error:
+        input_error(f"--out {args.out}: {error}")
     try:  # a missing folder, a malformed track file (file:line in the message), no window
         windows = load_windows(args.data, "all" if args.data_dir is not None else "test",
                                args.data_dir)

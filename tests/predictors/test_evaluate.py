@@ -92,3 +92,17 @@ def test_cli_data_without_a_window_is_an_error_line(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.startswith(f"error: --data apolloscape: {tmp_path} (all split: 1 file(s), "
                           "short.txt): no window of P=6, F=6")
+
+
+def test_cli_refuses_a_foreign_accuracy_csv_before_evaluating(tmp_path, capsys, monkeypatch):
+    import predictors.evaluate as module
+
+    out = tmp_path / "results"
+    out.mkdir()
+    pd.DataFrame([{"name": "x", "score": 1.0}]).to_csv(out / "accuracy.csv", index=False)
+    monkeypatch.setattr(module, "evaluate", lambda *a: pytest.fail("evaluated before the check"))
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--out", str(out)])
+    assert exit_info.value.code == 2
+    assert f"error: --out {out}: {out / 'accuracy.csv'}: columns ['name', 'score']" in (
+        capsys.readouterr().err)
