@@ -230,6 +230,12 @@ class _Loop:
             state = self.world.step()
         return state
 
+    def _hold_victim(self, state: WorldState) -> None:
+        """Take the victim over as soon as it is on the road, at its current speed, so SUMO
+        never drives it (not even while the adversary is being inserted)."""
+        self.world.take_control(self.vid)
+        self.world.set_speed(self.vid, float(state.speed[state.index(self.vid)]))
+
     def insert(self, vehicle_depart: float | None) -> WorldState:
         """Warm up, insert (or take over) the victim and insert the adversary.
 
@@ -251,11 +257,13 @@ class _Loop:
                 self.world.add_vehicle(ADVERSARY_ID, v.route, v.lane + a.lane_offset,
                                        v.depart_pos + a.gap, a.speed)
             state = self._wait_for((self.vid,), f"victim on {v.route[0]!r}")
+            self._hold_victim(state)
         else:
             state = self._wait_for(
                 (self.vid,), f"demand vehicle {self.vid!r}",
                 "it may have left the network before victim.depart, or its route files list "
                 "vehicles out of departure order, or its place is occupied")
+            self._hold_victim(state)
             if a is not None:  # relative to where the taken-over vehicle is now
                 lane = int(state.lane_index[state.index(self.vid)])
                 lanes = self.world.lane_count(self.vid)
@@ -275,10 +283,8 @@ class _Loop:
                 self.world.add_vehicle(ADVERSARY_ID, self.world.route_ahead(self.vid),
                                        lane + a.lane_offset, position, a.speed)
         if a is None:
-            self.world.take_control(self.vid)
             return state
         state = self._wait_for((self.vid, ADVERSARY_ID), "adversary")
-        self.world.take_control(self.vid)
         path = PathFrame(self.world.path_ahead(self.vid))
         s_victim, s_adversary = path.to_frame(
             state.xy[[state.index(self.vid), state.index(ADVERSARY_ID)]])[:, 0]
@@ -295,8 +301,10 @@ class _Loop:
             self.world.take_control(ADVERSARY_ID)
             self.adversary.plan(path, s_victim, _lane_width(state, self.widths, self.vid),
                                 state.time, self.duration + 1.0)
-            self._place_adversary(state.time)
-            state = self.world.snapshot()
+            # moveToXY takes effect with the next step: step once so that the first state
+            # logged has the adversary where its script says, not where SUMO inserted it
+            self._place_adversary(state.time + self.step_length)
+            state = self.world.step()
         return state
 
     def _neighbours(self, state: WorldState) -> tuple[str, ...]:

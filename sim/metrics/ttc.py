@@ -1,10 +1,12 @@
 """Minimum time to collision of the victim with agents ahead of it or crossing it.
 
 Constant-velocity projection of oriented boxes, 0.1 s steps, 3 s horizon
-(DESIGN.md). Agents behind the victim travelling its way are left out: a
-projected overlap with them is the follower's conflict (see
-:mod:`sim.metrics.rear_end`). Valid only when some conflict exists within the
-horizon. Unsafe at <= 0.95 s (nuPlan time-to-collision bound).
+(DESIGN.md). Agents ahead, alongside (their boxes overlap the victim's along
+its heading: a side-swipe) or crossing count; agents behind the victim
+travelling its way are left out: a projected overlap with them is the
+follower's conflict (see :mod:`sim.metrics.rear_end`). Valid only when some
+conflict exists within the horizon. Unsafe at <= 0.95 s (nuPlan
+time-to-collision bound).
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ CONFLICT_TTC = 3.0  # s, SUMO SSM conflict threshold, reported as a count
 
 
 class MinTTC(Metric):
-    """Smallest projected TTC (s) to an agent ahead or crossing."""
+    """Smallest projected TTC (s) to an agent ahead, alongside or crossing."""
 
     name = "min_ttc"
     unit = "s"
@@ -29,7 +31,9 @@ class MinTTC(Metric):
         self._conflict_steps = 0
 
     def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
-        considered = (ctx.lon > 0) | (np.abs(ctx.rel_yaw) > ALIGNED_YAW)
+        world = inp.world
+        alongside = np.abs(ctx.lon) < (world.length[ctx.victim] + world.length[ctx.near]) / 2
+        considered = (ctx.lon > 0) | alongside | (np.abs(ctx.rel_yaw) > ALIGNED_YAW)
         ttc = ttc_between(inp, ctx.victim, ctx.near[considered])
         value = float(ttc.min()) if len(ttc) else np.inf
         if not np.isfinite(value):

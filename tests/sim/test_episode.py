@@ -13,6 +13,7 @@ import torch
 
 import predictors
 import predictors.registry
+import sim.episode as sim_episode
 from predictors.baselines import ConstantVelocity
 from sim.episode import (
     AttackNotImplementedError,
@@ -358,3 +359,25 @@ def test_a_demand_vehicle_that_already_left_is_explained(tmp_path: Path) -> None
     with pytest.raises(SumoError, match="demand vehicle '12' not in the network .*may have left "
                                         "the network before victim.depart"):
         run_episode(load_scenario(write_yaml(tmp_path, late)), seed=1)
+
+
+def test_the_first_step_is_ours_and_the_adversary_is_where_it_is_logged(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """SUMO drove the victim while the adversary was inserted (an acceleration spike and a
+    false jerk alarm), and the first row logged the script's adversary, not the world's."""
+    scenario = load_scenario(write_yaml(tmp_path, SIDESWIPE))
+    logged_states = []
+    original = sim_episode._Loop._log
+
+    def log(self, state, *args, **kwargs):
+        logged_states.append(state)
+        return original(self, state, *args, **kwargs)
+
+    monkeypatch.setattr(sim_episode._Loop, "_log", log)
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(duration=1.0, record=False))
+    first = result.steps.iloc[0]
+    assert first["speed"] == pytest.approx(10.0) and first["accel"] == pytest.approx(0.0)
+    world = logged_states[0]
+    np.testing.assert_allclose(world.xy[world.index("adversary")],
+                               [first["adversary_x"], first["adversary_y"]], atol=1e-3)
+    assert (result.steps["lon_jerk"].dropna().abs() < 1e-6).all()  # constant speed throughout

@@ -46,3 +46,18 @@ def test_far_vehicles_are_ignored() -> None:
     values, _ = _ttc([{"id": "ego", "x": 0.0, "y": 0.0, "speed": 30.0},
                       {"id": "b", "x": 70.0, "y": 0.0}])
     assert values["min_ttc"][1] is False  # beyond the 60 m neighbourhood
+
+
+def test_a_car_alongside_swerving_in_counts() -> None:
+    # b is level with the victim in the next lane and turns into it: a side-swipe
+    values, _ = _ttc([{"id": "ego", "x": 0.0, "y": 0.0, "speed": 10.0},
+                      {"id": "b", "x": -0.5, "y": 3.2, "yaw": -0.35, "speed": 10.0,
+                       "lane": "e_1"}])
+    value, valid = values["min_ttc"]
+    assert valid and value < 0.95
+    parallel, _ = _ttc([{"id": "ego", "x": 0.0, "y": 0.0, "speed": 10.0},
+                        {"id": "b", "x": -0.5, "y": 3.2, "speed": 10.0, "lane": "e_1"}])
+    assert parallel["min_ttc"][1] is False  # alongside but not closing in
+    overlapping, _ = _ttc([{"id": "ego", "x": 0.0, "y": 0.0, "speed": 10.0},
+                           {"id": "b", "x": -0.5, "y": 1.0, "speed": 10.0}])
+    assert overlapping["min_ttc"] == (0.0, True)  # boxes already overlap
