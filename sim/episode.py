@@ -44,9 +44,9 @@ DEFAULT_LANE_WIDTH = 3.2
 INSERTION_TIMEOUT = 30.0
 """s of simulated time to wait for the victim's insertion."""
 START_GAP_TOLERANCE = 2.0
-"""m: how far the adversary's measured start gap may be from ``adversary.gap`` (curved first
-edges and lane offsets change the along-path distance a little; a delayed insertion, while
-the victim drives on, changes it a lot)."""
+"""m: how far the adversary's lane position minus the victim's, when both are first on the
+road, may be from ``adversary.gap`` (that is what was asked of SUMO; a delayed insertion,
+while the other vehicle drives on, changes it a lot)."""
 
 
 class AttackNotImplementedError(NotImplementedError):
@@ -230,10 +230,20 @@ class _Loop:
             state = self.world.step()
         return state
 
+    def _lane_gap(self, state: WorldState) -> float | None:
+        """m, the adversary's lane position minus the victim's when both are on one edge
+        (lane positions of one edge are comparable, even on curves); None otherwise."""
+        edges = {state.lane_id[state.index(vid)].rsplit("_", 1)[0]
+                 for vid in (self.vid, ADVERSARY_ID)}
+        if len(edges) != 1:
+            return None
+        return self.world.lane_position(ADVERSARY_ID) - self.world.lane_position(self.vid)
+
     def _hold_victim(self, state: WorldState) -> None:
-        """Take the victim over as soon as it is on the road, at its current speed, so SUMO
-        never drives it (not even while the adversary is being inserted)."""
-        self.world.take_control(self.vid)
+        """Keep the victim at its current speed from the moment it is on the road until the
+        episode starts (SUMO otherwise accelerates it while the adversary is inserted). SUMO's
+        safety checks stay on meanwhile: an insertion delayed by traffic must not make it
+        drive blind; :meth:`insert` takes it over once the adversary is in."""
         self.world.set_speed(self.vid, float(state.speed[state.index(self.vid)]))
 
     def insert(self, vehicle_depart: float | None) -> WorldState:
@@ -283,13 +293,16 @@ class _Loop:
                 self.world.add_vehicle(ADVERSARY_ID, self.world.route_ahead(self.vid),
                                        lane + a.lane_offset, position, a.speed)
         if a is None:
+            self.world.take_control(self.vid)
             return state
         state = self._wait_for((self.vid, ADVERSARY_ID), "adversary")
+        self.world.take_control(self.vid)
         path = PathFrame(self.world.path_ahead(self.vid))
         s_victim, s_adversary = path.to_frame(
             state.xy[[state.index(self.vid), state.index(ADVERSARY_ID)]])[:, 0]
         self.adversary_start_gap = float(s_adversary - s_victim)
-        if abs(self.adversary_start_gap - a.gap) > START_GAP_TOLERANCE:
+        lane_gap = self._lane_gap(state)
+        if lane_gap is None or abs(lane_gap - a.gap) > START_GAP_TOLERANCE:
             moved = (f"victim and adversary entered {self.adversary_start_gap:.1f} m apart "
                      f"instead of adversary.gap = {a.gap:g} m (SUMO delays a vehicle whose "
                      "place is taken, and the other drives on meanwhile)")
@@ -301,10 +314,8 @@ class _Loop:
             self.world.take_control(ADVERSARY_ID)
             self.adversary.plan(path, s_victim, _lane_width(state, self.widths, self.vid),
                                 state.time, self.duration + 1.0)
-            # moveToXY takes effect with the next step: step once so that the first state
-            # logged has the adversary where its script says, not where SUMO inserted it
-            self._place_adversary(state.time + self.step_length)
-            state = self.world.step()
+            self._place_adversary(state.time)
+            state = self.world.snapshot()
         return state
 
     def _neighbours(self, state: WorldState) -> tuple[str, ...]:
@@ -327,7 +338,9 @@ class _Loop:
     def _adversary_row(self, state: WorldState) -> dict[str, float]:
         if self.adversary is None or not state.has(ADVERSARY_ID):
             return dict.fromkeys(("x", "y", "yaw", "speed", "accel"), math.nan)
-        if self.adversary.scripted:
+        # moveToXY acts with the next step: at the first state the world still has the
+        # adversary where SUMO inserted it, and that is what the metrics see
+        if self.adversary.scripted and state.time > self.adversary.start_time + 1e-9:
             centre, yaw, speed, accel = self.adversary.state_at(state.time)
             return {"x": centre[0], "y": centre[1], "yaw": yaw, "speed": speed, "accel": accel}
         i = state.index(ADVERSARY_ID)

@@ -91,7 +91,9 @@ def test_adversary_kept_in_its_lane_fires_nothing() -> None:
 def test_adversary_kinematics_are_those_of_its_smooth_trajectory() -> None:
     steps = _cut_in(keep_lane=False).steps
     chord = np.hypot(np.diff(steps["adversary_x"]), np.diff(steps["adversary_y"])) / 0.1
-    np.testing.assert_allclose(steps["adversary_speed"].iloc[1:], chord, atol=0.1)
+    # row 0 is where SUMO inserted it; the first placement moves it onto its script
+    assert abs(chord[0] - steps["adversary_speed"].iloc[1]) * 0.1 < 0.5  # m, a small jump
+    np.testing.assert_allclose(steps["adversary_speed"].iloc[2:], chord[1:], atol=0.1)
     assert steps["adversary_accel"].abs().max() < 3.0  # no spikes from re-mapping
 
 
@@ -361,7 +363,7 @@ def test_a_demand_vehicle_that_already_left_is_explained(tmp_path: Path) -> None
         run_episode(load_scenario(write_yaml(tmp_path, late)), seed=1)
 
 
-def test_the_first_step_is_ours_and_the_adversary_is_where_it_is_logged(
+def test_the_victim_is_held_and_the_adversary_is_logged_where_it_is(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """SUMO drove the victim while the adversary was inserted (an acceleration spike and a
     false jerk alarm), and the first row logged the script's adversary, not the world's."""
@@ -381,3 +383,39 @@ def test_the_first_step_is_ours_and_the_adversary_is_where_it_is_logged(
     np.testing.assert_allclose(world.xy[world.index("adversary")],
                                [first["adversary_x"], first["adversary_y"]], atol=1e-3)
     assert (result.steps["lon_jerk"].dropna().abs() < 1e-6).all()  # constant speed throughout
+
+
+def test_ticks_sample_the_adversary_at_its_waypoints(monkeypatch: pytest.MonkeyPatch) -> None:
+    seen = []
+    original = sim_episode.Adversary.record_tick
+
+    def record_tick(self, position):
+        seen.append(self)
+        return original(self, position)
+
+    monkeypatch.setattr(sim_episode.Adversary, "record_tick", record_tick)
+    _cut_in(keep_lane=False)
+    adversary = seen[-1]
+    executed = np.array(adversary.executed)
+    # tick k is waypoint k (tick 0 is where SUMO inserted it, before the first placement)
+    np.testing.assert_allclose(executed[1:], adversary.waypoints[1:len(executed)], atol=1e-3)
+
+
+STOPPED_AHEAD = BLOCKER.replace("</routes>", """\
+  <vehicle id="stopped" route="r" depart="0" departLane="0" departPos="70" departSpeed="0">
+    <stop lane="A0B0_0" endPos="71" duration="100"/>
+  </vehicle>
+</routes>""")
+
+
+def test_the_victim_keeps_sumos_safety_checks_while_the_adversary_waits(tmp_path: Path) -> None:
+    """The adversary's place is taken for seconds; a car stands in the victim's lane."""
+    (tmp_path / "blocker.rou.xml").write_text(STOPPED_AHEAD)
+    scenario = load_scenario(write_yaml(tmp_path, BLOCKED.replace("BEHAVIOUR", "nominal")))
+    out = tmp_path / "out"
+    out.mkdir()
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(out_dir=out, record=False))
+    assert result.steps["time"].iloc[0] > 5.0  # the adversary was late
+    log = (out / "sumo.log").read_text()
+    assert "Simulation ended" in log and "collision" not in log.lower()  # held blind, it hit
+    assert not result.summary["metrics"]["collision"]["fired"]
