@@ -8,6 +8,7 @@ files are used in place.
 
 from __future__ import annotations
 
+import gzip
 import hashlib
 import json
 import os
@@ -19,6 +20,7 @@ import xml.etree.ElementTree as ET
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import IO
 
 import sumo
 
@@ -114,6 +116,13 @@ def random_trips(net_file: Path, trips: RandomTrips, seed: int) -> Path:
     return _build_cached("trips", params, build, "trips.rou.xml")
 
 
+def open_xml(path: Path) -> IO[bytes]:
+    """A SUMO XML file for reading, gunzipped when it is gzip (SUMO reads ``.xml.gz`` too)."""
+    with open(path, "rb") as handle:
+        gzipped = handle.read(2) == b"\x1f\x8b"
+    return gzip.open(path, "rb") if gzipped else open(path, "rb")  # the caller closes it
+
+
 @dataclass(frozen=True)
 class NetworkFacts:
     """What the scenario checks need from a ``.net.xml`` (non-internal edges only).
@@ -150,7 +159,11 @@ def network_facts(net_file: Path) -> NetworkFacts:
     connections: list[tuple[str, int, str, int]] = []
     root_seen = False
     try:
-        for event, element in ET.iterparse(net_file, events=("start", "end")):
+        stream = open_xml(net_file)
+    except OSError as err:
+        raise ValueError(f"{net_file}: not readable ({err})") from None
+    try:
+        for event, element in ET.iterparse(stream, events=("start", "end")):
             if event == "start":
                 if not root_seen and element.tag != "net":
                     raise ValueError(f"{net_file}: not a SUMO network (its root element is "
@@ -169,8 +182,10 @@ def network_facts(net_file: Path) -> NetworkFacts:
                                         sink, int(element.get("toLane", "0"))))
             if element.tag in ("edge", "junction", "connection"):
                 element.clear()
-    except ET.ParseError as err:
+    except (ET.ParseError, OSError, EOFError) as err:  # OSError: a broken gzip stream
         raise ValueError(f"{net_file}: not a SUMO network ({err})") from None
+    finally:
+        stream.close()
     successors: dict[str, set[str]] = {}
     for source, from_lane, sink, to_lane in connections:
         usable = lanes.get(source, ()), lanes.get(sink, ())
@@ -183,9 +198,10 @@ def network_facts(net_file: Path) -> NetworkFacts:
 def xml_error(path: Path) -> str | None:
     """The parse error of an XML file (line and column), None when it is well-formed."""
     try:
-        for _ in ET.iterparse(path):
-            pass
-    except ET.ParseError as err:
+        with open_xml(path) as source:
+            for _ in ET.iterparse(source):
+                pass
+    except (ET.ParseError, OSError, EOFError) as err:
         return str(err)
     return None
 
@@ -193,14 +209,15 @@ def xml_error(path: Path) -> str | None:
 def vehicle_depart(route_files: tuple[Path, ...], vehicle_id: str) -> float | None:
     """Departure time (s) of ``vehicle_id`` (a ``<vehicle>`` or ``<trip>``), None when absent."""
     for path in route_files:
-        for _, element in ET.iterparse(path):
-            if element.tag in ("vehicle", "trip") and element.get("id") == vehicle_id:
-                try:
-                    return float(element.get("depart", "0"))
-                except ValueError:
-                    return None
-            if element.tag in ("vehicle", "trip", "flow", "route"):
-                element.clear()
+        with open_xml(path) as source:
+            for _, element in ET.iterparse(source):
+                if element.tag in ("vehicle", "trip") and element.get("id") == vehicle_id:
+                    try:
+                        return float(element.get("depart", "0"))
+                    except ValueError:
+                        return None
+                if element.tag in ("vehicle", "trip", "flow", "route"):
+                    element.clear()
     return None
 
 

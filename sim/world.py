@@ -14,7 +14,6 @@ import contextlib
 import functools
 import math
 import os
-import xml.etree.ElementTree as ET
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,7 +23,7 @@ import libsumo
 import numpy as np
 
 from sim.state import Lane, RoadMap, WorldState
-from sim.sumo_inputs import SumoInputs
+from sim.sumo_inputs import SumoInputs, xml_error
 
 SPEED_MODE_OBEY = 0
 """All of SUMO's safety checks off: the victim's commands are applied as given."""
@@ -138,11 +137,9 @@ def check_xml(paths: Sequence[Path]) -> None:
     libsumo crashes the whole process on malformed XML, so inputs are checked first.
     """
     for path in paths:
-        try:
-            for _ in ET.iterparse(path):
-                pass
-        except (ET.ParseError, OSError) as err:
-            raise SumoError(f"{path}: not a readable SUMO XML file: {err}") from None
+        error = xml_error(path)
+        if error is not None:
+            raise SumoError(f"{path}: not a readable SUMO XML file: {error}")
 
 
 class World:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gzip
 from pathlib import Path
 
 import pytest
@@ -14,6 +15,7 @@ from sim.sumo_inputs import (
     network_facts,
     random_trips,
     vehicle_depart,
+    xml_error,
 )
 from tests.sim.conftest import SCENARIOS
 
@@ -70,3 +72,17 @@ def test_a_file_that_is_not_a_network_is_refused(tmp_path: Path) -> None:
     broken.write_text("<net><edge id='a'>")
     with pytest.raises(ValueError, match="not a SUMO network"):
         network_facts(broken)
+
+
+def test_gzipped_networks_and_routes_are_read_like_plain_ones(tmp_path: Path) -> None:
+    folder = SCENARIOS / "bologna_acosta"
+    net = tmp_path / "net.net.xml.gz"
+    net.write_bytes(gzip.compress((folder / "acosta_buslanes.net.xml").read_bytes()))
+    assert network_facts(net) == network_facts(folder / "acosta_buslanes.net.xml")
+    routes = tmp_path / "routes.rou.xml.gz"
+    routes.write_bytes(gzip.compress((folder / "acosta_first20min.rou.xml").read_bytes()))
+    assert vehicle_depart((routes,), "Costa_12_1") == 2.0
+    assert xml_error(routes) is None
+    broken = tmp_path / "broken.rou.xml.gz"
+    broken.write_bytes(gzip.compress(b"<routes><vehicle")[:-3])
+    assert xml_error(broken) is not None
