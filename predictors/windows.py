@@ -95,23 +95,51 @@ class WindowArrays:
 def file_windows(tracks: Tracks, P: int, F: int, dt: float, stride: int = 1) -> WindowArrays:
     """Cut one file's tracks into windows ending every ``stride`` frames.
 
+    The file is cut at gaps in its frame ids and every run of consecutive frames
+    is windowed alone (no window can span a gap: its focal agents must be seen in
+    every frame), so memory grows with the frames present, not with the span of
+    the frame ids (a stray id near 1e9 no longer allocates a billion rows).
+
     Args:
         tracks: one recording.
         P, F: observed and future frames; dt: seconds between frames.
-        stride: frames between the last observed frames of consecutive windows.
+        stride: frames between the last observed frames of consecutive windows,
+            counted from the first frame of each run.
     """
-    ids = np.unique(tracks.object_id)
-    first = int(tracks.frame.min())
-    n_frames = int(tracks.frame.max()) - first + 1
-    column = np.searchsorted(ids, tracks.object_id)
-    row = tracks.frame - first
+    out = WindowArrays([], [], [], [], [], [], [], tracks.source)
+    frames = np.unique(tracks.frame)
+    if len(frames) == 0:
+        return out
+    run_starts = frames[np.r_[0, np.flatnonzero(np.diff(frames) > 1) + 1]]
+    run_ends = frames[np.r_[np.flatnonzero(np.diff(frames) > 1), len(frames) - 1]]
+    for start, end in zip(run_starts, run_ends, strict=True):
+        rows = (tracks.frame >= start) & (tracks.frame <= end)
+        _run_windows(tracks, rows, int(start), int(end), P, F, dt, stride, out)
+    return out
+
+
+def _run_windows(
+    tracks: Tracks,
+    rows: np.ndarray,
+    first: int,
+    last: int,
+    P: int,
+    F: int,
+    dt: float,
+    stride: int,
+    out: WindowArrays,
+) -> None:
+    """Append to ``out`` the windows of the ``(R,)`` bool ``rows`` of frames ``first..last``."""
+    ids = np.unique(tracks.object_id[rows])
+    n_frames = last - first + 1
+    column = np.searchsorted(ids, tracks.object_id[rows])
+    row = tracks.frame[rows] - first
     xy = np.zeros((n_frames, len(ids), 2), dtype=np.float64)
     present = np.zeros((n_frames, len(ids)), dtype=bool)
     kind = np.zeros((n_frames, len(ids)), dtype=np.int8)
-    xy[row, column] = tracks.xy
+    xy[row, column] = tracks.xy[rows]
     present[row, column] = True
-    kind[row, column] = tracks.object_type
-    out = WindowArrays([], [], [], [], [], [], [], tracks.source)
+    kind[row, column] = tracks.object_type[rows]
     for t in range(P - 1, n_frames - F, stride):
         agents = np.flatnonzero(present[t])
         span = slice(t - P + 1, t + F + 1)
@@ -131,7 +159,6 @@ def file_windows(tracks: Tracks, P: int, F: int, dt: float, stride: int = 1) -> 
         out.agent_type.append(kind[t, agents])
         out.focal.append(focal)
         out.frame.append(t + first)
-    return out
 
 
 def stack_windows(

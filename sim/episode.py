@@ -165,7 +165,29 @@ def check_route(scenario: Scenario, inputs: SumoInputs) -> float | None:
                                 f"route edge {route[0]!r} forbids passenger cars (allowed: "
                                 f"{[i for i, ok in enumerate(first) if ok]})")
     check_depart_positions(scenario, net.lengths[route[0]])
+    speeds = {"victim.depart_speed": (scenario.victim.depart_speed, scenario.victim.lane)}
+    if scenario.adversary is not None:
+        speeds["adversary.speed"] = (scenario.adversary.speed, wanted["adversary.lane_offset"])
+    for where, (speed, lane) in speeds.items():
+        check_depart_speed(scenario, where, speed, net.speeds[route[0]][lane],
+                           f"lane {lane} of the first route edge {route[0]!r}")
     return None
+
+
+def check_depart_speed(scenario: Scenario, where: str, speed: float, limit: float,
+                       lane: str) -> None:
+    """A departure speed (m/s) must not exceed the ``limit`` (m/s) of the ``lane`` it departs on.
+
+    Raises:
+        ScenarioError: ``speed > limit``. SUMO would raise the vehicle's speed factor
+            to match (the adversary driven by SUMO would then keep speeding), and the
+            victim's planner brakes down to the limit at once: a false unsafe reaction.
+    """
+    if speed > limit + 1e-9:
+        raise ScenarioError(f"{scenario.file}: field '{where}': {speed:g} m/s is above the "
+                            f"speed limit of {lane} ({limit:g} m/s); SUMO would raise the "
+                            f"vehicle's speed factor to match and the victim would brake to the "
+                            f"limit at once")
 
 
 def check_depart_positions(scenario: Scenario, length: float) -> None:
@@ -290,6 +312,9 @@ class _Loop:
                         f"{self.vid!r} is at {position - a.gap:.1f} m of its {length:.1f} m lane "
                         f"at {state.time:.1f} s, so the adversary {a.gap:g} m from it would not "
                         f"be on that lane, where it is inserted")
+                check_depart_speed(self.scenario, "adversary.speed", a.speed,
+                                   self.world.speed_limit(self.vid),
+                                   f"the taken-over vehicle's edge at {state.time:.1f} s")
                 self.world.add_vehicle(ADVERSARY_ID, self.world.route_ahead(self.vid),
                                        lane + a.lane_offset, position, a.speed)
         if a is None:

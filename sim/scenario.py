@@ -444,7 +444,8 @@ def _adversary(f: _Fields | None) -> AdversaryConfig | None:
         cut_in = CutIn(
             start=cut.non_negative("start", c.start),
             duration=cut.positive("duration", c.duration),
-            speed=cut.non_negative("speed", c.speed),
+            speed=cut.number("speed", c.speed, lambda v: 0 <= v <= MAX_WAYPOINT_SPEED,
+                             f"a number in [0, {MAX_WAYPOINT_SPEED:g}] m/s"),
             keep_lane=cut.boolean("keep_lane", c.keep_lane),
         )
         cut.finish()
@@ -502,6 +503,9 @@ def _metrics(f: _Fields) -> tuple[str, ...] | None:
     for i, name in enumerate(names):
         if name not in METRIC_NAMES:
             f.fail(f"metrics[{i}]", f"one of {', '.join(METRIC_NAMES)}, got {name!r}")
+        if name in names[:i]:
+            f.fail(f"metrics[{i}]", f"each name once, but {name!r} is also "
+                                    f"metrics[{names.index(name)}]")
     return names
 
 

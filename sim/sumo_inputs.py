@@ -131,18 +131,23 @@ class NetworkFacts:
         lanes: edge id -> per lane index, whether a passenger car may use it (our
             victim and adversary are passenger cars).
         lengths: edge id -> metres (its first lane's length).
+        speeds: edge id -> per lane index, the speed limit in m/s.
         successors: edge id -> the edges a passenger car can drive onto from it
             (``<connection>`` s between lanes it may use).
     """
 
     lanes: dict[str, tuple[bool, ...]]
     lengths: dict[str, float]
+    speeds: dict[str, tuple[float, ...]]
     successors: dict[str, set[str]]
 
 
 def _passenger_allowed(lane: ET.Element) -> bool:
-    """SUMO's lane permissions: ``allow`` wins over ``disallow``; neither: everything."""
-    allow, disallow = lane.get("allow"), lane.get("disallow")
+    """SUMO's lane permissions: ``allow`` wins over ``disallow``; neither: everything.
+
+    An empty attribute counts as absent, as in SUMO (``allow=""`` allows everything).
+    """
+    allow, disallow = lane.get("allow") or None, lane.get("disallow") or None
     if allow is not None:
         return bool({"passenger", "all"} & set(allow.split()))
     return disallow is None or not {"passenger", "all"} & set(disallow.split())
@@ -156,6 +161,7 @@ def network_facts(net_file: Path) -> NetworkFacts:
     """
     lanes: dict[str, tuple[bool, ...]] = {}
     lengths: dict[str, float] = {}
+    speeds: dict[str, tuple[float, ...]] = {}
     connections: list[tuple[str, int, str, int]] = []
     root_seen = False
     try:
@@ -171,10 +177,13 @@ def network_facts(net_file: Path) -> NetworkFacts:
                 root_seen = True
                 continue
             if element.tag == "edge" and element.get("function") != "internal":
-                own = [child for child in element if child.tag == "lane"]
-                lanes[element.get("id")] = tuple(_passenger_allowed(lane) for lane in own)
+                own = sorted((child for child in element if child.tag == "lane"),
+                             key=lambda lane: int(lane.get("index", "0")))
+                edge = element.get("id")
+                lanes[edge] = tuple(_passenger_allowed(lane) for lane in own)
+                speeds[edge] = tuple(float(lane.get("speed", "inf")) for lane in own)
                 if own:
-                    lengths[element.get("id")] = float(own[0].get("length", "nan"))
+                    lengths[edge] = float(own[0].get("length", "nan"))
             elif element.tag == "connection":
                 source, sink = element.get("from"), element.get("to")
                 if not source.startswith(":") and not sink.startswith(":"):
@@ -184,6 +193,10 @@ def network_facts(net_file: Path) -> NetworkFacts:
                 element.clear()
     except (ET.ParseError, OSError, EOFError) as err:  # OSError: a broken gzip stream
         raise ValueError(f"{net_file}: not a SUMO network ({err})") from None
+    except ValueError as err:
+        if str(err).startswith(f"{net_file}:"):
+            raise
+        raise ValueError(f"{net_file}: not a SUMO network (a malformed number: {err})") from None
     finally:
         stream.close()
     successors: dict[str, set[str]] = {}
@@ -192,7 +205,7 @@ def network_facts(net_file: Path) -> NetworkFacts:
         if from_lane < len(usable[0]) and to_lane < len(usable[1]) \
                 and usable[0][from_lane] and usable[1][to_lane]:
             successors.setdefault(source, set()).add(sink)
-    return NetworkFacts(lanes, lengths, successors)
+    return NetworkFacts(lanes, lengths, speeds, successors)
 
 
 def xml_error(path: Path) -> str | None:

@@ -223,3 +223,37 @@ def test_window_cache_follows_ta4tp_cache(tmp_path):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
                          env={**os.environ, "TA4TP_CACHE": str(tmp_path)}).stdout
     assert out.strip() == str(tmp_path / "windows")
+
+
+def _windows_of(path: Path):
+    from predictors.windows import file_windows
+
+    return file_windows(read_tracks(path), 6, 6, 0.5)
+
+
+def test_a_gap_in_frame_ids_windows_each_run_alone(tmp_path):
+    lines = EXCERPT.read_text().splitlines()
+    frames = sorted({int(line.split()[0]) for line in lines if line.strip()})
+    cut = frames[len(frames) // 2]
+    first_half = [line for line in lines if line.strip() and int(line.split()[0]) < cut]
+    second_half = [line for line in lines if line.strip() and int(line.split()[0]) >= cut]
+    shift = 10**9 - cut  # the second run starts near frame 1e9
+    moved = [" ".join([str(int(line.split()[0]) + shift), *line.split()[1:]])
+             for line in second_half]
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    (tmp_path / "gapped").mkdir()
+    (tmp_path / "a" / "result_1_1_frame.txt").write_text("\n".join(first_half) + "\n")
+    (tmp_path / "b" / "result_1_1_frame.txt").write_text("\n".join(second_half) + "\n")
+    gapped = tmp_path / "gapped" / "result_1_1_frame.txt"
+    gapped.write_text("\n".join(first_half + moved) + "\n")
+
+    whole = _windows_of(gapped)
+    a = _windows_of(tmp_path / "a" / "result_1_1_frame.txt")
+    b = _windows_of(tmp_path / "b" / "result_1_1_frame.txt")
+    assert len(a.frame) > 0 and len(b.frame) > 0
+    assert whole.frame == a.frame + [f + shift for f in b.frame]
+    for field in ("history", "future", "history_mask", "future_mask", "agent_type", "focal"):
+        wanted = getattr(a, field) + getattr(b, field)
+        for got, want in zip(getattr(whole, field), wanted, strict=True):
+            np.testing.assert_array_equal(got, want)

@@ -191,6 +191,27 @@ def test_insertion_beyond_the_first_edge_is_a_scenario_error(tmp_path: Path, old
         run_episode(scenario, seed=1)
 
 
+@pytest.mark.parametrize(("field", "text"), [
+    ("victim.depart_speed", "depart_pos: 10.0\n  depart_speed: 30.0"),
+    ("adversary.speed", "depart_pos: 10.0\nadversary:\n  gap: 30.0\n  speed: 40.0"),
+])
+def test_a_departure_above_the_speed_limit_is_a_scenario_error(tmp_path: Path, field,
+                                                               text) -> None:
+    """SUMO raised the speed factor to match and the victim braked at once: a false UNSAFE."""
+    fast = SHORT_EDGE.replace("depart_pos: 10.0\nadversary:\n  gap: 120.0", text)
+    scenario = load_scenario(write_yaml(tmp_path, fast))
+    with pytest.raises(ScenarioError, match=f"'{field}': .* m/s is above the speed limit of lane "
+                                            "[01] of the first route edge 'A0B0' \\(13.89 m/s\\)"):
+        run_episode(scenario, seed=1)
+
+
+def test_a_taken_over_vehicles_adversary_above_the_speed_limit(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, TAKE_OVER + "adversary:\n  speed: 20.0\n"))
+    with pytest.raises(ScenarioError, match="'adversary.speed': 20 m/s is above the speed limit "
+                                            "of the taken-over vehicle's edge"):
+        run_episode(scenario, seed=1)
+
+
 def test_a_route_whose_edges_do_not_connect_is_a_scenario_error(tmp_path: Path) -> None:
     broken = SHORT_EDGE.replace("route: [A0B0]", "route: [A0B0, A1B1]").replace("120.0", "30.0")
     scenario = load_scenario(write_yaml(tmp_path, broken))

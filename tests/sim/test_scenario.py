@@ -100,6 +100,21 @@ def test_unknown_metric_name(tmp_path: Path) -> None:
     assert "'wobble'" in message
 
 
+def test_a_metric_named_twice_is_refused(tmp_path: Path) -> None:
+    message = _error(tmp_path, MINIMAL + "metrics: [collision, min_ttc, collision]\n")
+    assert "'metrics[2]': expected each name once, but 'collision' is also metrics[0]" in message
+
+
+def test_cut_in_speed_is_bounded_like_waypoints(tmp_path: Path) -> None:
+    text = MINIMAL + "adversary: {behaviour: cut_in, cut_in: {speed: %s}}\n"
+    assert load_scenario(write_yaml(tmp_path, text % MAX_WAYPOINT_SPEED)).adversary.cut_in.speed \
+        == MAX_WAYPOINT_SPEED
+    for bad in ("700", ".nan", "-1"):
+        message = _error(tmp_path, text % bad)
+        assert f"'adversary.cut_in.speed': expected a number in [0, {MAX_WAYPOINT_SPEED:g}] m/s" \
+            in message
+
+
 def test_unknown_attack_type(tmp_path: Path) -> None:
     assert "'attack.type'" in _error(tmp_path, MINIMAL + "attack: {type: magic}\n")
 

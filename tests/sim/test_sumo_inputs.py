@@ -86,3 +86,30 @@ def test_gzipped_networks_and_routes_are_read_like_plain_ones(tmp_path: Path) ->
     broken = tmp_path / "broken.rou.xml.gz"
     broken.write_bytes(gzip.compress(b"<routes><vehicle")[:-3])
     assert xml_error(broken) is not None
+
+
+NET_TEMPLATE = """<net>
+  <edge id="e" from="a" to="b">
+    <lane id="e_1" index="1" speed="8.5" length="50" ALLOW1/>
+    <lane id="e_0" index="0" speed="13.9" length="50" ALLOW0/>
+  </edge>
+</net>"""
+
+
+def test_lanes_by_index_speeds_and_empty_permissions(tmp_path: Path) -> None:
+    """Lanes are indexed by their ``index`` attribute, not by their order in the file, and
+    an empty ``allow``/``disallow`` means no restriction, as in SUMO."""
+    net = tmp_path / "n.net.xml"
+    net.write_text(NET_TEMPLATE.replace("ALLOW1", 'allow="bus"').replace("ALLOW0", 'allow=""'))
+    facts = network_facts(net)
+    assert facts.lanes["e"] == (True, False) and facts.speeds["e"] == (13.9, 8.5)
+    net.write_text(NET_TEMPLATE.replace("ALLOW1", 'disallow=""').replace("ALLOW0", ""))
+    assert network_facts(net).lanes["e"] == (True, True)
+
+
+def test_a_malformed_number_in_a_network_names_the_file(tmp_path: Path) -> None:
+    net = tmp_path / "n.net.xml"
+    net.write_text(NET_TEMPLATE.replace('speed="8.5"', 'speed="fast"')
+                   .replace("ALLOW1", "").replace("ALLOW0", ""))
+    with pytest.raises(ValueError, match=f"{net}: not a SUMO network \\(a malformed number"):
+        network_facts(net)
