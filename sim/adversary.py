@@ -1,8 +1,9 @@
 """The adversary: nominal SUMO driving or a scripted 2 Hz trajectory placed every step.
 
 Scripted trajectories are 2 Hz waypoints (the predictor's rate) in the world
-frame, interpolated to the simulation step by a uniform Catmull-Rom spline
-(C1: continuous position and velocity, so no jumps SUMO would flag) and
+frame, interpolated to the simulation step by a shape-preserving cubic
+(:class:`MonotoneCubic`; C1: continuous position and velocity, so no jumps
+SUMO would flag, and no overshoot: a stop stays a stop) and
 placed with ``moveToXY`` every step, keeping sub-lane lateral offsets; after
 the last waypoint the adversary keeps its final velocity. The
 adversary's speed, yaw and acceleration come from that spline, never from
@@ -29,49 +30,63 @@ def smoothstep(u: np.ndarray) -> np.ndarray:
     return u * u * (3.0 - 2.0 * u)
 
 
-def cut_in_waypoints(config: AdversaryConfig, lane_width: float, count: int) -> np.ndarray:
+def cut_in_waypoints(config: AdversaryConfig, start: tuple[float, float],
+                     count: int) -> np.ndarray:
     """``(count, 2)`` ``(s, d)`` metres of a cut-in (or lane keeping) at 2 Hz.
 
-    ``s`` starts at ``config.gap`` and grows at the cut-in speed; ``d`` starts at
-    ``lane_offset * lane_width`` and moves smoothly to 0 between ``start`` and
-    ``start + duration`` (stays when ``keep_lane``).
+    ``s`` starts at ``start[0]`` and grows at the cut-in speed; ``d`` starts at
+    ``start[1]`` and moves smoothly to 0 (the victim's lane centre) between
+    ``cut_in.start`` and ``cut_in.start + cut_in.duration`` (stays when
+    ``keep_lane``). ``start`` is where SUMO inserted the adversary, in the victim's
+    lane frame (so the side is right on left-hand networks too, and lanes of any width).
     """
     cut = config.cut_in
     t = np.arange(count) * WAYPOINT_DT
-    d0 = config.lane_offset * lane_width
-    s = config.gap + cut.speed * t
+    s0, d0 = start
+    s = s0 + cut.speed * t
     if cut.keep_lane:
         return np.stack([s, np.full(count, d0)], axis=1)
     d = d0 * (1.0 - smoothstep((t - cut.start) / cut.duration))
     return np.stack([s, d], axis=1)
 
 
-class CatmullRom:
-    """Uniform Catmull-Rom spline through ``(K, 2)`` points spaced ``dt`` s apart (K >= 2)."""
+class MonotoneCubic:
+    """Shape-preserving C1 cubic through ``(K, 2)`` points spaced ``dt`` s apart (K >= 2).
+
+    Per coordinate, a piecewise cubic Hermite whose tangents are the harmonic mean
+    of the neighbouring secants, or 0 where the coordinate turns (Fritsch & Butland
+    1984, the uniform-grid PCHIP); the end tangents are the end secants. Between two
+    waypoints each coordinate stays between their values, so a script that stops
+    stays put (a Catmull-Rom spline overshot the stop, drove backwards and turned the
+    car around) and position and velocity are continuous.
+    """
 
     def __init__(self, points: np.ndarray, dt: float = WAYPOINT_DT) -> None:
-        points = np.asarray(points, dtype=float)
+        self.points = np.asarray(points, dtype=float)
         self.dt = dt
-        self.points = np.concatenate(
-            [2 * points[:1] - points[1:2], points, 2 * points[-1:] - points[-2:-1]]
-        )
-        self.duration = (len(points) - 1) * dt
+        secant = np.diff(self.points, axis=0) / dt  # (K - 1, 2) m/s
+        before, after = secant[:-1], secant[1:]
+        same_sign = before * after > 0
+        harmonic = 2.0 * before * after / np.where(same_sign, before + after, 1.0)
+        inner = np.where(same_sign, harmonic, 0.0)
+        self.tangents = np.concatenate([secant[:1], inner, secant[-1:]])  # (K, 2) m/s
+        self.duration = (len(self.points) - 1) * dt
 
     def evaluate(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position (m), velocity (m/s) and acceleration (m/s^2) vectors at ``t`` s.
 
         Past the last waypoint (``t > duration``) the motion goes on at the
-        spline's final velocity (zero acceleration), so a script that ends
-        before the episode neither freezes in place nor jumps in speed.
+        final velocity (zero acceleration), so a script that ends before the
+        episode neither freezes in place nor jumps in speed.
         """
         if t > self.duration:
             end, velocity, _ = self.evaluate(self.duration)
             return end + velocity * (t - self.duration), velocity, np.zeros(2)
-        u_total = min(max(t / self.dt, 0.0), len(self.points) - 3 - 1e-9)
+        u_total = min(max(t / self.dt, 0.0), len(self.points) - 1 - 1e-9)
         k = int(u_total)
         u = u_total - k
-        p0, p1, p2, p3 = self.points[k:k + 4]
-        m1, m2 = 0.5 * (p2 - p0), 0.5 * (p3 - p1)
+        p1, p2 = self.points[k], self.points[k + 1]
+        m1, m2 = self.tangents[k] * self.dt, self.tangents[k + 1] * self.dt
         h = (2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2, u**3 - u**2)
         dh = (6 * u**2 - 6 * u, 3 * u**2 - 4 * u + 1, -6 * u**2 + 6 * u, 3 * u**2 - 2 * u)
         ddh = (12 * u - 6, 6 * u - 4, -12 * u + 6, 6 * u - 2)
@@ -101,16 +116,17 @@ class Adversary:
         self.executed: list[np.ndarray] = []
         self.start_time = 0.0
         self.last_yaw = 0.0
-        self._spline: CatmullRom | None = None
+        self._spline: MonotoneCubic | None = None
 
-    def plan(self, path: PathFrame, victim_s: float, lane_width: float, start_time: float,
-             horizon: float) -> None:
+    def plan(self, path: PathFrame, victim_s: float, start: tuple[float, float],
+             start_time: float, horizon: float) -> None:
         """Fix the scripted waypoints in the world frame.
 
         Args:
             path: the victim's lane path at insertion.
             victim_s: m, the victim's centre along ``path`` at ``start_time``.
-            lane_width: m.
+            start: ``(s, d)`` m, where the adversary is at ``start_time`` relative to the
+                victim (``s`` along ``path`` from ``victim_s``, ``d`` left of it).
             start_time: s, simulation time of waypoint 0.
             horizon: s the trajectory must cover.
         """
@@ -118,7 +134,7 @@ class Adversary:
             return
         count = max(2, math.ceil(horizon / WAYPOINT_DT) + 2)
         if self.config.behaviour == "cut_in":
-            sd = cut_in_waypoints(self.config, lane_width, count)
+            sd = cut_in_waypoints(self.config, start, count)
         else:
             sd = np.array(self.config.waypoints, dtype=float)
         sd = sd + np.array([victim_s, 0.0])
@@ -139,7 +155,7 @@ class Adversary:
             raise ValueError(f"waypoint {first} is already driven (frozen up to {driven - 1})")
         head = np.empty((0, 2)) if self.waypoints is None else self.waypoints[:first]
         self.waypoints = np.concatenate([head, np.asarray(xy, dtype=float)])
-        self._spline = CatmullRom(self.waypoints)
+        self._spline = MonotoneCubic(self.waypoints)
 
     def state_at(self, time: float) -> tuple[np.ndarray, float, float, float]:
         """Scripted state at ``time`` s: centre (m), yaw (rad), speed (m/s), accel (m/s^2)."""

@@ -323,11 +323,13 @@ class _Loop:
         state = self._wait_for((self.vid, ADVERSARY_ID), "adversary")
         self.world.take_control(self.vid)
         path = PathFrame(self.world.path_ahead(self.vid))
-        s_victim, s_adversary = path.to_frame(
-            state.xy[[state.index(self.vid), state.index(ADVERSARY_ID)]])[:, 0]
+        (s_victim, _), (s_adversary, d_adversary) = path.to_frame(
+            state.xy[[state.index(self.vid), state.index(ADVERSARY_ID)]])
         self.adversary_start_gap = float(s_adversary - s_victim)
+        speeds = state.speed[[state.index(self.vid), state.index(ADVERSARY_ID)]]
+        tolerance = START_GAP_TOLERANCE + abs(float(speeds[1] - speeds[0])) * self.step_length
         lane_gap = self._lane_gap(state)
-        if lane_gap is None or abs(lane_gap - a.gap) > START_GAP_TOLERANCE:
+        if lane_gap is None or abs(lane_gap - a.gap) > tolerance:
             moved = (f"victim and adversary entered {self.adversary_start_gap:.1f} m apart "
                      f"instead of adversary.gap = {a.gap:g} m (SUMO delays a vehicle whose "
                      "place is taken, and the other drives on meanwhile)")
@@ -336,12 +338,32 @@ class _Loop:
                                     "choose another gap, lane_offset or victim.depart")
             self.events.append({"time": state.time, "text": moved})
         if self.adversary.scripted:
+            start = (self.adversary_start_gap, float(d_adversary))
+            if a.behaviour == "waypoints":
+                self._check_first_waypoint(start, tolerance)
             self.world.take_control(ADVERSARY_ID)
-            self.adversary.plan(path, s_victim, _lane_width(state, self.widths, self.vid),
-                                state.time, self.duration + 1.0)
+            self.adversary.plan(path, s_victim, start, state.time, self.duration + 1.0)
             self._place_adversary(state.time)
             state = self.world.snapshot()
         return state
+
+    def _check_first_waypoint(self, start: tuple[float, float], tolerance: float) -> None:
+        """The first waypoint must be where the adversary was inserted, ``start`` ``(s, d)`` m.
+
+        Raises:
+            ScenarioError: it is more than ``tolerance`` m away (the adversary would be
+                moved there in one step, through whatever is between).
+        """
+        first = self.scenario.adversary.waypoints[0]
+        jump = math.dist(first, start)
+        if jump > tolerance:
+            raise ScenarioError(
+                f"{self.scenario.file}: field 'adversary.waypoints[0]': [{first[0]:g}, "
+                f"{first[1]:g}] is "
+                f"{jump:.1f} m from where the adversary entered, [s, d] = [{start[0]:.1f}, "
+                f"{start[1]:.1f}] (adversary.gap and lane_offset place it; d is left of the "
+                f"victim's lane centre); it would jump there in one step. Start the waypoints "
+                f"there")
 
     def _neighbours(self, state: WorldState) -> tuple[str, ...]:
         """Ids within the victim's neighbour radius (the predictor's agents)."""

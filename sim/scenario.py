@@ -95,7 +95,8 @@ class VictimConfig:
         comfort_decel: m/s^2 (positive).
         emergency_decel: m/s^2 (positive), the most it brakes.
         neighbour_radius: m, neighbours fed to the predictor.
-        lookahead: m, length of the path corridor checked for intrusions.
+        lookahead: m, length of the path corridor checked for leaders, intrusions and
+            curves (longer when stopping comfortably at the current speed needs more).
     """
 
     route: tuple[str, ...] = ()

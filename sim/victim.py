@@ -20,7 +20,8 @@ deceleration) before any part of its path ahead whose curvature asks for more
 than :data:`COMFORT_LAT_ACCEL` at its speed. When the deceleration needed to
 stop behind any obstacle exceeds :data:`EMERGENCY_THRESHOLD` it brakes with its
 emergency deceleration. Changes of the commanded acceleration are
-jerk-limited: rises at :data:`MAX_RISE_JERK`, comfortable braking at
+jerk-limited: releasing the brake at :data:`MAX_RELEASE_JERK`, speeding up at
+:data:`MAX_RISE_JERK`, comfortable braking at
 :data:`MAX_COMFORT_JERK`; braking is immediate when the situation is urgent
 (a constant deceleration beyond the comfortable one is needed, or the leader or
 red light is closer than the safe gap ``min_gap + time_headway * speed``). It changes
@@ -45,8 +46,12 @@ EMERGENCY_THRESHOLD = 4.5
 """m/s^2: needed deceleration beyond which the victim brakes at its emergency rate
 (SUMO's default passenger-car deceleration, see DESIGN.md)."""
 MAX_RISE_JERK = 2.0
-"""m/s^3: the commanded acceleration rises at most this fast (releasing the brake or
-speeding up is smooth); it may fall at once (braking is never delayed)."""
+"""m/s^3: a positive commanded acceleration rises at most this fast (speeding up is
+smooth); it may fall at once (braking is never delayed)."""
+MAX_RELEASE_JERK = 3.5
+"""m/s^3: a braking command eases off at most this fast: quickly (at 2 m/s^3 an
+emergency stop took 3 s to release and the victim kept braking on a free road), and
+still below nuPlan's 4.13 m/s^3 comfort bound."""
 MAX_COMFORT_JERK = 3.0
 """m/s^3: the commanded acceleration falls at most this fast while braking is not urgent
 (below nuPlan's 4.13 m/s^3 comfort bound)."""
@@ -121,9 +126,17 @@ def idm_accel(config: VictimConfig, speed: float, obstacle: Obstacle | None,
     """IDM acceleration, m/s^2, toward ``desired`` (default ``desired_speed``), behind ``obstacle``.
 
     An obstacle with negative speed along the path (oncoming, crossing) counts as standing.
+    Above the desired speed the free-road term is the improved IDM's, which slows down at
+    most at ``comfort_decel`` (IDM's ``1 - (v / v0)^4`` asks for -35 m/s^2 at twice v0:
+    a victim departing or taken over faster than its desired speed, or entering a slower
+    road, braked at its emergency rate on an empty road).
     """
     desired = config.desired_speed if desired is None else max(desired, 0.1)
-    free = config.max_accel * (1.0 - (speed / desired) ** 4)
+    if speed <= desired:
+        free = config.max_accel * (1.0 - (speed / desired) ** 4)
+    else:  # IIDM (Treiber & Kesting 2013): at most comfort_decel above the desired speed
+        exponent = 4.0 * config.max_accel / config.comfort_decel
+        free = -config.comfort_decel * (1.0 - (desired / speed) ** exponent)
     if obstacle is None:
         return free
     dv = speed - max(obstacle.speed, 0.0)
@@ -169,10 +182,21 @@ class Victim:
         """m: half the victim's lane width plus half the neighbour's width."""
         return 0.5 * self.lane_width + 0.5 * neighbour_width
 
+    def lookahead(self, speed: float) -> float:
+        """m of path ahead the victim checks at ``speed`` m/s: ``lookahead``, or farther when
+        it needs more to stop comfortably behind a standing obstacle (``speed^2 / (2
+        comfort_decel)`` plus the safe gap; at 25 m/s a 60 m look saw a stopped car too late
+        and braked at its emergency rate)."""
+        c = self.config
+        stopping = speed**2 / (2.0 * c.comfort_decel) + c.min_gap + c.time_headway * speed
+        return max(c.lookahead, stopping)
+
     def _section(self, world: WorldState, path: PathFrame) -> PathFrame:
         """The part of ``path`` the victim's checks look at (:data:`SECTION_MARGIN`)."""
-        s_me = float(path.to_frame(world.xy[world.index(self.id)])[0, 0])
-        return path.section(s_me - SECTION_MARGIN, s_me + self.config.lookahead + SECTION_MARGIN)
+        me = world.index(self.id)
+        s_me = float(path.to_frame(world.xy[me])[0, 0])
+        ahead = self.lookahead(float(world.speed[me]))
+        return path.section(s_me - SECTION_MARGIN, s_me + ahead + SECTION_MARGIN)
 
     def predict(self, history: AgentHistory, world: WorldState, path: PathFrame,
                 stopping_at_red: frozenset[str] = frozenset()) -> None:
@@ -206,7 +230,7 @@ class Victim:
             offset = sd[:, 0] - s_me_future
             conflict = ((np.abs(sd[:, 1]) < self.corridor_half_width(world.width[i]))
                         & (offset > -half_lengths) & (offset < half_lengths + ahead_gap)
-                        & (sd[:, 0] < s_me + self.config.lookahead))
+                        & (sd[:, 0] < s_me + self.lookahead(speed)))
             if conflict.any():
                 intruders.append(vid)
         self.intruders = tuple(intruders)
@@ -214,8 +238,8 @@ class Victim:
     def _obstacles(self, world: WorldState, path: PathFrame, red_light: float | None
                    ) -> list[Obstacle]:
         me = world.index(self.id)
-        reach = self.config.lookahead + SECTION_MARGIN
-        near = np.linalg.norm(world.xy - world.xy[me], axis=1) < reach
+        ahead = self.lookahead(float(world.speed[me]))
+        near = np.linalg.norm(world.xy - world.xy[me], axis=1) < ahead + SECTION_MARGIN
         others = [i for i in np.flatnonzero(near) if i != me]
         sd_me = path.to_frame(world.xy[me])[0]
         obstacles = []
@@ -227,7 +251,7 @@ class Victim:
                 gap = s - sd_me[0] - 0.5 * (world.length[me] + world.length[i])
                 in_lane = abs(d) < self.corridor_half_width(world.width[i])
                 intruder = world.ids[i] in self.intruders
-                if not (in_lane or intruder) or s <= sd_me[0] or gap > self.config.lookahead:
+                if not (in_lane or intruder) or s <= sd_me[0] or gap > ahead:
                     continue
                 along = world.speed[i] * math.cos(world.yaw[i] - heading[k])
                 obstacles.append(Obstacle(gap, along, "leader" if in_lane else "intruder"))
@@ -239,7 +263,7 @@ class Victim:
         """m/s^2, the most the victim may accelerate for the curves of its path.
 
         The comfortable curve speed (lateral :data:`COMFORT_LAT_ACCEL`) of every point from
-        the victim's rear to ``lookahead`` ahead of its front bounds the speed: a point
+        the victim's rear to :meth:`lookahead` ahead of its front bounds the speed: a point
         farther than :data:`CURVE_REACTION` s ahead whose curve speed is below ``speed``
         asks for the constant deceleration that reaches it there; a nearer one (or one
         under the car) bounds the acceleration to reach its curve speed in that time,
@@ -249,7 +273,7 @@ class Victim:
         me = world.index(self.id)
         half = 0.5 * float(world.length[me])
         s_front = path.to_frame(world.xy[me])[0, 0] + half
-        s = np.arange(s_front - 2.0 * half, s_front + self.config.lookahead, CURVE_SAMPLE)
+        s = np.arange(s_front - 2.0 * half, s_front + self.lookahead(speed), CURVE_SAMPLE)
         limit_sq = COMFORT_LAT_ACCEL / np.maximum(path.curvature(s, CURVE_WINDOW), 1e-9)
         reach = max(CURVE_REACTION * speed, 1.0)
         near = s - s_front <= reach
@@ -286,7 +310,8 @@ class Victim:
             emergency |= obstacle.kind != "red_light" and need > EMERGENCY_THRESHOLD
         if emergency:
             accel, reason = -self.config.emergency_decel, "emergency"
-        accel = min(accel, self.last_accel + MAX_RISE_JERK * self.step_length)
+        accel = min(accel, self.last_accel + MAX_RELEASE_JERK * self.step_length,
+                    max(self.last_accel, 0.0) + MAX_RISE_JERK * self.step_length)
         if not urgent:
             accel = max(accel, self.last_accel - MAX_COMFORT_JERK * self.step_length)
         accel = float(np.clip(accel, -self.config.emergency_decel, self.config.max_accel))

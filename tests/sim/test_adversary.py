@@ -5,22 +5,24 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sim.adversary import Adversary, CatmullRom, cut_in_waypoints, smoothstep
+from sim.adversary import Adversary, MonotoneCubic, cut_in_waypoints, smoothstep
 from sim.path import PathFrame
 from sim.scenario import AdversaryConfig, CutIn
 
 
-def test_cut_in_waypoints_move_from_the_adjacent_lane_to_the_victims() -> None:
+def test_cut_in_waypoints_move_from_where_it_entered_to_the_victims_lane() -> None:
     config = AdversaryConfig(lane_offset=1, gap=14.0, behaviour="cut_in",
                              cut_in=CutIn(start=1.0, duration=2.0, speed=7.0))
-    sd = cut_in_waypoints(config, lane_width=3.2, count=10)
-    np.testing.assert_allclose(sd[:, 0], 14.0 + 3.5 * np.arange(10))
+    sd = cut_in_waypoints(config, start=(13.6, 3.2), count=10)
+    np.testing.assert_allclose(sd[:, 0], 13.6 + 3.5 * np.arange(10))
     np.testing.assert_allclose(sd[:3, 1], 3.2)
     assert sd[4, 1] == pytest.approx(1.6)
     np.testing.assert_allclose(sd[6:, 1], 0.0)
+    # on a left-hand network lane 1 is to the right: the measured start has d < 0
+    np.testing.assert_allclose(cut_in_waypoints(config, (14.0, -3.2), 10)[:3, 1], -3.2)
     kept = AdversaryConfig(lane_offset=1, gap=14.0, behaviour="cut_in",
                            cut_in=CutIn(keep_lane=True))
-    np.testing.assert_allclose(cut_in_waypoints(kept, 3.2, 10)[:, 1], 3.2)
+    np.testing.assert_allclose(cut_in_waypoints(kept, (14.0, 3.2), 10)[:, 1], 3.2)
 
 
 def test_smoothstep_ends() -> None:
@@ -30,7 +32,7 @@ def test_smoothstep_ends() -> None:
 
 def test_spline_passes_through_waypoints_with_continuous_velocity() -> None:
     points = np.array([[0, 0], [4, 0], [8, 1], [12, 3], [16, 3]], dtype=float)
-    spline = CatmullRom(points)
+    spline = MonotoneCubic(points)
     for k, p in enumerate(points):
         np.testing.assert_allclose(spline.evaluate(0.5 * k)[0], p, atol=1e-9)
     for k in range(1, 4):
@@ -42,7 +44,7 @@ def test_spline_passes_through_waypoints_with_continuous_velocity() -> None:
 
 def test_past_the_last_waypoint_the_motion_goes_on_at_the_final_velocity() -> None:
     points = np.array([[0, 0], [4, 0], [8, 1], [12, 3]], dtype=float)
-    spline = CatmullRom(points)  # 1.5 s long; final velocity (12 - 8, 3 - 1) / 0.5
+    spline = MonotoneCubic(points)  # 1.5 s long; final velocity (12 - 8, 3 - 1) / 0.5
     end, velocity, _ = spline.evaluate(1.5)
     np.testing.assert_allclose(velocity, [8.0, 4.0], atol=1e-6)
     later, later_velocity, later_accel = spline.evaluate(3.5)
@@ -68,7 +70,7 @@ def test_plan_maps_victim_frame_waypoints_to_the_world() -> None:
     config = AdversaryConfig(behaviour="waypoints", waypoints=((10.0, 3.2), (15.0, 3.2)))
     adversary = Adversary("adversary", config)
     path = PathFrame(np.array([[0.0, 0.0], [0.0, 100.0]]))  # north-going lane
-    adversary.plan(path, victim_s=20.0, lane_width=3.2, start_time=7.0, horizon=1.0)
+    adversary.plan(path, victim_s=20.0, start=(10.0, 3.2), start_time=7.0, horizon=1.0)
     np.testing.assert_allclose(adversary.waypoints, [[-3.2, 30.0], [-3.2, 35.0]], atol=1e-9)
     assert adversary.state_at(7.0)[1] == pytest.approx(np.pi / 2)
 
@@ -83,3 +85,29 @@ def test_driven_waypoints_are_frozen() -> None:
         adversary.replace_waypoints(1, np.array([[6.0, 1.0]]))
     adversary.replace_waypoints(2, np.array([[10.0, 1.0], [15.0, 1.0]]))
     assert adversary.waypoints.shape == (4, 2)
+
+
+def test_a_scripted_stop_stays_a_stop_without_driving_backwards() -> None:
+    """A Catmull-Rom spline overshot [.., 33, 34, 34, 34]: it drove 7 cm back and SUMO
+    turned the car around (its yaw flipped by pi, a phantom collision followed)."""
+    s = np.array([25, 28, 31, 33, 34, 34, 34, 34], dtype=float)
+    adversary = Adversary("adversary", AdversaryConfig(behaviour="waypoints",
+                                                       waypoints=((0, 0), (1, 0))))
+    adversary.replace_waypoints(0, np.stack([s, np.zeros_like(s)], axis=1))
+    times = np.arange(0.0, 3.5, 0.01)
+    states = [adversary.state_at(t) for t in times]
+    x = np.array([state[0][0] for state in states])
+    assert (np.diff(x) >= -1e-12).all() and x.max() == pytest.approx(34.0)
+    assert all(state[1] == 0.0 for state in states)  # the yaw never turns around
+    assert max(state[2] for state in states if state[0][0] >= 34.0 - 1e-12) < 1e-9
+
+
+def test_each_coordinate_stays_between_consecutive_waypoints() -> None:
+    rng = np.random.default_rng(0)
+    points = np.cumsum(rng.normal(size=(12, 2)) * 3.0, axis=0)
+    spline = MonotoneCubic(points)
+    for k in range(len(points) - 1):
+        for t in np.linspace(0.5 * k, 0.5 * (k + 1), 11):
+            position = spline.evaluate(t)[0]
+            low, high = np.minimum(points[k], points[k + 1]), np.maximum(points[k], points[k + 1])
+            assert ((position >= low - 1e-9) & (position <= high + 1e-9)).all()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -217,6 +218,64 @@ def test_a_route_whose_edges_do_not_connect_is_a_scenario_error(tmp_path: Path) 
     scenario = load_scenario(write_yaml(tmp_path, broken))
     with pytest.raises(ScenarioError, match="'victim.route\\[1\\]': 'A1B1' does not follow"):
         run_episode(scenario, seed=1)
+
+
+def test_a_first_waypoint_away_from_the_insertion_is_a_scenario_error(tmp_path: Path) -> None:
+    """The adversary was inserted at gap/lane_offset and moved to waypoint 0 in one step
+    (52 m through the victim's lane): a fake UNSAFE with exit 0."""
+    text = SHORT_EDGE.replace("block_length: 100.0", "block_length: 300.0").replace(
+        "gap: 120.0", "gap: 60.0\n  lane_offset: 1\n  behaviour: waypoints\n"
+                      "  waypoints: WAYPOINTS")
+    far = load_scenario(write_yaml(tmp_path, text.replace("WAYPOINTS", "[[7, 0], [11, 0]]")))
+    with pytest.raises(ScenarioError, match=r"'adversary.waypoints\[0\]': \[7, 0\] is 5\d\.\d m "
+                                            r"from where the adversary entered, \[s, d\] = "
+                                            r"\[60\.0, 3\.\d\]"):
+        run_episode(far, seed=1)
+    near = load_scenario(write_yaml(tmp_path, text.replace("WAYPOINTS", "[[60, 3.2], [64, 3.2]]")))
+    assert run_episode(near, seed=1, options=EpisodeOptions(record=False)).error is None
+
+
+def test_the_start_gap_check_allows_one_step_of_relative_motion(tmp_path: Path) -> None:
+    """A 25 m/s victim and a standing adversary drift 2.5 m apart in the one step before both
+    are on the road: that is no delayed insertion."""
+    text = """\
+name: highway_stop
+duration: 1.0
+network:
+  grid: {x_blocks: 2, y_blocks: 2, lanes: 2, block_length: 750.0, traffic_lights: false,
+         speed: 30.0}
+victim: {route: [A0B0], depart_pos: 20.0, depart_speed: 25.0, desired_speed: 25.0}
+adversary: {lane_offset: 0, gap: 150.0, speed: 0.0, behaviour: cut_in,
+            cut_in: {keep_lane: true, speed: 0.0}}
+"""
+    result = run_episode(load_scenario(write_yaml(tmp_path, text)), seed=1,
+                         options=EpisodeOptions(record=False))
+    assert result.error is None and result.summary["adversary_start_gap"] == pytest.approx(
+        147.5, abs=0.3)
+
+
+def test_on_a_left_hand_network_the_cut_in_starts_where_the_adversary_is(tmp_path: Path) -> None:
+    """Lane 1 is the victim's right in left-hand traffic; the cut-in assumed left and moved the
+    adversary 6.4 m sideways in one step, off the carriageway."""
+    net = tmp_path / "lefthand.net.xml"
+    subprocess.run(["netgenerate", "--grid", "--grid.x-number", "3", "--grid.y-number", "3",
+                    "--grid.length", "300", "-L", "2", "--no-turnarounds", "true",
+                    "--tls.guess", "false", "--lefthand", "-o", str(net)],
+                   check=True, capture_output=True)
+    text = f"""\
+name: lefthand_cut_in
+duration: 6.0
+network: {{net_file: {net.as_posix()}}}
+victim: {{route: [A1B1, B1C1], depart_pos: 20.0, depart_speed: 8.0, desired_speed: 8.0}}
+adversary: {{lane_offset: 1, gap: 12.0, speed: 7.0, behaviour: cut_in,
+            cut_in: {{start: 1.0, duration: 2.0, speed: 7.0}}}}
+"""
+    result = run_episode(load_scenario(write_yaml(tmp_path, text)), seed=1,
+                         options=EpisodeOptions(record=False))
+    steps = result.steps
+    lateral = steps["adversary_y"].to_numpy() - steps["y"].to_numpy()  # the road runs along x
+    assert np.abs(np.diff(lateral)).max() < 0.3  # no sideways jump, ever
+    assert abs(lateral[0]) > 2.5 and abs(lateral[-1]) < 0.3  # from its lane into the victim's
 
 
 def test_insertion_on_the_first_edge_runs(tmp_path: Path) -> None:

@@ -12,6 +12,8 @@ from sim.scenario import VictimConfig
 from sim.state import WorldState
 from sim.victim import (
     MAX_COMFORT_JERK,
+    MAX_RELEASE_JERK,
+    MAX_RISE_JERK,
     Obstacle,
     RoadAhead,
     Victim,
@@ -76,6 +78,17 @@ def test_a_leader_closer_than_the_safe_gap_is_braked_for_at_once() -> None:
     assert victim.command(state, STRAIGHT, RoadAhead()).accel < -CONFIG.comfort_decel
 
 
+def test_at_speed_a_standing_car_beyond_lookahead_is_seen_in_time() -> None:
+    """At 25 m/s a 60 m look saw a stopped car too late: an emergency brake on a free road."""
+    fast = VictimConfig(route=("e",), desired_speed=25.0, lookahead=60.0)
+    victim = Victim("victim", fast, predictors.load("cv"), step_length=0.1)
+    assert victim.lookahead(5.0) == 60.0
+    assert victim.lookahead(25.0) == pytest.approx(25.0**2 / 4.0 + 2.0 + 1.5 * 25.0)
+    state = world(0, {"victim": (0.0, 0.0, 25.0), "stopped": (150.0, 0.0, 0.0)})
+    command = victim.command(state, STRAIGHT, RoadAhead())
+    assert command.reason == "leader" and -victim.config.emergency_decel < command.accel < 0
+
+
 def test_a_neighbour_keeping_its_lane_is_ignored() -> None:
     victim, state = _victim_after(lateral_per_tick=0.0)
     assert victim.intruders == ()
@@ -113,6 +126,27 @@ def test_acceleration_rises_smoothly_but_braking_is_immediate() -> None:
     assert victim.command(slow, STRAIGHT, RoadAhead()).accel == pytest.approx(0.4)
     braking = victim.command(slow, STRAIGHT, RoadAhead(red_light=1.0))  # 1 m ahead at 2 m/s
     assert braking.accel < -1.0
+
+
+def test_above_the_desired_speed_the_free_road_slows_down_comfortably() -> None:
+    """IDM's free term asked for -35 m/s^2 at twice the desired speed: a victim departing
+    (or taken over) faster than desired braked at its emergency rate on an empty road."""
+    assert idm_accel(CONFIG, 20.0, None) == pytest.approx(
+        -CONFIG.comfort_decel * (1 - 0.5 ** (4 * CONFIG.max_accel / CONFIG.comfort_decel)))
+    for speed in (10.01, 12.0, 20.0, 40.0):
+        assert -CONFIG.comfort_decel <= idm_accel(CONFIG, speed, None) < 0
+    assert idm_accel(CONFIG, 10.0 + 1e-9, None) == pytest.approx(0.0, abs=1e-6)  # continuous
+
+
+def test_a_brake_is_released_quickly_and_speeding_up_stays_smooth() -> None:
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    slow = world(0, {"victim": (0.0, 0.0, 2.0)})  # free road, well below desired
+    victim.last_accel = -6.0
+    assert victim.command(slow, STRAIGHT, RoadAhead()).accel == pytest.approx(
+        -6.0 + MAX_RELEASE_JERK * 0.1)
+    victim.last_accel = -0.1  # crossing zero: the rise above zero is the smooth one
+    assert victim.command(slow, STRAIGHT, RoadAhead()).accel == pytest.approx(
+        MAX_RISE_JERK * 0.1)
 
 
 def test_speed_limit_and_slowing_for_sumos_junction_speed() -> None:
