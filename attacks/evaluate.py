@@ -87,11 +87,48 @@ def save_cases(ev: Evaluation, path: Path) -> Path:
     return path
 
 
-def default_out(label: str, data: str, split: str | None) -> Path:
-    """``paper_tables/<label>-<data>/``, or ``paper_tables/<split>_split/<label>-<data>/``
-    for a split other than the default (so it never overwrites the shipped tables)."""
+def default_out(label: str, data: str, split: str | None, data_dir: Path | None = None) -> Path:
+    """Where results go without ``--out``, never over the shipped tables of other data.
+
+    The shipped data: ``paper_tables/<label>-<data>/``, or
+    ``paper_tables/<split>_split/<label>-<data>/`` for a split other than the default.
+    Files of ``--data-dir``: ``runs/attacks/<label>-<data>-<folder name>[-<split>]/`` under
+    the working directory (as ``sim.run`` writes ``runs/``).
+    """
+    if data_dir is not None:
+        suffix = "" if split is None else f"-{split}"
+        return Path("runs") / "attacks" / f"{label}-{data}-{data_dir.resolve().name}{suffix}"
     folder = DEFAULT_OUT if split is None else DEFAULT_OUT / f"{split}_split"
     return folder / f"{label}-{data}"
+
+
+OUTPUT_SUFFIXES = (".csv", ".md", ".npz", ".rrd")
+"""What a run writes into its folder (plus ``run.json`` and ``figures/case_*.png``)."""
+
+
+def clear_previous_outputs(out: Path) -> None:
+    """Remove an earlier run's outputs from ``out``, so that no table, figure or recording
+    of another run (one with ``--ablations``, more ``--figures``, other data) stays beside
+    this run's. Other files are kept.
+
+    Raises:
+        ValueError: ``out`` is a file, or a non-empty folder that is not an earlier run's
+            (it has no ``run.json``): nothing is written into someone else's folder.
+    """
+    if not out.exists():
+        return
+    if not out.is_dir():
+        raise ValueError("is a file, not a folder")
+    if not any(out.iterdir()):
+        return
+    if not (out / "run.json").is_file():
+        raise ValueError("is not empty and holds no earlier attacks.evaluate run (no "
+                         "run.json); choose a new or empty folder")
+    for path in out.iterdir():
+        if path.is_file() and (path.suffix in OUTPUT_SUFFIXES or path.name == "run.json"):
+            path.unlink()
+    for path in (out / "figures").glob("case_*.png"):
+        path.unlink()
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
@@ -123,6 +160,8 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     args = parser.parse_args(argv)
     if args.cases < 1:
         parser.error(f"--cases must be >= 1, got {args.cases}")
+    if args.seed < 0:
+        parser.error(f"--seed must be >= 0, got {args.seed}")
     if args.k_long < 1 or args.k_short < 1:
         parser.error("--k-long and --k-short must be >= 1")
     if args.runs < 1 or args.k_long % args.runs:
@@ -164,7 +203,12 @@ def main(argv: list[str] | None = None) -> Path:
     except ValueError as error:
         input_error(f"--model {args.model}: {error}")
     offset = PAPER_TARGET_OFFSET[args.data] if args.target_offset is None else args.target_offset
-    out = args.out or default_out(label, args.data, None if split == default_split else split)
+    out = args.out or default_out(label, args.data, None if split == default_split else split,
+                                  args.data_dir)
+    try:
+        clear_previous_outputs(out)
+    except ValueError as error:
+        input_error(f"--out {out}: {error}")
     base = AttackConfig(tau=args.tau)
     steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density",
              "prediction_target", "ground_truth_target"] + (

@@ -178,24 +178,25 @@ def check_cases_file(path: Path) -> FeasibilityReport:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m attacks.feasibility CASES.npz ...``: pass rate per file; exit 1 if any fails,
-    2 if a file is not a readable cases.npz."""
+    """``python -m attacks.feasibility CASES.npz ...``: pass rate per file; every file is
+    checked; exit 2 if a file is not a readable cases.npz, else 1 if any case fails."""
     parser = argparse.ArgumentParser(prog="python -m attacks.feasibility", description=main.__doc__)
     parser.add_argument("files", type=Path, nargs="+")
     args = parser.parse_args(argv)
-    status = 0
+    unreadable = infeasible = False
     for path in args.files:
         try:
             report = check_cases_file(path)
         except ValueError as error:
             print(f"error: {error}", file=sys.stderr)
-            return 2
+            unreadable = True
+            continue
         print(f"{path}: {report.passed.sum()}/{report.passed.size} feasible "
               f"({100 * report.pass_rate:.1f} %)")
         for line in report.failures:
             print(f"  {line}")
-        status |= int(report.pass_rate < 1.0)
-    return status
+        infeasible |= report.pass_rate < 1.0
+    return 2 if unreadable else int(infeasible)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,8 @@ cases themselves and is much tighter than two separate intervals.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 RESAMPLES = 10_000
@@ -26,7 +28,8 @@ def bootstrap_mean_ci(
         level: coverage, in (0, 1).
 
     Returns:
-        ``(low, high)`` in the unit of ``values``.
+        ``(low, high)`` in the unit of ``values``; ``(nan, nan)`` for a single value (one
+        case says nothing of the spread: the tables print "—").
 
     Raises:
         ValueError: empty or non-finite ``values``, or ``level`` outside (0, 1).
@@ -37,6 +40,8 @@ def bootstrap_mean_ci(
                          f"got shape {values.shape}")
     if not 0.0 < level < 1.0:
         raise ValueError(f"level must be in (0, 1), got {level}")
+    if len(values) < 2:
+        return math.nan, math.nan
     rng = np.random.default_rng(seed)
     means = values[rng.integers(0, len(values), size=(resamples, len(values)))].mean(1)
     tail = (1.0 - level) / 2

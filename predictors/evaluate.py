@@ -4,7 +4,9 @@
 every shipped checkpoint trained on ``D`` and constant velocity on the test
 split of ``D`` (or on every window of the Apolloscape-format files in
 ``--data-dir``), prints the table and writes ``<out>/accuracy.csv`` (columns
-model, data, cases, ADE, FDE) and ``accuracy.md``. Rows of other datasets
+model, data, cases, ADE, FDE) and ``accuracy.md`` (``<out>`` defaults to
+``benchmarks/results``, or to ``runs/accuracy/<data>-<folder name>/`` with
+``--data-dir``, so held-out files never overwrite the shipped table). Rows of other datasets
 already in that CSV are kept, so running it once per dataset builds the
 combined table.
 """
@@ -148,8 +150,13 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--data", choices=DATASETS, required=True)
     parser.add_argument("--data-dir", type=Path, default=None,
                         help="evaluate on every window of these Apolloscape-format files")
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    parser.add_argument("--out", type=Path, default=None,
+                        help="default: benchmarks/results (the shipped table) for the shipped "
+                             "data, runs/accuracy/<data>-<folder name>/ with --data-dir")
     args = parser.parse_args(argv)
+    if args.out is None:
+        args.out = DEFAULT_OUT if args.data_dir is None else (
+            Path("runs") / "accuracy" / f"{args.data}-{args.data_dir.resolve().name}")
     try:  # before the evaluation: the table it would merge into must be ours
         existing_table(args.out)
     except ValueError as error:

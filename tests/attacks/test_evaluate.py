@@ -131,6 +131,9 @@ def test_stored_cases_recheck_from_the_file(cv_run, tmp_path, capsys):
     (tmp_path / "truncated.npz").write_bytes((cv_run / "cases.npz").read_bytes()[:300])
     assert recheck([str(tmp_path / "truncated.npz")]) == 2
     assert "truncated.npz: not a cases.npz" in capsys.readouterr().err
+    # an unreadable file does not stop the check of the files after it
+    assert recheck([str(tmp_path / "missing.npz"), str(tmp_path / "bad.npz")]) == 2
+    assert "bad.npz: 0/" in capsys.readouterr().out
 
 
 def test_paper_regime_runs_tables_1_and_2_on_targets_from_the_prediction(cv_run):
@@ -156,14 +159,22 @@ def test_paper_regime_runs_tables_1_and_2_on_targets_from_the_prediction(cv_run)
             "prediction_gd_t2"} <= set(feasibility.index)
 
 
-def test_another_split_never_overwrites_the_default_tables(tmp_path, monkeypatch):
+def test_without_out_nothing_overwrites_the_shipped_tables(tmp_path, monkeypatch):
+    """Files of --data-dir went into paper_tables/<model>-<data>/ over the shipped test
+    tables (leaving their ablations beside the new tables)."""
     import attacks.evaluate as evaluate
 
-    monkeypatch.setattr(evaluate, "DEFAULT_OUT", tmp_path)
-    out = main(["--model", "cv", "--split", "train", *FAST])  # no --out
-    assert out == tmp_path / "train_split" / "cv-apolloscape"
-    assert (out / "table1.csv").is_file() and not (tmp_path / "cv-apolloscape").exists()
-    assert evaluate.default_out("cv", "apolloscape", None) == tmp_path / "cv-apolloscape"
+    shipped = tmp_path / "shipped"
+    monkeypatch.setattr(evaluate, "DEFAULT_OUT", shipped)
+    monkeypatch.chdir(tmp_path)
+    out = main(["--model", "cv", *FAST])  # no --out
+    assert out == Path("runs") / "attacks" / f"cv-apolloscape-{EXCERPT.name}"
+    assert (tmp_path / out / "table1.csv").is_file() and not shipped.exists()
+    out = main(["--model", "cv", "--split", "train", *FAST])
+    assert out == Path("runs") / "attacks" / f"cv-apolloscape-{EXCERPT.name}-train"
+    assert evaluate.default_out("cv", "apolloscape", None) == shipped / "cv-apolloscape"
+    assert evaluate.default_out("cv", "apolloscape", "train") == (
+        shipped / "train_split" / "cv-apolloscape")
 
 
 def test_split_picks_the_files_of_the_data_dir(tmp_path, capsys):
@@ -210,6 +221,7 @@ def test_uncertainty_table_brackets_the_means_and_pairs_adam_with_gd(cv_run):
     ("--threads", "0", "--threads must be >= 1"),
     ("--target-offset", "nan", "--target-offset must be a finite number of metres > 0"),
     ("--target-offset", "-1", "--target-offset must be a finite number of metres > 0"),
+    ("--seed", "-1", "--seed must be >= 0, got -1"),
 ])
 def test_bad_options_stop_before_any_work(tmp_path, capsys, option, value, message):
     with pytest.raises(SystemExit) as exit_info:
@@ -225,3 +237,23 @@ def test_fewer_eligible_cases_than_asked_is_said(tmp_path, capsys):
     assert n < 1000
     assert f"Only {n} of the 1000 cases asked for" in (out / "summary.md").read_text()
     assert f"note: Only {n} of the 1000 cases" in capsys.readouterr().err
+
+
+def test_a_rerun_leaves_no_output_of_the_earlier_run(tmp_path, capsys):
+    out = tmp_path / "run"
+    main(["--model", "cv", *FAST, "--out", str(out)])  # --figures 2
+    (out / "ablations.md").write_text("from an earlier run with --ablations")
+    (out / "my_notes.txt").write_text("kept")
+    main(["--model", "cv", *FAST[:-1], "1", "--out", str(out)])  # --figures 1
+    assert not (out / "ablations.md").exists() and (out / "my_notes.txt").read_text() == "kept"
+    assert sorted(p.name for p in (out / "figures").iterdir()) == ["case_0.png"]
+    assert (out / "table1.csv").is_file() and (out / "run.json").is_file()
+
+
+def test_a_foreign_non_empty_out_folder_is_refused(tmp_path, capsys):
+    (tmp_path / "thesis.tex").write_text("not ours")
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--model", "cv", *FAST, "--out", str(tmp_path)])
+    assert exit_info.value.code == 2
+    assert "holds no earlier attacks.evaluate run" in capsys.readouterr().err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["thesis.tex"]

@@ -43,3 +43,10 @@ def test_bad_values_are_refused(values):
 def test_paired_runs_must_share_cases():
     with pytest.raises(ValueError, match="same cases"):
         paired_difference(np.zeros(3), np.zeros(4), seed=0)
+
+
+def test_one_case_has_no_interval():
+    low, high = bootstrap_mean_ci(np.array([0.518]), seed=0)
+    assert np.isnan(low) and np.isnan(high)
+    difference = paired_difference(np.array([0.5]), np.array([0.7]), seed=0)
+    assert difference["mean"] == pytest.approx(-0.2) and np.isnan(difference["low"])

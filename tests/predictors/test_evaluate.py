@@ -56,6 +56,17 @@ def test_cli_writes_and_merges_accuracy_csv(tmp_path, capsys):
     assert "| cv-6-6 | apolloscape |" in (out / "accuracy.md").read_text()
 
 
+def test_held_out_files_never_overwrite_the_shipped_table(tmp_path, monkeypatch, capsys):
+    import predictors.evaluate as evaluate
+
+    shipped = tmp_path / "shipped"
+    monkeypatch.setattr(evaluate, "DEFAULT_OUT", shipped)
+    monkeypatch.chdir(tmp_path)
+    main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR)])  # no --out
+    written = tmp_path / "runs" / "accuracy" / f"apolloscape-{EXCERPT_DIR.name}" / "accuracy.csv"
+    assert written.is_file() and not shipped.exists()
+
+
 def test_cli_names_a_missing_data_dir(tmp_path, capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(["--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere")])
