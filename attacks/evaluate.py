@@ -40,7 +40,7 @@ from attacks.figures import plot_cases, record_cases
 from attacks.ta4tp import AttackConfig
 from attacks.tables import build_tables, write_tables
 from predictors.base import check_horizon
-from predictors.data import DATASETS, SPLITS, load_windows
+from predictors.data import DATASETS, SPLITS, default_dir, load_windows
 
 DEFAULT_OUT = Path(__file__).resolve().parent.parent / "benchmarks" / "results" / "paper_tables"
 
@@ -198,6 +198,7 @@ def main(argv: list[str] | None = None) -> Path:
         windows = load_windows(args.data, split, args.data_dir)
     except (ValueError, FileNotFoundError) as error:
         input_error(f"--data {args.data}: {error}")
+    folder = (args.data_dir or default_dir(args.data)).resolve()
     try:
         check_horizon(model, windows.P, windows.F, what=f"--data {args.data}")
     except ValueError as error:
@@ -237,7 +238,8 @@ def main(argv: list[str] | None = None) -> Path:
     notes = (
         f"# TA4TP offline evaluation: {label} on {args.data}\n\n"
         f"Model `{name}`; {len(ev.j_g_y)} cases sampled with seed {args.seed} from the "
-        f"`{split}` split ({windows.P} observed + {windows.F} future frames at {windows.dt} s)"
+        f"`{split}` split ({windows.P} observed + {windows.F} future frames at {windows.dt} s; "
+        f"windows of {len(set(windows.source))} file(s) of {folder}, listed in run.json)"
         + ("" if args.all_tracks else
            f", among the {ev.plausible_fraction:.0%} of its {ev.focal_cases} focal vehicles whose "
            "observed and future track lies inside the mu +/- 3 sigma band (the paper assumes the "
@@ -274,7 +276,8 @@ def main(argv: list[str] | None = None) -> Path:
     failures = {n: list(r.failures) for n, r in {**ev.runs, **ev.ablations}.items()}
     (out / "run.json").write_text(json.dumps({
         "argv": sys.argv[1:] if argv is None else argv, "model": name, "data": args.data,
-        "split": split, "cases": len(ev.j_g_y), "seed": args.seed, "target_offset": offset,
+        "split": split, "data_folder": str(folder), "files": sorted(set(windows.source)),
+        "cases": len(ev.j_g_y), "seed": args.seed, "target_offset": offset,
         "config": dataclasses.asdict(base), "runs": args.runs, "k_long": args.k_long,
         "k_short": args.k_short, "run_settings": RUN_SETTINGS, "all_tracks": args.all_tracks,
         "focal_cases": ev.focal_cases, "plausible_fraction": ev.plausible_fraction,

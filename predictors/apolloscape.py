@@ -53,16 +53,16 @@ class Tracks:
 
 
 def _open_text(path: Path) -> list[str]:
-    """The file's lines (gunzipped for ``.gz``).
+    """The file's lines (gunzipped for ``.gz``, any case; a UTF-8 byte-order mark is dropped).
 
     Raises:
         TrackFormatError: not UTF-8 text, or a broken gzip stream (the message names the file).
     """
     try:
-        if path.name.endswith(".gz"):
-            with gzip.open(path, "rt", encoding="utf-8") as handle:
+        if path.name.lower().endswith(".gz"):
+            with gzip.open(path, "rt", encoding="utf-8-sig") as handle:
                 return handle.read().splitlines()
-        return path.read_text(encoding="utf-8").splitlines()
+        return path.read_text(encoding="utf-8-sig").splitlines()
     except UnicodeDecodeError as err:
         raise TrackFormatError(f"{path}: not UTF-8 text ({err})") from None
     except (OSError, EOFError) as err:  # gzip.BadGzipFile is an OSError
@@ -78,9 +78,10 @@ def _integer(value: float, name: str, where: str) -> int:
 def read_tracks(path: Path) -> Tracks:
     """Read and validate one Apolloscape-format file (``.txt`` or ``.txt.gz``).
 
-    Blank lines are skipped. Every other line must hold the 10 numeric, finite
-    fields of :data:`FIELDS`, integer non-negative frame and object ids, a type
-    in 1-5, and no (frame, object) pair may repeat.
+    Blank lines and comment lines (starting with ``#``) are skipped. Every other
+    line must hold the 10 numeric, finite fields of :data:`FIELDS`, integer
+    non-negative frame and object ids, a type in 1-5, and no (frame, object)
+    pair may repeat.
 
     Raises:
         FileNotFoundError: the file does not exist.
@@ -94,7 +95,7 @@ def read_tracks(path: Path) -> Tracks:
     seen: dict[tuple[int, int], int] = {}
     for number, line in enumerate(_open_text(path), start=1):
         parts = line.split()
-        if not parts:
+        if not parts or parts[0].startswith("#"):
             continue
         where = f"{path}:{number}"
         if len(parts) != len(FIELDS):

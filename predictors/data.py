@@ -82,18 +82,57 @@ def _check_name(data: str) -> None:
         raise ValueError(f"unknown dataset {data!r}; known: {', '.join(DATASETS)}")
 
 
+TRACK_SUFFIXES = (".txt", ".txt.gz")
+"""Names of track files (any case: ``.TXT`` too)."""
+
+
+def _walk_files(folder: Path) -> list[Path]:
+    """Every regular file under ``folder``, following symlinked folders (each real folder
+    once); hidden files and folders (a leading ``.``: editor checkpoints, macOS ``._``
+    forks) are not data and are skipped."""
+    found: list[Path] = []
+    visited: set[str] = set()
+    for root, dirs, names in os.walk(folder, followlinks=True):
+        real = os.path.realpath(root)
+        if real in visited:  # a link back up the tree, or two links to one folder
+            dirs[:] = []
+            continue
+        visited.add(real)
+        dirs[:] = [d for d in dirs if not d.startswith(".")]
+        found += [Path(root) / name for name in names
+                  if not name.startswith(".") and (Path(root) / name).is_file()]
+    return sorted(found, key=lambda p: p.relative_to(folder).as_posix())
+
+
 def _track_files(folder: Path) -> list[Path]:
-    """``*.txt`` and ``*.txt.gz`` under ``folder``, sorted; hidden files and folders (a
-    leading ``.``: editor checkpoints, macOS ``._`` forks) are not data and are skipped."""
+    """The track files (:data:`TRACK_SUFFIXES`) of :func:`_walk_files`, sorted."""
+    return [p for p in _walk_files(folder) if p.name.lower().endswith(TRACK_SUFFIXES)]
 
-    def hidden(p: Path) -> bool:
-        return any(part.startswith(".") for part in p.relative_to(folder).parts)
 
-    return sorted(
-        (p for p in folder.rglob("*")
-         if p.is_file() and p.name.endswith((".txt", ".txt.gz")) and not hidden(p)),
-        key=lambda p: p.relative_to(folder).as_posix(),
-    )
+def _documentation(path: Path) -> bool:
+    """A file that documents data rather than holds it (README, LICENSE, *.md, *.json...)."""
+    return path.suffix.lower() in {".md", ".rst", ".json", ".pdf", ".html"} or \
+        path.name.split(".")[0].upper() in {"README", "LICENSE", "COPYING", "NOTICE",
+                                            "ATTRIBUTION"}
+
+
+def _warn_about_the_folder(folder: Path, files: list[str]) -> None:
+    """Warn about files of a user's folder that are skipped (documentation aside), and about
+    identical files (their windows count twice, and across splits the test split sees
+    training data)."""
+    skipped = [p.relative_to(folder).as_posix() for p in _walk_files(folder)
+               if not p.name.lower().endswith(TRACK_SUFFIXES) and not _documentation(p)]
+    if skipped:
+        warnings.warn(f"{folder}: {len(skipped)} file(s) skipped, not *.txt or *.txt.gz: "
+                      f"{', '.join(skipped[:5])}" + (", ..." if len(skipped) > 5 else ""),
+                      stacklevel=4)
+    first_of: dict[bytes, str] = {}
+    for name in files:
+        digest = hashlib.sha256((folder / name).read_bytes()).digest()
+        if digest in first_of:
+            warnings.warn(f"{folder}: {name} is identical to {first_of[digest]}: its windows "
+                          "count twice (and may sit in another split)", stacklevel=4)
+        first_of.setdefault(digest, name)
 
 
 def default_dir(data: str) -> Path:
@@ -144,6 +183,8 @@ def dataset_files(data: str, split: str, data_dir: Path | None = None) -> tuple[
     files = [p.relative_to(folder).as_posix() for p in _track_files(folder)]
     if not files:
         raise FileNotFoundError(f"no *.txt or *.txt.gz track files in {folder}")
+    if data_dir is not None:
+        _warn_about_the_folder(folder, files)
     chosen = split_files(files)[split]
     if not chosen:
         raise ValueError(f"split {split!r} of {folder} is empty ({len(files)} files in all)")

@@ -36,8 +36,11 @@ def test_every_table_is_written(cv_run):
     summary = (cv_run / "summary.md").read_text()
     assert all(f"## {name}" in summary for name in TABLES)
     assert "units of each case's band step" in summary
-    band_step = json.loads((cv_run / "run.json").read_text())["band_step_mean_m"]
+    run = json.loads((cv_run / "run.json").read_text())
+    band_step = run["band_step_mean_m"]
     assert 0.01 <= band_step <= 1.0 and f"{band_step:.3f} m" in summary
+    assert run["files"] == ["result_9055_4_frame.txt"] and run["data_folder"] == str(EXCERPT)
+    assert f"windows of 1 file(s) of {EXCERPT}" in summary
     table1 = pd.read_csv(cv_run / "table1.csv").iloc[0]
     assert table1["J_G-Y (m)"] == pytest.approx(2.363, abs=1e-6)
     assert table1["K_max"] == 4

@@ -257,3 +257,27 @@ def test_a_gap_in_frame_ids_windows_each_run_alone(tmp_path):
         wanted = getattr(a, field) + getattr(b, field)
         for got, want in zip(getattr(whole, field), wanted, strict=True):
             np.testing.assert_array_equal(got, want)
+
+
+def test_folder_variants_are_read_and_odd_files_are_named(tmp_path):
+    """*.TXT and symlinked folders were skipped silently, duplicates counted twice unnoticed,
+    and a byte-order mark or a comment line aborted the run."""
+    lines = EXCERPT.read_text()
+    (tmp_path / "real").mkdir()
+    (tmp_path / "data").mkdir()
+    (tmp_path / "real" / "result_2_1_frame.txt").write_text(
+        "\ufeff# exported by a tool\n" + lines, encoding="utf-8")
+    (tmp_path / "data" / "result_1_1_frame.TXT").write_text(lines)
+    (tmp_path / "data" / "linked").symlink_to(tmp_path / "real", target_is_directory=True)
+    (tmp_path / "data" / "loop").symlink_to(tmp_path / "data", target_is_directory=True)
+    (tmp_path / "data" / "notes.csv").write_text("a,b\n")
+    with pytest.warns(UserWarning) as caught:
+        folder, files = data_module.dataset_files("apolloscape", "all", tmp_path / "data")
+    assert files == ["linked/result_2_1_frame.txt", "result_1_1_frame.TXT"]
+    messages = " ".join(str(w.message) for w in caught)
+    assert "1 file(s) skipped, not *.txt or *.txt.gz: notes.csv" in messages
+    assert "result_1_1_frame.TXT is identical to linked/result_2_1_frame.txt" not in messages
+    assert read_tracks(folder / files[0]).frame.size == read_tracks(EXCERPT).frame.size
+    (tmp_path / "data" / "copy.txt").write_text(lines)
+    with pytest.warns(UserWarning, match="result_1_1_frame.TXT is identical to copy.txt"):
+        data_module.dataset_files("apolloscape", "all", tmp_path / "data")
