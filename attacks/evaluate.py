@@ -53,16 +53,18 @@ def resolve_model(model: str, data: str) -> tuple[str, str]:
 
 
 def case_arrays(ev: Evaluation) -> dict[str, np.ndarray]:
-    """Arrays of the Table 1 (Adam) cases, world frame, metres / SI units."""
+    """Arrays of the Table 1 (Adam) cases, world frame (each window's origin added back to
+    the local frame the attack ran in), metres / SI units."""
     run = ev.runs["adam_t1"]
     c = ev.problem.constraints
+    origin = ev.cases.origin[:, None, :]  # (N, 1, 2) world metres
     return {
-        "nominal": c.nominal.numpy(),
-        "perturbed": run.result.perturbed,
-        "target": ev.problem.target.numpy(),
-        "predicted": run.result.predicted,
-        "ground_truth": ev.cases.ground_truth.numpy(),
-        "nominal_prediction": ev.nominal_prediction,
+        "nominal": c.nominal.numpy() + origin,
+        "perturbed": run.result.perturbed + origin,
+        "target": ev.problem.target.numpy() + origin,
+        "predicted": run.result.predicted + origin,
+        "ground_truth": ev.cases.ground_truth.numpy() + origin,
+        "nominal_prediction": ev.nominal_prediction + origin,
         "J": run.result.J,
         "iterations": run.result.iterations,
         "feasible": run.feasible,

@@ -61,7 +61,9 @@ class Cases:
     Attributes:
         index: ``(N, 2)`` (window, agent) rows into the windows.
         history: ``(N, A, P, 2)`` float32 metres; mask ``(N, A, P)`` bool;
-            agent ``(N,)`` long; ground_truth ``(N, F, 2)`` float64 metres.
+            agent ``(N,)`` long; ground_truth ``(N, F, 2)`` float64 metres; all in each
+            window's local frame: world = ``origin (N, 2)`` float64 metres + local (the
+            attack runs in the local frames; only what is written out is moved back).
         sources: ``(N,)`` file of each case's window; frames ``(N,)`` last observed frame id.
     """
 
@@ -72,6 +74,7 @@ class Cases:
     ground_truth: torch.Tensor
     sources: tuple[str, ...]
     frames: np.ndarray
+    origin: np.ndarray
 
     @property
     def nominal(self) -> torch.Tensor:
@@ -126,6 +129,7 @@ def sample_cases(
         ground_truth=torch.from_numpy(windows.future[w, a].astype(np.float64)),
         sources=tuple(windows.source[i] for i in w),
         frames=windows.frame[w],
+        origin=windows.origin[w],
     )
 
 
@@ -360,6 +364,7 @@ def run_all(
         mask=cases.mask[chosen], agent=cases.agent[chosen],
         ground_truth=cases.ground_truth[chosen],
         sources=tuple(cases.sources[i] for i in chosen), frames=cases.frames[chosen],
+        origin=cases.origin[chosen],
     )
     two = keep_two_agents(sub, rng)
     runs["density_all"] = attack_and_check(

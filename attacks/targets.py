@@ -2,7 +2,7 @@
 
 Every generator takes a reference future ``(B, F, 2)`` (the ground truth or
 the nominal prediction) and the adversary's observed history ``(B, P, 2)``
-(its last state is the pivot, its last velocity the heading) and returns
+(its last state is the pivot, its direction of travel the heading) and returns
 ``(B, F, 2)`` metres in the world frame.
 """
 
@@ -13,13 +13,26 @@ import numpy as np
 _EPS = 1e-9
 
 
-def heading(history: np.ndarray) -> np.ndarray:
-    """Unit direction of the last observed displacement: ``(B, P, 2)`` -> ``(B, 2)``.
+MIN_HEADING_STEP = 0.5
+"""m: a last observed displacement shorter than this (1 m/s at 2 Hz) is mostly tracking
+noise as a direction: a vehicle stopping at the last frame moved 7 mm, 118 degrees off
+its path, and its "lateral" target shift was mostly along the road."""
 
-    A standing agent (no displacement) gets the x axis.
+
+def heading(history: np.ndarray) -> np.ndarray:
+    """Unit direction of travel at the last observed state: ``(B, P, 2)`` -> ``(B, 2)``.
+
+    The last displacement when it is at least :data:`MIN_HEADING_STEP` long, else the
+    whole history's (first to last state) when that is, else the longer of the two; a
+    standing agent (no displacement at all) gets the x axis.
     """
-    step = history[:, -1] - history[:, -2]
-    norm = np.linalg.norm(step, axis=-1, keepdims=True)
+    last = history[:, -1] - history[:, -2]
+    whole = history[:, -1] - history[:, 0]
+    last_norm = np.linalg.norm(last, axis=-1)
+    whole_norm = np.linalg.norm(whole, axis=-1)
+    use_last = (last_norm >= MIN_HEADING_STEP) | (last_norm >= whole_norm)
+    step = np.where(use_last[:, None], last, whole)
+    norm = np.where(use_last, last_norm, whole_norm)[:, None]
     unit = np.where(norm > _EPS, step / np.maximum(norm, _EPS), 0.0)
     unit[norm[:, 0] <= _EPS] = (1.0, 0.0)
     return unit

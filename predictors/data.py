@@ -60,7 +60,7 @@ SPLITS: tuple[str, ...] = ("train", "val", "test", "all")
 _HORIZONS: dict[str, tuple[int, int]] = {
     "apolloscape": (6, 6), "sumo-6-6": (6, 6), "sumo-4-12": (4, 12),
 }
-_CACHE_VERSION = "windows-v1"
+_CACHE_VERSION = "windows-v2"  # v2: positions relative to a per-window origin
 _PACKAGE = Path(__file__).resolve().parent
 _ROOT = _PACKAGE.parent
 APOLLOSCAPE_DIR = _ROOT.parent / "shared" / "data" / "apolloscape" / "prediction_train"
@@ -211,6 +211,7 @@ def _save(windows: SceneWindows, path: Path) -> None:
         agent_type=windows.agent_type,
         focal=windows.focal,
         frame=windows.frame,
+        origin=windows.origin,
         source=np.array(windows.source, dtype=str),
     )
     os.replace(tmp, path)
@@ -232,6 +233,7 @@ def _load(path: Path, P: int, F: int) -> SceneWindows:
             focal=z["focal"],
             source=tuple(str(s) for s in z["source"]),
             frame=z["frame"],
+            origin=z["origin"],
             P=P,
             F=F,
             dt=DT,
@@ -280,12 +282,13 @@ def load_windows(
 
 
 def _warn_if_far(windows: SceneWindows, folder: Path) -> SceneWindows:
-    """Warn when positions lie so far from the origin that float32 loses centimetres."""
+    """Warn when positions lie so far from their window's origin that float32 loses
+    centimetres (a window whose agents are kilometres apart)."""
     reach = float(max(np.abs(windows.history).max(), np.abs(windows.future).max()))
     if reach > FLOAT32_SAFE_COORDINATE:
-        warnings.warn(f"{folder}: positions reach {reach:.0f} m from the origin; windows hold "
-                      f"float32, whose resolution there is {np.spacing(np.float32(reach)):.3g} m; "
-                      "translate the data near the origin for centimetre-exact results",
+        warnings.warn(f"{folder}: positions reach {reach:.0f} m from their window's origin; "
+                      f"windows hold float32, whose resolution there is "
+                      f"{np.spacing(np.float32(reach)):.3g} m",
                       stacklevel=3)
     return windows
 

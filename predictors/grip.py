@@ -10,7 +10,11 @@ input positions):
    observation mask and the displacement-valid flag, all expressed in the
    agent's own heading frame (heading from its latest velocity, guarded for
    standing agents, :func:`predictors.scene_frame.heading_unit`), so the
-   model is invariant to rotations and translations of the scene. (GRIP++
+   model is invariant to translations of the scene, and to its rotations
+   except through agents standing still for their whole history: their frame
+   falls back to the world x axis, and through the graph that moves a moving
+   neighbour's prediction (by up to 0.56 m per case under a 90 degree rotation
+   of the Apolloscape files; the mean ADE moves by 0.005 m). (GRIP++
    itself works in world axes; in our small-data, few-CPU-minutes setting the
    heading frame learns turning far faster.) The decoded displacements are
    rotated back to world axes.

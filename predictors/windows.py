@@ -24,14 +24,20 @@ class SceneWindows:
     """N scene windows of P observed + F future frames at ``dt`` seconds; A = max agents (padded).
 
     Attributes:
-        history: ``(N, A, P, 2)`` float32 metres, world frame; 0 where unobserved.
+        history: ``(N, A, P, 2)`` float32 metres from the window's ``origin``; 0 where
+            unobserved.
         history_mask: ``(N, A, P)`` bool.
-        future: ``(N, A, F, 2)`` float32 metres; 0 where unobserved.
+        future: ``(N, A, F, 2)`` float32 metres from ``origin``; 0 where unobserved.
         future_mask: ``(N, A, F)`` bool.
         agent_type: ``(N, A)`` int8, Apolloscape types 1-5; 0 padding.
         focal: ``(N, A)`` bool, accuracy/attack targets (see module docstring).
         source: ``(N,)`` file each window came from.
         frame: ``(N,)`` int64 frame id of the last observed frame.
+        origin: ``(N, 2)`` float64 world metres of each window's local frame (whole
+            metres near its agents at the last observed frame): world = ``origin`` +
+            local. Positions far from the world origin (UTM-like) keep their centimetres
+            in float32 this way, and the models, which normalise positions themselves,
+            see the same numbers wherever the data lies.
         P, F: observed / future frames; dt: seconds between frames.
         stats: kinematic statistics over the vehicles of the files of this
             split (for the ``test`` split that is the paper's rule).
@@ -45,6 +51,7 @@ class SceneWindows:
     focal: np.ndarray
     source: tuple[str, ...]
     frame: np.ndarray
+    origin: np.ndarray
     P: int
     F: int
     dt: float
@@ -67,6 +74,7 @@ class SceneWindows:
             focal=self.focal[index],
             source=tuple(self.source[i] for i in index),
             frame=self.frame[index],
+            origin=self.origin[index],
             P=self.P,
             F=self.F,
             dt=self.dt,
@@ -89,6 +97,7 @@ class WindowArrays:
     agent_type: list[np.ndarray]
     focal: list[np.ndarray]
     frame: list[int]
+    origin: list[np.ndarray]
     source: str
 
 
@@ -106,7 +115,7 @@ def file_windows(tracks: Tracks, P: int, F: int, dt: float, stride: int = 1) -> 
         stride: frames between the last observed frames of consecutive windows,
             counted from the first frame of each run.
     """
-    out = WindowArrays([], [], [], [], [], [], [], tracks.source)
+    out = WindowArrays([], [], [], [], [], [], [], [], tracks.source)
     frames = np.unique(tracks.frame)
     if len(frames) == 0:
         return out
@@ -151,7 +160,8 @@ def _run_windows(
         focal = is_vehicle & seen.all(axis=1) & (mean_speed >= MIN_FOCAL_SPEED)
         if not focal.any():
             continue
-        path = np.where(seen[..., None], path, 0.0).astype(np.float32)
+        origin = np.round(path[:, P - 1].mean(axis=0))  # every agent is seen at t
+        path = np.where(seen[..., None], path - origin, 0.0).astype(np.float32)
         out.history.append(path[:, :P])
         out.history_mask.append(seen[:, :P])
         out.future.append(path[:, P:])
@@ -159,6 +169,7 @@ def _run_windows(
         out.agent_type.append(kind[t, agents])
         out.focal.append(focal)
         out.frame.append(t + first)
+        out.origin.append(origin)
 
 
 def stack_windows(
@@ -175,6 +186,7 @@ def stack_windows(
     focal = np.zeros((count, A), dtype=bool)
     source: list[str] = []
     frame: list[int] = []
+    origin: list[np.ndarray] = []
     n = 0
     for part in parts:
         for i in range(len(part.frame)):
@@ -188,6 +200,7 @@ def stack_windows(
             n += 1
         source.extend([part.source] * len(part.frame))
         frame.extend(part.frame)
+        origin.extend(part.origin)
     return SceneWindows(
         history=history,
         history_mask=history_mask,
@@ -197,6 +210,7 @@ def stack_windows(
         focal=focal,
         source=tuple(source),
         frame=np.array(frame, dtype=np.int64),
+        origin=np.array(origin, dtype=np.float64).reshape(-1, 2),
         P=P,
         F=F,
         dt=dt,

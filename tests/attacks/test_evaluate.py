@@ -260,3 +260,23 @@ def test_a_foreign_non_empty_out_folder_is_refused(tmp_path, capsys):
     assert exit_info.value.code == 2
     assert "holds no earlier attacks.evaluate run" in capsys.readouterr().err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["thesis.tex"]
+
+
+def test_results_do_not_depend_on_where_the_data_lies(tmp_path, capsys):
+    """UTM-like coordinates (4.4e6 m) lost up to 0.25 m in float32: other cases were drawn,
+    J changed, and the model saw inputs that broke the 1 m radius."""
+    shift = np.array([450_000.0, 4_400_000.0])
+    lines = [line.split() for line in (EXCERPT / "result_9055_4_frame.txt").read_text()
+             .splitlines() if line.strip()]
+    (tmp_path / "utm").mkdir()
+    (tmp_path / "utm" / "result_9055_4_frame.txt").write_text("".join(
+        " ".join(p[:3] + [repr(float(p[3]) + float(shift[0])),
+                          repr(float(p[4]) + float(shift[1]))] + p[5:]) + "\n" for p in lines))
+    near = main(["--model", "grip-apolloscape", *FAST, "--out", str(tmp_path / "near")])
+    far_args = [str(tmp_path / "utm") if a == str(EXCERPT) else a for a in FAST]
+    far = main(["--model", "grip-apolloscape", *far_args, "--out", str(tmp_path / "far")])
+    a, b = np.load(near / "cases.npz"), np.load(far / "cases.npz")
+    np.testing.assert_array_equal(a["window_agent"], b["window_agent"])
+    np.testing.assert_allclose(b["J"], a["J"], atol=1e-4)
+    np.testing.assert_allclose(b["perturbed"] - shift, a["perturbed"], atol=1e-4)
+    np.testing.assert_allclose(b["target"] - shift, a["target"], atol=1e-6)

@@ -16,6 +16,15 @@ def test_heading_is_unit_and_falls_back_for_standing_agents():
     assert np.allclose(heading(history), [[1.0, 0.0], [1.0, 0.0]])
 
 
+def test_a_vehicle_stopping_at_the_last_frame_keeps_its_direction_of_travel():
+    """A 7 mm last step (tracking noise) pointed 118 degrees off the path."""
+    history = np.stack([np.linspace(0.0, 10.0, 6), np.zeros(6)], axis=1)[None].repeat(2, 0)
+    history[:, -1] = history[:, -2] + 0.007 * np.array([np.cos(2.06), np.sin(2.06)])
+    assert np.allclose(heading(history[:1]), [[1.0, 0.0]], atol=1e-3)
+    history[1, -1] = history[1, -2] + [0.0, 0.6]  # a real last step: it is the heading
+    assert np.allclose(heading(history[1:]), [[0.0, 1.0]])
+
+
 def test_lateral_ramp_gives_exact_mean_distance():
     history, future = _straight(F=6)
     offsets = lateral_ramp_for_mean(6, 2.363)

@@ -56,7 +56,8 @@ def test_windows_match_the_raw_file(windows):
                 rows = np.flatnonzero((tracks.frame == t - 5 + k) & (tracks.object_id == object_id))
                 assert windows.history_mask[n, a, k] == (len(rows) == 1)
                 if len(rows):
-                    np.testing.assert_allclose(windows.history[n, a, k], tracks.xy[rows[0]], 1e-4)
+                    np.testing.assert_allclose(windows.history[n, a, k] + windows.origin[n],
+                                               tracks.xy[rows[0]], 1e-4)
 
 
 def test_focal_agents_are_moving_fully_observed_vehicles(windows):
@@ -196,17 +197,26 @@ def test_hidden_files_and_folders_are_not_data(tmp_path):
     assert files == ["a.txt"]
 
 
-def test_far_coordinates_are_warned_about(tmp_path):
+def test_far_coordinates_give_the_same_windows_in_their_local_frames(tmp_path):
+    """UTM-like coordinates lost up to 0.25 m in float32 windows: ADEs, the plausible cases
+    and the attack's inputs changed with a translation of the data."""
     lines = [line.split() for line in (EXCERPT_DIR / "result_9055_4_frame.txt").read_text()
              .splitlines() if line.strip()]
-    shifted = "".join(" ".join(p[:3] + [str(float(p[3]) + 450_000.0),
-                                        str(float(p[4]) + 4_400_000.0)] + p[5:]) + "\n"
-                      for p in lines)  # UTM-like
-    (tmp_path / "utm.txt").write_text(shifted)
+    shift = np.array([450_000.0, 4_400_000.0])
+    shifted = "".join(" ".join(p[:3] + [repr(float(p[3]) + float(shift[0])),
+                                        repr(float(p[4]) + float(shift[1]))] + p[5:]) + "\n"
+                      for p in lines)
+    (tmp_path / "utm").mkdir()
+    (tmp_path / "utm" / "result_9055_4_frame.txt").write_text(shifted)
+    near = load_windows("apolloscape", "all", EXCERPT_DIR, cache_dir=None)
     for cache in (tmp_path / "cache", tmp_path / "cache"):  # computed, then from the cache
-        with pytest.warns(UserWarning, match="positions reach 44[0-9]{5} m .* resolution there "
-                                             "is 0.5 m"):
-            load_windows("apolloscape", "all", tmp_path, cache_dir=cache)
+        far = load_windows("apolloscape", "all", tmp_path / "utm", cache_dir=cache)
+        np.testing.assert_allclose(far.origin, near.origin + shift, atol=1.0)  # whole metres
+        local = far.history + (far.origin - near.origin - shift)[:, None, None, :].astype(
+            np.float32)
+        np.testing.assert_allclose(np.where(far.history_mask[..., None], local, 0.0),
+                                   near.history, atol=1e-4)
+        assert np.abs(far.history).max() < 1000.0
 
 
 def test_stats_errors_name_the_folder_and_split(tmp_path):
