@@ -134,10 +134,12 @@ def check_route(scenario: Scenario, inputs: SumoInputs) -> float | None:
                 raise ScenarioError(f"{scenario.file}: field 'demand.{field_name}[{i}]': "
                                     f"{path} is not well-formed XML ({error})")
     if scenario.victim.vehicle is not None:
-        depart = vehicle_depart(inputs.route_files, scenario.victim.vehicle)
+        depart = vehicle_depart(inputs.route_files + inputs.additional_files,
+                                scenario.victim.vehicle)
         if depart is None:
             raise ScenarioError(f"{scenario.file}: field 'victim.vehicle': expected the id of a "
-                                f"vehicle or trip of the demand with a numeric depart, got "
+                                f"vehicle or trip of the demand with a numeric depart, or "
+                                f"<flow id>.<n> of a flow with period, vehsPerHour or number, got "
                                 f"{scenario.victim.vehicle!r}")
         return depart
     route = scenario.victim.route
@@ -397,7 +399,8 @@ class _Loop:
     def run(self, state: WorldState) -> None:
         """Step until the duration is over, the victim leaves, or SUMO fails (raises)."""
         start = state.time
-        total = round(self.duration / self.step_length)
+        total = max(1, math.ceil(self.duration / self.step_length - 1e-9))  # whole steps, up
+        before = [event["text"] for event in self.events]  # insertion: before the recording
         for n in range(total + 1):
             if not state.has(self.vid):
                 self.end_reason = "victim left the network"
@@ -429,7 +432,7 @@ class _Loop:
             self.events += [{"time": state.time, "text": text} for text in events]
             self._log(state, command, changing, values)
             if self.recorder is not None:
-                self._record(state, tick, values, events)
+                self._record(state, tick, values, before + events if n == 0 else events)
             if n == total:
                 return
             self._apply(state, command)

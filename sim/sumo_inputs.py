@@ -219,9 +219,31 @@ def xml_error(path: Path) -> str | None:
     return None
 
 
-def vehicle_depart(route_files: tuple[Path, ...], vehicle_id: str) -> float | None:
-    """Departure time (s) of ``vehicle_id`` (a ``<vehicle>`` or ``<trip>``), None when absent."""
-    for path in route_files:
+def _flow_depart(flow: ET.Element, index: int) -> float | None:
+    """Departure (s) of vehicle ``index`` of a ``<flow>`` with evenly spaced departures
+    (``period``, ``vehsPerHour`` or ``number`` over ``begin..end``); None otherwise
+    (``probability`` flows depart at random)."""
+    try:
+        begin = float(flow.get("begin", "0"))
+        if flow.get("period") is not None and not flow.get("period").startswith("exp("):
+            period = float(flow.get("period"))
+        elif flow.get("vehsPerHour") is not None:
+            period = 3600.0 / float(flow.get("vehsPerHour"))
+        elif flow.get("number") is not None and flow.get("end") is not None:
+            period = (float(flow.get("end")) - begin) / float(flow.get("number"))
+        else:
+            return None
+    except (ValueError, ZeroDivisionError):
+        return None
+    return begin + index * period
+
+
+def vehicle_depart(files: tuple[Path, ...], vehicle_id: str) -> float | None:
+    """Departure time (s) of ``vehicle_id``: a ``<vehicle>`` or ``<trip>`` of ``files``
+    (route and additional files), or vehicle ``<flow id>.<n>`` of an evenly spaced
+    ``<flow>``; None when absent or when its departure is not a number."""
+    flow_id, _, index = vehicle_id.rpartition(".")
+    for path in files:
         with open_xml(path) as source:
             for _, element in ET.iterparse(source):
                 if element.tag in ("vehicle", "trip") and element.get("id") == vehicle_id:
@@ -229,6 +251,8 @@ def vehicle_depart(route_files: tuple[Path, ...], vehicle_id: str) -> float | No
                         return float(element.get("depart", "0"))
                     except ValueError:
                         return None
+                if element.tag == "flow" and element.get("id") == flow_id and index.isdigit():
+                    return _flow_depart(element, int(index))
                 if element.tag in ("vehicle", "trip", "flow", "route"):
                     element.clear()
     return None

@@ -154,6 +154,25 @@ def test_victim_can_be_a_vehicle_of_the_demand(tmp_path: Path) -> None:
     assert len(result.steps) == 31
 
 
+def test_a_vehicle_of_a_flow_can_be_taken_over(tmp_path: Path) -> None:
+    (tmp_path / "flow.rou.xml").write_text("""<routes>
+  <route id="r" edges="A0B0 B0C0"/>
+  <flow id="f" route="r" begin="0" period="2" number="5" departSpeed="8"/>
+</routes>""")
+    text = """\
+name: flow_take_over
+duration: 1.0
+network:
+  grid: {x_blocks: 2, y_blocks: 2, lanes: 2, block_length: 300.0, traffic_lights: false}
+demand: {route_files: [flow.rou.xml]}
+victim: {vehicle: f.3}
+"""
+    result = run_episode(load_scenario(write_yaml(tmp_path, text)), seed=1,
+                         options=EpisodeOptions(record=False))
+    assert result.summary["victim_id"] == "f.3"
+    assert result.steps["time"].iloc[0] == pytest.approx(6.0, abs=0.15)
+
+
 def test_adversary_off_the_taken_over_vehicles_lane_is_a_scenario_error(tmp_path: Path) -> None:
     behind = TAKE_OVER + "adversary:\n  gap: -500.0\n"  # SUMO would read it from the lane's end
     scenario = load_scenario(write_yaml(tmp_path, behind))
@@ -278,6 +297,16 @@ adversary: {{lane_offset: 1, gap: 12.0, speed: 7.0, behaviour: cut_in,
     assert abs(lateral[0]) > 2.5 and abs(lateral[-1]) < 0.3  # from its lane into the victim's
 
 
+@pytest.mark.parametrize(("duration", "rows"), [(0.05, 2), (0.25, 4), (0.3, 4)])
+def test_the_duration_is_rounded_up_to_whole_steps(tmp_path: Path, duration: float,
+                                                   rows: int) -> None:
+    """0.25 s simulated 0.2 s and 0.05 s simulated nothing (one row), both with exit 0."""
+    scenario = load_scenario(write_yaml(tmp_path, SHORT_EDGE.replace("gap: 120.0", "gap: 30.0")))
+    result = run_episode(scenario, seed=1,
+                         options=EpisodeOptions(duration=duration, record=False))
+    assert len(result.steps) == rows  # the start and every 0.1 s step after it
+
+
 def test_insertion_on_the_first_edge_runs(tmp_path: Path) -> None:
     scenario = load_scenario(write_yaml(tmp_path, SHORT_EDGE.replace("gap: 120.0", "gap: 30.0")))
     result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
@@ -394,9 +423,18 @@ def test_a_delayed_adversary_is_refused_when_scripted_and_reported_when_nominal(
                                                 "entered -?[0-9.]+ m apart instead of"):
             run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
         return
-    result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
+    out = tmp_path / "out"
+    out.mkdir()
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(out_dir=out, duration=1.0))
     assert result.summary["adversary_start_gap"] < 0  # behind the victim, not 30 m ahead
-    assert "instead of adversary.gap = 30 m" in result.summary["events"][0]["text"]
+    event = result.summary["events"][0]["text"]
+    assert "instead of adversary.gap = 30 m" in event
+    from rerun.chunk import RrdReader  # the event happened before the recording began
+
+    texts = [t for chunk in RrdReader(out / "recording.rrd").stream()
+             if str(chunk.entity_path) == "/events"
+             for (t,) in chunk.to_record_batch().column("TextLog:text").to_pylist()]
+    assert event in texts
 
 
 def test_lanes_that_forbid_passenger_cars_are_scenario_errors(tmp_path: Path) -> None:

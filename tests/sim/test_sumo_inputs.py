@@ -113,3 +113,22 @@ def test_a_malformed_number_in_a_network_names_the_file(tmp_path: Path) -> None:
                    .replace("ALLOW1", "").replace("ALLOW0", ""))
     with pytest.raises(ValueError, match=f"{net}: not a SUMO network \\(a malformed number"):
         network_facts(net)
+
+
+def test_departures_of_flow_vehicles_and_of_vehicles_in_additional_files(tmp_path: Path) -> None:
+    routes = tmp_path / "flows.rou.xml"
+    routes.write_text("""<routes>
+  <flow id="even" begin="4" period="2" number="10" route="r"/>
+  <flow id="hourly" begin="0" end="100" vehsPerHour="720" route="r"/>
+  <flow id="counted" begin="10" end="50" number="4" route="r"/>
+  <flow id="random" begin="0" end="100" probability="0.1" route="r"/>
+</routes>""")
+    extra = tmp_path / "extra.add.xml"
+    extra.write_text('<additional><vehicle id="parked" depart="12.5" route="r"/></additional>')
+    files = (routes, extra)
+    assert vehicle_depart(files, "even.3") == 10.0
+    assert vehicle_depart(files, "hourly.2") == 10.0  # every 5 s
+    assert vehicle_depart(files, "counted.1") == 20.0
+    assert vehicle_depart(files, "random.1") is None  # no fixed departure
+    assert vehicle_depart(files, "parked") == 12.5
+    assert vehicle_depart(files, "even") is None and vehicle_depart(files, "even.x") is None
