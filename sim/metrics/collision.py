@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from sim.metrics.base import Metric, MetricInput, Threshold
-from sim.metrics.boxes import boxes_overlap
-from sim.metrics.context import StepContext
+from sim.metrics.boxes import box_corners, boxes_overlap
+from sim.metrics.context import StepContext, wrap_angle
 
 STOPPED_SPEED = 0.05  # m/s, below which the other vehicle counts as a stopped track
 _ANY = Threshold(">=", 1.0, "any overlap (DESIGN.md)")
@@ -46,8 +46,46 @@ def _velocity(speed: np.ndarray | float, yaw: np.ndarray | float) -> np.ndarray:
     return np.stack([speed * np.cos(yaw), speed * np.sin(yaw)], axis=-1)
 
 
+SWEEP_RESOLUTION = 0.25
+"""Between two steps, poses are sampled this fraction of the shorter box length apart."""
+
+
+def swept_overlap(before: tuple[np.ndarray, float], after: tuple[np.ndarray, float],
+                  other_before: tuple[np.ndarray, float], other_after: tuple[np.ndarray, float],
+                  sizes: tuple[float, float, float, float]) -> float | None:
+    """Where two boxes moving linearly between two steps first overlap, if they do.
+
+    Args:
+        before, after: the victim's ``(centre (2,) m, yaw rad)`` at the two steps.
+        other_before, other_after: the other vehicle's.
+        sizes: ``(victim length, victim width, other length, other width)`` m.
+
+    Returns:
+        The fraction ``u`` in (0, 1] of the step at the first overlapping sample, or None.
+    """
+    shift = np.linalg.norm((other_after[0] - after[0]) - (other_before[0] - before[0]))
+    count = max(1, int(np.ceil(shift / (SWEEP_RESOLUTION * min(sizes[0], sizes[2])))))
+    u = np.arange(1, count + 1) / count
+
+    def poses(start, end):
+        turn = wrap_angle(end[1] - start[1])
+        return start[0] + u[:, None] * (end[0] - start[0]), start[1] + u * turn
+
+    (xy, yaw), (other_xy, other_yaw) = poses(before, after), poses(other_before, other_after)
+    hit = boxes_overlap(box_corners(xy, yaw, sizes[0], sizes[1]),
+                        box_corners(other_xy, other_yaw, sizes[2], sizes[3]))
+    return float(u[np.argmax(hit)]) if hit.any() else None
+
+
 class Collision(Metric):
-    """Number of vehicles whose box overlaps the victim's box (fires at 1)."""
+    """Number of vehicles whose box overlaps the victim's box, at this step or between the
+    previous step and this one (fires at 1).
+
+    Between steps both boxes move linearly (position and yaw) and are sampled every
+    :data:`SWEEP_RESOLUTION` of the shorter box length of relative motion: at 0.5 s steps
+    a car closing at 50 m/s passed through the victim between two steps unseen (SUMO
+    missed it too).
+    """
 
     name = "collision"
     unit = "vehicles"
@@ -56,6 +94,45 @@ class Collision(Metric):
     def __init__(self) -> None:
         self._first: dict[str, object] | None = None
         self._partners: list[str] = []
+        self._previous: dict[str, tuple[np.ndarray, float]] = {}
+
+    def _passed_through(self, world, ctx: StepContext, victim_id: str,
+                        radius: np.ndarray, overlapping: set[int]) -> dict[int, float]:
+        """``{k: u}`` over ``ctx.near``: boxes that overlapped only between the previous
+        step and this one, first at the fraction ``u`` of the step."""
+        found: dict[int, float] = {}
+        if victim_id not in self._previous:
+            return found
+        before = self._previous[victim_id]
+        after = (world.xy[ctx.victim], float(world.yaw[ctx.victim]))
+        for k, row in enumerate(ctx.near):
+            other = world.ids[row]
+            if k in overlapping or other not in self._previous:
+                continue
+            rel_before = self._previous[other][0] - before[0]
+            motion = (world.xy[row] - after[0]) - rel_before
+            u = np.clip(-(rel_before @ motion) / max(float(motion @ motion), 1e-12), 0.0, 1.0)
+            if np.linalg.norm(rel_before + u * motion) >= radius[row] + radius[ctx.victim]:
+                continue  # the circumscribed circles never meet
+            sizes = (float(world.length[ctx.victim]), float(world.width[ctx.victim]),
+                     float(world.length[row]), float(world.width[row]))
+            first = swept_overlap(before, after, self._previous[other],
+                                  (world.xy[row], float(world.yaw[row])), sizes)
+            if first is not None:
+                found[k] = first
+        return found
+
+    def _relative_at(self, world, ctx: StepContext, k: int, u: float,
+                     victim_id: str) -> tuple[float, float]:
+        """(lon, lat) m of neighbour ``k`` in the victim's frame at the fraction ``u`` of
+        the last step (both moved linearly)."""
+        row = ctx.near[k]
+        (v0, vyaw0), (o0, _) = self._previous[victim_id], self._previous[world.ids[row]]
+        victim_xy = v0 + u * (world.xy[ctx.victim] - v0)
+        yaw = vyaw0 + u * wrap_angle(world.yaw[ctx.victim] - vyaw0)
+        rel = o0 + u * (world.xy[row] - o0) - victim_xy
+        return (float(rel[0] * np.cos(yaw) + rel[1] * np.sin(yaw)),
+                float(-rel[0] * np.sin(yaw) + rel[1] * np.cos(yaw)))
 
     def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
         world = inp.world
@@ -66,7 +143,8 @@ class Collision(Metric):
         )
         if len(close):
             close = close[boxes_overlap(ctx.victim_box[None], ctx.near_boxes[close])]
-        hits = close
+        swept = self._passed_through(world, ctx, inp.victim_id, radius, set(close.tolist()))
+        hits = [*close.tolist(), *swept]
         for k in hits:
             other = world.ids[ctx.near[k]]
             if other in self._partners:
@@ -81,14 +159,18 @@ class Collision(Metric):
                     0.5 * float(world.length[row] + world.length[ctx.victim]),
                     0.5 * float(world.width[row] + world.width[ctx.victim]),
                 )
+                lon, lat = float(ctx.lon[k]), float(ctx.lat[k])
+                if k in swept:  # where it was when the boxes met, not where it is now
+                    lon, lat = self._relative_at(world, ctx, k, swept[k], inp.victim_id)
                 kind, at_fault = collision_class(
-                    float(ctx.lon[k]), float(ctx.lat[k]), reach, float(world.speed[row]),
-                    inp.victim_lane_changing,
+                    lon, lat, reach, float(world.speed[row]), inp.victim_lane_changing,
                 )
                 self._first = {
                     "other": other, "time": float(ctx.time),
                     "relative_speed": float(np.hypot(*rel)), "class": kind, "at_fault": at_fault,
                 }
+        self._previous = {world.ids[row]: (world.xy[row].copy(), float(world.yaw[row]))
+                          for row in (*ctx.near, ctx.victim)}
         return float(len(hits)), True
 
     def event_text(self, value: float) -> str:

@@ -56,6 +56,29 @@ def test_collision_event_fires_once_while_overlapping() -> None:
     assert summary["first"]["at_fault"] is True
 
 
+def test_a_car_passing_through_the_victim_between_two_steps_is_a_collision() -> None:
+    """At 0.5 s steps a car closing at 50 m/s is 7 m behind, then 13 m ahead: no step sees the
+    boxes overlap; the swept check does, and classes it where they met (from behind)."""
+    metrics = build_metrics(["collision"])
+    values = []
+    for step, (x_other, x_ego) in enumerate([(33.0, 40.0), (58.0, 45.0)]):
+        world = make_world([{"id": "ego", "x": x_ego, "y": 0.0, "speed": 10.0},
+                            {"id": "fast", "x": x_other, "y": 0.0, "speed": 60.0}], step=step)
+        values.append(metrics.step(make_input(world))[0]["collision"][0])
+    assert values == [0.0, 1.0]
+    first = metrics.episode()["metrics"]["collision"]["first"]
+    assert first["other"] == "fast" and first["class"] == "rear"
+
+
+def test_cars_side_by_side_that_never_touch_between_steps_are_no_collision() -> None:
+    metrics = build_metrics(["collision"])
+    for step, x in enumerate([30.0, 60.0]):  # one lane over, overtaking fast
+        world = make_world([{"id": "ego", "x": 40.0 + 5 * step, "y": 0.0, "speed": 10.0},
+                            {"id": "fast", "x": x, "y": 3.2, "speed": 60.0, "lane": "e_1"}],
+                           step=step)
+        assert metrics.step(make_input(world))[0]["collision"][0] == 0.0
+
+
 @pytest.mark.parametrize(
     ("lon", "lat", "speed", "changing", "expected"),
     [
