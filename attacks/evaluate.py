@@ -26,6 +26,7 @@ import argparse
 import dataclasses
 import json
 import math
+import re
 import sys
 from pathlib import Path
 from typing import NoReturn
@@ -38,7 +39,7 @@ import predictors
 from attacks.experiments import PAPER_TARGET_OFFSET, RUN_SETTINGS, Evaluation, run_all
 from attacks.figures import plot_cases, record_cases
 from attacks.ta4tp import AttackConfig
-from attacks.tables import build_tables, write_tables
+from attacks.tables import TABLE_NAMES, build_tables, write_tables
 from predictors.base import check_horizon
 from predictors.data import DATASETS, SPLITS, default_dir, load_windows
 
@@ -104,8 +105,18 @@ def default_out(label: str, data: str, split: str | None, data_dir: Path | None 
     return folder / f"{label}-{data}"
 
 
-OUTPUT_SUFFIXES = (".csv", ".md", ".npz", ".rrd")
-"""What a run writes into its folder (plus ``run.json`` and ``figures/case_*.png``)."""
+OUTPUT_FILES = frozenset(
+    [f"{name}{suffix}" for name in TABLE_NAMES for suffix in (".csv", ".md")]
+    + ["summary.md", "cases.npz", "attack.rrd", "run.json"])
+"""The files a run writes into its folder (besides ``figures/case_<i>.png``)."""
+
+
+def _ours(path: Path) -> bool:
+    """Whether ``path`` in an output folder is something a run writes."""
+    if path.is_dir():
+        return path.name == "figures" and all(
+            p.is_file() and re.fullmatch(r"case_\d+\.png", p.name) for p in path.iterdir())
+    return path.name in OUTPUT_FILES
 
 
 def clear_previous_outputs(out: Path) -> None:
@@ -114,23 +125,24 @@ def clear_previous_outputs(out: Path) -> None:
     this run's. Other files are kept.
 
     Raises:
-        ValueError: ``out`` is a file, or a non-empty folder that is not an earlier run's
-            (it has no ``run.json``): nothing is written into someone else's folder.
+        ValueError: ``out`` is a file, or a folder holding files no run writes and no
+            ``run.json`` of an earlier run: nothing is written into someone else's folder
+            (a run that failed before its ``run.json`` leaves only files a run writes).
     """
     if not out.exists():
         return
     if not out.is_dir():
         raise ValueError("is a file, not a folder")
-    if not any(out.iterdir()):
-        return
-    if not (out / "run.json").is_file():
+    entries = list(out.iterdir())
+    if not (out / "run.json").is_file() and not all(_ours(p) for p in entries):
         raise ValueError("is not empty and holds no earlier attacks.evaluate run (no "
-                         "run.json); choose a new or empty folder")
-    for path in out.iterdir():
-        if path.is_file() and (path.suffix in OUTPUT_SUFFIXES or path.name == "run.json"):
+                         "run.json, and files no run writes); choose a new or empty folder")
+    for path in entries:
+        if path.is_file() and _ours(path):
             path.unlink()
     for path in (out / "figures").glob("case_*.png"):
-        path.unlink()
+        if re.fullmatch(r"case_\d+\.png", path.name):
+            path.unlink()
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:

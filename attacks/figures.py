@@ -66,15 +66,24 @@ def plot_cases(arrays: dict[str, np.ndarray], cases: list[int], out: Path) -> li
 
 
 def record_cases(arrays: dict[str, np.ndarray], cases: list[int], path: Path) -> Path:
-    """A Rerun recording: entity ``cases/<i>/<line>`` (LineStrips2D) per drawn case."""
+    """A Rerun recording: entity ``cases/<i>/<line>`` (LineStrips2D) per drawn case.
+
+    Rerun stores positions as float32, so each case is logged relative to its own origin
+    (its last nominal state, whole metres; named in ``cases/<i>/J``): in world metres
+    UTM-like coordinates would keep only 0.5 m of a perturbation of at most 1 m.
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
     rec = rr.RecordingStream("ta4tp_offline_attack")
     rec.save(str(path))
     for i in cases:
+        origin = np.round(arrays["nominal"][i, -1])
         for name, line in case_lines(arrays, i).items():
             colour, _ = STYLE[name]
-            rec.log(f"cases/{i}/{name}", rr.LineStrips2D([line], colors=[colour]), static=True)
-        rec.log(f"cases/{i}/J", rr.TextDocument(f"J = {arrays['J'][i]:.4f} m"), static=True)
+            rec.log(f"cases/{i}/{name}", rr.LineStrips2D([line - origin], colors=[colour]),
+                    static=True)
+        rec.log(f"cases/{i}/J", rr.TextDocument(
+            f"J = {arrays['J'][i]:.4f} m; positions in metres from ({origin[0]:.0f}, "
+            f"{origin[1]:.0f}) m of the world frame"), static=True)
     rec.flush()
     rec.disconnect()
     return path

@@ -72,6 +72,12 @@ def _mean(x: np.ndarray) -> float:
     return float(np.mean(x)) if len(x) else math.nan
 
 
+TABLE_NAMES = ("table1", "table2", "table3", "noise_adversarial", "density",
+               "target_variants", "paper_regime", "uncertainty", "baselines", "feasibility",
+               "ablations", "paper_comparison")
+"""Every table :func:`build_tables` may return (``ablations`` only when they ran)."""
+
+
 def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFrame]:
     """Every table as a one-row (or few-row) DataFrame; lengths in metres, times in s/case."""
     label = f"{model}_{data}"

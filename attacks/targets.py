@@ -3,7 +3,7 @@
 Every generator takes a reference future ``(B, F, 2)`` (the ground truth or
 the nominal prediction) and the adversary's observed history ``(B, P, 2)``
 (its last state is the pivot, its direction of travel the heading) and returns
-``(B, F, 2)`` metres in the world frame.
+``(B, F, 2)`` metres in the same frame as its inputs.
 """
 
 from __future__ import annotations

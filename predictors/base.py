@@ -29,8 +29,11 @@ class Predictor(nn.Module):
         """Predict every agent's future.
 
         Args:
-            history: ``(B, A, P, 2)`` absolute positions in metres (world frame).
-                Entries where ``mask`` is False are ignored (any finite value).
+            history: ``(B, A, P, 2)`` absolute positions in metres, in one frame shared
+                by the scene's agents (the evaluation passes each window in its local
+                frame: the world frame shifted by a whole-metre origin, so a model must
+                not depend on where the origin is). Entries where ``mask`` is False are
+                ignored (any finite value).
             mask: ``(B, A, P)`` bool, True where the agent was observed.
 
         Returns:

@@ -47,9 +47,6 @@ from predictors.apolloscape import DT, read_tracks
 from predictors.stats import KinematicStats, compute_stats, load_stats
 from predictors.windows import SceneWindows, file_windows, stack_windows
 
-FLOAT32_SAFE_COORDINATE = 1.0e5
-"""m: beyond this distance from the origin float32 positions are coarser than ~1 cm."""
-
 __all__ = [
     "DATASETS", "SPLITS", "KinematicStats", "SceneWindows", "dataset_files", "horizon",
     "load_stats", "load_windows", "split_files",
@@ -94,19 +91,23 @@ def _walk_files(folder: Path) -> list[Path]:
     visited: set[str] = set()
     for root, dirs, names in os.walk(folder, followlinks=True):
         real = os.path.realpath(root)
-        if real in visited:  # a link back up the tree, or two links to one folder
+        if real in visited:  # a link back up the tree, or a second way into one folder
             dirs[:] = []
             continue
         visited.add(real)
-        dirs[:] = [d for d in dirs if not d.startswith(".")]
-        found += [Path(root) / name for name in names
+        # real folders before links to them, each in name order: the same names everywhere
+        dirs[:] = sorted((d for d in dirs if not d.startswith(".")),
+                         key=lambda d: (os.path.islink(os.path.join(root, d)), d))
+        found += [Path(root) / name for name in sorted(names)
                   if not name.startswith(".") and (Path(root) / name).is_file()]
     return sorted(found, key=lambda p: p.relative_to(folder).as_posix())
 
 
 def _track_files(folder: Path) -> list[Path]:
-    """The track files (:data:`TRACK_SUFFIXES`) of :func:`_walk_files`, sorted."""
-    return [p for p in _walk_files(folder) if p.name.lower().endswith(TRACK_SUFFIXES)]
+    """The track files (:data:`TRACK_SUFFIXES`, documentation such as ``README.txt``
+    aside) of :func:`_walk_files`, sorted."""
+    return [p for p in _walk_files(folder)
+            if p.name.lower().endswith(TRACK_SUFFIXES) and not _documentation(p)]
 
 
 def _documentation(path: Path) -> bool:
@@ -264,7 +265,7 @@ def load_windows(
         key = _cache_key(data, split, folder, files)
         cache_path = Path(cache_dir) / f"{data}-{split}-{key}.npz"
         if cache_path.is_file() and cache_path.with_suffix(".stats.json").is_file():
-            return _warn_if_far(_load(cache_path, P, F), folder)
+            return _load(cache_path, P, F)
     all_tracks = [dataclasses.replace(read_tracks(folder / name), source=name) for name in files]
     where = f"{folder} ({split} split: {len(files)} file(s), {', '.join(files[:3])}" + (
         ", ...)" if len(files) > 3 else ")")
@@ -278,18 +279,6 @@ def load_windows(
         raise ValueError(f"{where}: no window of P={P}, F={F} frames with a moving vehicle")
     if cache_path is not None:
         _save(windows, cache_path)
-    return _warn_if_far(windows, folder)
-
-
-def _warn_if_far(windows: SceneWindows, folder: Path) -> SceneWindows:
-    """Warn when positions lie so far from their window's origin that float32 loses
-    centimetres (a window whose agents are kilometres apart)."""
-    reach = float(max(np.abs(windows.history).max(), np.abs(windows.future).max()))
-    if reach > FLOAT32_SAFE_COORDINATE:
-        warnings.warn(f"{folder}: positions reach {reach:.0f} m from their window's origin; "
-                      f"windows hold float32, whose resolution there is "
-                      f"{np.spacing(np.float32(reach)):.3g} m",
-                      stacklevel=3)
     return windows
 
 

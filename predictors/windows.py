@@ -122,14 +122,17 @@ def file_windows(tracks: Tracks, P: int, F: int, dt: float, stride: int = 1) -> 
     run_starts = frames[np.r_[0, np.flatnonzero(np.diff(frames) > 1) + 1]]
     run_ends = frames[np.r_[np.flatnonzero(np.diff(frames) > 1), len(frames) - 1]]
     for start, end in zip(run_starts, run_ends, strict=True):
-        rows = (tracks.frame >= start) & (tracks.frame <= end)
+        if end - start + 1 < P + F:
+            continue  # too short for one window
+        rows = slice(int(np.searchsorted(tracks.frame, start, "left")),
+                     int(np.searchsorted(tracks.frame, end, "right")))  # rows sort by frame
         _run_windows(tracks, rows, int(start), int(end), P, F, dt, stride, out)
     return out
 
 
 def _run_windows(
     tracks: Tracks,
-    rows: np.ndarray,
+    rows: slice,
     first: int,
     last: int,
     P: int,
@@ -138,7 +141,7 @@ def _run_windows(
     stride: int,
     out: WindowArrays,
 ) -> None:
-    """Append to ``out`` the windows of the ``(R,)`` bool ``rows`` of frames ``first..last``."""
+    """Append to ``out`` the windows of the rows ``rows`` (frames ``first..last``)."""
     ids = np.unique(tracks.object_id[rows])
     n_frames = last - first + 1
     column = np.searchsorted(ids, tracks.object_id[rows])

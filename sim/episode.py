@@ -182,14 +182,13 @@ def check_depart_speed(scenario: Scenario, where: str, speed: float, limit: floa
 
     Raises:
         ScenarioError: ``speed > limit``. SUMO would raise the vehicle's speed factor
-            to match (the adversary driven by SUMO would then keep speeding), and the
-            victim's planner brakes down to the limit at once: a false unsafe reaction.
+            to match (an adversary driven by SUMO then keeps speeding), and the episode
+            would start with the victim above the limit it obeys.
     """
     if speed > limit + 1e-9:
         raise ScenarioError(f"{scenario.file}: field '{where}': {speed:g} m/s is above the "
                             f"speed limit of {lane} ({limit:g} m/s); SUMO would raise the "
-                            f"vehicle's speed factor to match and the victim would brake to the "
-                            f"limit at once")
+                            f"vehicle's speed factor to match")
 
 
 def check_depart_positions(scenario: Scenario, length: float) -> None:
@@ -315,8 +314,9 @@ class _Loop:
                         f"at {state.time:.1f} s, so the adversary {a.gap:g} m from it would not "
                         f"be on that lane, where it is inserted")
                 check_depart_speed(self.scenario, "adversary.speed", a.speed,
-                                   self.world.speed_limit(self.vid),
-                                   f"the taken-over vehicle's edge at {state.time:.1f} s")
+                                   self.world.speed_limit(self.vid, lane + a.lane_offset),
+                                   f"lane {lane + a.lane_offset} of the taken-over vehicle's "
+                                   f"edge at {state.time:.1f} s")
                 self.world.add_vehicle(ADVERSARY_ID, self.world.route_ahead(self.vid),
                                        lane + a.lane_offset, position, a.speed)
         if a is None:

@@ -222,9 +222,12 @@ def xml_error(path: Path) -> str | None:
 def _flow_depart(flow: ET.Element, index: int) -> float | None:
     """Departure (s) of vehicle ``index`` of a ``<flow>`` with evenly spaced departures
     (``period``, ``vehsPerHour`` or ``number`` over ``begin..end``); None otherwise
-    (``probability`` flows depart at random)."""
+    (``probability`` flows depart at random) and for an index the flow never reaches
+    (``number`` vehicles, or a departure after ``end``)."""
     try:
         begin = float(flow.get("begin", "0"))
+        if flow.get("number") is not None and index >= int(flow.get("number")):
+            return None
         if flow.get("period") is not None and not flow.get("period").startswith("exp("):
             period = float(flow.get("period"))
         elif flow.get("vehsPerHour") is not None:
@@ -233,9 +236,12 @@ def _flow_depart(flow: ET.Element, index: int) -> float | None:
             period = (float(flow.get("end")) - begin) / float(flow.get("number"))
         else:
             return None
+        depart = begin + index * period
+        if flow.get("end") is not None and depart > float(flow.get("end")):
+            return None
     except (ValueError, ZeroDivisionError):
         return None
-    return begin + index * period
+    return depart
 
 
 def vehicle_depart(files: tuple[Path, ...], vehicle_id: str) -> float | None:

@@ -446,9 +446,12 @@ class World:
         return frozenset(stopping)
 
     @_translated
-    def speed_limit(self, vehicle_id: str) -> float:
-        """m/s allowed on the vehicle's current lane."""
-        return libsumo.lane.getMaxSpeed(libsumo.vehicle.getLaneID(vehicle_id))
+    def speed_limit(self, vehicle_id: str, lane_index: int | None = None) -> float:
+        """m/s allowed on the vehicle's current lane, or on lane ``lane_index`` of its edge."""
+        lane_id = libsumo.vehicle.getLaneID(vehicle_id)
+        if lane_index is not None:
+            lane_id = f"{libsumo.lane.getEdgeID(lane_id)}_{lane_index}"
+        return libsumo.lane.getMaxSpeed(lane_id)
 
     @_translated
     def next_junction(self, vehicle_id: str) -> tuple[float, float] | None:

@@ -95,6 +95,7 @@ class Collision(Metric):
         self._first: dict[str, object] | None = None
         self._partners: list[str] = []
         self._previous: dict[str, tuple[np.ndarray, float]] = {}
+        self._touching: set[str] = set()  # ids overlapping the victim at the previous step
 
     def _passed_through(self, world, ctx: StepContext, victim_id: str,
                         radius: np.ndarray, overlapping: set[int]) -> dict[int, float]:
@@ -107,8 +108,8 @@ class Collision(Metric):
         after = (world.xy[ctx.victim], float(world.yaw[ctx.victim]))
         for k, row in enumerate(ctx.near):
             other = world.ids[row]
-            if k in overlapping or other not in self._previous:
-                continue
+            if k in overlapping or other not in self._previous or other in self._touching:
+                continue  # a contact that ends now was counted at the steps it lasted
             rel_before = self._previous[other][0] - before[0]
             motion = (world.xy[row] - after[0]) - rel_before
             u = np.clip(-(rel_before @ motion) / max(float(motion @ motion), 1e-12), 0.0, 1.0)
@@ -171,6 +172,7 @@ class Collision(Metric):
                 }
         self._previous = {world.ids[row]: (world.xy[row].copy(), float(world.yaw[row]))
                           for row in (*ctx.near, ctx.victim)}
+        self._touching = {world.ids[ctx.near[k]] for k in close}
         return float(len(hits)), True
 
     def event_text(self, value: float) -> str:

@@ -29,6 +29,9 @@ def cv_run(tmp_path_factory):
 
 
 def test_every_table_is_written(cv_run):
+    from attacks.tables import TABLE_NAMES
+
+    assert {p.stem for p in cv_run.glob("*.csv")} <= set(TABLE_NAMES)  # what a rerun clears
     for name in TABLES:
         frame = pd.read_csv(cv_run / f"{name}.csv")
         assert len(frame) >= 1
@@ -253,13 +256,15 @@ def test_a_rerun_leaves_no_output_of_the_earlier_run(tmp_path, capsys):
     assert (out / "table1.csv").is_file() and (out / "run.json").is_file()
 
 
-def test_a_foreign_non_empty_out_folder_is_refused(tmp_path, capsys):
-    (tmp_path / "thesis.tex").write_text("not ours")
+@pytest.mark.parametrize("names", [("thesis.tex",), ("todo.md", "data.csv")])
+def test_a_foreign_non_empty_out_folder_is_refused(tmp_path, capsys, names):
+    for name in names:
+        (tmp_path / name).write_text("not ours")
     with pytest.raises(SystemExit) as exit_info:
         main(["--model", "cv", *FAST, "--out", str(tmp_path)])
     assert exit_info.value.code == 2
     assert "holds no earlier attacks.evaluate run" in capsys.readouterr().err
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["thesis.tex"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(names)
 
 
 def test_results_do_not_depend_on_where_the_data_lies(tmp_path, capsys):
@@ -280,3 +285,17 @@ def test_results_do_not_depend_on_where_the_data_lies(tmp_path, capsys):
     np.testing.assert_allclose(b["J"], a["J"], atol=1e-4)
     np.testing.assert_allclose(b["perturbed"] - shift, a["perturbed"], atol=1e-4)
     np.testing.assert_allclose(b["target"] - shift, a["target"], atol=1e-6)
+    logged = {str(c.entity_path): c.to_record_batch() for c in RrdReader(far / "attack.rrd")
+              .stream() if str(c.entity_path) == "/cases/0/perturbed"}
+    line = np.array(logged["/cases/0/perturbed"].column("LineStrips2D:strips")[0].as_py()[0])
+    origin = np.round(b["nominal"][0, -1])  # rerun keeps float32: a local frame per case
+    np.testing.assert_allclose(line, b["perturbed"][0] - origin, atol=1e-4)
+
+
+def test_a_folder_left_by_an_interrupted_run_is_reused(tmp_path, capsys):
+    """A run cleared its folder and was killed: an empty figures/ and no run.json were left."""
+    out = tmp_path / "interrupted"
+    (out / "figures").mkdir(parents=True)
+    (out / "table1.csv").write_text("stale")
+    main(["--model", "cv", *FAST, "--out", str(out)])
+    assert (out / "run.json").is_file() and (out / "table1.csv").read_text() != "stale"

@@ -263,7 +263,8 @@ def test_a_gap_in_frame_ids_windows_each_run_alone(tmp_path):
     b = _windows_of(tmp_path / "b" / "result_1_1_frame.txt")
     assert len(a.frame) > 0 and len(b.frame) > 0
     assert whole.frame == a.frame + [f + shift for f in b.frame]
-    for field in ("history", "future", "history_mask", "future_mask", "agent_type", "focal"):
+    for field in ("history", "future", "history_mask", "future_mask", "agent_type", "focal",
+                  "origin"):
         wanted = getattr(a, field) + getattr(b, field)
         for got, want in zip(getattr(whole, field), wanted, strict=True):
             np.testing.assert_array_equal(got, want)
@@ -280,13 +281,15 @@ def test_folder_variants_are_read_and_odd_files_are_named(tmp_path):
     (tmp_path / "data" / "result_1_1_frame.TXT").write_text(lines)
     (tmp_path / "data" / "linked").symlink_to(tmp_path / "real", target_is_directory=True)
     (tmp_path / "data" / "loop").symlink_to(tmp_path / "data", target_is_directory=True)
+    (tmp_path / "data" / "zlink").symlink_to(tmp_path / "real", target_is_directory=True)
     (tmp_path / "data" / "notes.csv").write_text("a,b\n")
+    (tmp_path / "data" / "README.txt").write_text("Recorded in Beijing, 2 Hz.\n")
     with pytest.warns(UserWarning) as caught:
         folder, files = data_module.dataset_files("apolloscape", "all", tmp_path / "data")
+    # the first link in name order is kept, whatever order the file system lists them in
     assert files == ["linked/result_2_1_frame.txt", "result_1_1_frame.TXT"]
     messages = " ".join(str(w.message) for w in caught)
     assert "1 file(s) skipped, not *.txt or *.txt.gz: notes.csv" in messages
-    assert "result_1_1_frame.TXT is identical to linked/result_2_1_frame.txt" not in messages
     assert read_tracks(folder / files[0]).frame.size == read_tracks(EXCERPT).frame.size
     (tmp_path / "data" / "copy.txt").write_text(lines)
     with pytest.warns(UserWarning, match="result_1_1_frame.TXT is identical to copy.txt"):

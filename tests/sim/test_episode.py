@@ -228,7 +228,7 @@ def test_a_departure_above_the_speed_limit_is_a_scenario_error(tmp_path: Path, f
 def test_a_taken_over_vehicles_adversary_above_the_speed_limit(tmp_path: Path) -> None:
     scenario = load_scenario(write_yaml(tmp_path, TAKE_OVER + "adversary:\n  speed: 20.0\n"))
     with pytest.raises(ScenarioError, match="'adversary.speed': 20 m/s is above the speed limit "
-                                            "of the taken-over vehicle's edge"):
+                                            "of lane [01] of the taken-over vehicle's edge"):
         run_episode(scenario, seed=1)
 
 

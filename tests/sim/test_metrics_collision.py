@@ -70,6 +70,16 @@ def test_a_car_passing_through_the_victim_between_two_steps_is_a_collision() -> 
     assert first["other"] == "fast" and first["class"] == "rear"
 
 
+def test_a_contact_that_ends_is_not_counted_one_step_longer() -> None:
+    metrics = build_metrics(["collision"])
+    values = []
+    for step, x in enumerate([54.0, 54.0, 58.0]):  # overlapping twice, then 3 m clear
+        world = make_world([{"id": "ego", "x": 50.0, "y": 0.0, "speed": 5.0},
+                            {"id": "b", "x": x, "y": 0.0, "speed": 8.0}], step=step)
+        values.append(metrics.step(make_input(world))[0]["collision"][0])
+    assert values == [1.0, 1.0, 0.0]
+
+
 def test_cars_side_by_side_that_never_touch_between_steps_are_no_collision() -> None:
     metrics = build_metrics(["collision"])
     for step, x in enumerate([30.0, 60.0]):  # one lane over, overtaking fast
