@@ -5,10 +5,9 @@
 [--seed N] [--out DIR]`` samples cases from the test split (or every window of
 the Apolloscape-format files in ``--data-dir``; ``--split`` picks another),
 runs every experiment of
-:mod:`attacks.experiments` and writes to ``--out``
-(default ``benchmarks/results/paper_tables/<model>-<data>/``, or
-``paper_tables/<split>_split/<model>-<data>/`` with a ``--split`` other than the
-default):
+:mod:`attacks.experiments` and writes to ``--out`` (default
+``runs/attacks/<model>-<data>/``, see :func:`default_out`; the stored tables of
+``benchmarks/results/paper_tables/<model>-<data>/`` are written with that ``--out``):
 
 - ``table1``, ``table2``, ``table3``, ``noise_adversarial``, ``density``,
   ``target_variants``, ``paper_regime`` (Tables 1 and 2 on targets built from
@@ -41,15 +40,17 @@ from attacks.figures import plot_cases, record_cases
 from attacks.ta4tp import AttackConfig
 from attacks.tables import TABLE_NAMES, build_tables, write_tables
 from predictors.base import check_horizon
-from predictors.data import DATASETS, SPLITS, default_dir, load_windows
-
-DEFAULT_OUT = Path(__file__).resolve().parent.parent / "benchmarks" / "results" / "paper_tables"
+from predictors.data import DATASETS, SPLITS, default_dir, horizon, load_windows
 
 
 def resolve_model(model: str, data: str) -> tuple[str, str]:
-    """(registry name or path, label): ``grip`` / ``trajectron`` mean ``<model>-<data>``."""
+    """(registry name or path, label): ``grip`` / ``trajectron`` / ``lstm`` mean
+    ``<model>-<data>``, ``cv`` means ``cv-<P>-<F>`` of the data's layout."""
     if model in ("grip", "trajectron", "lstm"):
         return f"{model}-{data}", model
+    if model == "cv":
+        P, F = horizon(data)
+        return f"cv-{P}-{F}", "cv"
     return model, Path(model).stem if model.endswith(".pt") else model
 
 
@@ -91,18 +92,16 @@ def save_cases(ev: Evaluation, path: Path) -> Path:
 
 
 def default_out(label: str, data: str, split: str | None, data_dir: Path | None = None) -> Path:
-    """Where results go without ``--out``, never over the shipped tables of other data.
-
-    The shipped data: ``paper_tables/<label>-<data>/``, or
-    ``paper_tables/<split>_split/<label>-<data>/`` for a split other than the default.
-    Files of ``--data-dir``: ``runs/attacks/<label>-<data>-<folder name>[-<split>]/`` under
-    the working directory (as ``sim.run`` writes ``runs/``).
-    """
+    """Where results go without ``--out``: ``runs/attacks/<label>-<data>[-<folder
+    name>][-<split>]/`` under the working directory (as ``sim.run`` writes ``runs/``), so a
+    quick run never replaces the stored tables of ``benchmarks/results/paper_tables/``
+    (those are written with an explicit ``--out``)."""
+    name = f"{label}-{data}"
     if data_dir is not None:
-        suffix = "" if split is None else f"-{split}"
-        return Path("runs") / "attacks" / f"{label}-{data}-{data_dir.resolve().name}{suffix}"
-    folder = DEFAULT_OUT if split is None else DEFAULT_OUT / f"{split}_split"
-    return folder / f"{label}-{data}"
+        name += f"-{data_dir.resolve().name}"
+    if split is not None:
+        name += f"-{split}"
+    return Path("runs") / "attacks" / name
 
 
 OUTPUT_FILES = frozenset(
@@ -214,7 +213,7 @@ def main(argv: list[str] | None = None) -> Path:
         input_error(f"--data {args.data}: {error}")
     folder = (args.data_dir or default_dir(args.data)).resolve()
     try:
-        check_horizon(model, windows.P, windows.F, what=f"--data {args.data}")
+        check_horizon(model, windows.P, windows.F, what=f"--data {args.data}", dt=windows.dt)
     except ValueError as error:
         input_error(f"--model {args.model}: {error}")
     offset = PAPER_TARGET_OFFSET[args.data] if args.target_offset is None else args.target_offset
@@ -247,7 +246,7 @@ def main(argv: list[str] | None = None) -> Path:
         shortfall = (f" Only {len(ev.j_g_y)} of the {args.cases} cases asked for: that is every "
                      f"eligible focal vehicle of the split.")
         print(f"note: {shortfall.strip()}", file=sys.stderr)
-    tables = build_tables(ev, label, args.data)
+    tables = build_tables(ev, label, args.data, type(model).__name__)
     band_step_mean = float(ev.problem.scale().mean())
     notes = (
         f"# TA4TP offline evaluation: {label} on {args.data}\n\n"
@@ -263,7 +262,9 @@ def main(argv: list[str] | None = None) -> Path:
         + "; the other agents of each window are context. Constraints: 1 m radius and "
         f"mu +/- 3 sigma of the split's vehicles ({', '.join(windows.stats.mean)}), widened per "
         f"case to contain the nominal. Targets: the ground truth shifted sideways by a "
-        f"linear ramp (side random per case), J_G-Y = {offset} m for every case. "
+        f"linear ramp (side random per case), J_G-Y = {offset} m for every case (the "
+        f"paper's GRIP++ value for the layout; its Trajectron++ rows had 2.698 m on "
+        f"Apolloscape and 0.937 m on nuScenes: --target-offset sets another). "
         f"Weights: exponential, increasing toward the last state. Attack: "
         f"{dataclasses.asdict(base)}, with per run {RUN_SETTINGS}; lr and max_step are in "
         f"units of each case's band step (attacks.constraints.band_step; mean over these "

@@ -316,7 +316,7 @@ def run_all(
             itself as the target (J_G-Y = 0), how near the attack gets the
             model to what really happened.
     """
-    check_horizon(model, windows.P, windows.F)
+    check_horizon(model, windows.P, windows.F, dt=windows.dt)
     rng = np.random.default_rng(seed)
     weights = exponential_weights(windows.F)
     bounds = windows.stats.bounds(3.0)

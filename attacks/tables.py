@@ -55,11 +55,14 @@ PREDICTION_TARGET_COLUMN = "ours, target = unattacked prediction + the same ramp
 LAYOUT = {"apolloscape": "apolloscape", "sumo-6-6": "apolloscape", "sumo-4-12": "nuscenes"}
 
 
-def paper_row(model: str, data: str) -> str | None:
-    """The paper's row name for our model label and dataset, or None."""
-    family = "Grip" if "grip" in model.lower() else (
-        "Trajectron" if "trajectron" in model.lower() else None
-    )
+PAPER_FAMILIES = {"GripPredictor": "Grip", "TrajectronPredictor": "Trajectron"}
+"""Our model classes -> the paper's model names (its rows)."""
+
+
+def paper_row(model_class: str, data: str) -> str | None:
+    """The paper's row name for our model class (e.g. ``GripPredictor``) and dataset, or
+    None (the model's family, not its file name: a renamed checkpoint is still what it is)."""
+    family = PAPER_FAMILIES.get(model_class)
     return None if family is None else f"{family}_{LAYOUT[data]}"
 
 
@@ -78,8 +81,13 @@ TABLE_NAMES = ("table1", "table2", "table3", "noise_adversarial", "density",
 """Every table :func:`build_tables` may return (``ablations`` only when they ran)."""
 
 
-def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFrame]:
-    """Every table as a one-row (or few-row) DataFrame; lengths in metres, times in s/case."""
+def build_tables(ev: Evaluation, model: str, data: str, model_class: str = ""
+                 ) -> dict[str, pd.DataFrame]:
+    """Every table as a one-row (or few-row) DataFrame; lengths in metres, times in s/case.
+
+    ``model`` labels the rows; ``model_class`` (the predictor's class name) picks the
+    paper's row that ``paper_comparison`` sets beside ours.
+    """
     label = f"{model}_{data}"
     runs = ev.runs
     n = len(ev.j_g_y)
@@ -192,7 +200,7 @@ def build_tables(ev: Evaluation, model: str, data: str) -> dict[str, pd.DataFram
              "T (s)": run.seconds_per_case}
             for name, run in {"paper_constraints": runs["adam_t1"], **ev.ablations}.items()
         ])
-    tables["paper_comparison"] = paper_comparison(tables, model, data)
+    tables["paper_comparison"] = paper_comparison(tables, model, data, model_class)
     return tables
 
 
@@ -223,9 +231,10 @@ def uncertainty(ev: Evaluation, label: str) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def paper_comparison(tables: dict[str, pd.DataFrame], model: str, data: str) -> pd.DataFrame:
+def paper_comparison(tables: dict[str, pd.DataFrame], model: str, data: str,
+                     model_class: str = "") -> pd.DataFrame:
     """Side by side: each quantity, the paper's value for the matching row, ours."""
-    row = paper_row(model, data)
+    row = paper_row(model_class, data)
     t1, t2, t3 = tables["table1"].iloc[0], tables["table2"].iloc[0], tables["table3"].iloc[0]
     na, dn = tables["noise_adversarial"].iloc[0], tables["density"].iloc[0]
     p1 = PAPER_TABLE1.get(row, (math.nan,) * 5)

@@ -40,7 +40,8 @@ from attacks.experiments import (
 from attacks.objective import exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, perturbed_scene, ta4tp
 from attacks.tables import to_markdown
-from predictors.data import load_windows
+from predictors.base import check_horizon
+from predictors.data import DATASETS, horizon, load_windows
 
 RESULTS = Path(__file__).resolve().parent / "results"
 
@@ -100,7 +101,7 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--models", nargs="+",
                         default=["grip-apolloscape", "trajectron-apolloscape"])
-    parser.add_argument("--data", default="apolloscape")
+    parser.add_argument("--data", default="apolloscape", choices=DATASETS)
     parser.add_argument("--cases", type=int, default=100)
     parser.add_argument("--k", type=int, default=100)
     parser.add_argument("--single", type=int, default=10)
@@ -108,6 +109,15 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args(argv)
+    for name in ("cases", "k", "single", "threads"):
+        if getattr(args, name) < 1:
+            parser.error(f"--{name} must be >= 1, got {getattr(args, name)}")
+    P, F = horizon(args.data)
+    for name in args.models:  # every model before any timing
+        try:
+            check_horizon(predictors.load(name), P, F, what=f"--data {args.data}", dt=0.5)
+        except (ValueError, FileNotFoundError) as error:
+            parser.error(f"--models {name}: {error}")
     torch.set_num_threads(args.threads)
     rows = [bench_model(m, args.data, args.cases, args.k, args.single, args.seed)
             for m in args.models]

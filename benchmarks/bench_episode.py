@@ -128,6 +128,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration", type=float, default=300.0, help="simulated seconds")
     parser.add_argument("--scenes", nargs="*", default=None, help="scene names (default: all)")
+    parser.add_argument("--out", type=Path, default=RESULTS,
+                        help="path stem of the .md and .csv written (default: the stored table)")
     args = parser.parse_args()
     scenes = sorted((REPO / "scenarios").glob("*.yaml"))
     if args.scenes:
@@ -156,9 +158,9 @@ def main() -> None:
         + markdown_table(per_metric) + "\n"
     )
     print(text)
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    RESULTS.with_suffix(".md").write_text(text)
-    table.to_csv(RESULTS.with_suffix(".csv"), index=False)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.with_suffix(".md").write_text(text)
+    table.to_csv(args.out.with_suffix(".csv"), index=False)
 
 
 if __name__ == "__main__":

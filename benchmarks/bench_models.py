@@ -57,6 +57,8 @@ def main() -> None:
     parser.add_argument("--agents", type=int, default=17)
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--repeats", type=int, default=10)
+    parser.add_argument("--out", type=Path, default=RESULTS,
+                        help="the Markdown file written (default: the stored table)")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)
@@ -84,8 +86,8 @@ def main() -> None:
         *rows,
     ])
     print(table)
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    RESULTS.write_text(table + "\n")
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(table + "\n")
 
 
 if __name__ == "__main__":

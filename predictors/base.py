@@ -7,6 +7,8 @@ inside the model from positions, so an attack only ever perturbs positions.
 
 from __future__ import annotations
 
+import math
+
 import torch
 from torch import nn
 
@@ -64,7 +66,24 @@ class Predictor(nn.Module):
         return self.predict(history, mask)
 
 
-def check_horizon(model: Predictor, P: int, F: int, what: str = "the data") -> None:
+def check_layout(P: int, F: int, dt: float) -> tuple[int, int, float]:
+    """``(P, F, dt)`` of a model, checked: P >= 2 observed frames (a velocity needs two),
+    F >= 1 predicted frames, dt > 0 finite seconds.
+
+    Raises:
+        ValueError: naming the bad value.
+    """
+    if int(P) != P or P < 2:
+        raise ValueError(f"P must be an integer >= 2 (observed frames), got {P!r}")
+    if int(F) != F or F < 1:
+        raise ValueError(f"F must be an integer >= 1 (predicted frames), got {F!r}")
+    if not (isinstance(dt, int | float) and math.isfinite(dt) and dt > 0):
+        raise ValueError(f"dt must be a finite number of seconds > 0, got {dt!r}")
+    return int(P), int(F), float(dt)
+
+
+def check_horizon(model: Predictor, P: int, F: int, what: str = "the data",
+                  dt: float | None = None) -> None:
     """Refuse a model whose observed/predicted frame counts differ from the data's.
 
     Args:
@@ -73,8 +92,13 @@ def check_horizon(model: Predictor, P: int, F: int, what: str = "the data") -> N
         F: future frames of the data.
         what: how the message names the data (e.g. ``"--data sumo-4-12"``).
 
+        dt: seconds between the data's frames; None: not checked.
+
     Raises:
-        ValueError: ``model has P=.., F=.. but <what> has P=.., F=..``.
+        ValueError: ``model has P=.., F=.. but <what> has P=.., F=..`` (or the same of dt).
     """
     if (model.P, model.F) != (P, F):
         raise ValueError(f"model has P={model.P}, F={model.F} but {what} has P={P}, F={F}")
+    if dt is not None and abs(model.dt - dt) > 1e-9:
+        raise ValueError(f"model has frames dt={model.dt:g} s apart but {what} has "
+                         f"dt={dt:g} s")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from predictors.base import Predictor
+from predictors.base import Predictor, check_layout
 from predictors.scene_frame import (
     clean_positions,
     finite_differences,
@@ -28,7 +28,7 @@ class ConstantVelocity(Predictor):
 
     def __init__(self, P: int = 6, F: int = 6, dt: float = 0.5) -> None:
         super().__init__()
-        self.P, self.F, self.dt = P, F, dt
+        self.P, self.F, self.dt = check_layout(P, F, dt)
 
     def predict(self, history: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         """``(B, A, P, 2)`` metres, ``(B, A, P)`` bool -> ``(B, A, F, 2)`` metres."""
@@ -64,7 +64,7 @@ class LSTMPredictor(Predictor):
         speed_scale: float = 10.0, position_scale: float = 20.0,
     ) -> None:
         super().__init__()
-        self.P, self.F, self.dt = int(P), int(F), float(dt)
+        self.P, self.F, self.dt = check_layout(P, F, dt)
         self.hidden = int(hidden)
         self.speed_scale, self.position_scale = float(speed_scale), float(position_scale)
         self.encoder = nn.LSTM(6, self.hidden, batch_first=True)

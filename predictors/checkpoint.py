@@ -102,7 +102,7 @@ def load_checkpoint(path: Path) -> Predictor:
     try:
         model = cls(**payload["config"])
         model.load_state_dict(payload["state_dict"])
-    except (TypeError, RuntimeError) as error:
+    except (TypeError, ValueError, RuntimeError) as error:
         raise CheckpointError(
             f"{path}: config/state_dict do not fit {cls.__name__}: {error}"
         ) from error

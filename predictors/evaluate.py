@@ -1,7 +1,8 @@
 """Accuracy of predictors on focal agents: ADE/FDE in metres.
 
-``python -m predictors.evaluate --data D [--data-dir DIR] [--out DIR]`` evaluates
-every shipped checkpoint trained on ``D`` and constant velocity on the test
+``python -m predictors.evaluate --data D [--data-dir DIR] [--model M ...] [--out DIR]``
+evaluates every shipped checkpoint trained on ``D`` (or the models ``--model``
+names: registry names or ``.pt`` files) and constant velocity on the test
 split of ``D`` (or on every window of the Apolloscape-format files in
 ``--data-dir``), prints the table and writes ``<out>/accuracy.csv`` (columns
 model, data, cases, ADE, FDE) and ``accuracy.md`` (``<out>`` defaults to
@@ -61,7 +62,7 @@ def displacement_errors(
     Raises:
         ValueError: the model's P/F differ from the windows'.
     """
-    check_horizon(model, windows.P, windows.F)
+    check_horizon(model, windows.P, windows.F, dt=windows.dt)
     was_training = model.training
     model.eval()
     ade, fde = [], []
@@ -91,15 +92,17 @@ def shipped_for(data: str) -> list[str]:
     return names
 
 
-def evaluate(data: str, windows: SceneWindows) -> pd.DataFrame:
-    """Table (columns :data:`COLUMNS`) of every shipped model for ``data`` and constant velocity.
+def evaluate(data: str, windows: SceneWindows, models: list[str] | None = None) -> pd.DataFrame:
+    """Table (columns :data:`COLUMNS`) of ``models`` (registry names or ``.pt`` paths;
+    default: every shipped model for ``data``) and constant velocity.
 
     ``windows`` are the scene windows to score (e.g. the test split of ``data``).
     """
     P, F = horizon(data)
     rows = []
-    for name in [*shipped_for(data), f"cv-{P}-{F}"]:
-        rows.append({"model": name, "data": data, **accuracy(load(name), windows)})
+    for name in [*(shipped_for(data) if models is None else models), f"cv-{P}-{F}"]:
+        label = Path(name).stem if name.endswith(".pt") else name
+        rows.append({"model": label, "data": data, **accuracy(load(name), windows)})
     return pd.DataFrame(rows, columns=list(COLUMNS))
 
 
@@ -150,6 +153,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--data", choices=DATASETS, required=True)
     parser.add_argument("--data-dir", type=Path, default=None,
                         help="evaluate on every window of these Apolloscape-format files")
+    parser.add_argument("--model", action="append", default=None, metavar="NAME_OR_PT",
+                        help="a registry name or a .pt checkpoint to score (repeatable; default: "
+                             "every shipped model trained on --data)")
     parser.add_argument("--out", type=Path, default=None,
                         help="default: benchmarks/results (the shipped table) for the shipped "
                              "data, runs/accuracy/<data>-<folder name>/ with --data-dir")
@@ -166,7 +172,13 @@ def main(argv: list[str] | None = None) -> None:
                                args.data_dir)
     except (FileNotFoundError, ValueError) as error:
         input_error(f"--data {args.data}: {error}")
-    table = evaluate(args.data, windows)
+    P, F = horizon(args.data)
+    for name in args.model or []:
+        try:
+            check_horizon(load(name), P, F, what=f"--data {args.data}", dt=windows.dt)
+        except (ValueError, FileNotFoundError) as error:
+            input_error(f"--model {name}: {error}")
+    table = evaluate(args.data, windows, args.model)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     print(f"wrote {write_table(table, args.out)}")
 

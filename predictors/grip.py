@@ -48,7 +48,7 @@ import math
 import torch
 from torch import nn
 
-from predictors.base import Predictor
+from predictors.base import Predictor, check_layout
 from predictors.gru import gru_update
 from predictors.scene_frame import (
     clean_positions,
@@ -154,7 +154,7 @@ class GripPredictor(Predictor):
         position_scale: float = 20.0,
     ) -> None:
         super().__init__()
-        self.P, self.F, self.dt = int(P), int(F), float(dt)
+        self.P, self.F, self.dt = check_layout(P, F, dt)
         self.radius, self.graph_layers = float(radius), int(graph_layers)
         self.channels, self.hidden, self.heads = int(channels), int(hidden), int(heads)
         self.speed_scale, self.position_scale = float(speed_scale), float(position_scale)

@@ -26,14 +26,15 @@ def load(name_or_path: str | Path) -> Predictor:
     see :func:`shipped`), or a path to a ``.pt`` file.
 
     Raises:
-        ValueError: the name is unknown; the message lists the known names.
+        ValueError: the name is unknown (the message lists the known names), or a
+            ``cv-P-F`` with P < 2 or F < 1.
         FileNotFoundError: a ``.pt`` path that does not exist.
     """
     text = str(name_or_path)
     match = _CV_NAME.match(text)
     if match:
         P, F = (int(match[1]), int(match[2])) if match[1] else (6, 6)
-        return ConstantVelocity(P=P, F=F, dt=0.5).eval()
+        return ConstantVelocity(P=P, F=F, dt=0.5).eval()  # ValueError for P < 2 or F < 1
     if text.endswith(".pt") or Path(text).is_file():
         return load_checkpoint(Path(text))
     if (CHECKPOINT_DIR / f"{text}.pt").is_file():

@@ -103,6 +103,10 @@ def fit(
     Returns:
         ``(model, history)``: one dict per epoch with the mean training loss and
         the validation ``ADE``/``FDE`` (metres, focal agents).
+
+    Raises:
+        FloatingPointError: no epoch gave a finite validation ADE (a diverged run
+            kept its untrained weights and called epoch 0 its best).
     """
     torch.manual_seed(seed)
     generator = torch.Generator().manual_seed(seed)
@@ -135,6 +139,10 @@ def fit(
         bar.set_postfix(loss=f"{log[-1]['loss']:.3f}", val_ade=f"{scores['ADE']:.3f}")
         tqdm.write(f"epoch {epoch}: loss {log[-1]['loss']:.4f}, validation ADE "
                    f"{scores['ADE']:.3f} m, FDE {scores['FDE']:.3f} m", file=sys.stderr)
+    if not math.isfinite(best_ade):
+        raise FloatingPointError(f"validation ADE was not finite in any of the {epochs} epoch(s) "
+                                 f"(last training loss {log[-1]['loss'] if log else 'none'}): "
+                                 "nothing worth saving; try a smaller --lr")
     model.load_state_dict(best_state)
     return model.eval(), log
 
@@ -186,7 +194,8 @@ def train(
     net, log = fit(net, splits["train"], splits["val"], epochs, seed, batch_size, lr,
                    windows_per_epoch=windows_per_epoch)
     seconds = time.perf_counter() - started
-    best = min(log, key=lambda row: row["val_ADE"]) if log else None
+    finite = [row for row in log if math.isfinite(row["val_ADE"])]
+    best = min(finite, key=lambda row: row["val_ADE"]) if finite else None
     card = {
         "name": f"{model}-{data}",
         "model": model,
@@ -199,7 +208,8 @@ def train(
         "split": {"rule": SPLIT_RULE,
                   **{s: dataset_files(data, s, data_dir)[1] for s in ("train", "val", "test")}},
         "train_windows": len(splits["train"]),
-        "windows_per_epoch": windows_per_epoch or len(splits["train"]),
+        "data_folder": str(dataset_files(data, "train", data_dir)[0].resolve()),
+        "windows_per_epoch": min(windows_per_epoch or len(splits["train"]), len(splits["train"])),
         "val_windows": len(splits["val"]),
         "epochs": epochs,
         "best_epoch": best["epoch"] if best else None,
@@ -225,7 +235,11 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--data", choices=DATASETS, required=True)
     parser.add_argument("--epochs", type=int, default=20)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--out", type=Path, default=CHECKPOINT_DIR)
+    parser.add_argument("--out", type=Path, default=CHECKPOINT_DIR,
+                        help="folder of <model>-<data>.pt and .json (default: the shipped "
+                             "checkpoints; an existing checkpoint needs --force)")
+    parser.add_argument("--force", action="store_true",
+                        help="replace an existing checkpoint of the same name in --out")
     parser.add_argument("--data-dir", type=Path, default=None)
     parser.add_argument("--threads", type=int, default=1, help="torch threads (1 = deterministic)")
     parser.add_argument("--batch-size", type=int, default=32)
@@ -250,12 +264,31 @@ def main(argv: list[str] | None = None) -> None:
         value = getattr(args, name)
         if value is not None and value < 1:
             parser.error(f"--{name.replace('_', '-')} must be >= 1")
+    if not 0 <= args.seed < 2**32:
+        parser.error(f"--seed must be in [0, 2^32), got {args.seed}")
+    if not (math.isfinite(args.lr) and args.lr > 0):
+        parser.error(f"--lr must be a finite number > 0, got {args.lr}")
+    if args.out.exists() and not args.out.is_dir():
+        parser.error(f"--out {args.out} is a file, not a folder")
+    target = args.out / f"{args.model}-{args.data}.pt"
+    if target.exists() and not args.force:
+        parser.error(f"--out: {target} exists; pass --force to replace it (or choose another "
+                     "--out)")
     try:  # a missing folder or split, a malformed track file (file:line in the message)
         splits = load_splits(args.data, args.data_dir, args.val_windows)
     except (FileNotFoundError, ValueError) as error:
         input_error(f"--data {args.data}: {error}")
-    card = train(args.model, args.data, splits, args.epochs, args.seed, args.out, args.data_dir,
-                 hparams, args.threads, args.batch_size, args.lr, args.windows_per_epoch)
+    try:  # before the training, not after it
+        args.out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        input_error(f"--out {args.out}: cannot create it ({error})")
+    try:
+        card = train(args.model, args.data, splits, args.epochs, args.seed, args.out,
+                     args.data_dir, hparams, args.threads, args.batch_size, args.lr,
+                     args.windows_per_epoch)
+    except FloatingPointError as error:
+        print(f"error: {error}", file=sys.stderr)
+        raise SystemExit(1) from None
     print(f"{card['name']}: {card['parameters']} parameters, {card['training_seconds']} s, "
           f"best epoch {card['best_epoch']}, test ADE {card['test']['ADE']:.3f} m "
           f"FDE {card['test']['FDE']:.3f} m (constant velocity {card['cv_test']['ADE']:.3f} / "

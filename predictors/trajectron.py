@@ -49,7 +49,7 @@ import math
 import torch
 from torch import nn
 
-from predictors.base import Predictor
+from predictors.base import Predictor, check_layout
 from predictors.gru import gru_update
 from predictors.scene_frame import (
     clean_positions,
@@ -156,7 +156,7 @@ class TrajectronPredictor(Predictor):
         position_noise: float = 2.0,
     ) -> None:
         super().__init__()
-        self.P, self.F, self.dt = int(P), int(F), float(dt)
+        self.P, self.F, self.dt = check_layout(P, F, dt)
         self.radius, self.hidden = float(radius), int(hidden)
         self.decoder_hidden, self.latent = int(decoder_hidden), int(latent)
         self.position_scale, self.speed_scale = float(position_scale), float(speed_scale)

@@ -14,7 +14,8 @@ from 1 in order of first appearance; type 1 = car, 2 = bus/truck; centre x, y
 in metres; heading in radians, math convention). Each file covers ``chunk``
 seconds. Output: ``DIR/<scene>-seed<N>-<hash>/part-KKK.txt`` plus
 ``meta.json``; ``<hash>`` covers every parameter, the scene file and the SUMO
-version, and a finished folder is reused (same seed -> same bytes).
+version, and a finished folder is reused (same seed -> same bytes) when every file
+its ``meta.json`` lists is there.
 """
 
 from __future__ import annotations
@@ -113,7 +114,10 @@ def generate(scene: Path, params: DatasetParams, root: Path = DEFAULT_OUT,
     scenario = load_scenario(scene)
     target = output_dir(scene, scenario.name, params, root)
     if (target / "meta.json").is_file():
-        return target, json.loads((target / "meta.json").read_text())
+        meta = json.loads((target / "meta.json").read_text())
+        if all((target / name).is_file() for name in meta.get("files", [None])):
+            return target, meta
+        shutil.rmtree(target)  # damaged (a file deleted): generate it again
     inputs = build_inputs(scenario, params.seed)
     root.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{target.name}-", dir=root))

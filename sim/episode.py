@@ -92,9 +92,13 @@ def load_predictor(scenario: Scenario) -> Predictor:
     """The victim's predictor (checkpoint path when given, else the registry name)."""
     config = scenario.predictor
     try:
-        return predictors.load(str(config.checkpoint) if config.checkpoint else config.name)
+        model = predictors.load(str(config.checkpoint) if config.checkpoint else config.name)
     except (ValueError, FileNotFoundError) as err:
         raise ValueError(f"{scenario.file}: field 'predictor': {err}") from None
+    if abs(model.dt - PREDICTION_DT) > 1e-9:
+        raise ValueError(f"{scenario.file}: field 'predictor': the model predicts frames "
+                         f"{model.dt:g} s apart, but the victim observes every {PREDICTION_DT:g} s")
+    return model
 
 
 def check_attack(scenario: Scenario) -> None:

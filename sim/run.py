@@ -14,6 +14,7 @@ closed loop yet.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib.metadata
 import json
 import math
@@ -68,13 +69,22 @@ def write_outputs(run_dir: Path, scenario: Scenario, scenario_arg: str, seed: in
         "scenario_file": scenario_arg,
         "seed": seed,
         "versions": versions(),
-        "predictor": scenario.predictor.name,
+        "predictor": (str(scenario.predictor.checkpoint) if scenario.predictor.checkpoint
+                      else scenario.predictor.name),
         "attack": scenario.attack.type,
         "error": result.error,
         **result.summary,
     }
     text = json.dumps(_json_safe(episode), indent=2, sort_keys=True) + "\n"
     _write_atomic(run_dir / "episode.json", lambda p: p.write_text(text))
+
+
+def _no_episode(run_dir: Path, status: int) -> int:
+    """Exit ``status`` for an episode that never started: its output folder is removed when
+    nothing was written into it (SUMO's log, when there is one, stays)."""
+    with contextlib.suppress(OSError):  # not empty: keep what is there
+        run_dir.rmdir()
+    return status
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
@@ -119,13 +129,13 @@ def main(argv: list[str] | None = None) -> int:
         result = run_episode(scenario, seed, options)
     except AttackNotImplementedError as err:
         print(f"error: {err}", file=sys.stderr)
-        return EXIT_NOT_IMPLEMENTED
+        return _no_episode(run_dir, EXIT_NOT_IMPLEMENTED)
     except (ValueError, BuildError) as err:
         print(f"error: {err}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+        return _no_episode(run_dir, EXIT_BAD_INPUT)
     except SumoError as err:
         print(f"error: SUMO failed before the episode started: {err}", file=sys.stderr)
-        return EXIT_SUMO_ERROR
+        return _no_episode(run_dir, EXIT_SUMO_ERROR)
     finally:
         bar.close()
     write_outputs(run_dir, scenario, args.scenario, seed, result)

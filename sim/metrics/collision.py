@@ -15,7 +15,7 @@ from sim.metrics.boxes import box_corners, boxes_overlap
 from sim.metrics.context import StepContext, wrap_angle
 
 STOPPED_SPEED = 0.05  # m/s, below which the other vehicle counts as a stopped track
-_ANY = Threshold(">=", 1.0, "any overlap (DESIGN.md)")
+_ANY = Threshold(">=", 1.0, "any overlap of the oriented boxes")
 
 
 def collision_class(

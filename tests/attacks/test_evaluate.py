@@ -74,10 +74,12 @@ def test_same_seed_same_numbers_and_checkpoint_path(tmp_path, cv_run):
     first, again = np.load(cv_run / "cases.npz"), np.load(tmp_path / "again" / "cases.npz")
     assert np.array_equal(first["perturbed"], again["perturbed"])
     model = GripPredictor(P=6, F=6, hidden=16, channels=8)
-    save_checkpoint(model, tmp_path / "tiny-grip.pt", {"note": "untrained, test only"})
-    out = main(["--model", str(tmp_path / "tiny-grip.pt"), "--out", str(tmp_path / "grip"),
-                "--seed", "3", *FAST])
+    # named like another family: the paper's row follows the model's class, not its name
+    save_checkpoint(model, tmp_path / "trajectron-renamed.pt", {"note": "untrained, test only"})
+    out = main(["--model", str(tmp_path / "trajectron-renamed.pt"), "--out",
+                str(tmp_path / "grip"), "--seed", "3", *FAST])
     assert (out / "table1.csv").is_file()
+    assert "paper (Grip_apolloscape)" in (out / "paper_comparison.md").read_text()
     assert pd.read_csv(out / "feasibility.csv")["pass rate"].eq(1.0).all()
 
 
@@ -167,20 +169,18 @@ def test_paper_regime_runs_tables_1_and_2_on_targets_from_the_prediction(cv_run)
 
 def test_without_out_nothing_overwrites_the_shipped_tables(tmp_path, monkeypatch):
     """Files of --data-dir went into paper_tables/<model>-<data>/ over the shipped test
-    tables (leaving their ablations beside the new tables)."""
+    tables (leaving their ablations beside the new tables); so did a quick --cases 5 run."""
     import attacks.evaluate as evaluate
 
-    shipped = tmp_path / "shipped"
-    monkeypatch.setattr(evaluate, "DEFAULT_OUT", shipped)
     monkeypatch.chdir(tmp_path)
     out = main(["--model", "cv", *FAST])  # no --out
     assert out == Path("runs") / "attacks" / f"cv-apolloscape-{EXCERPT.name}"
-    assert (tmp_path / out / "table1.csv").is_file() and not shipped.exists()
+    assert (tmp_path / out / "table1.csv").is_file()
     out = main(["--model", "cv", "--split", "train", *FAST])
     assert out == Path("runs") / "attacks" / f"cv-apolloscape-{EXCERPT.name}-train"
-    assert evaluate.default_out("cv", "apolloscape", None) == shipped / "cv-apolloscape"
-    assert evaluate.default_out("cv", "apolloscape", "train") == (
-        shipped / "train_split" / "cv-apolloscape")
+    assert evaluate.default_out("grip", "sumo-6-6", None) == Path("runs/attacks/grip-sumo-6-6")
+    assert evaluate.default_out("grip", "apolloscape", "train") == (
+        Path("runs/attacks/grip-apolloscape-train"))
 
 
 def test_split_picks_the_files_of_the_data_dir(tmp_path, capsys):
@@ -299,3 +299,11 @@ def test_a_folder_left_by_an_interrupted_run_is_reused(tmp_path, capsys):
     (out / "table1.csv").write_text("stale")
     main(["--model", "cv", *FAST, "--out", str(out)])
     assert (out / "run.json").is_file() and (out / "table1.csv").read_text() != "stale"
+
+
+def test_model_shortcuts_follow_the_data_layout():
+    from attacks.evaluate import resolve_model
+
+    assert resolve_model("cv", "sumo-4-12") == ("cv-4-12", "cv")  # was cv-6-6: refused
+    assert resolve_model("grip", "sumo-4-12") == ("grip-sumo-4-12", "grip")
+    assert resolve_model("some/dir/mine.pt", "apolloscape") == ("some/dir/mine.pt", "mine")

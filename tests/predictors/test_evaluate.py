@@ -117,3 +117,20 @@ def test_cli_refuses_a_foreign_accuracy_csv_before_evaluating(tmp_path, capsys, 
     assert exit_info.value.code == 2
     assert f"error: --out {out}: {out / 'accuracy.csv'}: columns ['name', 'score']" in (
         capsys.readouterr().err)
+
+
+def test_a_checkpoint_of_ones_own_is_scored(tmp_path, capsys):
+    from predictors.checkpoint import save_checkpoint
+    from predictors.grip import GripPredictor
+
+    path = tmp_path / "mine.pt"
+    save_checkpoint(GripPredictor(P=6, F=6, hidden=8, channels=4), path, {"note": "untrained"})
+    out = tmp_path / "acc"
+    main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--model", str(path),
+          "--model", "cv", "--out", str(out)])
+    assert sorted(pd.read_csv(out / "accuracy.csv")["model"]) == ["cv", "cv-6-6", "mine"]
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--model", "cv-4-12",
+              "--out", str(out)])
+    assert exit_info.value.code == 2 and "--model cv-4-12: model has P=4, F=12" in \
+        capsys.readouterr().err

@@ -134,3 +134,54 @@ def test_cli_malformed_track_file_is_an_error_line_naming_file_and_line(tmp_path
     assert err.startswith(f"error: --data apolloscape: {bad}:10: field x is not a number")
     assert err.count("\n") == 1 and "Traceback" not in err
     assert not (tmp_path / "out").exists()  # stopped before any training
+
+
+def _five_copies(tmp_path):
+    data = tmp_path / "data"
+    data.mkdir()
+    for i in range(5):
+        shutil.copy(EXCERPT_DIR / "result_9055_4_frame.txt", data / f"copy_{i}.txt")
+    return data
+
+
+def test_a_run_that_never_gets_a_finite_validation_score_saves_nothing(tmp_path, capsys):
+    """With an infinite step every epoch was NaN; the untrained weights were saved as
+    "best epoch 0" with exit 0."""
+    data = _five_copies(tmp_path)
+    args = ["--model", "lstm", "--data", "apolloscape", "--data-dir", str(data), "--epochs", "1",
+            "--hparams", '{"hidden": 8}', "--out", str(tmp_path / "out")]
+    with pytest.raises(SystemExit) as exit_info:
+        main([*args, "--lr", "1e30"])
+    assert exit_info.value.code == 1
+    assert "validation ADE was not finite" in capsys.readouterr().err
+    assert not (tmp_path / "out" / "lstm-apolloscape.pt").exists()
+
+
+@pytest.mark.parametrize(("option", "value", "message"), [
+    ("--seed", "-1", "--seed must be in [0, 2^32)"),
+    ("--lr", "nan", "--lr must be a finite number > 0"),
+    ("--lr", "-1", "--lr must be a finite number > 0"),
+])
+def test_bad_options_stop_before_the_data_is_read(tmp_path, capsys, option, value, message):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["--model", "lstm", "--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere"),
+              option, value])
+    assert exit_info.value.code == 2 and message in capsys.readouterr().err
+
+
+def test_an_existing_checkpoint_is_replaced_only_with_force(tmp_path, capsys):
+    data = _five_copies(tmp_path)
+    out = tmp_path / "out"
+    args = ["--model", "lstm", "--data", "apolloscape", "--data-dir", str(data), "--epochs", "1",
+            "--hparams", '{"hidden": 8}', "--out", str(out), "--windows-per-epoch", "100000"]
+    main(args)
+    card = json.loads((out / "lstm-apolloscape.json").read_text())
+    assert card["windows_per_epoch"] == card["train_windows"]  # not the 100000 asked for
+    assert card["data_folder"] == str(data.resolve())
+    with pytest.raises(SystemExit) as exit_info:
+        main(args)
+    assert exit_info.value.code == 2 and "pass --force" in capsys.readouterr().err
+    main([*args, "--force"])
+    (tmp_path / "a_file").write_text("")
+    with pytest.raises(SystemExit):
+        main([*args[:-4], "--out", str(tmp_path / "a_file")])

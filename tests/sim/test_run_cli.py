@@ -45,8 +45,9 @@ def test_bad_option_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture) -> No
 
 def test_attack_not_in_closed_loop_exits_3(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     path = write_yaml(tmp_path, MINIMAL + "attack: {type: noise}\n")
-    assert main([str(path), "--out", str(tmp_path)]) == 3
+    assert main([str(path), "--out", str(tmp_path / "out")]) == 3
     assert "not implemented in closed loop" in capsys.readouterr().err
+    assert list((tmp_path / "out").iterdir()) == []  # no empty <name>-seed<N>/ left behind
 
 
 def test_unknown_route_edge_exits_2_before_sumo(tmp_path: Path,
@@ -119,3 +120,11 @@ def test_progress_bar_only_on_a_terminal(tmp_path: Path, monkeypatch: pytest.Mon
     monkeypatch.setattr(sys, "stderr", terminal)
     assert main(args) == 0
     assert "2.0/2.0 sim s" in terminal.getvalue()
+
+
+def test_episode_json_names_the_checkpoint_that_was_used(tmp_path: Path) -> None:
+    checkpoint = Path(__file__).parents[2] / "predictors" / "checkpoints" / "lstm-apolloscape.pt"
+    path = write_yaml(tmp_path, MINIMAL + f"predictor: {{checkpoint: {checkpoint.as_posix()}}}\n")
+    assert main([str(path), "--out", str(tmp_path), "--duration", "0.5", "--no-record"]) == 0
+    episode = json.loads(next(tmp_path.glob("*-seed*/episode.json")).read_text())
+    assert episode["predictor"] == str(checkpoint)  # it said "cv", the name's default
