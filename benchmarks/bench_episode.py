@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import functools
+import math
 import os
 import platform
 import tempfile
@@ -131,8 +132,14 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=RESULTS,
                         help="path stem of the .md and .csv written (default: the stored table)")
     args = parser.parse_args()
+    if not (math.isfinite(args.duration) and args.duration > 0):
+        parser.error(f"--duration must be a number of seconds > 0, got {args.duration}")
     scenes = sorted((REPO / "scenarios").glob("*.yaml"))
     if args.scenes:
+        unknown = sorted(set(args.scenes) - {s.stem for s in scenes})
+        if unknown:
+            parser.error(f"--scenes: no shipped scene {unknown}; known: "
+                         f"{', '.join(s.stem for s in scenes)}")
         scenes = [s for s in scenes if s.stem in args.scenes]
     load_before = os.getloadavg()[0]
     rows = [run_once(scene, args.duration, record) for scene in scenes for record in (True, False)]

@@ -60,6 +60,9 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=RESULTS,
                         help="the Markdown file written (default: the stored table)")
     args = parser.parse_args()
+    for name in ("batch", "agents", "threads", "repeats"):
+        if getattr(args, name) < 1:
+            parser.error(f"--{name} must be >= 1, got {getattr(args, name)}")
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)
     rows = []

@@ -8,6 +8,7 @@ inside the model from positions, so an attack only ever perturbs positions.
 from __future__ import annotations
 
 import math
+import numbers
 
 import torch
 from torch import nn
@@ -68,16 +69,18 @@ class Predictor(nn.Module):
 
 def check_layout(P: int, F: int, dt: float) -> tuple[int, int, float]:
     """``(P, F, dt)`` of a model, checked: P >= 2 observed frames (a velocity needs two),
-    F >= 1 predicted frames, dt > 0 finite seconds.
+    F >= 1 predicted frames, dt > 0 finite seconds (numpy numbers are fine, bools are not).
 
     Raises:
         ValueError: naming the bad value.
     """
-    if int(P) != P or P < 2:
-        raise ValueError(f"P must be an integer >= 2 (observed frames), got {P!r}")
-    if int(F) != F or F < 1:
-        raise ValueError(f"F must be an integer >= 1 (predicted frames), got {F!r}")
-    if not (isinstance(dt, int | float) and math.isfinite(dt) and dt > 0):
+    for name, value, low, what in (("P", P, 2, "observed frames"),
+                                   ("F", F, 1, "predicted frames")):
+        if isinstance(value, bool) or not isinstance(value, numbers.Real) \
+                or not math.isfinite(value) or int(value) != value or value < low:
+            raise ValueError(f"{name} must be an integer >= {low} ({what}), got {value!r}")
+    if isinstance(dt, bool) or not isinstance(dt, numbers.Real) or not math.isfinite(dt) \
+            or dt <= 0:
         raise ValueError(f"dt must be a finite number of seconds > 0, got {dt!r}")
     return int(P), int(F), float(dt)
 

@@ -6,8 +6,9 @@ names: registry names or ``.pt`` files) and constant velocity on the test
 split of ``D`` (or on every window of the Apolloscape-format files in
 ``--data-dir``), prints the table and writes ``<out>/accuracy.csv`` (columns
 model, data, cases, ADE, FDE) and ``accuracy.md`` (``<out>`` defaults to
-``benchmarks/results``, or to ``runs/accuracy/<data>-<folder name>/`` with
-``--data-dir``, so held-out files never overwrite the shipped table). Rows of other datasets
+``benchmarks/results`` for the shipped models on the shipped data, else to
+``runs/accuracy/<data>[-<folder name>]/``, so neither held-out files nor models of
+one's own overwrite the stored table). Rows of other datasets
 already in that CSV are kept, so running it once per dataset builds the
 combined table.
 """
@@ -100,7 +101,8 @@ def evaluate(data: str, windows: SceneWindows, models: list[str] | None = None) 
     """
     P, F = horizon(data)
     rows = []
-    for name in [*(shipped_for(data) if models is None else models), f"cv-{P}-{F}"]:
+    names = shipped_for(data) if models is None else models
+    for name in [*names, *([] if f"cv-{P}-{F}" in names else [f"cv-{P}-{F}"])]:
         label = Path(name).stem if name.endswith(".pt") else name
         rows.append({"model": label, "data": data, **accuracy(load(name), windows)})
     return pd.DataFrame(rows, columns=list(COLUMNS))
@@ -157,12 +159,21 @@ def main(argv: list[str] | None = None) -> None:
                         help="a registry name or a .pt checkpoint to score (repeatable; default: "
                              "every shipped model trained on --data)")
     parser.add_argument("--out", type=Path, default=None,
-                        help="default: benchmarks/results (the shipped table) for the shipped "
-                             "data, runs/accuracy/<data>-<folder name>/ with --data-dir")
+                        help="default: benchmarks/results (the stored table) for the shipped "
+                             "models on the shipped data, else runs/accuracy/<data>[-<folder "
+                             "name>]/")
     args = parser.parse_args(argv)
-    if args.out is None:
-        args.out = DEFAULT_OUT if args.data_dir is None else (
-            Path("runs") / "accuracy" / f"{args.data}-{args.data_dir.resolve().name}")
+    if args.out is None:  # the stored table holds the shipped models on the shipped data only
+        args.out = DEFAULT_OUT if args.data_dir is None and args.model is None else (
+            Path("runs") / "accuracy" / (args.data if args.data_dir is None
+                                         else f"{args.data}-{args.data_dir.resolve().name}"))
+    P, F = horizon(args.data)
+    args.model = [f"cv-{P}-{F}" if name == "cv" else name for name in args.model or []] or None
+    for name in args.model or []:  # before the data is read
+        try:
+            check_horizon(load(name), P, F, what=f"--data {args.data}")
+        except (ValueError, FileNotFoundError) as error:
+            input_error(f"--model {name}: {error}")
     try:  # before the evaluation: the table it would merge into must be ours
         existing_table(args.out)
     except ValueError as error:
@@ -172,12 +183,6 @@ def main(argv: list[str] | None = None) -> None:
                                args.data_dir)
     except (FileNotFoundError, ValueError) as error:
         input_error(f"--data {args.data}: {error}")
-    P, F = horizon(args.data)
-    for name in args.model or []:
-        try:
-            check_horizon(load(name), P, F, what=f"--data {args.data}", dt=windows.dt)
-        except (ValueError, FileNotFoundError) as error:
-            input_error(f"--model {name}: {error}")
     table = evaluate(args.data, windows, args.model)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     print(f"wrote {write_table(table, args.out)}")

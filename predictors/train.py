@@ -1,7 +1,7 @@
 """Training of the learned predictors.
 
 ``python -m predictors.train --model {grip,trajectron,lstm} --data {apolloscape,sumo-6-6,sumo-4-12}
-[--epochs N] [--seed N] [--out DIR] [--data-dir DIR] [--threads N] [--hparams JSON]``
+[--epochs N] [--seed N] [--out DIR] [--force] [--data-dir DIR] [--threads N] [--hparams JSON]``
 
 Adam with gradient-norm clipping and a cosine learning-rate schedule (per
 epoch); every training scene is rotated by a random angle and shifted by a
@@ -9,13 +9,16 @@ random offset (both from the seed). After each epoch the focal ADE/FDE on the
 validation split is measured; the best epoch's weights are kept and saved as
 ``<out>/<model>-<data>.pt`` with its model card ``<model>-<data>.json``
 (data, split, epochs, seed, parameters, training time, test ADE/FDE and the
-constant-velocity ADE/FDE on the same test cases). Same seed and threads give
-the same weights.
+constant-velocity ADE/FDE on the same test cases). ``--out`` defaults to
+``runs/checkpoints/``; the shipped checkpoints were written with ``--out
+predictors/checkpoints --force``. With one thread the same seed gives the same
+weights (more threads may differ in the last digits).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import copy
 import importlib
 import json
@@ -33,7 +36,6 @@ from predictors.baselines import ConstantVelocity
 from predictors.checkpoint import class_path, save_checkpoint
 from predictors.data import DATASETS, SceneWindows, dataset_files, horizon, load_windows
 from predictors.evaluate import accuracy, batches, input_error
-from predictors.registry import CHECKPOINT_DIR
 
 MODELS: dict[str, str] = {
     "lstm": "predictors.baselines:LSTMPredictor",
@@ -133,7 +135,7 @@ def fit(
         schedule.step()
         scores = accuracy(model, val)
         log.append({"epoch": epoch, "loss": float(np.mean(losses)), "val_ADE": scores["ADE"],
-                    "val_FDE": scores["FDE"]})
+                    "val_FDE": scores["FDE"]})  # NaN stays NaN here; the card writes null
         if scores["ADE"] < best_ade:
             best_ade, best_state = scores["ADE"], copy.deepcopy(model.state_dict())
         bar.set_postfix(loss=f"{log[-1]['loss']:.3f}", val_ade=f"{scores['ADE']:.3f}")
@@ -173,7 +175,7 @@ def train(
     splits: dict[str, SceneWindows],
     epochs: int = 20,
     seed: int = 0,
-    out: Path = CHECKPOINT_DIR,
+    out: Path = Path("runs") / "checkpoints",
     data_dir: Path | None = None,
     hparams: dict | None = None,
     threads: int = 1,
@@ -221,7 +223,8 @@ def train(
         "training_seconds": round(seconds, 1),
         "test": accuracy(net, splits["test"]),
         "cv_test": accuracy(ConstantVelocity(P, F, 0.5), splits["test"]),
-        "epoch_log": log,
+        "epoch_log": [{k: v if not isinstance(v, float) or math.isfinite(v) else None
+                       for k, v in row.items()} for row in log],
         "torch": torch.__version__,
     }
     save_checkpoint(net, Path(out) / f"{model}-{data}.pt", card)
@@ -235,9 +238,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--data", choices=DATASETS, required=True)
     parser.add_argument("--epochs", type=int, default=20)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--out", type=Path, default=CHECKPOINT_DIR,
-                        help="folder of <model>-<data>.pt and .json (default: the shipped "
-                             "checkpoints; an existing checkpoint needs --force)")
+    parser.add_argument("--out", type=Path, default=Path("runs") / "checkpoints",
+                        help="folder of <model>-<data>.pt and .json (default: "
+                             "runs/checkpoints; an existing checkpoint needs --force)")
     parser.add_argument("--force", action="store_true",
                         help="replace an existing checkpoint of the same name in --out")
     parser.add_argument("--data-dir", type=Path, default=None)
@@ -287,6 +290,8 @@ def main(argv: list[str] | None = None) -> None:
                      args.data_dir, hparams, args.threads, args.batch_size, args.lr,
                      args.windows_per_epoch)
     except FloatingPointError as error:
+        with contextlib.suppress(OSError):  # an --out made for this run stays only if used
+            args.out.rmdir()
         print(f"error: {error}", file=sys.stderr)
         raise SystemExit(1) from None
     print(f"{card['name']}: {card['parameters']} parameters, {card['training_seconds']} s, "

@@ -113,11 +113,11 @@ def generate(scene: Path, params: DatasetParams, root: Path = DEFAULT_OUT,
     """
     scenario = load_scenario(scene)
     target = output_dir(scene, scenario.name, params, root)
-    if (target / "meta.json").is_file():
-        meta = json.loads((target / "meta.json").read_text())
-        if all((target / name).is_file() for name in meta.get("files", [None])):
+    if target.exists():
+        meta = _reusable(target)
+        if meta is not None:
             return target, meta
-        shutil.rmtree(target)  # damaged (a file deleted): generate it again
+        shutil.rmtree(target)  # damaged (a file or meta.json deleted): generate it again
     inputs = build_inputs(scenario, params.seed)
     root.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{target.name}-", dir=root))
@@ -133,6 +133,16 @@ def generate(scene: Path, params: DatasetParams, root: Path = DEFAULT_OUT,
         shutil.rmtree(work, ignore_errors=True)
         raise
     return target, meta
+
+
+def _reusable(folder: Path) -> dict | None:
+    """The ``meta.json`` of a finished ``folder`` whose listed files are all there, else None."""
+    try:
+        meta = json.loads((folder / "meta.json").read_text())
+        files = meta["files"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    return meta if all((folder / name).is_file() for name in files) else None
 
 
 def _simulate(name: str, scene: Path, inputs, params: DatasetParams, step_length: float,

@@ -302,6 +302,13 @@ class _Loop:
                 "vehicles out of departure order, or its place is occupied")
             self._hold_victim(state)
             if a is not None:  # relative to where the taken-over vehicle is now
+                lane_id = state.lane_id[state.index(self.vid)]
+                if lane_id.startswith(":"):  # a junction's lanes are not its route edge's
+                    raise ScenarioError(
+                        f"{self.scenario.file}: field 'victim.depart': the taken-over vehicle "
+                        f"{self.vid!r} is inside a junction (lane {lane_id!r}) at "
+                        f"{state.time:.1f} s, where the adversary cannot be placed beside it; "
+                        "choose a victim.depart when it is on a road")
                 lane = int(state.lane_index[state.index(self.vid)])
                 lanes = self.world.lane_count(self.vid)
                 if not 0 <= lane + a.lane_offset < lanes:

@@ -112,7 +112,12 @@ def main(argv: list[str] | None = None) -> int:
     seed = scenario.seed if args.seed is None else args.seed
     duration = scenario.duration if args.duration is None else args.duration
     run_dir = (args.out or scenario.output.dir) / f"{scenario.name}-seed{seed}"
-    run_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        run_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        where = "--out" if args.out else f"{scenario.file}: field 'output.dir'"
+        print(f"error: {where}: cannot create {run_dir} ({err})", file=sys.stderr)
+        return EXIT_BAD_INPUT
     bar = tqdm(total=round(duration, 1), unit="sim s", disable=not sys.stderr.isatty(),
                bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}]")
 

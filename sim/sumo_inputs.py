@@ -237,8 +237,8 @@ def _flow_depart(flow: ET.Element, index: int) -> float | None:
         else:
             return None
         depart = begin + index * period
-        if flow.get("end") is not None and depart > float(flow.get("end")):
-            return None
+        if flow.get("end") is not None and depart >= float(flow.get("end")) - 1e-9:
+            return None  # SUMO's end is exclusive
     except (ValueError, ZeroDivisionError):
         return None
     return depart

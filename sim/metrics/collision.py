@@ -84,7 +84,8 @@ class Collision(Metric):
     Between steps both boxes move linearly (position and yaw) and are sampled every
     :data:`SWEEP_RESOLUTION` of the shorter box length of relative motion: at 0.5 s steps
     a car closing at 50 m/s passed through the victim between two steps unseen (SUMO
-    missed it too).
+    missed it too). A vehicle that overlapped at the previous step is not counted again
+    for the motion since (the contact was counted; ``fire_steps`` are steps of overlap).
     """
 
     name = "collision"
@@ -109,7 +110,7 @@ class Collision(Metric):
         for k, row in enumerate(ctx.near):
             other = world.ids[row]
             if k in overlapping or other not in self._previous or other in self._touching:
-                continue  # a contact that ends now was counted at the steps it lasted
+                continue  # counted at the previous step: one contact, not a second one
             rel_before = self._previous[other][0] - before[0]
             motion = (world.xy[row] - after[0]) - rel_before
             u = np.clip(-(rel_before @ motion) / max(float(motion @ motion), 1e-12), 0.0, 1.0)
@@ -191,7 +192,7 @@ class SumoCollision(Metric):
 
     name = "collision_sumo"
     unit = "flag"
-    threshold = _ANY
+    threshold = Threshold(">=", 1.0, "SUMO's collision list names the victim")
 
     def __init__(self) -> None:
         self._partners: list[str] = []

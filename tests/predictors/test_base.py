@@ -30,3 +30,14 @@ def test_horizon_check_includes_the_frame_interval():
     with pytest.raises(ValueError, match="model has frames dt=0.5 s apart but the data has "
                                          "dt=0.1 s"):
         check_horizon(model, 6, 6, dt=0.1)
+
+
+def test_layout_accepts_numpy_numbers_and_refuses_bools_and_infinities():
+    import numpy as np
+
+    from predictors.base import check_layout
+
+    assert check_layout(np.int64(6), 6, np.float32(0.5)) == (6, 6, 0.5)
+    for P, F, dt in ((True, 6, 0.5), (6, 6, True), (float("inf"), 6, 0.5), (6, 6, float("nan"))):
+        with pytest.raises(ValueError):
+            check_layout(P, F, dt)

@@ -56,6 +56,19 @@ def test_cli_writes_and_merges_accuracy_csv(tmp_path, capsys):
     assert "| cv-6-6 | apolloscape |" in (out / "accuracy.md").read_text()
 
 
+def test_models_of_ones_own_never_overwrite_the_stored_table(tmp_path, monkeypatch, capsys):
+    """--model mine.pt replaced every stored row of the data set by mine and cv."""
+    import predictors.evaluate as evaluate
+
+    shipped = tmp_path / "shipped"
+    monkeypatch.setattr(evaluate, "DEFAULT_OUT", shipped)
+    monkeypatch.chdir(tmp_path)
+    main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--model", "cv"])
+    main(["--data", "sumo-6-6", "--model", "cv"])
+    assert (tmp_path / "runs" / "accuracy" / "sumo-6-6" / "accuracy.csv").is_file()
+    assert not shipped.exists()
+
+
 def test_held_out_files_never_overwrite_the_shipped_table(tmp_path, monkeypatch, capsys):
     import predictors.evaluate as evaluate
 
@@ -128,7 +141,8 @@ def test_a_checkpoint_of_ones_own_is_scored(tmp_path, capsys):
     out = tmp_path / "acc"
     main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--model", str(path),
           "--model", "cv", "--out", str(out)])
-    assert sorted(pd.read_csv(out / "accuracy.csv")["model"]) == ["cv", "cv-6-6", "mine"]
+    # "cv" is the data's cv-6-6, scored once
+    assert sorted(pd.read_csv(out / "accuracy.csv")["model"]) == ["cv-6-6", "mine"]
     with pytest.raises(SystemExit) as exit_info:
         main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--model", "cv-4-12",
               "--out", str(out)])

@@ -181,7 +181,10 @@ def test_an_existing_checkpoint_is_replaced_only_with_force(tmp_path, capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(args)
     assert exit_info.value.code == 2 and "pass --force" in capsys.readouterr().err
+    (out / "lstm-apolloscape.pt").write_bytes(b"stale")
     main([*args, "--force"])
+    assert predictors.load(str(out / "lstm-apolloscape.pt")).config()["hidden"] == 8  # replaced
     (tmp_path / "a_file").write_text("")
-    with pytest.raises(SystemExit):
+    with pytest.raises(SystemExit) as exit_info:
         main([*args[:-4], "--out", str(tmp_path / "a_file")])
+    assert exit_info.value.code == 2 and "is a file, not a folder" in capsys.readouterr().err

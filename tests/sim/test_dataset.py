@@ -79,10 +79,11 @@ def test_same_seed_same_bytes_and_cache_reuse(generated: tuple[Path, dict],
     (again / "part-000.txt").write_text("cached\n")
     assert generate(SCENE, PARAMS, tmp_path)[0] == again
     assert (again / "part-000.txt").read_text() == "cached\n"  # reused, not regenerated
-    (again / "part-001.txt").unlink()  # damaged: generated again, not reused
-    generate(SCENE, PARAMS, tmp_path)
-    assert (again / "part-001.txt").read_bytes() == (folder / "part-001.txt").read_bytes()
-    assert (again / "part-000.txt").read_bytes() == (folder / "part-000.txt").read_bytes()
+    for damage in ("part-001.txt", "meta.json"):  # damaged: generated again, not reused
+        (again / damage).unlink()
+        generate(SCENE, PARAMS, tmp_path)
+        for name in [*meta["files"], "meta.json"]:
+            assert (again / name).read_bytes() == (folder / name).read_bytes()
 
 
 def test_other_seed_other_folder(tmp_path: Path) -> None:

@@ -173,6 +173,27 @@ victim: {vehicle: f.3}
     assert result.steps["time"].iloc[0] == pytest.approx(6.0, abs=0.15)
 
 
+def test_a_vehicle_taken_over_inside_a_junction_gets_no_adversary(tmp_path: Path) -> None:
+    """A junction's lanes are not the route edge's: the adversary's lane, position and speed
+    limit were read from the junction (a valid speed was refused)."""
+    (tmp_path / "flow.rou.xml").write_text("""<routes>
+  <route id="r" edges="A0B0 B0C0"/>
+  <flow id="f" route="r" begin="0" period="2" number="5" departSpeed="8"/>
+</routes>""")
+    text = """\
+name: junction_take_over
+duration: 1.0
+network:
+  grid: {x_blocks: 2, y_blocks: 2, lanes: 2, block_length: 100.0, traffic_lights: false}
+demand: {route_files: [flow.rou.xml]}
+victim: {vehicle: f.0, depart: 7.0}
+adversary: {gap: 10.0}
+"""
+    with pytest.raises(ScenarioError, match="'victim.depart': the taken-over vehicle 'f.0' is "
+                                            "inside a junction"):
+        run_episode(load_scenario(write_yaml(tmp_path, text)), seed=0)
+
+
 def test_adversary_off_the_taken_over_vehicles_lane_is_a_scenario_error(tmp_path: Path) -> None:
     behind = TAKE_OVER + "adversary:\n  gap: -500.0\n"  # SUMO would read it from the lane's end
     scenario = load_scenario(write_yaml(tmp_path, behind))

@@ -128,3 +128,10 @@ def test_episode_json_names_the_checkpoint_that_was_used(tmp_path: Path) -> None
     assert main([str(path), "--out", str(tmp_path), "--duration", "0.5", "--no-record"]) == 0
     episode = json.loads(next(tmp_path.glob("*-seed*/episode.json")).read_text())
     assert episode["predictor"] == str(checkpoint)  # it said "cv", the name's default
+
+
+def test_an_out_that_is_a_file_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    (tmp_path / "taken").write_text("")
+    path = write_yaml(tmp_path, MINIMAL)
+    assert main([str(path), "--out", str(tmp_path / "taken"), "--no-record"]) == 2
+    assert "error: --out: cannot create" in capsys.readouterr().err

@@ -133,4 +133,5 @@ def test_departures_of_flow_vehicles_and_of_vehicles_in_additional_files(tmp_pat
     assert vehicle_depart(files, "parked") == 12.5
     assert vehicle_depart(files, "even") is None and vehicle_depart(files, "even.x") is None
     assert vehicle_depart(files, "even.10") is None  # a flow of 10 has vehicles .0 to .9
-    assert vehicle_depart(files, "hourly.21") is None  # would depart at 105 s, after its end
+    assert vehicle_depart(files, "hourly.19") == 95.0
+    assert vehicle_depart(files, "hourly.20") is None  # would depart at 100 s: SUMO's end is out
