@@ -154,21 +154,29 @@ def test_victim_can_be_a_vehicle_of_the_demand(tmp_path: Path) -> None:
     assert len(result.steps) == 31
 
 
-def test_a_vehicle_of_a_flow_can_be_taken_over(tmp_path: Path) -> None:
-    (tmp_path / "flow.rou.xml").write_text("""<routes>
+FLOW_ROUTES = """<routes>
   <route id="r" edges="A0B0 B0C0"/>
   <flow id="f" route="r" begin="0" period="2" number="5" departSpeed="8"/>
-</routes>""")
-    text = """\
+</routes>"""
+
+
+def _flow_scene(tmp_path: Path, block_length: float, victim: str, extra: str = ""):
+    """A 2x2 grid whose only traffic is flow ``f`` (one car every 2 s from 0 s)."""
+    (tmp_path / "flow.rou.xml").write_text(FLOW_ROUTES)
+    return load_scenario(write_yaml(tmp_path, f"""\
 name: flow_take_over
 duration: 1.0
 network:
-  grid: {x_blocks: 2, y_blocks: 2, lanes: 2, block_length: 300.0, traffic_lights: false}
-demand: {route_files: [flow.rou.xml]}
-victim: {vehicle: f.3}
-"""
-    result = run_episode(load_scenario(write_yaml(tmp_path, text)), seed=1,
-                         options=EpisodeOptions(record=False))
+  grid: {{x_blocks: 2, y_blocks: 2, lanes: 2, block_length: {block_length},
+         traffic_lights: false}}
+demand: {{route_files: [flow.rou.xml]}}
+victim: {victim}
+{extra}"""))
+
+
+def test_a_vehicle_of_a_flow_can_be_taken_over(tmp_path: Path) -> None:
+    scenario = _flow_scene(tmp_path, 300.0, "{vehicle: f.3}")
+    result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
     assert result.summary["victim_id"] == "f.3"
     assert result.steps["time"].iloc[0] == pytest.approx(6.0, abs=0.15)
 
@@ -176,22 +184,11 @@ victim: {vehicle: f.3}
 def test_a_vehicle_taken_over_inside_a_junction_gets_no_adversary(tmp_path: Path) -> None:
     """A junction's lanes are not the route edge's: the adversary's lane, position and speed
     limit were read from the junction (a valid speed was refused)."""
-    (tmp_path / "flow.rou.xml").write_text("""<routes>
-  <route id="r" edges="A0B0 B0C0"/>
-  <flow id="f" route="r" begin="0" period="2" number="5" departSpeed="8"/>
-</routes>""")
-    text = """\
-name: junction_take_over
-duration: 1.0
-network:
-  grid: {x_blocks: 2, y_blocks: 2, lanes: 2, block_length: 100.0, traffic_lights: false}
-demand: {route_files: [flow.rou.xml]}
-victim: {vehicle: f.0, depart: 7.0}
-adversary: {gap: 10.0}
-"""
+    scenario = _flow_scene(tmp_path, 100.0, "{vehicle: f.0, depart: 7.0}",
+                           "adversary: {gap: 10.0}\n")
     with pytest.raises(ScenarioError, match="'victim.depart': the taken-over vehicle 'f.0' is "
                                             "inside a junction"):
-        run_episode(load_scenario(write_yaml(tmp_path, text)), seed=0)
+        run_episode(scenario, seed=0)
 
 
 def test_adversary_off_the_taken_over_vehicles_lane_is_a_scenario_error(tmp_path: Path) -> None:
