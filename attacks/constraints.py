@@ -51,7 +51,8 @@ class Corridor:
 
     Attributes:
         segments: ``(B, S, 2, 2)`` metres, segment endpoints of lane centrelines.
-        half_width: ``(B, S)`` metres; ``-inf`` marks padding segments.
+        half_width: ``(B, S)`` metres; ``-inf`` marks padding segments (whose endpoints
+            must still be finite numbers).
     """
 
     segments: torch.Tensor
@@ -64,7 +65,8 @@ class Obstacles:
 
     Attributes:
         polygons: ``(B, O, V, 2)`` metres, vertices in order (open ring).
-        valid: ``(B, O)`` bool, False for padding polygons.
+        valid: ``(B, O)`` bool, False for padding polygons (whose vertices must still be
+            finite numbers).
         clearance: metres the adversary's centre must keep from every polygon.
     """
 
@@ -152,7 +154,8 @@ def build_constraints(
         nominal: ``(B, P, 2)`` metres, finite.
         dt: seconds between states.
         bounds: quantity -> (lo, hi) in SI units (e.g. ``KinematicStats.bounds(3)``),
-            any subset of QUANTITIES; None disables kinematic limits.
+            any subset of QUANTITIES; None disables kinematic limits. A quantity that
+            P states do not define (jerk needs 4, acceleration 3) is left out.
         radius: metres, > 0.
         frozen: ``(B, P)`` bool or None (nothing frozen).
         corridor, obstacles: optional geometric constraints.
@@ -165,8 +168,10 @@ def build_constraints(
         raise ValueError(f"nominal must be (B, P, 2), got {tuple(nominal.shape)}")
     if not torch.isfinite(nominal).all():
         raise ValueError("nominal trajectory contains NaN or inf")
-    if not radius > 0:
-        raise ValueError(f"radius must be > 0 m, got {radius}")
+    if not (math.isfinite(radius) and radius > 0):
+        raise ValueError(f"radius must be a finite number of metres > 0, got {radius}")
+    if not (math.isfinite(dt) and dt > 0):
+        raise ValueError(f"dt must be a finite number of seconds > 0, got {dt}")
     B, P, _ = nominal.shape
     if frozen is None:
         frozen = torch.zeros(B, P, dtype=torch.bool)
@@ -179,12 +184,14 @@ def build_constraints(
         unknown = set(bounds) - set(QUANTITIES)
         if unknown:
             raise ValueError(f"unknown kinematic quantities {sorted(unknown)}; known {QUANTITIES}")
-        quantities = tuple(q for q in QUANTITIES if q in bounds)
+        values = kinematics(nominal, dt)
+        # a quantity P states cannot define (jerk needs 4) bounds nothing: it is left out
+        quantities = tuple(q for q in QUANTITIES if q in bounds and values[q].shape[-1] > 0)
         for q in quantities:
             lo, hi = bounds[q]
             if not (lo <= hi) or not torch.isfinite(torch.tensor([lo, hi])).all():
                 raise ValueError(f"bounds[{q!r}] must be finite with lo <= hi, got {(lo, hi)}")
-        values = kinematics(nominal, dt)
+    if quantities:
         lo = torch.tensor([bounds[q][0] for q in quantities], dtype=torch.float64)
         hi = torch.tensor([bounds[q][1] for q in quantities], dtype=torch.float64)
         nom_min = torch.stack([values[q].amin(-1) for q in quantities], -1)
@@ -194,9 +201,26 @@ def build_constraints(
     corridor_slack = obstacle_need = None
     if corridor is not None:
         corridor = Corridor(corridor.segments.double(), corridor.half_width.double())
+        if corridor.segments.shape[:1] != (B,) or corridor.segments.shape[2:] != (2, 2) \
+                or corridor.half_width.shape != corridor.segments.shape[:2]:
+            raise ValueError(f"corridor must be segments ({B}, S, 2, 2) and half_width "
+                             f"({B}, S), got {tuple(corridor.segments.shape)} and "
+                             f"{tuple(corridor.half_width.shape)}")
+        if not torch.isfinite(corridor.segments).all() or torch.isnan(corridor.half_width).any():
+            raise ValueError("corridor segments must be finite and half widths not NaN (pad "
+                             "with any finite segment and half_width -inf)")
         corridor_slack = (corridor_excess(corridor, nominal) + WIDEN).clamp(min=0.0)
     if obstacles is not None:
         obstacles = Obstacles(obstacles.polygons.double(), obstacles.valid, obstacles.clearance)
+        if obstacles.polygons.shape[:1] != (B,) or obstacles.polygons.shape[-1] != 2 \
+                or obstacles.valid.shape != obstacles.polygons.shape[:2]:
+            raise ValueError(f"obstacles must be polygons ({B}, O, V, 2) and valid ({B}, O), "
+                             f"got {tuple(obstacles.polygons.shape)} and "
+                             f"{tuple(obstacles.valid.shape)}")
+        if not torch.isfinite(obstacles.polygons).all() or not (
+                math.isfinite(obstacles.clearance) and obstacles.clearance >= 0):
+            raise ValueError("obstacle polygons must be finite (pad with any finite polygon "
+                             "and valid False) and the clearance a finite number >= 0 m")
         nominal_sd = obstacle_distance(obstacles, nominal)
         obstacle_need = torch.minimum(
             torch.full_like(nominal_sd, obstacles.clearance), nominal_sd - WIDEN

@@ -101,6 +101,12 @@ def check_trajectories(
     nominal = np.asarray(nominal, dtype=np.float64)
     perturbed = np.asarray(perturbed, dtype=np.float64)
     N = nominal.shape[0]
+    limits = {"radius": np.asarray(radius, dtype=np.float64), "bounds_lo": bounds_lo,
+              "bounds_hi": bounds_hi, "corridor_slack": corridor_slack,
+              "obstacle_need": obstacle_need}
+    for name, value in limits.items():  # NaN compares False: it would pass everything
+        if value is not None and not np.isfinite(np.asarray(value, dtype=np.float64)).all():
+            raise ValueError(f"{name} must be finite, got NaN or inf")
     passed = np.ones(N, dtype=bool)
     failures: list[str] = []
 

@@ -3,7 +3,8 @@
 B cases are optimised as one tensor batch. Each case has its own random
 initialisation (its own seed), its own Adam moments and its own early stop
 (feasible and J < tau); a stopped case leaves the batch, so the others run
-unchanged and a batch gives the same numbers as the cases one at a time. The
+unchanged and a batch gives the same numbers as the cases one at a time (exactly,
+for a model whose float arithmetic does not depend on the batch size). The
 returned perturbation is the best feasible iterate of each case (lowest J
 seen, the unperturbed input included), so every result satisfies every
 constraint and is never worse than no perturbation.
@@ -135,9 +136,12 @@ class AttackConfig:
             "penalty_end": math.isfinite(self.penalty_end),
             "penalty_shrink": 0 <= self.penalty_shrink < 0.5,
             "max_step": self.max_step is None or self.max_step > 0,
-            "k_max": self.k_max >= 0,
-            "lr": self.lr > 0,
-            "init_radius": self.init_radius >= 0,
+            "k_max": isinstance(self.k_max, int) and self.k_max >= 0,
+            "lr": math.isfinite(self.lr) and self.lr > 0,
+            "tau": not math.isnan(self.tau),  # -inf: never stop early (the untargeted attack)
+            "lr_min_ratio": 0 <= self.lr_min_ratio <= 1,
+            "betas": all(0 <= b < 1 for b in self.betas),
+            "init_radius": math.isfinite(self.init_radius) and self.init_radius >= 0,
             "restarts": self.restarts >= 0,
             "grid_size": self.grid_size >= 2,
         }
@@ -192,6 +196,32 @@ class AttackProblem:
     step_scale: torch.Tensor | None = None
 
     def __post_init__(self) -> None:
+        nominal = self.constraints.nominal
+        B, P = nominal.shape[:2]
+        if self.history.ndim != 4 or self.history.shape[0] != B or self.history.shape[2:] != (P, 2):
+            raise ValueError(f"history must be ({B}, A, {P}, 2) like the nominal, got "
+                             f"{tuple(self.history.shape)}")
+        if self.mask.shape != self.history.shape[:3]:
+            raise ValueError(f"mask must be {tuple(self.history.shape[:3])}, got "
+                             f"{tuple(self.mask.shape)}")
+        if self.agent.shape != (B,) or not bool(((self.agent >= 0)
+                                                 & (self.agent < self.history.shape[1])).all()):
+            raise ValueError(f"agent must be ({B},) indices in [0, {self.history.shape[1]}), "
+                             f"got {self.agent.tolist()}")
+        if self.target.ndim != 3 or self.target.shape[0] != B or self.target.shape[2] != 2 \
+                or not bool(torch.isfinite(self.target).all()):
+            raise ValueError(f"target must be ({B}, F, 2) finite metres, got shape "
+                             f"{tuple(self.target.shape)}")
+        if len(self.seeds) != B:
+            raise ValueError(f"seeds must hold one seed per case ({B}), got {len(self.seeds)}")
+        rows = torch.arange(B)
+        if not bool(self.mask[rows, self.agent].all()):
+            raise ValueError("the adversary must be observed in every state (mask True), or "
+                             "its perturbation has no effect")
+        scene = self.history[rows, self.agent].double()
+        if not bool(torch.allclose(scene, nominal, rtol=0.0, atol=1e-3)):
+            raise ValueError("history[b, agent[b]] must be the constraints' nominal (within 1 "
+                             "mm): the agent index points at another vehicle")
         check_weights(self.weights.detach().cpu().numpy(), self.target.shape[1])
         if self.step_scale is not None and not (
             self.step_scale.shape == (self.agent.numel(),) and bool((self.step_scale > 0).all())
@@ -454,7 +484,14 @@ def minimise(
 
     Returns:
         The best feasible iterate of each case over all restarts.
+
+    Raises:
+        ValueError: the constraints' dt differs from the model's (the kinematic bands
+            would be measured at another frame rate than the model's input).
     """
+    if abs(problem.constraints.dt - model.dt) > 1e-9:
+        raise ValueError(f"the constraints were built with dt={problem.constraints.dt:g} s, "
+                         f"but the model's frames are {model.dt:g} s apart")
     start = time.perf_counter()
     best = _run_once(model, problem, loss_fn, config, 0)
     for restart in range(1, config.restarts + 1):

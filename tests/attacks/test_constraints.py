@@ -12,7 +12,7 @@ from attacks.constraints import (
     is_feasible,
     state_violations,
 )
-from predictors.kinematics import kinematics
+from predictors.kinematics import QUANTITIES, kinematics
 from tests.attacks.helpers import BOUNDS, curved_histories
 
 TIGHT = {q: (-0.5, 0.5) for q in BOUNDS} | {"speed": (0.0, 1.0)}
@@ -123,3 +123,24 @@ def test_band_step_is_how_far_one_state_moves_before_a_band_stops_it():
     assert float(band_step(build_constraints(straight, dt, None, radius=3.0))[0]) == 3.0
     no_lateral_jerk = build_constraints(straight, dt, {"lat_jerk": (0.0, 0.0)}, radius=1.0)
     assert float(band_step(no_lateral_jerk)[0]) == pytest.approx(0.01)  # the floor, not ~1e-4
+
+
+def test_short_histories_keep_the_quantities_they_define():
+    """P = 3 with the dataset's full bounds crashed: no jerk exists on 3 states."""
+    nominal = torch.tensor([[[0.0, 0.0], [5.0, 0.0], [10.0, 0.0]]], dtype=torch.float64)
+    bounds = {q: (-100.0, 100.0) for q in QUANTITIES}
+    constraints = build_constraints(nominal, 0.5, bounds)
+    assert constraints.quantities == ("speed", "lon_acc", "lat_acc")
+
+
+def test_non_finite_geometry_and_settings_are_refused():
+    """NaN padding made every corridor slack NaN: the corridor was off, and passed the check."""
+    nominal = torch.zeros(1, 4, 2, dtype=torch.float64)
+    nominal[0, :, 0] = torch.arange(4.0)
+    segments = torch.tensor([[[[0.0, 0.0], [10.0, 0.0]], [[float("nan")] * 2] * 2]])
+    half_width = torch.tensor([[1.0, -float("inf")]])
+    with pytest.raises(ValueError, match="corridor segments must be finite"):
+        build_constraints(nominal, 0.5, None, corridor=Corridor(segments, half_width))
+    for dt, radius in ((0.0, 1.0), (float("nan"), 1.0), (0.5, float("inf"))):
+        with pytest.raises(ValueError, match="dt must be|radius must be"):
+            build_constraints(nominal, dt, None, radius=radius)

@@ -1,4 +1,5 @@
 import numpy as np
+import pytest
 import shapely
 import torch
 from hypothesis import given, settings
@@ -90,3 +91,12 @@ def test_stored_bounds_are_rederived_from_the_band():
     report = check_trajectories(*args, lo, loose, band=BOUNDS, widen=WIDEN)
     assert report.passed.tolist() == [True, True, False, True]
     assert "lat_acc bounds" in report.failures[0]
+
+
+def test_non_finite_limits_are_refused_not_passed():
+    """NaN bounds compare False: a 0.9 m zig-zag with 7 m/s^2 of lateral acceleration passed."""
+    nominal = np.zeros((1, 4, 2))
+    nominal[0, :, 0] = np.arange(4.0)
+    with pytest.raises(ValueError, match="bounds_lo must be finite"):
+        check_trajectories(nominal, nominal, 0.5, 1.0, quantities=("speed",),
+                           bounds_lo=np.array([[np.nan]]), bounds_hi=np.array([[10.0]]))

@@ -6,7 +6,7 @@ import torch
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from attacks.constraints import band_step, is_feasible
+from attacks.constraints import band_step, build_constraints, is_feasible
 from attacks.experiments import check_problem
 from attacks.ta4tp import AttackConfig, perturbed_scene, rotation_init, smooth_basis, ta4tp
 from tests.attacks.helpers import LinearPredictor, scene_problem
@@ -107,10 +107,34 @@ def test_restarts_never_worse_and_deterministic(model):
 
 def test_non_finite_loss_is_reported(model):
     problem = scene_problem(np.random.default_rng(6), 2, 2, P, F)
+
+    class Diverging(type(model)):
+        def predict(self, history, mask):
+            return super().predict(history, mask) * float("nan")
+
+    broken = Diverging.__new__(Diverging)
+    broken.__dict__.update(model.__dict__)
+    with pytest.raises(FloatingPointError, match="not finite"):
+        ta4tp(broken, problem, AttackConfig(k_max=3))
+
+
+def test_inconsistent_problems_are_refused():
+    """A wrong agent index attacked another vehicle with the adversary's trajectory; a NaN
+    target, a hidden adversary or a model of another frame rate failed late or not at all."""
+    problem = scene_problem(np.random.default_rng(6), 2, 2, P, F)
     bad = problem.target.clone()
     bad[0, 0, 0] = float("nan")
-    with pytest.raises(FloatingPointError, match="not finite"):
-        ta4tp(model, dataclasses.replace(problem, target=bad), AttackConfig(k_max=3))
+    cases = {"target must be": {"target": bad},
+             "agent must be": {"agent": problem.agent + problem.history.shape[1]},
+             "mask True": {"mask": torch.zeros_like(problem.mask)},
+             "seeds must": {"seeds": problem.seeds[:1]}}
+    other = (problem.agent + 1) % problem.history.shape[1]
+    if not torch.allclose(problem.history[torch.arange(2), other].double(),
+                          problem.constraints.nominal):
+        cases["points at another vehicle"] = {"agent": other}
+    for message, change in cases.items():
+        with pytest.raises(ValueError, match=message):
+            dataclasses.replace(problem, **change)
 
 
 @pytest.mark.parametrize("weights", [[0.5, 0.5], [2.0] + [-0.2] * 5, [0.1] * 6])
@@ -328,3 +352,10 @@ def test_max_step_is_in_units_of_the_step_scale(model, optimizer):
                                                      max_step=0.1)).delta - start
     longest = np.linalg.norm(step, axis=-1).max(-1)  # (3,) m
     np.testing.assert_allclose(longest, 0.1 * scale.numpy(), rtol=1e-6)
+
+
+def test_constraints_of_another_frame_rate_are_refused(model):
+    problem = scene_problem(np.random.default_rng(6), 2, 2, P, F)
+    slower = build_constraints(problem.constraints.nominal, 2 * model.dt, None)
+    with pytest.raises(ValueError, match="constraints were built with dt="):
+        ta4tp(model, dataclasses.replace(problem, constraints=slower), AttackConfig(k_max=2))
