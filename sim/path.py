@@ -8,6 +8,34 @@ from __future__ import annotations
 
 import numpy as np
 
+MIN_SEGMENT = 0.5
+"""m: joined lane shapes leave stubs shorter than this pointing off the road; dropped."""
+HEADING_WINDOW = 4.0
+"""m, the chord over which :meth:`PathFrame.heading_at` measures the path's direction."""
+
+
+def clean_polyline(points: np.ndarray, min_segment: float = MIN_SEGMENT) -> np.ndarray:
+    """``(K, 2)`` metres -> the same polyline without vertices closer than ``min_segment`` m
+    to the previous kept one (the last point is kept, replacing a too-close predecessor).
+
+    Where SUMO's lane shapes are joined (a lane's end, the junction's internal lane), the
+    ends rarely coincide: 0.1-0.3 m stubs pointing across the road remain, whose
+    tangents ruin projections and along-path speeds.
+    """
+    points = np.asarray(points, dtype=float)
+    if len(points) < 3:
+        return points
+    kept = [points[0]]
+    for point in points[1:-1]:
+        if np.hypot(*(point - kept[-1])) >= min_segment:
+            kept.append(point)
+    last = points[-1]
+    if len(kept) > 1 and np.hypot(*(last - kept[-1])) < min_segment:
+        kept[-1] = last
+    else:
+        kept.append(last)
+    return np.array(kept)
+
 
 class PathFrame:
     """Curvilinear coordinates along a ``(K, 2)`` metre polyline (K >= 2) whose first point
@@ -59,6 +87,16 @@ class PathFrame:
         normal = np.stack([-t[:, 1], t[:, 0]], axis=1)
         xy = self.points[k] + (sd[:, 0] - self.s0[k])[:, None] * t + sd[:, 1:2] * normal
         return xy, np.arctan2(t[:, 1], t[:, 0])
+
+    def heading_at(self, s: np.ndarray, window: float = HEADING_WINDOW) -> np.ndarray:
+        """``(N,)`` rad: the direction of the chord from ``s - window/2`` to ``s + window/2``
+        (arc lengths ``(N,)`` m); robust to short kinks where lane shapes are joined."""
+        s = np.atleast_1d(np.asarray(s, dtype=float))
+        zeros = np.zeros_like(s)
+        back = self.to_xy(np.stack([s - 0.5 * window, zeros], axis=1))[0]
+        ahead = self.to_xy(np.stack([s + 0.5 * window, zeros], axis=1))[0]
+        chord = ahead - back
+        return np.arctan2(chord[:, 1], chord[:, 0])
 
     def curvature(self, s: np.ndarray, window: float) -> np.ndarray:
         """``(N,)`` 1/m at arc lengths ``s`` ``(N,)`` m: the circle through the path points at

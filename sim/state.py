@@ -11,6 +11,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+PASSENGER = "passenger"
+PEDESTRIAN = "pedestrian"
+"""The ``kind`` of a person on foot (persons riding a vehicle are that vehicle)."""
+PERSON_PREFIX = "person:"
+"""Persons' ids in a :class:`WorldState` (SUMO keeps vehicle and person ids apart)."""
+
 
 @dataclass(frozen=True)
 class WorldState:
@@ -30,6 +36,9 @@ class WorldState:
         lane_index: ``(N,)`` lane index within the edge (-1 when unknown).
         lateral_offset: ``(N,)`` lateral offset from the lane centre, metres.
         sumo_collisions: pairs ``(collider, victim)`` SUMO reported this step.
+        kind: ``(N,)`` SUMO vehicle class (``passenger``, ``bus``, ``bicycle``, ...) or
+            :data:`PEDESTRIAN` for a person on foot; empty: every agent a passenger car.
+        lane_position: ``(N,)`` metres of the front along the lane (NaN when unknown).
     """
 
     step: int
@@ -45,15 +54,25 @@ class WorldState:
     lane_index: np.ndarray
     lateral_offset: np.ndarray
     sumo_collisions: tuple[tuple[str, str], ...] = ()
+    kind: tuple[str, ...] = ()
+    lane_position: np.ndarray | None = None
     _index: dict[str, int] = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         self._index.update({vid: i for i, vid in enumerate(self.ids)})
+        if not self.kind:
+            object.__setattr__(self, "kind", (PASSENGER,) * len(self.ids))
+        if self.lane_position is None:
+            object.__setattr__(self, "lane_position", np.full(len(self.ids), np.nan))
         for arr in (self.xy, self.yaw, self.speed, self.accel, self.length, self.width):
             arr.setflags(write=False)
 
     def __len__(self) -> int:
         return len(self.ids)
+
+    def is_vehicle(self) -> np.ndarray:
+        """``(N,)`` bool, True for vehicles (False for persons on foot)."""
+        return np.array([kind != PEDESTRIAN for kind in self.kind], dtype=bool)
 
     def has(self, vehicle_id: str) -> bool:
         return vehicle_id in self._index

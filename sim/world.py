@@ -2,10 +2,12 @@
 
 SUMO reports the *front bumper* position and a *compass* angle (degrees,
 clockwise from north). This module converts both once: every
-:class:`~sim.state.WorldState` holds vehicle centres and math-convention yaw
+:class:`~sim.state.WorldState` holds agent centres and math-convention yaw
 (radians, counter-clockwise from +x), and :meth:`World.move_to` takes a centre
-and a yaw. libsumo runs one simulation per process; :class:`World` closes it
-in all cases (use it as a context manager) and a new one may start afterwards.
+and a yaw. Snapshots hold every vehicle and every person on foot (ids
+``person:<id>``), read through libsumo subscriptions made when each departs.
+libsumo runs one simulation per process; :class:`World` closes it in all cases
+(use it as a context manager) and a new one may start afterwards.
 """
 
 from __future__ import annotations
@@ -21,17 +23,30 @@ from typing import TypeVar
 
 import libsumo
 import numpy as np
+from libsumo import constants as tc
 
-from sim.state import Lane, RoadMap, WorldState
+from sim.lane_graph import Connection, LaneGraph, LaneInfo
+from sim.path import clean_polyline
+from sim.state import PEDESTRIAN, PERSON_PREFIX, Lane, RoadMap, WorldState
 from sim.sumo_inputs import SumoInputs, xml_error
 
 SPEED_MODE_OBEY = 0
 """All of SUMO's safety checks off: the victim's commands are applied as given."""
 LANE_CHANGE_MODE_OURS = 0
 """No lane change of SUMO's own; only ours (``change_lane``), executed as asked."""
+LANE_CHANGE_MODE_ROUTE_ONLY = 0b10_0000_0001
+"""SUMO lane changes only where the route needs them (strategic, respecting others' gaps):
+no overtaking, no keeping right, no cooperative changes."""
+LANE_CHANGE_MODE_SUMO = 1621
+"""SUMO's default lane-change mode."""
 KEEP_ROUTE_EXACT = 3
 """moveToXY bits: 1 = keep the route, 2 = keep the exact position (sub-lane offsets)."""
 RED_STATES = frozenset("rRyYu")
+_VEHICLE_VARIABLES = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION,
+                      tc.VAR_LANE_ID, tc.VAR_LANE_INDEX, tc.VAR_LANEPOSITION_LAT,
+                      tc.VAR_LANEPOSITION)
+_PERSON_VARIABLES = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_LANE_ID,
+                     tc.VAR_VEHICLE, tc.VAR_LANEPOSITION)
 
 
 class SumoError(RuntimeError):
@@ -63,6 +78,7 @@ class WorldOptions:
     Attributes:
         seed: SUMO's random seed.
         step_length: s.
+        begin: s, SUMO's start time (a demand that starts later needs no empty warm-up).
         ssm_vehicles: ids that get the SSM device (a cross-check of our metrics).
         ssm_file: where SUMO writes its SSM output (``os.devnull`` when None).
         lateral_resolution: m, enables the sub-lane model when set.
@@ -74,6 +90,7 @@ class WorldOptions:
 
     seed: int = 0
     step_length: float = 0.1
+    begin: float = 0.0
     ssm_vehicles: tuple[str, ...] = ()
     ssm_file: Path | None = None
     lateral_resolution: float | None = None
@@ -83,10 +100,12 @@ class WorldOptions:
 
 
 def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
-    """The SUMO command line of one run (the settings of DESIGN.md)."""
+    """The SUMO command line of one run (collisions only warned, no teleports, one thread;
+    see ``docs/metrics.md``)."""
     args = [
         "sumo", "--net-file", str(inputs.net_file),
         "--seed", str(options.seed), "--step-length", str(options.step_length),
+        "--begin", str(options.begin),
         "--collision.action", "warn", "--collision.mingap-factor", "0",
         "--collision.check-junctions", "true", "--time-to-teleport", "-1",
         "--threads", "1", "--no-step-log", "true", "--duration-log.disable", "true",
@@ -155,7 +174,10 @@ class World:
         self.inputs, self.options = inputs, options
         self.step_index = 0
         self._open = False
-        self._paths: dict[tuple[str, int, tuple[str, ...]], np.ndarray] = {}
+        self._paths: dict[tuple, np.ndarray] = {}
+        self._static: dict[str, tuple[float, float, str]] = {}
+        """id -> (length m, width m, kind) of every subscribed agent."""
+        self._lane_facts: dict[tuple[str, int], tuple[int, float, float | None]] = {}
         if World._running:
             raise SumoError("a SUMO simulation is already running in this process (libsumo "
                             "allows one); close it first")
@@ -165,7 +187,9 @@ class World:
         except libsumo.TraCIException as err:
             raise SumoError(f"SUMO failed to start on {inputs.net_file}: {err}") from None
         self._open = World._running = True
+        self.lane_graph = self._read_lane_graph()
         self.road_map = self._read_road_map()
+        self._subscribe(libsumo.vehicle.getIDList(), libsumo.person.getIDList())
 
     def __enter__(self) -> World:
         return self
@@ -187,21 +211,40 @@ class World:
         return libsumo.simulation.getTime()
 
     @_translated
+    def _read_lane_graph(self) -> LaneGraph:
+        lane = libsumo.lane
+        lanes: dict[str, LaneInfo] = {}
+        successors: dict[str, list[tuple[str, str]]] = {}
+        for lane_id in lane.getIDList():
+            lanes[lane_id] = LaneInfo(
+                edge=lane.getEdgeID(lane_id), index=int(lane_id.rsplit("_", 1)[1]),
+                shape=np.array(lane.getShape(lane_id), dtype=float),
+                allowed=frozenset(lane.getAllowed(lane_id)),
+                disallowed=frozenset(lane.getDisallowed(lane_id)),
+            )
+            successors[lane_id] = [(link[0], link[4]) for link in lane.getLinks(lane_id)]
+        connections: dict[str, list[Connection]] = {}
+        for lane_id, links in successors.items():
+            if lane_id.startswith(":"):  # an internal lane leads on to one lane
+                connections[lane_id] = [Connection(target, ()) for target, _ in links]
+                continue
+            for target, via in links:
+                chain = []
+                while via and via not in chain:
+                    chain.append(via)
+                    via = next((t for t, _ in successors.get(via, []) if t.startswith(":")), "")
+                connections.setdefault(lane_id, []).append(Connection(target, tuple(chain)))
+        return LaneGraph(lanes, connections)
+
+    @_translated
     def _read_road_map(self) -> RoadMap:
         lanes = []
-        for lane_id in libsumo.lane.getIDList():
+        for lane_id, info in self.lane_graph.lanes.items():
             if lane_id.startswith(":"):
                 continue
-            allowed = libsumo.lane.getAllowed(lane_id)
-            disallowed = libsumo.lane.getDisallowed(lane_id)
             lanes.append(Lane(
-                id=lane_id,
-                edge_id=libsumo.lane.getEdgeID(lane_id),
-                index=int(lane_id.rsplit("_", 1)[1]),
-                shape=np.array(libsumo.lane.getShape(lane_id), dtype=float),
-                width=libsumo.lane.getWidth(lane_id),
-                allows_passenger=("passenger" in allowed) if allowed
-                else "passenger" not in disallowed,
+                id=lane_id, edge_id=info.edge, index=info.index, shape=info.shape,
+                width=libsumo.lane.getWidth(lane_id), allows_passenger=info.allows("passenger"),
             ))
         junctions = tuple(
             np.array(libsumo.junction.getShape(j), dtype=float)
@@ -211,6 +254,16 @@ class World:
         (xmin, ymin), (xmax, ymax) = libsumo.simulation.getNetBoundary()
         return RoadMap(tuple(lanes), junctions, (xmin, ymin, xmax, ymax))
 
+    def _subscribe(self, vehicles: Sequence[str], persons: Sequence[str]) -> None:
+        """Subscribe newly departed agents and note their constant size and kind."""
+        v, p = libsumo.vehicle, libsumo.person
+        for vid in vehicles:
+            v.subscribe(vid, _VEHICLE_VARIABLES)
+            self._static[vid] = (v.getLength(vid), v.getWidth(vid), v.getVehicleClass(vid))
+        for pid in persons:
+            p.subscribe(pid, _PERSON_VARIABLES)
+            self._static[PERSON_PREFIX + pid] = (p.getLength(pid), p.getWidth(pid), PEDESTRIAN)
+
     @_translated
     def advance(self) -> None:
         """Advance one step without taking a snapshot."""
@@ -219,6 +272,8 @@ class World:
         except libsumo.TraCIException as err:
             raise SumoError(f"SUMO step {self.step_index + 1} failed: {err}") from None
         self.step_index += 1
+        self._subscribe(libsumo.simulation.getDepartedIDList(),
+                        libsumo.simulation.getDepartedPersonIDList())
 
     @_translated
     def step(self) -> WorldState:
@@ -227,34 +282,45 @@ class World:
         return self.snapshot()
 
     @_translated
-    def snapshot(self, ids: Sequence[str] | None = None) -> WorldState:
-        """The current state of every vehicle (or of ``ids``), centres and math yaw."""
-        v = libsumo.vehicle
-        ids = tuple(v.getIDList() if ids is None else ids)
-        front = np.array([v.getPosition(i) for i in ids], dtype=float).reshape(-1, 2)
-        yaw = yaw_from_compass(np.array([v.getAngle(i) for i in ids], dtype=float))
-        length = np.array([v.getLength(i) for i in ids], dtype=float)
+    def snapshot(self) -> WorldState:
+        """Every vehicle and every person on foot now: centres, math yaw, sizes, lanes."""
+        vehicles = libsumo.vehicle.getAllSubscriptionResults()
+        persons = {PERSON_PREFIX + pid: values
+                   for pid, values in libsumo.person.getAllSubscriptionResults().items()
+                   if not values[tc.VAR_VEHICLE]}  # one riding a vehicle is that vehicle
+        ids = (*vehicles, *persons)
+        rows = (*vehicles.values(), *persons.values())
+        static = [self._static[vid] for vid in ids]
+        length = np.array([fact[0] for fact in static], dtype=float)
+        yaw = yaw_from_compass(np.array([r[tc.VAR_ANGLE] for r in rows], dtype=float))
+        front = np.array([r[tc.VAR_POSITION] for r in rows], dtype=float).reshape(-1, 2)
+        accel = [r[tc.VAR_ACCELERATION] for r in vehicles.values()] + [0.0] * len(persons)
+        lane_index = [r[tc.VAR_LANE_INDEX] for r in vehicles.values()] + [-1] * len(persons)
+        lateral = [r[tc.VAR_LANEPOSITION_LAT] for r in vehicles.values()] + [0.0] * len(persons)
         collisions = tuple((c.collider, c.victim) for c in libsumo.simulation.getCollisions())
-        return WorldState(
+        state = WorldState(
             step=self.step_index,
             time=self.time,
             ids=ids,
             xy=centre_from_front(front, yaw, length),
             yaw=yaw,
-            speed=np.array([v.getSpeed(i) for i in ids], dtype=float),
-            accel=np.array([v.getAcceleration(i) for i in ids], dtype=float),
+            speed=np.array([r[tc.VAR_SPEED] for r in rows], dtype=float),
+            accel=np.array(accel, dtype=float),
             length=length,
-            width=np.array([v.getWidth(i) for i in ids], dtype=float),
-            lane_id=tuple(v.getLaneID(i) for i in ids),
-            lane_index=np.array([v.getLaneIndex(i) for i in ids], dtype=int),
-            lateral_offset=np.array([v.getLateralLanePosition(i) for i in ids], dtype=float),
+            width=np.array([fact[1] for fact in static], dtype=float),
+            lane_id=tuple(r[tc.VAR_LANE_ID] for r in rows),
+            lane_index=np.array(lane_index, dtype=int),
+            lateral_offset=np.array(lateral, dtype=float),
             sumo_collisions=collisions,
+            kind=tuple(fact[2] for fact in static),
+            lane_position=np.array([r[tc.VAR_LANEPOSITION] for r in rows], dtype=float),
         )
+        return state
 
-    @_translated
     def vehicle_class(self, vehicle_id: str) -> str:
-        """SUMO vehicle class of a vehicle (``passenger``, ``bus``, ``truck``...)."""
-        return libsumo.vehicle.getVehicleClass(vehicle_id)
+        """SUMO vehicle class of an agent (``passenger``, ``bus``, ``bicycle``, ...,
+        :data:`~sim.state.PEDESTRIAN` for a person on foot)."""
+        return self._static[vehicle_id][2]
 
     @_translated
     def vehicle_height(self, vehicle_id: str) -> float:
@@ -307,6 +373,16 @@ class World:
         return libsumo.edge.getLaneNumber(libsumo.vehicle.getRoadID(vehicle_id))
 
     @_translated
+    def remove_vehicle(self, vehicle_id: str) -> None:
+        """Take a vehicle out of the network (or out of SUMO's insertion queue)."""
+        libsumo.vehicle.remove(vehicle_id)
+
+    @_translated
+    def set_lane_change_mode(self, vehicle_id: str, mode: int) -> None:
+        """SUMO's lane-change mode bits for a vehicle SUMO drives."""
+        libsumo.vehicle.setLaneChangeMode(vehicle_id, int(mode))
+
+    @_translated
     def take_control(self, vehicle_id: str) -> None:
         """From now on SUMO obeys our speed commands and changes no lane by itself."""
         libsumo.vehicle.setSpeedMode(vehicle_id, SPEED_MODE_OBEY)
@@ -336,84 +412,50 @@ class World:
             raise SumoError(f"moveToXY of {vehicle_id!r} to ({fx:.2f}, {fy:.2f}): {err}") from None
 
     @_translated
-    def path_ahead(self, vehicle_id: str) -> np.ndarray:
+    def path_ahead(self, vehicle_id: str, trail: Sequence[str] = ()) -> np.ndarray:
         """``(K, 2)`` metres: the centre line the vehicle drives along its route ahead.
 
         Starts on the lane it came from (the previous route edge's lane and the internal
         lanes into the current one, so a curve the car's rear is still in stays on the
-        path), then its current lane (normal or junction-internal), and follows SUMO's
-        lane connections: through each junction along the internal lanes of the link to
-        the next route edge, preferring the lane with the vehicle's lane index. Where
-        the current lane has no link to the next edge (a lane change is due), a straight
-        segment bridges to that edge's lane of the same index (clamped to its lane
-        count). A route that repeats an edge (a loop) is followed to just before the
-        first repetition. Paths are cached per (lane, route position).
+        path): the lane of ``trail`` (the lanes it drove, newest last) when it is there,
+        else one its vehicle class may use (:meth:`sim.lane_graph.LaneGraph.way_in`);
+        then its current lane and on along the route
+        (:meth:`sim.lane_graph.LaneGraph.route_path`). Vertices closer than
+        :data:`sim.path.MIN_SEGMENT` are dropped. Paths are cached: the same array comes
+        back while lane, route position and way in stay the same.
         """
         v = libsumo.vehicle
         lane_id = v.getLaneID(vehicle_id)
         if not lane_id:
             return np.array([v.getPosition(vehicle_id)], dtype=float)
         route_index, route = v.getRouteIndex(vehicle_id), v.getRoute(vehicle_id)
-        key = (lane_id, route_index, route)
-        if key not in self._paths:  # inside a junction the route index is the edge before it
-            back = route_index if lane_id.startswith(":") else route_index - 1
-            previous = route[back] if back >= 0 else None
-            self._paths[key] = np.concatenate([
-                self._way_in(previous, lane_id).reshape(-1, 2),
-                self._route_path(lane_id, route[max(route_index, 0) + 1:],
-                                 max(v.getLaneIndex(vehicle_id), 0)),
-            ])
+        # inside a junction the route index is the edge before it
+        back = route_index if lane_id.startswith(":") else route_index - 1
+        previous = route[back] if 0 <= back < len(route) else None
+        graph = self.lane_graph
+        came_from = next((lane for lane in reversed(trail)
+                          if lane in graph.lanes and graph.lanes[lane].edge == previous), None)
+        key = (lane_id, route_index, route, came_from)
+        if key not in self._paths:
+            vclass = self.vehicle_class(vehicle_id)
+            self._paths[key] = clean_polyline(np.concatenate([
+                graph.way_in(previous, lane_id, (came_from,) if came_from else (), vclass
+                             ).reshape(-1, 2),
+                graph.route_path(lane_id, route[max(route_index, 0) + 1:],
+                                 max(v.getLaneIndex(vehicle_id), 0), vclass),
+            ]))
         return self._paths[key]
 
-    def _way_in(self, edge: str | None, lane_id: str) -> np.ndarray:
-        """``(K, 2)`` metres: a lane of ``edge`` and the internal lanes leading from it to
-        ``lane_id`` (empty when ``edge`` is None or has no such link)."""
-        if edge is None:
-            return np.empty((0, 2))
-        lane = libsumo.lane
-        for index in range(libsumo.edge.getLaneNumber(edge)):
-            start = f"{edge}_{index}"
-            for target, *_, via in (link[:5] for link in lane.getLinks(start)):
-                chain = []
-                while via:
-                    chain.append(via)
-                    via = next((link[0] for link in lane.getLinks(via)
-                                if link[0].startswith(":")), "")
-                if target == lane_id or lane_id in chain:
-                    inside = chain[:chain.index(lane_id)] if lane_id in chain else chain
-                    shapes = [lane.getShape(start)] + [lane.getShape(c) for c in inside]
-                    return np.array([point for shape in shapes for point in shape], dtype=float)
-        return np.empty((0, 2))
-
-    def _route_path(self, lane_id: str, edges: Sequence[str], index: int) -> np.ndarray:
-        """Centre line from the start of ``lane_id`` along ``edges`` (see :meth:`path_ahead`)."""
-        lane = libsumo.lane
-        points = list(lane.getShape(lane_id))
-        while lane_id.startswith(":"):  # inside a junction: on to the next normal lane
-            links = lane.getLinks(lane_id)
-            if not links:
-                return np.array(points, dtype=float)
-            lane_id = links[0][0]
-            points += lane.getShape(lane_id)
-        seen = {lane.getEdgeID(lane_id)}
-        for edge in edges[1:] if edges and edges[0] in seen else edges:
-            if edge in seen:
-                break
-            seen.add(edge)
-            links = [link for link in lane.getLinks(lane_id) if lane.getEdgeID(link[0]) == edge]
-            if not links:
-                lane_id = f"{edge}_{min(index, libsumo.edge.getLaneNumber(edge) - 1)}"
-                points += lane.getShape(lane_id)
-                continue
-            target, _, _, _, via = min(
-                links, key=lambda link: abs(int(link[0].rsplit("_", 1)[1]) - index))[:5]
-            while via:
-                points += lane.getShape(via)
-                via = next((link[0] for link in lane.getLinks(via) if link[0].startswith(":")),
-                           "")
-            lane_id = target
-            points += lane.getShape(lane_id)
-        return np.array(points, dtype=float)
+    @_translated
+    def route_path_from(self, vehicle_id: str) -> np.ndarray:
+        """``(K, 2)`` metres: the centre line of the vehicle's route from where it is now
+        (its current lane on, no way in); the frame of waypoints along its own route."""
+        v = libsumo.vehicle
+        lane_id = v.getLaneID(vehicle_id)
+        route_index, route = v.getRouteIndex(vehicle_id), v.getRoute(vehicle_id)
+        return clean_polyline(self.lane_graph.route_path(
+            lane_id, route[max(route_index, 0) + 1:], max(v.getLaneIndex(vehicle_id), 0),
+            self.vehicle_class(vehicle_id)))
 
     @_translated
     def lane_change_needed(self, vehicle_id: str) -> int:
@@ -435,11 +477,13 @@ class World:
 
     @_translated
     def stopping_at_red(self, vehicle_ids: Sequence[str]) -> frozenset[str]:
-        """The vehicles whose next traffic light is red or yellow and still far enough away
+        """The vehicles (persons are skipped) whose next traffic light is red or yellow and still far enough away
         for them to stop at their own deceleration (SUMO's drivers then stop there)."""
         v = libsumo.vehicle
         stopping = set()
         for vid in vehicle_ids:
+            if vid.startswith(PERSON_PREFIX):
+                continue
             distance = self.red_light_distance(vid)
             if distance is not None and v.getSpeed(vid) ** 2 < 2.0 * v.getDecel(vid) * distance:
                 stopping.add(vid)
