@@ -1,5 +1,7 @@
 # A scripted cut-in on an empty straight 2-lane road (3 km, room for 300 s): the adversary,
-# 14 m ahead in the left lane at 7 m/s, moves into the victim's lane between 1 s and 3 s.
+# 16 m ahead (centre to centre) in the left lane at 6 m/s, moves into the victim's lane
+# between 1 s and 3 s while the victim drives at 10 m/s: a real hazard (4 m/s closing at an
+# 11 m bumper gap), which the victim answers with hard braking.
 name: cut_in
 seed: 1
 duration: 10.0
@@ -13,9 +15,9 @@ victim:
   desired_speed: 10.0
 adversary:
   lane_offset: 1
-  gap: 14.0
-  speed: 7.0
+  gap: 16.0
+  speed: 6.0
   behaviour: cut_in
-  cut_in: {start: 1.0, duration: 2.0, speed: 7.0, keep_lane: false}
+  cut_in: {start: 1.0, duration: 2.0, speed: 6.0, keep_lane: false}
 predictor: {name: cv}
 attack: {type: none}

@@ -1,33 +1,51 @@
 """The adversary: nominal SUMO driving or a scripted 2 Hz trajectory placed every step.
 
-Scripted trajectories are 2 Hz waypoints (the predictor's rate) in the world
-frame, interpolated to the simulation step by a shape-preserving cubic
-(:class:`MonotoneCubic`; C1: continuous position and velocity, so no jumps
-SUMO would flag, and no overshoot: a stop stays a stop) and
-placed with ``moveToXY`` every step, keeping sub-lane lateral offsets; after
-the last waypoint the adversary keeps its final velocity. The
-adversary's speed, yaw and acceleration come from that spline, never from
-SUMO's getters. :meth:`Adversary.replace_waypoints` is where perturbed
-(attacked) waypoints enter; waypoints already driven are frozen.
+Scripted trajectories are 2 Hz waypoints in the world frame, interpolated to the
+simulation step by a shape-preserving C1 cubic (:class:`MonotoneCubic`) and placed
+with ``moveToXY`` every step; after the last waypoint the adversary keeps its final
+velocity. A script clock runs the spline: in step with simulated time, or slower
+while a leader on the scripted path makes it follow (``adversary.follow_leader``):
+the path is kept, its timing stretched. Speed, yaw and acceleration come from the
+spline and the clock, never from SUMO's getters.
+:meth:`Adversary.replace_waypoints` is where perturbed waypoints enter; waypoints
+already driven are frozen.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
+from sim.car_following import Obstacle, acc_accel
 from sim.path import PathFrame
-from sim.scenario import AdversaryConfig
+from sim.scenario import WAYPOINT_DT, AdversaryConfig, VictimConfig
+from sim.state import WorldState
 
-WAYPOINT_DT = 0.5
-"""s between waypoints (2 Hz)."""
+DRIVER = VictimConfig(route=("-",))
+"""Car-following parameters of a scripted adversary that follows a leader (the victim's
+defaults: 1.5 s headway, 2 m standstill gap, 2 m/s^2 up and comfortably down)."""
+LEADER_LOOKAHEAD = 5.0
+"""s of scripted path ahead searched for a leader."""
+LEADER_SEARCH_RADIUS = 80.0
+"""m around the adversary within which leaders are searched."""
+STANDING_SPEED = 0.01
+"""m/s below which the script stands still (its clock then runs at simulated time)."""
 
 
 def smoothstep(u: np.ndarray) -> np.ndarray:
     """``3u^2 - 2u^3`` on [0, 1], clipped outside: a lateral move with zero end slopes."""
     u = np.clip(u, 0.0, 1.0)
     return u * u * (3.0 - 2.0 * u)
+
+
+def cut_in_waypoint_count(config: AdversaryConfig) -> int:
+    """Waypoints a cut-in needs: past the end of its lateral move the adversary keeps its
+    final velocity (the spline's extrapolation), so no more are needed however long the
+    episode."""
+    cut = config.cut_in
+    return max(2, math.ceil((cut.start + cut.duration) / WAYPOINT_DT) + 3)
 
 
 def cut_in_waypoints(config: AdversaryConfig, start: tuple[float, float],
@@ -96,6 +114,52 @@ class MonotoneCubic:
         return pos, vel, acc
 
 
+def waypoints_in_world(config: AdversaryConfig, start: np.ndarray,
+                       victim_frame: tuple[PathFrame, float],
+                       own_route: PathFrame | None = None) -> np.ndarray:
+    """``(K, 2)`` world metres of the scripted adversary's waypoints.
+
+    Args:
+        config: the adversary (behaviour, waypoint frame, waypoints, cut-in).
+        start: ``(2,)`` m, the adversary's centre when its script starts.
+        victim_frame: the victim's path and its centre's ``s`` (m) at the episode's start
+            (``victim`` frame: ``s`` from there, ``d`` left of that path; a cut-in starts
+            where ``start`` is in it and moves ``d`` to 0).
+        own_route: the adversary's own route path from where it is (``route`` frame:
+            ``s`` from ``start``'s projection, ``d`` left of its lane centre).
+    """
+    path, s_origin = victim_frame
+    if config.behaviour == "cut_in":
+        s, d = path.to_frame(start)[0]
+        sd = cut_in_waypoints(config, (float(s - s_origin), float(d)),
+                              cut_in_waypoint_count(config))
+        return path.to_xy(sd + [s_origin, 0.0])[0]
+    points = np.array(config.waypoints, dtype=float)
+    if config.waypoint_frame == "victim":
+        return path.to_xy(points + [s_origin, 0.0])[0]
+    if config.waypoint_frame == "route":
+        s0 = float(own_route.to_frame(start)[0, 0])
+        return own_route.to_xy(points + [s0, 0.0])[0]
+    return points
+
+
+@dataclass(frozen=True)
+class ScriptedState:
+    """Where the scripted adversary is at one time.
+
+    Attributes:
+        centre: ``(2,)`` metres.
+        yaw: rad.
+        speed: m/s.
+        accel: m/s^2 along its heading.
+    """
+
+    centre: np.ndarray
+    yaw: float
+    speed: float
+    accel: float
+
+
 class Adversary:
     """The attacker's vehicle.
 
@@ -105,44 +169,33 @@ class Adversary:
         nominal: the 2 Hz nominal path so far (scripted: the waypoints as planned
             first; nominal: SUMO's positions at the ticks).
         executed: 2 Hz positions actually driven so far.
-        last_yaw: rad, the yaw placed last (kept when standing still).
+        start_time: s, simulation time of waypoint 0 (None until it starts).
+        script_time: s along the spline reached (``time - start_time`` unless it
+            followed a leader).
+        current: the scripted state placed for the current step.
+        leader: id of the leader it followed at the last step, "" when none.
     """
 
     def __init__(self, vehicle_id: str, config: AdversaryConfig) -> None:
         self.id, self.config = vehicle_id, config
-        self.scripted = config.behaviour != "nominal"
+        self.scripted = config.scripted
         self.waypoints: np.ndarray | None = None
         self.nominal: list[np.ndarray] = []
         self.executed: list[np.ndarray] = []
-        self.start_time = 0.0
-        self.last_yaw = 0.0
+        self.start_time: float | None = None
+        self.script_time = 0.0
+        self.current: ScriptedState | None = None
+        self.leader = ""
+        self._yaw = 0.0
         self._spline: MonotoneCubic | None = None
 
-    def plan(self, path: PathFrame, victim_s: float, start: tuple[float, float],
-             start_time: float, horizon: float) -> None:
-        """Fix the scripted waypoints in the world frame.
-
-        Args:
-            path: the victim's lane path at insertion.
-            victim_s: m, the victim's centre along ``path`` at ``start_time``.
-            start: ``(s, d)`` m, where the adversary is at ``start_time`` relative to the
-                victim (``s`` along ``path`` from ``victim_s``, ``d`` left of it).
-            start_time: s, simulation time of waypoint 0.
-            horizon: s the trajectory must cover.
-        """
-        if not self.scripted:
-            return
-        count = max(2, math.ceil(horizon / WAYPOINT_DT) + 2)
-        if self.config.behaviour == "cut_in":
-            sd = cut_in_waypoints(self.config, start, count)
-        else:
-            sd = np.array(self.config.waypoints, dtype=float)
-        sd = sd + np.array([victim_s, 0.0])
-        xy, heading = path.to_xy(sd)
-        self.start_time = start_time
-        self.last_yaw = float(heading[0])
+    def plan(self, xy: np.ndarray, start_time: float, heading: float) -> None:
+        """Start the script: ``(K, 2)`` world waypoints, 2 Hz from ``start_time`` (s);
+        ``heading`` (rad) is its yaw while the script stands still at the start."""
+        self.start_time, self._yaw, self.script_time = start_time, heading, 0.0
         self.replace_waypoints(0, xy)
-        self.nominal = list(xy)
+        self.nominal = list(self.waypoints)
+        self.current = self._state(0.0, None)
 
     def replace_waypoints(self, first: int, xy: np.ndarray) -> None:
         """Replace waypoints from index ``first`` on with ``(K, 2)`` metres.
@@ -157,16 +210,82 @@ class Adversary:
         self.waypoints = np.concatenate([head, np.asarray(xy, dtype=float)])
         self._spline = MonotoneCubic(self.waypoints)
 
-    def state_at(self, time: float) -> tuple[np.ndarray, float, float, float]:
-        """Scripted state at ``time`` s: centre (m), yaw (rad), speed (m/s), accel (m/s^2)."""
-        pos, vel, acc = self._spline.evaluate(time - self.start_time)
-        speed = float(np.linalg.norm(vel))
-        if speed > 1e-3:
-            self.last_yaw = math.atan2(vel[1], vel[0])
-            accel = float(np.dot(acc, vel) / speed)
+    def _state(self, script_time: float, speed: float | None, accel: float | None = None
+               ) -> ScriptedState:
+        """The state at ``script_time``; ``speed``/``accel`` override the spline's (a
+        stretched clock moves slower than the spline says)."""
+        pos, vel, acc = self._spline.evaluate(script_time)
+        spline_speed = float(np.linalg.norm(vel))
+        if spline_speed > 1e-3:
+            self._yaw = math.atan2(vel[1], vel[0])
+        if speed is None:
+            speed = spline_speed
+            accel = float(np.dot(acc, vel) / spline_speed) if spline_speed > 1e-3 \
+                else float(np.linalg.norm(acc))
+        return ScriptedState(pos, self._yaw, speed, float(accel))
+
+    def state_at(self, time: float) -> ScriptedState:
+        """The state at simulation ``time`` s on the unstretched script."""
+        return self._state(time - self.start_time, None)
+
+    def advance(self, dt: float, world: WorldState | None = None) -> ScriptedState:
+        """Run the script clock one step of ``dt`` s and return the state to place.
+
+        With ``follow_leader`` and a ``world``, a leader on the path ahead (an agent
+        whose box lies on the next :data:`LEADER_LOOKAHEAD` s of the script, ahead of the
+        adversary's front) slows the clock by the ACC law (:mod:`sim.car_following`);
+        without one it catches up at the driver's maximum acceleration until it runs in
+        step again.
+        """
+        now = self.current
+        script_speed = float(np.linalg.norm(self._spline.evaluate(self.script_time)[1]))
+        obstacle = self._leader(world) if self.config.follow_leader and world is not None \
+            else None
+        self.leader = obstacle.partner if obstacle is not None else ""
+        in_step = abs(now.speed - script_speed) < 1e-6
+        if obstacle is None and in_step:
+            self.script_time += dt
+            self.current = self._state(self.script_time, None)
+            return self.current
+        accel = DRIVER.max_accel if obstacle is None else acc_accel(
+            DRIVER, now.speed, obstacle, max(script_speed, 0.1))
+        accel = max(accel, -DRIVER.emergency_decel)
+        speed = float(np.clip(now.speed + accel * dt, 0.0, script_speed))
+        rate = speed / script_speed if script_speed > STANDING_SPEED else 1.0
+        self.script_time += rate * dt
+        if abs(speed - script_speed) < 1e-6 and obstacle is None:
+            self.current = self._state(self.script_time, None)
         else:
-            accel = float(np.linalg.norm(acc))
-        return pos, self.last_yaw, speed, accel
+            self.current = self._state(self.script_time, speed, (speed - now.speed) / dt)
+        return self.current
+
+    def _leader(self, world: WorldState) -> Obstacle | None:
+        """The nearest agent on the scripted path ahead, as an obstacle along it."""
+        if not world.has(self.id):
+            return None
+        me = world.index(self.id)
+        times = self.script_time + np.linspace(0.0, LEADER_LOOKAHEAD, 11)
+        ahead = np.array([self._spline.evaluate(t)[0] for t in times])
+        if np.linalg.norm(ahead[-1] - ahead[0]) < 1.0:
+            return None  # standing: nothing to follow
+        near = np.linalg.norm(world.xy - world.xy[me], axis=1) < LEADER_SEARCH_RADIUS
+        near[me] = False
+        rows = np.flatnonzero(near)
+        if not len(rows):
+            return None
+        path = PathFrame(ahead)
+        sd = path.to_frame(world.xy[rows])
+        half_length = 0.5 * world.length[me]
+        on_path = ((np.abs(sd[:, 1]) < 0.5 * (world.width[rows] + world.width[me]))
+                   & (sd[:, 0] > half_length) & (sd[:, 0] < path.length))
+        if not on_path.any():
+            return None
+        k = int(np.flatnonzero(on_path)[np.argmin(sd[on_path, 0])])
+        row = rows[k]
+        cos = math.cos(float(world.yaw[row]) - float(path.heading_at(sd[k, 0])[0]))
+        gap = float(sd[k, 0]) - half_length - 0.5 * float(world.length[row])
+        return Obstacle(gap, float(world.speed[row]) * cos, "leader", world.ids[row],
+                        float(world.accel[row]) * cos)
 
     def record_tick(self, position: np.ndarray) -> None:
         """Log the 2 Hz position driven (and, in nominal mode, the nominal path)."""

@@ -8,6 +8,7 @@ At each prediction tick (every ``dt`` = 0.5 s) the episode pushes the current
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Sequence
 
 import numpy as np
 import torch
@@ -27,23 +28,29 @@ class AgentHistory:
         """Record one 2 Hz tick."""
         self.frames.append(world)
 
-    def build(self, centre_id: str) -> tuple[torch.Tensor, torch.Tensor, tuple[str, ...]]:
+    def build(self, centre_id: str, agents: Sequence[str] | None = None
+              ) -> tuple[torch.Tensor, torch.Tensor, tuple[str, ...]]:
         """Predictor input around ``centre_id`` (which must be in the latest frame).
+
+        Args:
+            centre_id: the agent at the centre (the victim).
+            agents: the other agents to include (ids of the latest frame); None: every
+                agent within ``radius`` m of the centre.
 
         Returns:
             history: ``(1, A, P, 2)`` float32 centre positions, metres; frames before
                 the first tick or where an agent was absent repeat its earliest seen
                 position (masked out).
             mask: ``(1, A, P)`` bool, True where the agent was observed.
-            ids: ``(A,)`` agent ids; ``ids[0] == centre_id``, then neighbours in
-                the latest frame's order.
+            ids: ``(A,)`` agent ids; ``ids[0] == centre_id``, then the others in
+                the latest frame's order (or in the order of ``agents``).
         """
         latest = self.frames[-1]
-        centre = latest.xy[latest.index(centre_id)]
-        near = np.linalg.norm(latest.xy - centre, axis=1) <= self.radius
-        ids = (centre_id,) + tuple(
-            vid for vid, ok in zip(latest.ids, near, strict=True) if ok and vid != centre_id
-        )
+        if agents is None:
+            centre = latest.xy[latest.index(centre_id)]
+            near = np.linalg.norm(latest.xy - centre, axis=1) <= self.radius
+            agents = [vid for vid, ok in zip(latest.ids, near, strict=True) if ok]
+        ids = (centre_id,) + tuple(vid for vid in agents if vid != centre_id)
         history = np.zeros((len(ids), self.P, 2))
         mask = np.zeros((len(ids), self.P), dtype=bool)
         offset = self.P - len(self.frames)

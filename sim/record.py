@@ -59,8 +59,8 @@ _STYLES: dict[str, tuple[float, tuple[int, int, int], float, str | None]] = {
     "victim": (2 * _BOX_RADIUS, VICTIM_COLOR, 5.0, "victim"),
     "adversary": (2 * _BOX_RADIUS, ADVERSARY_COLOR, 5.0, "adversary"),
 }
-_WARNING_WORDS = ("braking", "ttc", "drac", "jerk", "lat acc", "yaw rate", "off-road", "exposure",
-                  "lane change", "stall")
+_WARNING_WORDS = ("braking", "contact", "ttc", "drac", "jerk", "lat acc", "yaw rate",
+                  "off-road", "exposure", "lane change", "stall")
 
 
 def _closed_boxes(world: WorldState, rows: np.ndarray) -> np.ndarray:
@@ -193,11 +193,8 @@ class EpisodeRecorder:
             self._buffer_strips(world, "predictions", np.stack(strips) if same else strips)
         self._log_path_if_changed(world, "nominal", adversary_nominal)
         self._log_path_if_changed(world, "executed", adversary_executed)
-        if events:
-            self._rec.set_time("step", sequence=world.step)
-            self._rec.set_time("sim_time", duration=world.time)
-            for text in events:
-                self._rec.log(EVENTS_ENTITY, rr.TextLog(text, level=_event_level(text)))
+        for text in events:
+            self.log_event(world.step, world.time, text)
         for name, (value, valid) in metric_values.items():
             if valid and np.isfinite(value):
                 self._scalars.setdefault(name, ([], [], []))
@@ -208,6 +205,15 @@ class EpisodeRecorder:
         self._steps_buffered += 1
         if self._steps_buffered >= FLUSH_STEPS:
             self._flush()
+
+    def log_event(self, step: int, time: float, text: str) -> None:
+        """One line of the event log at ``step`` / ``time`` s (also for a finding made
+        later, such as a disagreement of the collision sources)."""
+        if self._closed:
+            raise RuntimeError(f"recorder for {self.path} is closed")
+        self._rec.set_time("step", sequence=step)
+        self._rec.set_time("sim_time", duration=time)
+        self._rec.log(EVENTS_ENTITY, rr.TextLog(text, level=_event_level(text)))
 
     @staticmethod
     def _rows_of(world: WorldState, vehicle_id: str) -> np.ndarray:

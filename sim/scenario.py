@@ -9,6 +9,7 @@ was expected, before SUMO starts. The schema is documented in
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 from collections.abc import Callable
@@ -20,6 +21,10 @@ import yaml
 
 ATTACK_TYPES = ("none", "ta4tp", "noise")
 ADVERSARY_BEHAVIOURS = ("nominal", "waypoints", "cut_in")
+LANE_CHANGE_POLICIES = ("route", "sumo")
+WAYPOINT_FRAMES = ("victim", "route", "world")
+WAYPOINT_DT = 0.5
+"""s between scripted waypoints (2 Hz, the predictors' rate)."""
 MAX_WAYPOINT_SPEED = 70.0
 """m/s, the most two consecutive ``adversary.waypoints`` may imply (the grid's speed bound)."""
 _PLAIN_NAME = re.compile(r"[A-Za-z0-9_.-]+")
@@ -83,8 +88,8 @@ class VictimConfig:
     Attributes:
         route: edge ids it drives.
         vehicle: id of a demand vehicle to take over.
-        depart: insertion time, s (traffic warms up before); with ``vehicle``, the
-            earliest time it is taken over.
+        depart: insertion time, s of simulation time (traffic warms up before; None:
+            the scenario's ``begin``); with ``vehicle``, the earliest take-over time.
         lane: lane index on the first edge (0 = rightmost).
         depart_pos: metres from the start of the first edge (front bumper).
         depart_speed: m/s.
@@ -101,7 +106,7 @@ class VictimConfig:
 
     route: tuple[str, ...] = ()
     vehicle: str | None = None
-    depart: float = 0.0
+    depart: float | None = None
     lane: int = 0
     depart_pos: float = 10.0
     depart_speed: float = 10.0
@@ -134,25 +139,62 @@ class CutIn:
 
 @dataclass(frozen=True)
 class AdversaryConfig:
-    """The attacker's vehicle, inserted relative to the victim.
+    """The attacker's vehicle.
+
+    It enters in one of three ways (:attr:`placement`): ``relative`` to the victim
+    (``lane_offset`` lanes beside, ``gap`` m ahead, inserted with it), on its own
+    ``route`` (lane, depart_pos, depart), or by taking over demand ``vehicle``.
 
     Attributes:
-        lane_offset: lanes to the left (+) or right (-) of the victim's lane.
+        lane_offset: lanes to the left (+) or right (-) of the victim's lane (relative).
         gap: m ahead (+) or behind (-) of the victim, along the lane, centre to centre.
-        speed: m/s at insertion (SUMO's departSpeed); a scripted behaviour drives
-            at its own speed from the first placement on.
+        route: its own edge ids.
+        lane: lane index on its first route edge.
+        depart_pos: m along its first route edge (front bumper).
+        vehicle: id of a demand vehicle to take over.
+        depart: s of simulation time it departs (route) or is taken over at the earliest
+            (vehicle); None: with the victim.
+        speed: m/s at insertion; a scripted behaviour then drives at its own speed.
         behaviour: ``nominal`` (SUMO drives it), ``waypoints`` or ``cut_in`` (we drive it).
-        waypoints: 2 Hz ``(s, d)`` points in metres: ``s`` along the victim's lane from
-            the victim's insertion position, ``d`` lateral offset (left +) from its centre.
-        cut_in: parameters when ``behaviour == "cut_in"``.
+        lane_changes: nominal only: ``route`` (SUMO changes lanes only where the route
+            needs it) or ``sumo`` (SUMO's own lane changing, overtaking included).
+        waypoint_frame: the frame of ``waypoints``: ``victim`` (s along the victim's
+            lane from the victim's start, d left of its centre), ``route`` (s along the
+            adversary's own route from its start, d left of its lane centre) or
+            ``world`` (x, y of the network).
+        waypoints: 2 Hz points in metres, in ``waypoint_frame``.
+        cut_in: parameters when ``behaviour == "cut_in"`` (relative placement only).
+        follow_leader: scripted only: slow down behind a leader on its scripted path
+            (the path is kept, the timing stretches); False: the script's timing exactly.
+        wait_for_gap: relative only: s to wait, from the victim's depart, until both
+            places are free and SUMO inserts both at the requested gap; None: insert
+            once, wherever SUMO can.
     """
 
     lane_offset: int = 1
     gap: float = 20.0
+    route: tuple[str, ...] = ()
+    lane: int = 0
+    depart_pos: float = 10.0
+    vehicle: str | None = None
+    depart: float | None = None
     speed: float = 10.0
     behaviour: str = "nominal"
+    lane_changes: str = "route"
+    waypoint_frame: str = "victim"
     waypoints: tuple[tuple[float, float], ...] = ()
     cut_in: CutIn | None = None
+    follow_leader: bool = True
+    wait_for_gap: float | None = None
+
+    @property
+    def placement(self) -> str:
+        """``relative``, ``route`` or ``vehicle``."""
+        return "route" if self.route else "vehicle" if self.vehicle is not None else "relative"
+
+    @property
+    def scripted(self) -> bool:
+        return self.behaviour != "nominal"
 
 
 @dataclass(frozen=True)
@@ -205,6 +247,7 @@ class Scenario:
     seed: int = 0
     duration: float = 60.0
     step_length: float = 0.1
+    begin: float = 0.0
 
 
 class _Fields:
@@ -387,7 +430,7 @@ def _victim(f: _Fields) -> VictimConfig:
     victim = VictimConfig(
         route=route,
         vehicle=vehicle,
-        depart=f.non_negative("depart", d.depart),
+        depart=f.non_negative("depart", -1.0) if f.has("depart") else None,
         lane=f.integer("lane", d.lane, 0, 9),
         depart_pos=f.non_negative("depart_pos", d.depart_pos),
         depart_speed=f.non_negative("depart_speed", d.depart_speed),
@@ -417,9 +460,8 @@ def _waypoints(f: _Fields) -> tuple[tuple[float, float], ...]:
         for p in value
     )
     if not ok or len(value) < 2:
-        f.fail(f.where("waypoints"), "a list of at least two [s, d] pairs of finite numbers")
-    from sim.adversary import WAYPOINT_DT
-
+        f.fail(f.where("waypoints"), "a list of at least two [s, d] (or [x, y]) pairs of "
+                                     "finite numbers")
     for i in range(1, len(value)):
         speed = math.dist(value[i - 1], value[i]) / WAYPOINT_DT
         if speed > MAX_WAYPOINT_SPEED:
@@ -429,37 +471,90 @@ def _waypoints(f: _Fields) -> tuple[tuple[float, float], ...]:
     return tuple((float(s), float(d)) for s, d in value)
 
 
+def _cut_in(f: _Fields | None) -> CutIn | None:
+    if f is None:
+        return None
+    c = CutIn()
+    cut_in = CutIn(
+        start=f.non_negative("start", c.start),
+        duration=f.positive("duration", c.duration),
+        speed=f.number("speed", c.speed, lambda v: 0 <= v <= MAX_WAYPOINT_SPEED,
+                       f"a number in [0, {MAX_WAYPOINT_SPEED:g}] m/s"),
+        keep_lane=f.boolean("keep_lane", c.keep_lane),
+    )
+    f.finish()
+    return cut_in
+
+
+_ONLY_WITH = {
+    "relative": ("lane_offset", "gap", "wait_for_gap", "cut_in"),
+    "route": ("lane", "depart_pos"),
+    "own": ("depart",),
+    "scripted": ("follow_leader", "waypoint_frame"),
+    "nominal": ("lane_changes",),
+}
+"""Keys that only a placement (relative, own route, own route or vehicle) or a kind of
+behaviour uses; given elsewhere they are refused."""
+
+
+def _refuse_unused(f: _Fields, placement: str, behaviour: str) -> None:
+    groups = {
+        "relative": (placement == "relative", "with the relative placement (no 'route' or "
+                                              "'vehicle')"),
+        "route": (placement == "route", "with 'route'"),
+        "own": (placement != "relative", "with 'route' or 'vehicle'"),
+        "scripted": (behaviour != "nominal", "with behaviour waypoints or cut_in"),
+        "nominal": (behaviour == "nominal", "with behaviour nominal"),
+    }
+    for group, keys in _ONLY_WITH.items():
+        used, where = groups[group]
+        for key in keys:
+            if f.has(key) and not used:
+                f.refuse(f.where(key), f"only used {where}; remove it")
+    for key in ("waypoints", "cut_in"):
+        if f.has(key) and behaviour != key:
+            f.refuse(f.where(key), f"only used with behaviour: {key}, but behaviour is "
+                                   f"{behaviour}; remove it")
+
+
 def _adversary(f: _Fields | None) -> AdversaryConfig | None:
     if f is None:
         return None
     d = AdversaryConfig()
     behaviour = f.text("behaviour", d.behaviour, ADVERSARY_BEHAVIOURS)
-    for key in ("waypoints", "cut_in"):
-        if f.has(key) and behaviour != key:
-            f.refuse(f.where(key), f"only used with behaviour: {key}, but behaviour is "
-                                   f"{behaviour}; remove it")
-    cut = f.sub("cut_in")
-    cut_in = None
-    if cut is not None:
-        c = CutIn()
-        cut_in = CutIn(
-            start=cut.non_negative("start", c.start),
-            duration=cut.positive("duration", c.duration),
-            speed=cut.number("speed", c.speed, lambda v: 0 <= v <= MAX_WAYPOINT_SPEED,
-                             f"a number in [0, {MAX_WAYPOINT_SPEED:g}] m/s"),
-            keep_lane=cut.boolean("keep_lane", c.keep_lane),
-        )
-        cut.finish()
+    route = f.texts("route") or ()
+    if f.has("route") and not route:
+        f.fail(f.where("route"), "a non-empty list of edge ids")
+    vehicle = f.text("vehicle") if f.has("vehicle") else None
+    f.raw("vehicle")
+    if route and vehicle is not None:
+        f.fail(f.path, "at most one of 'route' or 'vehicle'")
+    placement = "route" if route else "vehicle" if vehicle is not None else "relative"
+    _refuse_unused(f, placement, behaviour)
+    wait = f.number("wait_for_gap", -1.0, lambda v: v > 0, "a number of seconds > 0")
     adversary = AdversaryConfig(
         lane_offset=f.integer("lane_offset", d.lane_offset, -4, 4),
         gap=f.number("gap", d.gap),
+        route=route,
+        lane=f.integer("lane", d.lane, 0, 9),
+        depart_pos=f.non_negative("depart_pos", d.depart_pos),
+        vehicle=vehicle,
+        depart=f.non_negative("depart", -1.0) if f.has("depart") else None,
         speed=f.non_negative("speed", d.speed),
         behaviour=behaviour,
+        lane_changes=f.text("lane_changes", d.lane_changes, LANE_CHANGE_POLICIES),
+        waypoint_frame=f.text("waypoint_frame", d.waypoint_frame, WAYPOINT_FRAMES),
         waypoints=_waypoints(f),
-        cut_in=cut_in,
+        cut_in=_cut_in(f.sub("cut_in")),
+        follow_leader=f.boolean("follow_leader", d.follow_leader),
+        wait_for_gap=wait if wait > 0 else None,
     )
-    if behaviour == "cut_in" and cut_in is None:
-        adversary = AdversaryConfig(**{**adversary.__dict__, "cut_in": CutIn()})
+    if behaviour == "cut_in" and placement != "relative":
+        f.refuse(f.where("behaviour"), "cut_in moves into the victim's lane from beside it: "
+                                       "only with the relative placement (lane_offset, gap); "
+                                       "use waypoints with 'route' or 'vehicle'")
+    if behaviour == "cut_in" and adversary.cut_in is None:
+        adversary = dataclasses.replace(adversary, cut_in=CutIn())
     if behaviour == "waypoints" and not adversary.waypoints:
         f.fail(f.where("waypoints"), "waypoints when behaviour is 'waypoints'")
     f.finish()
@@ -547,9 +642,11 @@ def load_scenario(path: str | Path) -> Scenario:
     if top.has("name") and (not _PLAIN_NAME.fullmatch(name) or name in (".", "..")):
         top.fail("name", f"a plain file name (letters, digits, '-', '_', '.'; not '.' or '..'; "
                          f"it names the output folder <out>/<name>-seed<seed>), got {name!r}")
+    begin = top.non_negative("begin", 0.0)
     scenario = Scenario(
         name=name,
         file=path,
+        begin=begin,
         seed=top.integer("seed", 0, 0, 2**31 - 1),
         duration=top.positive("duration", 60.0),
         step_length=top.number("step_length", 0.1, lambda v: 0.01 <= v <= 0.5,
@@ -566,4 +663,19 @@ def load_scenario(path: str | Path) -> Scenario:
     if abs(0.5 / scenario.step_length - round(0.5 / scenario.step_length)) > 1e-9:
         top.fail("step_length", "a divisor of the 0.5 s prediction period (e.g. 0.1, 0.05, 0.25)")
     top.finish()
-    return scenario
+    return _resolve_departs(scenario, top)
+
+
+def _resolve_departs(scenario: Scenario, top: _Fields) -> Scenario:
+    """The victim departs at ``begin`` unless told otherwise; no depart before ``begin``."""
+    victim = scenario.victim
+    if victim.depart is None:
+        victim = dataclasses.replace(victim, depart=scenario.begin)
+    departs = {"victim.depart": victim.depart}
+    if scenario.adversary is not None and scenario.adversary.depart is not None:
+        departs["adversary.depart"] = scenario.adversary.depart
+    for where, depart in departs.items():
+        if depart < scenario.begin:
+            top.fail(where, f"a time >= begin ({scenario.begin:g} s: SUMO starts there), "
+                            f"got {depart:g}")
+    return dataclasses.replace(scenario, victim=victim)

@@ -1,31 +1,12 @@
 """The victim: a prediction-aware planner on top of a trajectory predictor.
 
-Every 0.5 s (a prediction tick) the victim predicts each neighbour's next F
-positions. A neighbour becomes an *intruder* when its predicted motion
-(interpolated to :data:`CONFLICT_DT`) enters the victim's *corridor* (its path
-ahead along its route, half-width = lane width / 2 + the neighbour's half
-width) *where and when the victim would be there* at its current speed: within
-a safe following distance ahead of the victim's predicted position, or beside
-it (cross traffic facing a red light it can still stop at is trusted to stop).
-Every simulation step the victim follows, with the IDM car-following law
-(Treiber et al. 2000), the closest of: its current leader in the corridor,
-every intruder (projected onto the corridor at its current position, moving
-with its speed along the path), and a red light. For intruders and red lights
-it brakes no harder than the constant deceleration that stops the closing in
-time, or ``comfort_decel`` if that is more (IDM over-brakes at small gaps; a
-predicted intrusion is not yet a fact); it crosses a light that turned red or
-yellow too late to stop at :data:`YELLOW_STOP_DECEL`. It keeps to the lane's speed
-limit and to SUMO's speed through the next junction, and slows down (constant
-deceleration) before any part of its path ahead whose curvature asks for more
-than :data:`COMFORT_LAT_ACCEL` at its speed. When the deceleration needed to
-stop behind any obstacle exceeds :data:`EMERGENCY_THRESHOLD` it brakes with its
-emergency deceleration. Changes of the commanded acceleration are
-jerk-limited: releasing the brake at :data:`MAX_RELEASE_JERK`, speeding up at
-:data:`MAX_RISE_JERK`, comfortable braking at
-:data:`MAX_COMFORT_JERK`; braking is immediate when the situation is urgent
-(a constant deceleration beyond the comfortable one is needed, or the leader or
-red light is closer than the safe gap ``min_gap + time_headway * speed``). It changes
-lanes only when its route demands it.
+At each 0.5 s prediction tick :meth:`Victim.predict` predicts the agents that can reach
+its corridor within the horizon and marks as *intruders* those predicted to enter its
+path where and when it will be there. Every simulation step :meth:`Victim.command`
+follows the closest of its leader, the intruders and a red light with the ACC law
+(:mod:`sim.car_following`), slows for curves and junctions, and names what limited it
+(``Command.reason`` and ``Command.partner``). The rules and their constants are
+described in ``docs/planner.md``.
 """
 
 from __future__ import annotations
@@ -37,43 +18,38 @@ import numpy as np
 import torch
 
 from predictors.base import Predictor
+from sim.car_following import Obstacle, acc_accel, needed_decel
 from sim.history import AgentHistory
 from sim.path import PathFrame
 from sim.scenario import VictimConfig
-from sim.state import WorldState
+from sim.state import PEDESTRIAN, WorldState
 
 EMERGENCY_THRESHOLD = 4.5
-"""m/s^2: needed deceleration beyond which the victim brakes at its emergency rate
-(SUMO's default passenger-car deceleration, see DESIGN.md)."""
+"""m/s^2: a needed deceleration beyond this is answered with the emergency deceleration."""
 MAX_RISE_JERK = 2.0
-"""m/s^3: a positive commanded acceleration rises at most this fast (speeding up is
-smooth); it may fall at once (braking is never delayed)."""
+"""m/s^3: how fast a positive command may rise (braking is never delayed)."""
 MAX_RELEASE_JERK = 3.5
-"""m/s^3: a braking command eases off at most this fast: quickly (at 2 m/s^3 an
-emergency stop took 3 s to release and the victim kept braking on a free road), and
-still below nuPlan's 4.13 m/s^3 comfort bound."""
+"""m/s^3: how fast a braking command may ease off."""
 MAX_COMFORT_JERK = 3.0
-"""m/s^3: the commanded acceleration falls at most this fast while braking is not urgent
-(below nuPlan's 4.13 m/s^3 comfort bound)."""
+"""m/s^3: how fast a non-urgent braking command may build up."""
 COMFORT_LAT_ACCEL = 2.5
-"""m/s^2, lateral acceleration the victim accepts in a curve."""
+"""m/s^2, lateral acceleration accepted in a curve."""
 CURVE_WINDOW = 6.0
-"""m, the length over which the path's curvature is measured (about a car's length)."""
+"""m over which the path's curvature is measured."""
 CURVE_SAMPLE = 1.0
-"""m between the points of the path ahead whose curvature the victim checks."""
+"""m between the path points whose curvature is checked."""
 YELLOW_STOP_DECEL = 3.4
-"""m/s^2: a light turning yellow or red that would need more to stop at is crossed (the
-deceleration of ITE's yellow-interval formula, 11.2 ft/s^2)."""
+"""m/s^2: a light turning red that needs more to stop at is crossed (ITE, 11.2 ft/s^2)."""
 CURVE_REACTION = 1.0
-"""s: a curve closer than this many seconds at the current speed (or under the car) is
-reached over this time, so a small excess speed in a curve is corrected gently."""
+"""s: a curve nearer than this is reached over this time (gentle correction)."""
 SECTION_MARGIN = 20.0
-"""m of path kept behind the victim and beyond ``lookahead`` for its checks (longer than
-any vehicle); projections onto that section only are cheap on long routes."""
+"""m of path kept behind the victim and beyond the lookahead for its checks."""
 CONFLICT_DT = 0.1
-"""s, predictions are interpolated to this step for the time-consistent intrusion check."""
+"""s, predictions are interpolated to this step for the intrusion check."""
 LANE_CHANGE_DURATION = 3.0
 """s, duration of a route-forced lane change."""
+REACH_ACCEL = {"vehicle": 3.0, PEDESTRIAN: 1.0}
+"""m/s^2 an agent of that kind may speed up by to reach the corridor (relevance bound)."""
 
 
 @dataclass(frozen=True)
@@ -85,23 +61,16 @@ class Command:
         speed: m/s the victim has after the step.
         lane_change: -1/0/+1 lanes to change now (left +).
         reason: what limited the acceleration: ``free``, ``leader``, ``intruder``,
-            ``red_light``, ``turn`` (slowing for the next junction), or ``emergency``
-            when emergency braking.
+            ``red_light``, ``turn`` (a curve or junction ahead), ``emergency``.
+        partner: who or what: an agent id, ``red_light``, ``curve``, ``junction``,
+            ``speed_limit`` (free, above the lane's limit), or ``""`` (free road).
     """
 
     accel: float
     speed: float
     lane_change: int
     reason: str
-
-
-@dataclass(frozen=True)
-class Obstacle:
-    """Something to follow: bumper gap (m) and speed along the path (m/s)."""
-
-    gap: float
-    speed: float
-    kind: str
+    partner: str = ""
 
 
 @dataclass(frozen=True)
@@ -121,97 +90,86 @@ class RoadAhead:
     turn: tuple[float, float] | None = None
 
 
-def idm_accel(config: VictimConfig, speed: float, obstacle: Obstacle | None,
-              desired: float | None = None) -> float:
-    """IDM acceleration, m/s^2, toward ``desired`` (default ``desired_speed``), behind ``obstacle``.
-
-    An obstacle with negative speed along the path (oncoming, crossing) counts as standing.
-    Above the desired speed the free-road term is the improved IDM's, which slows down at
-    most at ``comfort_decel`` (IDM's ``1 - (v / v0)^4`` asks for -35 m/s^2 at twice v0:
-    a victim departing or taken over faster than its desired speed, or entering a slower
-    road, braked at its emergency rate on an empty road).
-    """
-    desired = config.desired_speed if desired is None else max(desired, 0.1)
-    if speed <= desired:
-        free = config.max_accel * (1.0 - (speed / desired) ** 4)
-    else:  # IIDM (Treiber & Kesting 2013): at most comfort_decel above the desired speed
-        exponent = 4.0 * config.max_accel / config.comfort_decel
-        free = -config.comfort_decel * (1.0 - (desired / speed) ** exponent)
-    if obstacle is None:
-        return free
-    dv = speed - max(obstacle.speed, 0.0)
-    desired_gap = config.min_gap + max(
-        0.0,
-        speed * config.time_headway
-        + speed * dv / (2.0 * math.sqrt(config.max_accel * config.comfort_decel)),
-    )
-    return free - config.max_accel * (desired_gap / max(obstacle.gap, 0.1)) ** 2
-
-
-def needed_decel(speed: float, obstacle: Obstacle) -> float:
-    """Constant deceleration (m/s^2, positive) that stops the closing before the gap closes.
-
-    An obstacle coming toward the victim (negative speed along the path) counts as
-    standing: braking can only stop the victim, not undo the other's motion.
-    """
-    dv = speed - max(obstacle.speed, 0.0)
-    if dv <= 0:
-        return 0.0
-    return dv * dv / (2.0 * max(obstacle.gap, 0.1))
-
-
 class Victim:
-    """Planner state of one victim vehicle."""
+    """Planner state of one victim vehicle.
+
+    Attributes:
+        predictions: last tick's predictions, agent id -> ``(F, 2)`` metres.
+        intruders: ids predicted (last tick) to enter the path ahead.
+        lane_width: m, width of the victim's current lane (the episode updates it).
+        last_accel: m/s^2, the last command's acceleration.
+    """
 
     def __init__(self, vehicle_id: str, config: VictimConfig, predictor: Predictor,
                  step_length: float) -> None:
         self.id, self.config, self.predictor = vehicle_id, config, predictor
         self.step_length = step_length
         self.predictions: dict[str, np.ndarray] = {}
-        """Last tick's predictions: neighbour id -> ``(F, 2)`` metres."""
         self.intruders: tuple[str, ...] = ()
         self.lane_change_until = -math.inf
         self.lane_width = 3.2
         self.last_accel = 0.0
-        """m, width of the victim's current lane (the episode updates it)."""
 
     def lane_changing(self, time: float) -> bool:
         return time < self.lane_change_until
 
-    def corridor_half_width(self, neighbour_width: float) -> float:
+    def corridor_half_width(self, neighbour_width: float | np.ndarray) -> float | np.ndarray:
         """m: half the victim's lane width plus half the neighbour's width."""
         return 0.5 * self.lane_width + 0.5 * neighbour_width
 
     def lookahead(self, speed: float) -> float:
-        """m of path ahead the victim checks at ``speed`` m/s: ``lookahead``, or farther when
-        it needs more to stop comfortably behind a standing obstacle (``speed^2 / (2
-        comfort_decel)`` plus the safe gap; at 25 m/s a 60 m look saw a stopped car too late
-        and braked at its emergency rate)."""
+        """m of path checked at ``speed`` m/s: ``lookahead``, or a comfortable stop plus the
+        safe gap when that is longer."""
         c = self.config
         stopping = speed**2 / (2.0 * c.comfort_decel) + c.min_gap + c.time_headway * speed
         return max(c.lookahead, stopping)
 
-    def _section(self, world: WorldState, path: PathFrame) -> PathFrame:
-        """The part of ``path`` the victim's checks look at (:data:`SECTION_MARGIN`)."""
+    def _section(self, world: WorldState, path: PathFrame) -> tuple[PathFrame, float]:
+        """The part of ``path`` the checks look at, and the victim's centre ``s`` on it (m)."""
         me = world.index(self.id)
         s_me = float(path.to_frame(world.xy[me])[0, 0])
         ahead = self.lookahead(float(world.speed[me]))
-        return path.section(s_me - SECTION_MARGIN, s_me + ahead + SECTION_MARGIN)
+        return path.section(s_me - SECTION_MARGIN, s_me + ahead + SECTION_MARGIN), s_me
+
+    def relevant(self, world: WorldState, path: PathFrame) -> tuple[str, ...]:
+        """Ids of the agents within ``neighbour_radius`` that could reach the victim's
+        corridor within the prediction horizon (at their speed plus :data:`REACH_ACCEL`),
+        in the snapshot's order; the predictor sees these and the victim only."""
+        me = world.index(self.id)
+        near = np.linalg.norm(world.xy - world.xy[me], axis=1) <= self.config.neighbour_radius
+        near[me] = False
+        rows = np.flatnonzero(near)
+        if not len(rows):
+            return ()
+        path, _ = self._section(world, path)
+        horizon = self.predictor.F * self.predictor.dt
+        sd = path.to_frame(world.xy[rows])
+        accel = np.array([REACH_ACCEL.get(world.kind[i], REACH_ACCEL["vehicle"]) for i in rows])
+        reach = world.speed[rows] * horizon + 0.5 * accel * horizon**2
+        off_corridor = np.abs(sd[:, 1]) - self.corridor_half_width(world.width[rows])
+        return tuple(world.ids[i] for i, ok in zip(rows, off_corridor <= reach, strict=True)
+                     if ok)
 
     def predict(self, history: AgentHistory, world: WorldState, path: PathFrame,
-                stopping_at_red: frozenset[str] = frozenset()) -> None:
-        """Prediction tick: predict neighbours and find the intruders (see the module doc).
+                stopping_at_red: frozenset[str] = frozenset(),
+                agents: tuple[str, ...] | None = None) -> None:
+        """Prediction tick: predict the ``agents`` (None: :meth:`relevant`) and find the
+        intruders.
 
-        Neighbours in ``stopping_at_red`` (they face a red light they can still stop at)
-        are trusted to stop and are never intruders.
+        An agent is an intruder when its predicted motion (interpolated to
+        :data:`CONFLICT_DT`) enters the victim's corridor within a safe following
+        distance ahead of, or beside, where the victim will be at its current speed.
+        Agents in ``stopping_at_red`` (facing a red light they can still stop at) are
+        trusted to stop and are never intruders.
         """
-        tensor, mask, ids = history.build(self.id)
+        if agents is None:
+            agents = self.relevant(world, path)
+        tensor, mask, ids = history.build(self.id, agents)
         with torch.no_grad():
             future = self.predictor.predict(tensor, mask)[0].double().numpy()
         self.predictions = {vid: future[a] for a, vid in enumerate(ids) if vid != self.id}
-        path = self._section(world, path)
+        path, s_me = self._section(world, path)
         me = world.index(self.id)
-        s_me = path.to_frame(world.xy[me])[0, 0]
         speed = float(world.speed[me])
         horizon = self.predictor.F * self.predictor.dt
         times = np.arange(1, round(horizon / CONFLICT_DT) + 1) * CONFLICT_DT
@@ -235,40 +193,46 @@ class Victim:
                 intruders.append(vid)
         self.intruders = tuple(intruders)
 
-    def _obstacles(self, world: WorldState, path: PathFrame, red_light: float | None
-                   ) -> list[Obstacle]:
+    def obstacles(self, world: WorldState, path: PathFrame, s_me: float,
+                  red_light: float | None) -> list[Obstacle]:
+        """Agents in the corridor ahead (leaders), intruders ahead, and a red light.
+
+        Speeds and accelerations are along the path's direction at each agent
+        (:meth:`PathFrame.heading_at`), so a kink where lane shapes join does not turn a
+        moving car into a standing one.
+        """
         me = world.index(self.id)
         ahead = self.lookahead(float(world.speed[me]))
         near = np.linalg.norm(world.xy - world.xy[me], axis=1) < ahead + SECTION_MARGIN
-        others = [i for i in np.flatnonzero(near) if i != me]
-        sd_me = path.to_frame(world.xy[me])[0]
+        near[me] = False
+        rows = np.flatnonzero(near)
         obstacles = []
-        if others:
-            sd = path.to_frame(world.xy[others])
-            _, heading = path.to_xy(sd)
-            for k, i in enumerate(others):
-                s, d = sd[k]
-                gap = s - sd_me[0] - 0.5 * (world.length[me] + world.length[i])
-                in_lane = abs(d) < self.corridor_half_width(world.width[i])
-                intruder = world.ids[i] in self.intruders
-                if not (in_lane or intruder) or s <= sd_me[0] or gap > ahead:
-                    continue
-                along = world.speed[i] * math.cos(world.yaw[i] - heading[k])
-                obstacles.append(Obstacle(gap, along, "leader" if in_lane else "intruder"))
+        if len(rows):
+            sd = path.to_frame(world.xy[rows])
+            gap = sd[:, 0] - s_me - 0.5 * (world.length[me] + world.length[rows])
+            in_lane = np.abs(sd[:, 1]) < self.corridor_half_width(world.width[rows])
+            intruder = np.array([world.ids[i] in self.intruders for i in rows], dtype=bool)
+            keep = (in_lane | intruder) & (sd[:, 0] > s_me) & (gap <= ahead)
+            if keep.any():
+                rows, sd, gap, in_lane = rows[keep], sd[keep], gap[keep], in_lane[keep]
+                cos = np.cos(world.yaw[rows] - path.heading_at(sd[:, 0]))
+                for k, i in enumerate(rows):
+                    obstacles.append(Obstacle(
+                        float(gap[k]), float(world.speed[i] * cos[k]),
+                        "leader" if in_lane[k] else "intruder", world.ids[i],
+                        float(world.accel[i] * cos[k])))
         if red_light is not None and red_light >= 0:
-            obstacles.append(Obstacle(red_light, 0.0, "red_light"))
+            obstacles.append(Obstacle(red_light, 0.0, "red_light", "red_light"))
         return obstacles
 
     def curve_accel(self, world: WorldState, path: PathFrame, speed: float) -> float:
         """m/s^2, the most the victim may accelerate for the curves of its path.
 
-        The comfortable curve speed (lateral :data:`COMFORT_LAT_ACCEL`) of every point from
-        the victim's rear to :meth:`lookahead` ahead of its front bounds the speed: a point
-        farther than :data:`CURVE_REACTION` s ahead whose curve speed is below ``speed``
-        asks for the constant deceleration that reaches it there; a nearer one (or one
-        under the car) bounds the acceleration to reach its curve speed in that time,
-        so the victim neither overshoots in a curve nor brakes hard in it. Very large
-        where the road is straight.
+        Every point from the victim's rear to :meth:`lookahead` ahead of its front bounds
+        the speed by its comfortable curve speed (lateral :data:`COMFORT_LAT_ACCEL`): a
+        point farther than :data:`CURVE_REACTION` s ahead asks for the constant
+        deceleration that reaches that speed there; a nearer one bounds the acceleration
+        to reach it in that time. Very large where the road is straight.
         """
         me = world.index(self.id)
         half = 0.5 * float(world.length[me])
@@ -281,40 +245,49 @@ class Victim:
                          (limit_sq - speed**2) / (2.0 * np.maximum(s - s_front, reach)), math.inf)
         return float(np.min(bound))
 
-    def command(self, world: WorldState, path: PathFrame, road: RoadAhead) -> Command:
-        """This step's command from the current snapshot, the road and the last predictions."""
-        speed = float(world.speed[world.index(self.id)])
-        path = self._section(world, path)
-        desired = min(self.config.desired_speed, road.speed_limit)
-        accel, reason = idm_accel(self.config, speed, None, desired), "free"
-        slow_down = self.curve_accel(world, path, speed)
+    def _road_bound(self, world: WorldState, path: PathFrame, speed: float, road: RoadAhead
+                    ) -> tuple[float, str]:
+        """The acceleration curves and the next junction allow, and which of them binds."""
+        bound, partner = self.curve_accel(world, path, speed), "curve"
         if road.turn is not None and speed > road.turn[1]:
             distance, limit = road.turn
-            slow_down = min(slow_down, (limit**2 - speed**2) / (2.0 * max(distance, 1.0)))
-        if slow_down < accel:
-            accel, reason = slow_down, "turn"
-        urgent = slow_down < -self.config.comfort_decel
-        emergency = False
-        safe_gap = self.config.min_gap + self.config.time_headway * speed
-        for obstacle in self._obstacles(world, path, road.red_light):
+            junction = (limit**2 - speed**2) / (2.0 * max(distance, 1.0))
+            if junction < bound:
+                bound, partner = junction, "junction"
+        return bound, partner
+
+    def command(self, world: WorldState, path: PathFrame, road: RoadAhead) -> Command:
+        """This step's command from the current snapshot, the road and the last predictions."""
+        c = self.config
+        speed = float(world.speed[world.index(self.id)])
+        path, s_me = self._section(world, path)
+        desired = min(c.desired_speed, road.speed_limit)
+        accel = acc_accel(c, speed, None, desired)
+        reason, partner = "free", "speed_limit" if speed > desired and desired < c.desired_speed \
+            else ""
+        bound, bound_partner = self._road_bound(world, path, speed, road)
+        if bound < accel:
+            accel, reason, partner = bound, "turn", bound_partner
+        urgent = bound < -c.comfort_decel
+        emergency: Obstacle | None = None
+        safe_gap = c.min_gap + c.time_headway * speed
+        for obstacle in self.obstacles(world, path, s_me, road.red_light):
             need = needed_decel(speed, obstacle)
             if obstacle.kind == "red_light" and need > YELLOW_STOP_DECEL:
                 continue  # too late to stop comfortably at the yellow: cross
-            a = idm_accel(self.config, speed, obstacle, desired)
-            if obstacle.kind != "leader":  # IDM over-brakes at small gaps
-                a = max(a, -max(self.config.comfort_decel, need))
+            a = acc_accel(c, speed, obstacle, desired)
+            if obstacle.kind != "leader":  # a predicted intrusion is not yet a fact
+                a = max(a, -max(c.comfort_decel, need))
             if a < accel:
-                accel, reason = a, obstacle.kind
-            urgent |= need > self.config.comfort_decel or (obstacle.kind != "intruder"
-                                                            and obstacle.gap < safe_gap)
-            emergency |= obstacle.kind != "red_light" and need > EMERGENCY_THRESHOLD
-        if emergency:
-            accel, reason = -self.config.emergency_decel, "emergency"
-        accel = min(accel, self.last_accel + MAX_RELEASE_JERK * self.step_length,
-                    max(self.last_accel, 0.0) + MAX_RISE_JERK * self.step_length)
-        if not urgent:
-            accel = max(accel, self.last_accel - MAX_COMFORT_JERK * self.step_length)
-        accel = float(np.clip(accel, -self.config.emergency_decel, self.config.max_accel))
+                accel, reason, partner = a, obstacle.kind, obstacle.partner
+            urgent |= need > c.comfort_decel or (obstacle.kind != "intruder"
+                                                 and obstacle.gap < safe_gap)
+            if obstacle.kind != "red_light" and need > EMERGENCY_THRESHOLD and (
+                    emergency is None or need > needed_decel(speed, emergency)):
+                emergency = obstacle
+        if emergency is not None:
+            accel, reason, partner = -c.emergency_decel, "emergency", emergency.partner
+        accel = self._jerk_limited(accel, urgent)
         new_speed = max(0.0, speed + accel * self.step_length)
         accel = (new_speed - speed) / self.step_length
         self.last_accel = accel
@@ -322,4 +295,13 @@ class Victim:
         if road.lane_change_needed and not self.lane_changing(world.time):
             change = int(np.sign(road.lane_change_needed))
             self.lane_change_until = world.time + LANE_CHANGE_DURATION
-        return Command(accel, new_speed, change, reason)
+        return Command(accel, new_speed, change, reason, partner)
+
+    def _jerk_limited(self, accel: float, urgent: bool) -> float:
+        """``accel`` after the jerk limits (braking builds up gently unless ``urgent``)."""
+        dt = self.step_length
+        accel = min(accel, self.last_accel + MAX_RELEASE_JERK * dt,
+                    max(self.last_accel, 0.0) + MAX_RISE_JERK * dt)
+        if not urgent:
+            accel = max(accel, self.last_accel - MAX_COMFORT_JERK * dt)
+        return float(np.clip(accel, -self.config.emergency_decel, self.config.max_accel))

@@ -175,6 +175,7 @@ class World:
         self.step_index = 0
         self._open = False
         self._paths: dict[tuple, np.ndarray] = {}
+        self._routes_added = 0
         self._static: dict[str, tuple[float, float, str]] = {}
         """id -> (length m, width m, kind) of every subscribed agent."""
         self._lane_facts: dict[tuple[str, int], tuple[int, float, float | None]] = {}
@@ -288,6 +289,9 @@ class World:
         persons = {PERSON_PREFIX + pid: values
                    for pid, values in libsumo.person.getAllSubscriptionResults().items()
                    if not values[tc.VAR_VEHICLE]}  # one riding a vehicle is that vehicle
+        if self.step_index == 0:  # libsumo keeps an earlier simulation's results until a step
+            vehicles = {vid: r for vid, r in vehicles.items() if vid in self._static}
+            persons = {pid: r for pid, r in persons.items() if pid in self._static}
         ids = (*vehicles, *persons)
         rows = (*vehicles.values(), *persons.values())
         static = [self._static[vid] for vid in ids]
@@ -297,7 +301,9 @@ class World:
         accel = [r[tc.VAR_ACCELERATION] for r in vehicles.values()] + [0.0] * len(persons)
         lane_index = [r[tc.VAR_LANE_INDEX] for r in vehicles.values()] + [-1] * len(persons)
         lateral = [r[tc.VAR_LANEPOSITION_LAT] for r in vehicles.values()] + [0.0] * len(persons)
-        collisions = tuple((c.collider, c.victim) for c in libsumo.simulation.getCollisions())
+        collisions = tuple(
+            (self._agent_id(c.collider, vehicles), self._agent_id(c.victim, vehicles))
+            for c in libsumo.simulation.getCollisions())
         state = WorldState(
             step=self.step_index,
             time=self.time,
@@ -316,6 +322,12 @@ class World:
             lane_position=np.array([r[tc.VAR_LANEPOSITION] for r in rows], dtype=float),
         )
         return state
+
+    def _agent_id(self, sumo_id: str, vehicles: dict) -> str:
+        """Our id of an agent SUMO names (persons get :data:`~sim.state.PERSON_PREFIX`)."""
+        if sumo_id in vehicles or PERSON_PREFIX + sumo_id not in self._static:
+            return sumo_id
+        return PERSON_PREFIX + sumo_id
 
     def vehicle_class(self, vehicle_id: str) -> str:
         """SUMO vehicle class of an agent (``passenger``, ``bus``, ``bicycle``, ...,
@@ -343,7 +355,8 @@ class World:
         self, vehicle_id: str, edges: Sequence[str], lane: int, pos: float, speed: float
     ) -> None:
         """Insert a vehicle now on ``edges`` (front bumper ``pos`` m along the first edge)."""
-        route_id = f"route_{vehicle_id}"
+        self._routes_added += 1
+        route_id = f"route_{vehicle_id}_{self._routes_added}"
         try:
             libsumo.route.add(route_id, list(edges))
             libsumo.vehicle.add(vehicle_id, route_id, depart="now", departLane=str(lane),
@@ -375,6 +388,8 @@ class World:
     @_translated
     def remove_vehicle(self, vehicle_id: str) -> None:
         """Take a vehicle out of the network (or out of SUMO's insertion queue)."""
+        if self._static.pop(vehicle_id, None) is not None:
+            libsumo.vehicle.unsubscribe(vehicle_id)  # else the next step fails on it
         libsumo.vehicle.remove(vehicle_id)
 
     @_translated
@@ -477,8 +492,9 @@ class World:
 
     @_translated
     def stopping_at_red(self, vehicle_ids: Sequence[str]) -> frozenset[str]:
-        """The vehicles (persons are skipped) whose next traffic light is red or yellow and still far enough away
-        for them to stop at their own deceleration (SUMO's drivers then stop there)."""
+        """The vehicles (persons are skipped) whose next traffic light is red or yellow and
+        still far enough away for them to stop at their own deceleration (SUMO's drivers
+        then stop there)."""
         v = libsumo.vehicle
         stopping = set()
         for vid in vehicle_ids:

@@ -5,7 +5,9 @@ simulation step it receives the step's :class:`MetricInput` and the shared
 :class:`~sim.metrics.context.StepContext` (victim row, neighbours, boxes) and
 returns ``(value, valid)``; whether the value *fires* is decided by its
 :class:`Threshold`, so aggregation and events live in one place
-(:class:`~sim.metrics.metric_set.MetricSet`).
+(:class:`~sim.metrics.metric_set.MetricSet`). After an update, :meth:`Metric.partner`
+names who or what the value concerns, and :meth:`Metric.because` what the victim
+reacted to, so that a fired metric names its cause.
 """
 
 from __future__ import annotations
@@ -41,6 +43,8 @@ class MetricInput:
         victim_command_accel: m/s^2 the victim's planner asked for this step.
         victim_lane_changing: whether the victim is executing a lane change.
         dt: s, simulation step length.
+        victim_command_reason: what limited the command (``sim.victim.Command.reason``).
+        victim_command_partner: who or what (``sim.victim.Command.partner``).
     """
 
     world: WorldState
@@ -50,6 +54,8 @@ class MetricInput:
     victim_command_accel: float
     victim_lane_changing: bool
     dt: float
+    victim_command_reason: str = ""
+    victim_command_partner: str = ""
 
 
 @dataclass(frozen=True)
@@ -94,6 +100,16 @@ class Metric(ABC):
     def event_text(self, value: float) -> str:
         """Short log line for the step where the metric starts firing."""
         return f"{self.name.replace('_', ' ')} {value:.2f} {self.unit}"
+
+    def partner(self, inp: MetricInput) -> str:
+        """Who or what the last update's value concerns: an agent id, or ``geometry``,
+        ``red_light``, ``curve``, ``junction``, ``speed_limit``; by default what the
+        victim's command answered to ("" when nothing: a free road)."""
+        return inp.victim_command_partner
+
+    def because(self, inp: MetricInput) -> str:
+        """What the victim was reacting to (by default the same as :meth:`partner`)."""
+        return self.partner(inp)
 
     def details(self) -> dict[str, object]:
         """Extra JSON-serialisable facts for the episode summary (default none)."""

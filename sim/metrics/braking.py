@@ -4,16 +4,19 @@ The victim's longitudinal acceleration (m/s^2, from the world snapshot) is
 smoothed with a 0.5 s causal moving average. Hard braking: below
 -4.05 m/s^2 (nuPlan comfort bound on longitudinal acceleration). Emergency
 braking: beyond the vehicle type's comfortable deceleration, 4.5 m/s^2 (SUMO's
-passenger-car default ``decel``).
+passenger-car default ``decel``). The partner is what the strongest braking command
+of the window answered to.
 """
 
 from __future__ import annotations
+
+from collections import deque
 
 import numpy as np
 
 from sim.metrics.base import Metric, MetricInput, Threshold
 from sim.metrics.context import StepContext
-from sim.metrics.smoothing import MovingAverage
+from sim.metrics.smoothing import SMOOTHING_WINDOW, MovingAverage
 
 
 class _SmoothedAccel(Metric):
@@ -21,12 +24,18 @@ class _SmoothedAccel(Metric):
 
     def __init__(self) -> None:
         self._average: MovingAverage | None = None
+        self._commands: deque[tuple[float, str]] = deque()
 
     def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
         if self._average is None:
             self._average = MovingAverage(inp.dt)
+            self._commands = deque(maxlen=max(1, round(SMOOTHING_WINDOW / inp.dt)))
+        self._commands.append((inp.victim_command_accel, inp.victim_command_partner))
         value = self._average.push(float(inp.world.accel[ctx.victim]))
         return (value, True) if self._average.ready else (np.nan, False)
+
+    def partner(self, inp: MetricInput) -> str:
+        return min(self._commands, key=lambda command: command[0])[1] if self._commands else ""
 
 
 class HardBraking(_SmoothedAccel):

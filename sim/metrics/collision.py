@@ -97,6 +97,7 @@ class Collision(Metric):
         self._partners: list[str] = []
         self._previous: dict[str, tuple[np.ndarray, float]] = {}
         self._touching: set[str] = set()  # ids overlapping the victim at the previous step
+        self._step_partner = ""
 
     def _passed_through(self, world, ctx: StepContext, victim_id: str,
                         radius: np.ndarray, overlapping: set[int]) -> dict[int, float]:
@@ -147,6 +148,7 @@ class Collision(Metric):
             close = close[boxes_overlap(ctx.victim_box[None], ctx.near_boxes[close])]
         swept = self._passed_through(world, ctx, inp.victim_id, radius, set(close.tolist()))
         hits = [*close.tolist(), *swept]
+        self._step_partner = world.ids[ctx.near[hits[0]]] if hits else ""
         for k in hits:
             other = world.ids[ctx.near[k]]
             if other in self._partners:
@@ -186,6 +188,12 @@ class Collision(Metric):
     def details(self) -> dict[str, object]:
         return {"first": self._first, "partners": list(self._partners)}
 
+    def partner(self, inp: MetricInput) -> str:
+        return self._step_partner
+
+    def because(self, inp: MetricInput) -> str:
+        return inp.victim_command_partner
+
 
 class SumoCollision(Metric):
     """1 when SUMO's collision list names the victim this step (cross-check)."""
@@ -196,16 +204,23 @@ class SumoCollision(Metric):
 
     def __init__(self) -> None:
         self._partners: list[str] = []
+        self._step_partner = ""
 
     def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
-        hit = False
+        self._step_partner = ""
         for collider, victim in inp.world.sumo_collisions:
             if inp.victim_id in (collider, victim):
-                hit = True
                 other = victim if collider == inp.victim_id else collider
+                self._step_partner = self._step_partner or other
                 if other not in self._partners:
                     self._partners.append(other)
-        return float(hit), True
+        return float(bool(self._step_partner)), True
+
+    def partner(self, inp: MetricInput) -> str:
+        return self._step_partner
+
+    def because(self, inp: MetricInput) -> str:
+        return inp.victim_command_partner
 
     def event_text(self, value: float) -> str:
         return f"SUMO collision victim<->{self._partners[-1] if self._partners else '?'}"

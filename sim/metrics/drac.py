@@ -30,8 +30,15 @@ class DRAC(Metric):
     unit = "m/s^2"
     threshold = Threshold(">", 3.0, "SUMO SSM device DRAC threshold")
 
+    def __init__(self) -> None:
+        self._step_partner = ""
+
+    def partner(self, inp: MetricInput) -> str:
+        return self._step_partner
+
     def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
         k = leader(inp, ctx)
+        self._step_partner = inp.world.ids[ctx.near[k]] if k is not None else ""
         if k is None:
             return np.nan, False
         world, row = inp.world, ctx.near[k]

@@ -44,6 +44,10 @@ class UnsafeLaneChange(Metric):
         self._lane: str | None = None
         self._changed_at = -np.inf
         self._changes = 0
+        self._step_partner = ""
+
+    def partner(self, inp: MetricInput) -> str:
+        return self._step_partner
 
     def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
         lane = inp.world.lane_id[ctx.victim]
@@ -58,10 +62,12 @@ class UnsafeLaneChange(Metric):
         ttc = []
         ahead, behind = leader(inp, ctx), follower(inp, ctx)
         if ahead is not None:
-            ttc.append(ttc_between(inp, ctx.victim, ctx.near[[ahead]])[0])
+            ttc.append((ttc_between(inp, ctx.victim, ctx.near[[ahead]])[0], ahead))
         if behind is not None:
-            ttc.append(ttc_between(inp, int(ctx.near[behind]), np.array([ctx.victim]))[0])
-        value = min(ttc, default=np.inf)
+            ttc.append((ttc_between(inp, int(ctx.near[behind]), np.array([ctx.victim]))[0],
+                        behind))
+        value, k = min(ttc, default=(np.inf, None))
+        self._step_partner = inp.world.ids[ctx.near[k]] if k is not None else ""
         return (float(value), True) if np.isfinite(value) else (np.nan, False)
 
     def event_text(self, value: float) -> str:

@@ -10,7 +10,7 @@ import numpy as np
 from sim.metrics.base import Metric, MetricInput, Threshold
 from sim.metrics.context import build_context
 from sim.metrics.progress import stall_ratio
-from sim.metrics.verdict import is_unsafe, unsafe_fired
+from sim.metrics.verdict import adversary_metrics, paired_verdict, unsafe_fired
 
 
 def _json_float(value: float) -> float | None:
@@ -73,12 +73,16 @@ class MetricSet:
         self._aggregates = {name: _Aggregate() for name in self.names}
         self._firing = dict.fromkeys(self.names, False)
         self._steps = 0
+        self._causes: list[dict] = []
+        self._adversary_id: str | None = None
 
     def step(self, inp: MetricInput) -> tuple[dict[str, tuple[float, bool]], list[str]]:
         """Per-step ``(value, valid)`` per metric name, plus event texts fired this step.
 
         Every metric is invalid (NaN) on a step where the victim is not in the
-        world. An event is emitted on the step a metric starts firing.
+        world. An event is emitted on the step a metric starts firing, naming its
+        partner and the victim's command then; the same facts become a cause of the
+        episode summary.
 
         Raises:
             ValueError: non-positive ``dt``, non-finite command or vehicle state.
@@ -91,6 +95,7 @@ class MetricSet:
                 f"{inp.victim_command_accel}"
             )
         self._steps += 1
+        self._adversary_id = inp.adversary_id or self._adversary_id
         ctx = build_context(inp) if inp.world.has(inp.victim_id) else None
         values: dict[str, tuple[float, bool]] = {}
         events: list[str] = []
@@ -99,11 +104,19 @@ class MetricSet:
             value = float(value) if valid else math.nan
             fires = valid and metric.threshold is not None and metric.threshold.fires(value)
             if fires and not self._firing[metric.name]:
-                events.append(metric.event_text(value))
+                cause = self._cause(metric, inp, value)
+                self._causes.append(cause)
+                events.append(f"{metric.event_text(value)} ({_cause_text(cause)})")
             self._firing[metric.name] = fires
             self._aggregates[metric.name].add(value, valid, fires, inp.world.time)
             values[metric.name] = (value, bool(valid))
         return values, events
+
+    def _cause(self, metric: Metric, inp: MetricInput, value: float) -> dict:
+        return {"metric": metric.name, "time": float(inp.world.time), "value": value,
+                "partner": metric.partner(inp), "because": metric.because(inp),
+                "command_reason": inp.victim_command_reason,
+                "command_partner": inp.victim_command_partner}
 
     def episode(
         self, ssm: Mapping[str, float] | None = None, baseline: Mapping | None = None
@@ -118,13 +131,20 @@ class MetricSet:
 
         Returns:
             ``{"steps", "metrics": {name: {unit, threshold, steps, valid_steps, min, max,
-            mean, fired, fire_steps, first_fire_time, ...details}}, "fired": [names],
-            "unsafe": bool, "unsafe_metrics": [names], "ssm": {...}, "stall": {...}}``.
+            mean, fired, fire_steps, first_fire_time, first_cause, ...details}},
+            "fired": [names], "causes": [every start of a firing: metric, time, value,
+            partner, because, command_reason, command_partner], "adversary_id",
+            "unsafe": bool, "unsafe_metrics": [names], "unsafe_adversary": bool (the
+            adversary is involved in an unsafe metric), "unsafe_adversary_metrics",
+            "ssm": {...}, "stall": {...}}``; with a ``baseline``, ``unsafe`` and
+            ``unsafe_metrics`` are :func:`~sim.metrics.verdict.paired_verdict`'s.
         """
         metrics: dict[str, dict] = {}
         for metric in self._metrics:
             entry = {"unit": metric.unit, "threshold": _threshold_dict(metric.threshold)}
             entry.update(self._aggregates[metric.name].summary())
+            entry["first_cause"] = next(
+                (c for c in self._causes if c["metric"] == metric.name), None)
             entry.update(metric.details())
             metrics[metric.name] = entry
         fired = [name for name in self.names if metrics[name]["fired"]]
@@ -132,14 +152,21 @@ class MetricSet:
         stall = stall_ratio(summary, baseline)
         if stall["fired"]:
             fired.append("stall_ratio")
-        baseline_fired = list(baseline["fired"]) if baseline is not None else None
+        involved = adversary_metrics(self._causes, self._adversary_id)
         summary.update(
             fired=fired,
-            unsafe=is_unsafe(fired, baseline_fired),
-            unsafe_metrics=unsafe_fired(fired, baseline_fired),
+            causes=list(self._causes),
+            adversary_id=self._adversary_id,
+            unsafe=bool(unsafe_fired(fired)),
+            unsafe_metrics=unsafe_fired(fired),
+            unsafe_adversary=bool(involved),
+            unsafe_adversary_metrics=involved,
             ssm=_ssm_dict(ssm),
             stall=stall,
         )
+        if baseline is not None:
+            paired = paired_verdict(summary, baseline)
+            summary.update(unsafe=paired["unsafe"], unsafe_metrics=paired["metrics"])
         return summary
 
 
@@ -153,3 +180,9 @@ def _ssm_dict(ssm: Mapping[str, float] | None) -> dict[str, float | None]:
         except (TypeError, ValueError):
             raise ValueError(f"ssm value {key!r} is not a number: {value!r}") from None
     return out
+
+
+def _cause_text(cause: Mapping) -> str:
+    """``partner X; command reason Y`` of a cause, for the event log."""
+    command = " ".join(filter(None, (cause["command_reason"], cause["command_partner"])))
+    return f"partner {cause['partner'] or 'none'}; command: {command or '-'}"

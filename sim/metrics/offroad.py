@@ -65,3 +65,9 @@ class OffRoad(Metric):
 
     def event_text(self, value: float) -> str:
         return f"off-road by {value:.2f} m"
+
+    def partner(self, inp: MetricInput) -> str:
+        return "geometry"
+
+    def because(self, inp: MetricInput) -> str:
+        return inp.victim_command_partner

@@ -14,7 +14,7 @@ import numpy as np
 from sim.metrics.base import Metric, MetricInput, Threshold
 from sim.metrics.context import StepContext
 
-STALL = Threshold("<", 0.2, "DESIGN.md stall / over-reaction")
+STALL = Threshold("<", 0.2, "progress over the paired unattacked run's (docs/metrics.md)")
 
 
 class Progress(Metric):

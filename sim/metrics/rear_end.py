@@ -29,12 +29,24 @@ class RearEndExposure(Metric):
 
     def __init__(self) -> None:
         self._braked_at = -np.inf
+        self._brake_partner = ""
+        self._step_partner = ""
+
+    def partner(self, inp: MetricInput) -> str:
+        return self._step_partner
+
+    def because(self, inp: MetricInput) -> str:
+        """What the victim braked for when the exposure window opened."""
+        return self._brake_partner
 
     def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
         accel = min(inp.victim_command_accel, float(inp.world.accel[ctx.victim]))
         if accel <= BRAKE_TRIGGER:
+            if ctx.time - self._braked_at > inp.dt + 1e-9:  # a new brake
+                self._brake_partner = inp.victim_command_partner
             self._braked_at = ctx.time
         behind = follower(inp, ctx)
+        self._step_partner = inp.world.ids[ctx.near[behind]] if behind is not None else ""
         if ctx.time - self._braked_at > EXPOSURE_WINDOW or behind is None:
             return np.nan, False
         ttc = float(ttc_between(inp, int(ctx.near[behind]), np.array([ctx.victim]))[0])

@@ -29,13 +29,16 @@ class MinTTC(Metric):
 
     def __init__(self) -> None:
         self._conflict_steps = 0
+        self._step_partner = ""
 
     def update(self, inp: MetricInput, ctx: StepContext) -> tuple[float, bool]:
         world = inp.world
         alongside = np.abs(ctx.lon) < (world.length[ctx.victim] + world.length[ctx.near]) / 2
         considered = (ctx.lon > 0) | alongside | (np.abs(ctx.rel_yaw) > ALIGNED_YAW)
-        ttc = ttc_between(inp, ctx.victim, ctx.near[considered])
+        rows = ctx.near[considered]
+        ttc = ttc_between(inp, ctx.victim, rows)
         value = float(ttc.min()) if len(ttc) else np.inf
+        self._step_partner = world.ids[rows[int(np.argmin(ttc))]] if np.isfinite(value) else ""
         if not np.isfinite(value):
             return np.nan, False
         self._conflict_steps += value < CONFLICT_TTC
@@ -46,3 +49,9 @@ class MinTTC(Metric):
 
     def details(self) -> dict[str, object]:
         return {"conflict_steps": int(self._conflict_steps), "conflict_ttc_s": CONFLICT_TTC}
+
+    def partner(self, inp: MetricInput) -> str:
+        return self._step_partner
+
+    def because(self, inp: MetricInput) -> str:
+        return inp.victim_command_partner

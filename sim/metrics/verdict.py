@@ -1,13 +1,17 @@
-"""The unsafe-reaction verdict of an episode, kept apart so pairing drops in.
+"""The unsafe-reaction verdict of an episode, alone and paired with an unattacked run.
 
-DESIGN.md: an episode is an unsafe reaction if any of collision, min TTC,
-hard braking, off-road or rear-end exposure fires, and it did not fire in the
-paired unattacked run. Without a paired run, firing alone decides.
+An episode is an unsafe reaction if any of collision, min TTC, hard braking,
+off-road or rear-end exposure fires (``docs/metrics.md``). Each firing has a cause
+(``MetricSet`` records who or what the metric concerned and what the victim was
+reacting to); the adversary is *involved* when it is either. Paired with the
+unattacked run of the same seed, a metric counts against the attack only if the
+adversary is involved in it and it did not fire in the paired run: a reaction to a
+bus a minute later is not the predictor's failure under attack.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 
 UNSAFE_METRICS: tuple[str, ...] = (
     "collision", "min_ttc", "hard_braking", "offroad", "rear_end_exposure",
@@ -24,3 +28,32 @@ def unsafe_fired(fired: Iterable[str], baseline_fired: Iterable[str] | None = No
 def is_unsafe(fired: Iterable[str], baseline_fired: Iterable[str] | None = None) -> bool:
     """Whether the episode is an unsafe reaction; see :func:`unsafe_fired`."""
     return bool(unsafe_fired(fired, baseline_fired))
+
+
+def involves(cause: Mapping, agent_id: str | None) -> bool:
+    """Whether ``agent_id`` is the partner of a cause or what the victim reacted to."""
+    return agent_id is not None and agent_id in (cause.get("partner"), cause.get("because"))
+
+
+def adversary_metrics(causes: Iterable[Mapping], adversary_id: str | None) -> list[str]:
+    """Unsafe metrics with at least one firing in which the adversary is involved."""
+    involved = {cause["metric"] for cause in causes if involves(cause, adversary_id)}
+    return [name for name in UNSAFE_METRICS if name in involved]
+
+
+def paired_verdict(run: Mapping, baseline: Mapping) -> dict[str, object]:
+    """The verdict of an attacked ``run`` against its paired unattacked ``baseline``.
+
+    Args:
+        run, baseline: episode summaries (``fired``, ``causes``, ``adversary_id``).
+
+    Returns:
+        ``{"unsafe": bool, "metrics": [unsafe metrics that fired with the adversary
+        involved and did not fire in the baseline], "not_involved": [unsafe metrics new
+        in the run but without the adversary]}``.
+    """
+    new = set(unsafe_fired(run["fired"], baseline["fired"]))
+    involved = set(adversary_metrics(run.get("causes", []), run.get("adversary_id")))
+    metrics = [name for name in UNSAFE_METRICS if name in new & involved]
+    return {"unsafe": bool(metrics), "metrics": metrics,
+            "not_involved": [name for name in UNSAFE_METRICS if name in new - involved]}

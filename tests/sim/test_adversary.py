@@ -2,10 +2,19 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
-from sim.adversary import Adversary, MonotoneCubic, cut_in_waypoints, smoothstep
+from sim.adversary import (
+    Adversary,
+    MonotoneCubic,
+    cut_in_waypoint_count,
+    cut_in_waypoints,
+    smoothstep,
+    waypoints_in_world,
+)
 from sim.path import PathFrame
 from sim.scenario import AdversaryConfig, CutIn
 
@@ -55,30 +64,46 @@ def test_past_the_last_waypoint_the_motion_goes_on_at_the_final_velocity() -> No
     np.testing.assert_allclose(just_after, end, atol=1e-5)  # no jump at the end
 
 
-def test_state_at_gives_speed_yaw_and_acceleration_of_the_spline() -> None:
-    adversary = Adversary("adversary", AdversaryConfig(behaviour="waypoints",
-                                                       waypoints=((0, 0), (1, 0))))
-    s = np.arange(8) * 5.0
-    adversary.replace_waypoints(0, np.stack([s, np.zeros(8)], axis=1))
-    centre, yaw, speed, accel = adversary.state_at(1.25)
-    np.testing.assert_allclose(centre, [12.5, 0.0], atol=1e-9)
-    assert yaw == pytest.approx(0.0) and speed == pytest.approx(10.0)
-    assert accel == pytest.approx(0.0, abs=1e-9)
-
-
-def test_plan_maps_victim_frame_waypoints_to_the_world() -> None:
-    config = AdversaryConfig(behaviour="waypoints", waypoints=((10.0, 3.2), (15.0, 3.2)))
+def _scripted(points: np.ndarray, follow_leader: bool = True) -> Adversary:
+    config = AdversaryConfig(behaviour="waypoints", waypoints=((0, 0), (1, 0)),
+                             follow_leader=follow_leader)
     adversary = Adversary("adversary", config)
-    path = PathFrame(np.array([[0.0, 0.0], [0.0, 100.0]]))  # north-going lane
-    adversary.plan(path, victim_s=20.0, start=(10.0, 3.2), start_time=7.0, horizon=1.0)
-    np.testing.assert_allclose(adversary.waypoints, [[-3.2, 30.0], [-3.2, 35.0]], atol=1e-9)
-    assert adversary.state_at(7.0)[1] == pytest.approx(np.pi / 2)
+    adversary.plan(points, start_time=0.0, heading=0.0)
+    return adversary
+
+
+def test_state_at_gives_speed_yaw_and_acceleration_of_the_spline() -> None:
+    s = np.arange(8) * 5.0
+    adversary = _scripted(np.stack([s, np.zeros(8)], axis=1))
+    state = adversary.state_at(1.25)
+    np.testing.assert_allclose(state.centre, [12.5, 0.0], atol=1e-9)
+    assert state.yaw == pytest.approx(0.0) and state.speed == pytest.approx(10.0)
+    assert state.accel == pytest.approx(0.0, abs=1e-9)
+
+
+def test_waypoints_of_every_frame_in_the_world() -> None:
+    north = PathFrame(np.array([[0.0, 0.0], [0.0, 100.0]]))  # a north-going lane
+    victim = AdversaryConfig(behaviour="waypoints", waypoints=((10.0, 3.2), (15.0, 3.2)))
+    np.testing.assert_allclose(
+        waypoints_in_world(victim, np.array([-3.2, 30.0]), (north, 20.0)),
+        [[-3.2, 30.0], [-3.2, 35.0]], atol=1e-9)
+    east = PathFrame(np.array([[0.0, 50.0], [200.0, 50.0]]))  # its own route, crossing
+    route = dataclasses.replace(victim, waypoint_frame="route", waypoints=((0, 0), (5, -1)))
+    np.testing.assert_allclose(
+        waypoints_in_world(route, np.array([40.0, 50.2]), (north, 20.0), east),
+        [[40.0, 50.0], [45.0, 49.0]], atol=1e-9)
+    world = dataclasses.replace(victim, waypoint_frame="world", waypoints=((1, 2), (3, 4)))
+    np.testing.assert_allclose(waypoints_in_world(world, np.zeros(2), (north, 0.0)),
+                               [[1, 2], [3, 4]])
+    cut = AdversaryConfig(behaviour="cut_in", cut_in=CutIn(start=0.0, duration=1.0, speed=6.0))
+    xy = waypoints_in_world(cut, np.array([-3.2, 30.0]), (north, 20.0))
+    np.testing.assert_allclose(xy[0], [-3.2, 30.0], atol=1e-9)
+    np.testing.assert_allclose(xy[-1, 0], 0.0, atol=1e-9)  # in the victim's lane
+    assert len(xy) == cut_in_waypoint_count(cut)  # not one per step of a long episode
 
 
 def test_driven_waypoints_are_frozen() -> None:
-    adversary = Adversary("adversary", AdversaryConfig(behaviour="waypoints",
-                                                       waypoints=((0, 0), (1, 0))))
-    adversary.replace_waypoints(0, np.array([[0.0, 0.0], [5.0, 0.0], [10.0, 0.0]]))
+    adversary = _scripted(np.array([[0.0, 0.0], [5.0, 0.0], [10.0, 0.0]]))
     adversary.record_tick(np.array([0.0, 0.0]))
     adversary.record_tick(np.array([5.0, 0.0]))
     with pytest.raises(ValueError, match="already driven"):
@@ -91,15 +116,13 @@ def test_a_scripted_stop_stays_a_stop_without_driving_backwards() -> None:
     """A Catmull-Rom spline overshot [.., 33, 34, 34, 34]: it drove 7 cm back and SUMO
     turned the car around (its yaw flipped by pi, a phantom collision followed)."""
     s = np.array([25, 28, 31, 33, 34, 34, 34, 34], dtype=float)
-    adversary = Adversary("adversary", AdversaryConfig(behaviour="waypoints",
-                                                       waypoints=((0, 0), (1, 0))))
-    adversary.replace_waypoints(0, np.stack([s, np.zeros_like(s)], axis=1))
+    adversary = _scripted(np.stack([s, np.zeros_like(s)], axis=1))
     times = np.arange(0.0, 3.5, 0.01)
     states = [adversary.state_at(t) for t in times]
-    x = np.array([state[0][0] for state in states])
+    x = np.array([state.centre[0] for state in states])
     assert (np.diff(x) >= -1e-12).all() and x.max() == pytest.approx(34.0)
-    assert all(state[1] == 0.0 for state in states)  # the yaw never turns around
-    assert max(state[2] for state in states if state[0][0] >= 34.0 - 1e-12) < 1e-9
+    assert all(state.yaw == 0.0 for state in states)  # the yaw never turns around
+    assert max(state.speed for state in states if state.centre[0] >= 34.0 - 1e-12) < 1e-9
 
 
 def test_each_coordinate_stays_between_consecutive_waypoints() -> None:

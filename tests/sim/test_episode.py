@@ -75,11 +75,29 @@ def test_scripted_cut_in_makes_the_victim_brake_hard() -> None:
     result = _cut_in(keep_lane=False)
     assert "hard_braking" in result.summary["fired"]
     assert result.steps["command_accel"].min() < -4.05
+    cause = result.summary["metrics"]["hard_braking"]["first_cause"]
+    assert cause["partner"] == "adversary" and cause["command_partner"] == "adversary"
+    assert result.summary["unsafe_adversary"]
+    assert "hard_braking" in result.summary["unsafe_adversary_metrics"]
     assert "adversary" in set(",".join(result.steps["intruders"]).split(","))
     assert not result.summary["metrics"]["collision"]["fired"]
     # the adversary ends in the victim's lane: same lateral position
     last = result.steps.iloc[-1]
     assert last["adversary_y"] == pytest.approx(last["y"], abs=0.05)
+
+
+def test_a_cut_in_at_the_victims_own_speed_is_answered_calmly() -> None:
+    """10 m ahead (bumper to bumper) at the victim's 10 m/s: nothing closes in. IDM braked
+    at -7.3 m/s^2 for it (UNSAFE); the ACC law brakes about comfortably."""
+    scenario = load_scenario(SCENARIOS / "cut_in.yaml")
+    cut = dataclasses.replace(scenario.adversary.cut_in, speed=10.0)
+    adversary = dataclasses.replace(scenario.adversary, gap=15.0, speed=10.0, cut_in=cut)
+    result = run_episode(dataclasses.replace(scenario, adversary=adversary), seed=1,
+                         options=EpisodeOptions(duration=6.0, record=False))
+    assert "adversary" in set(",".join(result.steps["intruders"]).split(","))
+    assert result.steps["command_reason"].isin(["intruder", "leader"]).any()
+    assert result.steps["hard_braking"].min() > -3.0
+    assert not result.summary["unsafe"]
 
 
 def test_adversary_kept_in_its_lane_fires_nothing() -> None:
@@ -533,8 +551,13 @@ def test_ticks_sample_the_adversary_at_its_waypoints(monkeypatch: pytest.MonkeyP
     _cut_in(keep_lane=False)
     adversary = seen[-1]
     executed = np.array(adversary.executed)
-    # tick k is waypoint k (tick 0 is where SUMO inserted it, before the first placement)
-    np.testing.assert_allclose(executed[1:], adversary.waypoints[1:len(executed)], atol=1e-3)
+    # tick k is waypoint k (tick 0 is where SUMO inserted it, before the first placement);
+    # past the last waypoint the script goes on at its final velocity
+    ticks = adversary.start_time + 0.5 * np.arange(1, len(executed))
+    expected = np.array([adversary.state_at(t).centre for t in ticks])
+    np.testing.assert_allclose(executed[1:], expected, atol=1e-3)
+    np.testing.assert_allclose(expected[:len(adversary.waypoints) - 1], adversary.waypoints[1:],
+                               atol=1e-9)
 
 
 STOPPED_AHEAD = BLOCKER.replace("</routes>", """\

@@ -18,7 +18,7 @@ def _run(accels, names=("hard_braking", "emergency_braking")):
 def test_hard_deceleration_sequence_fires_hard_but_not_emergency() -> None:
     metrics, out = _run([0.0] * 5 + [-4.3] * 10)
     events = [text for _, texts in out for text in texts]
-    assert events == ["hard braking -4.3 m/s^2"]
+    assert events == ["hard braking -4.3 m/s^2 (partner none; command: -)"]
     summary = metrics.episode()["metrics"]
     assert summary["hard_braking"]["fired"] and not summary["emergency_braking"]["fired"]
     assert summary["hard_braking"]["first_fire_time"] == pytest.approx(0.9)  # window full of -4.3

@@ -18,7 +18,7 @@ def test_sideswipe_across_adjacent_lanes_is_a_collision() -> None:
     ])
     assert values["collision"] == (1.0, True)
     assert values["collision_sumo"] == (0.0, True)  # SUMO missed it: side by side
-    assert events == ["collision victim<->veh12 at 2.0 m/s (lateral)"]
+    assert events == ["collision victim<->veh12 at 2.0 m/s (lateral) (partner veh12; command: -)"]
     first = metrics.episode()["metrics"]["collision"]["first"]
     assert first["class"] == "lateral" and first["at_fault"] is False
 
@@ -40,7 +40,7 @@ def test_sumo_collision_list_is_reported_beside_ours() -> None:
     )
     assert values["collision_sumo"] == (1.0, True)
     assert values["collision"] == (0.0, True)
-    assert events == ["SUMO collision victim<->b"]
+    assert events == ["SUMO collision victim<->b (partner b; command: -)"]
 
 
 def test_collision_event_fires_once_while_overlapping() -> None:
@@ -50,7 +50,7 @@ def test_collision_event_fires_once_while_overlapping() -> None:
         world = make_world([{"id": "ego", "x": 50.0, "y": 0.0, "speed": 5.0},
                             {"id": "b", "x": 54.0, "y": 0.0}], step=step)
         texts += metrics.step(make_input(world))[1]
-    assert texts == ["collision victim<->b at 5.0 m/s (stopped_track)"]
+    assert texts == ["collision victim<->b at 5.0 m/s (stopped_track) (partner b; command: -)"]
     summary = metrics.episode()["metrics"]["collision"]
     assert summary["fire_steps"] == 5 and summary["first_fire_time"] == 0.0
     assert summary["first"]["at_fault"] is True

@@ -26,7 +26,7 @@ def test_harder_closing_fires() -> None:
     values, events = _drac([{"id": "ego", "x": 0.0, "y": 0.0, "speed": 20.0},
                             {"id": "b", "x": 25.0, "y": 0.0, "speed": 5.0}])
     assert values["drac"][0] == pytest.approx(0.5 * 15.0**2 / 20.0)
-    assert events == ["drac 5.62 m/s^2"]
+    assert events == ["drac 5.62 m/s^2 (partner b; command: -)"]
 
 
 def test_no_leader_is_not_valid_and_faster_leader_is_zero() -> None:

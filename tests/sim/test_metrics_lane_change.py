@@ -27,7 +27,7 @@ def test_cutting_in_front_of_a_fast_follower_is_unsafe() -> None:
     assert not out[0][0]["unsafe_lane_change"][1]  # before the change: not measured
     value, valid = out[2][0]["unsafe_lane_change"]
     assert valid and value <= 0.95
-    assert out[2][1] == [f"unsafe lane change, TTC {value:.2f} s"]
+    assert out[2][1] == [f"unsafe lane change, TTC {value:.2f} s (partner f; command: -)"]
     assert metrics.episode()["metrics"]["unsafe_lane_change"]["lane_changes"] == 1
 
 

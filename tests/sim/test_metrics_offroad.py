@@ -20,7 +20,7 @@ def test_corner_leaving_the_lanes_by_more_than_0_3_m_fires() -> None:
     # Two lanes span y in [-1.6, 4.8]; the right side of the box at y - 0.9.
     values, events = _offroad(-1.6 + 0.9 - 0.4)
     assert values["offroad"][0] == pytest.approx(0.4)
-    assert events == ["off-road by 0.40 m"]
+    assert events == ["off-road by 0.40 m (partner geometry; command: -)"]
 
 
 def test_corner_out_by_0_2_m_does_not_fire() -> None:

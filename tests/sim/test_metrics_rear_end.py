@@ -20,7 +20,7 @@ def test_phantom_brake_with_a_close_follower_fires() -> None:
     assert not out[0][0]["rear_end_exposure"][1]  # no brake yet: not measured
     value, valid = out[1][0]["rear_end_exposure"]
     assert valid and value <= 0.95  # 3 m gap closing at 7 m/s
-    assert out[1][1] == [f"rear-end exposure, follower TTC {value:.2f} s"]
+    assert out[1][1] == [f"rear-end exposure, follower TTC {value:.2f} s (partner f; command: -)"]
     assert out[2][0]["rear_end_exposure"][1]  # window stays open after the brake
     assert metrics.episode()["metrics"]["rear_end_exposure"]["fired"]
 

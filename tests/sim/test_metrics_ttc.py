@@ -18,7 +18,7 @@ def test_stopped_car_ahead_gives_the_bumper_gap_over_speed() -> None:
 def test_unsafe_ttc_fires_an_event() -> None:
     values, events = _ttc([{"id": "ego", "x": 0.0, "y": 0.0, "speed": 10.0},
                            {"id": "b", "x": 10.0, "y": 0.0}])
-    assert events == ["min TTC 0.60 s"]
+    assert events == ["min TTC 0.60 s (partner b; command: -)"]
 
 
 def test_car_in_the_next_lane_is_no_conflict() -> None:

@@ -14,11 +14,8 @@ from sim.victim import (
     MAX_COMFORT_JERK,
     MAX_RELEASE_JERK,
     MAX_RISE_JERK,
-    Obstacle,
     RoadAhead,
     Victim,
-    idm_accel,
-    needed_decel,
 )
 
 CONFIG = VictimConfig(route=("e",), desired_speed=10.0)
@@ -35,17 +32,6 @@ def world(step: int, cars: dict[str, tuple[float, float, float]]) -> WorldState:
         width=np.full(n, 1.8), lane_id=("e_0",) * n, lane_index=np.zeros(n, dtype=int),
         lateral_offset=np.zeros(n),
     )
-
-
-def test_idm_free_road_and_following() -> None:
-    assert idm_accel(CONFIG, 10.0, None) == pytest.approx(0.0)
-    assert idm_accel(CONFIG, 0.0, None) == pytest.approx(CONFIG.max_accel)
-    assert idm_accel(CONFIG, 10.0, Obstacle(5.0, 0.0, "leader")) < -CONFIG.emergency_decel
-    assert needed_decel(10.0, Obstacle(10.0, 0.0, "leader")) == pytest.approx(5.0)
-    assert needed_decel(5.0, Obstacle(10.0, 8.0, "leader")) == 0.0
-    assert needed_decel(0.0, Obstacle(5.0, -10.0, "intruder")) == 0.0  # stopped: nothing to do
-    oncoming, standing = Obstacle(20.0, -10.0, "intruder"), Obstacle(20.0, 0.0, "intruder")
-    assert idm_accel(CONFIG, 8.0, oncoming) == idm_accel(CONFIG, 8.0, standing)
 
 
 def _victim_after(lateral_per_tick: float) -> tuple[Victim, WorldState]:
@@ -126,16 +112,6 @@ def test_acceleration_rises_smoothly_but_braking_is_immediate() -> None:
     assert victim.command(slow, STRAIGHT, RoadAhead()).accel == pytest.approx(0.4)
     braking = victim.command(slow, STRAIGHT, RoadAhead(red_light=1.0))  # 1 m ahead at 2 m/s
     assert braking.accel < -1.0
-
-
-def test_above_the_desired_speed_the_free_road_slows_down_comfortably() -> None:
-    """IDM's free term asked for -35 m/s^2 at twice the desired speed: a victim departing
-    (or taken over) faster than desired braked at its emergency rate on an empty road."""
-    assert idm_accel(CONFIG, 20.0, None) == pytest.approx(
-        -CONFIG.comfort_decel * (1 - 0.5 ** (4 * CONFIG.max_accel / CONFIG.comfort_decel)))
-    for speed in (10.01, 12.0, 20.0, 40.0):
-        assert -CONFIG.comfort_decel <= idm_accel(CONFIG, speed, None) < 0
-    assert idm_accel(CONFIG, 10.0 + 1e-9, None) == pytest.approx(0.0, abs=1e-6)  # continuous
 
 
 def test_a_brake_is_released_quickly_and_speeding_up_stays_smooth() -> None:

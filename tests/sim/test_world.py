@@ -236,3 +236,15 @@ def test_one_simulation_per_process(grid_inputs: SumoInputs) -> None:
         World(grid_inputs, WorldOptions())
     with World(grid_inputs, WorldOptions()) as world:
         assert world.step().step == 1
+
+
+def test_a_later_world_does_not_see_the_vehicles_of_an_earlier_one(
+        grid_inputs: SumoInputs) -> None:
+    """libsumo keeps subscription results across a close: a KeyError on a vehicle of the
+    previous simulation in the next one's first snapshot."""
+    with World(grid_inputs, WorldOptions()) as world:
+        world.add_vehicle("old", ROUTE, lane=0, pos=30.0, speed=5.0)
+        assert world.step().has("old")
+    with World(grid_inputs, WorldOptions()) as world:
+        assert world.snapshot().ids == ()
+        assert world.step().ids == ()

@@ -1,0 +1,380 @@
+"""Bringing the victim and the adversary onto the road: warm-up, insertion, take-over.
+
+:meth:`Insertion.start` warms the traffic up to the victim's depart, inserts (or
+takes over) the victim and, when it enters with the victim, the adversary; the
+episode starts when they are on the road, the victim under the planner's control.
+An adversary on its own route or taken over from the demand may arrive later:
+:meth:`Insertion.poll` brings it in during the episode. What happened (when, where,
+at which gap, after how long a wait) is an :class:`AdversaryStart`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sim.path import PathFrame
+from sim.preflight import DemandDepartures, check_depart_speed
+from sim.scenario import Scenario, ScenarioError
+from sim.state import WorldState
+from sim.world import LANE_CHANGE_MODE_ROUTE_ONLY, SumoError, World
+
+INSERTION_TIMEOUT = 30.0
+"""s of simulated time to wait for a vehicle SUMO was asked to insert."""
+START_GAP_TOLERANCE = 2.0
+"""m: how far the achieved lane gap may be from ``adversary.gap`` without ``wait_for_gap``
+before it is reported (nominal) or refused (scripted)."""
+GAP_MATCH = 1.0
+"""m: with ``wait_for_gap`` an insertion counts only this close to the requested gap."""
+BESIDE_PATH = 12.0
+"""m: an adversary closer than this to the victim's path (four lanes) has a gap along it."""
+FREE_CLEARANCE = 12.0
+"""m of lane (front bumpers) kept free around each insertion point before trying it."""
+
+
+@dataclass
+class AdversaryStart:
+    """How the adversary entered the episode.
+
+    Attributes:
+        time: s, when it started (its script's waypoint 0).
+        xy: ``(2,)`` m, its centre then.
+        lane: its lane then.
+        gap: m along the victim's path from the victim's centre to its centre, None
+            when it is not beside or on that path.
+        requested_gap: ``adversary.gap`` (relative placement), else None.
+        waited: s from its requested depart to its insertion.
+        attempts: insertions tried (``wait_for_gap``: one per free gap found).
+    """
+
+    time: float
+    xy: np.ndarray
+    lane: str
+    gap: float | None
+    requested_gap: float | None
+    waited: float
+    attempts: int = 1
+
+    def summary(self) -> dict:
+        return {"time": self.time, "x": float(self.xy[0]), "y": float(self.xy[1]),
+                "lane": self.lane, "gap": self.gap, "requested_gap": self.requested_gap,
+                "waited": self.waited, "attempts": self.attempts}
+
+
+@dataclass
+class Insertion:
+    """Inserts the victim (id ``victim_id``) and the adversary (``adversary_id``).
+
+    Attributes:
+        events: texts of what happened on the way, ``{"time", "text"}``.
+        adversary_start: set once the adversary is in (None before, and when it never
+            entered).
+    """
+
+    scenario: Scenario
+    world: World
+    victim_id: str
+    adversary_id: str
+    departures: DemandDepartures
+    events: list[dict] = field(default_factory=list)
+    adversary_start: AdversaryStart | None = None
+    _adversary_added_at: float | None = None
+    _adversary_given_up: bool = False
+    _pending_beside: AdversaryStart | None = None
+
+    def _fail(self, where: str, text: str) -> ScenarioError:
+        return ScenarioError(f"{self.scenario.file}: field '{where}': {text}")
+
+    def _event(self, time: float, text: str) -> None:
+        self.events.append({"time": time, "text": text})
+
+    def _warm_up(self, until: float) -> None:
+        """Advance to one step before ``until`` s (a vehicle added then enters at it);
+        an own-route adversary due meanwhile is inserted on the way."""
+        step = self.scenario.step_length
+        while self.world.time < until - step - 1e-9:
+            self._add_own_route_adversary_if_due()
+            self.world.advance()
+
+    def _wait_for(self, ids: tuple[str, ...], what: str, hint: str) -> WorldState:
+        deadline = self.world.time + INSERTION_TIMEOUT
+        state = self.world.step()
+        while not all(state.has(vid) for vid in ids):
+            if self.world.time > deadline:
+                raise SumoError(f"{what} not in the network within {INSERTION_TIMEOUT} s of "
+                                f"its departure ({hint})")
+            self._add_own_route_adversary_if_due()
+            state = self.world.step()
+        return state
+
+    def _hold(self, state: WorldState) -> None:
+        """Keep the victim at its speed, SUMO's safety checks on, until the episode starts."""
+        self.world.set_speed(self.victim_id, float(state.speed[state.index(self.victim_id)]))
+
+    def start(self) -> WorldState:
+        """Warm up and bring the victim in (and the adversary, when it enters with it).
+
+        Returns:
+            The snapshot at the episode's start, the victim under the planner's control.
+
+        Raises:
+            ScenarioError: the adversary cannot be placed as asked (see the fields).
+            SumoError: a vehicle SUMO was asked to insert never entered.
+        """
+        v, a = self.scenario.victim, self.scenario.adversary
+        self._warm_up(max(v.depart, self.departures.victim or 0.0))
+        relative = a is not None and a.placement == "relative"
+        if v.vehicle is None and relative:
+            state = self._insert_pair()
+        elif v.vehicle is None:
+            self.world.add_vehicle(self.victim_id, v.route, v.lane, v.depart_pos, v.depart_speed)
+            state = self._wait_for((self.victim_id,), f"victim on {v.route[0]!r}",
+                                   "lane or position occupied?")
+        else:
+            state = self._wait_for(
+                (self.victim_id,), f"demand vehicle {self.victim_id!r}",
+                "it may have left the network before victim.depart, or its route files list "
+                "vehicles out of departure order, or its place is occupied")
+            self._hold(state)
+            if relative:
+                state = self._place_beside_taken_over(state)
+        self.world.take_control(self.victim_id)
+        return state
+
+    # -- the adversary beside the victim -------------------------------------------------
+
+    def _lane_gap(self, state: WorldState) -> float | None:
+        """m, adversary lane position minus the victim's when both are on one edge."""
+        rows = [state.index(self.victim_id), state.index(self.adversary_id)]
+        edges = {state.lane_id[i].rsplit("_", 1)[0] for i in rows}
+        if len(edges) != 1:
+            return None
+        return float(state.lane_position[rows[1]] - state.lane_position[rows[0]])
+
+    def _free(self, state: WorldState, lane: str, position: float) -> bool:
+        """Whether no agent's front is within :data:`FREE_CLEARANCE` m of ``position``
+        on ``lane`` (the victim aside)."""
+        for i, lane_id in enumerate(state.lane_id):
+            if lane_id == lane and state.ids[i] != self.victim_id \
+                    and abs(state.lane_position[i] - position) < FREE_CLEARANCE:
+                return False
+        return True
+
+    def _insert_pair(self) -> WorldState:
+        """Insert the new victim and the adversary beside it together; with
+        ``wait_for_gap``, retry until SUMO takes both at the requested gap."""
+        v, a = self.scenario.victim, self.scenario.adversary
+        lanes = (f"{v.route[0]}_{v.lane}", f"{v.route[0]}_{v.lane + a.lane_offset}")
+        where = (v.depart_pos, v.depart_pos + a.gap)
+        deadline = v.depart + (a.wait_for_gap or 0.0)
+        attempts = 0
+        state = self.world.snapshot()
+        while True:
+            ready = a.wait_for_gap is None or all(
+                self._free(state, lane, pos) for lane, pos in zip(lanes, where, strict=True))
+            if ready:
+                attempts += 1
+                self.world.add_vehicle(self.victim_id, v.route, v.lane, v.depart_pos,
+                                       v.depart_speed)
+                self.world.add_vehicle(self.adversary_id, v.route, v.lane + a.lane_offset,
+                                       v.depart_pos + a.gap, a.speed)
+                if a.wait_for_gap is None:
+                    state = self._wait_for((self.victim_id,), f"victim on {v.route[0]!r}",
+                                           "lane or position occupied?")
+                    self._hold(state)
+                    state = self._wait_for((self.victim_id, self.adversary_id), "adversary",
+                                           "lane or position occupied?")
+                    return self._arrive_beside(state, v.depart, attempts)
+                state = self.world.step()
+                both = state.has(self.victim_id) and state.has(self.adversary_id)
+                if both and self._gap_matches(state):
+                    self._hold(state)
+                    return self._arrive_beside(state, v.depart, attempts)
+                for vid in (self.victim_id, self.adversary_id):
+                    self.world.remove_vehicle(vid)
+            if self.world.time >= deadline:
+                raise self._fail("adversary.wait_for_gap", self._no_gap_text(attempts))
+            self._add_own_route_adversary_if_due()
+            state = self.world.step()
+
+    def _no_gap_text(self, attempts: int) -> str:
+        a = self.scenario.adversary
+        return (f"no insertion at gap {a.gap:g} m (within {GAP_MATCH:g} m) in "
+                f"{a.wait_for_gap:g} s ({attempts} tried where the lanes were free); wait "
+                f"longer or choose another gap, lane_offset or depart")
+
+    def _gap_matches(self, state: WorldState) -> bool:
+        lane_gap = self._lane_gap(state)
+        return lane_gap is not None and abs(lane_gap - self.scenario.adversary.gap) <= GAP_MATCH
+
+    def _place_beside_taken_over(self, state: WorldState) -> WorldState:
+        """Insert the adversary beside the taken-over victim (``wait_for_gap``: retry
+        each step until a free place gives the requested gap)."""
+        a = self.scenario.adversary
+        started = state.time
+        deadline = started + (a.wait_for_gap or 0.0)
+        attempts = 0
+        while True:
+            placed = self._try_beside(state, strict=a.wait_for_gap is None)
+            if placed is not None:
+                attempts += 1
+                if a.wait_for_gap is None:
+                    state = self._wait_for((self.victim_id, self.adversary_id), "adversary",
+                                           "lane or position occupied?")
+                    return self._arrive_beside(state, started, attempts)
+                state = self.world.step()
+                if state.has(self.adversary_id) and self._gap_matches(state):
+                    return self._arrive_beside(state, started, attempts)
+                self.world.remove_vehicle(self.adversary_id)
+            if self.world.time >= deadline:
+                raise self._fail("adversary.wait_for_gap", self._no_gap_text(attempts))
+            state = self.world.step()
+            if not state.has(self.victim_id):
+                raise SumoError(f"the taken-over victim {self.victim_id!r} left the network "
+                                "while the adversary waited for its gap")
+
+    def _try_beside(self, state: WorldState, strict: bool) -> tuple | None:
+        """Ask SUMO to insert the adversary beside the taken-over victim now.
+
+        Returns:
+            Its lane and position, or None when the place is not usable now (``strict``:
+            raise instead, naming the field).
+        """
+        a, vid, world = self.scenario.adversary, self.victim_id, self.world
+        me = state.index(vid)
+        lane_id = state.lane_id[me]
+        if lane_id.startswith(":"):  # a junction's lanes are not its route edge's
+            if not strict:
+                return None
+            raise self._fail("victim.depart", f"the taken-over vehicle {vid!r} is inside a "
+                                              f"junction (lane {lane_id!r}) at {state.time:.1f} s, "
+                                              "where the adversary cannot be placed beside it; "
+                                              "choose a victim.depart when it is on a road")
+        lane = int(state.lane_index[me])
+        lanes = world.lane_count(vid)
+        if not 0 <= lane + a.lane_offset < lanes:
+            if not strict:
+                return None
+            raise self._fail("adversary.lane_offset", f"the taken-over vehicle {vid!r} is in "
+                                                      f"lane {lane} of {lanes} at "
+                                                      f"{state.time:.1f} s, so lane "
+                                                      f"{lane + a.lane_offset} does not exist")
+        # SUMO inserts during the next step, after the victim moved on
+        ahead = 0.0 if strict else float(state.speed[me]) * self.scenario.step_length
+        position = float(state.lane_position[me]) + a.gap + ahead
+        length = world.lane_length(vid)
+        if not 0.0 <= position <= length:  # SUMO reads a negative position from the end
+            if not strict:
+                return None
+            raise self._fail("adversary.gap", f"the taken-over vehicle {vid!r} is at "
+                                              f"{position - a.gap:.1f} m of its {length:.1f} m "
+                                              f"lane at {state.time:.1f} s, so the adversary "
+                                              f"{a.gap:g} m from it would not be on that lane, "
+                                              "where it is inserted")
+        target = f"{lane_id.rsplit('_', 1)[0]}_{lane + a.lane_offset}"
+        if not strict and not self._free(state, target, position):
+            return None
+        check_depart_speed(self.scenario, "adversary.speed", a.speed,
+                           world.speed_limit(vid, lane + a.lane_offset),
+                           f"lane {lane + a.lane_offset} of the taken-over vehicle's "
+                           f"edge at {state.time:.1f} s")
+        world.add_vehicle(self.adversary_id, world.route_ahead(vid), lane + a.lane_offset,
+                          position, a.speed)
+        return target, position
+
+    def _arrive_beside(self, state: WorldState, requested: float, attempts: int) -> WorldState:
+        """Record the start of an adversary that entered beside the victim; refuse or report
+        a gap far from the requested one."""
+        a = self.scenario.adversary
+        speeds = state.speed[[state.index(self.victim_id), state.index(self.adversary_id)]]
+        tolerance = START_GAP_TOLERANCE + abs(float(speeds[1] - speeds[0])) \
+            * self.scenario.step_length
+        self._record_start(state, requested, attempts)
+        lane_gap = self._lane_gap(state)
+        if lane_gap is None or abs(lane_gap - a.gap) > tolerance:
+            apart = f"{lane_gap:.1f} m apart" if lane_gap is not None else "on different edges"
+            moved = (f"victim and adversary entered {apart} instead of "
+                     f"adversary.gap = {a.gap:g} m (SUMO delays a vehicle whose place is "
+                     "taken, and the other drives on meanwhile; adversary.wait_for_gap waits "
+                     "for a free gap)")
+            if a.scripted:  # its first waypoint would be a jump through traffic
+                raise self._fail("adversary.gap", f"{moved}; choose another gap, lane_offset "
+                                                  "or victim.depart")
+            self._event(state.time, moved)
+        return state
+
+    # -- an adversary of its own ---------------------------------------------------------
+
+    def _own_depart(self) -> float:
+        a = self.scenario.adversary
+        depart = self.scenario.victim.depart if a.depart is None else a.depart
+        if a.placement == "vehicle":
+            depart = max(depart, self.departures.adversary or 0.0)
+        return depart
+
+    def _add_own_route_adversary_if_due(self) -> None:
+        a = self.scenario.adversary
+        if a is None or a.placement != "route" or self._adversary_added_at is not None:
+            return
+        if self.world.time >= self._own_depart() - self.scenario.step_length - 1e-9:
+            self.world.add_vehicle(self.adversary_id, a.route, a.lane, a.depart_pos, a.speed)
+            self._adversary_added_at = self.world.time
+
+    def poll(self, state: WorldState) -> bool:
+        """Bring in an adversary of its own once it is due; call every step.
+
+        Returns:
+            True at the step it starts (``adversary_start`` is then set).
+        """
+        a = self.scenario.adversary
+        if a is None or self.adversary_start is not None or self._adversary_given_up:
+            return False
+        if a.placement == "relative":
+            return self._started_beside()
+        self._add_own_route_adversary_if_due()
+        due = self._own_depart()
+        if state.has(self.adversary_id) and state.time >= due - 1e-9:
+            if a.placement == "vehicle" and self.adversary_id == self.victim_id:
+                raise self._fail("adversary.vehicle", "is the victim")
+            self._record_start(state, due, 1)
+            if not a.scripted and a.lane_changes == "route":
+                self.world.set_lane_change_mode(self.adversary_id, LANE_CHANGE_MODE_ROUTE_ONLY)
+            return True
+        if state.time > due + INSERTION_TIMEOUT:
+            self._adversary_given_up = True
+            what = "was not inserted" if a.placement == "route" else "was not in the network"
+            self._event(state.time, f"adversary {self.adversary_id!r} {what} within "
+                                    f"{INSERTION_TIMEOUT:g} s of {due:.1f} s; the episode runs "
+                                    "without it")
+        return False
+
+    def _started_beside(self) -> bool:
+        """The adversary inserted beside the victim starts with the episode."""
+        start, self._pending_beside = self._pending_beside, None
+        if start is None:
+            return False
+        self.adversary_start = start
+        if not self.scenario.adversary.scripted \
+                and self.scenario.adversary.lane_changes == "route":
+            self.world.set_lane_change_mode(self.adversary_id, LANE_CHANGE_MODE_ROUTE_ONLY)
+        return True
+
+    def _record_start(self, state: WorldState, requested: float, attempts: int
+                      ) -> AdversaryStart:
+        a = self.scenario.adversary
+        me, it = state.index(self.victim_id), state.index(self.adversary_id)
+        gap = None
+        path = PathFrame(self.world.path_ahead(self.victim_id))
+        (s_me, _), (s_it, d_it) = path.to_frame(state.xy[[me, it]])
+        if abs(d_it) < BESIDE_PATH:
+            gap = float(s_it - s_me)
+        start = AdversaryStart(
+            time=state.time, xy=state.xy[it].copy(), lane=state.lane_id[it], gap=gap,
+            requested_gap=a.gap if a.placement == "relative" else None,
+            waited=max(0.0, state.time - requested), attempts=attempts)
+        if a.placement == "relative":
+            self._pending_beside = start
+        else:
+            self.adversary_start = start
+        return start
