@@ -53,6 +53,20 @@ def content_hash(params: dict) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
+def sumo_binary(name: str) -> Path:
+    """The path of SUMO's program ``name`` (``netgenerate``, ``sumo``, ...) in the installed
+    ``eclipse-sumo`` package, whatever the ``PATH``.
+
+    Raises:
+        BuildError: the program is not there (``eclipse-sumo`` missing or broken).
+    """
+    path = Path(sumo.SUMO_HOME) / "bin" / name
+    if not path.is_file():
+        raise BuildError(f"SUMO's {name} is not at {path}; reinstall eclipse-sumo "
+                         f"({SUMO_VERSION})")
+    return path
+
+
 def _run_tool(args: list[str], what: str) -> None:
     done = subprocess.run(args, capture_output=True, text=True, check=False)
     if done.returncode != 0:
@@ -84,7 +98,7 @@ def grid_network(grid: GridNetwork) -> Path:
 
     def build(out: Path) -> None:
         _run_tool([
-            "netgenerate", "--grid",
+            str(sumo_binary("netgenerate")), "--grid",
             "--grid.x-number", str(grid.x_blocks + 1),
             "--grid.y-number", str(grid.y_blocks + 1),
             "--grid.length", str(grid.block_length),

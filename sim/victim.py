@@ -117,6 +117,15 @@ class Victim:
         """m: half the victim's lane width plus half the neighbour's width."""
         return 0.5 * self.lane_width + 0.5 * neighbour_width
 
+    def in_corridor(self, world: WorldState, rows: np.ndarray, d: np.ndarray) -> np.ndarray:
+        """``(K,)`` bool: agents ``rows`` at lateral offsets ``d`` (m) are in the victim's
+        lane: a vehicle whose box overlaps it, a person whose centre is on it (one
+        waiting at the kerb, centre off the lane, is not on the road)."""
+        person = np.array([world.kind[i] == PEDESTRIAN for i in rows], dtype=bool)
+        half = np.where(person, 0.5 * self.lane_width,
+                        self.corridor_half_width(world.width[rows]))
+        return np.abs(d) < half
+
     def lookahead(self, speed: float) -> float:
         """m of path checked at ``speed`` m/s: ``lookahead``, or a comfortable stop plus the
         safe gap when that is longer."""
@@ -186,7 +195,7 @@ class Victim:
             sd = path.to_frame(xy)
             half_lengths = 0.5 * (world.length[me] + world.length[i])
             offset = sd[:, 0] - s_me_future
-            conflict = ((np.abs(sd[:, 1]) < self.corridor_half_width(world.width[i]))
+            conflict = (self.in_corridor(world, np.full(len(sd), i), sd[:, 1])
                         & (offset > -half_lengths) & (offset < half_lengths + ahead_gap)
                         & (sd[:, 0] < s_me + self.lookahead(speed)))
             if conflict.any():
@@ -210,7 +219,7 @@ class Victim:
         if len(rows):
             sd = path.to_frame(world.xy[rows])
             gap = sd[:, 0] - s_me - 0.5 * (world.length[me] + world.length[rows])
-            in_lane = np.abs(sd[:, 1]) < self.corridor_half_width(world.width[rows])
+            in_lane = self.in_corridor(world, rows, sd[:, 1])
             intruder = np.array([world.ids[i] in self.intruders for i in rows], dtype=bool)
             keep = (in_lane | intruder) & (sd[:, 0] > s_me) & (gap <= ahead)
             if keep.any():

@@ -134,3 +134,61 @@ def test_each_coordinate_stays_between_consecutive_waypoints() -> None:
             position = spline.evaluate(t)[0]
             low, high = np.minimum(points[k], points[k + 1]), np.maximum(points[k], points[k + 1])
             assert ((position >= low - 1e-9) & (position <= high + 1e-9)).all()
+
+
+def _world_with(adversary_x: float, others: dict[str, tuple[float, float, float]]):
+    """The adversary at (``adversary_x``, 0) heading east, plus ``others``: id -> (x, y,
+    speed) heading east."""
+    from sim.state import WorldState
+
+    cars = {"adversary": (adversary_x, 0.0, 0.0), **others}
+    values = np.array(list(cars.values()), dtype=float)
+    n = len(cars)
+    return WorldState(step=0, time=0.0, ids=tuple(cars), xy=values[:, :2].copy(),
+                      yaw=np.zeros(n), speed=values[:, 2].copy(), accel=np.zeros(n),
+                      length=np.full(n, 5.0), width=np.full(n, 1.8),
+                      lane_id=("e_0",) * n, lane_index=np.zeros(n, dtype=int),
+                      lateral_offset=np.zeros(n))
+
+
+def _drive(adversary: Adversary, others, seconds: float) -> list:
+    states = []
+    for _ in range(round(seconds / 0.1)):
+        world = _world_with(float(adversary.current.centre[0]), others)
+        states.append(adversary.advance(0.1, world))
+    return states
+
+
+def test_a_scripted_adversary_follows_a_standing_leader_on_its_path() -> None:
+    """A script at 10 m/s through a queue: it slows and stops behind the standing car,
+    on its path, instead of driving through it (SUMO logged hundreds of collisions)."""
+    line = np.stack([np.arange(40) * 5.0, np.zeros(40)], axis=1)
+    adversary = _scripted(line)
+    states = _drive(adversary, {"queue": (60.0, 0.0, 0.0)}, 12.0)
+    x = np.array([state.centre[0] for state in states])
+    assert x.max() < 60.0 - 5.0  # bumpers never touch
+    assert x.max() > 60.0 - 5.0 - 4.0  # it closed up to a standstill gap
+    assert states[-1].speed < 0.1 and adversary.leader == "queue"
+    np.testing.assert_allclose([state.centre[1] for state in states], 0.0)  # on its path
+    assert np.all(np.diff(x) >= -1e-9)
+    assert min(state.accel for state in states) >= -8.0 - 1e-9
+    # the leader gone, it speeds up smoothly until it runs in step with its script again
+    resumed = _drive(adversary, {}, 10.0)
+    speeds = np.array([state.speed for state in resumed])
+    assert np.all(np.diff(speeds) <= 2.0 * 0.1 + 1e-9)
+    assert speeds[-1] == pytest.approx(10.0) and adversary.leader == ""
+
+
+def test_without_follow_leader_the_script_keeps_its_timing() -> None:
+    line = np.stack([np.arange(40) * 5.0, np.zeros(40)], axis=1)
+    adversary = _scripted(line, follow_leader=False)
+    states = _drive(adversary, {"queue": (60.0, 0.0, 0.0)}, 8.0)
+    assert adversary.script_time == pytest.approx(8.0)
+    assert states[-1].centre[0] == pytest.approx(80.0)
+
+
+def test_an_agent_alongside_or_beside_the_path_is_no_leader() -> None:
+    line = np.stack([np.arange(40) * 5.0, np.zeros(40)], axis=1)
+    adversary = _scripted(line)
+    _drive(adversary, {"beside": (2.0, 0.0, 10.0), "next_lane": (20.0, 3.2, 0.0)}, 2.0)
+    assert adversary.script_time == pytest.approx(2.0) and adversary.leader == ""

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sim.path import PathFrame
+from sim.path import PathFrame, clean_polyline
 
 L_SHAPE = PathFrame(np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]]))
 
@@ -46,3 +46,25 @@ def test_curvature_of_a_circle_and_of_a_straight_line() -> None:
     arc = PathFrame(np.stack([20.0 * np.cos(angle), 20.0 * np.sin(angle)], axis=1))
     np.testing.assert_allclose(arc.curvature(np.array([5.0, 15.0, 25.0]), 6.0), 0.05, rtol=0.02)
     assert np.all(arc.curvature(np.array([-10.0, 100.0]), 6.0) < 1e-9)  # extrapolated: straight
+
+
+# Where SUMO joins a lane's end to a junction's internal lane the two ends rarely meet:
+# a 0.2 m stub pointing 95 degrees off the road remains (seen in a real research intersection).
+JOINED = np.array([[0.0, 0.0], [20.0, 0.0], [20.02, -0.2], [20.3, 0.0], [40.0, 0.0]])
+
+
+def test_stubs_of_joined_lane_shapes_are_cleaned_away() -> None:
+    cleaned = clean_polyline(JOINED)
+    np.testing.assert_allclose(cleaned, [[0, 0], [20, 0], [40, 0]])
+    np.testing.assert_allclose(clean_polyline(JOINED[:2]), JOINED[:2])  # nothing to clean
+    # the last point stays, replacing a too-close predecessor
+    np.testing.assert_allclose(clean_polyline(np.array([[0, 0], [5, 0], [5.2, 0.0]])),
+                               [[0, 0], [5.2, 0]])
+
+
+def test_heading_at_follows_the_road_across_a_stub() -> None:
+    raw = PathFrame(JOINED)
+    s_stub = raw.to_frame(np.array([[20.01, -0.1]]))[0, 0]
+    assert abs(raw.tangent[1, 1]) > 0.9  # the raw stub points across the road
+    np.testing.assert_allclose(raw.heading_at(np.array([s_stub, 10.0, 30.0])), 0.0, atol=0.06)
+    np.testing.assert_allclose(L_SHAPE.heading_at(np.array([5.0, 15.0])), [0.0, np.pi / 2])

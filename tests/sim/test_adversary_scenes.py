@@ -1,0 +1,206 @@
+"""An adversary that can be anywhere (real SUMO): its own route, a demand vehicle, a gap
+waited for, lane keeping, scripts in its own frame that follow their leader."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sim.episode import EpisodeOptions, run_episode
+from sim.insertion import GAP_MATCH
+from sim.scenario import ScenarioError, load_scenario
+from tests.sim.conftest import write_yaml
+
+TWO_WAY = """\
+name: two_way
+duration: 20.0
+network:
+  grid: {x_blocks: 2, y_blocks: 2, lanes: 1, block_length: 300.0, traffic_lights: false}
+victim:
+  route: [A1B1, B1C1]
+  depart_pos: 20.0
+  depart_speed: 10.0
+  desired_speed: 10.0
+"""
+ONCOMING = TWO_WAY + """\
+adversary:
+  route: [C1B1, B1A1]
+  depart_pos: 150.0
+  speed: 10.0
+"""
+SCRIPTED = "  speed: 10.0\n  behaviour: waypoints\n"
+
+
+def _run(scenario, seed: int = 1, **options):
+    return run_episode(scenario, seed=seed, options=EpisodeOptions(record=False, **options))
+
+
+def test_an_oncoming_adversary_on_its_own_route_is_no_leader(tmp_path: Path) -> None:
+    result = _run(load_scenario(write_yaml(tmp_path, ONCOMING)))
+    start = result.summary["adversary"]["start"]
+    assert result.summary["adversary"]["placement"] == "route"
+    assert start["lane"] == "C1B1_0" and start["requested_gap"] is None
+    steps = result.steps.dropna(subset=["adversary_x"])
+    assert np.cos(steps["adversary_yaw"]).max() < -0.99  # westward, towards the victim
+    assert steps["adversary_x"].iloc[-1] < steps["x"].iloc[-1]  # they passed each other
+    assert result.steps["command_reason"].eq("free").all()
+    assert not result.summary["unsafe"] and result.summary["adversary"]["contacts"] == []
+
+
+def test_an_oncoming_adversary_swerving_into_the_lane_is_braked_for(tmp_path: Path) -> None:
+    """Waypoints along its own route: straight, then 3.2 m to its left into the victim's lane."""
+    s = [0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50]
+    d = [0, 0, 0, 0, 0.4, 1.6, 2.8, 3.2, 3.2, 3.2, 3.2]
+    swerve = ONCOMING.replace("  speed: 10.0\n", SCRIPTED + "  waypoint_frame: route\n"
+                              "  follow_leader: false\n"
+                              f"  waypoints: {[[a, b] for a, b in zip(s, d, strict=True)]}\n")
+    result = _run(load_scenario(write_yaml(tmp_path, swerve)), duration=26.0)
+    steps = result.steps
+    assert (steps["command_partner"] == "adversary").any()
+    assert steps["command_accel"].min() < -4.05
+    assert result.summary["unsafe"] and result.summary["unsafe_adversary"]
+    for cause in result.summary["causes"]:
+        assert cause["partner"] == "adversary", cause  # every firing names its partner
+
+
+def test_waypoints_in_world_coordinates(tmp_path: Path) -> None:
+    """The adversary enters on its own route at (x, y) and is driven along world points."""
+    first = load_scenario(write_yaml(tmp_path, ONCOMING))
+    entered = _run(first).summary["adversary"]["start"]
+    x, y = entered["x"], entered["y"]
+    points = [[x - 5.0 * k, y] for k in range(12)]
+    text = ONCOMING.replace("  speed: 10.0\n", SCRIPTED + "  waypoint_frame: world\n"
+                            f"  waypoints: {points}\n")
+    result = _run(load_scenario(write_yaml(tmp_path, text, "world.yaml")), duration=5.0)
+    steps = result.steps.dropna(subset=["adversary_x"]).iloc[1:]
+    times = steps["time"] - entered["time"]
+    np.testing.assert_allclose(steps["adversary_x"], x - 10.0 * times, atol=1e-6)
+    np.testing.assert_allclose(steps["adversary_y"], y, atol=1e-9)
+    far = text.replace(f"[[{x}, {y}]", f"[[{x + 30.0}, {y}]")
+    with pytest.raises(ScenarioError, match=r"'adversary.waypoints\[0\]'.*\[x, y\] = "):
+        _run(load_scenario(write_yaml(tmp_path, far, "far.yaml")), duration=1.0)
+
+
+FLOW = """<routes>
+  <route id="west" edges="C1B1 B1A1"/>
+  <flow id="w" route="west" begin="0" period="3" number="4" departSpeed="10"/>
+</routes>"""
+
+
+def test_a_demand_vehicle_is_taken_over_as_the_adversary(tmp_path: Path) -> None:
+    (tmp_path / "flow.rou.xml").write_text(FLOW)
+    text = TWO_WAY + "demand: {route_files: [flow.rou.xml]}\nadversary:\n  vehicle: w.2\n"
+    result = _run(load_scenario(write_yaml(tmp_path, text)))
+    adversary = result.summary["adversary"]
+    assert adversary["id"] == "w.2" and adversary["placement"] == "vehicle"
+    assert adversary["start"]["time"] == pytest.approx(6.0, abs=0.15)  # 3 s per vehicle
+    steps = result.steps.dropna(subset=["adversary_x"])
+    assert steps["time"].iloc[0] == pytest.approx(adversary["start"]["time"])
+    absent = TWO_WAY + "demand: {route_files: [flow.rou.xml]}\nadversary:\n  vehicle: w.9\n"
+    with pytest.raises(ScenarioError, match="'adversary.vehicle'"):
+        _run(load_scenario(write_yaml(tmp_path, absent, "absent.yaml")))
+
+
+DENSE = """\
+name: dense
+duration: 2.0
+network:
+  grid: {x_blocks: 3, y_blocks: 3, lanes: 2, block_length: 200.0, traffic_lights: true}
+demand:
+  random_trips: {period: 0.5, end: 600.0, fringe_factor: 5.0, min_distance: 300.0}
+victim:
+  route: [A1B1, B1C1, C1D1]
+  depart: 120.0
+  depart_pos: 40.0
+  depart_speed: 8.0
+adversary:
+  lane_offset: 1
+  gap: 15.0
+  speed: 8.0
+"""
+
+
+def test_wait_for_gap_inserts_at_the_requested_gap_in_dense_traffic(tmp_path: Path) -> None:
+    scenario = load_scenario(write_yaml(tmp_path, DENSE + "  wait_for_gap: 60.0\n"))
+    free = dataclasses.replace(scenario, adversary=dataclasses.replace(scenario.adversary,
+                                                                       wait_for_gap=None))
+    drift = []
+    for seed in (1, 2, 3):
+        start = _run(scenario, seed).summary["adversary"]["start"]
+        assert abs(start["gap"] - 15.0) <= GAP_MATCH and start["requested_gap"] == 15.0
+        assert start["waited"] < 60.0
+        drift.append(abs(_run(free, seed).summary["adversary"]["start"]["gap"] - 15.0))
+    assert max(drift) > GAP_MATCH  # without waiting SUMO puts it elsewhere
+
+
+def test_wait_for_gap_gives_up_with_a_message(tmp_path: Path) -> None:
+    blocked = DENSE.replace("period: 0.5", "period: 0.1") + "  wait_for_gap: 0.5\n"
+    with pytest.raises(ScenarioError, match="'adversary.wait_for_gap': no insertion at gap 15 m"):
+        _run(load_scenario(write_yaml(tmp_path, blocked)), seed=1)
+
+
+SLOW_LEADER = """<routes>
+  <vType id="slow" maxSpeed="3"/>
+  <route id="r" edges="A1B1 B1C1"/>
+  <vehicle id="slow" type="slow" route="r" depart="0" departLane="1" departPos="60"
+           departSpeed="3"/>
+</routes>"""
+STRAIGHT = """\
+name: keep
+duration: 20.0
+network:
+  grid: {x_blocks: 2, y_blocks: 2, lanes: 2, block_length: 400.0, traffic_lights: false}
+demand: {route_files: [slow.rou.xml]}
+victim:
+  route: [A1B1, B1C1]
+  depart_pos: 10.0
+  depart_speed: 5.0
+  desired_speed: 5.0
+adversary:
+  lane_offset: 1
+  gap: 20.0
+  speed: 10.0
+"""
+
+
+def test_a_lane_keeping_nominal_adversary_stays_in_its_lane(tmp_path: Path) -> None:
+    """Behind a slow car, SUMO's own lane changing overtakes through the victim's lane."""
+    (tmp_path / "slow.rou.xml").write_text(SLOW_LEADER)
+    kept = _run(load_scenario(write_yaml(tmp_path, STRAIGHT)))
+    free = _run(load_scenario(write_yaml(tmp_path, STRAIGHT + "  lane_changes: sumo\n",
+                                         "free.yaml")))
+    for result, lanes in ((kept, {1}), (free, {0, 1})):
+        y = result.steps.dropna(subset=["adversary_y"])["adversary_y"]
+        centre = result.steps["y"].iloc[0]
+        assert {int(round(abs(v - centre) / 3.2)) for v in y} == lanes
+
+
+def test_a_scripted_adversary_follows_a_slow_car_unless_told_otherwise(tmp_path: Path) -> None:
+    (tmp_path / "slow.rou.xml").write_text(SLOW_LEADER)
+    script = STRAIGHT.replace("  speed: 10.0\n", "  speed: 10.0\n  behaviour: cut_in\n"
+                              "  cut_in: {speed: 10.0, keep_lane: true}\n")
+    following = _run(load_scenario(write_yaml(tmp_path, script)))
+    adversary = following.summary["adversary"]
+    assert adversary["followed_leader_steps"] > 0 and adversary["contacts"] == []
+    assert set(following.steps["adversary_leader"]) >= {"slow"}
+    blind = _run(load_scenario(write_yaml(tmp_path, script.replace(
+        "keep_lane: true}\n", "keep_lane: true}\n  follow_leader: false\n"), "blind.yaml")))
+    contacts = blind.summary["adversary"]["contacts"]
+    assert {c["other"] for c in contacts} == {"slow"}  # reported, no longer silent
+    assert any("contact adversary<->slow" in e["text"] for e in blind.summary["events"])
+
+
+def test_begin_skips_an_empty_warm_up(tmp_path: Path) -> None:
+    late = FLOW.replace('begin="0"', 'begin="50000"')
+    (tmp_path / "flow.rou.xml").write_text(late)
+    text = TWO_WAY.replace("duration: 20.0", "duration: 2.0\nbegin: 50000.0") \
+        + "demand: {route_files: [flow.rou.xml]}\n"
+    result = _run(load_scenario(write_yaml(tmp_path, text)))
+    assert result.steps["time"].iloc[0] == pytest.approx(50000.1)
+    assert result.steps["step"].iloc[0] < 5  # no 500,000 empty steps first
+    early = text.replace("depart_pos: 20.0", "depart: 100.0\n  depart_pos: 20.0")
+    with pytest.raises(ScenarioError, match="'victim.depart': expected a time >= begin"):
+        load_scenario(write_yaml(tmp_path, early, "early.yaml"))
