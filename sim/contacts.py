@@ -20,8 +20,6 @@ import numpy as np
 from sim.metrics.boxes import box_corners, boxes_overlap
 from sim.state import WorldState
 
-CONTACT_RADIUS = 15.0
-"""m (centre distance) within which boxes are tested."""
 AGREEMENT_WINDOW = 1.0
 """s: the other source must report the same pair this close in time to agree."""
 
@@ -70,7 +68,8 @@ class ContactLog:
             if not world.has(tracked):
                 continue
             me = world.index(tracked)
-            near = np.linalg.norm(world.xy - world.xy[me], axis=1) < CONTACT_RADIUS
+            radius = 0.5 * np.hypot(world.length, world.width)  # circumscribed circles
+            near = np.hypot(*(world.xy - world.xy[me]).T) < radius + radius[me]
             near[me] = False
             rows = np.flatnonzero(near)
             if not len(rows):

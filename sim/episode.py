@@ -26,12 +26,13 @@ from sim.contacts import ContactLog, disagreement_text
 from sim.history import AgentHistory
 from sim.insertion import START_GAP_TOLERANCE, Insertion
 from sim.metrics import MetricInput, build_metrics
+from sim.metrics.context import NEIGHBOUR_RADIUS
 from sim.path import PathFrame
 from sim.preflight import check_inputs
 from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
 from sim.sumo_inputs import build_inputs
-from sim.victim import LANE_CHANGE_DURATION, Command, RoadAhead, Victim
+from sim.victim import LANE_CHANGE_DURATION, SECTION_MARGIN, Command, RoadAhead, Victim
 from sim.world import SumoError, World, WorldOptions
 
 VICTIM_ID = "victim"
@@ -42,6 +43,9 @@ DEFAULT_LANE_WIDTH = 3.2
 """m, SUMO's default lane width, used where a lane is not in the road map (junctions)."""
 TRAIL_LENGTH = 8
 """Distinct lanes of the victim remembered (the way into its current lane)."""
+FOCUS_MARGIN = 100.0
+"""m beyond the farthest the victim looks (lookahead, neighbours, metrics) within which the
+world reports agents around the victim and the adversary (:meth:`World.focus`)."""
 
 
 class AttackNotImplementedError(NotImplementedError):
@@ -151,6 +155,8 @@ class _Loop:
         self._path_points: np.ndarray | None = None
         self._path: PathFrame | None = None
         self.end_reason = "duration"
+        self.focus_centres: tuple[str, ...] = (self.vid,)
+        self.focus_radius = 0.0
 
     def _path_frame(self) -> PathFrame:
         """The victim's path ahead; a new frame only when the world gives a new path."""
@@ -166,9 +172,20 @@ class _Loop:
 
     # -- the adversary's start -----------------------------------------------------------
 
+    def _focus(self, speed: float) -> None:
+        """Keep the world's focus wide enough for what the victim looks at ``speed`` m/s."""
+        reach = max(self.victim.lookahead(speed) + 2 * SECTION_MARGIN,
+                    self.scenario.victim.neighbour_radius, NEIGHBOUR_RADIUS)
+        radius = math.ceil((reach + FOCUS_MARGIN) / FOCUS_MARGIN) * FOCUS_MARGIN
+        if radius > self.focus_radius:
+            self.focus_radius = radius
+            self.world.focus(self.focus_centres, radius)
+
     def _start_adversary(self, state: WorldState) -> None:
         """The adversary is on the road: a scripted one is taken over and its script fixed."""
         self.adversary_on = True
+        self.focus_centres += (self.aid,)
+        self.world.add_focus(self.aid)
         if not self.adversary.scripted:
             return
         self.world.take_control(self.aid)
@@ -242,7 +259,10 @@ class _Loop:
                 self.end_reason = "victim left the network"
                 return
             self._track_lane(state)
-            if self.adversary is not None and self.insertion.poll(state):
+            self._focus(float(state.speed[state.index(self.vid)]))
+            arrived = self.insertion.poll(state) if self.adversary is not None else None
+            if arrived is not None:
+                state = arrived
                 self._start_adversary(state)
             command, values, events = self._react(state, n % self.steps_per_tick == 0)
             if self.recorder is not None:

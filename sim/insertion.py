@@ -321,33 +321,37 @@ class Insertion:
             self.world.add_vehicle(self.adversary_id, a.route, a.lane, a.depart_pos, a.speed)
             self._adversary_added_at = self.world.time
 
-    def poll(self, state: WorldState) -> bool:
+    def poll(self, state: WorldState) -> WorldState | None:
         """Bring in an adversary of its own once it is due; call every step.
 
         Returns:
-            True at the step it starts (``adversary_start`` is then set).
+            At the step it starts, the step's snapshot with it (the world then also
+            focuses on it; ``adversary_start`` is set); else None.
         """
         a = self.scenario.adversary
         if a is None or self.adversary_start is not None or self._adversary_given_up:
-            return False
+            return None
         if a.placement == "relative":
-            return self._started_beside()
+            return state if self._started_beside() else None
         self._add_own_route_adversary_if_due()
         due = self._own_depart()
-        if state.has(self.adversary_id) and state.time >= due - 1e-9:
+        if state.time >= due - 1e-9 and self.world.present(self.adversary_id):
             if a.placement == "vehicle" and self.adversary_id == self.victim_id:
                 raise self._fail("adversary.vehicle", "is the victim")
+            if not state.has(self.adversary_id):  # beyond the focus of the victim
+                self.world.add_focus(self.adversary_id)
+                state = self.world.snapshot()
             self._record_start(state, due, 1)
             if not a.scripted and a.lane_changes == "route":
                 self.world.set_lane_change_mode(self.adversary_id, LANE_CHANGE_MODE_ROUTE_ONLY)
-            return True
+            return state
         if state.time > due + INSERTION_TIMEOUT:
             self._adversary_given_up = True
             what = "was not inserted" if a.placement == "route" else "was not in the network"
             self._event(state.time, f"adversary {self.adversary_id!r} {what} within "
                                     f"{INSERTION_TIMEOUT:g} s of {due:.1f} s; the episode runs "
                                     "without it")
-        return False
+        return None
 
     def _started_beside(self) -> bool:
         """The adversary inserted beside the victim starts with the episode."""

@@ -52,6 +52,7 @@ class PathFrame:
         self.tangent = seg / self.seg_len[:, None]
         self.s0 = start + np.concatenate([[0.0], np.cumsum(self.seg_len)])
         self.length = float(self.s0[-1] - start)
+        self._profiles: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
 
     def to_frame(self, xy: np.ndarray) -> np.ndarray:
         """``(N, 2)`` metres -> ``(N, 2)`` ``(s, d)`` metres, nearest segment."""
@@ -97,6 +98,16 @@ class PathFrame:
         ahead = self.to_xy(np.stack([s + 0.5 * window, zeros], axis=1))[0]
         chord = ahead - back
         return np.arctan2(chord[:, 1], chord[:, 0])
+
+    def curvature_profile(self, s: np.ndarray, window: float, step: float) -> np.ndarray:
+        """``(N,)`` 1/m: :meth:`curvature` at ``s`` ``(N,)`` m, interpolated between samples
+        ``step`` m apart along the whole path (computed once per path, window and step)."""
+        key = (window, step)
+        if key not in self._profiles:
+            grid = np.arange(self.s0[0] - window, self.s0[-1] + window + step, step)
+            self._profiles[key] = (grid, self.curvature(grid, window))
+        grid, values = self._profiles[key]
+        return np.interp(s, grid, values, left=0.0, right=0.0)
 
     def curvature(self, s: np.ndarray, window: float) -> np.ndarray:
         """``(N,)`` 1/m at arc lengths ``s`` ``(N,)`` m: the circle through the path points at

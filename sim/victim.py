@@ -44,6 +44,8 @@ CURVE_REACTION = 1.0
 """s: a curve nearer than this is reached over this time (gentle correction)."""
 SECTION_MARGIN = 20.0
 """m of path kept behind the victim and beyond the lookahead for its checks."""
+SECTION_SLACK = 100.0
+"""m the cached section of the path reaches beyond what the checks need."""
 CONFLICT_DT = 0.1
 """s, predictions are interpolated to this step for the intrusion check."""
 LANE_CHANGE_DURATION = 3.0
@@ -109,6 +111,7 @@ class Victim:
         self.lane_change_until = -math.inf
         self.lane_width = 3.2
         self.last_accel = 0.0
+        self._cached_section: tuple[PathFrame, PathFrame, float, float] | None = None
 
     def lane_changing(self, time: float) -> bool:
         return time < self.lane_change_until
@@ -134,11 +137,24 @@ class Victim:
         return max(c.lookahead, stopping)
 
     def _section(self, world: WorldState, path: PathFrame) -> tuple[PathFrame, float]:
-        """The part of ``path`` the checks look at, and the victim's centre ``s`` on it (m)."""
+        """The part of ``path`` the checks look at, and the victim's centre ``s`` on it (m).
+
+        The section reaches :data:`SECTION_SLACK` m beyond what is needed and is reused
+        while the victim stays inside it (projections onto a short section are cheap).
+        """
         me = world.index(self.id)
+        ahead = self.lookahead(float(world.speed[me])) + SECTION_MARGIN
+        cached = self._cached_section
+        if cached is not None and cached[0] is path:
+            _, section, low, high = cached
+            s_me = float(section.to_frame(world.xy[me])[0, 0])
+            if low + SECTION_MARGIN <= s_me and s_me + ahead <= high:
+                return section, s_me
         s_me = float(path.to_frame(world.xy[me])[0, 0])
-        ahead = self.lookahead(float(world.speed[me]))
-        return path.section(s_me - SECTION_MARGIN, s_me + ahead + SECTION_MARGIN), s_me
+        low, high = s_me - SECTION_MARGIN, s_me + ahead + SECTION_SLACK
+        section = path.section(low, high)
+        self._cached_section = (path, section, low, high)
+        return section, s_me
 
     def relevant(self, world: WorldState, path: PathFrame) -> tuple[str, ...]:
         """Ids of the agents within ``neighbour_radius`` that could reach the victim's
@@ -247,7 +263,8 @@ class Victim:
         half = 0.5 * float(world.length[me])
         s_front = path.to_frame(world.xy[me])[0, 0] + half
         s = np.arange(s_front - 2.0 * half, s_front + self.lookahead(speed), CURVE_SAMPLE)
-        limit_sq = COMFORT_LAT_ACCEL / np.maximum(path.curvature(s, CURVE_WINDOW), 1e-9)
+        curvature = path.curvature_profile(s, CURVE_WINDOW, CURVE_SAMPLE)
+        limit_sq = COMFORT_LAT_ACCEL / np.maximum(curvature, 1e-9)
         reach = max(CURVE_REACTION * speed, 1.0)
         near = s - s_front <= reach
         bound = np.where(near | (limit_sq < speed**2),

@@ -176,6 +176,10 @@ class World:
         self._open = False
         self._paths: dict[tuple, np.ndarray] = {}
         self._routes_added = 0
+        self._subscribed = False
+        """Whether every agent is subscribed (from the first unfocused snapshot on)."""
+        self._focus: dict[str, float] = {}
+        """centre id -> radius (m) of its context subscription; empty: every agent."""
         self._static: dict[str, tuple[float, float, str]] = {}
         """id -> (length m, width m, kind) of every subscribed agent."""
         self._lane_facts: dict[tuple[str, int], tuple[int, float, float | None]] = {}
@@ -190,7 +194,6 @@ class World:
         self._open = World._running = True
         self.lane_graph = self._read_lane_graph()
         self.road_map = self._read_road_map()
-        self._subscribe(libsumo.vehicle.getIDList(), libsumo.person.getIDList())
 
     def __enter__(self) -> World:
         return self
@@ -256,7 +259,10 @@ class World:
         return RoadMap(tuple(lanes), junctions, (xmin, ymin, xmax, ymax))
 
     def _subscribe(self, vehicles: Sequence[str], persons: Sequence[str]) -> None:
-        """Subscribe newly departed agents and note their constant size and kind."""
+        """Subscribe agents and note their size and kind (nothing while focused, or before
+        the first snapshot: a warm-up without snapshots needs no subscriptions)."""
+        if self._focus or not self._subscribed:
+            return
         v, p = libsumo.vehicle, libsumo.person
         for vid in vehicles:
             v.subscribe(vid, _VEHICLE_VARIABLES)
@@ -264,6 +270,68 @@ class World:
         for pid in persons:
             p.subscribe(pid, _PERSON_VARIABLES)
             self._static[PERSON_PREFIX + pid] = (p.getLength(pid), p.getWidth(pid), PEDESTRIAN)
+
+    @_translated
+    def focus(self, centres: Sequence[str], radius: float) -> None:
+        """From now on snapshots hold only the agents within ``radius`` m of the vehicles
+        ``centres`` (and the centres): libsumo context subscriptions, so the cost of a
+        step no longer grows with the network's traffic. Call again with a centre that
+        entered later or a larger radius; centres not in the network are skipped."""
+        v = libsumo.vehicle
+        if not self._focus:
+            for vid in list(v.getAllSubscriptionResults()):
+                v.unsubscribe(vid)
+            for pid in list(libsumo.person.getAllSubscriptionResults()):
+                libsumo.person.unsubscribe(pid)
+        present = set(v.getIDList())
+        for centre in centres:
+            if centre in present and self._focus.get(centre, 0.0) < radius:
+                # its own values too: a vehicle placed off every lane (a scripted adversary
+                # swerving onto a lane not on its route) has no context results at all
+                v.subscribe(centre, _VEHICLE_VARIABLES)
+                v.subscribeContext(centre, tc.CMD_GET_VEHICLE_VARIABLE, radius,
+                                   _VEHICLE_VARIABLES)
+                v.subscribeContext(centre, tc.CMD_GET_PERSON_VARIABLE, radius,
+                                   _PERSON_VARIABLES)
+                self._focus[centre] = radius
+
+    def add_focus(self, centre: str) -> None:
+        """Focus also on ``centre`` with the present radius (nothing when not focused)."""
+        if self._focus:
+            self.focus((centre,), max(self._focus.values()))
+
+    def _results(self) -> tuple[dict, dict]:
+        """(vehicle id -> variables, our person id -> variables) of this step."""
+        if not self._focus and not self._subscribed:
+            self._subscribed = True
+            self._subscribe(libsumo.vehicle.getIDList(), libsumo.person.getIDList())
+        if not self._focus:
+            vehicles = libsumo.vehicle.getAllSubscriptionResults()
+            persons = libsumo.person.getAllSubscriptionResults()
+            if self.step_index == 0:  # libsumo keeps an earlier simulation's results
+                vehicles = {vid: r for vid, r in vehicles.items() if vid in self._static}
+                persons = {pid: r for pid, r in persons.items()
+                           if PERSON_PREFIX + pid in self._static}
+            return vehicles, {PERSON_PREFIX + pid: r for pid, r in persons.items()
+                              if not r[tc.VAR_VEHICLE]}  # one riding a vehicle is that vehicle
+        merged: dict = {}
+        for centre in self._focus:
+            merged.update(libsumo.vehicle.getContextSubscriptionResults(centre))
+        merged.update(libsumo.vehicle.getAllSubscriptionResults())  # the centres themselves
+        vehicles, persons = {}, {}
+        for agent, values in merged.items():
+            if tc.VAR_VEHICLE not in values:
+                vehicles[agent] = values
+            elif not values[tc.VAR_VEHICLE]:
+                persons[PERSON_PREFIX + agent] = values
+        for vid in vehicles.keys() - self._static.keys():
+            v = libsumo.vehicle
+            self._static[vid] = (v.getLength(vid), v.getWidth(vid), v.getVehicleClass(vid))
+        for pid in persons.keys() - self._static.keys():
+            sumo_id = pid.removeprefix(PERSON_PREFIX)
+            self._static[pid] = (libsumo.person.getLength(sumo_id),
+                                 libsumo.person.getWidth(sumo_id), PEDESTRIAN)
+        return vehicles, persons
 
     @_translated
     def advance(self) -> None:
@@ -284,14 +352,9 @@ class World:
 
     @_translated
     def snapshot(self) -> WorldState:
-        """Every vehicle and every person on foot now: centres, math yaw, sizes, lanes."""
-        vehicles = libsumo.vehicle.getAllSubscriptionResults()
-        persons = {PERSON_PREFIX + pid: values
-                   for pid, values in libsumo.person.getAllSubscriptionResults().items()
-                   if not values[tc.VAR_VEHICLE]}  # one riding a vehicle is that vehicle
-        if self.step_index == 0:  # libsumo keeps an earlier simulation's results until a step
-            vehicles = {vid: r for vid, r in vehicles.items() if vid in self._static}
-            persons = {pid: r for pid, r in persons.items() if pid in self._static}
+        """Every vehicle and every person on foot now (or those near the focus, see
+        :meth:`focus`): centres, math yaw, sizes, lanes."""
+        vehicles, persons = self._results()
         ids = (*vehicles, *persons)
         rows = (*vehicles.values(), *persons.values())
         static = [self._static[vid] for vid in ids]
@@ -304,7 +367,7 @@ class World:
         collisions = tuple(
             (self._agent_id(c.collider, vehicles), self._agent_id(c.victim, vehicles))
             for c in libsumo.simulation.getCollisions())
-        state = WorldState(
+        return WorldState(
             step=self.step_index,
             time=self.time,
             ids=ids,
@@ -321,7 +384,6 @@ class World:
             kind=tuple(fact[2] for fact in static),
             lane_position=np.array([r[tc.VAR_LANEPOSITION] for r in rows], dtype=float),
         )
-        return state
 
     def _agent_id(self, sumo_id: str, vehicles: dict) -> str:
         """Our id of an agent SUMO names (persons get :data:`~sim.state.PERSON_PREFIX`)."""
@@ -329,10 +391,13 @@ class World:
             return sumo_id
         return PERSON_PREFIX + sumo_id
 
+    @_translated
     def vehicle_class(self, vehicle_id: str) -> str:
         """SUMO vehicle class of an agent (``passenger``, ``bus``, ``bicycle``, ...,
         :data:`~sim.state.PEDESTRIAN` for a person on foot)."""
-        return self._static[vehicle_id][2]
+        if vehicle_id in self._static:
+            return self._static[vehicle_id][2]
+        return libsumo.vehicle.getVehicleClass(vehicle_id)
 
     @_translated
     def vehicle_height(self, vehicle_id: str) -> float:
@@ -386,9 +451,14 @@ class World:
         return libsumo.edge.getLaneNumber(libsumo.vehicle.getRoadID(vehicle_id))
 
     @_translated
+    def present(self, vehicle_id: str) -> bool:
+        """Whether a vehicle is in the network now (focused snapshots may not show it)."""
+        return vehicle_id in libsumo.vehicle.getIDList()
+
+    @_translated
     def remove_vehicle(self, vehicle_id: str) -> None:
         """Take a vehicle out of the network (or out of SUMO's insertion queue)."""
-        if self._static.pop(vehicle_id, None) is not None:
+        if self._static.pop(vehicle_id, None) is not None and not self._focus:
             libsumo.vehicle.unsubscribe(vehicle_id)  # else the next step fails on it
         libsumo.vehicle.remove(vehicle_id)
 
@@ -472,14 +542,27 @@ class World:
             lane_id, route[max(route_index, 0) + 1:], max(v.getLaneIndex(vehicle_id), 0),
             self.vehicle_class(vehicle_id)))
 
+    def _route_facts(self, vehicle_id: str) -> tuple[str, tuple[int, float, float | None]]:
+        """The vehicle's lane and, cached per (lane, route position): the lanes to move to
+        stay on the route (left +), the lane's length (m), and the speed (m/s) SUMO allows
+        through the next junction (None inside a junction or before none)."""
+        v = libsumo.vehicle
+        lane_id = v.getLaneID(vehicle_id)
+        key = (lane_id, v.getRouteIndex(vehicle_id))
+        if key not in self._lane_facts:
+            offset = next((int(best[3]) for best in v.getBestLanes(vehicle_id)
+                           if best[0] == lane_id), 0)
+            links = v.getNextLinks(vehicle_id)
+            through = None
+            if links and links[0][4] and not lane_id.startswith(":"):
+                through = libsumo.lane.getMaxSpeed(links[0][4])
+            self._lane_facts[key] = (offset, libsumo.lane.getLength(lane_id), through)
+        return lane_id, self._lane_facts[key]
+
     @_translated
     def lane_change_needed(self, vehicle_id: str) -> int:
         """Lanes to move (left +) to stay on a lane that continues along the route."""
-        lane_id = libsumo.vehicle.getLaneID(vehicle_id)
-        for best in libsumo.vehicle.getBestLanes(vehicle_id):
-            if best[0] == lane_id:
-                return int(best[3])
-        return 0
+        return self._route_facts(vehicle_id)[1][0]
 
     @_translated
     def red_light_distance(self, vehicle_id: str) -> float | None:
@@ -520,12 +603,10 @@ class World:
         Returns:
             (m from the front bumper to the junction, m/s SUMO allows through it).
         """
-        links = libsumo.vehicle.getNextLinks(vehicle_id)
-        lane_id = libsumo.vehicle.getLaneID(vehicle_id)
-        if not links or not links[0][4] or lane_id.startswith(":"):
+        _, (_, length, through) = self._route_facts(vehicle_id)
+        if through is None:
             return None
-        distance = libsumo.lane.getLength(lane_id) - libsumo.vehicle.getLanePosition(vehicle_id)
-        return distance, libsumo.lane.getMaxSpeed(links[0][4])
+        return length - libsumo.vehicle.getLanePosition(vehicle_id), through
 
     @_translated
     def ssm(self, vehicle_id: str) -> dict[str, float]:

@@ -108,21 +108,26 @@ class Collision(Metric):
             return found
         before = self._previous[victim_id]
         after = (world.xy[ctx.victim], float(world.yaw[ctx.victim]))
-        for k, row in enumerate(ctx.near):
+        # counted at the previous step (one contact, not a second one) or new: not swept
+        ks = [k for k, row in enumerate(ctx.near) if k not in overlapping
+              and world.ids[row] in self._previous and world.ids[row] not in self._touching]
+        if not ks:
+            return found
+        rows = ctx.near[ks]
+        rel_before = np.array([self._previous[world.ids[row]][0] for row in rows]) - before[0]
+        motion = (world.xy[rows] - after[0]) - rel_before
+        u = np.clip(-(rel_before * motion).sum(-1) / np.maximum((motion**2).sum(-1), 1e-12),
+                    0.0, 1.0)
+        closest = np.hypot(*(rel_before + u[:, None] * motion).T)
+        meet = closest < radius[rows] + radius[ctx.victim]  # the circumscribed circles meet
+        for k, row in zip(np.array(ks)[meet], rows[meet], strict=True):
             other = world.ids[row]
-            if k in overlapping or other not in self._previous or other in self._touching:
-                continue  # counted at the previous step: one contact, not a second one
-            rel_before = self._previous[other][0] - before[0]
-            motion = (world.xy[row] - after[0]) - rel_before
-            u = np.clip(-(rel_before @ motion) / max(float(motion @ motion), 1e-12), 0.0, 1.0)
-            if np.linalg.norm(rel_before + u * motion) >= radius[row] + radius[ctx.victim]:
-                continue  # the circumscribed circles never meet
             sizes = (float(world.length[ctx.victim]), float(world.width[ctx.victim]),
                      float(world.length[row]), float(world.width[row]))
             first = swept_overlap(before, after, self._previous[other],
                                   (world.xy[row], float(world.yaw[row])), sizes)
             if first is not None:
-                found[k] = first
+                found[int(k)] = first
         return found
 
     def _relative_at(self, world, ctx: StepContext, k: int, u: float,

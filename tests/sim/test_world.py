@@ -248,3 +248,27 @@ def test_a_later_world_does_not_see_the_vehicles_of_an_earlier_one(
     with World(grid_inputs, WorldOptions()) as world:
         assert world.snapshot().ids == ()
         assert world.step().ids == ()
+
+
+def test_a_focused_world_reports_only_agents_near_its_centres(grid_inputs: SumoInputs) -> None:
+    with World(grid_inputs, WorldOptions()) as world:
+        world.add_vehicle("car", ROUTE, lane=0, pos=20.0, speed=0.0)
+        world.add_vehicle("near", ROUTE, lane=1, pos=60.0, speed=0.0)
+        world.add_vehicle("far", ["B1C1"], lane=0, pos=150.0, speed=0.0)
+        state = world.step()
+        assert {"car", "near", "far"} <= set(state.ids)  # unfocused: everyone
+        for vid in state.ids:
+            world.take_control(vid)
+            world.set_speed(vid, 0.0)
+        world.focus(("car", "nobody"), radius=100.0)  # absent centres are skipped
+        state = world.step()
+        assert set(state.ids) == {"car", "near"}
+        np.testing.assert_allclose(state.xy[state.index("near")][0] - state.xy[
+            state.index("car")][0], 40.0, atol=1e-6)
+        world.add_focus("far")
+        assert set(world.step().ids) == {"car", "near", "far"}
+        # a centre moved off every lane (a scripted adversary on a lane not on its route)
+        # has no context of its own but is still reported
+        world.move_to("far", np.array([330.0, 150.0]), 0.0, 0.0)
+        state = world.step()
+        assert state.has("far") and state.lane_id[state.index("far")] == ""
