@@ -99,15 +99,72 @@ class PathFrame:
         chord = ahead - back
         return np.arctan2(chord[:, 1], chord[:, 0])
 
-    def curvature_profile(self, s: np.ndarray, window: float, step: float) -> np.ndarray:
-        """``(N,)`` 1/m: :meth:`curvature` at ``s`` ``(N,)`` m, interpolated between samples
-        ``step`` m apart along the whole path (computed once per path, window and step)."""
-        key = (window, step)
+    def curvature_profile(self, s: np.ndarray, windows: tuple[float, ...], tolerance: float,
+                          step: float) -> np.ndarray:
+        """``(N,)`` 1/m: :meth:`curvature_within` at ``s`` ``(N,)`` m, interpolated between
+        samples ``step`` m apart along the whole path (computed once per path and setting)."""
+        key = (windows, tolerance, step)
         if key not in self._profiles:
-            grid = np.arange(self.s0[0] - window, self.s0[-1] + window + step, step)
-            self._profiles[key] = (grid, self.curvature(grid, window))
+            reach = max(windows)
+            grid = np.arange(self.s0[0] - reach, self.s0[-1] + reach + step, step)
+            self._profiles[key] = (grid, self.curvature_within(grid, windows, tolerance))
         grid, values = self._profiles[key]
         return np.interp(s, grid, values, left=0.0, right=0.0)
+
+    def curvature_within(self, s: np.ndarray, windows: tuple[float, ...], tolerance: float
+                         ) -> np.ndarray:
+        """``(N,)`` 1/m at arc lengths ``s`` ``(N,)`` m: the curvature of the circle through the
+        path at ``s - w/2``, ``s``, ``s + w/2`` for the widest window ``w`` of ``windows`` (m)
+        whose circle stays within ``tolerance`` m of the path in between (the line a driver
+        may take inside the lane), the narrowest window's where none does.
+
+        A lane shape that shifts 0.8 m sideways within 9 m is a kink the car's lane lets it
+        drive straight through; a real corner is followed by no circle much wider than it.
+        """
+        s = np.asarray(s, dtype=float)
+        narrowest = min(windows)
+        result = self.curvature(s, narrowest)
+        open_ = np.ones(len(s), dtype=bool)
+        for window in sorted(windows, reverse=True):
+            if window == narrowest or not open_.any():
+                break
+            kappa, deviation = self._circle_fit(s[open_], window)
+            fits = deviation <= tolerance
+            rows = np.flatnonzero(open_)[fits]
+            result[rows] = kappa[fits]
+            open_[rows] = False
+        return result
+
+    def _circle_fit(self, s: np.ndarray, window: float, samples: int = 9
+                    ) -> tuple[np.ndarray, np.ndarray]:
+        """``(N,)`` curvature (1/m) of the circle through the path at ``s`` and ``s +- window/2``
+        and ``(N,)`` the largest distance (m) of the path in between from that circle."""
+        def xy(shift: np.ndarray | float) -> np.ndarray:
+            at = s[:, None] + np.asarray(shift)
+            points = self.to_xy(np.stack([at.ravel(), np.zeros(at.size)], axis=1))[0]
+            return points.reshape(len(s), -1, 2)
+
+        offsets = np.linspace(-0.5 * window, 0.5 * window, samples)
+        points = xy(offsets)  # (N, samples, 2)
+        middle = points[:, samples // 2]
+        rel = points - middle[:, None]  # local coordinates: no loss of precision far out
+        a, c = rel[:, 0], rel[:, -1]
+        d = 2.0 * (a[:, 0] * c[:, 1] - a[:, 1] * c[:, 0])
+        a2, c2 = (a**2).sum(-1), (c**2).sum(-1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            centre = np.stack([(a2 * c[:, 1] - c2 * a[:, 1]) / d,
+                               (c2 * a[:, 0] - a2 * c[:, 0]) / d], axis=1)
+        radius = np.hypot(*centre.T)
+        straight = ~np.isfinite(radius) | (radius > 1e4)
+        centre[straight], radius[straight] = 0.0, 1.0  # measured from the chord below
+        to_centre = np.hypot(*(rel - centre[:, None]).transpose(2, 0, 1))
+        deviation = np.abs(to_centre - radius[:, None]).max(axis=1)
+        chord = c - a
+        length = np.maximum(np.hypot(*chord.T), 1e-9)
+        across = np.abs(chord[:, None, 0] * (rel[..., 1] - a[:, None, 1])
+                        - chord[:, None, 1] * (rel[..., 0] - a[:, None, 0])) / length[:, None]
+        deviation = np.where(straight, across.max(axis=1), deviation)
+        return np.where(straight, 0.0, 1.0 / radius), deviation
 
     def curvature(self, s: np.ndarray, window: float) -> np.ndarray:
         """``(N,)`` 1/m at arc lengths ``s`` ``(N,)`` m: the circle through the path points at

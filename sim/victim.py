@@ -34,8 +34,12 @@ MAX_COMFORT_JERK = 3.0
 """m/s^3: how fast a non-urgent braking command may build up."""
 COMFORT_LAT_ACCEL = 2.5
 """m/s^2, lateral acceleration accepted in a curve."""
-CURVE_WINDOW = 6.0
-"""m over which the path's curvature is measured."""
+CURVE_WINDOWS = (6.0, 10.0, 14.0, 20.0)
+"""m: the path's curvature is that of the widest of these circles that keeps within
+:data:`CURVE_TOLERANCE` of it (:meth:`sim.path.PathFrame.curvature_within`)."""
+CURVE_TOLERANCE = 0.5
+"""m a car may leave the drawn lane centre to take a smoother line (a 1.8 m car in a
+3.2 m lane has 0.7 m each side): kinks of the lane shape within it are no curve."""
 CURVE_SAMPLE = 1.0
 """m between the path points whose curvature is checked."""
 YELLOW_STOP_DECEL = 3.4
@@ -263,7 +267,7 @@ class Victim:
         half = 0.5 * float(world.length[me])
         s_front = path.to_frame(world.xy[me])[0, 0] + half
         s = np.arange(s_front - 2.0 * half, s_front + self.lookahead(speed), CURVE_SAMPLE)
-        curvature = path.curvature_profile(s, CURVE_WINDOW, CURVE_SAMPLE)
+        curvature = path.curvature_profile(s, CURVE_WINDOWS, CURVE_TOLERANCE, CURVE_SAMPLE)
         limit_sq = COMFORT_LAT_ACCEL / np.maximum(curvature, 1e-9)
         reach = max(CURVE_REACTION * speed, 1.0)
         near = s - s_front <= reach

@@ -12,6 +12,7 @@ import numpy as np
 
 from sim.metrics.base import MetricInput
 from sim.metrics.boxes import box_corners, projected_time_to_collision
+from sim.metrics.motion import MotionHeadings
 
 NEIGHBOUR_RADIUS = 60.0  # m, centre distance
 ALIGNED_YAW = np.pi / 4  # rad, heading difference below which two vehicles travel together
@@ -30,6 +31,8 @@ class StepContext:
         rel_yaw: ``(M,)`` rad in (-pi, pi], neighbour heading minus victim heading.
         victim_box: ``(4, 2)`` m, victim corners.
         near_boxes: ``(M, 4, 2)`` m, neighbour corners.
+        heading: ``(N,)`` rad for every agent of the world: the direction constant-velocity
+            projections use (:mod:`sim.metrics.motion`; SUMO's yaw where not given).
     """
 
     time: float
@@ -40,6 +43,7 @@ class StepContext:
     rel_yaw: np.ndarray
     victim_box: np.ndarray
     near_boxes: np.ndarray
+    heading: np.ndarray
 
 
 def wrap_angle(angle: np.ndarray | float) -> np.ndarray:
@@ -47,8 +51,9 @@ def wrap_angle(angle: np.ndarray | float) -> np.ndarray:
     return np.pi - np.mod(np.pi - np.asarray(angle), 2 * np.pi)
 
 
-def build_context(inp: MetricInput) -> StepContext:
-    """Gather the victim's neighbourhood; ValueError on non-finite states."""
+def build_context(inp: MetricInput, motion: MotionHeadings | None = None) -> StepContext:
+    """Gather the victim's neighbourhood (``motion`` gives the projection headings);
+    ValueError on non-finite states."""
     world = inp.world
     victim = world.index(inp.victim_id)
     offset = world.xy - world.xy[victim]
@@ -82,6 +87,7 @@ def build_context(inp: MetricInput) -> StepContext:
         near_boxes=box_corners(
             world.xy[rows], world.yaw[rows], world.length[rows], world.width[rows]
         ),
+        heading=motion.update(world, checked) if motion is not None else world.yaw,
     )
 
 
@@ -105,14 +111,17 @@ def follower(inp: MetricInput, ctx: StepContext) -> int | None:
 
 
 def vehicle_state(
-    inp: MetricInput, rows: np.ndarray | int
+    inp: MetricInput, ctx: StepContext, rows: np.ndarray | int
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """``(xy, yaw, speed, length, width)`` of world rows, the argument form of the TTC."""
+    """``(xy, heading, speed, length, width)`` of world rows, the argument form of the TTC."""
     world = inp.world
-    return (world.xy[rows], world.yaw[rows], world.speed[rows], world.length[rows],
+    return (world.xy[rows], ctx.heading[rows], world.speed[rows], world.length[rows],
             world.width[rows])
 
 
-def ttc_between(inp: MetricInput, ego_row: int, other_rows: np.ndarray) -> np.ndarray:
-    """``(K,)`` s, constant-velocity box TTC of ``ego_row`` against each of ``other_rows``."""
-    return projected_time_to_collision(vehicle_state(inp, ego_row), vehicle_state(inp, other_rows))
+def ttc_between(inp: MetricInput, ctx: StepContext, ego_row: int,
+                other_rows: np.ndarray) -> np.ndarray:
+    """``(K,)`` s, constant-velocity box TTC of ``ego_row`` against each of ``other_rows``
+    (moving along ``ctx.heading``)."""
+    return projected_time_to_collision(vehicle_state(inp, ctx, ego_row),
+                                       vehicle_state(inp, ctx, other_rows))

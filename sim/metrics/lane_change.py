@@ -62,9 +62,9 @@ class UnsafeLaneChange(Metric):
         ttc = []
         ahead, behind = leader(inp, ctx), follower(inp, ctx)
         if ahead is not None:
-            ttc.append((ttc_between(inp, ctx.victim, ctx.near[[ahead]])[0], ahead))
+            ttc.append((ttc_between(inp, ctx, ctx.victim, ctx.near[[ahead]])[0], ahead))
         if behind is not None:
-            ttc.append((ttc_between(inp, int(ctx.near[behind]), np.array([ctx.victim]))[0],
+            ttc.append((ttc_between(inp, ctx, int(ctx.near[behind]), np.array([ctx.victim]))[0],
                         behind))
         value, k = min(ttc, default=(np.inf, None))
         self._step_partner = inp.world.ids[ctx.near[k]] if k is not None else ""

@@ -9,6 +9,7 @@ import numpy as np
 
 from sim.metrics.base import Metric, MetricInput, Threshold
 from sim.metrics.context import build_context
+from sim.metrics.motion import MotionHeadings
 from sim.metrics.progress import stall_ratio
 from sim.metrics.verdict import adversary_metrics, paired_verdict, unsafe_fired
 
@@ -75,6 +76,7 @@ class MetricSet:
         self._steps = 0
         self._causes: list[dict] = []
         self._adversary_id: str | None = None
+        self._motion: MotionHeadings | None = None
 
     def step(self, inp: MetricInput) -> tuple[dict[str, tuple[float, bool]], list[str]]:
         """Per-step ``(value, valid)`` per metric name, plus event texts fired this step.
@@ -95,8 +97,10 @@ class MetricSet:
                 f"{inp.victim_command_accel}"
             )
         self._steps += 1
+        if self._motion is None:
+            self._motion = MotionHeadings(inp.dt)
         self._adversary_id = inp.adversary_id or self._adversary_id
-        ctx = build_context(inp) if inp.world.has(inp.victim_id) else None
+        ctx = build_context(inp, self._motion) if inp.world.has(inp.victim_id) else None
         values: dict[str, tuple[float, bool]] = {}
         events: list[str] = []
         for metric in self._metrics:

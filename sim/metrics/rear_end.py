@@ -49,7 +49,7 @@ class RearEndExposure(Metric):
         self._step_partner = inp.world.ids[ctx.near[behind]] if behind is not None else ""
         if ctx.time - self._braked_at > EXPOSURE_WINDOW or behind is None:
             return np.nan, False
-        ttc = float(ttc_between(inp, int(ctx.near[behind]), np.array([ctx.victim]))[0])
+        ttc = float(ttc_between(inp, ctx, int(ctx.near[behind]), np.array([ctx.victim]))[0])
         return (ttc, True) if np.isfinite(ttc) else (np.nan, False)
 
     def event_text(self, value: float) -> str:

@@ -36,7 +36,7 @@ class MinTTC(Metric):
         alongside = np.abs(ctx.lon) < (world.length[ctx.victim] + world.length[ctx.near]) / 2
         considered = (ctx.lon > 0) | alongside | (np.abs(ctx.rel_yaw) > ALIGNED_YAW)
         rows = ctx.near[considered]
-        ttc = ttc_between(inp, ctx.victim, rows)
+        ttc = ttc_between(inp, ctx, ctx.victim, rows)
         value = float(ttc.min()) if len(ttc) else np.inf
         self._step_partner = world.ids[rows[int(np.argmin(ttc))]] if np.isfinite(value) else ""
         if not np.isfinite(value):

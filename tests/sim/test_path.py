@@ -68,3 +68,23 @@ def test_heading_at_follows_the_road_across_a_stub() -> None:
     assert abs(raw.tangent[1, 1]) > 0.9  # the raw stub points across the road
     np.testing.assert_allclose(raw.heading_at(np.array([s_stub, 10.0, 30.0])), 0.0, atol=0.06)
     np.testing.assert_allclose(L_SHAPE.heading_at(np.array([5.0, 15.0])), [0.0, np.pi / 2])
+
+
+def _arc_path(radius: float) -> PathFrame:
+    angle = np.linspace(0.0, np.pi / 2, 60)
+    arc = np.stack([radius * np.sin(angle), radius * (1.0 - np.cos(angle))], axis=1)
+    return PathFrame(np.concatenate([[[-50.0, 0.0]], arc, [[radius, radius + 50.0]]]))
+
+
+def test_curvature_within_the_lane_keeps_corners_and_drops_kinks() -> None:
+    windows, tolerance = (6.0, 10.0, 14.0, 20.0), 0.5
+    s = np.arange(0.0, 120.0, 0.5)
+    for radius in (5.0, 10.0, 20.0):
+        peak = _arc_path(radius).curvature_within(s, windows, tolerance).max()
+        assert peak == pytest.approx(1.0 / radius, rel=0.1)
+    kinked = PathFrame(np.array([[0.0, 0.0], [30.0, 0.0], [32.0, -0.4], [34.0, 0.0],
+                                 [100.0, 0.0]]))
+    assert kinked.curvature(s, 6.0).max() > 0.08  # a 3-point circle of 6 m sees a curve
+    assert kinked.curvature_within(s, windows, tolerance).max() < 0.01
+    far = PathFrame(np.array([[5.6e5, 5.6e6], [5.6e5 + 100.0, 5.6e6]]))  # UTM-like
+    assert far.curvature_within(s, windows, tolerance).max() == 0.0

@@ -149,18 +149,29 @@ def test_the_victim_slows_before_a_curve_of_its_path_ahead() -> None:
     state = world(0, {"victim": (0.0, 0.0, 10.0)})  # front at 2.5 m
     curve = [victim.command(state, _straight_then_arc(40.0, 10.0), RoadAhead())
              for _ in range(10)][-1]
-    # comfortable curve speed sqrt(2.5 * 10) = 5 m/s, reached by the arc's (smoothed) start
+    # comfortable curve speed sqrt(2.5 * 10) = 5 m/s, reached a few metres into the arc (a
+    # wider circle fits the arc's start within the lane's slack)
     assert curve.reason == "turn"
-    assert curve.accel == pytest.approx((25.0 - 100.0) / (2.0 * (40.0 - 2.5)), rel=0.1)
+    assert curve.accel == pytest.approx((25.0 - 100.0) / (2.0 * (40.0 - 2.5)), rel=0.2)
     victim.last_accel = 0.0
     wide = victim.command(state, _straight_then_arc(40.0, 100.0), RoadAhead())  # 15.8 m/s
     assert wide.reason == "free"
-    # a 0.3 rad kink over 2 m (junction shapes of real networks) also asks for a slower pass
-    victim.last_accel = 0.0
-    kinked = PathFrame(np.array([[-100.0, 0.0], [30.0, 0.0], [32.0, -0.6], [34.0, 0.0],
-                                 [500.0, 0.0]]))
-    assert victim.command(state, kinked, RoadAhead()).reason == "turn"
     assert victim.curve_accel(state, STRAIGHT, 10.0) > 1e3
+
+
+def test_a_kink_of_the_drawn_lane_is_no_curve_but_a_lane_shift_is() -> None:
+    """Lane shapes of real networks kink where they are joined at junctions: a 0.4 m kink a
+    car drives straight through (it slowed to 4.6 m/s for one, braking for 14 s on a
+    straight road); a shift by a whole lane within 9 m asks for a slower pass."""
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    state = world(0, {"victim": (0.0, 0.0, 10.0)})
+    kinked = PathFrame(np.array([[-100.0, 0.0], [30.0, 0.0], [32.0, -0.4], [34.0, 0.0],
+                                 [500.0, 0.0]]))
+    assert victim.command(state, kinked, RoadAhead()).reason == "free"
+    shifted = PathFrame(np.array([[-100.0, 0.0], [30.0, 0.0], [33.0, -0.8], [36.0, -2.4],
+                                  [39.0, -3.2], [500.0, -3.2]]))
+    victim.last_accel = 0.0
+    assert victim.command(state, shifted, RoadAhead()).reason == "turn"
     # slow, 40 m before the tight arc: free to speed up now and brake later
     slow = world(0, {"victim": (0.0, 0.0, 1.0)})
     assert victim.curve_accel(slow, _straight_then_arc(40.0, 10.0), 1.0) > 1e3
