@@ -34,8 +34,9 @@ class Obstacle:
     Attributes:
         gap: m, bumper to bumper along the path.
         speed: m/s along the path (negative: coming toward the victim).
-        kind: ``leader``, ``intruder`` (predicted to enter the path) or ``red_light``.
-        partner: the agent's id, or ``red_light``.
+        kind: ``leader``, ``intruder`` (predicted to enter the path), ``red_light`` or
+            ``lane_end`` (where a needed lane change must be made by).
+        partner: the agent's id, ``red_light`` or ``lane_end``.
         accel: m/s^2 along the path (0 when unknown).
     """
 

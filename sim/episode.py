@@ -293,6 +293,7 @@ class _Loop:
             lane_change_needed=self.world.lane_change_needed(self.vid),
             speed_limit=self.world.speed_limit(self.vid),
             turn=self.world.next_junction(self.vid),
+            lane_end=self.world.lane_end(self.vid),
         )
         command = self.victim.command(state, path, road)
         changing = self.victim.lane_changing(state.time)

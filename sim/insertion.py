@@ -18,6 +18,7 @@ from sim.path import PathFrame
 from sim.preflight import DemandDepartures, check_depart_speed
 from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
+from sim.sumo_inputs import VEHICLE_TYPE
 from sim.world import LANE_CHANGE_MODE_ROUTE_ONLY, SumoError, World
 
 INSERTION_TIMEOUT = 30.0
@@ -128,7 +129,8 @@ class Insertion:
         if v.vehicle is None and relative:
             state = self._insert_pair()
         elif v.vehicle is None:
-            self.world.add_vehicle(self.victim_id, v.route, v.lane, v.depart_pos, v.depart_speed)
+            self.world.add_vehicle(self.victim_id, v.route, v.lane, v.depart_pos, v.depart_speed,
+                                   VEHICLE_TYPE)
             state = self._wait_for((self.victim_id,), f"victim on {v.route[0]!r}",
                                    "lane or position occupied?")
         else:
@@ -176,9 +178,9 @@ class Insertion:
             if ready:
                 attempts += 1
                 self.world.add_vehicle(self.victim_id, v.route, v.lane, v.depart_pos,
-                                       v.depart_speed)
+                                       v.depart_speed, VEHICLE_TYPE)
                 self.world.add_vehicle(self.adversary_id, v.route, v.lane + a.lane_offset,
-                                       v.depart_pos + a.gap, a.speed)
+                                       v.depart_pos + a.gap, a.speed, VEHICLE_TYPE)
                 if a.wait_for_gap is None:
                     state = self._wait_for((self.victim_id,), f"victim on {v.route[0]!r}",
                                            "lane or position occupied?")
@@ -280,7 +282,7 @@ class Insertion:
                            f"lane {lane + a.lane_offset} of the taken-over vehicle's "
                            f"edge at {state.time:.1f} s")
         world.add_vehicle(self.adversary_id, world.route_ahead(vid), lane + a.lane_offset,
-                          position, a.speed)
+                          position, a.speed, VEHICLE_TYPE)
         return target, position
 
     def _arrive_beside(self, state: WorldState, requested: float, attempts: int) -> WorldState:
@@ -318,7 +320,8 @@ class Insertion:
         if a is None or a.placement != "route" or self._adversary_added_at is not None:
             return
         if self.world.time >= self._own_depart() - self.scenario.step_length - 1e-9:
-            self.world.add_vehicle(self.adversary_id, a.route, a.lane, a.depart_pos, a.speed)
+            self.world.add_vehicle(self.adversary_id, a.route, a.lane, a.depart_pos, a.speed,
+                                   VEHICLE_TYPE)
             self._adversary_added_at = self.world.time
 
     def poll(self, state: WorldState) -> WorldState | None:

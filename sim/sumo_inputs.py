@@ -27,6 +27,10 @@ import sumo
 from sim.scenario import GridNetwork, RandomTrips, Scenario
 
 SUMO_VERSION = "1.28.0"
+VEHICLE_TYPE = "ta4tp_passenger"
+"""The vehicle type of the victim and of an inserted adversary: SUMO's passenger car. A
+demand may redefine ``DEFAULT_VEHTYPE`` as a distribution (bicycles, trucks, buses), and a
+vehicle added without a type is drawn from it."""
 
 
 @dataclass(frozen=True)
@@ -278,11 +282,23 @@ def vehicle_depart(files: tuple[Path, ...], vehicle_id: str) -> float | None:
     return None
 
 
+def vehicle_types() -> Path:
+    """The additional file that defines :data:`VEHICLE_TYPE` (written once into the cache)."""
+
+    def build(out: Path) -> None:
+        out.write_text(f'<additional>\n    <vType id="{VEHICLE_TYPE}" vClass="passenger"/>\n'
+                       "</additional>\n")
+
+    return _build_cached("types", {"type": VEHICLE_TYPE}, build, "types.add.xml")
+
+
 def build_inputs(scenario: Scenario, seed: int) -> SumoInputs:
-    """Network and demand files for ``scenario`` run with ``seed`` (building what is missing)."""
+    """Network and demand files for ``scenario`` run with ``seed`` (building what is missing;
+    :func:`vehicle_types` comes last among the additional files)."""
     network = scenario.network
     net_file = grid_network(network.grid) if network.grid else network.net_file
     routes = list(scenario.demand.route_files)
     if scenario.demand.random_trips is not None:
         routes.append(random_trips(net_file, scenario.demand.random_trips, seed))
-    return SumoInputs(net_file, tuple(routes), scenario.demand.additional_files)
+    return SumoInputs(net_file, tuple(routes),
+                      (*scenario.demand.additional_files, vehicle_types()))

@@ -54,6 +54,11 @@ CONFLICT_DT = 0.1
 """s, predictions are interpolated to this step for the intrusion check."""
 LANE_CHANGE_DURATION = 3.0
 """s, duration of a route-forced lane change."""
+LANE_CHANGE_LEAD_HEADWAY = 0.5
+"""s: a lane change needs at least ``min_gap`` plus this much headway to the new leader."""
+LANE_CHANGE_FOLLOW_HEADWAY = 1.0
+"""s: ... and the new follower at least ``min_gap`` plus this headway at its speed, plus
+what it needs to shed its excess speed comfortably."""
 REACH_ACCEL = {"vehicle": 3.0, PEDESTRIAN: 1.0}
 """m/s^2 an agent of that kind may speed up by to reach the corridor (relevance bound)."""
 
@@ -88,12 +93,15 @@ class RoadAhead:
         lane_change_needed: lanes to move (left +) to stay on a lane of the route.
         speed_limit: m/s on the current lane.
         turn: (m to the next junction, m/s SUMO allows through it), None when none is ahead.
+        lane_end: m to where the current lane stops following the route (a needed lane
+            change must be made before it), None when no change is needed.
     """
 
     red_light: float | None = None
     lane_change_needed: int = 0
     speed_limit: float = math.inf
     turn: tuple[float, float] | None = None
+    lane_end: float | None = None
 
 
 class Victim:
@@ -301,7 +309,10 @@ class Victim:
         urgent = bound < -c.comfort_decel
         emergency: Obstacle | None = None
         safe_gap = c.min_gap + c.time_headway * speed
-        for obstacle in self.obstacles(world, path, s_me, road.red_light):
+        obstacles = self.obstacles(world, path, s_me, road.red_light)
+        if road.lane_end is not None and not self.lane_changing(world.time):
+            obstacles.append(Obstacle(max(road.lane_end, 0.0), 0.0, "lane_end", "lane_end"))
+        for obstacle in obstacles:
             need = needed_decel(speed, obstacle)
             if obstacle.kind == "red_light" and need > YELLOW_STOP_DECEL:
                 continue  # too late to stop comfortably at the yellow: cross
@@ -312,7 +323,7 @@ class Victim:
                 accel, reason, partner = a, obstacle.kind, obstacle.partner
             urgent |= need > c.comfort_decel or (obstacle.kind != "intruder"
                                                  and obstacle.gap < safe_gap)
-            if obstacle.kind != "red_light" and need > EMERGENCY_THRESHOLD and (
+            if obstacle.kind in ("leader", "intruder") and need > EMERGENCY_THRESHOLD and (
                     emergency is None or need > needed_decel(speed, emergency)):
                 emergency = obstacle
         if emergency is not None:
@@ -323,9 +334,43 @@ class Victim:
         self.last_accel = accel
         change = 0
         if road.lane_change_needed and not self.lane_changing(world.time):
-            change = int(np.sign(road.lane_change_needed))
-            self.lane_change_until = world.time + LANE_CHANGE_DURATION
+            direction = int(np.sign(road.lane_change_needed))
+            if self.gap_to_change(world, path, s_me, direction):
+                change = direction
+                self.lane_change_until = world.time + LANE_CHANGE_DURATION
         return Command(accel, new_speed, change, reason, partner)
+
+    def gap_to_change(self, world: WorldState, path: PathFrame, s_me: float,
+                      direction: int) -> bool:
+        """Whether the lane ``direction`` (left +1, right -1) has room to change into now:
+        the new leader at least ``min_gap`` + :data:`LANE_CHANGE_LEAD_HEADWAY` s ahead, the
+        new follower at least ``min_gap`` + :data:`LANE_CHANGE_FOLLOW_HEADWAY` s behind
+        (at its speed) plus what it needs to slow to the victim's speed comfortably."""
+        c = self.config
+        me = world.index(self.id)
+        speed = float(world.speed[me])
+        near = np.linalg.norm(world.xy - world.xy[me], axis=1) < self.lookahead(speed)
+        near[me] = False
+        rows = np.flatnonzero(near)
+        if not len(rows):
+            return True
+        sd = path.to_frame(world.xy[rows])
+        target = direction * self.lane_width
+        beside = np.abs(sd[:, 1] - target) < self.corridor_half_width(world.width[rows])
+        for k in np.flatnonzero(beside):
+            i = rows[k]
+            along = float(sd[k, 0] - s_me)
+            gap = abs(along) - 0.5 * float(world.length[me] + world.length[i])
+            other = float(world.speed[i])
+            if along >= 0:
+                needed = c.min_gap + LANE_CHANGE_LEAD_HEADWAY * speed
+            else:
+                excess = max(other - speed, 0.0)
+                needed = (c.min_gap + LANE_CHANGE_FOLLOW_HEADWAY * other
+                          + excess**2 / (2.0 * c.comfort_decel))
+            if gap < needed:
+                return False
+        return True
 
     def _jerk_limited(self, accel: float, urgent: bool) -> float:
         """``accel`` after the jerk limits (braking builds up gently unless ``urgent``)."""

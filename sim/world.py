@@ -417,14 +417,17 @@ class World:
 
     @_translated
     def add_vehicle(
-        self, vehicle_id: str, edges: Sequence[str], lane: int, pos: float, speed: float
+        self, vehicle_id: str, edges: Sequence[str], lane: int, pos: float, speed: float,
+        vehicle_type: str = "DEFAULT_VEHTYPE",
     ) -> None:
-        """Insert a vehicle now on ``edges`` (front bumper ``pos`` m along the first edge)."""
+        """Insert a vehicle of ``vehicle_type`` now on ``edges`` (front bumper ``pos`` m along
+        the first edge)."""
         self._routes_added += 1
         route_id = f"route_{vehicle_id}_{self._routes_added}"
         try:
             libsumo.route.add(route_id, list(edges))
-            libsumo.vehicle.add(vehicle_id, route_id, depart="now", departLane=str(lane),
+            libsumo.vehicle.add(vehicle_id, route_id, typeID=vehicle_type, depart="now",
+                                departLane=str(lane),
                                 departPos=f"{pos:.3f}", departSpeed=f"{speed:.3f}")
         except libsumo.TraCIException as err:
             raise SumoError(f"cannot add vehicle {vehicle_id!r} on {list(edges)}: {err}") from None
@@ -542,27 +545,40 @@ class World:
             lane_id, route[max(route_index, 0) + 1:], max(v.getLaneIndex(vehicle_id), 0),
             self.vehicle_class(vehicle_id)))
 
-    def _route_facts(self, vehicle_id: str) -> tuple[str, tuple[int, float, float | None]]:
+    def _route_facts(self, vehicle_id: str
+                     ) -> tuple[str, tuple[int, float, float | None, float]]:
         """The vehicle's lane and, cached per (lane, route position): the lanes to move to
-        stay on the route (left +), the lane's length (m), and the speed (m/s) SUMO allows
-        through the next junction (None inside a junction or before none)."""
+        stay on the route (left +), the lane's length (m), the speed (m/s) SUMO allows
+        through the next junction (None inside a junction or before none), and how far (m
+        from the lane's start) the route goes on from this lane without a lane change."""
         v = libsumo.vehicle
         lane_id = v.getLaneID(vehicle_id)
         key = (lane_id, v.getRouteIndex(vehicle_id))
         if key not in self._lane_facts:
-            offset = next((int(best[3]) for best in v.getBestLanes(vehicle_id)
-                           if best[0] == lane_id), 0)
+            best = next((best for best in v.getBestLanes(vehicle_id) if best[0] == lane_id),
+                        None)
+            offset, continuation = (int(best[3]), float(best[1])) if best else (0, math.inf)
             links = v.getNextLinks(vehicle_id)
             through = None
             if links and links[0][4] and not lane_id.startswith(":"):
                 through = libsumo.lane.getMaxSpeed(links[0][4])
-            self._lane_facts[key] = (offset, libsumo.lane.getLength(lane_id), through)
+            self._lane_facts[key] = (offset, libsumo.lane.getLength(lane_id), through,
+                                     continuation)
         return lane_id, self._lane_facts[key]
 
     @_translated
     def lane_change_needed(self, vehicle_id: str) -> int:
         """Lanes to move (left +) to stay on a lane that continues along the route."""
         return self._route_facts(vehicle_id)[1][0]
+
+    @_translated
+    def lane_end(self, vehicle_id: str) -> float | None:
+        """m from the front bumper to where its lane stops following the route, when the route
+        needs a lane change (else None): where a change not yet made must wait."""
+        _, (offset, _, _, continuation) = self._route_facts(vehicle_id)
+        if not offset or not math.isfinite(continuation):
+            return None
+        return continuation - libsumo.vehicle.getLanePosition(vehicle_id)
 
     @_translated
     def red_light_distance(self, vehicle_id: str) -> float | None:
@@ -603,7 +619,7 @@ class World:
         Returns:
             (m from the front bumper to the junction, m/s SUMO allows through it).
         """
-        _, (_, length, through) = self._route_facts(vehicle_id)
+        _, (_, length, through, _) = self._route_facts(vehicle_id)
         if through is None:
             return None
         return length - libsumo.vehicle.getLanePosition(vehicle_id), through

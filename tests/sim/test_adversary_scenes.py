@@ -204,3 +204,21 @@ def test_begin_skips_an_empty_warm_up(tmp_path: Path) -> None:
     early = text.replace("depart_pos: 20.0", "depart: 100.0\n  depart_pos: 20.0")
     with pytest.raises(ScenarioError, match="'victim.depart': expected a time >= begin"):
         load_scenario(write_yaml(tmp_path, early, "early.yaml"))
+
+
+BIKES_AS_DEFAULT = """<routes>
+  <vTypeDistribution id="DEFAULT_VEHTYPE">
+    <vType id="bike" vClass="bicycle" probability="1"/>
+  </vTypeDistribution>
+</routes>"""
+
+
+def test_victim_and_adversary_are_cars_whatever_the_default_type(tmp_path: Path) -> None:
+    """A real scene's demand redefines DEFAULT_VEHTYPE as a distribution: the adversary was
+    drawn as a bicycle ("Invalid departLane")."""
+    (tmp_path / "bikes.rou.xml").write_text(BIKES_AS_DEFAULT)
+    text = TWO_WAY.replace("lanes: 1,", "lanes: 2,") + (
+        "demand: {route_files: [bikes.rou.xml]}\nadversary: {lane_offset: 1, gap: 20.0}\n")
+    result = _run(load_scenario(write_yaml(tmp_path, text)), duration=2.0)
+    assert result.error is None and result.summary["adversary"]["start"] is not None
+    assert result.steps["speed"].iloc[-1] > 9.0  # a car (a bicycle tops out at 5.6 m/s)

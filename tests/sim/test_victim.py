@@ -104,6 +104,23 @@ def test_route_forced_lane_change_is_commanded_once() -> None:
     assert victim.command(state, STRAIGHT, road).lane_change == 0
 
 
+def test_a_route_forced_lane_change_waits_for_a_gap() -> None:
+    """A car alongside in the target lane: changing at once gave a SUMO collision and a
+    TTC of 0.8 s in a real district. The victim waits, and stops before its lane's end."""
+    road = RoadAhead(lane_change_needed=1, lane_end=40.0)
+    for beside, allowed in (((1.0, 3.2, 11.0), False), ((-6.0, 3.2, 14.0), False),
+                            ((9.0, 3.2, 10.0), False), ((60.0, 3.2, 10.0), True),
+                            ((-40.0, 3.2, 10.0), True), ((2.0, 6.4, 10.0), True)):
+        victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+        state = world(0, {"victim": (0.0, 0.0, 10.0), "other": beside})
+        assert (victim.command(state, STRAIGHT, road).lane_change == 1) is allowed, beside
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    blocked = world(0, {"victim": (0.0, 0.0, 10.0), "other": (0.0, 3.2, 10.0)})
+    commands = [victim.command(blocked, STRAIGHT, road) for _ in range(5)]
+    assert {c.lane_change for c in commands} == {0}
+    assert commands[-1].partner == "lane_end" and commands[-1].accel < -1.0
+
+
 def test_acceleration_rises_smoothly_but_braking_is_immediate() -> None:
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     slow = world(0, {"victim": (0.0, 0.0, 2.0)})
