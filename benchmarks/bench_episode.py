@@ -1,173 +1,270 @@
-"""Speed of a closed-loop episode with the Rerun recording on and off, per shipped scene.
+"""Speed of a closed-loop episode against SUMO's own stepping, and of the victim's predictor.
 
-Runs ``sim.episode.run_episode`` for ``--duration`` simulated seconds (300 by
-default) on every scene in ``scenarios/``, once with the recording and once
-without, and times the parts by wrapping their methods for the run: SUMO
-(``World.step``: simulation step + snapshot), the victim's route geometry
-(``World.path_ahead``), SSM reads, history, prediction and command (``Victim``),
-metrics (``MetricSet.step``) and recording (``EpisodeRecorder`` construction,
-``log_step``, ``close``); times are per simulation step of the loop, ``other``
-is the rest of the loop (path frames, command application, bookkeeping). The
-loop time is the episode's step loop (after warm-up and insertion). Prints a
-Markdown table and writes it to ``benchmarks/results/episode_speed.md`` and
+Part 1: runs ``sim.episode.run_episode`` for ``--duration`` simulated seconds on each
+scene (the shipped ones by default), with the recording on and off and with the scene's
+predictor and the learned ones of ``--predictors``, and times the parts of the step loop
+by wrapping their methods for the run (only the time inside the loop counts, not the
+warm-up): SUMO's own stepping (``libsumo.simulationStep``), reading the state
+(``World.snapshot``), prediction, command, metrics, contacts and recording. The loop's
+cost is reported as ratios measured side by side in the same run: loop / SUMO step and
+loop / (SUMO step + state reading).
+
+Part 2: milliseconds per prediction tick of each learned predictor for the victim and 50
+neighbours (every agent fed) against the victim and the agents that can reach its
+corridor (what the loop feeds), from real snapshots of the urban grid.
+
+Prints Markdown tables and writes them to ``benchmarks/results/episode_speed.md`` and
 ``.csv``.
 
-Usage: ``python benchmarks/bench_episode.py [--duration 300] [--scenes urban_grid ...]``
+Usage: ``python benchmarks/bench_episode.py [--duration 300] [--scenes urban_grid ...]
+[--predictors grip-sumo-6-6 ...]``
 """
 
 from __future__ import annotations
 
 import argparse
-import functools
 import math
 import os
 import platform
-import tempfile
 import time
-from collections import defaultdict
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
-
-import pandas as pd
-
-import sim.episode
-from sim.episode import EpisodeOptions, run_episode
-from sim.history import AgentHistory
-from sim.metrics.metric_set import MetricSet
-from sim.metrics.registry import REGISTRY
-from sim.record import EpisodeRecorder
-from sim.scenario import load_scenario
-from sim.victim import Victim
-from sim.world import World
 
 REPO = Path(__file__).resolve().parents[1]
 RESULTS = REPO / "benchmarks" / "results" / "episode_speed"
-TIMED = {
-    "loop": (sim.episode._Loop, "run"),
-    "sumo": (World, "step"),
-    "path_ahead": (World, "path_ahead"),
-    "ssm": (World, "ssm"),
-    "history": (AgentHistory, "push"),
-    "predict": (Victim, "predict"),
-    "command": (Victim, "command"),
-    "metrics": (MetricSet, "step"),
-    "record": (EpisodeRecorder, "log_step"),
-    "record_open": (EpisodeRecorder, "__init__"),
-    "record_close": (EpisodeRecorder, "close"),
-    **{f"metric:{name}": (cls, "update") for name, cls in REGISTRY.items()},
-}
+SCENES = ("urban_grid", "bologna_acosta", "cut_in")
+LEARNED = ("grip-sumo-6-6", "trajectron-sumo-6-6")
+PARTS = ("sumo_step", "snapshot", "predict", "command", "metrics", "contacts", "record")
 
 
-@contextmanager
-def timed_methods() -> Iterator[dict[str, float]]:
-    """Accumulate wall seconds spent in each method of :data:`TIMED` while active."""
-    totals: dict[str, float] = defaultdict(float)
-    originals = {}
-    for key, (owner, name) in TIMED.items():
-        original = getattr(owner, name)
-        originals[key] = (original, name in vars(owner))
+def timed_parts():
+    """``{part: (owner, method)}`` of the loop's parts (imported late: --help stays fast)."""
+    import libsumo
 
-        @functools.wraps(original)
-        def wrapper(*args, _original=original, _key=key, **kwargs):
-            start = time.perf_counter()
-            try:
-                return _original(*args, **kwargs)
-            finally:
-                totals[_key] += time.perf_counter() - start
+    from sim.contacts import ContactLog
+    from sim.metrics.metric_set import MetricSet
+    from sim.record import EpisodeRecorder
+    from sim.victim import Victim
+    from sim.world import World
 
-        setattr(owner, name, wrapper)
-    try:
-        yield totals
-    finally:
-        for key, (owner, name) in TIMED.items():
-            original, own = originals[key]
-            if own:
-                setattr(owner, name, original)
-            else:  # inherited: drop the wrapper to expose the base class's method again
-                delattr(owner, name)
-
-
-def run_once(scene: Path, duration: float, record: bool) -> dict[str, object]:
-    scenario = load_scenario(scene)
-    with tempfile.TemporaryDirectory() as out, timed_methods() as totals:
-        started = time.perf_counter()
-        result = run_episode(scenario, scenario.seed,
-                             EpisodeOptions(duration=duration, out_dir=Path(out), record=record))
-        wall = time.perf_counter() - started
-        rrd = Path(out) / "recording.rrd"
-        size_mb = rrd.stat().st_size / 1e6 if rrd.exists() else 0.0
-    steps = int(result.summary["steps"])
-    simulated = float(result.summary["simulated_seconds"])
-    loop = totals["loop"]
-    parts = ("sumo", "path_ahead", "ssm", "history", "predict", "command", "metrics", "record")
-    recording = totals["record"] + totals["record_open"] + totals["record_close"]
     return {
-        "scene": scenario.name, "record": record, "steps": steps, "simulated_s": simulated,
-        "end": result.summary["end_reason"], "wall_s": wall, "loop_s": loop,
-        "steps_per_s": steps / loop, "realtime_factor": simulated / loop,
-        **{f"{part}_ms_per_step": 1e3 * totals[part] / steps for part in parts},
-        "other_ms_per_step": 1e3 * (loop - sum(totals[part] for part in parts)) / steps,
-        "record_close_s": totals["record_close"],
-        "record_share": recording / (loop + totals["record_open"] + totals["record_close"]),
-        "rrd_mb": size_mb,
-        **{f"{key}_us": 1e6 * totals[key] / steps for key in TIMED if key.startswith("metric:")},
+        "sumo_step": (libsumo, "simulationStep"),
+        "snapshot": (World, "snapshot"),
+        "predict": (Victim, "predict"),
+        "command": (Victim, "command"),
+        "metrics": (MetricSet, "step"),
+        "contacts": (ContactLog, "update"),
+        "record": (EpisodeRecorder, "log_step"),
     }
 
 
-def markdown_table(table: pd.DataFrame) -> str:
-    """Markdown table of ``table``, floats to 3 significant digits."""
+class LoopTimer:
+    """Wraps the parts' methods; counts their time only while ``_Loop.run`` runs."""
+
+    def __init__(self) -> None:
+        import sim.episode
+
+        self.parts = timed_parts()
+        self.loop_owner = sim.episode._Loop
+        self.totals = dict.fromkeys((*PARTS, "loop"), 0.0)
+        self.ticks = 0
+        self._inside = False
+        self._originals: dict[str, tuple[object, str, object]] = {}
+
+    def _wrap(self, key: str, owner: object, name: str) -> None:
+        original = getattr(owner, name)
+        self._originals[key] = (owner, name, original)
+        timer = self
+
+        def wrapper(*args, **kwargs):
+            if not timer._inside:
+                return original(*args, **kwargs)
+            start = time.perf_counter()
+            try:
+                return original(*args, **kwargs)
+            finally:
+                timer.totals[key] += time.perf_counter() - start
+                timer.ticks += key == "predict"
+
+        setattr(owner, name, wrapper)
+
+    def __enter__(self) -> LoopTimer:
+        for key, (owner, name) in self.parts.items():
+            self._wrap(key, owner, name)
+        run = self.loop_owner.run
+        self._originals["loop"] = (self.loop_owner, "run", run)
+        timer = self
+
+        def timed_run(loop, state):
+            timer._inside = True
+            start = time.perf_counter()
+            try:
+                return run(loop, state)
+            finally:
+                timer.totals["loop"] += time.perf_counter() - start
+                timer._inside = False
+
+        self.loop_owner.run = timed_run
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for owner, name, original in self._originals.values():
+            setattr(owner, name, original)
+
+
+def run_once(scene: Path, predictor: str | None, duration: float, record: bool) -> dict:
+    import dataclasses
+    import tempfile
+
+    from sim.episode import EpisodeOptions, run_episode
+    from sim.scenario import load_scenario
+
+    scenario = load_scenario(scene)
+    if predictor is not None:
+        scenario = dataclasses.replace(
+            scenario, predictor=dataclasses.replace(scenario.predictor, name=predictor))
+    with tempfile.TemporaryDirectory() as out, LoopTimer() as timer:
+        result = run_episode(scenario, scenario.seed,
+                             EpisodeOptions(duration=duration, out_dir=Path(out), record=record))
+    steps = int(result.summary["steps"])
+    t = timer.totals
+    row = {
+        "scene": scenario.name, "predictor": scenario.predictor.name, "record": record,
+        "steps": steps, "simulated_s": float(result.summary["simulated_seconds"]),
+        "end": result.summary["end_reason"], "loop_s": t["loop"],
+        "realtime_factor": float(result.summary["simulated_seconds"]) / t["loop"],
+        "loop_ms_per_step": 1e3 * t["loop"] / steps,
+        **{f"{part}_ms_per_step": 1e3 * t[part] / steps for part in PARTS},
+        "predict_ms_per_tick": 1e3 * t["predict"] / max(timer.ticks, 1),
+        "loop_over_sumo": t["loop"] / t["sumo_step"],
+        "loop_over_sumo_and_state": t["loop"] / (t["sumo_step"] + t["snapshot"]),
+    }
+    row["other_ms_per_step"] = row["loop_ms_per_step"] - sum(
+        row[f"{part}_ms_per_step"] for part in PARTS)
+    return row
+
+
+def predictor_ticks(names: tuple[str, ...], repeats: int) -> list[dict]:
+    """ms per prediction tick, all 50 neighbours vs the relevant ones (real grid snapshots)."""
+    import numpy as np
+    import torch
+
+    import predictors
+    from sim.history import AgentHistory
+    from sim.path import PathFrame
+    from sim.scenario import load_scenario
+    from sim.sumo_inputs import build_inputs
+    from sim.victim import Victim
+    from sim.world import World, WorldOptions
+
+    scenario = load_scenario(REPO / "scenarios" / "urban_grid.yaml")
+    with World(build_inputs(scenario, scenario.seed), WorldOptions(seed=scenario.seed)) as world:
+        for _ in range(1800):  # 3 min of traffic
+            world.advance()
+        frames = []
+        for k in range(6 * 5):
+            state = world.step()
+            if k % 5 == 0:
+                frames.append(state)
+        latest = frames[-1]
+    # the vehicle with the most others within 50 m plays the victim
+    distances = np.linalg.norm(latest.xy[:, None] - latest.xy[None], axis=-1)
+    centre = latest.ids[int(np.argmax((distances < 50.0).sum(1)))]
+    others = tuple(vid for vid in latest.ids if vid != centre)
+    me = latest.index(centre)
+    heading = np.array([math.cos(latest.yaw[me]), math.sin(latest.yaw[me])])
+    path = PathFrame(latest.xy[me] + np.outer(np.arange(-50.0, 200.0, 5.0), heading))
+    rows = []
+    torch.set_num_threads(1)  # as in the loop (EpisodeOptions.torch_threads)
+    for name in names:
+        model = predictors.load(name)
+        history = AgentHistory(model.P, radius=1e9)
+        for frame in frames:
+            history.push(frame)
+        victim = Victim(centre, scenario.victim, model, 0.1)
+        relevant = victim.relevant(latest, path)
+        feeds = {"all": others[:50], "relevant": relevant}
+        row = {"predictor": name, "agents_all": len(feeds["all"]) + 1,
+               "agents_relevant": len(relevant) + 1}
+        for label, agents in feeds.items():
+            tensor, mask, _ = history.build(centre, agents)
+            with torch.no_grad():
+                model.predict(tensor, mask)
+                start = time.perf_counter()
+                for _ in range(repeats):
+                    model.predict(tensor, mask)
+            row[f"ms_{label}"] = 1e3 * (time.perf_counter() - start) / repeats
+        rows.append(row)
+    return rows
+
+
+def markdown_table(rows: list[dict]) -> str:
+    """Markdown table of ``rows``, floats to 3 significant digits."""
+    columns = list(rows[0])
+
     def cell(value: object) -> str:
         return f"{value:.3g}" if isinstance(value, float) else str(value)
 
-    lines = ["| " + " | ".join(table.columns) + " |", "|" + "---|" * len(table.columns)]
-    lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in table.itertuples(False)]
+    lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+    lines += ["| " + " | ".join(cell(row[c]) for c in columns) + " |" for row in rows]
     return "\n".join(lines)
 
 
-def main() -> None:
+def parse_args() -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration", type=float, default=300.0, help="simulated seconds")
-    parser.add_argument("--scenes", nargs="*", default=None, help="scene names (default: all)")
+    parser.add_argument("--scenes", nargs="*", default=list(SCENES),
+                        help=f"shipped scene names (default: {' '.join(SCENES)})")
+    parser.add_argument("--predictors", nargs="*", default=list(LEARNED),
+                        help="learned predictors run on each scene beside the scene's own")
+    parser.add_argument("--repeats", type=int, default=50, help="timed predictions per model")
     parser.add_argument("--out", type=Path, default=RESULTS,
                         help="path stem of the .md and .csv written (default: the stored table)")
     args = parser.parse_args()
     if not (math.isfinite(args.duration) and args.duration > 0):
         parser.error(f"--duration must be a number of seconds > 0, got {args.duration}")
-    scenes = sorted((REPO / "scenarios").glob("*.yaml"))
-    if args.scenes:
-        unknown = sorted(set(args.scenes) - {s.stem for s in scenes})
-        if unknown:
-            parser.error(f"--scenes: no shipped scene {unknown}; known: "
-                         f"{', '.join(s.stem for s in scenes)}")
-        scenes = [s for s in scenes if s.stem in args.scenes]
+    if args.repeats < 1:
+        parser.error(f"--repeats must be >= 1, got {args.repeats}")
+    known = {path.stem for path in (REPO / "scenarios").glob("*.yaml")}
+    unknown = sorted(set(args.scenes) - known)
+    if unknown:
+        parser.error(f"--scenes: no shipped scene {unknown}; known: {', '.join(sorted(known))}")
+    return args
+
+
+def main() -> None:
+    args = parse_args()
+    import pandas as pd
+    import torch
+
     load_before = os.getloadavg()[0]
-    rows = [run_once(scene, args.duration, record) for scene in scenes for record in (True, False)]
+    rows = []
+    for name in args.scenes:
+        scene = REPO / "scenarios" / f"{name}.yaml"
+        rows += [run_once(scene, None, args.duration, record) for record in (True, False)]
+        rows += [run_once(scene, predictor, args.duration, False) for predictor in args.predictors]
+    ticks = predictor_ticks(tuple(args.predictors), args.repeats)
     load_after = os.getloadavg()[0]
-    table = pd.DataFrame(rows)
     header = (
-        f"Closed-loop episode speed, {args.duration:.0f} s simulated per scene "
-        f"(step 0.1 s, predictor as in the scene). Machine: {platform.processor() or 'cpu'}, "
-        f"{os.cpu_count()} cores, Python {platform.python_version()}. Loop = the step loop after "
-        "warm-up/insertion; realtime_factor = simulated_s / loop_s; record_share = recording "
-        "time (open + log_step + close) over loop + open + close. An episode ends early when "
-        f"the victim leaves the network (column end). Load average (1 min) {load_before:.1f} "
-        f"before, {load_after:.1f} after: other work shared the cores, so times are upper "
-        "bounds.\n\n"
+        f"Closed-loop episode speed, {args.duration:g} s simulated per run (step 0.1 s). "
+        f"Machine: {platform.processor() or 'cpu'}, {os.cpu_count()} cores, Python "
+        f"{platform.python_version()}, torch {torch.__version__} on one thread "
+        "(EpisodeOptions.torch_threads). Times are inside the step loop only (no warm-up); "
+        "loop_over_sumo = loop time / time in libsumo.simulationStep during the loop, "
+        "loop_over_sumo_and_state adds reading the state (World.snapshot) to SUMO's side; "
+        "both measured in the same run. An episode ends early when the victim leaves the "
+        f"network (column end). Load average (1 min) {load_before:.1f} before, "
+        f"{load_after:.1f} after.\n\n"
     )
-    metric_columns = [c for c in table.columns if c.startswith("metric:")]
-    per_metric = table[table["record"]][["scene", *metric_columns]].rename(
-        columns={c: c.removeprefix("metric:").removesuffix("_us") for c in metric_columns})
-    text = (
-        header + markdown_table(table.drop(columns=metric_columns)) + "\n\n"
-        "Per-metric cost, microseconds per step (recording-on runs; the shared per-step "
-        "neighbourhood context is in MetricSet.step, i.e. metrics_ms_per_step minus these):\n\n"
-        + markdown_table(per_metric) + "\n"
-    )
+    text = (header + markdown_table(rows) + "\n\n"
+            "Milliseconds per prediction tick (one torch thread, as in the loop), victim plus "
+            "50 neighbours (all fed) against the victim plus the agents that can reach its "
+            "corridor within the horizon (what the loop feeds), on one real 2 Hz history of "
+            "the urban grid:\n\n"
+            + markdown_table(ticks) + "\n")
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.with_suffix(".md").write_text(text)
-    table.to_csv(args.out.with_suffix(".csv"), index=False)
+    pd.DataFrame(rows).to_csv(args.out.with_suffix(".csv"), index=False)
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import torch
 
 import predictors
 from predictors.base import Predictor
@@ -62,12 +63,16 @@ class EpisodeOptions:
             written).
         record: write ``recording.rrd`` into ``out_dir``.
         progress: called with the simulated seconds done after each step.
+        torch_threads: threads of the predictor during the episode (the previous setting
+            comes back after it). 1 by default: SUMO runs in the same process, and two
+            threads on a busy 2-core machine made a prediction tick 3-4 times slower.
     """
 
     duration: float | None = None
     out_dir: Path | None = None
     record: bool = True
     progress: Callable[[float], None] | None = None
+    torch_threads: int = 1
 
 
 @dataclass
@@ -400,6 +405,15 @@ def run_episode(scenario: Scenario, seed: int, options: EpisodeOptions | None = 
         SumoError: SUMO fails before the victim is on the road (nothing to keep).
     """
     options = options or EpisodeOptions()
+    threads = torch.get_num_threads()
+    torch.set_num_threads(options.torch_threads)
+    try:
+        return _run(scenario, seed, options)
+    finally:
+        torch.set_num_threads(threads)
+
+
+def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResult:
     check_attack(scenario)
     predictor = load_predictor(scenario)
     inputs = build_inputs(scenario, seed)
