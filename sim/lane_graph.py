@@ -7,6 +7,7 @@ junctions' internal lanes, built only from lanes its vehicle class may use.
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -15,6 +16,9 @@ import numpy as np
 
 from sim.path import clean_polyline
 
+DIRECTION_CHORD = 10.0
+"""m: a lane's direction at a point is that of a chord this long around it (clamped to the
+lane), over the kinks of the drawn shape."""
 WAY_IN_BACKSTOP = 30.0
 """m of straight line put behind a lane that has no usable way in (a route's first edge)."""
 
@@ -42,6 +46,8 @@ class LaneInfo:
         shape: ``(K, 2)`` centre line, metres.
         allowed: vehicle classes allowed (empty: every class not in ``disallowed``).
         disallowed: vehicle classes forbidden.
+        length: m, SUMO's length of the lane, which lane positions count in (it may differ
+            from the shape's); NaN: the shape's.
     """
 
     edge: str
@@ -49,6 +55,7 @@ class LaneInfo:
     shape: np.ndarray
     allowed: frozenset[str]
     disallowed: frozenset[str]
+    length: float = math.nan
 
     def allows(self, vclass: str) -> bool:
         """Whether a vehicle of ``vclass`` may drive on this lane (SUMO's rule)."""
@@ -73,6 +80,43 @@ class LaneGraph:
         for lane_id, info in sorted(lanes.items(), key=lambda item: item[1].index):
             if not lane_id.startswith(":"):
                 self.edge_lanes.setdefault(info.edge, []).append(lane_id)
+        self._arc: dict[str, tuple[list[float], float, list[float]]] = {}
+        self._chords: dict[tuple[str, int], float] = {}
+
+    def directions(self, lane_id: str, position: float) -> tuple[float, float] | None:
+        """The lane's direction (rad) at ``position`` (m, SUMO's lane position): of the
+        shape's segment there, and of the chord :data:`DIRECTION_CHORD` m long around it
+        (clamped to the lane; cached per metre). None for an unknown lane or a shape of no
+        length."""
+        if lane_id not in self.lanes:
+            return None
+        arc, scale, headings = self._arc_of(lane_id)
+        if arc[-1] <= 0:
+            return None
+        at = position * scale
+        segment = headings[min(max(bisect.bisect_right(arc, at) - 1, 0), len(headings) - 1)]
+        key = (lane_id, int(round(position)))
+        if key not in self._chords:
+            points = self.lanes[lane_id].shape
+            middle = float(np.clip(key[1] * scale, 0.0, arc[-1]))
+            ends = (max(middle - 0.5 * DIRECTION_CHORD, 0.0),
+                    min(middle + 0.5 * DIRECTION_CHORD, arc[-1]))
+            a, b = (np.array([np.interp(e, arc, points[:, c]) for c in (0, 1)]) for e in ends)
+            self._chords[key] = math.atan2(b[1] - a[1], b[0] - a[0])
+        return segment, self._chords[key]
+
+    def _arc_of(self, lane_id: str) -> tuple[list[float], float, list[float]]:
+        """Arc lengths (m) of the lane's shape points, shape length per SUMO metre, and the
+        direction (rad) of each segment."""
+        if lane_id not in self._arc:
+            points = self.lanes[lane_id].shape
+            steps = np.diff(points, axis=0)
+            arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(steps, axis=1))])
+            length = self.lanes[lane_id].length
+            scale = arc[-1] / length if length > 0 else 1.0
+            self._arc[lane_id] = (arc.tolist(), scale,
+                                  np.arctan2(steps[:, 1], steps[:, 0]).tolist())
+        return self._arc[lane_id]
 
     def usable(self, lane_ids: Sequence[str], vclass: str) -> bool:
         """Whether ``vclass`` may drive every lane of ``lane_ids``."""

@@ -8,8 +8,12 @@ in metres, yaw is in radians in the math convention (0 = +x, counter-clockwise).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from sim.lane_graph import LaneGraph
 
 PASSENGER = "passenger"
 PEDESTRIAN = "pedestrian"
@@ -115,11 +119,13 @@ class RoadMap:
         lanes: every non-internal lane.
         junctions: ``(K, 2)`` polygons of the junction areas, metres.
         bounds: ``(xmin, ymin, xmax, ymax)`` metres.
+        graph: every lane (internal ones too) with its connections, when known.
     """
 
     lanes: tuple[Lane, ...]
     junctions: tuple[np.ndarray, ...]
     bounds: tuple[float, float, float, float]
+    graph: LaneGraph | None = None
 
     def lane(self, lane_id: str) -> Lane:
         for lane in self.lanes:

@@ -225,6 +225,7 @@ class World:
                 shape=np.array(lane.getShape(lane_id), dtype=float),
                 allowed=frozenset(lane.getAllowed(lane_id)),
                 disallowed=frozenset(lane.getDisallowed(lane_id)),
+                length=lane.getLength(lane_id),
             )
             successors[lane_id] = [(link[0], link[4]) for link in lane.getLinks(lane_id)]
         connections: dict[str, list[Connection]] = {}
@@ -256,7 +257,7 @@ class World:
             if not j.startswith(":") and len(libsumo.junction.getShape(j)) >= 3
         )
         (xmin, ymin), (xmax, ymax) = libsumo.simulation.getNetBoundary()
-        return RoadMap(tuple(lanes), junctions, (xmin, ymin, xmax, ymax))
+        return RoadMap(tuple(lanes), junctions, (xmin, ymin, xmax, ymax), self.lane_graph)
 
     def _subscribe(self, vehicles: Sequence[str], persons: Sequence[str]) -> None:
         """Subscribe agents and note their size and kind (nothing while focused, or before

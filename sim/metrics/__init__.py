@@ -1,4 +1,4 @@
-"""Unsafe-reaction metrics of the victim (DESIGN.md table), one module per measure.
+"""Unsafe-reaction metrics of the victim (docs/metrics.md), one module per measure.
 
 =====================  ======  ============================================  ================
 name                   unit    per-step value (valid when)                   fires

@@ -12,7 +12,7 @@ import numpy as np
 
 from sim.metrics.base import MetricInput
 from sim.metrics.boxes import box_corners, projected_time_to_collision
-from sim.metrics.motion import MotionHeadings
+from sim.metrics.motion import ProjectionHeadings
 
 NEIGHBOUR_RADIUS = 60.0  # m, centre distance
 ALIGNED_YAW = np.pi / 4  # rad, heading difference below which two vehicles travel together
@@ -51,7 +51,7 @@ def wrap_angle(angle: np.ndarray | float) -> np.ndarray:
     return np.pi - np.mod(np.pi - np.asarray(angle), 2 * np.pi)
 
 
-def build_context(inp: MetricInput, motion: MotionHeadings | None = None) -> StepContext:
+def build_context(inp: MetricInput, motion: ProjectionHeadings | None = None) -> StepContext:
     """Gather the victim's neighbourhood (``motion`` gives the projection headings);
     ValueError on non-finite states."""
     world = inp.world

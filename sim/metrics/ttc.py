@@ -1,12 +1,12 @@
 """Minimum time to collision of the victim with agents ahead of it or crossing it.
 
-Constant-velocity projection of oriented boxes, 0.1 s steps, 3 s horizon
-(DESIGN.md). Agents ahead, alongside (their boxes overlap the victim's along
-its heading: a side-swipe) or crossing count; agents behind the victim
-travelling its way are left out: a projected overlap with them is the
-follower's conflict (see :mod:`sim.metrics.rear_end`). Valid only when some
-conflict exists within the horizon. Unsafe at <= 0.95 s (nuPlan
-time-to-collision bound).
+Constant-velocity projection of oriented boxes along the directions of
+:mod:`sim.metrics.motion`, 0.1 s steps, 3 s horizon. Agents ahead, alongside (their
+boxes overlap the victim's along its heading: a side-swipe) or crossing count; agents
+behind the victim travelling its way are left out: a projected overlap with them is
+the follower's conflict (see :mod:`sim.metrics.rear_end`). Valid only when some
+conflict exists within the horizon. Unsafe at <= 0.95 s (nuPlan time-to-collision
+bound).
 """
 
 from __future__ import annotations
