@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 from pathlib import Path
 
@@ -23,7 +24,32 @@ from sim.state import RoadMap
 from tests.sim.test_metrics_worlds import straight_road
 from tests.sim.test_record import scene_world, write_scene
 
-pytestmark = pytest.mark.skipif(rerun_executable() is None, reason="rerun CLI not installed")
+VULKAN_DRIVERS = [Path("/usr/share/vulkan/icd.d"), Path("/etc/vulkan/icd.d")]
+"""Where Vulkan loaders find the drivers (ICD files); software rendering needs Mesa's."""
+REQUIRE_VIEWER = "TA4TP_REQUIRE_VIEWER"
+"""Set (by ``.ci/run``, which installs the drivers) to make these tests run, not skip."""
+
+
+def vulkan_driver_installed() -> bool:
+    return any(folder.is_dir() and any(folder.glob("*.json")) for folder in VULKAN_DRIVERS)
+
+
+def _viewer_missing() -> str | None:
+    if rerun_executable() is None:
+        return "the rerun CLI is not installed (pip install rerun-sdk)"
+    if not vulkan_driver_installed():
+        return ("no Vulkan driver for the headless viewer: apt-get install mesa-vulkan-drivers "
+                "(software rendering)")
+    return None
+
+
+pytestmark = pytest.mark.skipif(_viewer_missing() is not None and not os.environ.get(
+    REQUIRE_VIEWER), reason=_viewer_missing() or "")
+
+
+def test_the_viewer_can_run_where_it_is_required() -> None:
+    """In CI the drivers are installed: the viewer tests must run there, not skip."""
+    assert _viewer_missing() is None, _viewer_missing()
 
 
 def count_colour(png: Path, colour: tuple[int, int, int], tolerance: int = 8) -> int:
