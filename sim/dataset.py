@@ -36,6 +36,7 @@ import numpy as np
 from tqdm import tqdm
 
 from sim.scenario import ScenarioError, load_scenario
+from sim.state import PEDESTRIAN
 from sim.sumo_inputs import SUMO_VERSION, BuildError, build_inputs, content_hash
 from sim.world import SumoError, World, WorldOptions
 
@@ -43,7 +44,8 @@ FORMAT_VERSION = 1
 FRAME_DT = 0.5
 """s between frames (2 Hz, the Apolloscape rate)."""
 BIG_CLASSES = frozenset({"bus", "coach", "truck", "trailer", "delivery"})
-"""SUMO vehicle classes written as object type 2 (big vehicle); all others are type 1."""
+"""SUMO vehicle classes written as object type 2 (big vehicle); persons on foot are type 3
+(pedestrian), all others type 1."""
 DEFAULT_OUT = Path("data_cache") / "sumo-tracks"
 
 
@@ -172,8 +174,9 @@ def _simulate(name: str, scene: Path, inputs, params: DatasetParams, step_length
             for i, vid in enumerate(state.ids):
                 if vid not in object_ids:
                     object_ids[vid] = len(object_ids) + 1
-                    big = world.vehicle_class(vid) in BIG_CLASSES
-                    object_types[vid] = (2 if big else 1, world.vehicle_height(vid))
+                    vclass = world.vehicle_class(vid)
+                    kind = 3 if vclass == PEDESTRIAN else 2 if vclass in BIG_CLASSES else 1
+                    object_types[vid] = (kind, world.vehicle_height(vid))
                 oid = object_ids[vid]
                 kind, height = object_types[vid]
                 x, y = state.xy[i]

@@ -402,7 +402,10 @@ class World:
 
     @_translated
     def vehicle_height(self, vehicle_id: str) -> float:
-        """Height of a vehicle, metres."""
+        """Height of an agent (a vehicle, or a person ``person:<id>``), metres."""
+        if vehicle_id.startswith(PERSON_PREFIX):
+            person = vehicle_id.removeprefix(PERSON_PREFIX)
+            return libsumo.vehicletype.getHeight(libsumo.person.getTypeID(person))
         return libsumo.vehicle.getHeight(vehicle_id)
 
     @_translated
