@@ -7,18 +7,16 @@ junctions' internal lanes, built only from lanes its vehicle class may use.
 
 from __future__ import annotations
 
-import bisect
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-from sim.path import clean_polyline
+from sim.path import PathFrame, clean_polyline
 
-DIRECTION_CHORD = 10.0
-"""m: a lane's direction at a point is that of a chord this long around it (clamped to the
-lane), over the kinks of the drawn shape."""
+CONTINUATION = 80.0
+"""m a lane's centre line is continued beyond its end for lane-following projections."""
 WAY_IN_BACKSTOP = 30.0
 """m of straight line put behind a lane that has no usable way in (a route's first edge)."""
 
@@ -46,8 +44,6 @@ class LaneInfo:
         shape: ``(K, 2)`` centre line, metres.
         allowed: vehicle classes allowed (empty: every class not in ``disallowed``).
         disallowed: vehicle classes forbidden.
-        length: m, SUMO's length of the lane, which lane positions count in (it may differ
-            from the shape's); NaN: the shape's.
     """
 
     edge: str
@@ -55,7 +51,6 @@ class LaneInfo:
     shape: np.ndarray
     allowed: frozenset[str]
     disallowed: frozenset[str]
-    length: float = math.nan
 
     def allows(self, vclass: str) -> bool:
         """Whether a vehicle of ``vclass`` may drive on this lane (SUMO's rule)."""
@@ -80,43 +75,43 @@ class LaneGraph:
         for lane_id, info in sorted(lanes.items(), key=lambda item: item[1].index):
             if not lane_id.startswith(":"):
                 self.edge_lanes.setdefault(info.edge, []).append(lane_id)
-        self._arc: dict[str, tuple[list[float], float, list[float]]] = {}
-        self._chords: dict[tuple[str, int], float] = {}
+        self._ahead: dict[str, PathFrame | None] = {}
 
-    def directions(self, lane_id: str, position: float) -> tuple[float, float] | None:
-        """The lane's direction (rad) at ``position`` (m, SUMO's lane position): of the
-        shape's segment there, and of the chord :data:`DIRECTION_CHORD` m long around it
-        (clamped to the lane; cached per metre). None for an unknown lane or a shape of no
-        length."""
-        if lane_id not in self.lanes:
-            return None
-        arc, scale, headings = self._arc_of(lane_id)
-        if arc[-1] <= 0:
-            return None
-        at = position * scale
-        segment = headings[min(max(bisect.bisect_right(arc, at) - 1, 0), len(headings) - 1)]
-        key = (lane_id, int(round(position)))
-        if key not in self._chords:
-            points = self.lanes[lane_id].shape
-            middle = float(np.clip(key[1] * scale, 0.0, arc[-1]))
-            ends = (max(middle - 0.5 * DIRECTION_CHORD, 0.0),
-                    min(middle + 0.5 * DIRECTION_CHORD, arc[-1]))
-            a, b = (np.array([np.interp(e, arc, points[:, c]) for c in (0, 1)]) for e in ends)
-            self._chords[key] = math.atan2(b[1] - a[1], b[0] - a[0])
-        return segment, self._chords[key]
+    def ahead(self, lane_id: str) -> PathFrame | None:
+        """The centre line from the start of ``lane_id`` on, continued over the straightest
+        connection of each lane for :data:`CONTINUATION` m beyond it, as a path frame;
+        cached. None for an unknown lane or a shape of no length.
 
-    def _arc_of(self, lane_id: str) -> tuple[list[float], float, list[float]]:
-        """Arc lengths (m) of the lane's shape points, shape length per SUMO metre, and the
-        direction (rad) of each segment."""
-        if lane_id not in self._arc:
-            points = self.lanes[lane_id].shape
-            steps = np.diff(points, axis=0)
-            arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(steps, axis=1))])
-            length = self.lanes[lane_id].length
-            scale = arc[-1] / length if length > 0 else 1.0
-            self._arc[lane_id] = (arc.tolist(), scale,
-                                  np.arctan2(steps[:, 1], steps[:, 0]).tolist())
-        return self._arc[lane_id]
+        It is where a vehicle on that lane goes if it keeps to its lane: the frame of
+        lane-following projections of the others, whose routes are unknown.
+        """
+        if lane_id not in self._ahead:
+            self._ahead[lane_id] = None
+            if lane_id in self.lanes and self._shape_length(lane_id) > 0:
+                points, lane, reach = [self.shape(lane_id)], lane_id, 0.0
+                while reach < CONTINUATION:
+                    nexts = self._continuations(lane)
+                    if not nexts:
+                        break
+                    lane = min(nexts, key=lambda c: _join_turn(points[-1], self.shape(c)))
+                    points.append(self.shape(lane))
+                    reach += self._shape_length(lane)
+                self._ahead[lane_id] = PathFrame(clean_polyline(np.concatenate(points)))
+        return self._ahead[lane_id]
+
+    def _continuations(self, lane_id: str) -> list[str]:
+        """The lanes a vehicle on ``lane_id`` drives onto next (the first internal lane of
+        each connection of a normal lane; the next lane of an internal one)."""
+        lanes = []
+        for connection in self.connections.get(lane_id, []):
+            lane = connection.via[0] if connection.via else connection.to_lane
+            if lane in self.lanes and lane not in lanes:
+                lanes.append(lane)
+        return lanes
+
+    def _shape_length(self, lane_id: str) -> float:
+        """m along the lane's shape."""
+        return float(np.linalg.norm(np.diff(self.shape(lane_id), axis=0), axis=1).sum())
 
     def usable(self, lane_ids: Sequence[str], vclass: str) -> bool:
         """Whether ``vclass`` may drive every lane of ``lane_ids``."""

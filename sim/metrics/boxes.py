@@ -102,3 +102,30 @@ def projected_time_to_collision(
     first = np.argmax(hit, axis=0)
     result[candidates] = np.where(hit.any(axis=0), times[first], np.inf)
     return result
+
+
+def first_overlap_time(
+    ego: tuple[np.ndarray, np.ndarray, float, float],
+    others: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray],
+    times: np.ndarray,
+) -> np.ndarray:
+    """First of ``times`` at which the boxes of ``ego`` and each other overlap.
+
+    Args:
+        ego: ``(xy (T, 2) m, yaw (T,) rad, length m, width m)`` along the times.
+        others: ``(xy (T, R, 2), yaw (T, R), length (R,), width (R,))``.
+        times: ``(T,)`` seconds.
+
+    Returns:
+        ``(R,)`` seconds, ``inf`` where they never overlap.
+    """
+    ego_xy, ego_yaw, ego_len, ego_wid = ego
+    xy, yaw, length, width = others
+    result = np.full(xy.shape[1], np.inf)
+    if xy.shape[1] == 0:
+        return result
+    ego_box = box_corners(ego_xy, ego_yaw, ego_len, ego_wid)  # (T, 4, 2)
+    boxes = box_corners(xy, yaw, length[None], width[None])  # (T, R, 4, 2)
+    hit = boxes_overlap(ego_box[:, None], boxes)  # (T, R)
+    first = np.argmax(hit, axis=0)
+    return np.where(hit.any(axis=0), times[first], result)

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from sim.metrics.base import MetricInput
-from sim.metrics.boxes import box_corners, projected_time_to_collision
-from sim.metrics.motion import ProjectionHeadings
+from sim.metrics.boxes import box_corners, first_overlap_time
+from sim.metrics.motion import FutureMotion
 
 NEIGHBOUR_RADIUS = 60.0  # m, centre distance
 ALIGNED_YAW = np.pi / 4  # rad, heading difference below which two vehicles travel together
@@ -31,8 +31,7 @@ class StepContext:
         rel_yaw: ``(M,)`` rad in (-pi, pi], neighbour heading minus victim heading.
         victim_box: ``(4, 2)`` m, victim corners.
         near_boxes: ``(M, 4, 2)`` m, neighbour corners.
-        heading: ``(N,)`` rad for every agent of the world: the direction constant-velocity
-            projections use (:mod:`sim.metrics.motion`; SUMO's yaw where not given).
+        motion: where the agents go in the next seconds (:mod:`sim.metrics.motion`).
     """
 
     time: float
@@ -43,7 +42,7 @@ class StepContext:
     rel_yaw: np.ndarray
     victim_box: np.ndarray
     near_boxes: np.ndarray
-    heading: np.ndarray
+    motion: FutureMotion
 
 
 def wrap_angle(angle: np.ndarray | float) -> np.ndarray:
@@ -51,9 +50,9 @@ def wrap_angle(angle: np.ndarray | float) -> np.ndarray:
     return np.pi - np.mod(np.pi - np.asarray(angle), 2 * np.pi)
 
 
-def build_context(inp: MetricInput, motion: ProjectionHeadings | None = None) -> StepContext:
-    """Gather the victim's neighbourhood (``motion`` gives the projection headings);
-    ValueError on non-finite states."""
+def build_context(inp: MetricInput, motion: FutureMotion | None = None) -> StepContext:
+    """Gather the victim's neighbourhood (``motion``: the episode's, which remembers the
+    agents' last steps; a fresh one when None); ValueError on non-finite states."""
     world = inp.world
     victim = world.index(inp.victim_id)
     offset = world.xy - world.xy[victim]
@@ -87,8 +86,13 @@ def build_context(inp: MetricInput, motion: ProjectionHeadings | None = None) ->
         near_boxes=box_corners(
             world.xy[rows], world.yaw[rows], world.length[rows], world.width[rows]
         ),
-        heading=motion.update(world, checked) if motion is not None else world.yaw,
+        motion=_updated(motion or FutureMotion(inp.dt, inp.road_map.graph), world, checked),
     )
+
+
+def _updated(motion: FutureMotion, world, rows: np.ndarray) -> FutureMotion:
+    motion.update(world, rows)
+    return motion
 
 
 def same_corridor(inp: MetricInput, ctx: StepContext) -> np.ndarray:
@@ -110,18 +114,32 @@ def follower(inp: MetricInput, ctx: StepContext) -> int | None:
     return int(candidates[np.argmax(ctx.lon[candidates])]) if len(candidates) else None
 
 
-def vehicle_state(
-    inp: MetricInput, ctx: StepContext, rows: np.ndarray | int
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """``(xy, heading, speed, length, width)`` of world rows, the argument form of the TTC."""
-    world = inp.world
-    return (world.xy[rows], ctx.heading[rows], world.speed[rows], world.length[rows],
-            world.width[rows])
+TTC_HORIZON = 3.0
+"""s looked ahead by the TTC-like metrics."""
+TTC_STEP = 0.1
+"""s between the times checked."""
 
 
 def ttc_between(inp: MetricInput, ctx: StepContext, ego_row: int,
                 other_rows: np.ndarray) -> np.ndarray:
-    """``(K,)`` s, constant-velocity box TTC of ``ego_row`` against each of ``other_rows``
-    (moving along ``ctx.heading``)."""
-    return projected_time_to_collision(vehicle_state(inp, ctx, ego_row),
-                                       vehicle_state(inp, ctx, other_rows))
+    """``(K,)`` s, the first time the box of ``ego_row`` overlaps each of ``other_rows`` when
+    all move as :mod:`sim.metrics.motion` says (0 for an existing overlap, ``inf`` beyond
+    :data:`TTC_HORIZON`)."""
+    world = inp.world
+    other_rows = np.atleast_1d(np.asarray(other_rows, dtype=int))
+    result = np.full(len(other_rows), np.inf)
+    radius = 0.5 * np.hypot(world.length, world.width)
+    gap = np.hypot(*(world.xy[other_rows] - world.xy[ego_row]).T) - radius[other_rows] \
+        - radius[ego_row]
+    reach = (world.speed[other_rows] + world.speed[ego_row]) * TTC_HORIZON
+    candidates = np.flatnonzero(gap <= reach)  # the others cannot meet it within the horizon
+    if not len(candidates):
+        return result
+    times = np.arange(round(TTC_HORIZON / TTC_STEP) + 1) * TTC_STEP
+    rows = other_rows[candidates]
+    ego_xy, ego_yaw = ctx.motion.poses(np.array([ego_row]), times)
+    xy, yaw = ctx.motion.poses(rows, times)
+    result[candidates] = first_overlap_time(
+        (ego_xy[:, 0], ego_yaw[:, 0], float(world.length[ego_row]), float(world.width[ego_row])),
+        (xy, yaw, world.length[rows], world.width[rows]), times)
+    return result

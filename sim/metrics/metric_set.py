@@ -9,7 +9,7 @@ import numpy as np
 
 from sim.metrics.base import Metric, MetricInput, Threshold
 from sim.metrics.context import build_context
-from sim.metrics.motion import ProjectionHeadings
+from sim.metrics.motion import FutureMotion
 from sim.metrics.progress import stall_ratio
 from sim.metrics.verdict import adversary_metrics, paired_verdict, unsafe_fired
 
@@ -76,7 +76,7 @@ class MetricSet:
         self._steps = 0
         self._causes: list[dict] = []
         self._adversary_id: str | None = None
-        self._motion: ProjectionHeadings | None = None
+        self._motion: FutureMotion | None = None
 
     def step(self, inp: MetricInput) -> tuple[dict[str, tuple[float, bool]], list[str]]:
         """Per-step ``(value, valid)`` per metric name, plus event texts fired this step.
@@ -98,7 +98,7 @@ class MetricSet:
             )
         self._steps += 1
         if self._motion is None:
-            self._motion = ProjectionHeadings(inp.dt, inp.road_map.graph)
+            self._motion = FutureMotion(inp.dt, inp.road_map.graph)
         self._adversary_id = inp.adversary_id or self._adversary_id
         ctx = build_context(inp, self._motion) if inp.world.has(inp.victim_id) else None
         values: dict[str, tuple[float, bool]] = {}

@@ -1,16 +1,16 @@
-"""Directions for constant-velocity projections (TTC, rear-end exposure, lane changes).
+"""Where the agents go in the next seconds, for the TTC-like metrics (min TTC, rear-end
+exposure, unsafe lane change).
 
-SUMO sets a vehicle's angle from the segment of the drawn lane shape it is on, so where
-a lane kinks (a lane shifting sideways across a junction: 30 degrees within a few
-metres) the angle swings although the car is about to drive on straight; a box
-projected along that angle sweeps into the next lane and gives a false short TTC
-(0.3 s to a car driving beside the victim in its own lane, in a real intersection).
-
-A vehicle on a lane is projected along the lane's direction over a
-:data:`~sim.lane_graph.DIRECTION_CHORD` m chord around it, turned by how far SUMO's
-angle is off the lane's segment there (a lane change keeps its sideways component).
-Persons, and vehicles off every lane, are projected along their displacement over the
-last :data:`MOTION_WINDOW` s (SUMO's angle when they barely moved).
+A vehicle on a lane keeps to it: it moves at its speed along the lane's centre line,
+continued over the straightest connections (:meth:`sim.lane_graph.LaneGraph.ahead`), at
+its lateral offset, which changes at its present sideways rate (a lane change goes on).
+SUMO drives its vehicles exactly so; a straight-line projection along SUMO's angle does
+not: where a drawn lane jogs (a lane shifting sideways across a junction: 30 degrees
+within a few metres) the angle swings and the projected box swept into the next lane,
+a TTC of 0.2 s to a car driving beside the victim in its own lane in a real
+intersection. Persons, and vehicles off every lane (a scripted adversary placed
+between lanes), move in a straight line along their displacement over the last
+:data:`MOTION_WINDOW` s (SUMO's angle when they barely moved).
 """
 
 from __future__ import annotations
@@ -24,44 +24,77 @@ from sim.lane_graph import LaneGraph
 from sim.state import PEDESTRIAN, WorldState
 
 MOTION_WINDOW = 0.5
-"""s of past positions whose displacement gives the direction of motion."""
+"""s of past positions whose displacement gives the direction of straight-line motion."""
 MIN_DISPLACEMENT = 0.5
 """m: shorter displacements (standing, creeping) keep SUMO's angle."""
 
 
-class ProjectionHeadings:
-    """Feed each step's snapshot; returns the headings to project with."""
+class FutureMotion:
+    """Feed each step's snapshot to :meth:`update`, then ask for :meth:`poses`."""
 
     def __init__(self, dt: float, graph: LaneGraph | None) -> None:
-        self.graph = graph
+        self.graph, self.dt = graph, dt
         self._length = max(2, round(MOTION_WINDOW / dt) + 1)
         self._tracks: dict[str, deque[np.ndarray]] = {}
+        self._sideways: dict[str, tuple[str, float, float]] = {}
+        """id -> (lane, lateral lane position m, lateral speed m/s) at the last step."""
+        self._world: WorldState | None = None
+        self.heading: np.ndarray = np.empty(0)
+        """``(N,)`` rad, the straight-line direction of every agent of the last snapshot."""
 
-    def update(self, world: WorldState, rows: np.ndarray) -> np.ndarray:
-        """``(N,)`` rad for every agent of ``world``, projection headings for ``rows`` (SUMO's
-        yaw for the others)."""
-        heading = np.array(world.yaw, dtype=float)
+    def update(self, world: WorldState, rows: np.ndarray) -> None:
+        """Take this step's snapshot; ``rows`` are the agents that may be asked for."""
+        self._world = world
+        self.heading = np.array(world.yaw, dtype=float)
         tracks: dict[str, deque[np.ndarray]] = {}
+        sideways: dict[str, tuple[str, float, float]] = {}
         for row in rows:
             vid = world.ids[row]
             track = self._tracks.get(vid) or deque(maxlen=self._length)
             track.append(world.xy[row].copy())
             tracks[vid] = track
-            lane = self._lane_heading(world, row)
-            if lane is not None:
-                heading[row] = lane
-                continue
             shift = track[-1] - track[0]
             if np.hypot(*shift) >= MIN_DISPLACEMENT:
-                heading[row] = np.arctan2(shift[1], shift[0])
-        self._tracks = tracks
-        return heading
+                self.heading[row] = np.arctan2(shift[1], shift[0])
+            lane, lateral = world.lane_id[row], float(world.lateral_offset[row])
+            before = self._sideways.get(vid)
+            rate = 0.0
+            if before is not None:  # a lane switch mid-change jumps the offset: keep the rate
+                rate = (lateral - before[1]) / self.dt if before[0] == lane else before[2]
+            sideways[vid] = (lane, lateral, rate)
+        self._tracks, self._sideways = tracks, sideways
 
-    def _lane_heading(self, world: WorldState, row: int) -> float | None:
-        if self.graph is None or world.kind[row] == PEDESTRIAN or not world.lane_id[row]:
+    def poses(self, rows: np.ndarray, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(T, R, 2)`` centres (m) and ``(T, R)`` yaws (rad) of world ``rows`` at ``times``
+        ``(T,)`` s from now."""
+        world = self._world
+        rows = np.atleast_1d(rows)
+        xy = np.empty((len(times), len(rows), 2))
+        yaw = np.empty((len(times), len(rows)))
+        for k, row in enumerate(rows):
+            followed = self._along_lane(world, int(row), times)
+            if followed is None:
+                heading = self.heading[row]
+                velocity = world.speed[row] * np.array([math.cos(heading), math.sin(heading)])
+                xy[:, k] = world.xy[row] + times[:, None] * velocity
+                yaw[:, k] = heading
+            else:
+                xy[:, k], yaw[:, k] = followed
+        return xy, yaw
+
+    def _along_lane(self, world: WorldState, row: int, times: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray] | None:
+        lane = world.lane_id[row]
+        if self.graph is None or world.kind[row] == PEDESTRIAN or not lane:
             return None
-        directions = self.graph.directions(world.lane_id[row], float(world.lane_position[row]))
-        if directions is None:
+        frame = self.graph.ahead(lane)
+        if frame is None:
             return None
-        segment, chord = directions
-        return chord + math.remainder(float(world.yaw[row]) - segment, 2.0 * math.pi)
+        speed = float(world.speed[row])
+        rate = self._sideways.get(world.ids[row], (lane, 0.0, 0.0))[2]
+        # from where its centre is (it may still be on the lane before, while the front is
+        # on this one)
+        centre, lateral = frame.to_frame(world.xy[row])[0]
+        sd = np.stack([centre + speed * times, lateral + rate * times], axis=1)
+        xy, heading = frame.to_xy(sd)
+        return xy, heading + math.atan2(rate, max(speed, 0.1))

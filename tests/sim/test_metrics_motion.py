@@ -1,4 +1,4 @@
-"""Projections along the lane's direction or the motion, not SUMO's lane-shape angle."""
+"""Where the agents go next: along their lanes, not along SUMO's lane-shape angle."""
 
 from __future__ import annotations
 
@@ -8,67 +8,102 @@ import math
 import numpy as np
 import pytest
 
-from sim.lane_graph import LaneGraph, LaneInfo
+from sim.lane_graph import Connection, LaneGraph, LaneInfo
 from sim.metrics import build_metrics
 from sim.metrics.boxes import projected_time_to_collision
-from sim.metrics.motion import ProjectionHeadings
+from sim.metrics.motion import FutureMotion
 from tests.sim.test_metrics_worlds import make_input, make_world, straight_road
 
-# Lane "k_0" runs east but its drawn shape jogs 0.8 m down and back within 9 m at x = 50.
-JOG = np.array([[0.0, 0.0], [50.0, 0.0], [52.5, -0.8], [56.5, -0.8], [59.0, 0.0], [200.0, 0.0]])
-GRAPH = LaneGraph({"k_0": LaneInfo("k", 0, JOG, frozenset(), frozenset()),
-                   "k_1": LaneInfo("k", 1, JOG + [0.0, 3.2], frozenset(), frozenset())}, {})
+# Lanes k_0 and k_1 (3.2 m left of it) run east; their drawn shapes jog 0.8 m down and
+# back within 9 m at x = 50, and go on over a junction lane onto m_0 / m_1.
+JOG = np.array([[0.0, 0.0], [50.0, 0.0], [52.5, -0.8], [56.5, -0.8], [59.0, 0.0], [100.0, 0.0]])
 
 
-def test_a_vehicle_on_a_lane_is_projected_along_the_lanes_chord() -> None:
-    headings = ProjectionHeadings(dt=0.1, graph=GRAPH)
-    on_the_jog = make_world([{"id": "a", "x": 51.0, "y": -0.3, "yaw": -0.31, "lane": "k_0"}])
-    on_the_jog = dataclasses.replace(on_the_jog, lane_position=np.array([51.0]))
-    assert headings.update(on_the_jog, np.array([0]))[0] == pytest.approx(0.0, abs=0.1)
-    changing = dataclasses.replace(on_the_jog, yaw=np.array([-0.31 + 0.2]))  # 0.2 rad aside
-    assert headings.update(changing, np.array([0]))[0] == pytest.approx(0.2, abs=0.1)
+def _lane(edge: str, index: int, shape) -> LaneInfo:
+    return LaneInfo(edge, index, np.asarray(shape, dtype=float), frozenset(), frozenset())
 
 
-def test_off_every_lane_the_heading_is_the_direction_of_recent_motion() -> None:
-    motion = ProjectionHeadings(dt=0.1, graph=None)
+GRAPH = LaneGraph(
+    {"k_0": _lane("k", 0, JOG), "k_1": _lane("k", 1, JOG + [0.0, 3.2]),
+     ":j_0_0": _lane(":j_0", 0, [[100.0, 0.0], [110.0, 0.0]]),
+     "m_0": _lane("m", 0, [[110.0, 0.0], [300.0, 0.0]])},
+    {"k_0": [Connection("m_0", (":j_0_0",))], ":j_0_0": [Connection("m_0", ())]})
+
+
+def _motion(world, graph=GRAPH) -> FutureMotion:
+    motion = FutureMotion(dt=0.1, graph=graph)
+    motion.update(world, np.arange(len(world)))
+    return motion
+
+
+def test_a_vehicle_on_a_lane_follows_it_and_its_continuation() -> None:
+    world = make_world([{"id": "a", "x": 95.0, "y": 0.0, "speed": 10.0, "lane": "k_0",
+                         "length": 4.0}])
+    # the front bumper, along the lane's shape (0.25 m longer than its x for the jog)
+    world = dataclasses.replace(world, lane_position=np.array([97.25]))
+    times = np.array([0.0, 1.0, 2.0])
+    xy, yaw = _motion(world).poses(np.array([0]), times)
+    np.testing.assert_allclose(xy[:, 0], [[95.0, 0.0], [105.0, 0.0], [115.0, 0.0]], atol=1e-3)
+    np.testing.assert_allclose(yaw[:, 0], 0.0, atol=1e-9)
+    jogging = dataclasses.replace(world, xy=np.array([[44.0, 0.0]]),
+                                  lane_position=np.array([46.0]))
+    xy, _ = _motion(jogging).poses(np.array([0]), times)
+    assert xy[1, 0, 1] == pytest.approx(-0.8)  # through the jog, as SUMO will drive it
+    np.testing.assert_allclose(xy[2, 0], [64.0, 0.0], atol=0.3)  # the jog is 0.25 m longer
+
+
+def test_a_lane_change_goes_on_sideways() -> None:
+    motion = FutureMotion(dt=0.1, graph=GRAPH)
+    for step in range(3):  # 1 m/s to the left across its lane at 10 m/s
+        world = make_world([{"id": "a", "x": 20.0 + step, "y": 0.1 * step, "speed": 10.0,
+                             "lane": "k_0"}])
+        world = dataclasses.replace(world, lane_position=np.array([22.5 + step]),
+                                    lateral_offset=np.array([0.1 * step]))
+        motion.update(world, np.array([0]))
+    xy, yaw = motion.poses(np.array([0]), np.array([1.0]))
+    np.testing.assert_allclose(xy[0, 0], [32.0, 1.2], atol=1e-9)
+    assert yaw[0, 0] == pytest.approx(math.atan2(1.0, 10.0))
+
+
+def test_off_every_lane_the_motion_is_a_straight_line_along_the_displacement() -> None:
+    motion = FutureMotion(dt=0.1, graph=None)
     for k in range(6):  # east at 10 m/s, SUMO's angle swinging
-        world = make_world([{"id": "a", "x": 1.0 * k, "y": 0.0, "yaw": 0.5 * (k % 2)}])
-        heading = motion.update(world, np.array([0]))
-    assert heading[0] == 0.0
-    standing = ProjectionHeadings(dt=0.1, graph=None).update(
-        make_world([{"id": "a", "x": 0.0, "y": 0.0, "yaw": 0.3}]), np.array([0]))
-    assert standing[0] == 0.3  # no motion: SUMO's angle
+        world = make_world([{"id": "a", "x": 1.0 * k, "y": 0.0, "yaw": 0.5 * (k % 2),
+                             "speed": 10.0}])
+        motion.update(world, np.array([0]))
+    xy, yaw = motion.poses(np.array([0]), np.array([1.0]))
+    np.testing.assert_allclose(xy[0, 0], [15.0, 0.0]) and np.testing.assert_allclose(yaw, 0.0)
+    standing = _motion(make_world([{"id": "a", "x": 0.0, "y": 0.0, "yaw": 0.3}]), None)
+    assert standing.heading[0] == 0.3  # no motion: SUMO's angle
 
 
-def test_a_kinked_angle_alongside_gives_no_short_ttc() -> None:
-    """The neighbour drives on beside the victim through the jog of its lane; SUMO's angle
-    points 0.31 rad into the victim's lane: projected along it, the boxes 'meet' within
-    0.5 s. Along its lane there is no conflict."""
+def test_a_jogging_lane_beside_the_victim_gives_no_short_ttc() -> None:
+    """The neighbour 9 m ahead drives on beside the victim through the jog of its lane; SUMO's
+    angle points 0.31 rad into the victim's lane: projected along it the boxes 'meet'."""
     road = dataclasses.replace(straight_road(), graph=GRAPH)
 
     def on_lane(x: float, lane_y: float) -> tuple[float, float]:
-        """(y, SUMO's angle) of a car whose front is at ``x`` on the jogging lane."""
+        """(y, SUMO's angle) of a car whose centre is at ``x`` on a jogging lane."""
         k = int(np.clip(np.searchsorted(JOG[:, 0], x) - 1, 0, len(JOG) - 2))
         segment = JOG[k + 1] - JOG[k]
         return lane_y + np.interp(x, JOG[:, 0], JOG[:, 1]), math.atan2(segment[1], segment[0])
 
     metrics = build_metrics(["min_ttc"])
-    raw = []
+    along_angles = []
     for k in range(12):
-        x = 40.3 + 1.0 * k  # the neighbour 9 m ahead enters the jog first
+        x = 40.3 + 1.0 * k
         y_ego, yaw_ego = on_lane(x, 0.0)
         y_next, yaw_next = on_lane(x + 9.0, 3.2)
         world = make_world(step=k, vehicles=[
             {"id": "ego", "x": x, "y": y_ego, "yaw": yaw_ego, "speed": 10.0, "lane": "k_0"},
             {"id": "next", "x": x + 9.0, "y": y_next, "yaw": yaw_next, "speed": 5.0,
              "lane": "k_1"}])
-        world = dataclasses.replace(world, lane_position=world.xy[:, 0].copy())
+        world = dataclasses.replace(world, lane_position=world.xy[:, 0] + 2.5)
         metrics.step(make_input(world, road_map=road))
-        state = [(world.xy[i], world.yaw[i], world.speed[i], world.length[i], world.width[i])
-                 for i in (0, 1)]
-        others = tuple(np.atleast_1d(np.asarray(v)) for v in state[1])
-        others = (others[0].reshape(1, 2), *others[1:])
-        raw.append(projected_time_to_collision(state[0], others)[0])
-    assert min(raw) <= 0.95  # along SUMO's angles: a false conflict
+        ego, other = ((world.xy[i], world.yaw[i], world.speed[i], world.length[i],
+                       world.width[i]) for i in (0, 1))
+        other = (other[0][None], *(np.atleast_1d(v) for v in other[1:]))
+        along_angles.append(projected_time_to_collision(ego, other)[0])
+    assert min(along_angles) <= 0.95  # straight along SUMO's angles: a false conflict
     low = metrics.episode()["metrics"]["min_ttc"]["min"]
     assert low is None or low > 0.95
