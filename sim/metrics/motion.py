@@ -3,7 +3,8 @@ exposure, unsafe lane change).
 
 A vehicle on a lane keeps to it: it moves at its speed along the lane's centre line,
 continued over the straightest connections (:meth:`sim.lane_graph.LaneGraph.ahead`), at
-its lateral offset, which changes at its present sideways rate (a lane change goes on).
+its lateral offset, which changes at its present sideways rate (a lane change goes on),
+its box lying from its rear to its front on that line.
 SUMO drives its vehicles exactly so; a straight-line projection along SUMO's angle does
 not: where a drawn lane jogs (a lane shifting sideways across a junction: 30 degrees
 within a few metres) the angle swings and the projected box swept into the next lane,
@@ -96,5 +97,8 @@ class FutureMotion:
         # on this one)
         centre, lateral = frame.to_frame(world.xy[row])[0]
         sd = np.stack([centre + speed * times, lateral + rate * times], axis=1)
-        xy, heading = frame.to_xy(sd)
+        xy = frame.to_xy(sd)[0]
+        # the box lies from its rear to its front on the lane (as SUMO sets the angle),
+        # not along the segment under its centre, which kinks where the lane jogs
+        heading = frame.heading_at(sd[:, 0], max(float(world.length[row]), 1.0))
         return xy, heading + math.atan2(rate, max(speed, 0.1))
