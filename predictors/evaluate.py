@@ -5,12 +5,11 @@ evaluates every shipped checkpoint trained on ``D`` (or the models ``--model``
 names: registry names or ``.pt`` files) and constant velocity on the test
 split of ``D`` (or on every window of the Apolloscape-format files in
 ``--data-dir``), prints the table and writes ``<out>/accuracy.csv`` (columns
-model, data, cases, ADE, FDE) and ``accuracy.md`` (``<out>`` defaults to
-``benchmarks/results`` for the shipped models on the shipped data, else to
-``runs/accuracy/<data>[-<folder name>]/``, so neither held-out files nor models of
-one's own overwrite the stored table). Rows of other datasets
-already in that CSV are kept, so running it once per dataset builds the
-combined table.
+model, data, cases, ADE, FDE) and ``accuracy.md``; ``<out>`` defaults to
+``runs/accuracy/<data>[-<folder name>]/``: the stored table
+(``benchmarks/results/accuracy.*``) changes only with an explicit
+``--out benchmarks/results``. Rows of other datasets already in that CSV are kept, so
+running it once per dataset builds the combined table.
 """
 
 from __future__ import annotations
@@ -31,7 +30,8 @@ from predictors.data import DATASETS, SceneWindows, horizon, load_windows
 from predictors.registry import CHECKPOINT_DIR, load
 
 COLUMNS: tuple[str, ...] = ("model", "data", "cases", "ADE", "FDE")
-DEFAULT_OUT = Path(__file__).resolve().parent.parent / "benchmarks" / "results"
+DEFAULT_OUT = Path("runs") / "accuracy"
+"""Where a run writes without ``--out`` (one folder per data set and data folder)."""
 
 
 def batches(windows: SceneWindows, index: np.ndarray, batch_size: int) -> Iterator[dict]:
@@ -159,14 +159,12 @@ def main(argv: list[str] | None = None) -> None:
                         help="a registry name or a .pt checkpoint to score (repeatable; default: "
                              "every shipped model trained on --data)")
     parser.add_argument("--out", type=Path, default=None,
-                        help="default: benchmarks/results (the stored table) for the shipped "
-                             "models on the shipped data, else runs/accuracy/<data>[-<folder "
-                             "name>]/")
+                        help="default: runs/accuracy/<data>[-<folder name>]/ (the stored table "
+                             "is benchmarks/results)")
     args = parser.parse_args(argv)
-    if args.out is None:  # the stored table holds the shipped models on the shipped data only
-        args.out = DEFAULT_OUT if args.data_dir is None and args.model is None else (
-            Path("runs") / "accuracy" / (args.data if args.data_dir is None
-                                         else f"{args.data}-{args.data_dir.resolve().name}"))
+    if args.out is None:  # a README command must not change tracked files
+        args.out = DEFAULT_OUT / (args.data if args.data_dir is None
+                                  else f"{args.data}-{args.data_dir.resolve().name}")
     P, F = horizon(args.data)
     args.model = [f"cv-{P}-{F}" if name == "cv" else name for name in args.model or []] or None
     for name in args.model or []:  # before the data is read

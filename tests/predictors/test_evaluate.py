@@ -56,28 +56,18 @@ def test_cli_writes_and_merges_accuracy_csv(tmp_path, capsys):
     assert "| cv-6-6 | apolloscape |" in (out / "accuracy.md").read_text()
 
 
-def test_models_of_ones_own_never_overwrite_the_stored_table(tmp_path, monkeypatch, capsys):
-    """--model mine.pt replaced every stored row of the data set by mine and cv."""
-    import predictors.evaluate as evaluate
-
-    shipped = tmp_path / "shipped"
-    monkeypatch.setattr(evaluate, "DEFAULT_OUT", shipped)
+def test_without_out_no_tracked_table_changes(tmp_path, monkeypatch, capsys):
+    """The README's command rewrote benchmarks/results/accuracy.* (and, through a 4-decimal
+    round trip, another data set's row); --model mine.pt replaced the stored rows."""
+    stored = Path(__file__).resolve().parents[2] / "benchmarks" / "results" / "accuracy.csv"
+    before = stored.read_bytes()
     monkeypatch.chdir(tmp_path)
-    main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--model", "cv"])
     main(["--data", "sumo-6-6", "--model", "cv"])
+    main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--model", "cv"])
     assert (tmp_path / "runs" / "accuracy" / "sumo-6-6" / "accuracy.csv").is_file()
-    assert not shipped.exists()
-
-
-def test_held_out_files_never_overwrite_the_shipped_table(tmp_path, monkeypatch, capsys):
-    import predictors.evaluate as evaluate
-
-    shipped = tmp_path / "shipped"
-    monkeypatch.setattr(evaluate, "DEFAULT_OUT", shipped)
-    monkeypatch.chdir(tmp_path)
-    main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR)])  # no --out
-    written = tmp_path / "runs" / "accuracy" / f"apolloscape-{EXCERPT_DIR.name}" / "accuracy.csv"
-    assert written.is_file() and not shipped.exists()
+    assert (tmp_path / "runs" / "accuracy" / f"apolloscape-{EXCERPT_DIR.name}"
+            / "accuracy.csv").is_file()
+    assert stored.read_bytes() == before
 
 
 def test_cli_names_a_missing_data_dir(tmp_path, capsys):
