@@ -33,7 +33,7 @@ from sim.preflight import check_inputs
 from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
 from sim.sumo_inputs import build_inputs
-from sim.victim import LANE_CHANGE_DURATION, SECTION_MARGIN, Command, RoadAhead, Victim
+from sim.victim import LANE_CHANGE_DURATION, SECTION_MARGIN, Command, Victim
 from sim.world import SumoError, World, WorldOptions
 
 VICTIM_ID = "victim"
@@ -293,14 +293,7 @@ class _Loop:
             self.ssm = self.world.ssm(self.vid)
             if self.adversary_on and state.has(self.aid):
                 self.adversary.record_tick(state.xy[state.index(self.aid)])
-        road = RoadAhead(
-            red_light=self.world.red_light_distance(self.vid),
-            lane_change_needed=self.world.lane_change_needed(self.vid),
-            speed_limit=self.world.speed_limit(self.vid),
-            turn=self.world.next_junction(self.vid),
-            lane_end=self.world.lane_end(self.vid),
-        )
-        command = self.victim.command(state, path, road)
+        command = self.victim.command(state, path, self.world.road_ahead(self.vid))
         changing = self.victim.lane_changing(state.time)
         values, events = self.metrics.step(MetricInput(
             world=state, road_map=self.world.road_map, victim_id=self.vid,

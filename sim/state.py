@@ -7,6 +7,7 @@ in metres, yaw is in radians in the math convention (0 = +x, counter-clockwise).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -132,3 +133,23 @@ class RoadMap:
             if lane.id == lane_id:
                 return lane
         raise KeyError(f"lane {lane_id!r} is not in the road map")
+
+
+@dataclass(frozen=True)
+class RoadAhead:
+    """What the network says about the victim's road ahead (read from SUMO each step).
+
+    Attributes:
+        red_light: m to the next red or yellow light, None when there is none.
+        lane_change_needed: lanes to move (left +) to stay on a lane of the route.
+        speed_limit: m/s on the current lane.
+        turn: (m to the next junction, m/s SUMO allows through it), None when none is ahead.
+        lane_end: m to where the current lane stops following the route (a needed lane
+            change must be made before it), None when no change is needed.
+    """
+
+    red_light: float | None = None
+    lane_change_needed: int = 0
+    speed_limit: float = math.inf
+    turn: tuple[float, float] | None = None
+    lane_end: float | None = None

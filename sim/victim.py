@@ -22,7 +22,7 @@ from sim.car_following import Obstacle, acc_accel, needed_decel
 from sim.history import AgentHistory
 from sim.path import PathFrame
 from sim.scenario import VictimConfig
-from sim.state import PEDESTRIAN, WorldState
+from sim.state import PEDESTRIAN, RoadAhead, WorldState
 
 EMERGENCY_THRESHOLD = 4.5
 """m/s^2: a needed deceleration beyond this is answered with the emergency deceleration."""
@@ -82,26 +82,6 @@ class Command:
     lane_change: int
     reason: str
     partner: str = ""
-
-
-@dataclass(frozen=True)
-class RoadAhead:
-    """What the network says about the victim's road ahead (read from SUMO each step).
-
-    Attributes:
-        red_light: m to the next red or yellow light, None when there is none.
-        lane_change_needed: lanes to move (left +) to stay on a lane of the route.
-        speed_limit: m/s on the current lane.
-        turn: (m to the next junction, m/s SUMO allows through it), None when none is ahead.
-        lane_end: m to where the current lane stops following the route (a needed lane
-            change must be made before it), None when no change is needed.
-    """
-
-    red_light: float | None = None
-    lane_change_needed: int = 0
-    speed_limit: float = math.inf
-    turn: tuple[float, float] | None = None
-    lane_end: float | None = None
 
 
 class Victim:

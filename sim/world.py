@@ -27,7 +27,7 @@ from libsumo import constants as tc
 
 from sim.lane_graph import Connection, LaneGraph, LaneInfo
 from sim.path import clean_polyline
-from sim.state import PEDESTRIAN, PERSON_PREFIX, Lane, RoadMap, WorldState
+from sim.state import PEDESTRIAN, PERSON_PREFIX, Lane, RoadAhead, RoadMap, WorldState
 from sim.sumo_inputs import SumoInputs, xml_error
 
 SPEED_MODE_OBEY = 0
@@ -570,18 +570,19 @@ class World:
         return lane_id, self._lane_facts[key]
 
     @_translated
-    def lane_change_needed(self, vehicle_id: str) -> int:
-        """Lanes to move (left +) to stay on a lane that continues along the route."""
-        return self._route_facts(vehicle_id)[1][0]
-
-    @_translated
-    def lane_end(self, vehicle_id: str) -> float | None:
-        """m from the front bumper to where its lane stops following the route, when the route
-        needs a lane change (else None): where a change not yet made must wait."""
-        _, (offset, _, _, continuation) = self._route_facts(vehicle_id)
-        if not offset or not math.isfinite(continuation):
-            return None
-        return continuation - libsumo.vehicle.getLanePosition(vehicle_id)
+    def road_ahead(self, vehicle_id: str) -> RoadAhead:
+        """What the network says about the vehicle's road ahead now (a few getters; what
+        depends on lane and route position only is cached)."""
+        lane_id, (offset, length, through, continuation) = self._route_facts(vehicle_id)
+        position = libsumo.vehicle.getLanePosition(vehicle_id)
+        return RoadAhead(
+            red_light=self.red_light_distance(vehicle_id),
+            lane_change_needed=offset,
+            speed_limit=libsumo.lane.getMaxSpeed(lane_id),  # variable speed signs change it
+            turn=None if through is None else (length - position, through),
+            lane_end=continuation - position if offset and math.isfinite(continuation)
+            else None,
+        )
 
     @_translated
     def red_light_distance(self, vehicle_id: str) -> float | None:
@@ -614,18 +615,6 @@ class World:
         if lane_index is not None:
             lane_id = f"{libsumo.lane.getEdgeID(lane_id)}_{lane_index}"
         return libsumo.lane.getMaxSpeed(lane_id)
-
-    @_translated
-    def next_junction(self, vehicle_id: str) -> tuple[float, float] | None:
-        """The way through the next junction ahead, or None (also while inside one).
-
-        Returns:
-            (m from the front bumper to the junction, m/s SUMO allows through it).
-        """
-        _, (_, length, through, _) = self._route_facts(vehicle_id)
-        if through is None:
-            return None
-        return length - libsumo.vehicle.getLanePosition(vehicle_id), through
 
     @_translated
     def ssm(self, vehicle_id: str) -> dict[str, float]:
