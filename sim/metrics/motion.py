@@ -40,12 +40,14 @@ class FutureMotion:
         self._sideways: dict[str, tuple[str, float, float]] = {}
         """id -> (lane, lateral lane position m, lateral speed m/s) at the last step."""
         self._world: WorldState | None = None
+        self._cache: dict[tuple[int, int, float], tuple[np.ndarray, np.ndarray]] = {}
         self.heading: np.ndarray = np.empty(0)
         """``(N,)`` rad, the straight-line direction of every agent of the last snapshot."""
 
     def update(self, world: WorldState, rows: np.ndarray) -> None:
         """Take this step's snapshot; ``rows`` are the agents that may be asked for."""
         self._world = world
+        self._cache: dict[tuple[int, int, float], tuple[np.ndarray, np.ndarray]] = {}
         self.heading = np.array(world.yaw, dtype=float)
         tracks: dict[str, deque[np.ndarray]] = {}
         sideways: dict[str, tuple[str, float, float]] = {}
@@ -67,21 +69,24 @@ class FutureMotion:
 
     def poses(self, rows: np.ndarray, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(T, R, 2)`` centres (m) and ``(T, R)`` yaws (rad) of world ``rows`` at ``times``
-        ``(T,)`` s from now."""
+        ``(T,)`` s from now (cached for the step: several metrics ask for the victim's)."""
         world = self._world
         rows = np.atleast_1d(rows)
         xy = np.empty((len(times), len(rows), 2))
         yaw = np.empty((len(times), len(rows)))
         for k, row in enumerate(rows):
-            followed = self._along_lane(world, int(row), times)
-            if followed is None:
-                heading = self.heading[row]
-                velocity = world.speed[row] * np.array([math.cos(heading), math.sin(heading)])
-                xy[:, k] = world.xy[row] + times[:, None] * velocity
-                yaw[:, k] = heading
-            else:
-                xy[:, k], yaw[:, k] = followed
+            key = (int(row), len(times), float(times[-1]))
+            if key not in self._cache:
+                self._cache[key] = self._along_lane(world, int(row), times) \
+                    or self._straight(world, int(row), times)
+            xy[:, k], yaw[:, k] = self._cache[key]
         return xy, yaw
+
+    def _straight(self, world: WorldState, row: int, times: np.ndarray
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        heading = self.heading[row]
+        velocity = world.speed[row] * np.array([math.cos(heading), math.sin(heading)])
+        return world.xy[row] + times[:, None] * velocity, np.full(len(times), heading)
 
     def _along_lane(self, world: WorldState, row: int, times: np.ndarray
                     ) -> tuple[np.ndarray, np.ndarray] | None:
@@ -96,9 +101,13 @@ class FutureMotion:
         # from where its centre is (it may still be on the lane before, while the front is
         # on this one)
         centre, lateral = frame.to_frame(world.xy[row])[0]
-        sd = np.stack([centre + speed * times, lateral + rate * times], axis=1)
-        xy = frame.to_xy(sd)[0]
+        along = centre + speed * times
+        half = 0.5 * max(float(world.length[row]), 1.0)
+        s = np.concatenate([along, along - half, along + half])
+        d = np.concatenate([lateral + rate * times, np.zeros(2 * len(times))])
+        points = frame.to_xy(np.stack([s, d], axis=1))[0].reshape(3, len(times), 2)
         # the box lies from its rear to its front on the lane (as SUMO sets the angle),
         # not along the segment under its centre, which kinks where the lane jogs
-        heading = frame.heading_at(sd[:, 0], max(float(world.length[row]), 1.0))
-        return xy, heading + math.atan2(rate, max(speed, 0.1))
+        chord = points[2] - points[1]
+        heading = np.arctan2(chord[:, 1], chord[:, 0])
+        return points[0], heading + math.atan2(rate, max(speed, 0.1))
