@@ -109,6 +109,7 @@ def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
         "--collision.action", "warn", "--collision.mingap-factor", "0",
         "--collision.check-junctions", "true", "--time-to-teleport", "-1",
         "--threads", "1", "--no-step-log", "true", "--duration-log.disable", "true",
+        "--aggregate-warnings", "5",  # a real net repeated one SSM warning thousands of times
     ]
     if options.log_file is None:
         args += ["--no-warnings", "true"]

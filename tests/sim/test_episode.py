@@ -49,7 +49,7 @@ adversary:
 
 
 @pytest.mark.parametrize(("name", "seconds"), [("urban_grid", 3.0), ("bologna_acosta", 2.0),
-                                               ("cut_in", 3.0)])
+                                               ("cut_in", 3.0), ("ingolstadt_intersection", 2.0)])
 def test_shipped_scenarios_run_a_short_episode(name: str, seconds: float) -> None:
     scenario = load_scenario(SCENARIOS / f"{name}.yaml")
     result = run_episode(scenario, seed=1, options=EpisodeOptions(duration=seconds,

@@ -1,46 +1,29 @@
 """The closed loop on a real network nobody here drew: the Ingolstadt research intersection
-that ships with SUMO (``tools/game/fkk_in``: sidewalks, bike lanes, a signal, lane shapes
-that jog where they are joined), with its own demand (a vehicle-type distribution of cars,
-buses, trucks and bicycles that replaces SUMO's default type)."""
+that ships with SUMO (``scenarios/ingolstadt_fkk``: sidewalks, bike lanes, a signal, lane
+shapes that jog where they are joined), with its own demand (a vehicle-type distribution
+of cars, buses, trucks and bicycles that replaces SUMO's default type)."""
 
 from __future__ import annotations
 
-from pathlib import Path
+import dataclasses
 
 import numpy as np
 import pytest
-import sumo
 
-import sim.episode as sim_episode
 from sim.episode import EpisodeOptions, run_episode
 from sim.metrics.verdict import UNSAFE_METRICS
 from sim.scenario import load_scenario
 from sim.victim import Victim
-from tests.sim.conftest import write_yaml
+from tests.sim.conftest import SCENARIOS
 
-GAME = Path(sumo.SUMO_HOME) / "tools" / "game" / "fkk_in"
-# west approach, through gneJ30 (its lanes jog 2.7 m sideways within 9 m) and the
-# signalised gneJ21, then east
-THROUGH = ["737320747#3", "737320747#4", "737320747#4.146", "28639688#1", "28639688#2",
-           "28639688#3", "116687469#0", "248012815", "726514449"]
-SCENE = f"""\
-name: fkk_in
-duration: 40.0
-network: {{net_file: {(GAME / "ingolstadt.net.xml.gz").as_posix()}}}
-demand: {{route_files: [{(GAME / "fkk_in.rou.xml").as_posix()}]}}
-victim:
-  route: {THROUGH}
-  depart: 60.0
-  lane: 2
-  depart_pos: 10.0
-  depart_speed: 8.0
-"""
 
-pytestmark = pytest.mark.skipif(not GAME.is_dir(), reason=f"SUMO's {GAME} is not installed")
+def _intersection(adversary: bool = False):
+    scenario = load_scenario(SCENARIOS / "ingolstadt_intersection.yaml")
+    return scenario if adversary else dataclasses.replace(scenario, adversary=None)
 
 
 def test_the_path_behind_is_the_lane_driven_and_leaders_keep_their_speed(
-        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+        monkeypatch: pytest.MonkeyPatch) -> None:
     seen: list[tuple[np.ndarray, np.ndarray, list]] = []
     command, obstacles = Victim.command, Victim.obstacles
 
@@ -56,8 +39,7 @@ def test_the_path_behind_is_the_lane_driven_and_leaders_keep_their_speed(
 
     monkeypatch.setattr(Victim, "obstacles", recording_obstacles)
     monkeypatch.setattr(Victim, "command", recording_command)
-    result = run_episode(load_scenario(write_yaml(tmp_path, SCENE)), seed=1,
-                         options=EpisodeOptions(record=False))
+    result = run_episode(_intersection(), seed=1, options=EpisodeOptions(record=False))
     assert result.error is None
     driven = np.array([xy for xy, _, _ in seen])
     # the path runs through where the victim was 2 s ago (its own lane, not a neighbour's)
@@ -81,10 +63,9 @@ def test_the_path_behind_is_the_lane_driven_and_leaders_keep_their_speed(
     assert not result.summary["unsafe"], result.summary["causes"]
 
 
-def test_every_unsafe_firing_names_its_partner(tmp_path: Path) -> None:
-    scenes = [load_scenario(write_yaml(tmp_path, SCENE))]
-    scenes += [load_scenario(Path(sim_episode.__file__).parents[1] / "scenarios" / name)
-               for name in ("cut_in.yaml", "bologna_acosta.yaml")]
+def test_every_unsafe_firing_names_its_partner() -> None:
+    scenes = [_intersection(adversary=True)]
+    scenes += [load_scenario(SCENARIOS / name) for name in ("cut_in.yaml", "bologna_acosta.yaml")]
     causes = []
     for scenario in scenes:
         result = run_episode(scenario, seed=2, options=EpisodeOptions(record=False))

@@ -10,7 +10,8 @@ from sim.scenario import MAX_WAYPOINT_SPEED, CutIn, ScenarioError, load_scenario
 from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
 
 
-@pytest.mark.parametrize("name", ["urban_grid", "bologna_acosta", "cut_in"])
+@pytest.mark.parametrize("name", ["urban_grid", "bologna_acosta", "cut_in",
+                                  "ingolstadt_intersection"])
 def test_shipped_scenarios_load(name: str) -> None:
     scenario = load_scenario(SCENARIOS / f"{name}.yaml")
     assert scenario.name == name
