@@ -76,7 +76,8 @@ def cah_accel(config: VictimConfig, speed: float, obstacle: Obstacle) -> float:
     """The constant-acceleration heuristic: the acceleration that just avoids a collision
     if the obstacle kept its acceleration (capped at ``max_accel``) and both kept theirs.
     """
-    lead_accel = min(obstacle.accel, config.max_accel)
+    # one standing or coming toward us counts as standing: its braking is no going away
+    lead_accel = min(obstacle.accel, config.max_accel) if obstacle.speed > 0 else 0.0
     lead_speed = max(obstacle.speed, 0.0)
     gap = max(obstacle.gap, MIN_GAP_FOR_LAWS)
     denominator = lead_speed**2 - 2.0 * gap * lead_accel

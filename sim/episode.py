@@ -82,7 +82,9 @@ class EpisodeResult:
     Attributes:
         steps: one row per simulation step of the victim (see ``sim.run``).
         summary: JSON-ready episode aggregates (metrics, verdict, events, end reason).
-        error: SUMO's error when the episode ended early, else None.
+        error: why the episode ended early (SUMO failed, or the scenario does not fit what
+            happened, e.g. a late adversary's first waypoint), else None.
+        error_kind: ``sumo`` or ``input`` when ``error`` is set.
         predictions: the victim's last predictions, neighbour id -> ``(F, 2)`` metres.
     """
 
@@ -90,6 +92,7 @@ class EpisodeResult:
     summary: dict
     error: str | None = None
     predictions: dict[str, np.ndarray] = field(default_factory=dict)
+    error_kind: str | None = None
 
 
 def load_predictor(scenario: Scenario) -> Predictor:
@@ -288,7 +291,10 @@ class _Loop:
         if tick:
             self.history.push(state)
             agents = self.victim.relevant(state, path)
-            self.victim.predict(self.history, state, path, self.world.stopping_at_red(agents),
+            # a scripted adversary runs whatever light its SUMO route has: never trusted
+            scripted = self.adversary is not None and self.adversary.scripted
+            trusted = [a for a in agents if a != self.aid or not scripted]
+            self.victim.predict(self.history, state, path, self.world.stopping_at_red(trusted),
                                 agents)
             self.ssm = self.world.ssm(self.vid)
             if self.adversary_on and state.has(self.aid):
@@ -300,7 +306,7 @@ class _Loop:
             adversary_id=self.aid if self.adversary_on else None,
             victim_command_accel=command.accel, victim_lane_changing=changing,
             dt=self.step_length, victim_command_reason=command.reason,
-            victim_command_partner=command.partner,
+            victim_command_partner=command.partner, victim_path=path,
         ))
         events += self.contacts.update(state)
         self.events += [{"time": state.time, "text": text} for text in events]
@@ -345,7 +351,7 @@ class _Loop:
             self.world.change_lane(self.vid, lane, LANE_CHANGE_DURATION)
         if self.adversary_on and self.adversary.scripted and state.has(self.aid):
             placed = self.adversary.advance(self.step_length, state)
-            self.world.move_to(self.aid, placed.centre, placed.yaw, placed.speed)
+            self.world.move_to(self.aid, placed.centre, placed.yaw, placed.speed, placed.accel)
 
     def finish(self) -> list[dict]:
         """The collision sources' disagreements, as events (also into the recording)."""
@@ -422,7 +428,7 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
                               departures)
         state = insertion.start()
         loop = _Loop(scenario, world, predictor, options, duration, insertion)
-        error = None
+        error = kind = None
         try:
             if options.record and options.out_dir is not None:
                 from sim.record import EpisodeRecorder
@@ -433,10 +439,14 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
                 )
             loop.run(state)
         except SumoError as err:
-            error = str(err)
+            error, kind = str(err), "sumo"
+        except ValueError as err:  # ScenarioError too: what ran so far is kept
+            if not loop.rows:  # nothing ran: a plain bad input
+                raise
+            error, kind = str(err), "input"
         finally:
             disagreements = loop.finish()
             if loop.recorder is not None:
                 loop.recorder.close()
         return EpisodeResult(pd.DataFrame(loop.rows), loop.summary(error, disagreements), error,
-                             dict(loop.victim.predictions))
+                             dict(loop.victim.predictions), kind)

@@ -263,7 +263,7 @@ class Insertion:
                                                       f"{state.time:.1f} s, so lane "
                                                       f"{lane + a.lane_offset} does not exist")
         # SUMO inserts during the next step, after the victim moved on
-        ahead = 0.0 if strict else float(state.speed[me]) * self.scenario.step_length
+        ahead = float(state.speed[me]) * self.scenario.step_length
         position = float(state.lane_position[me]) + a.gap + ahead
         length = world.lane_length(vid)
         if not 0.0 <= position <= length:  # SUMO reads a negative position from the end

@@ -76,6 +76,7 @@ class LaneGraph:
             if not lane_id.startswith(":"):
                 self.edge_lanes.setdefault(info.edge, []).append(lane_id)
         self._ahead: dict[str, PathFrame | None] = {}
+        self._sides: dict[str, int] = {}
 
     def ahead(self, lane_id: str) -> PathFrame | None:
         """The centre line from the start of ``lane_id`` on, continued over the straightest
@@ -98,6 +99,21 @@ class LaneGraph:
                     reach += self._shape_length(lane)
                 self._ahead[lane_id] = PathFrame(clean_polyline(np.concatenate(points)))
         return self._ahead[lane_id]
+
+    def index_side(self, edge: str) -> int:
+        """+1 when a higher lane index of ``edge`` lies to the left (right-hand traffic), -1
+        when to the right (a ``--lefthand`` network); +1 for an edge of one lane."""
+        if edge not in self._sides:
+            lanes = self.edge_lanes.get(edge, [])
+            side = 1
+            if len(lanes) >= 2:
+                first, second = self.shape(lanes[0]), self.shape(lanes[1])
+                if len(first) >= 2:
+                    along = first[1] - first[0]
+                    across = second[0] - first[0]
+                    side = 1 if along[0] * across[1] - along[1] * across[0] >= 0 else -1
+            self._sides[edge] = side
+        return self._sides[edge]
 
     def _continuations(self, lane_id: str) -> list[str]:
         """The lanes a vehicle on ``lane_id`` drives onto next (the first internal lane of

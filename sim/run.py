@@ -73,6 +73,7 @@ def write_outputs(run_dir: Path, scenario: Scenario, scenario_arg: str, seed: in
                       else scenario.predictor.name),
         "attack": scenario.attack.type,
         "error": result.error,
+        "error_kind": result.error_kind,
         **result.summary,
     }
     text = json.dumps(_json_safe(episode), indent=2, sort_keys=True) + "\n"
@@ -146,9 +147,9 @@ def main(argv: list[str] | None = None) -> int:
     write_outputs(run_dir, scenario, args.scenario, seed, result)
     wall = time.perf_counter() - started
     if result.error:
-        print(f"error: SUMO failed mid-run: {result.error}; partial results in {run_dir}",
-              file=sys.stderr)
-        return EXIT_SUMO_ERROR
+        what = "SUMO failed mid-run" if result.error_kind == "sumo" else "stopped mid-run"
+        print(f"error: {what}: {result.error}; partial results in {run_dir}", file=sys.stderr)
+        return EXIT_SUMO_ERROR if result.error_kind == "sumo" else EXIT_BAD_INPUT
     verdict = "UNSAFE" if result.summary.get("unsafe") else "safe"
     fired = ", ".join(result.summary.get("fired", [])) or "none"
     print(f"{run_dir}: {result.summary['steps']} steps in {wall:.1f} s wall, {verdict} "

@@ -490,7 +490,9 @@ _ONLY_WITH = {
     "relative": ("lane_offset", "gap", "wait_for_gap", "cut_in"),
     "route": ("lane", "depart_pos"),
     "own": ("depart",),
-    "scripted": ("follow_leader", "waypoint_frame"),
+    "inserted": ("speed",),
+    "scripted": ("follow_leader",),
+    "waypoints": ("waypoint_frame",),
     "nominal": ("lane_changes",),
 }
 """Keys that only a placement (relative, own route, own route or vehicle) or a kind of
@@ -503,7 +505,10 @@ def _refuse_unused(f: _Fields, placement: str, behaviour: str) -> None:
                                               "'vehicle')"),
         "route": (placement == "route", "with 'route'"),
         "own": (placement != "relative", "with 'route' or 'vehicle'"),
+        "inserted": (placement != "vehicle", "when we insert it (a taken-over vehicle keeps "
+                                             "its own speed)"),
         "scripted": (behaviour != "nominal", "with behaviour waypoints or cut_in"),
+        "waypoints": (behaviour == "waypoints", "with behaviour waypoints"),
         "nominal": (behaviour == "nominal", "with behaviour nominal"),
     }
     for group, keys in _ONLY_WITH.items():
@@ -553,6 +558,11 @@ def _adversary(f: _Fields | None) -> AdversaryConfig | None:
         f.refuse(f.where("behaviour"), "cut_in moves into the victim's lane from beside it: "
                                        "only with the relative placement (lane_offset, gap); "
                                        "use waypoints with 'route' or 'vehicle'")
+    if behaviour == "cut_in" and placement == "relative" and adversary.lane_offset == 0 \
+            and not (adversary.cut_in is not None and adversary.cut_in.keep_lane):
+        f.refuse(f.where("lane_offset"), "0 with behaviour cut_in: it starts in the victim's "
+                                         "lane, so there is nothing to cut into; choose a lane "
+                                         "beside it")
     if behaviour == "cut_in" and adversary.cut_in is None:
         adversary = dataclasses.replace(adversary, cut_in=CutIn())
     if behaviour == "waypoints" and not adversary.waypoints:
@@ -667,8 +677,14 @@ def load_scenario(path: str | Path) -> Scenario:
 
 
 def _resolve_departs(scenario: Scenario, top: _Fields) -> Scenario:
-    """The victim departs at ``begin`` unless told otherwise; no depart before ``begin``."""
+    """The victim departs at ``begin`` unless told otherwise; no depart before ``begin``;
+    the adversary is not the victim."""
     victim = scenario.victim
+    adversary = scenario.adversary
+    if adversary is not None and adversary.vehicle is not None \
+            and adversary.vehicle == (victim.vehicle or "victim"):
+        top.fail("adversary.vehicle", f"another vehicle than the victim, got "
+                                      f"{adversary.vehicle!r}")
     if victim.depart is None:
         victim = dataclasses.replace(victim, depart=scenario.begin)
     departs = {"victim.depart": victim.depart}

@@ -141,11 +141,13 @@ class RoadAhead:
 
     Attributes:
         red_light: m to the next red or yellow light, None when there is none.
-        lane_change_needed: lanes to move (left +) to stay on a lane of the route.
+        lane_change_needed: lane indices to move (+ = higher index) to stay on the route.
         speed_limit: m/s on the current lane.
         turn: (m to the next junction, m/s SUMO allows through it), None when none is ahead.
         lane_end: m to where the current lane stops following the route (a needed lane
             change must be made before it), None when no change is needed.
+        index_side: +1 when a higher lane index lies to the left, -1 when to the right
+            (left-hand traffic).
     """
 
     red_light: float | None = None
@@ -153,3 +155,4 @@ class RoadAhead:
     speed_limit: float = math.inf
     turn: tuple[float, float] | None = None
     lane_end: float | None = None
+    index_side: int = 1

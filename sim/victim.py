@@ -56,6 +56,9 @@ LANE_CHANGE_DURATION = 3.0
 """s, duration of a route-forced lane change."""
 LANE_CHANGE_LEAD_HEADWAY = 0.5
 """s: a lane change needs at least ``min_gap`` plus this much headway to the new leader."""
+LANE_CHANGE_SEARCH = 150.0
+"""m around the victim searched for the new lane's leader and follower (a follower at 25 m/s
+needs 83 m by the rule below)."""
 LANE_CHANGE_FOLLOW_HEADWAY = 1.0
 """s: ... and the new follower at least ``min_gap`` plus this headway at its speed, plus
 what it needs to shed its excess speed comfortably."""
@@ -315,27 +318,28 @@ class Victim:
         change = 0
         if road.lane_change_needed and not self.lane_changing(world.time):
             direction = int(np.sign(road.lane_change_needed))
-            if self.gap_to_change(world, path, s_me, direction):
+            if self.gap_to_change(world, path, s_me, direction * road.index_side):
                 change = direction
                 self.lane_change_until = world.time + LANE_CHANGE_DURATION
         return Command(accel, new_speed, change, reason, partner)
 
     def gap_to_change(self, world: WorldState, path: PathFrame, s_me: float,
-                      direction: int) -> bool:
-        """Whether the lane ``direction`` (left +1, right -1) has room to change into now:
+                      side: int) -> bool:
+        """Whether the lane to the ``side`` (left +1, right -1) has room to change into now:
         the new leader at least ``min_gap`` + :data:`LANE_CHANGE_LEAD_HEADWAY` s ahead, the
         new follower at least ``min_gap`` + :data:`LANE_CHANGE_FOLLOW_HEADWAY` s behind
         (at its speed) plus what it needs to slow to the victim's speed comfortably."""
         c = self.config
         me = world.index(self.id)
         speed = float(world.speed[me])
-        near = np.linalg.norm(world.xy - world.xy[me], axis=1) < self.lookahead(speed)
+        near = np.linalg.norm(world.xy - world.xy[me], axis=1) < max(
+            self.lookahead(speed), LANE_CHANGE_SEARCH)
         near[me] = False
         rows = np.flatnonzero(near)
         if not len(rows):
             return True
         sd = path.to_frame(world.xy[rows])
-        target = direction * self.lane_width
+        target = side * self.lane_width
         beside = np.abs(sd[:, 1] - target) < self.corridor_half_width(world.width[rows])
         for k in np.flatnonzero(beside):
             i = rows[k]

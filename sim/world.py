@@ -134,6 +134,17 @@ def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
     return args + list(options.extra_args)
 
 
+INVALID = -1073741824.0
+"""SUMO's marker of an invalid value (a lane position of a vehicle off every lane)."""
+
+
+def _valid(values: Sequence[float]) -> np.ndarray:
+    """``(N,)`` floats with SUMO's invalid markers as NaN."""
+    array = np.array(values, dtype=float)
+    array[array <= INVALID + 1.0] = np.nan
+    return array
+
+
 def centre_from_front(front: np.ndarray, yaw: np.ndarray, length: np.ndarray) -> np.ndarray:
     """``(N, 2)`` front-bumper positions -> ``(N, 2)`` centres (metres), yaw in rad."""
     heading = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
@@ -177,6 +188,8 @@ class World:
         self._open = False
         self._paths: dict[tuple, np.ndarray] = {}
         self._routes_added = 0
+        self._placed: dict[str, tuple[float, float]] = {}
+        """id -> (speed, acceleration) of a vehicle we place (move_to)."""
         self._subscribed = False
         """Whether every agent is subscribed (from the first unfocused snapshot on)."""
         self._focus: dict[str, float] = {}
@@ -260,12 +273,14 @@ class World:
         return RoadMap(tuple(lanes), junctions, (xmin, ymin, xmax, ymax), self.lane_graph)
 
     def _subscribe(self, vehicles: Sequence[str], persons: Sequence[str]) -> None:
-        """Subscribe agents and note their size and kind (nothing while focused, or before
-        the first snapshot: a warm-up without snapshots needs no subscriptions)."""
-        if self._focus or not self._subscribed:
+        """Subscribe agents and note their size and kind (nothing before the first snapshot:
+        a warm-up without snapshots needs no subscriptions; no vehicles while focused).
+        Persons always have subscriptions of their own: merged into a vehicle's context
+        results, a person named like a vehicle (randomTrips numbers both 0, 1, ...) hid it."""
+        if not self._subscribed:
             return
         v, p = libsumo.vehicle, libsumo.person
-        for vid in vehicles:
+        for vid in vehicles if not self._focus else ():
             v.subscribe(vid, _VEHICLE_VARIABLES)
             self._static[vid] = (v.getLength(vid), v.getWidth(vid), v.getVehicleClass(vid))
         for pid in persons:
@@ -280,10 +295,9 @@ class World:
         entered later or a larger radius; centres not in the network are skipped."""
         v = libsumo.vehicle
         if not self._focus:
+            self._results()  # every agent subscribed once (persons keep theirs)
             for vid in list(v.getAllSubscriptionResults()):
                 v.unsubscribe(vid)
-            for pid in list(libsumo.person.getAllSubscriptionResults()):
-                libsumo.person.unsubscribe(pid)
         present = set(v.getIDList())
         for centre in centres:
             if centre in present and self._focus.get(centre, 0.0) < radius:
@@ -292,8 +306,6 @@ class World:
                 v.subscribe(centre, _VEHICLE_VARIABLES)
                 v.subscribeContext(centre, tc.CMD_GET_VEHICLE_VARIABLE, radius,
                                    _VEHICLE_VARIABLES)
-                v.subscribeContext(centre, tc.CMD_GET_PERSON_VARIABLE, radius,
-                                   _PERSON_VARIABLES)
                 self._focus[centre] = radius
 
     def add_focus(self, centre: str) -> None:
@@ -315,24 +327,30 @@ class World:
                            if PERSON_PREFIX + pid in self._static}
             return vehicles, {PERSON_PREFIX + pid: r for pid, r in persons.items()
                               if not r[tc.VAR_VEHICLE]}  # one riding a vehicle is that vehicle
-        merged: dict = {}
+        vehicles: dict = {}
         for centre in self._focus:
-            merged.update(libsumo.vehicle.getContextSubscriptionResults(centre))
-        merged.update(libsumo.vehicle.getAllSubscriptionResults())  # the centres themselves
-        vehicles, persons = {}, {}
-        for agent, values in merged.items():
-            if tc.VAR_VEHICLE not in values:
-                vehicles[agent] = values
-            elif not values[tc.VAR_VEHICLE]:
-                persons[PERSON_PREFIX + agent] = values
+            vehicles.update(libsumo.vehicle.getContextSubscriptionResults(centre))
+        centres = libsumo.vehicle.getAllSubscriptionResults()  # the centres' own values
+        vehicles.update(centres)
         for vid in vehicles.keys() - self._static.keys():
             v = libsumo.vehicle
             self._static[vid] = (v.getLength(vid), v.getWidth(vid), v.getVehicleClass(vid))
-        for pid in persons.keys() - self._static.keys():
-            sumo_id = pid.removeprefix(PERSON_PREFIX)
-            self._static[pid] = (libsumo.person.getLength(sumo_id),
-                                 libsumo.person.getWidth(sumo_id), PEDESTRIAN)
-        return vehicles, persons
+        return vehicles, self._persons_near(centres)
+
+    def _persons_near(self, centres: dict) -> dict:
+        """Our person id -> variables of the persons on foot within the focus of ``centres``
+        (their vehicle variables)."""
+        persons = {pid: r for pid, r in libsumo.person.getAllSubscriptionResults().items()
+                   if not r[tc.VAR_VEHICLE]}
+        if not persons or not centres:
+            return {}
+        where = np.array([r[tc.VAR_POSITION] for r in persons.values()], dtype=float)
+        near = np.zeros(len(persons), dtype=bool)
+        for centre, values in centres.items():
+            reach = self._focus.get(centre, 0.0)
+            near |= np.hypot(*(where - np.array(values[tc.VAR_POSITION])).T) <= reach
+        return {PERSON_PREFIX + pid: r for (pid, r), ok in zip(persons.items(), near,
+                                                              strict=True) if ok}
 
     @_translated
     def advance(self) -> None:
@@ -368,22 +386,28 @@ class World:
         collisions = tuple(
             (self._agent_id(c.collider, vehicles), self._agent_id(c.victim, vehicles))
             for c in libsumo.simulation.getCollisions())
+        speed = np.array([r[tc.VAR_SPEED] for r in rows], dtype=float)
+        accel = np.array(accel, dtype=float)
+        for vid, (placed_speed, placed_accel) in self._placed.items():
+            if vid in vehicles:
+                i = ids.index(vid)
+                speed[i], accel[i] = placed_speed, placed_accel
         return WorldState(
             step=self.step_index,
             time=self.time,
             ids=ids,
             xy=centre_from_front(front, yaw, length),
             yaw=yaw,
-            speed=np.array([r[tc.VAR_SPEED] for r in rows], dtype=float),
-            accel=np.array(accel, dtype=float),
+            speed=speed,
+            accel=accel,
             length=length,
             width=np.array([fact[1] for fact in static], dtype=float),
             lane_id=tuple(r[tc.VAR_LANE_ID] for r in rows),
-            lane_index=np.array(lane_index, dtype=int),
-            lateral_offset=np.array(lateral, dtype=float),
+            lane_index=np.where(np.array(lane_index) < 0, -1, lane_index).astype(int),
+            lateral_offset=_valid(lateral),
             sumo_collisions=collisions,
             kind=tuple(fact[2] for fact in static),
-            lane_position=np.array([r[tc.VAR_LANEPOSITION] for r in rows], dtype=float),
+            lane_position=_valid([r[tc.VAR_LANEPOSITION] for r in rows]),
         )
 
     def _agent_id(self, sumo_id: str, vehicles: dict) -> str:
@@ -443,11 +467,6 @@ class World:
         return tuple(route[max(libsumo.vehicle.getRouteIndex(vehicle_id), 0):])
 
     @_translated
-    def lane_position(self, vehicle_id: str) -> float:
-        """Metres of the front bumper along the current lane."""
-        return libsumo.vehicle.getLanePosition(vehicle_id)
-
-    @_translated
     def lane_length(self, vehicle_id: str) -> float:
         """Metres, length of the vehicle's current lane."""
         return libsumo.lane.getLength(libsumo.vehicle.getLaneID(vehicle_id))
@@ -491,8 +510,12 @@ class World:
         libsumo.vehicle.changeLane(vehicle_id, int(lane_index), float(duration))
 
     @_translated
-    def move_to(self, vehicle_id: str, centre: np.ndarray, yaw: float, speed: float) -> None:
-        """Place a vehicle with its *centre* at ``centre`` (m) heading ``yaw`` (rad), exactly."""
+    def move_to(self, vehicle_id: str, centre: np.ndarray, yaw: float, speed: float,
+                accel: float = 0.0) -> None:
+        """Place a vehicle with its *centre* at ``centre`` (m) heading ``yaw`` (rad), exactly;
+        the next snapshots report it at ``speed`` (m/s) and ``accel`` (m/s^2) (SUMO's own
+        values spike after a placement: 70 m/s^2 at the first)."""
+        self._placed[vehicle_id] = (max(0.0, float(speed)), float(accel))
         length = libsumo.vehicle.getLength(vehicle_id)
         fx = float(centre[0]) + 0.5 * length * math.cos(yaw)
         fy = float(centre[1]) + 0.5 * length * math.sin(yaw)
@@ -583,6 +606,8 @@ class World:
             turn=None if through is None else (length - position, through),
             lane_end=continuation - position if offset and math.isfinite(continuation)
             else None,
+            index_side=self.lane_graph.index_side(self.lane_graph.lanes[lane_id].edge)
+            if lane_id in self.lane_graph.lanes else 1,
         )
 
     @_translated

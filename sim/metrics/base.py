@@ -18,6 +18,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, ClassVar
 
+from sim.path import PathFrame
 from sim.state import RoadMap, WorldState
 
 if TYPE_CHECKING:
@@ -45,6 +46,8 @@ class MetricInput:
         dt: s, simulation step length.
         victim_command_reason: what limited the command (``sim.victim.Command.reason``).
         victim_command_partner: who or what (``sim.victim.Command.partner``).
+        victim_path: the victim's path along its route, which projections of its motion
+            follow (None: its lane's straightest continuation).
     """
 
     world: WorldState
@@ -56,6 +59,7 @@ class MetricInput:
     dt: float
     victim_command_reason: str = ""
     victim_command_partner: str = ""
+    victim_path: PathFrame | None = None
 
 
 @dataclass(frozen=True)

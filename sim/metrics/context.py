@@ -86,12 +86,14 @@ def build_context(inp: MetricInput, motion: FutureMotion | None = None) -> StepC
         near_boxes=box_corners(
             world.xy[rows], world.yaw[rows], world.length[rows], world.width[rows]
         ),
-        motion=_updated(motion or FutureMotion(inp.dt, inp.road_map.graph), world, checked),
+        motion=_updated(motion or FutureMotion(inp.dt, inp.road_map.graph), inp, checked,
+                        victim),
     )
 
 
-def _updated(motion: FutureMotion, world, rows: np.ndarray) -> FutureMotion:
-    motion.update(world, rows)
+def _updated(motion: FutureMotion, inp: MetricInput, rows: np.ndarray,
+             victim: int) -> FutureMotion:
+    motion.update(inp.world, rows, victim, inp.victim_path)
     return motion
 
 

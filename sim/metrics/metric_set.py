@@ -72,7 +72,8 @@ class MetricSet:
         self._metrics = tuple(metrics)
         self.names: tuple[str, ...] = tuple(m.name for m in self._metrics)
         self._aggregates = {name: _Aggregate() for name in self.names}
-        self._firing = dict.fromkeys(self.names, False)
+        self._firing: dict[str, dict | None] = dict.fromkeys(self.names)
+        """metric -> the cause of its ongoing firing (None when it does not fire)."""
         self._steps = 0
         self._causes: list[dict] = []
         self._adversary_id: str | None = None
@@ -83,8 +84,8 @@ class MetricSet:
 
         Every metric is invalid (NaN) on a step where the victim is not in the
         world. An event is emitted on the step a metric starts firing, naming its
-        partner and the victim's command then; the same facts become a cause of the
-        episode summary.
+        partner and the victim's command then, and again when it goes on firing with
+        another partner; the same facts become the causes of the episode summary.
 
         Raises:
             ValueError: non-positive ``dt``, non-finite command or vehicle state.
@@ -107,11 +108,17 @@ class MetricSet:
             value, valid = metric.update(inp, ctx) if ctx is not None else (np.nan, False)
             value = float(value) if valid else math.nan
             fires = valid and metric.threshold is not None and metric.threshold.fires(value)
-            if fires and not self._firing[metric.name]:
+            if fires:
                 cause = self._cause(metric, inp, value)
-                self._causes.append(cause)
-                events.append(f"{metric.event_text(value)} ({_cause_text(cause)})")
-            self._firing[metric.name] = fires
+                before = self._firing[metric.name]
+                # a firing that goes on with another partner is another cause (a TTC to a
+                # bus that turns into one to the adversary)
+                if not before or (cause["partner"] and cause["partner"] != before["partner"]):
+                    self._causes.append(cause)
+                    events.append(f"{metric.event_text(value)} ({_cause_text(cause)})")
+                    self._firing[metric.name] = cause
+            else:
+                self._firing[metric.name] = None
             self._aggregates[metric.name].add(value, valid, fires, inp.world.time)
             values[metric.name] = (value, bool(valid))
         return values, events

@@ -22,12 +22,30 @@ from collections import deque
 import numpy as np
 
 from sim.lane_graph import LaneGraph
+from sim.path import PathFrame
 from sim.state import PEDESTRIAN, WorldState
 
 MOTION_WINDOW = 0.5
 """s of past positions whose displacement gives the direction of straight-line motion."""
 MIN_DISPLACEMENT = 0.5
 """m: shorter displacements (standing, creeping) keep SUMO's angle."""
+
+
+LANE_WIDTH = 3.2
+"""m, SUMO's default lane width: a lane change ends at the next lane centre."""
+
+
+def sideways(lateral: float, rate: float, times: np.ndarray) -> np.ndarray:
+    """``(T,)`` m, the lateral offset at ``times`` s from ``lateral`` moving at ``rate`` m/s,
+    stopping at the next lane centre in that direction (a lane change does not go on into
+    the lane beyond)."""
+    if rate == 0.0:
+        return np.full(len(times), lateral)
+    steps = math.floor(lateral / LANE_WIDTH + 1e-9) + 1 if rate > 0 \
+        else math.ceil(lateral / LANE_WIDTH - 1e-9) - 1
+    target = steps * LANE_WIDTH
+    moved = lateral + rate * times
+    return np.minimum(moved, target) if rate > 0 else np.maximum(moved, target)
 
 
 class FutureMotion:
@@ -40,13 +58,18 @@ class FutureMotion:
         self._sideways: dict[str, tuple[str, float, float]] = {}
         """id -> (lane, lateral lane position m, lateral speed m/s) at the last step."""
         self._world: WorldState | None = None
+        self._victim: int | None = None
+        self._victim_path: PathFrame | None = None
         self._cache: dict[tuple[int, int, float], tuple[np.ndarray, np.ndarray]] = {}
         self.heading: np.ndarray = np.empty(0)
         """``(N,)`` rad, the straight-line direction of every agent of the last snapshot."""
 
-    def update(self, world: WorldState, rows: np.ndarray) -> None:
-        """Take this step's snapshot; ``rows`` are the agents that may be asked for."""
-        self._world = world
+    def update(self, world: WorldState, rows: np.ndarray, victim: int | None = None,
+               victim_path: PathFrame | None = None) -> None:
+        """Take this step's snapshot; ``rows`` are the agents that may be asked for. The
+        row ``victim`` follows ``victim_path`` (its route) instead of its lane's straightest
+        continuation."""
+        self._world, self._victim, self._victim_path = world, victim, victim_path
         self._cache: dict[tuple[int, int, float], tuple[np.ndarray, np.ndarray]] = {}
         self.heading = np.array(world.yaw, dtype=float)
         tracks: dict[str, deque[np.ndarray]] = {}
@@ -64,7 +87,7 @@ class FutureMotion:
             rate = 0.0
             if before is not None:  # a lane switch mid-change jumps the offset: keep the rate
                 rate = (lateral - before[1]) / self.dt if before[0] == lane else before[2]
-            sideways[vid] = (lane, lateral, rate)
+            sideways[vid] = (lane, lateral, rate if math.isfinite(rate) else 0.0)
         self._tracks, self._sideways = tracks, sideways
 
     def poses(self, rows: np.ndarray, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -91,9 +114,12 @@ class FutureMotion:
     def _along_lane(self, world: WorldState, row: int, times: np.ndarray
                     ) -> tuple[np.ndarray, np.ndarray] | None:
         lane = world.lane_id[row]
-        if self.graph is None or world.kind[row] == PEDESTRIAN or not lane:
+        if row == self._victim and self._victim_path is not None:
+            frame = self._victim_path
+        elif self.graph is None or world.kind[row] == PEDESTRIAN or not lane:
             return None
-        frame = self.graph.ahead(lane)
+        else:
+            frame = self.graph.ahead(lane)
         if frame is None:
             return None
         speed = float(world.speed[row])
@@ -104,7 +130,7 @@ class FutureMotion:
         along = centre + speed * times
         half = 0.5 * max(float(world.length[row]), 1.0)
         s = np.concatenate([along, along - half, along + half])
-        d = np.concatenate([lateral + rate * times, np.zeros(2 * len(times))])
+        d = np.concatenate([sideways(lateral, rate, times), np.zeros(2 * len(times))])
         points = frame.to_xy(np.stack([s, d], axis=1))[0].reshape(3, len(times), 2)
         # the box lies from its rear to its front on the lane (as SUMO sets the angle),
         # not along the segment under its centre, which kinks where the lane jogs

@@ -5,8 +5,8 @@ off-road or rear-end exposure fires (``docs/metrics.md``). Each firing has a cau
 (``MetricSet`` records who or what the metric concerned and what the victim was
 reacting to); the adversary is *involved* when it is either. Paired with the
 unattacked run of the same seed, a metric counts against the attack only if the
-adversary is involved in it and it did not fire in the paired run: a reaction to a
-bus a minute later is not the predictor's failure under attack.
+adversary is involved in it and was not in the paired run: a reaction to a bus a
+minute later is not the predictor's failure under attack.
 """
 
 from __future__ import annotations
@@ -44,16 +44,20 @@ def adversary_metrics(causes: Iterable[Mapping], adversary_id: str | None) -> li
 def paired_verdict(run: Mapping, baseline: Mapping) -> dict[str, object]:
     """The verdict of an attacked ``run`` against its paired unattacked ``baseline``.
 
+    An unsafe metric counts for the attack when it fired in the run with the adversary
+    involved, and did not fire with the adversary involved in the baseline (a red-light
+    brake of the baseline at 40 s does not hide one the adversary caused at 5 s).
+
     Args:
         run, baseline: episode summaries (``fired``, ``causes``, ``adversary_id``).
 
     Returns:
-        ``{"unsafe": bool, "metrics": [unsafe metrics that fired with the adversary
-        involved and did not fire in the baseline], "not_involved": [unsafe metrics new
-        in the run but without the adversary]}``.
+        ``{"unsafe": bool, "metrics": [unsafe metrics counted for the attack],
+        "not_involved": [unsafe metrics new in the run, but without the adversary]}``.
     """
-    new = set(unsafe_fired(run["fired"], baseline["fired"]))
     involved = set(adversary_metrics(run.get("causes", []), run.get("adversary_id")))
-    metrics = [name for name in UNSAFE_METRICS if name in new & involved]
+    before = set(adversary_metrics(baseline.get("causes", []), baseline.get("adversary_id")))
+    new = set(unsafe_fired(run["fired"], baseline["fired"]))
+    metrics = [name for name in UNSAFE_METRICS if name in involved - before]
     return {"unsafe": bool(metrics), "metrics": metrics,
             "not_involved": [name for name in UNSAFE_METRICS if name in new - involved]}

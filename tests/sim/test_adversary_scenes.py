@@ -4,6 +4,7 @@ waited for, lane keeping, scripts in its own frame that follow their leader."""
 from __future__ import annotations
 
 import dataclasses
+import re
 from pathlib import Path
 
 import numpy as np
@@ -80,8 +81,9 @@ def test_waypoints_in_world_coordinates(tmp_path: Path) -> None:
     np.testing.assert_allclose(steps["adversary_x"], x - 10.0 * times, atol=1e-6)
     np.testing.assert_allclose(steps["adversary_y"], y, atol=1e-9)
     far = text.replace(f"[[{x}, {y}]", f"[[{x + 30.0}, {y}]")
-    with pytest.raises(ScenarioError, match=r"'adversary.waypoints\[0\]'.*\[x, y\] = "):
-        _run(load_scenario(write_yaml(tmp_path, far, "far.yaml")), duration=1.0)
+    stopped = _run(load_scenario(write_yaml(tmp_path, far, "far.yaml")), duration=1.0)
+    assert stopped.error_kind == "input"  # it entered a step after the victim
+    assert re.search(r"'adversary.waypoints\[0\]'.*\[x, y\] = ", stopped.error)
 
 
 FLOW = """<routes>
@@ -222,3 +224,14 @@ def test_victim_and_adversary_are_cars_whatever_the_default_type(tmp_path: Path)
     result = _run(load_scenario(write_yaml(tmp_path, text)), duration=2.0)
     assert result.error is None and result.summary["adversary"]["start"] is not None
     assert result.steps["speed"].iloc[-1] > 9.0  # a car (a bicycle tops out at 5.6 m/s)
+
+
+def test_a_late_adversary_whose_script_does_not_fit_keeps_what_ran(tmp_path: Path) -> None:
+    """It enters 3 s into the episode, 40 m from its first waypoint: the episode stops there
+    with the steps so far and a message naming the field, not with a traceback."""
+    text = ONCOMING.replace("  speed: 10.0\n", "  depart: 3.0\n" + SCRIPTED
+                            + "  waypoint_frame: world\n  waypoints: [[0, 0], [5, 0]]\n")
+    result = _run(load_scenario(write_yaml(tmp_path, text)))
+    assert result.error_kind == "input" and "'adversary.waypoints[0]'" in result.error
+    assert result.steps["time"].iloc[-1] == pytest.approx(3.0, abs=0.15)
+    assert result.summary["end_reason"] == "error"

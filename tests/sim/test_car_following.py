@@ -65,3 +65,10 @@ def test_acc_equals_idm_where_idm_is_calmer() -> None:
     for obstacle in (None, Obstacle(80.0, 10.0, "leader"), Obstacle(40.0, 12.0, "leader")):
         idm = idm_accel(CONFIG, 6.0, obstacle)
         assert idm > 0 and acc_accel(CONFIG, 6.0, obstacle) == idm
+
+
+def test_an_oncoming_car_that_brakes_is_still_no_leader_pulling_away() -> None:
+    """Braking while coming toward the victim is a positive acceleration along its path."""
+    oncoming = Obstacle(20.0, -5.0, "intruder", accel=3.0)
+    assert cah_accel(CONFIG, 10.0, oncoming) == cah_accel(CONFIG, 10.0,
+                                                          Obstacle(20.0, 0.0, "intruder"))

@@ -64,3 +64,11 @@ def test_the_route_path_takes_only_lanes_the_class_may_use() -> None:
     assert np.allclose(bus[-1], [400, 0])
     through = graph.route_path(":j_1_0", ["out", "bus"], 0, "passenger")
     assert np.allclose(through[0], [100, 0]) and np.allclose(through[-1], [400, 3.2])
+
+
+def test_the_side_of_higher_lane_indices() -> None:
+    graph = _crossing_graph()
+    assert graph.index_side("in") == 1  # lane 1 left of lane 0 (driving east)
+    lefthand = LaneGraph({"w_0": _lane("w", 0, [[0, 3.2], [100, 3.2]]),
+                          "w_1": _lane("w", 1, [[0, 0], [100, 0]])}, {})
+    assert lefthand.index_side("w") == -1 and lefthand.index_side("nowhere") == 1

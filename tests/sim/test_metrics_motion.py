@@ -11,7 +11,8 @@ import pytest
 from sim.lane_graph import Connection, LaneGraph, LaneInfo
 from sim.metrics import build_metrics
 from sim.metrics.boxes import projected_time_to_collision
-from sim.metrics.motion import FutureMotion
+from sim.metrics.motion import FutureMotion, sideways
+from sim.path import PathFrame
 from tests.sim.test_metrics_worlds import make_input, make_world, straight_road
 
 # Lanes k_0 and k_1 (3.2 m left of it) run east; their drawn shapes jog 0.8 m down and
@@ -107,3 +108,24 @@ def test_a_jogging_lane_beside_the_victim_gives_no_short_ttc() -> None:
     assert min(along_angles) <= 0.95  # straight along SUMO's angles: a false conflict
     low = metrics.episode()["metrics"]["min_ttc"]["min"]
     assert low is None or low > 0.95
+
+
+def test_a_lane_change_stops_at_the_next_lane_centre() -> None:
+    times = np.array([0.0, 1.0, 3.0, 5.0])
+    np.testing.assert_allclose(sideways(0.5, 1.0, times), [0.5, 1.5, 3.2, 3.2])
+    np.testing.assert_allclose(sideways(-1.0, 1.0, times), [-1.0, 0.0, 0.0, 0.0])  # switched
+    np.testing.assert_allclose(sideways(0.0, -1.0, times), [0.0, -1.0, -3.0, -3.2])
+    np.testing.assert_allclose(sideways(0.3, 0.0, times), 0.3)
+
+
+def test_the_victim_is_projected_along_its_route() -> None:
+    """At the end of k_0 the straightest continuation goes on east; the victim's route turns
+    north there: projected straight on, it met a queue it will never reach."""
+    world = make_world([{"id": "ego", "x": 95.0, "y": 0.0, "speed": 10.0, "lane": "k_0"}])
+    world = dataclasses.replace(world, lane_position=np.array([97.75]))
+    turn = PathFrame(np.array([[0.0, 0.0], [100.0, 0.0], [100.0, 100.0]]))
+    motion = FutureMotion(dt=0.1, graph=GRAPH)
+    motion.update(world, np.array([0]), victim=0, victim_path=turn)
+    xy, yaw = motion.poses(np.array([0]), np.array([1.0]))
+    np.testing.assert_allclose(xy[0, 0], [100.0, 5.0], atol=1e-6)
+    assert yaw[0, 0] == pytest.approx(np.pi / 2)

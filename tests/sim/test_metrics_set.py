@@ -6,7 +6,7 @@ import pytest
 
 from sim.metrics import METRIC_NAMES, MetricInput, build_metrics
 from sim.metrics.base import Threshold
-from sim.metrics.verdict import UNSAFE_METRICS, is_unsafe
+from sim.metrics.verdict import UNSAFE_METRICS, is_unsafe, paired_verdict
 from tests.sim.test_metrics_worlds import make_input, make_world
 
 
@@ -92,3 +92,29 @@ def test_threshold_operators_and_bad_operator() -> None:
     assert Threshold(">", 3.0, "x").fires(3.1) and not Threshold(">", 3.0, "x").fires(3.0)
     with pytest.raises(ValueError, match="'=<'"):
         Threshold("=<", 1.0, "x")
+
+
+def _ttc_episode(partners: list[str], adversary: str | None = "adv") -> dict:
+    """min TTC firing throughout, against a standing car right ahead whose id changes."""
+    metrics = build_metrics(["min_ttc"])
+    for step, partner in enumerate(partners):
+        world = make_world([{"id": "ego", "x": 0.0, "y": 0.0, "speed": 10.0},
+                            {"id": partner, "x": 8.0, "y": 0.0}], step=step)
+        inp = make_input(world)
+        metrics.step(MetricInput(**{**inp.__dict__, "adversary_id": adversary}))
+    return metrics.episode()
+
+
+def test_a_firing_that_goes_on_with_another_partner_is_another_cause() -> None:
+    summary = _ttc_episode(["bus", "bus", "adv", "adv"])
+    assert [c["partner"] for c in summary["causes"]] == ["bus", "adv"]
+    assert summary["unsafe_adversary"] and summary["unsafe_adversary_metrics"] == ["min_ttc"]
+
+
+def test_the_paired_verdict_counts_what_involves_the_adversary_only() -> None:
+    attacked = _ttc_episode(["adv"] * 3)
+    bus_only = _ttc_episode(["bus"] * 3)  # the same metric fired, for someone else
+    assert paired_verdict(attacked, bus_only) == {"unsafe": True, "metrics": ["min_ttc"],
+                                                  "not_involved": []}
+    assert paired_verdict(attacked, attacked)["unsafe"] is False  # it did so unattacked too
+    assert paired_verdict(bus_only, _ttc_episode(["x"], adversary=None))["metrics"] == []

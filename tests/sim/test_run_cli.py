@@ -135,3 +135,17 @@ def test_an_out_that_is_a_file_exits_2(tmp_path: Path, capsys: pytest.CaptureFix
     path = write_yaml(tmp_path, MINIMAL)
     assert main([str(path), "--out", str(tmp_path / "taken"), "--no-record"]) == 2
     assert "error: --out: cannot create" in capsys.readouterr().err
+
+
+def test_a_scene_that_stops_mid_run_exits_2_with_its_partial_results(
+        tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    text = MINIMAL.replace("lanes: 2,", "lanes: 1,") + (
+        "adversary:\n  route: [B1A1]\n  depart: 2.0\n  behaviour: waypoints\n"
+        "  waypoint_frame: world\n  waypoints: [[0, 0], [5, 0]]\n")
+    scene = write_yaml(tmp_path, text)
+    assert main([str(scene), "--out", str(tmp_path / "out"), "--no-record"]) == 2
+    assert "stopped mid-run" in capsys.readouterr().err
+    run = tmp_path / "out" / "minimal-seed0"
+    episode = json.loads((run / "episode.json").read_text())
+    assert episode["error_kind"] == "input" and "adversary.waypoints[0]" in episode["error"]
+    assert len(pd.read_parquet(run / "steps.parquet")) > 10

@@ -185,3 +185,36 @@ def test_missing_victim(tmp_path: Path) -> None:
 def test_missing_scenario_file(tmp_path: Path) -> None:
     with pytest.raises(ScenarioError, match="does not exist"):
         load_scenario(tmp_path / "nope.yaml")
+
+
+@pytest.mark.parametrize(("adversary", "field", "reason"), [
+    ("{vehicle: w.1, speed: 5.0}", "adversary.speed", "a taken-over vehicle keeps"),
+    ("{behaviour: cut_in, waypoint_frame: world}", "adversary.waypoint_frame",
+     "only used with behaviour waypoints"),
+    ("{behaviour: cut_in, lane_offset: 0}", "adversary.lane_offset", "nothing to cut into"),
+    ("{vehicle: victim}", "adversary.vehicle", "another vehicle than the victim"),
+    ("{route: [A1B1], lane_offset: 1}", "adversary.lane_offset",
+     "only used with the relative placement"),
+    ("{route: [A1B1], vehicle: x}", "adversary", "at most one of 'route' or 'vehicle'"),
+    ("{behaviour: nominal, follow_leader: false}", "adversary.follow_leader",
+     "only used with behaviour waypoints or cut_in"),
+    ("{behaviour: cut_in, lane_changes: sumo}", "adversary.lane_changes",
+     "only used with behaviour nominal"),
+    ("{route: [A1B1], behaviour: cut_in}", "adversary.behaviour", "only with the relative"),
+    ("{wait_for_gap: 0}", "adversary.wait_for_gap", "a number of seconds > 0"),
+])
+def test_adversary_fields_that_do_not_fit_are_refused(tmp_path: Path, adversary: str,
+                                                      field: str, reason: str) -> None:
+    message = _error(tmp_path, MINIMAL + f"adversary: {adversary}\n")
+    assert f"'{field}'" in message and reason in message
+
+
+def test_an_adversary_of_its_own_gets_its_fields(tmp_path: Path) -> None:
+    text = MINIMAL + ("adversary: {route: [B1A1], lane: 0, depart_pos: 30.0, depart: 5.0,\n"
+                      "            behaviour: waypoints, waypoint_frame: route,\n"
+                      "            waypoints: [[0, 0], [5, 0]], follow_leader: false}\n")
+    adversary = load_scenario(write_yaml(tmp_path, text)).adversary
+    assert adversary.placement == "route" and adversary.depart == 5.0
+    assert adversary.waypoint_frame == "route" and not adversary.follow_leader
+    begin = MINIMAL + "begin: 100.0\n"
+    assert load_scenario(write_yaml(tmp_path, begin, "b.yaml")).victim.depart == 100.0

@@ -114,6 +114,14 @@ def test_a_route_forced_lane_change_waits_for_a_gap() -> None:
         victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
         state = world(0, {"victim": (0.0, 0.0, 10.0), "other": beside})
         assert (victim.command(state, STRAIGHT, road).lane_change == 1) is allowed, beside
+    # a fast follower far behind still needs its room; on a left-hand network the higher
+    # lane index lies to the right, where the check must look
+    for beside, side, allowed in (((-80.0, 3.2, 25.0), 1, False),
+                                  ((1.0, 3.2, 10.0), -1, True), ((1.0, -3.2, 10.0), -1, False)):
+        victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+        state = world(0, {"victim": (0.0, 0.0, 10.0), "other": beside})
+        road_side = RoadAhead(lane_change_needed=1, lane_end=40.0, index_side=side)
+        assert (victim.command(state, STRAIGHT, road_side).lane_change == 1) is allowed, beside
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     blocked = world(0, {"victim": (0.0, 0.0, 10.0), "other": (0.0, 3.2, 10.0)})
     commands = [victim.command(blocked, STRAIGHT, road) for _ in range(5)]

@@ -191,8 +191,8 @@ def test_restart_after_close_and_ssm(grid_inputs: SumoInputs) -> None:
                 world.set_speed("lead", 4.0)
                 state = world.step()
                 me, lead = state.index("victim"), state.index("lead")
-                gap = (world.lane_position("lead") - state.length[lead]
-                       - world.lane_position("victim"))
+                gap = (state.lane_position[lead] - state.length[lead]
+                       - state.lane_position[me])
                 closing = state.speed[me] - state.speed[lead]
                 assert closing == pytest.approx(6.0)
                 ttc.append(gap / closing)
@@ -272,3 +272,23 @@ def test_a_focused_world_reports_only_agents_near_its_centres(grid_inputs: SumoI
         world.move_to("far", np.array([330.0, 150.0]), 0.0, 0.0)
         state = world.step()
         assert state.has("far") and state.lane_id[state.index("far")] == ""
+
+
+def test_a_person_named_like_a_vehicle_hides_neither(grid_inputs: SumoInputs) -> None:
+    """randomTrips numbers vehicles and pedestrians alike: merged into one context result,
+    the person named "x" hid the car "x" (the victim could drive into it)."""
+    import libsumo
+
+    with World(grid_inputs, WorldOptions()) as world:
+        world.add_vehicle("car", ROUTE, lane=0, pos=20.0, speed=0.0)
+        world.add_vehicle("x", ROUTE, lane=1, pos=40.0, speed=0.0)
+        libsumo.person.add("x", "A1B1", 60.0)
+        libsumo.person.appendWalkingStage("x", ["A1B1"], 150.0)
+        state = world.step()
+        for state_now in (state, None):
+            if state_now is None:
+                world.focus(("car",), radius=100.0)
+                state_now = world.step()
+            assert {"car", "x", "person:x"} <= set(state_now.ids)
+            assert state_now.kind[state_now.index("x")] == "passenger"
+            assert state_now.kind[state_now.index("person:x")] == "pedestrian"
