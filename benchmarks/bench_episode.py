@@ -31,7 +31,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 RESULTS = REPO / "benchmarks" / "results" / "episode_speed"
-SCENES = ("urban_grid", "bologna_acosta", "cut_in")
+SCENES = ("urban_grid", "bologna_acosta", "ingolstadt_intersection", "cut_in")
 LEARNED = ("grip-sumo-6-6", "trajectron-sumo-6-6")
 PARTS = ("sumo_step", "snapshot", "predict", "command", "metrics", "contacts", "record")
 
