@@ -255,12 +255,12 @@ def main() -> None:
         f"network (column end). Load average (1 min) {load_before:.1f} before, "
         f"{load_after:.1f} after.\n\n"
     )
-    text = (header + markdown_table(rows) + "\n\n"
-            "Milliseconds per prediction tick (one torch thread, as in the loop), victim plus "
-            "50 neighbours (all fed) against the victim plus the agents that can reach its "
-            "corridor within the horizon (what the loop feeds), on one real 2 Hz history of "
-            "the urban grid:\n\n"
-            + markdown_table(ticks) + "\n")
+    text = header + markdown_table(rows) + "\n"
+    if ticks:
+        text += ("\nMilliseconds per prediction tick (one torch thread, as in the loop), victim "
+                 "plus 50 neighbours (all fed) against the victim plus the agents that can "
+                 "reach its corridor within the horizon (what the loop feeds), on one real "
+                 "2 Hz history of the urban grid:\n\n" + markdown_table(ticks) + "\n")
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.with_suffix(".md").write_text(text)

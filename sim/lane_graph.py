@@ -44,6 +44,8 @@ class LaneInfo:
         shape: ``(K, 2)`` centre line, metres.
         allowed: vehicle classes allowed (empty: every class not in ``disallowed``).
         disallowed: vehicle classes forbidden.
+        length: m, SUMO's length of the lane, in which lane positions count (NaN: the
+            shape's).
     """
 
     edge: str
@@ -51,6 +53,13 @@ class LaneInfo:
     shape: np.ndarray
     allowed: frozenset[str]
     disallowed: frozenset[str]
+    length: float = math.nan
+
+    @property
+    def scale(self) -> float:
+        """Metres of shape per metre of lane position (1 where the lengths agree)."""
+        shape = float(np.linalg.norm(np.diff(self.shape, axis=0), axis=1).sum())
+        return shape / self.length if self.length > 0 else 1.0
 
     def allows(self, vclass: str) -> bool:
         """Whether a vehicle of ``vclass`` may drive on this lane (SUMO's rule)."""

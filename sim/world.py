@@ -239,6 +239,7 @@ class World:
                 shape=np.array(lane.getShape(lane_id), dtype=float),
                 allowed=frozenset(lane.getAllowed(lane_id)),
                 disallowed=frozenset(lane.getDisallowed(lane_id)),
+                length=lane.getLength(lane_id),
             )
             successors[lane_id] = [(link[0], link[4]) for link in lane.getLinks(lane_id)]
         connections: dict[str, list[Connection]] = {}
