@@ -41,6 +41,7 @@ from attacks.ta4tp import AttackConfig
 from attacks.tables import TABLE_NAMES, build_tables, write_tables
 from predictors.base import check_horizon
 from predictors.data import DATASETS, SPLITS, default_dir, horizon, load_windows
+from predictors.paths import portable
 
 
 def resolve_model(model: str, data: str) -> tuple[str, str]:
@@ -211,7 +212,7 @@ def main(argv: list[str] | None = None) -> Path:
         windows = load_windows(args.data, split, args.data_dir)
     except (ValueError, FileNotFoundError) as error:
         input_error(f"--data {args.data}: {error}")
-    folder = (args.data_dir or default_dir(args.data)).resolve()
+    folder = portable(args.data_dir or default_dir(args.data))
     try:
         check_horizon(model, windows.P, windows.F, what=f"--data {args.data}", dt=windows.dt)
     except ValueError as error:
@@ -291,7 +292,7 @@ def main(argv: list[str] | None = None) -> Path:
     failures = {n: list(r.failures) for n, r in {**ev.runs, **ev.ablations}.items()}
     (out / "run.json").write_text(json.dumps({
         "argv": sys.argv[1:] if argv is None else argv, "model": name, "data": args.data,
-        "split": split, "data_folder": str(folder), "files": sorted(set(windows.source)),
+        "split": split, "data_folder": folder, "files": sorted(set(windows.source)),
         "cases": len(ev.j_g_y), "seed": args.seed, "target_offset": offset,
         "config": dataclasses.asdict(base), "runs": args.runs, "k_long": args.k_long,
         "k_short": args.k_short, "run_settings": RUN_SETTINGS, "all_tracks": args.all_tracks,

@@ -36,6 +36,7 @@ from predictors.baselines import ConstantVelocity
 from predictors.checkpoint import class_path, save_checkpoint
 from predictors.data import DATASETS, SceneWindows, dataset_files, horizon, load_windows
 from predictors.evaluate import accuracy, batches, input_error
+from predictors.paths import portable
 
 MODELS: dict[str, str] = {
     "lstm": "predictors.baselines:LSTMPredictor",
@@ -210,7 +211,7 @@ def train(
         "split": {"rule": SPLIT_RULE,
                   **{s: dataset_files(data, s, data_dir)[1] for s in ("train", "val", "test")}},
         "train_windows": len(splits["train"]),
-        "data_folder": str(dataset_files(data, "train", data_dir)[0].resolve()),
+        "data_folder": portable(dataset_files(data, "train", data_dir)[0]),
         "windows_per_epoch": min(windows_per_epoch or len(splits["train"]), len(splits["train"])),
         "val_windows": len(splits["val"]),
         "epochs": epochs,

@@ -11,6 +11,7 @@ from rerun.chunk import RrdReader
 from attacks.evaluate import main
 from predictors.checkpoint import save_checkpoint
 from predictors.grip import GripPredictor
+from predictors.paths import REPOSITORY
 
 EXCERPT = Path(__file__).resolve().parents[1] / "predictors" / "data"
 TABLES = ("table1", "table2", "table3", "noise_adversarial", "density", "target_variants",
@@ -42,8 +43,10 @@ def test_every_table_is_written(cv_run):
     run = json.loads((cv_run / "run.json").read_text())
     band_step = run["band_step_mean_m"]
     assert 0.01 <= band_step <= 1.0 and f"{band_step:.3f} m" in summary
-    assert run["files"] == ["result_9055_4_frame.txt"] and run["data_folder"] == str(EXCERPT)
-    assert f"windows of 1 file(s) of {EXCERPT}" in summary
+    # the folder relative to the repository: no absolute path of this machine
+    folder = EXCERPT.resolve().relative_to(REPOSITORY).as_posix()
+    assert run["files"] == ["result_9055_4_frame.txt"] and run["data_folder"] == folder
+    assert f"windows of 1 file(s) of {folder}," in summary and str(REPOSITORY) not in summary
     table1 = pd.read_csv(cv_run / "table1.csv").iloc[0]
     assert table1["J_G-Y (m)"] == pytest.approx(2.363, abs=1e-6)
     assert table1["K_max"] == 4

@@ -177,7 +177,7 @@ def test_an_existing_checkpoint_is_replaced_only_with_force(tmp_path, capsys):
     main(args)
     card = json.loads((out / "lstm-apolloscape.json").read_text())
     assert card["windows_per_epoch"] == card["train_windows"]  # not the 100000 asked for
-    assert card["data_folder"] == str(data.resolve())
+    assert card["data_folder"] == data.name  # outside the repository: its name only
     with pytest.raises(SystemExit) as exit_info:
         main(args)
     assert exit_info.value.code == 2 and "pass --force" in capsys.readouterr().err
