@@ -102,12 +102,9 @@ class ContactLog:
                 found.append({**contact.as_dict(), "missed_by": other_source})
         return found
 
-    def summary(self, adversary_id: str | None) -> dict:
-        """``{"adversary": [contacts of the adversary], "disagreements": [...]}``."""
-        return {
-            "adversary": [c.as_dict() for c in self.contacts if c.tracked == adversary_id],
-            "disagreements": self.disagreements(),
-        }
+    def of(self, tracked: str | None) -> list[dict]:
+        """The contacts of ``tracked`` (the adversary), as JSON-ready dicts."""
+        return [c.as_dict() for c in self.contacts if c.tracked == tracked]
 
 
 def disagreement_text(entry: dict) -> str:

@@ -241,12 +241,8 @@ class _Loop:
     def _adversary_row(self, state: WorldState) -> dict[str, float]:
         if not self.adversary_on or not state.has(self.aid):
             return dict.fromkeys(("x", "y", "yaw", "speed", "accel"), math.nan)
-        # moveToXY acts with the next step: at the first state the world still has the
-        # adversary where SUMO inserted it, and that is what the metrics see
-        if self.adversary.scripted and state.time > self.adversary.start_time + 1e-9:
-            now = self.adversary.current
-            return {"x": now.centre[0], "y": now.centre[1], "yaw": now.yaw,
-                    "speed": now.speed, "accel": now.accel}
+        # a scripted adversary is where we placed it, at the speed and acceleration we
+        # placed it with (World.move_to); at its first state still where SUMO inserted it
         i = state.index(self.aid)
         return {"x": state.xy[i, 0], "y": state.xy[i, 1], "yaw": state.yaw[i],
                 "speed": state.speed[i], "accel": state.accel[i]}
@@ -299,7 +295,7 @@ class _Loop:
             self.ssm = self.world.ssm(self.vid)
             if self.adversary_on and state.has(self.aid):
                 self.adversary.record_tick(state.xy[state.index(self.aid)])
-        command = self.victim.command(state, path, self.world.road_ahead(self.vid))
+        command = self.victim.command(state, path, self.world.road_ahead(self.vid, state))
         changing = self.victim.lane_changing(state.time)
         values, events = self.metrics.step(MetricInput(
             world=state, road_map=self.world.road_map, victim_id=self.vid,
@@ -375,7 +371,7 @@ class _Loop:
             adversary = {
                 "id": self.aid, "placement": a.placement, "behaviour": a.behaviour,
                 "start": start.summary() if start is not None else None,
-                "contacts": self.contacts.summary(self.aid)["adversary"],
+                "contacts": self.contacts.of(self.aid),
                 "followed_leader_steps": sum(bool(row["adversary_leader"]) for row in self.rows),
             }
         return {

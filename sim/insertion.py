@@ -10,6 +10,7 @@ at which gap, after how long a wait) is an :class:`AdversaryStart`.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -164,41 +165,73 @@ class Insertion:
         return True
 
     def _insert_pair(self) -> WorldState:
-        """Insert the new victim and the adversary beside it together; with
-        ``wait_for_gap``, retry until SUMO takes both at the requested gap."""
+        """Insert the new victim and the adversary beside it together."""
         v, a = self.scenario.victim, self.scenario.adversary
         lanes = (f"{v.route[0]}_{v.lane}", f"{v.route[0]}_{v.lane + a.lane_offset}")
         where = (v.depart_pos, v.depart_pos + a.gap)
-        deadline = v.depart + (a.wait_for_gap or 0.0)
+
+        def try_insert(state: WorldState) -> bool:
+            if a.wait_for_gap is not None and not all(
+                    self._free(state, lane, pos) for lane, pos in zip(lanes, where, strict=True)):
+                return False
+            self.world.add_vehicle(self.victim_id, v.route, v.lane, v.depart_pos,
+                                   v.depart_speed, VEHICLE_TYPE)
+            self.world.add_vehicle(self.adversary_id, v.route, v.lane + a.lane_offset,
+                                   v.depart_pos + a.gap, a.speed, VEHICLE_TYPE)
+            return True
+
+        def wait() -> WorldState:
+            self._hold(self._wait_for((self.victim_id,), f"victim on {v.route[0]!r}",
+                                      "lane or position occupied?"))
+            return self._wait_for((self.victim_id, self.adversary_id), "adversary",
+                                  "lane or position occupied?")
+
+        return self._insert_at_gap(self.world.snapshot(), try_insert, wait, v.depart,
+                                   (self.victim_id, self.adversary_id))
+
+    def _place_beside_taken_over(self, state: WorldState) -> WorldState:
+        """Insert the adversary beside the taken-over victim."""
+        strict = self.scenario.adversary.wait_for_gap is None
+
+        def wait() -> WorldState:
+            return self._wait_for((self.victim_id, self.adversary_id), "adversary",
+                                  "lane or position occupied?")
+
+        return self._insert_at_gap(state, lambda now: self._try_beside(now, strict), wait,
+                                   state.time, (self.adversary_id,))
+
+    def _insert_at_gap(self, state: WorldState, try_insert: Callable[[WorldState], bool],
+                       wait: Callable[[], WorldState], requested: float,
+                       added: tuple[str, ...]) -> WorldState:
+        """Insert beside the victim: ``try_insert`` asks SUMO for the vehicles ``added`` (False
+        when the place is not usable now). Without ``wait_for_gap`` that first request stands
+        (``wait`` for SUMO to take it); with it, each step until SUMO takes them at the
+        requested gap (within :data:`GAP_MATCH`), removing them after each miss.
+
+        Raises:
+            ScenarioError: no insertion at the gap within ``wait_for_gap`` s.
+            SumoError: the taken-over victim left the network meanwhile.
+        """
+        a = self.scenario.adversary
+        deadline = requested + (a.wait_for_gap or 0.0)
         attempts = 0
-        state = self.world.snapshot()
         while True:
-            ready = a.wait_for_gap is None or all(
-                self._free(state, lane, pos) for lane, pos in zip(lanes, where, strict=True))
-            if ready:
+            if try_insert(state):
                 attempts += 1
-                self.world.add_vehicle(self.victim_id, v.route, v.lane, v.depart_pos,
-                                       v.depart_speed, VEHICLE_TYPE)
-                self.world.add_vehicle(self.adversary_id, v.route, v.lane + a.lane_offset,
-                                       v.depart_pos + a.gap, a.speed, VEHICLE_TYPE)
                 if a.wait_for_gap is None:
-                    state = self._wait_for((self.victim_id,), f"victim on {v.route[0]!r}",
-                                           "lane or position occupied?")
-                    self._hold(state)
-                    state = self._wait_for((self.victim_id, self.adversary_id), "adversary",
-                                           "lane or position occupied?")
-                    return self._arrive_beside(state, v.depart, attempts)
+                    return self._arrive_beside(wait(), requested, attempts)
                 state = self.world.step()
-                both = state.has(self.victim_id) and state.has(self.adversary_id)
-                if both and self._gap_matches(state):
+                if all(state.has(vid) for vid in added) and self._gap_matches(state):
                     self._hold(state)
-                    return self._arrive_beside(state, v.depart, attempts)
-                for vid in (self.victim_id, self.adversary_id):
+                    return self._arrive_beside(state, requested, attempts)
+                for vid in added:
                     self.world.remove_vehicle(vid)
             if self.world.time >= deadline:
                 raise self._fail("adversary.wait_for_gap", self._no_gap_text(attempts))
-            self._add_own_route_adversary_if_due()
             state = self.world.step()
+            if self.scenario.victim.vehicle is not None and not state.has(self.victim_id):
+                raise SumoError(f"the taken-over victim {self.victim_id!r} left the network "
+                                "while the adversary waited for its gap")
 
     def _no_gap_text(self, attempts: int) -> str:
         a = self.scenario.adversary
@@ -210,45 +243,19 @@ class Insertion:
         lane_gap = self._lane_gap(state)
         return lane_gap is not None and abs(lane_gap - self.scenario.adversary.gap) <= GAP_MATCH
 
-    def _place_beside_taken_over(self, state: WorldState) -> WorldState:
-        """Insert the adversary beside the taken-over victim (``wait_for_gap``: retry
-        each step until a free place gives the requested gap)."""
-        a = self.scenario.adversary
-        started = state.time
-        deadline = started + (a.wait_for_gap or 0.0)
-        attempts = 0
-        while True:
-            placed = self._try_beside(state, strict=a.wait_for_gap is None)
-            if placed is not None:
-                attempts += 1
-                if a.wait_for_gap is None:
-                    state = self._wait_for((self.victim_id, self.adversary_id), "adversary",
-                                           "lane or position occupied?")
-                    return self._arrive_beside(state, started, attempts)
-                state = self.world.step()
-                if state.has(self.adversary_id) and self._gap_matches(state):
-                    return self._arrive_beside(state, started, attempts)
-                self.world.remove_vehicle(self.adversary_id)
-            if self.world.time >= deadline:
-                raise self._fail("adversary.wait_for_gap", self._no_gap_text(attempts))
-            state = self.world.step()
-            if not state.has(self.victim_id):
-                raise SumoError(f"the taken-over victim {self.victim_id!r} left the network "
-                                "while the adversary waited for its gap")
-
-    def _try_beside(self, state: WorldState, strict: bool) -> tuple | None:
+    def _try_beside(self, state: WorldState, strict: bool) -> bool:
         """Ask SUMO to insert the adversary beside the taken-over victim now.
 
         Returns:
-            Its lane and position, or None when the place is not usable now (``strict``:
-            raise instead, naming the field).
+            Whether it asked: False when the place is not usable now (``strict``: raise
+            instead, naming the field).
         """
         a, vid, world = self.scenario.adversary, self.victim_id, self.world
         me = state.index(vid)
         lane_id = state.lane_id[me]
         if lane_id.startswith(":"):  # a junction's lanes are not its route edge's
             if not strict:
-                return None
+                return False
             raise self._fail("victim.depart", f"the taken-over vehicle {vid!r} is inside a "
                                               f"junction (lane {lane_id!r}) at {state.time:.1f} s, "
                                               "where the adversary cannot be placed beside it; "
@@ -257,7 +264,7 @@ class Insertion:
         lanes = world.lane_count(vid)
         if not 0 <= lane + a.lane_offset < lanes:
             if not strict:
-                return None
+                return False
             raise self._fail("adversary.lane_offset", f"the taken-over vehicle {vid!r} is in "
                                                       f"lane {lane} of {lanes} at "
                                                       f"{state.time:.1f} s, so lane "
@@ -268,7 +275,7 @@ class Insertion:
         length = world.lane_length(vid)
         if not 0.0 <= position <= length:  # SUMO reads a negative position from the end
             if not strict:
-                return None
+                return False
             raise self._fail("adversary.gap", f"the taken-over vehicle {vid!r} is at "
                                               f"{position - a.gap:.1f} m of its {length:.1f} m "
                                               f"lane at {state.time:.1f} s, so the adversary "
@@ -276,14 +283,14 @@ class Insertion:
                                               "where it is inserted")
         target = f"{lane_id.rsplit('_', 1)[0]}_{lane + a.lane_offset}"
         if not strict and not self._free(state, target, position):
-            return None
+            return False
         check_depart_speed(self.scenario, "adversary.speed", a.speed,
                            world.speed_limit(vid, lane + a.lane_offset),
                            f"lane {lane + a.lane_offset} of the taken-over vehicle's "
                            f"edge at {state.time:.1f} s")
         world.add_vehicle(self.adversary_id, world.route_ahead(vid), lane + a.lane_offset,
                           position, a.speed, VEHICLE_TYPE)
-        return target, position
+        return True
 
     def _arrive_beside(self, state: WorldState, requested: float, attempts: int) -> WorldState:
         """Record the start of an adversary that entered beside the victim; refuse or report

@@ -7,6 +7,7 @@ junctions' internal lanes, built only from lanes its vehicle class may use.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -55,11 +56,15 @@ class LaneInfo:
     disallowed: frozenset[str]
     length: float = math.nan
 
+    @functools.cached_property
+    def shape_length(self) -> float:
+        """m along the shape."""
+        return float(np.linalg.norm(np.diff(self.shape, axis=0), axis=1).sum())
+
     @property
     def scale(self) -> float:
         """Metres of shape per metre of lane position (1 where the lengths agree)."""
-        shape = float(np.linalg.norm(np.diff(self.shape, axis=0), axis=1).sum())
-        return shape / self.length if self.length > 0 else 1.0
+        return self.shape_length / self.length if self.length > 0 else 1.0
 
     def allows(self, vclass: str) -> bool:
         """Whether a vehicle of ``vclass`` may drive on this lane (SUMO's rule)."""
@@ -97,7 +102,7 @@ class LaneGraph:
         """
         if lane_id not in self._ahead:
             self._ahead[lane_id] = None
-            if lane_id in self.lanes and self._shape_length(lane_id) > 0:
+            if lane_id in self.lanes and self.lanes[lane_id].shape_length > 0:
                 points, lane, reach = [self.shape(lane_id)], lane_id, 0.0
                 while reach < CONTINUATION:
                     nexts = self._continuations(lane)
@@ -105,7 +110,7 @@ class LaneGraph:
                         break
                     lane = min(nexts, key=lambda c: _join_turn(points[-1], self.shape(c)))
                     points.append(self.shape(lane))
-                    reach += self._shape_length(lane)
+                    reach += self.lanes[lane].shape_length
                 self._ahead[lane_id] = PathFrame(clean_polyline(np.concatenate(points)))
         return self._ahead[lane_id]
 
@@ -133,10 +138,6 @@ class LaneGraph:
             if lane in self.lanes and lane not in lanes:
                 lanes.append(lane)
         return lanes
-
-    def _shape_length(self, lane_id: str) -> float:
-        """m along the lane's shape."""
-        return float(np.linalg.norm(np.diff(self.shape(lane_id), axis=0), axis=1).sum())
 
     def usable(self, lane_ids: Sequence[str], vclass: str) -> bool:
         """Whether ``vclass`` may drive every lane of ``lane_ids``."""

@@ -245,8 +245,10 @@ class Victim:
             obstacles.append(Obstacle(red_light, 0.0, "red_light", "red_light"))
         return obstacles
 
-    def curve_accel(self, world: WorldState, path: PathFrame, speed: float) -> float:
-        """m/s^2, the most the victim may accelerate for the curves of its path.
+    def curve_accel(self, world: WorldState, path: PathFrame, speed: float,
+                    s_me: float | None = None) -> float:
+        """m/s^2, the most the victim may accelerate for the curves of its path (``s_me``:
+        its centre's arc length on ``path`` when known).
 
         Every point from the victim's rear to :meth:`lookahead` ahead of its front bounds
         the speed by its comfortable curve speed (lateral :data:`COMFORT_LAT_ACCEL`): a
@@ -256,7 +258,9 @@ class Victim:
         """
         me = world.index(self.id)
         half = 0.5 * float(world.length[me])
-        s_front = path.to_frame(world.xy[me])[0, 0] + half
+        if s_me is None:
+            s_me = float(path.to_frame(world.xy[me])[0, 0])
+        s_front = s_me + half
         s = np.arange(s_front - 2.0 * half, s_front + self.lookahead(speed), CURVE_SAMPLE)
         curvature = path.curvature_profile(s, CURVE_WINDOWS, CURVE_TOLERANCE, CURVE_SAMPLE)
         limit_sq = COMFORT_LAT_ACCEL / np.maximum(curvature, 1e-9)
@@ -266,10 +270,10 @@ class Victim:
                          (limit_sq - speed**2) / (2.0 * np.maximum(s - s_front, reach)), math.inf)
         return float(np.min(bound))
 
-    def _road_bound(self, world: WorldState, path: PathFrame, speed: float, road: RoadAhead
-                    ) -> tuple[float, str]:
+    def _road_bound(self, world: WorldState, path: PathFrame, s_me: float, speed: float,
+                    road: RoadAhead) -> tuple[float, str]:
         """The acceleration curves and the next junction allow, and which of them binds."""
-        bound, partner = self.curve_accel(world, path, speed), "curve"
+        bound, partner = self.curve_accel(world, path, speed, s_me), "curve"
         if road.turn is not None and speed > road.turn[1]:
             distance, limit = road.turn
             junction = (limit**2 - speed**2) / (2.0 * max(distance, 1.0))
@@ -286,7 +290,7 @@ class Victim:
         accel = acc_accel(c, speed, None, desired)
         reason, partner = "free", "speed_limit" if speed > desired and desired < c.desired_speed \
             else ""
-        bound, bound_partner = self._road_bound(world, path, speed, road)
+        bound, bound_partner = self._road_bound(world, path, s_me, speed, road)
         if bound < accel:
             accel, reason, partner = bound, "turn", bound_partner
         urgent = bound < -c.comfort_decel

@@ -37,8 +37,6 @@ LANE_CHANGE_MODE_OURS = 0
 LANE_CHANGE_MODE_ROUTE_ONLY = 0b10_0000_0001
 """SUMO lane changes only where the route needs them (strategic, respecting others' gaps):
 no overtaking, no keeping right, no cooperative changes."""
-LANE_CHANGE_MODE_SUMO = 1621
-"""SUMO's default lane-change mode."""
 KEEP_ROUTE_EXACT = 3
 """moveToXY bits: 1 = keep the route, 2 = keep the exact position (sub-lane offsets)."""
 RED_STATES = frozenset("rRyYu")
@@ -196,7 +194,7 @@ class World:
         """centre id -> radius (m) of its context subscription; empty: every agent."""
         self._static: dict[str, tuple[float, float, str]] = {}
         """id -> (length m, width m, kind) of every subscribed agent."""
-        self._lane_facts: dict[tuple[str, int], tuple[int, float, float | None]] = {}
+        self._lane_facts: dict[tuple[str, int], tuple[int, float, float | None, float]] = {}
         if World._running:
             raise SumoError("a SUMO simulation is already running in this process (libsumo "
                             "allows one); close it first")
@@ -573,14 +571,14 @@ class World:
             lane_id, route[max(route_index, 0) + 1:], max(v.getLaneIndex(vehicle_id), 0),
             self.vehicle_class(vehicle_id)))
 
-    def _route_facts(self, vehicle_id: str
-                     ) -> tuple[str, tuple[int, float, float | None, float]]:
-        """The vehicle's lane and, cached per (lane, route position): the lanes to move to
-        stay on the route (left +), the lane's length (m), the speed (m/s) SUMO allows
-        through the next junction (None inside a junction or before none), and how far (m
-        from the lane's start) the route goes on from this lane without a lane change."""
+    def _route_facts(self, vehicle_id: str, lane_id: str
+                     ) -> tuple[int, float, float | None, float]:
+        """Cached per (lane, route position) of the vehicle on ``lane_id``: the lane indices
+        to move (+ = higher) to stay on the route, the lane's length (m), the speed (m/s)
+        SUMO allows through the next junction (None inside a junction or before none), and
+        how far (m from the lane's start) the route goes on from this lane without a lane
+        change."""
         v = libsumo.vehicle
-        lane_id = v.getLaneID(vehicle_id)
         key = (lane_id, v.getRouteIndex(vehicle_id))
         if key not in self._lane_facts:
             best = next((best for best in v.getBestLanes(vehicle_id) if best[0] == lane_id),
@@ -592,14 +590,16 @@ class World:
                 through = libsumo.lane.getMaxSpeed(links[0][4])
             self._lane_facts[key] = (offset, libsumo.lane.getLength(lane_id), through,
                                      continuation)
-        return lane_id, self._lane_facts[key]
+        return self._lane_facts[key]
 
     @_translated
-    def road_ahead(self, vehicle_id: str) -> RoadAhead:
-        """What the network says about the vehicle's road ahead now (a few getters; what
-        depends on lane and route position only is cached)."""
-        lane_id, (offset, length, through, continuation) = self._route_facts(vehicle_id)
-        position = libsumo.vehicle.getLanePosition(vehicle_id)
+    def road_ahead(self, vehicle_id: str, state: WorldState) -> RoadAhead:
+        """What the network says about the vehicle's road ahead now, ``state`` being this
+        step's snapshot (it has the lane and the lane position; what depends on lane and
+        route position only is cached)."""
+        row = state.index(vehicle_id)
+        lane_id, position = state.lane_id[row], float(state.lane_position[row])
+        offset, length, through, continuation = self._route_facts(vehicle_id, lane_id)
         return RoadAhead(
             red_light=self.red_light_distance(vehicle_id),
             lane_change_needed=offset,

@@ -94,13 +94,10 @@ def projected_time_to_collision(
     times = np.arange(round(horizon / step) + 1) * step  # (T,)
     ego_path = ego_xy + times[:, None] * ego_vel  # (T, 2)
     paths = xy[candidates][None] + times[:, None, None] * vel[candidates][None]  # (T, C, 2)
-    ego_box = box_corners(ego_path, np.full(len(times), ego_yaw), ego_len, ego_wid)  # (T, 4, 2)
-    boxes = box_corners(
-        paths, yaw[candidates][None], length[candidates][None], width[candidates][None]
-    )  # (T, C, 4, 2)
-    hit = boxes_overlap(ego_box[:, None], boxes)  # (T, C)
-    first = np.argmax(hit, axis=0)
-    result[candidates] = np.where(hit.any(axis=0), times[first], np.inf)
+    headings = np.broadcast_to(yaw[candidates][None], paths.shape[:2])
+    result[candidates] = first_overlap_time(
+        (ego_path, np.full(len(times), ego_yaw), ego_len, ego_wid),
+        (paths, headings, length[candidates], width[candidates]), times)
     return result
 
 

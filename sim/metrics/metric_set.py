@@ -11,7 +11,7 @@ from sim.metrics.base import Metric, MetricInput, Threshold
 from sim.metrics.context import build_context
 from sim.metrics.motion import FutureMotion
 from sim.metrics.progress import stall_ratio
-from sim.metrics.verdict import adversary_metrics, paired_verdict, unsafe_fired
+from sim.metrics.verdict import adversary_metrics, is_unsafe, paired_verdict, unsafe_fired
 
 
 def _json_float(value: float) -> float | None:
@@ -168,7 +168,7 @@ class MetricSet:
             fired=fired,
             causes=list(self._causes),
             adversary_id=self._adversary_id,
-            unsafe=bool(unsafe_fired(fired)),
+            unsafe=is_unsafe(fired),
             unsafe_metrics=unsafe_fired(fired),
             unsafe_adversary=bool(involved),
             unsafe_adversary_metrics=involved,

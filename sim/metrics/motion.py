@@ -57,7 +57,6 @@ class FutureMotion:
         self._tracks: dict[str, deque[np.ndarray]] = {}
         self._sideways: dict[str, tuple[str, float, float]] = {}
         """id -> (lane, lateral lane position m, lateral speed m/s) at the last step."""
-        self._scales: dict[str, float] = {}
         self._world: WorldState | None = None
         self._victim: int | None = None
         self._victim_path: PathFrame | None = None
@@ -106,11 +105,6 @@ class FutureMotion:
             xy[:, k], yaw[:, k] = self._cache[key]
         return xy, yaw
 
-    def _scale(self, lane: str) -> float:
-        if lane not in self._scales:
-            self._scales[lane] = self.graph.lanes[lane].scale
-        return self._scales[lane]
-
     def _straight(self, world: WorldState, row: int, times: np.ndarray
                   ) -> tuple[np.ndarray, np.ndarray]:
         heading = self.heading[row]
@@ -132,7 +126,7 @@ class FutureMotion:
         _, lateral, rate = self._sideways.get(world.ids[row], (lane, 0.0, 0.0))
         centre = math.nan
         if frame is not self._victim_path:  # SUMO's lane position, while the centre is on it
-            centre = float(world.lane_position[row]) * self._scale(lane) \
+            centre = float(world.lane_position[row]) * self.graph.lanes[lane].scale \
                 - 0.5 * float(world.length[row])
         if not (centre >= 0.0 and math.isfinite(lateral)):
             # the centre is still on the lane before (or the path is the victim's route):
