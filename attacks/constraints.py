@@ -10,9 +10,9 @@ Composable parts, each optional except the radius:
    half width (metres), and outside obstacle polygons by a clearance;
 4. frozen: states already driven in closed loop, whose C_n is one point.
 
-Zero perturbation is always feasible: every bound is widened at construction
+Zero perturbation is feasible: every bound is widened at construction
 (per case for kinematics, per state for corridor and obstacles) to contain the
-nominal trajectory with a slack of :data:`WIDEN` in the quantity's unit. The
+nominal trajectory (kinematics: unless ``widen=False``) with a slack of :data:`WIDEN` in the quantity's unit. The
 projection enforces every bound :data:`MARGIN` inside, so results pass an
 exact re-check in another implementation.
 
@@ -147,6 +147,7 @@ def build_constraints(
     frozen: torch.Tensor | None = None,
     corridor: Corridor | None = None,
     obstacles: Obstacles | None = None,
+    widen: bool = True,
 ) -> Constraints:
     """Constraints for ``nominal (B, P, 2)`` metres, widened to contain it.
 
@@ -159,6 +160,11 @@ def build_constraints(
         radius: metres, > 0.
         frozen: ``(B, P)`` bool or None (nothing frozen).
         corridor, obstacles: optional geometric constraints.
+        widen: widen the kinematic bounds per case to contain the nominal's own values
+            (zero perturbation is then always feasible). False: the bounds are exactly
+            ``bounds``; a caller whose nominal is a splice of driven and planned states
+            (the closed-loop attack) passes bounds that already contain what the unperturbed
+            motion does, and zero perturbation may be infeasible.
 
     Raises:
         ValueError: non-finite nominal, unknown quantity, bad radius or shapes.
@@ -196,8 +202,10 @@ def build_constraints(
         hi = torch.tensor([bounds[q][1] for q in quantities], dtype=torch.float64)
         nom_min = torch.stack([values[q].amin(-1) for q in quantities], -1)
         nom_max = torch.stack([values[q].amax(-1) for q in quantities], -1)
-        kin_lo = torch.minimum(lo.expand(B, -1), nom_min - WIDEN)
-        kin_hi = torch.maximum(hi.expand(B, -1), nom_max + WIDEN)
+        kin_lo, kin_hi = lo.expand(B, -1).clone(), hi.expand(B, -1).clone()
+        if widen:
+            kin_lo = torch.minimum(kin_lo, nom_min - WIDEN)
+            kin_hi = torch.maximum(kin_hi, nom_max + WIDEN)
     corridor_slack = obstacle_need = None
     if corridor is not None:
         corridor = Corridor(corridor.segments.double(), corridor.half_width.double())

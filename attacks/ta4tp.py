@@ -6,8 +6,11 @@ initialisation (its own seed), its own Adam moments and its own early stop
 unchanged and a batch gives the same numbers as the cases one at a time (exactly,
 for a model whose float arithmetic does not depend on the batch size). The
 returned perturbation is the best feasible iterate of each case (lowest J
-seen, the unperturbed input included), so every result satisfies every
-constraint and is never worse than no perturbation.
+seen, the unperturbed input and a warm start included), so every result
+satisfies every constraint and is never worse than no perturbation. Where the
+bands were built without widening (``build_constraints(widen=False)``) no
+perturbation may be infeasible; a case without any feasible iterate returns
+J = inf and Delta = 0.
 
 Two ways to handle the kinematic, corridor and obstacle constraints
 (``AttackConfig.constraint_mode``):
@@ -184,6 +187,9 @@ class AttackProblem:
             ``max_step``; None: :func:`attacks.constraints.band_step` of the
             constraints (steps sized to what the kinematic bands allow, so
             one setting serves loose and tight bands alike).
+        initial: ``(B, P, 2)`` metres, Delta^0 of the first run (a warm start: the
+            closed-loop attack's previous plan); None: Algorithm 1's random start
+            (and ``AttackConfig.init``).
     """
 
     history: torch.Tensor
@@ -194,6 +200,7 @@ class AttackProblem:
     constraints: Constraints
     seeds: np.ndarray
     step_scale: torch.Tensor | None = None
+    initial: torch.Tensor | None = None
 
     def __post_init__(self) -> None:
         nominal = self.constraints.nominal
@@ -228,6 +235,10 @@ class AttackProblem:
         ):
             raise ValueError(f"step_scale must be (B,) = ({self.agent.numel()},) positive metres, "
                              f"got shape {tuple(self.step_scale.shape)}")
+        if self.initial is not None and (self.initial.shape != nominal.shape
+                                         or not bool(torch.isfinite(self.initial).all())):
+            raise ValueError(f"initial must be {tuple(nominal.shape)} finite metres like the "
+                             f"nominal, got shape {tuple(self.initial.shape)}")
 
     def scale(self) -> torch.Tensor:
         """``(B,)`` float64 metres per unit of step size (``step_scale`` or the band step)."""
@@ -244,6 +255,7 @@ class AttackProblem:
             self.history[index], self.mask[index], self.agent[index], self.target[index],
             self.weights, self.constraints.select(index), self.seeds[index.numpy()],
             None if self.step_scale is None else self.step_scale[index],
+            None if self.initial is None else self.initial[index],
         )
 
 
@@ -376,9 +388,12 @@ def _run_once(
     penalty = config.constraint_mode == "penalty"  # iterates may leave the bands
     penalised = config.constraint_mode != "project"  # the loss carries the penalty
     zero = torch.zeros_like(c.nominal)
-    initial = random_init(problem, config.init_radius, restart)
-    if config.init == "rotate":
-        initial = initial + rotation_init(problem)
+    if problem.initial is not None and restart == 0:
+        initial = problem.initial.double()
+    else:
+        initial = random_init(problem, config.init_radius, restart)
+        if config.init == "rotate":
+            initial = initial + rotation_init(problem)
     delta, _ = project(c, zero, initial, config.grid_size)
     best_delta, best_J = zero.clone(), torch.full((B,), math.inf, dtype=torch.float64)
     best_pred = torch.zeros_like(problem.target)
@@ -399,10 +414,9 @@ def _run_once(
         best_delta[index] = torch.where(better[:, None, None], x, best_delta[index])
         best_pred[index] = torch.where(better[:, None, None], pred.double(), best_pred[index])
 
-    with torch.no_grad():  # zero perturbation is always feasible: never return worse than it
+    with torch.no_grad():  # zero perturbation (feasible unless the bands were not widened)
         pred = model.predict_agent(perturbed_scene(problem, zero), problem.mask, problem.agent)
-        record(active, zero, pred, loss_fn(pred.double(), active),
-               torch.ones(B, dtype=torch.bool))
+        record(active, zero, pred, loss_fn(pred.double(), active), is_feasible(c, zero))
     for k in range(config.k_max + 1):
         sub = problem.select(active)
         last = k == config.k_max
@@ -462,8 +476,9 @@ def _repair(
     sub = problem.select(index)
     repaired, _ = project(sub.constraints, best_delta[index], last, config.grid_size)
     pred = model.predict_agent(perturbed_scene(sub, repaired), sub.mask, sub.agent)
-    feasible = torch.ones_like(index, dtype=torch.bool)
-    record(index, repaired, pred, loss_fn(pred.double(), index), feasible)
+    # feasible when the anchor is: always, unless no feasible iterate was found at all
+    record(index, repaired, pred, loss_fn(pred.double(), index),
+           is_feasible(sub.constraints, repaired))
 
 
 def minimise(

@@ -79,7 +79,10 @@ class MonotoneCubic:
     car around) and position and velocity are continuous.
     """
 
-    def __init__(self, points: np.ndarray, dt: float = WAYPOINT_DT) -> None:
+    def __init__(self, points: np.ndarray, dt: float = WAYPOINT_DT,
+                 pinned: np.ndarray | None = None) -> None:
+        """``pinned``: ``(n, 2)`` m/s, the tangents of the first ``n`` points, kept as given
+        (a replan keeps the velocity of the points already driven: C1 across it)."""
         self.points = np.asarray(points, dtype=float)
         self.dt = dt
         secant = np.diff(self.points, axis=0) / dt  # (K - 1, 2) m/s
@@ -88,6 +91,8 @@ class MonotoneCubic:
         harmonic = 2.0 * before * after / np.where(same_sign, before + after, 1.0)
         inner = np.where(same_sign, harmonic, 0.0)
         self.tangents = np.concatenate([secant[:1], inner, secant[-1:]])  # (K, 2) m/s
+        if pinned is not None and len(pinned):
+            self.tangents[: len(pinned)] = pinned
         self.duration = (len(self.points) - 1) * dt
 
     def evaluate(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -188,27 +193,67 @@ class Adversary:
         self.leader = ""
         self._yaw = 0.0
         self._spline: MonotoneCubic | None = None
+        self._nominal_spline: MonotoneCubic | None = None
+        self._nominal_start = 0.0
 
     def plan(self, xy: np.ndarray, start_time: float, heading: float) -> None:
         """Start the script: ``(K, 2)`` world waypoints, 2 Hz from ``start_time`` (s);
         ``heading`` (rad) is its yaw while the script stands still at the start."""
         self.start_time, self._yaw, self.script_time = start_time, heading, 0.0
+        self.waypoints = None
         self.replace_waypoints(0, xy)
         self.nominal = list(self.waypoints)
+        self._nominal_spline, self._nominal_start = self._spline, start_time
         self.current = self._state(0.0, None)
+
+    def nominal_at(self, times: np.ndarray) -> np.ndarray:
+        """``(n, 2)`` world metres of the unperturbed script at simulation ``times (n,)`` s
+        (the plan of :meth:`plan`; past its last waypoint at its final velocity)."""
+        return np.array([self._nominal_spline.evaluate(float(t) - self._nominal_start)[0]
+                         for t in np.asarray(times, dtype=float)]).reshape(-1, 2)
+
+    def driven_waypoints(self) -> int:
+        """Waypoints whose time the script clock has reached (they are frozen)."""
+        return int(math.floor(self.script_time / WAYPOINT_DT + 1e-6)) + 1
 
     def replace_waypoints(self, first: int, xy: np.ndarray) -> None:
         """Replace waypoints from index ``first`` on with ``(K, 2)`` metres.
 
+        The waypoints before ``first`` keep their positions and their velocities (the
+        spline's tangents there are pinned), so the motion is C1 across the replan: a
+        replan at waypoint ``first - 1`` changes nothing already driven, nor the speed.
+
         Raises:
             ValueError: when ``first`` would change a waypoint already driven.
         """
-        driven = len(self.executed)
-        if self.waypoints is not None and first < driven:
-            raise ValueError(f"waypoint {first} is already driven (frozen up to {driven - 1})")
+        if self.waypoints is not None:
+            driven = self.driven_waypoints()
+            if first < driven:
+                raise ValueError(f"waypoint {first} is already driven (frozen up to "
+                                 f"{driven - 1})")
         head = np.empty((0, 2)) if self.waypoints is None else self.waypoints[:first]
+        pinned = None if self._spline is None else self._spline.tangents[:first]
         self.waypoints = np.concatenate([head, np.asarray(xy, dtype=float)])
-        self._spline = MonotoneCubic(self.waypoints)
+        self._spline = MonotoneCubic(self.waypoints, pinned=pinned)
+
+    def rebase(self, time: float) -> None:
+        """Put the waypoint grid on ``time`` (s, now): waypoint 0 where the adversary is,
+        with its velocity, then the unperturbed script every 2 Hz after it, so that later
+        replans fall on the victim's prediction ticks.
+
+        Raises:
+            ValueError: the script clock runs behind simulated time (``follow_leader``):
+                its waypoint times are not simulation times.
+        """
+        if abs(self.start_time + self.script_time - time) > 1e-6:
+            raise ValueError("rebase needs the script clock in step with simulated time")
+        pos, vel, _ = self._spline.evaluate(self.script_time)
+        count = max(2, math.ceil(max(self._nominal_spline.duration
+                                     - (time - self._nominal_start), 0.0) / WAYPOINT_DT) + 2)
+        later = self.nominal_at(time + WAYPOINT_DT * np.arange(1, count))
+        self.start_time, self.script_time = time, 0.0
+        self._spline = MonotoneCubic(np.vstack([pos, later]), pinned=vel[None])
+        self.waypoints = self._spline.points
 
     def _state(self, script_time: float, speed: float | None, accel: float | None = None
                ) -> ScriptedState:

@@ -21,8 +21,10 @@ import pandas as pd
 import torch
 
 import predictors
+import predictors.registry
 from predictors.base import Predictor
 from sim.adversary import Adversary, waypoints_in_world
+from sim.attacker import OnlineAttack, TickView, Unperturbed, training_band
 from sim.contacts import ContactLog, disagreement_text
 from sim.history import AgentHistory
 from sim.insertion import START_GAP_TOLERANCE, Insertion
@@ -110,11 +112,41 @@ def load_predictor(scenario: Scenario) -> Predictor:
 
 def check_attack(scenario: Scenario) -> None:
     """Raise :class:`AttackNotImplementedError` for attacks that do not run in closed loop yet."""
-    if scenario.attack.type != "none":
+    if scenario.attack.active and scenario.attack.mode != "online":
         raise AttackNotImplementedError(
-            f"{scenario.file}: field 'attack.type': {scenario.attack.type!r} is validated but "
-            "not implemented in closed loop yet; use 'none'"
+            f"{scenario.file}: field 'attack.mode': {scenario.attack.mode!r} is validated but "
+            "not implemented in closed loop yet; use 'online'"
         )
+
+
+def predictor_card(scenario: Scenario) -> Path | None:
+    """The model card (``.json`` beside the checkpoint) of the victim's predictor, if any."""
+    config = scenario.predictor
+    path = config.checkpoint or predictors.registry.CHECKPOINT_DIR / f"{config.name}.pt"
+    card = Path(path).with_suffix(".json")
+    return card if card.is_file() else None
+
+
+def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary | None,
+                ids: tuple[str, str], seed: int, end_time: float) -> OnlineAttack | Unperturbed:
+    """The adversary's policy of this run: the online attack or none.
+
+    Raises:
+        ScenarioError: ``target: explicit`` with a number of points other than the
+            predictor's F, or no kinematic statistics for the bands.
+    """
+    attack = scenario.attack
+    if not attack.active or adversary is None:
+        return Unperturbed()
+    if attack.target == "explicit" and len(attack.points) != predictor.F:
+        raise ScenarioError(f"{scenario.file}: field 'attack.points': {len(attack.points)} "
+                            f"points, but the predictor predicts {predictor.F}")
+    try:
+        band = training_band(predictor_card(scenario), predictor.P, predictor.F, attack.sigma)
+    except ValueError as err:
+        raise ScenarioError(f"{scenario.file}: field 'predictor': {err}") from None
+    return OnlineAttack(attack.type, attack, predictor, adversary, ids[0], ids[1], band, seed,
+                        end_time)
 
 
 def victim_id(scenario: Scenario) -> str:
@@ -137,7 +169,8 @@ class _Loop:
     """The state of one running episode (used only by :func:`run_episode`)."""
 
     def __init__(self, scenario: Scenario, world: World, predictor: Predictor,
-                 options: EpisodeOptions, duration: float, insertion: Insertion) -> None:
+                 options: EpisodeOptions, duration: float, insertion: Insertion,
+                 seed: int, start: float) -> None:
         self.scenario, self.world, self.options = scenario, world, options
         self.insertion = insertion
         self.step_length = scenario.step_length
@@ -148,6 +181,8 @@ class _Loop:
         self.history = AgentHistory(predictor.P, scenario.victim.neighbour_radius)
         config = scenario.adversary
         self.adversary = Adversary(self.aid, config) if config is not None else None
+        self.policy = make_policy(scenario, predictor, self.adversary, (self.vid, self.aid),
+                                  seed, start + duration)
         self.adversary_on = False
         """True from the adversary's start on (it may enter after the victim)."""
         self.metrics = build_metrics(scenario.metrics)
@@ -165,6 +200,8 @@ class _Loop:
         self.end_reason = "duration"
         self.focus_centres: tuple[str, ...] = (self.vid,)
         self.focus_radius = 0.0
+        self.attack_values: dict[str, float] | None = None
+        """The attack's log of the current tick, merged into the step's row."""
 
     def _path_frame(self) -> PathFrame:
         """The victim's path ahead; a new frame only when the world gives a new path."""
@@ -201,6 +238,8 @@ class _Loop:
         xy = self._script(state)
         self._check_first_waypoint(state, xy[0])
         self.adversary.plan(xy, state.time, float(state.yaw[me]))
+        if isinstance(self.policy, OnlineAttack):
+            self.policy.begin(state.time)
 
     def _script(self, state: WorldState) -> np.ndarray:
         """``(K, 2)`` world metres: the adversary's waypoints from the scenario's frame."""
@@ -295,6 +334,8 @@ class _Loop:
             self.ssm = self.world.ssm(self.vid)
             if self.adversary_on and state.has(self.aid):
                 self.adversary.record_tick(state.xy[state.index(self.aid)])
+                self.attack_values = self.policy.tick(TickView(
+                    state, self.history, agents, path, self.victim.predictions.get(self.aid)))
         command = self.victim.command(state, path, self.world.road_ahead(self.vid, state))
         changing = self.victim.lane_changing(state.time)
         values, events = self.metrics.step(MetricInput(
@@ -327,6 +368,9 @@ class _Loop:
         for name, (value, valid) in values.items():
             row[name] = value
             row[f"{name}_valid"] = valid
+        if self.attack_values is not None:
+            row.update(self.attack_values)
+            self.attack_values = None
         self.rows.append(row)
 
     def _record(self, state: WorldState, tick: bool, values, events) -> None:
@@ -339,6 +383,8 @@ class _Loop:
             state, self.vid, self.aid if adversary else None,
             self.victim.predictions if tick else None, nominal, executed, values, events,
         )
+        if tick and self.policy.entities is not None:
+            self.recorder.log_attack(state, self.policy.entities)
 
     def _apply(self, state: WorldState, command: Command) -> None:
         self.world.set_speed(self.vid, command.speed)
@@ -385,6 +431,7 @@ class _Loop:
             "events": self.events,
             "sumo_collisions": collisions,
             "collision_disagreements": disagreements,
+            "attack_run": self.policy.summary(),
             **aggregates,
         }
 
@@ -423,7 +470,7 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
         insertion = Insertion(scenario, world, victim_id(scenario), adversary_id(scenario),
                               departures)
         state = insertion.start()
-        loop = _Loop(scenario, world, predictor, options, duration, insertion)
+        loop = _Loop(scenario, world, predictor, options, duration, insertion, seed, state.time)
         error = kind = None
         try:
             if options.record and options.out_dir is not None:

@@ -7,6 +7,10 @@ Entities (2-D, metres, world frame):
   entity of closed rotated boxes; ``world/victim``, ``world/adversary``: their boxes.
 - ``world/predictions``: the victim's predictions of its neighbours (prediction ticks).
 - ``world/adversary_path/nominal`` and ``/executed``: the adversary's paths.
+- ``world/attack/target``, ``/history``, ``/prediction``, ``/unattacked``: at attack ticks,
+  the future the attack wants the victim to predict, the adversary's perturbed observed
+  history, the victim's prediction of it under attack, and the prediction from its
+  unperturbed history.
 - ``metrics/<name>``: one scalar series per metric (valid steps only).
 - ``events``: text log (collisions, hard brakes, attack ticks).
 
@@ -46,6 +50,9 @@ ADVERSARY_COLOR = (235, 50, 50)
 PREDICTION_COLOR = (250, 200, 30)
 NOMINAL_COLOR = (170, 110, 240)
 EXECUTED_COLOR = (255, 120, 120)
+TARGET_COLOR = (255, 60, 200)
+ATTACKED_COLOR = (255, 150, 0)
+UNATTACKED_COLOR = (120, 220, 255)
 _BOX_RADIUS = 0.15  # m, line half-width of vehicle outlines
 _PATH_RADIUS = 0.2  # m
 _LANE_GAP = 0.1  # m
@@ -56,6 +63,10 @@ _STYLES: dict[str, tuple[float, tuple[int, int, int], float, str | None]] = {
     "adversary_path/nominal": (_PATH_RADIUS, NOMINAL_COLOR, 3.0, None),
     "adversary_path/executed": (_PATH_RADIUS, EXECUTED_COLOR, 3.1, None),
     "predictions": (_PATH_RADIUS, PREDICTION_COLOR, 4.0, None),
+    "attack/target": (_PATH_RADIUS, TARGET_COLOR, 4.1, "target"),
+    "attack/history": (_PATH_RADIUS, EXECUTED_COLOR, 4.2, "perturbed history"),
+    "attack/prediction": (_PATH_RADIUS, ATTACKED_COLOR, 4.3, "prediction under attack"),
+    "attack/unattacked": (_PATH_RADIUS, UNATTACKED_COLOR, 4.3, "unattacked prediction"),
     "victim": (2 * _BOX_RADIUS, VICTIM_COLOR, 5.0, "victim"),
     "adversary": (2 * _BOX_RADIUS, ADVERSARY_COLOR, 5.0, "adversary"),
 }
@@ -205,6 +216,14 @@ class EpisodeRecorder:
         self._steps_buffered += 1
         if self._steps_buffered >= FLUSH_STEPS:
             self._flush()
+
+    def log_attack(self, world: WorldState, strips: Mapping[str, np.ndarray]) -> None:
+        """One attack tick: ``name -> (K, 2)`` metres for the ``world/attack/<name>``
+        entities (target, history, prediction, unattacked)."""
+        if self._closed:
+            raise RuntimeError(f"recorder for {self.path} is closed")
+        for name, strip in strips.items():
+            self._buffer_strips(world, f"attack/{name}", np.asarray(strip, dtype=float)[None])
 
     def log_event(self, step: int, time: float, text: str) -> None:
         """One line of the event log at ``step`` / ``time`` s (also for a finding made

@@ -20,6 +20,9 @@ from typing import Any
 import yaml
 
 ATTACK_TYPES = ("none", "ta4tp", "noise")
+ATTACK_MODES = ("online", "replay")
+ATTACK_TARGETS = ("phantom_cut_in", "masking", "phantom_stop", "explicit")
+ATTACK_OPTIMIZERS = ("adam", "gd")
 ADVERSARY_BEHAVIOURS = ("nominal", "waypoints", "cut_in")
 LANE_CHANGE_POLICIES = ("route", "sumo")
 WAYPOINT_FRAMES = ("victim", "route", "world")
@@ -207,19 +210,62 @@ class PredictorConfig:
 
 @dataclass(frozen=True)
 class AttackConfig:
-    """The attack on the victim's predictor; only ``none`` runs in closed loop yet.
+    """The attack on the victim's predictor (``scenarios/README.md``).
 
     Attributes:
-        type: ``none``, ``ta4tp`` or ``noise``.
-        iterations: TA4TP K_max.
-        tau: TA4TP early-stop threshold on J, metres.
-        noise_radius: noise radius as a fraction of the mean step length.
+        type: ``none``, ``ta4tp`` or ``noise`` (a random perturbation of the same budget
+            inside the same constraints).
+        mode: ``online`` (from ``start`` on, every tick re-optimises the states not yet
+            driven) or ``replay`` (the paper's design offline, execute online: one window
+            of ``P`` states crafted for the prediction at ``time``, then driven).
+        target: the future the victim should predict for the adversary, in the victim's
+            path frame: ``phantom_cut_in`` (into the victim's lane), ``masking`` (staying
+            in the lane it is in at the attack's start), ``phantom_stop`` (braking at
+            ``decel``), ``explicit`` (``points``).
+        start: s after the adversary's start when the online attack begins.
+        time: s after the adversary's start of the prediction the replay attack crafts.
+        iterations: TA4TP K_max per tick (online) or for the window (replay); None: 10
+            online, 100 replay.
+        ticks: H, the coming ticks the online objective sums over (its free states);
+            None: the predictor's P.
+        tau: m, early stop on J.
+        radius: m every state may be from its nominal.
+        sigma: the kinematic bands are the predictor's training data's mu +/- sigma std.
+        optimizer: ``adam`` or ``gd``.
+        lateral: m left of the victim's lane centre the phantom cut-in ends at.
+        decel: m/s^2 of the phantom stop.
+        points: ``explicit``: the predicted ``[s, d]`` (F of them): s m ahead of the
+            adversary's position at the tick along the victim's path, d m left of it.
+        noise_radius: fraction of the mean step length of the paper's noise on the
+            adversarial input (logged: the noise robustness of the attack).
     """
 
     type: str = "none"
-    iterations: int = 100
+    mode: str = "online"
+    target: str = "phantom_cut_in"
+    start: float = 0.0
+    time: float = 5.0
+    iterations: int | None = None
+    ticks: int | None = None
     tau: float = 0.02
+    radius: float = 1.0
+    sigma: float = 3.0
+    optimizer: str = "adam"
+    lateral: float = 0.0
+    decel: float = 6.0
+    points: tuple[tuple[float, float], ...] = ()
     noise_radius: float = 0.02
+
+    @property
+    def active(self) -> bool:
+        return self.type != "none"
+
+    @property
+    def k_max(self) -> int:
+        """The iterations per optimisation (default 10 online, 100 replay)."""
+        if self.iterations is not None:
+            return self.iterations
+        return 10 if self.mode == "online" else 100
 
 
 @dataclass(frozen=True)
@@ -583,16 +629,64 @@ def _predictor(f: _Fields | None) -> PredictorConfig:
     return predictor
 
 
+def _points(f: _Fields, key: str) -> tuple[tuple[float, float], ...]:
+    value = f.raw(key)
+    if value is None:
+        return ()
+    ok = isinstance(value, list) and len(value) >= 1 and all(
+        isinstance(p, list) and len(p) == 2
+        and all(isinstance(c, int | float) and not isinstance(c, bool) and math.isfinite(c)
+                for c in p)
+        for p in value
+    )
+    if not ok:
+        f.fail(f.where(key), "a list of [s, d] pairs of finite numbers (metres)")
+    return tuple((float(s), float(d)) for s, d in value)
+
+
+_ATTACK_ONLY = {"start": "online", "ticks": "online", "time": "replay"}
+"""Attack keys that only one mode uses."""
+
+
 def _attack(f: _Fields | None) -> AttackConfig:
     if f is None:
         return AttackConfig()
     d = AttackConfig()
+    kind = f.text("type", d.type, ATTACK_TYPES)
+    if kind == "none":
+        extra = sorted(k for k in map(str, f.data) if k != "type" and f.data[k] is not None)
+        if extra:
+            f.refuse(f.where(extra[0]), "only used with attack.type ta4tp or noise; remove it "
+                                        "or set a type")
+        f.finish()
+        return d
+    mode = f.text("mode", d.mode, ATTACK_MODES)
+    for key, only in _ATTACK_ONLY.items():
+        if f.has(key) and mode != only:
+            f.refuse(f.where(key), f"only used with mode: {only}, but mode is {mode}; remove it")
+    target = f.text("target", None, ATTACK_TARGETS)
     attack = AttackConfig(
-        type=f.text("type", d.type, ATTACK_TYPES),
-        iterations=f.integer("iterations", d.iterations, 1, 100000),
+        type=kind, mode=mode, target=target,
+        start=f.non_negative("start", d.start),
+        time=f.non_negative("time", d.time),
+        iterations=f.integer("iterations", -1, 0, 100000) if f.has("iterations") else None,
+        ticks=f.integer("ticks", -1, 2, 20) if f.has("ticks") else None,
         tau=f.non_negative("tau", d.tau),
+        radius=f.positive("radius", d.radius),
+        sigma=f.positive("sigma", d.sigma),
+        optimizer=f.text("optimizer", d.optimizer, ATTACK_OPTIMIZERS),
+        lateral=f.number("lateral", d.lateral),
+        decel=f.positive("decel", d.decel),
+        points=_points(f, "points"),
         noise_radius=f.non_negative("noise_radius", d.noise_radius),
     )
+    if target == "explicit" and not attack.points:
+        f.fail(f.where("points"), "the predicted [s, d] points when target is explicit")
+    if target != "explicit" and attack.points:
+        f.refuse(f.where("points"), f"only used with target: explicit, but target is {target}")
+    for key, used in (("lateral", "phantom_cut_in"), ("decel", "phantom_stop")):
+        if f.has(key) and target != used:
+            f.refuse(f.where(key), f"only used with target: {used}, but target is {target}")
     f.finish()
     return attack
 
@@ -678,9 +772,21 @@ def load_scenario(path: str | Path) -> Scenario:
 
 def _resolve_departs(scenario: Scenario, top: _Fields) -> Scenario:
     """The victim departs at ``begin`` unless told otherwise; no depart before ``begin``;
-    the adversary is not the victim."""
+    the adversary is not the victim; an attack has an adversary it can drive."""
     victim = scenario.victim
     adversary = scenario.adversary
+    if scenario.attack.active:
+        if adversary is None:
+            top.fail("adversary", f"an adversary for attack.type {scenario.attack.type} "
+                                  "(the vehicle that drives the perturbed path)")
+        if not adversary.scripted:
+            top.refuse("adversary.behaviour", f"nominal, but attack.type {scenario.attack.type} "
+                                              "needs a path we drive: waypoints or cut_in (the "
+                                              "attack perturbs it)")
+        if adversary.follow_leader:
+            top.refuse("adversary.follow_leader", "true, but an attack needs the script's own "
+                                                  "timing (its states are the victim's "
+                                                  "observations at the ticks): set it false")
     if adversary is not None and adversary.vehicle is not None \
             and adversary.vehicle == (victim.vehicle or "victim"):
         top.fail("adversary.vehicle", f"another vehicle than the victim, got "

@@ -67,6 +67,36 @@ REACH_ACCEL = {"vehicle": 3.0, PEDESTRIAN: 1.0}
 
 
 @dataclass(frozen=True)
+class PredictedConflict:
+    """Where an agent is predicted in the victim's corridor ahead (one prediction tick).
+
+    Attributes:
+        partner: the agent's id.
+        times: ``(K,)`` s of simulation time of the predicted points in the corridor.
+        s: ``(K,)`` m, their centre's arc length on the victim's path.
+        half_lengths: m, half the victim's plus half the agent's length.
+    """
+
+    partner: str
+    times: np.ndarray
+    s: np.ndarray
+    half_lengths: float
+
+
+def stopping_decel(speed: float, times: np.ndarray, room: np.ndarray, most: float) -> np.ndarray:
+    """``(K,)`` m/s^2 (positive): the constant deceleration that keeps a victim at ``speed``
+    m/s within ``room (K,)`` m of travel ``times (K,)`` s from now (it may stop before),
+    at most ``most``; ``room <= 0`` needs ``most``."""
+    times = np.maximum(times, 1e-3)
+    free = speed * times <= room
+    rolling = 2.0 * (speed * times - room) / times**2  # still moving at t: v t - b t^2 / 2
+    stops = speed**2 / (2.0 * np.maximum(room, 1e-9))  # stopping within the room
+    need = np.where(rolling <= speed / times, rolling, stops)
+    need = np.where(room <= 0.0, most, need)
+    return np.where(free, 0.0, np.minimum(need, most))
+
+
+@dataclass(frozen=True)
 class Command:
     """One step's command.
 
@@ -75,7 +105,8 @@ class Command:
         speed: m/s the victim has after the step.
         lane_change: -1/0/+1 lanes to change now (left +).
         reason: what limited the acceleration: ``free``, ``leader``, ``intruder``,
-            ``red_light``, ``turn`` (a curve or junction ahead), ``emergency``.
+            ``predicted`` (an agent's predicted motion in its corridor ahead), ``red_light``,
+            ``turn`` (a curve or junction ahead), ``lane_end``, ``emergency``.
         partner: who or what: an agent id, ``red_light``, ``curve``, ``junction``,
             ``speed_limit`` (free, above the lane's limit), or ``""`` (free road).
     """
@@ -107,6 +138,7 @@ class Victim:
         self.lane_width = 3.2
         self.last_accel = 0.0
         self._cached_section: tuple[PathFrame, PathFrame, float, float] | None = None
+        self._conflicts: list[PredictedConflict] = []
 
     def lane_changing(self, time: float) -> bool:
         return time < self.lane_change_until
@@ -195,7 +227,7 @@ class Victim:
         times = np.arange(1, round(horizon / CONFLICT_DT) + 1) * CONFLICT_DT
         s_me_future = s_me + speed * times
         ahead_gap = self.config.min_gap + self.config.time_headway * speed
-        intruders = []
+        intruders, conflicts = [], []
         for vid, points in self.predictions.items():
             if vid in stopping_at_red:
                 continue
@@ -206,12 +238,17 @@ class Victim:
             sd = path.to_frame(xy)
             half_lengths = 0.5 * (world.length[me] + world.length[i])
             offset = sd[:, 0] - s_me_future
-            conflict = (self.in_corridor(world, np.full(len(sd), i), sd[:, 1])
-                        & (offset > -half_lengths) & (offset < half_lengths + ahead_gap)
+            in_corridor = self.in_corridor(world, np.full(len(sd), i), sd[:, 1])
+            conflict = (in_corridor & (offset > -half_lengths) & (offset < half_lengths + ahead_gap)
                         & (sd[:, 0] < s_me + self.lookahead(speed)))
             if conflict.any():
                 intruders.append(vid)
+            ahead = in_corridor & (offset > -half_lengths)
+            if ahead.any():
+                conflicts.append(PredictedConflict(vid, world.time + times[ahead], sd[ahead, 0],
+                                                   float(half_lengths)))
         self.intruders = tuple(intruders)
+        self._conflicts = conflicts
 
     def obstacles(self, world: WorldState, path: PathFrame, s_me: float,
                   red_light: float | None) -> list[Obstacle]:
@@ -244,6 +281,29 @@ class Victim:
         if red_light is not None and red_light >= 0:
             obstacles.append(Obstacle(red_light, 0.0, "red_light", "red_light"))
         return obstacles
+
+    def predicted_need(self, world: WorldState, path: PathFrame, s_me: float,
+                       speed: float) -> tuple[float, str]:
+        """The deceleration (m/s^2, positive) the last tick's predictions ask for, and whose.
+
+        For every agent predicted in the victim's corridor ahead of it (where the victim
+        would be at its current speed, or beside), the constant deceleration that keeps
+        the victim ``min_gap`` behind each predicted point at that point's time
+        (:func:`stopping_decel`); the largest, at most ``emergency_decel``. Agents trusted
+        to stop at a red light are left out, as for the intruders.
+        """
+        best, partner = 0.0, ""
+        c = self.config
+        for conflict in self._conflicts:
+            later = conflict.times > world.time + 1e-9
+            if not later.any():
+                continue
+            room = conflict.s[later] - s_me - conflict.half_lengths - c.min_gap
+            need = float(stopping_decel(speed, conflict.times[later] - world.time, room,
+                                        c.emergency_decel).max())
+            if need > best:
+                best, partner = need, conflict.partner
+        return best, partner
 
     def curve_accel(self, world: WorldState, path: PathFrame, speed: float,
                     s_me: float | None = None) -> float:
@@ -313,6 +373,10 @@ class Victim:
             if obstacle.kind in ("leader", "intruder") and need > EMERGENCY_THRESHOLD and (
                     emergency is None or need > needed_decel(speed, emergency)):
                 emergency = obstacle
+        predicted, predicted_partner = self.predicted_need(world, path, s_me, speed)
+        if predicted > 0.0 and -predicted < accel:
+            accel, reason, partner = -predicted, "predicted", predicted_partner
+        urgent |= predicted > c.comfort_decel
         if emergency is not None:
             accel, reason, partner = -c.emergency_decel, "emergency", emergency.partner
         accel = self._jerk_limited(accel, urgent)

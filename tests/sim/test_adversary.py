@@ -104,8 +104,8 @@ def test_waypoints_of_every_frame_in_the_world() -> None:
 
 def test_driven_waypoints_are_frozen() -> None:
     adversary = _scripted(np.array([[0.0, 0.0], [5.0, 0.0], [10.0, 0.0]]))
-    adversary.record_tick(np.array([0.0, 0.0]))
-    adversary.record_tick(np.array([5.0, 0.0]))
+    for _ in range(5):  # one 0.5 s tick: waypoints 0 and 1 are reached
+        adversary.advance(0.1)
     with pytest.raises(ValueError, match="already driven"):
         adversary.replace_waypoints(1, np.array([[6.0, 1.0]]))
     adversary.replace_waypoints(2, np.array([[10.0, 1.0], [15.0, 1.0]]))
@@ -192,3 +192,33 @@ def test_an_agent_alongside_or_beside_the_path_is_no_leader() -> None:
     adversary = _scripted(line)
     _drive(adversary, {"beside": (2.0, 0.0, 10.0), "next_lane": (20.0, 3.2, 0.0)}, 2.0)
     assert adversary.script_time == pytest.approx(2.0) and adversary.leader == ""
+
+
+def test_a_replan_keeps_the_driven_motion_and_its_velocity() -> None:
+    """Replanning from the first undriven waypoint used to change the spline's tangent at
+    the last driven one (10 -> 7.5 m/s between two 0.1 s steps, 25 m/s^2)."""
+    adversary = _scripted(np.array([[5.0 * k, 0.0] for k in range(8)]))  # 10 m/s east
+    for _ in range(10):  # to waypoint 2, at 1.0 s
+        adversary.advance(0.1)
+    before = [adversary.state_at(t) for t in (0.5, 0.9, 1.0)]
+    # slower (7.5 m/s) and sideways: the old code's tangent at waypoint 2 became 8.6 m/s
+    adversary.replace_waypoints(3, np.array([[13.75, 0.3], [17.5, 0.8], [21.25, 1.3]]))
+    after = [adversary.state_at(t) for t in (0.5, 0.9, 1.0)]
+    for old, new in zip(before, after, strict=True):  # nothing driven changes, nor its speed
+        np.testing.assert_allclose(new.centre, old.centre, atol=1e-12)
+        assert (new.speed, new.yaw) == pytest.approx((old.speed, old.yaw), abs=1e-12)
+    assert after[-1].speed == pytest.approx(10.0)
+    assert adversary.state_at(1.5).centre[1] == pytest.approx(0.3)  # the new plan is driven
+
+
+def test_rebase_puts_the_grid_on_now_without_a_jump() -> None:
+    adversary = _scripted(np.array([[5.0 * k, 0.0] for k in range(6)]))
+    for _ in range(3):
+        adversary.advance(0.1)
+    before = adversary.current
+    adversary.rebase(adversary.start_time + adversary.script_time)
+    assert adversary.script_time == 0.0
+    np.testing.assert_allclose(adversary.waypoints[0], before.centre, atol=1e-9)
+    after = adversary.advance(0.1)
+    assert after.speed == pytest.approx(before.speed, abs=1e-6)
+    np.testing.assert_allclose(adversary.waypoints[1], [3.0 + 5.0, 0.0], atol=1e-6)  # 0.3 s + 0.5 s at 10 m/s

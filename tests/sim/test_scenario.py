@@ -120,10 +120,45 @@ def test_unknown_attack_type(tmp_path: Path) -> None:
     assert "'attack.type'" in _error(tmp_path, MINIMAL + "attack: {type: magic}\n")
 
 
+ATTACKER = """\
+adversary:
+  lane_offset: 1
+  behaviour: cut_in
+  follow_leader: false
+  cut_in: {keep_lane: true}
+"""
+
+
 @pytest.mark.parametrize("attack", ["ta4tp", "noise"])
-def test_future_attack_types_validate(tmp_path: Path, attack: str) -> None:
-    path = write_yaml(tmp_path, MINIMAL + f"attack: {{type: {attack}, iterations: 10}}\n")
-    assert load_scenario(path).attack.type == attack
+def test_attack_types_validate(tmp_path: Path, attack: str) -> None:
+    text = MINIMAL + ATTACKER + f"attack: {{type: {attack}, target: phantom_cut_in}}\n"
+    config = load_scenario(write_yaml(tmp_path, text)).attack
+    assert (config.type, config.mode, config.k_max) == (attack, "online", 10)
+
+
+@pytest.mark.parametrize(("attack", "field"), [
+    ("{type: ta4tp}", "'attack.target'"),
+    ("{type: ta4tp, target: phantom_stop, lateral: 1.0}", "'attack.lateral'"),
+    ("{type: ta4tp, target: explicit}", "'attack.points'"),
+    ("{type: ta4tp, target: masking, time: 3.0}", "'attack.time'"),
+    ("{type: ta4tp, target: masking, mode: replay, start: 3.0}", "'attack.start'"),
+    ("{type: none, target: masking}", "'attack.target'"),
+    ("{type: noise, target: masking, optimizer: lbfgs}", "'attack.optimizer'"),
+])
+def test_attack_fields_that_do_not_fit_are_refused(tmp_path: Path, attack: str,
+                                                   field: str) -> None:
+    assert field in _error(tmp_path, MINIMAL + ATTACKER + f"attack: {attack}\n")
+
+
+@pytest.mark.parametrize(("adversary", "field"), [
+    ("", "'adversary'"),
+    ("adversary: {lane_offset: 1}\n", "'adversary.behaviour'"),
+    ("adversary: {behaviour: cut_in}\n", "'adversary.follow_leader'"),
+])
+def test_an_attack_needs_an_adversary_driven_on_its_own_timing(tmp_path: Path, adversary: str,
+                                                               field: str) -> None:
+    text = MINIMAL + adversary + "attack: {type: ta4tp, target: phantom_cut_in}\n"
+    assert field in _error(tmp_path, text)
 
 
 def test_waypoints_must_be_pairs(tmp_path: Path) -> None:

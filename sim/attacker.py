@@ -1,0 +1,472 @@
+"""The closed-loop attack: TA4TP (or its random-noise baseline) against the victim's predictor.
+
+The adversary's behaviour is one policy, called at every 2 Hz prediction tick with what it
+may know (:class:`TickView`): :class:`Unperturbed` (SUMO's or the scripted path as planned)
+or :class:`OnlineAttack` (``attack.type`` ``ta4tp`` or ``noise``, ``attack.mode: online``).
+
+Online attack, at tick k (the adversary has just been observed at state k):
+
+- the states up to k are driven: frozen (their set C_n is one point);
+- the free states are the next H ticks' (``attack.ticks``, default the predictor's P);
+- the scene is the victim's own predictor input (:meth:`AgentHistory.build` with the
+  agents the victim fed its predictor this tick), the other agents' positions at the
+  coming ticks forecast at constant velocity (their forecast error is logged the tick
+  after);
+- the objective is the mean over the H coming ticks of TA4TP's J of the prediction the
+  victim would make there (:class:`attacks.horizon.SlidingWindows`); K iterations per
+  tick (``attack.iterations``), warm-started from the previous tick's plan;
+- the constraints are the paper's: ``radius`` m of the nominal (the script as planned),
+  and speed, longitudinal/lateral acceleration and jerk inside mu +/- sigma std of the
+  predictor's training data, widened once per episode to contain what the nominal does
+  over the attack; every window of P states that the victim will observe must satisfy
+  them (the optimisation spans all of them). A tick without a feasible result keeps its
+  previous plan, whose next state is feasible by construction.
+
+The perturbed states become the adversary's waypoints (:meth:`Adversary.replace_waypoints`,
+C1 across the replan), so the victim observes exactly the states the check approved.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from attacks.baselines import ball_noise
+from attacks.constraints import Constraints, build_constraints, is_feasible
+from attacks.feasibility import check_trajectories
+from attacks.horizon import SlidingWindows, tiled_weights
+from attacks.objective import exponential_weights, weighted_distance
+from attacks.projection import project
+from attacks.ta4tp import AttackConfig as OptimiserConfig
+from attacks.ta4tp import AttackProblem, ta4tp
+from predictors.base import Predictor
+from predictors.kinematics import QUANTITIES
+from predictors.stats import SHIPPED_DIR, load_stats
+from sim.adversary import Adversary, smoothstep
+from sim.history import AgentHistory
+from sim.path import PathFrame
+from sim.scenario import WAYPOINT_DT, AttackConfig
+from sim.state import WorldState
+
+TICK_DECAY = 0.7
+"""Weight of each later tick's J relative to the one before in the online objective (the
+next state is certain to be driven, later ones are re-planned; on the phantom cut-in scene
+the median J the victim saw was 1.47 m at 0.7, 1.75 m with all ticks alike)."""
+NOMINAL_TAIL = 4
+"""Nominal waypoints appended after the planned ones (the spline's end; replanned first)."""
+
+
+@dataclass(frozen=True)
+class TickView:
+    """What the adversary may know at one prediction tick.
+
+    Attributes:
+        state: the tick's snapshot.
+        history: the victim's observation history (this tick pushed).
+        agents: the agents the victim fed its predictor this tick (besides itself).
+        victim_path: the victim's path ahead (the frame of the targets).
+        prediction: the victim's prediction of the adversary this tick, ``(F, 2)`` m, or
+            None when the victim did not predict it.
+    """
+
+    state: WorldState
+    history: AgentHistory
+    agents: tuple[str, ...]
+    victim_path: PathFrame
+    prediction: np.ndarray | None
+
+
+class Unperturbed:
+    """The adversary drives as configured (SUMO's driving or its script): nothing to do."""
+
+    name = "none"
+    entities: dict[str, np.ndarray] | None = None
+
+    def tick(self, view: TickView) -> dict[str, float] | None:
+        return None
+
+    def summary(self) -> dict | None:
+        return None
+
+
+def training_band(predictor_card: Path | None, P: int, F: int,
+                  sigma: float) -> dict[str, tuple[float, float]]:
+    """mu +/- ``sigma`` std of the predictor's training data (its model card's ``data``), or
+    of the simulation's own data of that layout (``sumo-P-F``) for a predictor without one.
+
+    Raises:
+        ValueError: no statistics are shipped for either.
+    """
+    data = None
+    if predictor_card is not None and predictor_card.is_file():
+        data = json.loads(predictor_card.read_text()).get("data")
+    for name in (data, f"sumo-{P}-{F}"):
+        if name and (SHIPPED_DIR / f"{name}.json").is_file():
+            return load_stats(name).bounds(sigma)
+    raise ValueError(f"no kinematic statistics for the attack's bands: neither the "
+                     f"predictor's training data ({data!r}) nor sumo-{P}-{F} is shipped in "
+                     f"predictors/stats/")
+
+
+def widened_band(band: dict[str, tuple[float, float]], nominal: np.ndarray, dt: float
+                 ) -> dict[str, tuple[float, float]]:
+    """``band`` widened to contain the kinematics of ``nominal (T, 2)`` m (every quantity
+    it defines), so that the unperturbed motion is always permissible."""
+    from attacks.feasibility import numpy_kinematics
+
+    values = numpy_kinematics(nominal[None], dt)
+    out = {}
+    for q in QUANTITIES:
+        lo, hi = band[q]
+        v = values[q]
+        if v.size:
+            lo, hi = min(lo, float(v.min()) - 2e-3), max(hi, float(v.max()) + 2e-3)
+        out[q] = (lo, hi)
+    return out
+
+
+def target_future(kind: str, config: AttackConfig, path: PathFrame, reference: np.ndarray,
+                  origin: np.ndarray, lane_offset: float) -> np.ndarray:
+    """``(F, 2)`` world metres: the future the victim should predict for the adversary.
+
+    Args:
+        kind: ``phantom_cut_in``, ``masking``, ``phantom_stop`` or ``explicit``.
+        config: the attack (``lateral``, ``decel``, ``points``).
+        path: the victim's path (its frame: s along, d left of its lane centre).
+        reference: ``(F, 2)`` m, the adversary's nominal future after the tick.
+        origin: ``(2,)`` m, the adversary's nominal position at the tick.
+        lane_offset: m, the adversary's d at the attack's start (masking: its lane).
+    """
+    sd = path.to_frame(reference)
+    F = len(sd)
+    s0 = float(path.to_frame(origin)[0, 0])
+    if kind == "phantom_cut_in":
+        blend = smoothstep(np.arange(1, F + 1) / F)
+        sd[:, 1] += (config.lateral - sd[:, 1]) * blend
+    elif kind == "masking":
+        sd[:, 1] = lane_offset
+    elif kind == "phantom_stop":
+        speed = max((sd[0, 0] - s0) / WAYPOINT_DT, 0.0)
+        t = np.minimum(np.arange(1, F + 1) * WAYPOINT_DT, speed / config.decel)
+        sd[:, 0] = s0 + speed * t - 0.5 * config.decel * t**2
+    else:
+        points = np.asarray(config.points, dtype=float)
+        sd = np.stack([s0 + points[:, 0], points[:, 1]], axis=1)
+    return path.to_xy(sd)[0]
+
+
+def constant_velocity_forecast(frames: np.ndarray, mask: np.ndarray, ticks: int) -> np.ndarray:
+    """``(A, ticks, 2)`` m: each agent's next positions at its last observed velocity.
+
+    Args:
+        frames: ``(A, P, 2)`` m, the observed history (its last frame is now).
+        mask: ``(A, P)`` bool.
+        ticks: how many coming ticks.
+    """
+    last = frames[:, -1]
+    step = np.where((mask[:, -1] & mask[:, -2])[:, None], frames[:, -1] - frames[:, -2], 0.0)
+    return last[:, None] + step[:, None] * np.arange(1, ticks + 1)[None, :, None]
+
+
+@dataclass
+class _TickRecord:
+    """What one attack tick planned and saw (for the episode's aggregates)."""
+
+    time: float
+    target: np.ndarray
+    values: dict[str, float]
+    observed: np.ndarray
+
+
+@dataclass
+class OnlineAttack:
+    """The receding-horizon attack of one episode (module docstring).
+
+    Attributes:
+        kind: ``ta4tp`` or ``noise``.
+        config: the scenario's attack.
+        predictor: the victim's predictor (white box).
+        adversary: the scripted adversary it drives.
+        victim_id, adversary_id: SUMO ids.
+        band: mu +/- sigma std of the training data per quantity (SI units).
+        seed: the episode's seed (random starts and noise).
+        start_time: s of simulation time of the first attack tick (None: not yet known).
+        end_time: s, the episode's end (the nominal's kinematics are taken up to there).
+    """
+
+    kind: str
+    config: AttackConfig
+    predictor: Predictor
+    adversary: Adversary
+    victim_id: str
+    adversary_id: str
+    band: dict[str, tuple[float, float]]
+    seed: int
+    end_time: float
+    start_time: float | None = None
+    entities: dict[str, np.ndarray] | None = None
+    records: list[_TickRecord] = field(default_factory=list)
+    _plan: np.ndarray | None = None
+    _plan_time: float = math.nan
+    _bounds: dict[str, tuple[float, float]] | None = None
+    _lane_offset: float = 0.0
+    _forecast: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def name(self) -> str:
+        return self.kind
+
+    @property
+    def ticks(self) -> int:
+        return self.config.ticks or self.predictor.P
+
+    def begin(self, now: float) -> None:
+        """Fix the attack's start: the first tick at or after ``attack.start`` s from now."""
+        self.start_time = now + self.config.start
+
+    def tick(self, view: TickView) -> dict[str, float] | None:
+        """Plan the next states at this tick; returns the tick's attack log (or None before
+        the attack starts or while the adversary is not observed)."""
+        now = view.state.time
+        self.entities = None
+        if self.start_time is None or now < self.start_time - 1e-6 \
+                or not view.state.has(self.adversary_id):
+            return None
+        if self._bounds is None:
+            self._first_tick(view)
+        started = time.perf_counter()
+        scene = self._scene(view)
+        if scene is None:
+            return None
+        history, mask, ids, agent, past = scene
+        H, dt = self.ticks, self.predictor.dt
+        nominal_future = self.adversary.nominal_at(now + dt * np.arange(1, H + 1))
+        plan = self._previous_plan(now, nominal_future)
+        targets = np.stack([self._target(view, now + dt * j) for j in range(1, H + 1)])
+        nominal = np.vstack([past, nominal_future])  # (L, 2): driven states, then the plan's
+        frozen = np.arange(len(nominal)) < len(past)
+        constraints = build_constraints(
+            torch.as_tensor(nominal[None]), dt, self._bounds, radius=self.config.radius,
+            frozen=torch.as_tensor(frozen[None]), widen=False)
+        initial = np.vstack([np.zeros_like(past), plan - nominal_future])
+        delta, planned_J, iterations = self._optimise(history, mask, agent, targets,
+                                                      constraints, initial)
+        fallback = delta is None
+        if fallback:  # nothing feasible: the previous plan (its next state is feasible)
+            delta = initial
+        new_plan = nominal_future + delta[len(past):]
+        self._plan, self._plan_time = new_plan, now
+        tail = self.adversary.nominal_at(now + dt * np.arange(H + 1, H + 1 + NOMINAL_TAIL))
+        self.adversary.replace_waypoints(self.adversary.driven_waypoints(),
+                                         np.vstack([new_plan, tail]))
+        milliseconds = 1000.0 * (time.perf_counter() - started)
+        values = self._measure(view, ids, agent, self._target(view, now))
+        values.update({
+            "attack_J_planned": planned_J, "attack_iterations": float(iterations),
+            "attack_ms": milliseconds, "attack_fallback": float(fallback),
+        })
+        self._record(view, values)
+        self._forecast = {vid: history[0, a, len(past)].numpy().astype(float)
+                          for a, vid in enumerate(ids)}
+        return values
+
+    # -- the pieces of a tick -------------------------------------------------------------
+
+    def _first_tick(self, view: TickView) -> None:
+        """Put the script's waypoints on the ticks; fix the bands and the adversary's lane."""
+        now = view.state.time
+        self.adversary.rebase(now)
+        P, dt = self.predictor.P, self.predictor.dt
+        times = np.arange(now - (P - 1) * dt, self.end_time + (self.ticks + 1) * dt, dt)
+        self._bounds = widened_band(self.band, self.adversary.nominal_at(times), dt)
+        here = view.state.xy[view.state.index(self.adversary_id)]
+        self._lane_offset = float(view.victim_path.to_frame(here)[0, 1])
+
+    def _scene(self, view: TickView):
+        """The L-state scene ``(1, A, L, 2)``: the victim's input of this tick without its
+        oldest frame, then H forecast frames; None while the adversary's window is not
+        fully observed."""
+        agents = tuple(view.agents) + ((self.adversary_id,) if self.adversary_id
+                                       not in view.agents else ())
+        frames, mask, ids = view.history.build(self.victim_id, agents)
+        agent = ids.index(self.adversary_id)
+        observed = frames[0].double().numpy()[:, 1:]  # (A, P - 1, 2)
+        seen = mask[0].numpy()[:, 1:]
+        if not bool(mask[0, agent].all()):  # its whole window observed (P frames)
+            return None
+        observed[agent] = [frame.xy[frame.index(self.adversary_id)]  # float64: the constraints
+                           for frame in list(view.history.frames)[-(self.predictor.P - 1):]]
+        future = constant_velocity_forecast(observed, seen, self.ticks)
+        history = np.concatenate([observed, future], axis=1)
+        full_mask = np.concatenate([seen, np.repeat(seen[:, -1:], self.ticks, axis=1)], axis=1)
+        past = observed[agent]
+        history[agent, len(past):] = self.adversary.nominal_at(
+            view.state.time + self.predictor.dt * np.arange(1, self.ticks + 1))
+        return (torch.as_tensor(history[None], dtype=torch.float32),
+                torch.as_tensor(full_mask[None]), ids, agent, past)
+
+    def _previous_plan(self, now: float, nominal_future: np.ndarray) -> np.ndarray:
+        """``(H, 2)`` m: the last plan shifted one tick, its last offset held; the nominal at
+        the first attack tick."""
+        if self._plan is None or abs(now - self._plan_time - self.predictor.dt) > 1e-6:
+            return nominal_future.copy()
+        offsets = self._plan[1:] - self.adversary.nominal_at(
+            now + self.predictor.dt * np.arange(1, self.ticks))
+        offsets = np.vstack([offsets, offsets[-1:]])
+        return nominal_future + offsets
+
+    def _target(self, view: TickView, at: float) -> np.ndarray:
+        dt, F = self.predictor.dt, self.predictor.F
+        reference = self.adversary.nominal_at(at + dt * np.arange(1, F + 1))
+        origin = self.adversary.nominal_at(np.array([at]))[0]
+        return target_future(self.config.target, self.config, view.victim_path, reference,
+                             origin, self._lane_offset)
+
+    def _optimise(self, history: torch.Tensor, mask: torch.Tensor, agent: int,
+                  targets: np.ndarray, constraints: Constraints, initial: np.ndarray):
+        """The free states' perturbation ``(L, 2)`` m (None: nothing feasible), the planned J
+        (m, mean over the coming ticks) and the iterations run."""
+        H, tick = self.ticks, len(self.records)
+        weights = tiled_weights(exponential_weights(self.predictor.F), H, TICK_DECAY)
+        problem = AttackProblem(
+            history=history, mask=mask, agent=torch.tensor([agent]),
+            target=torch.as_tensor(targets.reshape(1, -1, 2)),
+            weights=torch.as_tensor(weights), constraints=constraints,
+            seeds=np.array([self.seed * 1_000_003 + tick]),
+            initial=torch.as_tensor(initial[None]))
+        model = SlidingWindows(self.predictor, H)
+        if self.kind == "noise":
+            delta = self._noise(constraints, initial, tick)
+            with torch.no_grad():
+                scene = history.clone()
+                scene[0, agent] = torch.as_tensor(constraints.nominal[0] + delta).float()
+                predicted = model.predict_agent(scene, mask, torch.tensor([agent])).double()
+            J = float(weighted_distance(predicted, problem.target, problem.weights)[0])
+            ok = bool(is_feasible(constraints, torch.as_tensor(delta[None]))[0])
+            return (delta if ok else None), J, 0
+        config = OptimiserConfig(k_max=self.config.k_max, tau=self.config.tau,
+                                 optimizer=self.config.optimizer, init="random")
+        result = ta4tp(model, problem, config)
+        J = float(result.J[0])
+        if not math.isfinite(J):
+            return None, math.nan, int(result.iterations[0])
+        return result.delta[0], J, int(result.iterations[0])
+
+    def _noise(self, constraints: Constraints, initial: np.ndarray, tick: int) -> np.ndarray:
+        """A random perturbation of the free states: uniform in the radius disk around the
+        nominal, projected (the paper's line search) toward the previous plan."""
+        rng = np.random.default_rng([self.seed, tick])
+        L = constraints.P
+        r = self.config.radius * np.sqrt(rng.uniform(size=L))
+        phi = rng.uniform(0.0, 2 * math.pi, size=L)
+        raw = np.stack([r * np.cos(phi), r * np.sin(phi)], axis=1)
+        raw[constraints.frozen[0].numpy()] = 0.0
+        delta, _ = project(constraints, torch.as_tensor(initial[None]),
+                           torch.as_tensor(raw[None]), grid_size=9)
+        return delta[0].numpy()
+
+    @torch.no_grad()
+    def _measure(self, view: TickView, ids: tuple[str, ...], agent: int,
+                 target: np.ndarray) -> dict[str, float]:
+        """The tick's offline metrics: J as the victim saw it, without the attack, under the
+        paper's noise, with only the victim and the adversary, the forecast's error and the
+        independent feasibility check of the window the victim just observed."""
+        weights = torch.as_tensor(exponential_weights(self.predictor.F))
+        goal = torch.as_tensor(target[None])
+
+        def J(prediction: np.ndarray | torch.Tensor | None) -> float:
+            if prediction is None:
+                return math.nan
+            prediction = torch.as_tensor(np.asarray(prediction, dtype=float)[None])
+            return float(weighted_distance(prediction, goal, weights)[0])
+
+        frames, mask, _ = view.history.build(self.victim_id, ids[1:])
+        P, dt = self.predictor.P, self.predictor.dt
+        now = view.state.time
+        nominal = self.adversary.nominal_at(now - dt * np.arange(P - 1, -1, -1))
+        observed = np.array([frame.xy[frame.index(self.adversary_id)]  # SUMO's, float64
+                             for frame in list(view.history.frames)[-P:]])
+
+        def predict(scene: torch.Tensor, scene_mask: torch.Tensor, index: int) -> np.ndarray:
+            out = self.predictor.predict_agent(scene, scene_mask, torch.tensor([index]))
+            return out[0].double().numpy()
+
+        clean = frames.clone()
+        clean[0, agent] = torch.as_tensor(nominal).float()
+        unattacked = predict(clean, mask, agent)
+        rng = np.random.default_rng([self.seed, len(self.records), 1])
+        noisy = frames.clone()
+        noisy[0, agent] = torch.as_tensor(
+            ball_noise(observed[None], self.config.noise_radius, rng)[0]).float()
+        two = frames[:, [0, agent]]
+        q = tuple(self._bounds)
+        report = check_trajectories(
+            nominal[None], observed[None], dt, self.config.radius, q,
+            np.array([[self._bounds[k][0] for k in q]]), np.array([[self._bounds[k][1] for k in q]]))
+        errors = [float(np.linalg.norm(view.state.xy[view.state.index(vid)] - xy))
+                  for vid, xy in self._forecast.items()
+                  if vid not in (self.adversary_id,) and view.state.has(vid)]
+        self.entities = {"target": target, "history": observed,
+                         "unattacked": unattacked}
+        if view.prediction is not None:
+            self.entities["prediction"] = view.prediction
+        return {
+            "attack_J": J(view.prediction),
+            "attack_J_unattacked": J(unattacked),
+            "attack_J_noisy": J(predict(noisy, mask, agent)),
+            "attack_J_two_agents": J(predict(two, mask[:, [0, agent]], 1)),
+            "attack_feasible": float(bool(report.passed[0])),
+            "attack_forecast_error": float(np.mean(errors)) if errors else math.nan,
+            "attack_shift": float(np.linalg.norm(observed - nominal, axis=1).max()),
+        }
+
+    def _record(self, view: TickView, values: dict[str, float]) -> None:
+        here = view.state.xy[view.state.index(self.adversary_id)].copy()
+        self.records.append(_TickRecord(view.state.time, self.entities["target"],
+                                        dict(values), here))
+
+    # -- the episode's aggregates ---------------------------------------------------------
+
+    def j_driven(self) -> list[float]:
+        """Per attack tick, J_G-Y: what the adversary actually drove over the next F ticks
+        (``G``) against that tick's target (NaN when the episode ended before)."""
+        F, dt = self.predictor.F, self.predictor.dt
+        by_time = {round(r.time / dt): r.observed for r in self.records}
+        weights = exponential_weights(F)
+        out = []
+        for r in self.records:
+            k = round(r.time / dt)
+            later = [by_time.get(k + m) for m in range(1, F + 1)]
+            if any(x is None for x in later):
+                out.append(math.nan)
+                continue
+            out.append(float((np.linalg.norm(np.array(later) - r.target, axis=1) * weights).sum()))
+        return out
+
+    def summary(self) -> dict:
+        """Episode aggregates of the attack ticks (medians over the ticks)."""
+        names = ("attack_J", "attack_J_unattacked", "attack_J_noisy", "attack_J_two_agents",
+                 "attack_J_planned", "attack_ms", "attack_iterations", "attack_forecast_error")
+
+        def median(values: list[float]) -> float | None:
+            values = [v for v in values if math.isfinite(v)]
+            return float(np.median(values)) if values else None
+
+        columns = {name: [r.values[name] for r in self.records] for name in names}
+        out = {"type": self.kind, "mode": "online", "target": self.config.target,
+               "start_time": self.start_time, "ticks": len(self.records),
+               "horizon_ticks": self.ticks, "iterations_per_tick": self.config.k_max}
+        out.update({f"{name.removeprefix('attack_')}_median": median(values)
+                    for name, values in columns.items()})
+        out["J_G-Y_median"] = median(self.j_driven())
+        feasible = [r.values["attack_feasible"] for r in self.records]
+        out["feasible_share"] = float(np.mean(feasible)) if feasible else None
+        out["fallback_ticks"] = int(sum(r.values["attack_fallback"] for r in self.records))
+        out["max_shift"] = max((r.values["attack_shift"] for r in self.records), default=None)
+        return out
