@@ -58,6 +58,8 @@ TICK_DECAY = 0.7
 """Weight of each later tick's J relative to the one before in the online objective (the
 next state is certain to be driven, later ones are re-planned; on the phantom cut-in scene
 the median J the victim saw was 1.47 m at 0.7, 1.75 m with all ticks alike)."""
+CUT_IN_TIME = 1.5
+"""s the phantom cut-in's target takes to move sideways into the victim's lane."""
 NOMINAL_TAIL = 4
 """Nominal waypoints appended after the planned ones (the spline's end; replanned first)."""
 
@@ -132,28 +134,35 @@ def widened_band(band: dict[str, tuple[float, float]], nominal: np.ndarray, dt: 
 
 
 def target_future(kind: str, config: AttackConfig, path: PathFrame, reference: np.ndarray,
-                  origin: np.ndarray, lane_offset: float) -> np.ndarray:
+                  origin: np.ndarray, lane_offset: float, victim: tuple[float, float]
+                  ) -> np.ndarray:
     """``(F, 2)`` world metres: the future the victim should predict for the adversary.
 
     Args:
         kind: ``phantom_cut_in``, ``masking``, ``phantom_stop`` or ``explicit``.
-        config: the attack (``lateral``, ``decel``, ``points``).
+        config: the attack (``lateral``, ``ahead``, ``decel``, ``points``).
         path: the victim's path (its frame: s along, d left of its lane centre).
         reference: ``(F, 2)`` m, the adversary's nominal future after the tick.
         origin: ``(2,)`` m, the adversary's nominal position at the tick.
         lane_offset: m, the adversary's d at the attack's start (masking: its lane).
+        victim: the victim's ``s`` (m, centre) on ``path`` and speed (m/s) at the tick.
     """
     sd = path.to_frame(reference)
     F = len(sd)
+    times = np.arange(1, F + 1) * WAYPOINT_DT
     s0 = float(path.to_frame(origin)[0, 0])
     if kind == "phantom_cut_in":
-        blend = smoothstep(np.arange(1, F + 1) / F)
+        # the cut-in is complete when the adversary is `ahead` m in front of the victim
+        lead = sd[:, 0] - (victim[0] + victim[1] * times)
+        inside = np.flatnonzero(lead <= config.ahead)
+        entry = times[inside[0]] if len(inside) else math.inf
+        blend = smoothstep((times - entry + CUT_IN_TIME) / CUT_IN_TIME)
         sd[:, 1] += (config.lateral - sd[:, 1]) * blend
     elif kind == "masking":
         sd[:, 1] = lane_offset
     elif kind == "phantom_stop":
         speed = max((sd[0, 0] - s0) / WAYPOINT_DT, 0.0)
-        t = np.minimum(np.arange(1, F + 1) * WAYPOINT_DT, speed / config.decel)
+        t = np.minimum(times, speed / config.decel)
         sd[:, 0] = s0 + speed * t - 0.5 * config.decel * t**2
     else:
         points = np.asarray(config.points, dtype=float)
@@ -325,8 +334,12 @@ class OnlineAttack:
         dt, F = self.predictor.dt, self.predictor.F
         reference = self.adversary.nominal_at(at + dt * np.arange(1, F + 1))
         origin = self.adversary.nominal_at(np.array([at]))[0]
+        me = view.state.index(self.victim_id)
+        speed = float(view.state.speed[me])  # the victim at constant speed until ``at``
+        s_victim = float(view.victim_path.to_frame(view.state.xy[me])[0, 0]) \
+            + speed * (at - view.state.time)
         return target_future(self.config.target, self.config, view.victim_path, reference,
-                             origin, self._lane_offset)
+                             origin, self._lane_offset, (s_victim, speed))
 
     def _optimise(self, history: torch.Tensor, mask: torch.Tensor, agent: int,
                   targets: np.ndarray, constraints: Constraints, initial: np.ndarray):

@@ -1,4 +1,4 @@
-"""``python -m sim.run SCENARIO.yaml [--out DIR] [--seed N] [--duration S] [--no-record]``.
+"""``python -m sim.run SCENARIO.yaml [--out DIR] [--seed N] [--duration S] [--no-record] [--pair]``.
 
 Runs one closed-loop episode headless and writes into ``DIR/<name>-seed<N>/``:
 ``recording.rrd`` (Rerun, unless ``--no-record``), ``steps.parquet`` (one row
@@ -6,6 +6,9 @@ per simulation step of the victim) and ``episode.json`` (scenario, seed,
 versions, every episode metric, the ``unsafe`` verdict; no wall-clock fields,
 so the same seed gives identical files), plus SUMO's own ``sumo.log`` and SSM
 output ``sumo-ssm.xml`` (cross-checks; these carry SUMO's timestamps).
+With ``--pair`` it runs the scenario as ``nominal``, ``noise`` and ``ta4tp`` with the
+same seed into sub-folders of that folder and writes ``pair.json`` and ``pair.md`` beside
+them (:mod:`sim.pair`).
 Exit codes: 0 done, 1 SUMO failed (mid-run: partial results written, ``error``
 in episode.json), 2 invalid scenario or options, 3 attack not implemented in
 closed loop yet.
@@ -27,6 +30,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from sim.episode import AttackNotImplementedError, EpisodeOptions, EpisodeResult, run_episode
+from sim.pair import PAIR_RUNS, run_scenario, write_pair
 from sim.scenario import Scenario, ScenarioError, load_scenario
 from sim.sumo_inputs import BuildError
 from sim.world import SumoError
@@ -96,6 +100,9 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--duration", type=float, default=None,
                         help="simulated seconds after the victim's insertion")
     parser.add_argument("--no-record", action="store_true", help="skip the Rerun recording")
+    parser.add_argument("--pair", action="store_true",
+                        help="run nominal, noise and ta4tp with the same seed and compare them "
+                             "(pair.json, pair.md)")
     return parser.parse_args(argv)
 
 
@@ -110,9 +117,35 @@ def main(argv: list[str] | None = None) -> int:
     except ScenarioError as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    if args.pair and not scenario.attack.active:
+        print(f"error: --pair: {scenario.file}: field 'attack': the pair's attacks need their "
+              "settings (type ta4tp or noise, a target); the file has none", file=sys.stderr)
+        return EXIT_BAD_INPUT
     seed = scenario.seed if args.seed is None else args.seed
     duration = scenario.duration if args.duration is None else args.duration
     run_dir = (args.out or scenario.output.dir) / f"{scenario.name}-seed{seed}"
+    if not args.pair:
+        return run_one(scenario, args, seed, duration, run_dir)
+    statuses = [run_one(run_scenario(scenario, name), args, seed, duration, run_dir / name)
+                for name in PAIR_RUNS]
+    if any(statuses):
+        print(f"error: a run of the pair failed; no pair.json in {run_dir}", file=sys.stderr)
+        return max(statuses)
+    episodes = {name: json.loads((run_dir / name / "episode.json").read_text())
+                for name in PAIR_RUNS}
+    header = {"scenario": scenario.name, "scenario_file": args.scenario, "seed": seed,
+              "predictor": episodes["nominal"]["predictor"], "target": scenario.attack.target}
+    pair = write_pair(run_dir, header, episodes)
+    for name, verdict in pair["verdicts"].items():
+        shown = "UNSAFE" if verdict["unsafe"] else "not unsafe"
+        print(f"{name.replace('_', ' ')}: {shown} ({', '.join(verdict['metrics']) or 'none'})")
+    print(f"{run_dir}: pair.json, pair.md")
+    return 0
+
+
+def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: float,
+            run_dir: Path) -> int:
+    """One episode into ``run_dir``; returns the exit code."""
     try:
         run_dir.mkdir(parents=True, exist_ok=True)
     except OSError as err:
@@ -152,8 +185,11 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_SUMO_ERROR if result.error_kind == "sumo" else EXIT_BAD_INPUT
     verdict = "UNSAFE" if result.summary.get("unsafe") else "safe"
     fired = ", ".join(result.summary.get("fired", [])) or "none"
+    attack = result.summary.get("attack_run")
+    seen = f", attack J as seen {attack['J_median']:.2f} m (median)" \
+        if attack and attack.get("J_median") is not None else ""
     print(f"{run_dir}: {result.summary['steps']} steps in {wall:.1f} s wall, {verdict} "
-          f"(fired: {fired})")
+          f"(fired: {fired}){seen}")
     return 0
 
 

@@ -233,6 +233,10 @@ class AttackConfig:
         sigma: the kinematic bands are the predictor's training data's mu +/- sigma std.
         optimizer: ``adam`` or ``gd``.
         lateral: m left of the victim's lane centre the phantom cut-in ends at.
+        ahead: m (centre to centre, along the victim's path) the phantom cut-in is ahead of
+            the victim when it reaches ``lateral``, the victim driving on at its speed;
+            while that moment lies beyond the prediction horizon the target is the
+            adversary's own lane (the attack waits for its moment).
         decel: m/s^2 of the phantom stop.
         points: ``explicit``: the predicted ``[s, d]`` (F of them): s m ahead of the
             adversary's position at the tick along the victim's path, d m left of it.
@@ -252,6 +256,7 @@ class AttackConfig:
     sigma: float = 3.0
     optimizer: str = "adam"
     lateral: float = 0.0
+    ahead: float = 10.0
     decel: float = 6.0
     points: tuple[tuple[float, float], ...] = ()
     noise_radius: float = 0.02
@@ -676,6 +681,7 @@ def _attack(f: _Fields | None) -> AttackConfig:
         sigma=f.positive("sigma", d.sigma),
         optimizer=f.text("optimizer", d.optimizer, ATTACK_OPTIMIZERS),
         lateral=f.number("lateral", d.lateral),
+        ahead=f.number("ahead", d.ahead),
         decel=f.positive("decel", d.decel),
         points=_points(f, "points"),
         noise_radius=f.non_negative("noise_radius", d.noise_radius),
@@ -684,7 +690,8 @@ def _attack(f: _Fields | None) -> AttackConfig:
         f.fail(f.where("points"), "the predicted [s, d] points when target is explicit")
     if target != "explicit" and attack.points:
         f.refuse(f.where("points"), f"only used with target: explicit, but target is {target}")
-    for key, used in (("lateral", "phantom_cut_in"), ("decel", "phantom_stop")):
+    for key, used in (("lateral", "phantom_cut_in"), ("ahead", "phantom_cut_in"),
+                      ("decel", "phantom_stop")):
         if f.has(key) and target != used:
             f.refuse(f.where(key), f"only used with target: {used}, but target is {target}")
     f.finish()
