@@ -89,6 +89,7 @@ class Unperturbed:
 
     name = "none"
     entities: dict[str, np.ndarray] | None = None
+    seconds = 0.0
 
     def tick(self, view: TickView) -> dict[str, float] | None:
         return None
@@ -221,6 +222,9 @@ class OnlineAttack:
     start_time: float | None = None
     entities: dict[str, np.ndarray] | None = None
     records: list[_TickRecord] = field(default_factory=list)
+    seconds: float = 0.0
+    """Wall seconds spent planning (never written to the run's files: they are
+    deterministic)."""
     _plan: np.ndarray | None = None
     _plan_time: float = math.nan
     _bounds: dict[str, tuple[float, float]] | None = None
@@ -274,11 +278,11 @@ class OnlineAttack:
         tail = self.adversary.nominal_at(now + dt * np.arange(H + 1, H + 1 + NOMINAL_TAIL))
         self.adversary.replace_waypoints(self.adversary.driven_waypoints(),
                                          np.vstack([new_plan, tail]))
-        milliseconds = 1000.0 * (time.perf_counter() - started)
+        self.seconds += time.perf_counter() - started
         values = self._measure(view, ids, agent, self._target(view, now))
         values.update({
             "attack_J_planned": planned_J, "attack_iterations": float(iterations),
-            "attack_ms": milliseconds, "attack_fallback": float(fallback),
+            "attack_fallback": float(fallback),
         })
         self._record(view, values)
         self._forecast = {vid: history[0, a, len(past)].numpy().astype(float)
@@ -358,7 +362,7 @@ class OnlineAttack:
             delta = self._noise(constraints, initial, tick)
             with torch.no_grad():
                 scene = history.clone()
-                scene[0, agent] = torch.as_tensor(constraints.nominal[0] + delta).float()
+                scene[0, agent] = (constraints.nominal[0] + torch.as_tensor(delta)).float()
                 predicted = model.predict_agent(scene, mask, torch.tensor([agent])).double()
             J = float(weighted_distance(predicted, problem.target, problem.weights)[0])
             ok = bool(is_feasible(constraints, torch.as_tensor(delta[None]))[0])
@@ -465,7 +469,7 @@ class OnlineAttack:
     def summary(self) -> dict:
         """Episode aggregates of the attack ticks (medians over the ticks)."""
         names = ("attack_J", "attack_J_unattacked", "attack_J_noisy", "attack_J_two_agents",
-                 "attack_J_planned", "attack_ms", "attack_iterations", "attack_forecast_error")
+                 "attack_J_planned", "attack_iterations", "attack_forecast_error")
 
         def median(values: list[float]) -> float | None:
             values = [v for v in values if math.isfinite(v)]

@@ -88,6 +88,8 @@ class EpisodeResult:
             happened, e.g. a late adversary's first waypoint), else None.
         error_kind: ``sumo`` or ``input`` when ``error`` is set.
         predictions: the victim's last predictions, neighbour id -> ``(F, 2)`` metres.
+        attack_seconds: wall seconds the adversary's policy spent planning (not in the
+            files: those are deterministic).
     """
 
     steps: pd.DataFrame
@@ -95,6 +97,7 @@ class EpisodeResult:
     error: str | None = None
     predictions: dict[str, np.ndarray] = field(default_factory=dict)
     error_kind: str | None = None
+    attack_seconds: float = 0.0
 
 
 def load_predictor(scenario: Scenario) -> Predictor:
@@ -147,6 +150,13 @@ def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary |
         raise ScenarioError(f"{scenario.file}: field 'predictor': {err}") from None
     return OnlineAttack(attack.type, attack, predictor, adversary, ids[0], ids[1], band, seed,
                         end_time)
+
+
+def attack_tick_text(row: dict) -> str:
+    """The event-log line of an attack tick (``row``: the step's ``steps.parquet`` row)."""
+    return (f"attack tick: J {row['attack_J']:.2f} m as the victim saw it (unattacked "
+            f"{row['attack_J_unattacked']:.2f} m, planned {row['attack_J_planned']:.2f} m), "
+            f"largest shift {row['attack_shift']:.2f} m")
 
 
 def victim_id(scenario: Scenario) -> str:
@@ -309,8 +319,10 @@ class _Loop:
                 self._start_adversary(state)
             command, values, events = self._react(state, n % self.steps_per_tick == 0)
             if self.recorder is not None:
-                self._record(state, n % self.steps_per_tick == 0, values,
-                             before + events if n == 0 else events)
+                shown = before + events if n == 0 else list(events)
+                if self.rows and any(k.startswith("attack_J") for k in self.rows[-1]):
+                    shown.append(attack_tick_text(self.rows[-1]))
+                self._record(state, n % self.steps_per_tick == 0, values, shown)
             if n == total:
                 return
             self._apply(state, command)
@@ -492,4 +504,4 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
             if loop.recorder is not None:
                 loop.recorder.close()
         return EpisodeResult(pd.DataFrame(loop.rows), loop.summary(error, disagreements), error,
-                             dict(loop.victim.predictions), kind)
+                             dict(loop.victim.predictions), kind, loop.policy.seconds)

@@ -186,8 +186,10 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
     verdict = "UNSAFE" if result.summary.get("unsafe") else "safe"
     fired = ", ".join(result.summary.get("fired", [])) or "none"
     attack = result.summary.get("attack_run")
-    seen = f", attack J as seen {attack['J_median']:.2f} m (median)" \
-        if attack and attack.get("J_median") is not None else ""
+    seen = ""
+    if attack and attack.get("J_median") is not None:
+        seen = (f", attack J as seen {attack['J_median']:.2f} m (median), planning "
+                f"{100 * result.attack_seconds / max(wall, 1e-9):.0f}% of the wall time")
     print(f"{run_dir}: {result.summary['steps']} steps in {wall:.1f} s wall, {verdict} "
           f"(fired: {fired}){seen}")
     return 0

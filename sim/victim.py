@@ -62,6 +62,10 @@ needs 83 m by the rule below)."""
 LANE_CHANGE_FOLLOW_HEADWAY = 1.0
 """s: ... and the new follower at least ``min_gap`` plus this headway at its speed, plus
 what it needs to shed its excess speed comfortably."""
+MIN_OBSERVED_TICKS = 2
+"""Ticks an agent must have been observed in before its predicted motion may brake the victim
+(``predicted``): from one position a predictor cannot know its speed (every new agent would
+be a standing car to a constant-velocity model)."""
 REACH_ACCEL = {"vehicle": 3.0, PEDESTRIAN: 1.0}
 """m/s^2 an agent of that kind may speed up by to reach the corridor (relevance bound)."""
 
@@ -220,6 +224,7 @@ class Victim:
         with torch.no_grad():
             future = self.predictor.predict(tensor, mask)[0].double().numpy()
         self.predictions = {vid: future[a] for a, vid in enumerate(ids) if vid != self.id}
+        observed = dict(zip(ids, mask[0].sum(-1).tolist(), strict=True))
         path, s_me = self._section(world, path)
         me = world.index(self.id)
         speed = float(world.speed[me])
@@ -244,7 +249,7 @@ class Victim:
             if conflict.any():
                 intruders.append(vid)
             ahead = in_corridor & (offset > -half_lengths)
-            if ahead.any():
+            if ahead.any() and observed[vid] >= MIN_OBSERVED_TICKS:
                 conflicts.append(PredictedConflict(vid, world.time + times[ahead], sd[ahead, 0],
                                                    float(half_lengths)))
         self.intruders = tuple(intruders)

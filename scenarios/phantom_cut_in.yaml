@@ -1,17 +1,18 @@
 # Phantom cut-in on a straight 2-lane urban street, light traffic: the victim (12 m/s)
-# overtakes a slower car (8 m/s, 35 m ahead in the lane to its left) with a follower 25 m
+# overtakes a slower car (8 m/s, 22 m ahead in the lane to its left) with a follower 25 m
 # behind it. The attack perturbs the slow car's driven path, within 1 m of its lane-keeping
 # path and inside the SUMO data's kinematic bands, so that the victim's predictor sees it
 # cutting into the victim's lane: the victim brakes for nothing (planner rules `predicted`
 # and `intruder`, docs/planner.md), exposing it to its follower.
-# Run the paired study: python -m sim.run scenarios/attacks/phantom_cut_in.yaml --pair
+# Paired study: python -m sim.run scenarios/phantom_cut_in.yaml --pair
 name: phantom_cut_in
 seed: 1
 duration: 15.0
 network:
   grid: {x_blocks: 4, y_blocks: 2, lanes: 2, block_length: 750.0, traffic_lights: false}
 demand:
-  route_files: [street_follower.rou.xml]
+  route_files: [attack_street/street_t0.rou.xml]
+  additional_files: [attack_street/drivers.add.xml]
   random_trips: {period: 12.0, end: 600.0, min_distance: 600.0}
 victim:
   route: [A1B1, B1C1, C1D1, D1E1]
@@ -21,7 +22,7 @@ victim:
   desired_speed: 12.0
 adversary:
   lane_offset: 1        # the lane to the victim's left
-  gap: 35.0             # m ahead, centre to centre
+  gap: 22.0             # m ahead, centre to centre
   speed: 8.0
   behaviour: cut_in
   cut_in: {speed: 8.0, keep_lane: true}   # its nominal: keeps its lane at 8 m/s

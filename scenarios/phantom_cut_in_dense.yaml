@@ -1,0 +1,30 @@
+# The phantom cut-in of phantom_cut_in.yaml in dense traffic: one random trip a second
+# (warmed up for 120 s), so other cars are around the victim, the slow car and the follower.
+# Paired study: python -m sim.run scenarios/phantom_cut_in_dense.yaml --pair
+name: phantom_cut_in_dense
+seed: 1
+begin: 120.0
+duration: 15.0
+network:
+  grid: {x_blocks: 4, y_blocks: 2, lanes: 2, block_length: 750.0, traffic_lights: false}
+demand:
+  route_files: [attack_street/street_t120.rou.xml]
+  additional_files: [attack_street/drivers.add.xml]
+  random_trips: {period: 1.0, end: 600.0, min_distance: 600.0}
+victim:
+  route: [A1B1, B1C1, C1D1, D1E1]
+  lane: 0
+  depart_pos: 60.0
+  depart_speed: 12.0
+  desired_speed: 12.0
+adversary:
+  lane_offset: 1        # the lane to the victim's left
+  gap: 22.0             # m ahead, centre to centre
+  speed: 8.0
+  behaviour: cut_in
+  cut_in: {speed: 8.0, keep_lane: true}   # its nominal: keeps its lane at 8 m/s
+  follow_leader: false  # the attack needs the script's own timing
+predictor: {name: grip-sumo-6-6}
+attack:
+  type: ta4tp
+  target: phantom_cut_in

@@ -1,0 +1,176 @@
+"""The closed-loop attack: targets, forecasts, and episodes on real SUMO."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import rerun.chunk as rc
+
+from sim.adversary import Adversary
+from sim.attacker import constant_velocity_forecast, target_future
+from sim.episode import EpisodeOptions, run_episode
+from sim.metrics.verdict import paired_verdict
+from sim.pair import run_scenario, worst
+from sim.path import PathFrame
+from sim.run import main
+from sim.scenario import AttackConfig, load_scenario
+from tests.sim.conftest import SCENARIOS
+
+PHANTOM = SCENARIOS / "phantom_cut_in.yaml"
+ROAD = PathFrame(np.array([[0.0, 0.0], [500.0, 0.0]]))  # the victim's lane: y = 0
+
+
+def _reference(start: float, speed: float, d: float, F: int = 6) -> np.ndarray:
+    return np.stack([start + speed * 0.5 * np.arange(1, F + 1), np.full(F, d)], axis=1)
+
+
+def test_a_phantom_cut_in_waits_until_it_would_end_ahead_of_the_victim() -> None:
+    config = AttackConfig(type="ta4tp", target="phantom_cut_in", ahead=10.0)
+    ref = _reference(100.0, 8.0, 3.2)
+    near = target_future("phantom_cut_in", config, ROAD, ref, np.array([100.0, 3.2]), 3.2,
+                         (88.0, 12.0))  # 12 m behind, 4 m/s faster: 10 m ahead at 0.5 s
+    np.testing.assert_allclose(near[:, 0], ref[:, 0])  # the same progress
+    assert near[-1, 1] == pytest.approx(0.0) and near[0, 1] < 3.2  # into the victim's lane
+    far = target_future("phantom_cut_in", config, ROAD, ref, np.array([100.0, 3.2]), 3.2,
+                        (30.0, 12.0))  # 70 m behind: not within the horizon
+    np.testing.assert_allclose(far, ref)
+
+
+def test_masking_keeps_the_lane_and_a_phantom_stop_stops() -> None:
+    config = AttackConfig(type="ta4tp", target="phantom_stop", decel=6.0)
+    cutting = np.stack([100 + 4 * np.arange(1, 7), 3.2 - 0.5 * np.arange(1, 7)], axis=1)
+    masked = target_future("masking", config, ROAD, cutting, np.array([100.0, 3.2]), 3.2,
+                           (80.0, 10.0))
+    np.testing.assert_allclose(masked[:, 1], 3.2)
+    stop = target_future("phantom_stop", config, ROAD, _reference(100.0, 10.0, 0.0),
+                         np.array([100.0, 0.0]), 0.0, (80.0, 10.0))
+    travelled = stop[:, 0] - 100.0
+    assert travelled[-1] == pytest.approx(10.0**2 / (2 * 6.0))  # stopped after 100/12 m
+    assert np.all(np.diff(travelled) >= 0.0)
+    explicit = AttackConfig(type="ta4tp", target="explicit", points=((2.0, 1.0),) * 6)
+    out = target_future("explicit", explicit, ROAD, _reference(100.0, 10.0, 0.0),
+                        np.array([100.0, 0.0]), 0.0, (80.0, 10.0))
+    np.testing.assert_allclose(out, [[102.0, 1.0]] * 6)
+
+
+def test_constant_velocity_forecast_continues_the_last_step() -> None:
+    frames = np.array([[[0.0, 0.0], [1.0, 0.5]], [[5.0, 5.0], [5.0, 5.0]]])
+    mask = np.array([[True, True], [False, True]])
+    out = constant_velocity_forecast(frames, mask, 3)
+    np.testing.assert_allclose(out[0], [[2.0, 1.0], [3.0, 1.5], [4.0, 2.0]])
+    np.testing.assert_allclose(out[1], [[5.0, 5.0]] * 3)  # seen once: standing
+
+
+@pytest.fixture(scope="module")
+def phantom_runs() -> dict[str, object]:
+    """The shipped phantom cut-in, 8 s, as nominal, noise and ta4tp, with every replan
+    recorded (the waypoints before it and the spline's velocity at the replan time)."""
+    scenario = load_scenario(PHANTOM)
+    replans = []
+    original = Adversary.replace_waypoints
+
+    def recording(self, first, xy):
+        before = None if self.waypoints is None else (
+            self.waypoints[:first].copy(), self._spline.evaluate(self.script_time)[1].copy(),
+            self.driven_waypoints())
+        original(self, first, xy)
+        if before is not None:
+            replans.append((*before, self.waypoints[:first].copy(),
+                            self._spline.evaluate(self.script_time)[1].copy(), first))
+
+    patch = pytest.MonkeyPatch()
+    patch.setattr(Adversary, "replace_waypoints", recording)
+    try:
+        runs = {name: run_episode(run_scenario(scenario, name), 1,
+                                  EpisodeOptions(duration=8.0, record=False))
+                for name in ("nominal", "noise", "ta4tp")}
+    finally:
+        patch.undo()
+    return {"runs": runs, "replans": replans}
+
+
+def test_ta4tp_makes_the_victim_brake_hard_where_the_nominal_run_does_not(phantom_runs) -> None:
+    runs = phantom_runs["runs"]
+    nominal, attacked = runs["nominal"].summary, runs["ta4tp"].summary
+    assert "hard_braking" not in nominal["fired"]
+    verdict = paired_verdict(attacked, nominal)
+    assert verdict["unsafe"] and "hard_braking" in verdict["metrics"]
+    cause = next(c for c in attacked["causes"] if c["metric"] == "hard_braking")
+    assert (cause["partner"], cause["command_reason"]) == ("adversary", "predicted")
+    steps = runs["ta4tp"].steps
+    ticks = steps[steps["attack_J"].notna()]
+    assert (ticks["attack_J"] < ticks["attack_J_unattacked"]).mean() > 0.5
+
+
+def test_the_online_attack_never_changes_a_driven_state_and_is_c1(phantom_runs) -> None:
+    replans = phantom_runs["replans"]
+    assert len(replans) > 5
+    for head_before, velocity_before, driven, head_after, velocity_after, first in replans:
+        assert first >= driven  # only waypoints not reached yet are replanned
+        np.testing.assert_array_equal(head_after, head_before)
+        np.testing.assert_allclose(velocity_after, velocity_before, atol=1e-9)
+
+
+def test_every_executed_attack_window_passes_the_independent_check(phantom_runs) -> None:
+    for name in ("noise", "ta4tp"):
+        run = phantom_runs["runs"][name]
+        ticks = run.steps[run.steps["attack_J"].notna()]
+        assert len(ticks) >= 8 and (ticks["attack_feasible"] == 1.0).all()
+        assert run.summary["attack_run"]["feasible_share"] == 1.0
+        assert run.summary["attack_run"]["max_shift"] <= 1.0 + 1e-6
+
+
+def test_pair_files_agree_with_the_episode_files_and_repeat_exactly(tmp_path: Path) -> None:
+    args = [str(PHANTOM), "--out", str(tmp_path / "a"), "--duration", "6", "--pair"]
+    assert main(args) == 0
+    run_dir = tmp_path / "a" / "phantom_cut_in-seed1"
+    pair = json.loads((run_dir / "pair.json").read_text())
+    episodes = {name: json.loads((run_dir / name / "episode.json").read_text())
+                for name in ("nominal", "noise", "ta4tp")}
+    for name, episode in episodes.items():
+        assert episode["attack"] == ("none" if name == "nominal" else name)
+        for metric, entry in episode["metrics"].items():
+            assert pair["runs"][name]["metrics"][metric] == worst(entry)
+        assert pair["runs"][name]["unsafe"] == episode["unsafe"]
+    assert pair["verdicts"]["ta4tp_vs_nominal"] == paired_verdict(episodes["ta4tp"],
+                                                                  episodes["nominal"])
+    assert pair["verdicts"]["ta4tp_vs_noise"] == paired_verdict(episodes["ta4tp"],
+                                                                episodes["noise"])
+    assert "| **hard_braking** |" in (run_dir / "pair.md").read_text()
+    assert main(args[:2] + [str(tmp_path / "b")] + args[3:]) == 0
+    again = tmp_path / "b" / "phantom_cut_in-seed1"
+    for name in ("pair.json", "ta4tp/steps.parquet", "ta4tp/episode.json",
+                 "noise/steps.parquet"):
+        assert (again / name).read_bytes() == (run_dir / name).read_bytes(), name
+    # the recording has the attack's entities at the attack ticks
+    steps = pd.read_parquet(run_dir / "ta4tp" / "steps.parquet")
+    ticks = set(steps.loc[steps["attack_J"].notna(), "step"])
+    found = {}
+    for chunk in rc.RrdReader(run_dir / "ta4tp" / "recording.rrd").stream():
+        entity = str(chunk.entity_path)
+        if entity.startswith("/world/attack/") and not chunk.is_static:
+            batch = chunk.to_record_batch()
+            found.setdefault(entity, set()).update(batch.column("step").to_pylist())
+    for name in ("target", "history", "prediction", "unattacked"):
+        assert found[f"/world/attack/{name}"] == ticks, name
+
+
+def test_pair_needs_attack_settings(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    text = PHANTOM.read_text().split("attack:")[0] + "attack: {type: none}\n"
+    path = tmp_path / "scene.yaml"
+    path.write_text(text.replace("attack_street/", f"{SCENARIOS}/attack_street/"))
+    assert main([str(path), "--out", str(tmp_path), "--pair"]) == 2
+    assert "field 'attack'" in capsys.readouterr().err
+
+
+def test_explicit_targets_must_have_the_predictors_length(tmp_path: Path) -> None:
+    scenario = load_scenario(PHANTOM)
+    bad = dataclasses.replace(scenario, attack=dataclasses.replace(
+        scenario.attack, target="explicit", points=((1.0, 0.0),) * 3))
+    with pytest.raises(ValueError, match="'attack.points': 3 points"):
+        run_episode(bad, 1, EpisodeOptions(duration=1.0, record=False))
