@@ -19,8 +19,9 @@ Online attack, at tick k (the adversary has just been observed at state k):
   and speed, longitudinal/lateral acceleration and jerk inside mu +/- sigma std of the
   predictor's training data, widened once per episode to contain what the nominal does
   over the attack; every window of P states that the victim will observe must satisfy
-  them (the optimisation spans all of them). A tick without a feasible result keeps its
-  previous plan, whose next state is feasible by construction.
+  them (the optimisation spans all of them). A tick without a feasible result drives on
+  the last plan that passed (its states were checked in every window they make with what
+  was driven since, for H ticks after it).
 
 The perturbed states become the adversary's waypoints (:meth:`Adversary.replace_waypoints`,
 C1 across the replan), so the victim observes exactly the states the check approved.
@@ -60,6 +61,8 @@ next state is certain to be driven, later ones are re-planned; on the phantom cu
 the median J the victim saw was 1.47 m at 0.7, 1.75 m with all ticks alike)."""
 CUT_IN_TIME = 1.5
 """s the phantom cut-in's target takes to move sideways into the victim's lane."""
+EXTENSION_SCALES = (1.0, 0.75, 0.5, 0.25, 0.0)
+"""Scales of the last offset tried for the state a warm start adds at its end."""
 NOMINAL_TAIL = 4
 """Nominal waypoints appended after the planned ones (the spline's end; replanned first)."""
 
@@ -227,6 +230,8 @@ class OnlineAttack:
     deterministic)."""
     _plan: np.ndarray | None = None
     _plan_time: float = math.nan
+    _approved: np.ndarray | None = None
+    _approved_time: float = math.nan
     _bounds: dict[str, tuple[float, float]] | None = None
     _lane_offset: float = 0.0
     _forecast: dict[str, np.ndarray] = field(default_factory=dict)
@@ -260,20 +265,22 @@ class OnlineAttack:
         history, mask, ids, agent, past = scene
         H, dt = self.ticks, self.predictor.dt
         nominal_future = self.adversary.nominal_at(now + dt * np.arange(1, H + 1))
-        plan = self._previous_plan(now, nominal_future)
         targets = np.stack([self._target(view, now + dt * j) for j in range(1, H + 1)])
         nominal = np.vstack([past, nominal_future])  # (L, 2): driven states, then the plan's
         frozen = np.arange(len(nominal)) < len(past)
         constraints = build_constraints(
             torch.as_tensor(nominal[None]), dt, self._bounds, radius=self.config.radius,
             frozen=torch.as_tensor(frozen[None]), widen=False)
+        plan = self._previous_plan(now, nominal_future, constraints, past)
         initial = np.vstack([np.zeros_like(past), plan - nominal_future])
         delta, planned_J, iterations = self._optimise(history, mask, agent, targets,
                                                       constraints, initial)
         fallback = delta is None
-        if fallback:  # nothing feasible: the previous plan (its next state is feasible)
-            delta = initial
-        new_plan = nominal_future + delta[len(past):]
+        if fallback:
+            new_plan = self._approved_plan(now, plan)
+        else:
+            new_plan = nominal_future + delta[len(past):]
+            self._approved, self._approved_time = new_plan, now
         self._plan, self._plan_time = new_plan, now
         tail = self.adversary.nominal_at(now + dt * np.arange(H + 1, H + 1 + NOMINAL_TAIL))
         self.adversary.replace_waypoints(self.adversary.driven_waypoints(),
@@ -324,15 +331,34 @@ class OnlineAttack:
         return (torch.as_tensor(history[None], dtype=torch.float32),
                 torch.as_tensor(full_mask[None]), ids, agent, past)
 
-    def _previous_plan(self, now: float, nominal_future: np.ndarray) -> np.ndarray:
-        """``(H, 2)`` m: the last plan shifted one tick, its last offset held; the nominal at
-        the first attack tick."""
+    def _previous_plan(self, now: float, nominal_future: np.ndarray,
+                       constraints: Constraints, past: np.ndarray) -> np.ndarray:
+        """``(H, 2)`` m, the warm start: the last plan shifted one tick and one state added at
+        the end, whose offset from the nominal goes on at the offsets' last rate of change,
+        or is the last offset scaled toward zero (:data:`EXTENSION_SCALES`), whichever first
+        keeps the window feasible; the nominal at the first attack tick."""
         if self._plan is None or abs(now - self._plan_time - self.predictor.dt) > 1e-6:
             return nominal_future.copy()
         offsets = self._plan[1:] - self.adversary.nominal_at(
             now + self.predictor.dt * np.arange(1, self.ticks))
-        offsets = np.vstack([offsets, offsets[-1:]])
-        return nominal_future + offsets
+        linear = 2.0 * offsets[-1:] - offsets[-2:-1]  # the offset's own velocity kept
+        ends = [linear] + [scale * offsets[-1:] for scale in EXTENSION_SCALES]
+        radius = self.config.radius * (1.0 - 1e-6)
+        ends = [end * min(1.0, radius / max(float(np.linalg.norm(end)), 1e-12)) for end in ends]
+        candidates = np.stack([np.vstack([offsets, end]) for end in ends])  # (C, H, 2)
+        delta = np.concatenate([np.zeros((len(candidates), *past.shape)), candidates], axis=1)
+        ok = is_feasible(constraints, torch.as_tensor(delta[:, None]))[:, 0].numpy()
+        return nominal_future + candidates[int(np.argmax(ok)) if ok.any() else 0]
+
+    def _approved_plan(self, now: float, plan: np.ndarray) -> np.ndarray:
+        """``(H, 2)`` m for a tick without a feasible result: the states of the last plan
+        that passed, from the next tick on (every window they make with what was driven
+        since was checked with it); past its end, ``plan`` (the warm start)."""
+        if self._approved is None:
+            return plan
+        used = round((now - self._approved_time) / self.predictor.dt)
+        rest = self._approved[used:]
+        return np.vstack([rest, plan[len(rest):]])
 
     def _target(self, view: TickView, at: float) -> np.ndarray:
         dt, F = self.predictor.dt, self.predictor.F

@@ -1,0 +1,160 @@
+"""The closed-loop attack study: the attack scenes x seeds, each a nominal / noise / TA4TP pair.
+
+    python benchmarks/bench_closed_loop_attack.py [--seeds 20] [--workers 2] [--scenes ...]
+
+Each pair is one ``python -m sim.run SCENE --pair --no-record --seed S`` subprocess (libsumo
+holds one simulation per process), ``--workers`` at a time; a pair whose ``pair.json``
+exists in ``--runs`` is not run again. Per scene it reports the unsafe-reaction rate of the
+three runs (an episode is unsafe when an unsafe metric fired with the adversary involved,
+``unsafe_adversary``), the attacks' paired rates (:func:`sim.metrics.verdict.paired_verdict`:
+counted only where the nominal run of the same seed had no such firing), 95 % bootstrap
+intervals of the paired differences, and the attack's offline metrics (median J as the victim
+saw it, without the attack, feasibility). Prints the table and writes
+``benchmarks/results/closed_loop_attack.{md,csv}``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor, as_completed
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+SCENES = ("phantom_cut_in", "phantom_cut_in_dense", "masking_cut_in", "phantom_stop",
+          "intersection_crossing", "bologna_phantom_stop")
+RESULTS = REPO / "benchmarks" / "results"
+
+
+def parse_args(argv: list[str] | None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--seeds", type=int, default=20, help="seeds 1..N per scene")
+    parser.add_argument("--workers", type=int, default=2, help="pairs run at once")
+    parser.add_argument("--scenes", nargs="+", default=list(SCENES), choices=SCENES)
+    parser.add_argument("--runs", type=Path, default=REPO / "runs" / "closed_loop_attack",
+                        help="where the pairs' folders go (reused: finished pairs are skipped)")
+    parser.add_argument("--out", type=Path, default=RESULTS / "closed_loop_attack.md")
+    return parser.parse_args(argv)
+
+
+def run_pair(scene: str, seed: int, runs: Path) -> tuple[str, int, float, str]:
+    """One pair; returns (scene, seed, wall seconds, error text or "")."""
+    folder = runs / f"{scene}-seed{seed}"
+    if (folder / "pair.json").is_file():
+        return scene, seed, 0.0, ""
+    started = time.perf_counter()
+    done = subprocess.run(
+        [sys.executable, "-m", "sim.run", str(REPO / "scenarios" / f"{scene}.yaml"), "--pair",
+         "--no-record", "--seed", str(seed), "--out", str(runs)],
+        cwd=REPO, capture_output=True, text=True)
+    error = "" if done.returncode == 0 else (done.stderr.strip().splitlines() or ["?"])[-1]
+    return scene, seed, time.perf_counter() - started, error
+
+
+def scene_rows(scene: str, pairs: list[dict], seed: int = 0) -> dict:
+    """The study's numbers of one scene from its pairs' ``pair.json`` contents."""
+    import numpy as np
+
+    from attacks.statistics import paired_difference
+
+    def involved(pair: dict, run: str) -> np.ndarray:
+        return np.array([p["runs"][run]["unsafe_adversary"] for p in pair], dtype=float)
+
+    nominal, noise, ta4tp = (involved(pairs, run) for run in ("nominal", "noise", "ta4tp"))
+    paired = {run: np.array([p["verdicts"][f"{run}_vs_nominal"]["unsafe"] for p in pairs],
+                            dtype=float) for run in ("noise", "ta4tp")}
+    clean = nominal == 0
+    row = {"scene": scene, "seeds": len(pairs), "nominal": nominal.mean(),
+           "noise": noise.mean(), "ta4tp": ta4tp.mean(),
+           "noise_paired": paired["noise"].mean(), "ta4tp_paired": paired["ta4tp"].mean(),
+           "ta4tp_where_nominal_safe": paired["ta4tp"][clean].mean() if clean.any() else None,
+           "noise_where_nominal_safe": paired["noise"][clean].mean() if clean.any() else None}
+    for name, a, b in (("ta4tp-nominal", ta4tp, nominal), ("ta4tp-noise", ta4tp, noise),
+                       ("paired ta4tp-noise", paired["ta4tp"], paired["noise"])):
+        diff = paired_difference(a, b, seed)
+        row[name] = (diff["mean"], diff["low"], diff["high"])
+
+    def median(run: str, key: str) -> float | None:
+        values = [p["runs"][run]["attack"][key] for p in pairs
+                  if p["runs"][run]["attack"] and p["runs"][run]["attack"][key] is not None]
+        return float(np.median(values)) if values else None
+
+    for run in ("noise", "ta4tp"):
+        row[f"J seen {run}"] = median(run, "J_median")
+        row[f"feasible {run}"] = median(run, "feasible_share")
+    row["J unattacked"] = median("ta4tp", "J_unattacked_median")
+    row["J planned ta4tp"] = median("ta4tp", "J_planned_median")
+    return row
+
+
+def _number(value: object) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, tuple):
+        mean, low, high = value
+        return f"{mean:+.2f} [{low:+.2f}, {high:+.2f}]"
+    return f"{value:.2f}" if isinstance(value, float) else str(value)
+
+
+def markdown(rows: list[dict], args: argparse.Namespace, wall: float, failures: list) -> str:
+    keys = [k for k in rows[0] if k != "scene"]
+    lines = [
+        "# Closed-loop attack study", "",
+        f"`python benchmarks/bench_closed_loop_attack.py --seeds {args.seeds}`: each scene x "
+        f"seeds 1..{args.seeds}, each seed a pair (`python -m sim.run SCENE --pair`): "
+        "nominal, noise and TA4TP (online, the scenes' settings) with the same seed. "
+        f"{sum(r['seeds'] for r in rows)} pairs in {wall / 60:.1f} min on this machine "
+        f"({args.workers} at a time).", "",
+        "Rates are shares of seeds. `nominal`, `noise`, `ta4tp`: an unsafe metric fired with "
+        "the adversary involved. `*_paired`: the paired verdict against the nominal run of "
+        "the same seed (counted only where that run had no such firing). "
+        "`*_where_nominal_safe`: the paired rate among the seeds whose nominal run was safe. "
+        "Differences: mean per seed with its 95 % bootstrap interval (10,000 resamples). "
+        "`J seen`: median over seeds of the median J (m) of the victim's prediction of the "
+        "adversary at the attack ticks, against the target; `J unattacked`: the same "
+        "prediction from the adversary's unperturbed history; `feasible`: share of attack "
+        "ticks whose observed window passed the independent feasibility check.", "",
+        "| scene | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|"]
+    lines += ["| " + " | ".join([row["scene"]] + [_number(row[k]) for k in keys]) + " |"
+              for row in rows]
+    if failures:
+        lines += ["", "Failed pairs (not counted):", ""]
+        lines += [f"- {scene} seed {seed}: {error}" for scene, seed, error in failures]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    args.runs.mkdir(parents=True, exist_ok=True)
+    jobs = [(scene, seed) for scene in args.scenes for seed in range(1, args.seeds + 1)]
+    started = time.perf_counter()
+    failures = []
+    with ThreadPoolExecutor(args.workers) as pool:
+        futures = [pool.submit(run_pair, scene, seed, args.runs) for scene, seed in jobs]
+        for done, future in enumerate(as_completed(futures), 1):
+            scene, seed, wall, error = future.result()
+            if error:
+                failures.append((scene, seed, error))
+            print(f"[{done}/{len(jobs)}] {scene} seed {seed}: "
+                  f"{'failed: ' + error if error else f'{wall:.1f} s'}", flush=True)
+    rows = []
+    for scene in args.scenes:
+        pairs = [json.loads(path.read_text()) for seed in range(1, args.seeds + 1)
+                 if (path := args.runs / f"{scene}-seed{seed}" / "pair.json").is_file()]
+        if pairs:
+            rows.append(scene_rows(scene, pairs))
+    text = markdown(rows, args, time.perf_counter() - started, failures)
+    print(text)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(text)
+    import pandas as pd
+
+    pd.DataFrame(rows).to_csv(args.out.with_suffix(".csv"), index=False)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
