@@ -10,10 +10,10 @@ Composable parts, each optional except the radius:
    half width (metres), and outside obstacle polygons by a clearance;
 4. frozen: states already driven in closed loop, whose C_n is one point.
 
-Zero perturbation is feasible: every bound is widened at construction
-(per case for kinematics, per state for corridor and obstacles) to contain the
-nominal trajectory (kinematics: unless ``widen=False``) with a slack of :data:`WIDEN` in the quantity's unit. The
-projection enforces every bound :data:`MARGIN` inside, so results pass an
+Zero perturbation is feasible: every bound is widened at construction (per
+case for kinematics, unless ``widen=False``; per state for corridor and
+obstacles) to contain the nominal trajectory with a slack of :data:`WIDEN` in
+the quantity's unit. The projection enforces every bound :data:`MARGIN` inside, so results pass an
 exact re-check in another implementation.
 
 All tensors are float64; ``B`` cases, ``P`` observed states.

@@ -9,6 +9,10 @@ warm-up): SUMO's own stepping (``libsumo.simulationStep``), reading the state
 cost is reported as ratios measured side by side in the same run: loop / SUMO step and
 loop / (SUMO step + state reading).
 
+With ``--attack-scene``, an attack scene runs as nominal, noise and TA4TP (recording on),
+side by side, with the share of the loop's time the attack's planning took
+(``EpisodeResult.attack_seconds``).
+
 Part 2: milliseconds per prediction tick of each learned predictor for the victim and 50
 neighbours (every agent fed) against the victim and the agents that can reach its
 corridor (what the loop feeds), from real snapshots of the urban grid.
@@ -17,7 +21,7 @@ Prints Markdown tables and writes them to ``benchmarks/results/episode_speed.md`
 ``.csv``.
 
 Usage: ``python benchmarks/bench_episode.py [--duration 300] [--scenes urban_grid ...]
-[--predictors grip-sumo-6-6 ...]``
+[--predictors grip-sumo-6-6 ...] [--attack-scene phantom_cut_in]``
 """
 
 from __future__ import annotations
@@ -111,14 +115,19 @@ class LoopTimer:
             setattr(owner, name, original)
 
 
-def run_once(scene: Path, predictor: str | None, duration: float, record: bool) -> dict:
+def run_once(scene: Path, predictor: str | None, duration: float, record: bool,
+             attack: str | None = None) -> dict:
+    """One timed episode; ``attack``: the pair run (nominal, noise, ta4tp) to run it as."""
     import dataclasses
     import tempfile
 
     from sim.episode import EpisodeOptions, run_episode
+    from sim.pair import run_scenario
     from sim.scenario import load_scenario
 
     scenario = load_scenario(scene)
+    if attack is not None:
+        scenario = run_scenario(scenario, attack)
     if predictor is not None:
         scenario = dataclasses.replace(
             scenario, predictor=dataclasses.replace(scenario.predictor, name=predictor))
@@ -128,7 +137,8 @@ def run_once(scene: Path, predictor: str | None, duration: float, record: bool) 
     steps = int(result.summary["steps"])
     t = timer.totals
     row = {
-        "scene": scenario.name, "predictor": scenario.predictor.name, "record": record,
+        "scene": scenario.name, "predictor": scenario.predictor.name,
+        "attack": scenario.attack.type, "record": record,
         "steps": steps, "simulated_s": float(result.summary["simulated_seconds"]),
         "end": result.summary["end_reason"], "loop_s": t["loop"],
         "realtime_factor": float(result.summary["simulated_seconds"]) / t["loop"],
@@ -137,6 +147,7 @@ def run_once(scene: Path, predictor: str | None, duration: float, record: bool) 
         "predict_ms_per_tick": 1e3 * t["predict"] / max(timer.ticks, 1),
         "loop_over_sumo": t["loop"] / t["sumo_step"],
         "loop_over_sumo_and_state": t["loop"] / (t["sumo_step"] + t["snapshot"]),
+        "attack_share": result.attack_seconds / t["loop"],
     }
     row["other_ms_per_step"] = row["loop_ms_per_step"] - sum(
         row[f"{part}_ms_per_step"] for part in PARTS)
@@ -217,6 +228,8 @@ def parse_args() -> argparse.Namespace:
     parser.add_argument("--predictors", nargs="*", default=list(LEARNED),
                         help="learned predictors run on each scene beside the scene's own")
     parser.add_argument("--repeats", type=int, default=50, help="timed predictions per model")
+    parser.add_argument("--attack-scene", default=None,
+                        help="an attack scene run as nominal, noise and ta4tp (recording on)")
     parser.add_argument("--out", type=Path, default=RESULTS,
                         help="path stem of the .md and .csv written (default: the stored table)")
     args = parser.parse_args()
@@ -225,7 +238,7 @@ def parse_args() -> argparse.Namespace:
     if args.repeats < 1:
         parser.error(f"--repeats must be >= 1, got {args.repeats}")
     known = {path.stem for path in (REPO / "scenarios").glob("*.yaml")}
-    unknown = sorted(set(args.scenes) - known)
+    unknown = sorted(set(args.scenes) | ({args.attack_scene} - {None}) - known)
     if unknown:
         parser.error(f"--scenes: no shipped scene {unknown}; known: {', '.join(sorted(known))}")
     return args
@@ -242,6 +255,10 @@ def main() -> None:
         scene = REPO / "scenarios" / f"{name}.yaml"
         rows += [run_once(scene, None, args.duration, record) for record in (True, False)]
         rows += [run_once(scene, predictor, args.duration, False) for predictor in args.predictors]
+    if args.attack_scene:
+        scene = REPO / "scenarios" / f"{args.attack_scene}.yaml"
+        rows += [run_once(scene, None, args.duration, True, run)
+                 for run in ("nominal", "noise", "ta4tp")]
     ticks = predictor_ticks(tuple(args.predictors), args.repeats)
     load_after = os.getloadavg()[0]
     header = (
@@ -251,7 +268,8 @@ def main() -> None:
         "(EpisodeOptions.torch_threads). Times are inside the step loop only (no warm-up); "
         "loop_over_sumo = loop time / time in libsumo.simulationStep during the loop, "
         "loop_over_sumo_and_state adds reading the state (World.snapshot) to SUMO's side; "
-        "both measured in the same run. An episode ends early when the victim leaves the "
+        "both measured in the same run; attack_share = the attack's planning time / loop time. "
+        "An episode ends early when the victim leaves the "
         f"network (column end). Load average (1 min) {load_before:.1f} before, "
         f"{load_after:.1f} after.\n\n"
     )

@@ -1,6 +1,6 @@
 # Phantom crossing at an unsignalised junction: the victim (12 m/s) drives east through
 # junction B1; the adversary comes from the south on the crossing street at 8 m/s and
-# brakes to a stop 7 m before the junction, 12 s into the episode, as the victim arrives.
+# brakes late and firmly (4 m/s^2) to a stop 7 m before the junction as the victim arrives.
 # The attack perturbs the adversary's braking (within 1 m of it, inside the SUMO data's
 # kinematic bands) so that the victim's predictor sees it going on into the junction, across
 # the victim's lane (target phantom_cut_in in the victim's path frame): the victim brakes
@@ -24,14 +24,12 @@ adversary:
   route: [B0B1, B1B2]   # its own route: north across the victim's
   lane: 0
   depart_pos: 140.0
-  depart: 66.0        # s of simulation time: 6 s after the victim
+  depart: 68.5        # s of simulation time: it brakes as the victim is 30 m before the junction
   speed: 8.0
   behaviour: waypoints
   waypoint_frame: route # s along its route from where it departs, d left of its lane
-  # 8 m/s for 2 s, then 2 m/s^2 to a stop 32 m on, and it waits there
-  waypoints: [[0, 0], [4, 0], [8, 0], [12, 0], [16, 0], [19.75, 0], [23, 0], [25.75, 0],
-              [28, 0], [29.75, 0], [31, 0], [31.75, 0], [32, 0], [32, 0], [32, 0], [32, 0],
-              [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0]]
+  # 8 m/s for 3 s, then 4 m/s^2 to a stop 32 m on (late and firm), and it waits there
+  waypoints: [[0, 0], [4, 0], [8, 0], [12, 0], [16, 0], [20, 0], [24, 0], [27.5, 0], [30, 0], [31.5, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0], [32, 0]]
   follow_leader: false
 predictor: {name: grip-sumo-6-6}
 attack:

@@ -1,7 +1,7 @@
 # Phantom stop in dense traffic: the victim (desired 12 m/s) follows the adversary, which
-# drives at 10 m/s 20 m ahead of it in its lane, with a follower 25 m behind the victim and
+# drives 20 m ahead of it in its lane at 10 m/s, varying by 1.5 m/s over 8 s,, with a follower 25 m behind the victim and
 # one random trip a second around them (warmed up for 120 s). The attack perturbs the
-# adversary's driven path (within 1 m of its steady lane keeping, inside the SUMO data's
+# adversary's driven path (within 1 m of its lane keeping, inside the SUMO data's
 # kinematic bands) so that the victim's predictor sees it braking at 6 m/s^2: the victim
 # brakes for a stop that does not happen (`predicted`, docs/planner.md), exposing it to
 # its follower.
@@ -13,7 +13,7 @@ duration: 15.0
 network:
   grid: {x_blocks: 4, y_blocks: 2, lanes: 2, block_length: 750.0, traffic_lights: false}
 demand:
-  route_files: [attack_street/street_t120.rou.xml]
+  route_files: [attack_street/follower_t120.rou.xml]
   additional_files: [attack_street/drivers.add.xml]
   random_trips: {period: 1.0, end: 600.0, min_distance: 600.0}
 victim:
@@ -26,8 +26,8 @@ adversary:
   lane_offset: 0        # the victim's leader
   gap: 20.0
   speed: 10.0
-  behaviour: cut_in
-  cut_in: {speed: 10.0, keep_lane: true}
+  behaviour: waypoints  # in the victim's frame: 10 m/s +/- 1.5 m/s (period 8 s), in its lane
+  waypoints: [[20.00, 0], [25.73, 0], [31.35, 0], [36.76, 0], [41.91, 0], [46.76, 0], [51.35, 0], [55.73, 0], [60.00, 0], [64.27, 0], [68.65, 0], [73.24, 0], [78.09, 0], [83.24, 0], [88.65, 0], [94.27, 0], [100.00, 0], [105.73, 0], [111.35, 0], [116.76, 0], [121.91, 0], [126.76, 0], [131.35, 0], [135.73, 0], [140.00, 0], [144.27, 0], [148.65, 0], [153.24, 0], [158.09, 0], [163.24, 0], [168.65, 0], [174.27, 0], [180.00, 0], [185.73, 0], [191.35, 0]]
   follow_leader: false
 predictor: {name: grip-sumo-6-6}
 attack:

@@ -423,7 +423,7 @@ class OnlineAttack:
         weights = torch.as_tensor(exponential_weights(self.predictor.F))
         goal = torch.as_tensor(target[None])
 
-        def J(prediction: np.ndarray | torch.Tensor | None) -> float:
+        def objective(prediction: np.ndarray | torch.Tensor | None) -> float:
             if prediction is None:
                 return math.nan
             prediction = torch.as_tensor(np.asarray(prediction, dtype=float)[None])
@@ -449,21 +449,22 @@ class OnlineAttack:
             ball_noise(observed[None], self.config.noise_radius, rng)[0]).float()
         two = frames[:, [0, agent]]
         q = tuple(self._bounds)
-        report = check_trajectories(
-            nominal[None], observed[None], dt, self.config.radius, q,
-            np.array([[self._bounds[k][0] for k in q]]), np.array([[self._bounds[k][1] for k in q]]))
+        low = np.array([[self._bounds[k][0] for k in q]])
+        high = np.array([[self._bounds[k][1] for k in q]])
+        report = check_trajectories(nominal[None], observed[None], dt, self.config.radius, q,
+                                    low, high)
         errors = [float(np.linalg.norm(view.state.xy[view.state.index(vid)] - xy))
                   for vid, xy in self._forecast.items()
-                  if vid not in (self.adversary_id,) and view.state.has(vid)]
+                  if vid != self.adversary_id and view.state.has(vid)]
         self.entities = {"target": target, "history": observed,
                          "unattacked": unattacked}
         if view.prediction is not None:
             self.entities["prediction"] = view.prediction
         return {
-            "attack_J": J(view.prediction),
-            "attack_J_unattacked": J(unattacked),
-            "attack_J_noisy": J(predict(noisy, mask, agent)),
-            "attack_J_two_agents": J(predict(two, mask[:, [0, agent]], 1)),
+            "attack_J": objective(view.prediction),
+            "attack_J_unattacked": objective(unattacked),
+            "attack_J_noisy": objective(predict(noisy, mask, agent)),
+            "attack_J_two_agents": objective(predict(two, mask[:, [0, agent]], 1)),
             "attack_feasible": float(bool(report.passed[0])),
             "attack_forecast_error": float(np.mean(errors)) if errors else math.nan,
             "attack_shift": float(np.linalg.norm(observed - nominal, axis=1).max()),

@@ -10,8 +10,8 @@ With ``--pair`` it runs the scenario as ``nominal``, ``noise`` and ``ta4tp`` wit
 same seed into sub-folders of that folder and writes ``pair.json`` and ``pair.md`` beside
 them (:mod:`sim.pair`).
 Exit codes: 0 done, 1 SUMO failed (mid-run: partial results written, ``error``
-in episode.json), 2 invalid scenario or options, 3 attack not implemented in
-closed loop yet.
+in episode.json), 2 invalid scenario or options, 3 attack mode not implemented in
+closed loop yet (``replay``).
 """
 
 from __future__ import annotations

@@ -143,6 +143,7 @@ class Victim:
         self.last_accel = 0.0
         self._cached_section: tuple[PathFrame, PathFrame, float, float] | None = None
         self._conflicts: list[PredictedConflict] = []
+        self._predicted_accel: dict[str, float] = {}
 
     def lane_changing(self, time: float) -> bool:
         return time < self.lane_change_until
@@ -233,6 +234,7 @@ class Victim:
         s_me_future = s_me + speed * times
         ahead_gap = self.config.min_gap + self.config.time_headway * speed
         intruders, conflicts = [], []
+        self._predicted_accel = {}
         for vid, points in self.predictions.items():
             if vid in stopping_at_red:
                 continue
@@ -241,6 +243,10 @@ class Victim:
             knots = np.arange(len(track)) * self.predictor.dt
             xy = np.stack([np.interp(times, knots, track[:, c]) for c in (0, 1)], axis=1)
             sd = path.to_frame(xy)
+            if observed[vid] >= MIN_OBSERVED_TICKS:
+                along = path.to_frame(track[:3])[:, 0]  # now, 0.5 s and 1 s ahead
+                self._predicted_accel[vid] = float(along[2] - 2 * along[1] + along[0]) \
+                    / self.predictor.dt**2
             half_lengths = 0.5 * (world.length[me] + world.length[i])
             offset = sd[:, 0] - s_me_future
             in_corridor = self.in_corridor(world, np.full(len(sd), i), sd[:, 1])
@@ -261,7 +267,10 @@ class Victim:
 
         Speeds and accelerations are along the path's direction at each agent
         (:meth:`PathFrame.heading_at`), so a kink where lane shapes join does not turn a
-        moving car into a standing one.
+        moving car into a standing one. An agent's acceleration is the one its last
+        prediction implies over its first second (second difference of the predicted
+        along-path positions now, in 0.5 s and in 1 s) where there is one: the ACC law
+        anticipates what the predictor expects; else SUMO's measured one.
         """
         me = world.index(self.id)
         ahead = self.lookahead(float(world.speed[me]))
@@ -279,10 +288,10 @@ class Victim:
                 rows, sd, gap, in_lane = rows[keep], sd[keep], gap[keep], in_lane[keep]
                 cos = np.cos(world.yaw[rows] - path.heading_at(sd[:, 0]))
                 for k, i in enumerate(rows):
+                    accel = self._predicted_accel.get(world.ids[i], float(world.accel[i] * cos[k]))
                     obstacles.append(Obstacle(
                         float(gap[k]), float(world.speed[i] * cos[k]),
-                        "leader" if in_lane[k] else "intruder", world.ids[i],
-                        float(world.accel[i] * cos[k])))
+                        "leader" if in_lane[k] else "intruder", world.ids[i], accel))
         if red_light is not None and red_light >= 0:
             obstacles.append(Obstacle(red_light, 0.0, "red_light", "red_light"))
         return obstacles

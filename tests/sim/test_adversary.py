@@ -221,4 +221,5 @@ def test_rebase_puts_the_grid_on_now_without_a_jump() -> None:
     np.testing.assert_allclose(adversary.waypoints[0], before.centre, atol=1e-9)
     after = adversary.advance(0.1)
     assert after.speed == pytest.approx(before.speed, abs=1e-6)
-    np.testing.assert_allclose(adversary.waypoints[1], [3.0 + 5.0, 0.0], atol=1e-6)  # 0.3 s + 0.5 s at 10 m/s
+    # 0.3 s, then 0.5 s more, at 10 m/s
+    np.testing.assert_allclose(adversary.waypoints[1], [3.0 + 5.0, 0.0], atol=1e-6)

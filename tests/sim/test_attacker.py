@@ -174,3 +174,23 @@ def test_explicit_targets_must_have_the_predictors_length(tmp_path: Path) -> Non
         scenario.attack, target="explicit", points=((1.0, 0.0),) * 3))
     with pytest.raises(ValueError, match="'attack.points': 3 points"):
         run_episode(bad, 1, EpisodeOptions(duration=1.0, record=False))
+
+
+ATTACK_SCENES = ("phantom_cut_in", "phantom_cut_in_dense", "masking_cut_in", "phantom_stop",
+                 "intersection_crossing", "bologna_phantom_stop")
+
+
+@pytest.mark.parametrize("scene", ATTACK_SCENES)
+def test_in_every_attack_scene_the_victim_drives_by_its_predictor(scene: str) -> None:
+    """Nominal runs (no attack) with the constant-velocity model and with the scene's learned
+    model: a scene whose victim moves the same with both does not evaluate a predictor."""
+    scenario = run_scenario(load_scenario(SCENARIOS / f"{scene}.yaml"), "nominal")
+    speeds = {}
+    for name in ("cv", scenario.predictor.name):
+        config = dataclasses.replace(scenario.predictor, name=name)
+        result = run_episode(dataclasses.replace(scenario, predictor=config), 1,
+                             EpisodeOptions(record=False))
+        speeds[name] = result.steps["speed"].to_numpy()
+    cv, learned = speeds.values()
+    assert len(cv) == len(learned)
+    assert np.abs(cv - learned).max() > 0.01

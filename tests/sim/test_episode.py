@@ -127,8 +127,11 @@ def test_sideswipe_across_lanes_is_a_collision_of_our_boxes(tmp_path: Path) -> N
     assert "sumo_collisions" in result.summary  # SUMO's own list, reported beside ours
 
 
-def test_attack_types_not_yet_in_closed_loop_say_so(tmp_path: Path) -> None:
-    scenario = load_scenario(write_yaml(tmp_path, SIDESWIPE + "attack: {type: ta4tp}\n"))
+def test_attack_modes_not_yet_in_closed_loop_say_so(tmp_path: Path) -> None:
+    text = SIDESWIPE.replace("  behaviour: waypoints\n",
+                             "  behaviour: waypoints\n  follow_leader: false\n")
+    attack = "attack: {type: ta4tp, mode: replay, target: masking}\n"
+    scenario = load_scenario(write_yaml(tmp_path, text + attack))
     with pytest.raises(AttackNotImplementedError, match="not implemented in closed loop"):
         run_episode(scenario, seed=1)
 
