@@ -93,6 +93,10 @@ class Unperturbed:
     name = "none"
     entities: dict[str, np.ndarray] | None = None
     seconds = 0.0
+    finished = False
+
+    def begin(self, now: float) -> None:
+        return None
 
     def tick(self, view: TickView) -> dict[str, float] | None:
         return None
@@ -235,6 +239,8 @@ class OnlineAttack:
     _bounds: dict[str, tuple[float, float]] | None = None
     _lane_offset: float = 0.0
     _forecast: dict[str, np.ndarray] = field(default_factory=dict)
+
+    finished = False
 
     @property
     def name(self) -> str:

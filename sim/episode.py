@@ -32,6 +32,7 @@ from sim.metrics import MetricInput, build_metrics
 from sim.metrics.context import NEIGHBOUR_RADIUS
 from sim.path import PathFrame
 from sim.preflight import check_inputs
+from sim.replay import Design, ReplayAttack, ReplayDesign, design_window
 from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
 from sim.sumo_inputs import build_inputs
@@ -49,10 +50,6 @@ TRAIL_LENGTH = 8
 FOCUS_MARGIN = 100.0
 """m beyond the farthest the victim looks (lookahead, neighbours, metrics) within which the
 world reports agents around the victim and the adversary (:meth:`World.focus`)."""
-
-
-class AttackNotImplementedError(NotImplementedError):
-    """The scenario asks for an attack that does not run in closed loop yet."""
 
 
 @dataclass(frozen=True)
@@ -113,15 +110,6 @@ def load_predictor(scenario: Scenario) -> Predictor:
     return model
 
 
-def check_attack(scenario: Scenario) -> None:
-    """Raise :class:`AttackNotImplementedError` for attacks that do not run in closed loop yet."""
-    if scenario.attack.active and scenario.attack.mode != "online":
-        raise AttackNotImplementedError(
-            f"{scenario.file}: field 'attack.mode': {scenario.attack.mode!r} is validated but "
-            "not implemented in closed loop yet; use 'online'"
-        )
-
-
 def predictor_card(scenario: Scenario) -> Path | None:
     """The model card (``.json`` beside the checkpoint) of the victim's predictor, if any."""
     config = scenario.predictor
@@ -130,9 +118,14 @@ def predictor_card(scenario: Scenario) -> Path | None:
     return card if card.is_file() else None
 
 
+Policy = OnlineAttack | Unperturbed | ReplayDesign | ReplayAttack
+
+
 def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary | None,
-                ids: tuple[str, str], seed: int, end_time: float) -> OnlineAttack | Unperturbed:
-    """The adversary's policy of this run: the online attack or none.
+                ids: tuple[str, str], seed: int, end_time: float,
+                design: Design | None | bool = None) -> Policy:
+    """The adversary's policy of this run: the online attack, the replay attack's design
+    run (``design`` True) or execution run (``design`` the crafted window), or none.
 
     Raises:
         ScenarioError: ``target: explicit`` with a number of points other than the
@@ -148,6 +141,10 @@ def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary |
         band = training_band(predictor_card(scenario), predictor.P, predictor.F, attack.sigma)
     except ValueError as err:
         raise ScenarioError(f"{scenario.file}: field 'predictor': {err}") from None
+    if attack.mode == "replay":
+        if design is True:
+            return ReplayDesign(attack, predictor, adversary, ids[0], ids[1])
+        return ReplayAttack(design, attack, predictor, adversary, ids[0], ids[1], band)
     return OnlineAttack(attack.type, attack, predictor, adversary, ids[0], ids[1], band, seed,
                         end_time)
 
@@ -180,7 +177,7 @@ class _Loop:
 
     def __init__(self, scenario: Scenario, world: World, predictor: Predictor,
                  options: EpisodeOptions, duration: float, insertion: Insertion,
-                 seed: int, start: float) -> None:
+                 seed: int, start: float, design: Design | None | bool = None) -> None:
         self.scenario, self.world, self.options = scenario, world, options
         self.insertion = insertion
         self.step_length = scenario.step_length
@@ -192,7 +189,7 @@ class _Loop:
         config = scenario.adversary
         self.adversary = Adversary(self.aid, config) if config is not None else None
         self.policy = make_policy(scenario, predictor, self.adversary, (self.vid, self.aid),
-                                  seed, start + duration)
+                                  seed, start + duration, design)
         self.adversary_on = False
         """True from the adversary's start on (it may enter after the victim)."""
         self.metrics = build_metrics(scenario.metrics)
@@ -248,8 +245,7 @@ class _Loop:
         xy = self._script(state)
         self._check_first_waypoint(state, xy[0])
         self.adversary.plan(xy, state.time, float(state.yaw[me]))
-        if isinstance(self.policy, OnlineAttack):
-            self.policy.begin(state.time)
+        self.policy.begin(state.time)
 
     def _script(self, state: WorldState) -> np.ndarray:
         """``(K, 2)`` world metres: the adversary's waypoints from the scenario's frame."""
@@ -324,6 +320,9 @@ class _Loop:
                     shown.append(attack_tick_text(self.rows[-1]))
                 self._record(state, n % self.steps_per_tick == 0, values, shown)
             if n == total:
+                return
+            if self.policy.finished:
+                self.end_reason = "designed"
                 return
             self._apply(state, command)
             state = self.world.step()
@@ -453,7 +452,6 @@ def run_episode(scenario: Scenario, seed: int, options: EpisodeOptions | None = 
     """Run one closed-loop episode of ``scenario`` with ``seed``.
 
     Raises:
-        AttackNotImplementedError: the scenario's attack does not run in closed loop yet.
         ValueError: the predictor cannot be loaded.
         ScenarioError: the victim's or adversary's route, lanes or placement do not fit.
         SumoError: SUMO fails before the victim is on the road (nothing to keep).
@@ -468,10 +466,41 @@ def run_episode(scenario: Scenario, seed: int, options: EpisodeOptions | None = 
 
 
 def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResult:
-    check_attack(scenario)
     predictor = load_predictor(scenario)
     inputs = build_inputs(scenario, seed)
     departures = check_inputs(scenario, inputs)
+    design = None
+    if scenario.attack.active and scenario.attack.mode == "replay":
+        design = _design(scenario, seed, options, predictor, inputs, departures)
+    return _episode(scenario, seed, options, predictor, inputs, departures, design)[0]
+
+
+def _design(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: Predictor,
+            inputs, departures) -> Design:
+    """The replay attack's design run (nominal, up to the attack tick) and its window.
+
+    Raises:
+        ScenarioError: the episode ended before the attack tick.
+    """
+    quiet = EpisodeOptions(duration=options.duration, torch_threads=options.torch_threads,
+                           record=False)
+    run, policy = _episode(scenario, seed, quiet, predictor, inputs, departures, True)
+    if run.error:
+        raise ScenarioError(f"{scenario.file}: the replay attack's design run stopped: "
+                            f"{run.error}")
+    if policy.capture is None:
+        raise ScenarioError(f"{scenario.file}: field 'attack.time': the episode ended before "
+                            f"the attack tick ({scenario.attack.time:g} s after the "
+                            "adversary's start)")
+    band = training_band(predictor_card(scenario), predictor.P, predictor.F,
+                         scenario.attack.sigma)
+    return design_window(policy.capture, predictor, band, scenario.attack, seed)
+
+
+def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: Predictor,
+             inputs, departures, design: Design | None | bool
+             ) -> tuple[EpisodeResult, Policy]:
+    """One episode in SUMO with the given policy inputs; also returns the policy."""
     duration = options.duration if options.duration is not None else scenario.duration
     out = options.out_dir
     world_options = WorldOptions(seed=seed, step_length=scenario.step_length,
@@ -482,7 +511,8 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
         insertion = Insertion(scenario, world, victim_id(scenario), adversary_id(scenario),
                               departures)
         state = insertion.start()
-        loop = _Loop(scenario, world, predictor, options, duration, insertion, seed, state.time)
+        loop = _Loop(scenario, world, predictor, options, duration, insertion, seed, state.time,
+                     design)
         error = kind = None
         try:
             if options.record and options.out_dir is not None:
@@ -503,5 +533,6 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
             disagreements = loop.finish()
             if loop.recorder is not None:
                 loop.recorder.close()
-        return EpisodeResult(pd.DataFrame(loop.rows), loop.summary(error, disagreements), error,
-                             dict(loop.victim.predictions), kind, loop.policy.seconds)
+        result = EpisodeResult(pd.DataFrame(loop.rows), loop.summary(error, disagreements),
+                               error, dict(loop.victim.predictions), kind, loop.policy.seconds)
+        return result, loop.policy

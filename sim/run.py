@@ -6,12 +6,11 @@ per simulation step of the victim) and ``episode.json`` (scenario, seed,
 versions, every episode metric, the ``unsafe`` verdict; no wall-clock fields,
 so the same seed gives identical files), plus SUMO's own ``sumo.log`` and SSM
 output ``sumo-ssm.xml`` (cross-checks; these carry SUMO's timestamps).
-With ``--pair`` it runs the scenario as ``nominal``, ``noise`` and ``ta4tp`` with the
-same seed into sub-folders of that folder and writes ``pair.json`` and ``pair.md`` beside
-them (:mod:`sim.pair`).
+With ``--pair`` it runs the scenario as ``nominal``, ``noise`` and ``ta4tp`` (replay mode:
+``nominal`` and ``ta4tp``) with the same seed into sub-folders of that folder and writes
+``pair.json`` and ``pair.md`` beside them (:mod:`sim.pair`).
 Exit codes: 0 done, 1 SUMO failed (mid-run: partial results written, ``error``
-in episode.json), 2 invalid scenario or options, 3 attack mode not implemented in
-closed loop yet (``replay``).
+in episode.json), 2 invalid scenario or options.
 """
 
 from __future__ import annotations
@@ -29,13 +28,13 @@ from pathlib import Path
 import pandas as pd
 from tqdm import tqdm
 
-from sim.episode import AttackNotImplementedError, EpisodeOptions, EpisodeResult, run_episode
+from sim.episode import EpisodeOptions, EpisodeResult, run_episode
 from sim.pair import PAIR_RUNS, run_scenario, write_pair
 from sim.scenario import Scenario, ScenarioError, load_scenario
 from sim.sumo_inputs import BuildError
 from sim.world import SumoError
 
-EXIT_SUMO_ERROR, EXIT_BAD_INPUT, EXIT_NOT_IMPLEMENTED = 1, 2, 3
+EXIT_SUMO_ERROR, EXIT_BAD_INPUT = 1, 2
 
 
 def versions() -> dict[str, str]:
@@ -126,13 +125,14 @@ def main(argv: list[str] | None = None) -> int:
     run_dir = (args.out or scenario.output.dir) / f"{scenario.name}-seed{seed}"
     if not args.pair:
         return run_one(scenario, args, seed, duration, run_dir)
+    runs = PAIR_RUNS if scenario.attack.mode == "online" else ("nominal", "ta4tp")
     statuses = [run_one(run_scenario(scenario, name), args, seed, duration, run_dir / name)
-                for name in PAIR_RUNS]
+                for name in runs]
     if any(statuses):
         print(f"error: a run of the pair failed; no pair.json in {run_dir}", file=sys.stderr)
         return max(statuses)
     episodes = {name: json.loads((run_dir / name / "episode.json").read_text())
-                for name in PAIR_RUNS}
+                for name in runs}
     header = {"scenario": scenario.name, "scenario_file": args.scenario, "seed": seed,
               "predictor": episodes["nominal"]["predictor"], "target": scenario.attack.target}
     pair = write_pair(run_dir, header, episodes)
@@ -166,9 +166,6 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
     started = time.perf_counter()
     try:
         result = run_episode(scenario, seed, options)
-    except AttackNotImplementedError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return _no_episode(run_dir, EXIT_NOT_IMPLEMENTED)
     except (ValueError, BuildError) as err:
         print(f"error: {err}", file=sys.stderr)
         return _no_episode(run_dir, EXIT_BAD_INPUT)
@@ -187,7 +184,10 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
     fired = ", ".join(result.summary.get("fired", [])) or "none"
     attack = result.summary.get("attack_run")
     seen = ""
-    if attack and attack.get("J_median") is not None:
+    if attack and attack.get("J_designed") is not None:
+        seen = (f", attack J designed {attack['J_designed']:.2f} m, as the victim saw it "
+                f"{attack['J_seen']:.2f} m")
+    elif attack and attack.get("J_median") is not None:
         seen = (f", attack J as seen {attack['J_median']:.2f} m (median), planning "
                 f"{100 * result.attack_seconds / max(wall, 1e-9):.0f}% of the wall time")
     print(f"{run_dir}: {result.summary['steps']} steps in {wall:.1f} s wall, {verdict} "

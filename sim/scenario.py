@@ -669,6 +669,9 @@ def _attack(f: _Fields | None) -> AttackConfig:
     for key, only in _ATTACK_ONLY.items():
         if f.has(key) and mode != only:
             f.refuse(f.where(key), f"only used with mode: {only}, but mode is {mode}; remove it")
+    if mode == "replay" and kind != "ta4tp":
+        f.refuse(f.where("mode"), f"replay designs a TA4TP window; type {kind} runs online "
+                                  "(every tick, the same schedule as ta4tp online)")
     target = f.text("target", None, ATTACK_TARGETS)
     attack = AttackConfig(
         type=kind, mode=mode, target=target,

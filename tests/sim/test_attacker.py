@@ -194,3 +194,28 @@ def test_in_every_attack_scene_the_victim_drives_by_its_predictor(scene: str) ->
     cv, learned = speeds.values()
     assert len(cv) == len(learned)
     assert np.abs(cv - learned).max() > 0.01
+
+
+def test_the_replay_attack_drives_the_designed_window_and_reports_both_js() -> None:
+    """Design offline, execute online: before the window the victim sees what it saw in the
+    nominal run (the adversary's ticks are the same; between its last two nominal ticks its
+    C1 motion bends toward the window); at the attack tick it sees the designed window."""
+    scenario = load_scenario(SCENARIOS / "phantom_cut_in_replay.yaml")
+    options = EpisodeOptions(duration=6.0, record=False)
+    attacked = run_episode(scenario, 1, options)
+    nominal = run_episode(run_scenario(scenario, "nominal"), 1, options)
+    run = attacked.summary["attack_run"]
+    assert run["mode"] == "replay" and run["feasible"] == 1.0
+    assert run["J_designed"] < run["J_unattacked"] and run["max_shift"] <= 1.0 + 1e-6
+    assert abs(run["J_seen"] - run["J_designed"]) < 0.5
+    window_start = run["attack_time"] - 0.5 * 5  # P = 6 states, 0.5 s apart
+    before = attacked.steps["time"] < window_start - 1e-6
+    pd.testing.assert_frame_equal(attacked.steps.loc[before, ["x", "y", "speed"]],
+                                  nominal.steps.loc[before, ["x", "y", "speed"]])
+    ticks = before & attacked.steps["step"].isin(attacked.steps["step"][::5])
+    pd.testing.assert_frame_equal(attacked.steps.loc[ticks, ["adversary_x", "adversary_y"]],
+                                  nominal.steps.loc[ticks, ["adversary_x", "adversary_y"]])
+    moved = attacked.steps["time"].between(window_start + 0.1, run["attack_time"])
+    shift = np.hypot(*(attacked.steps.loc[moved, ["adversary_x", "adversary_y"]].to_numpy()
+                       - nominal.steps.loc[moved, ["adversary_x", "adversary_y"]].to_numpy()).T)
+    assert shift.max() > 0.05  # the adversary drove the perturbed window

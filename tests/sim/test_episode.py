@@ -17,7 +17,6 @@ import predictors.registry
 import sim.episode as sim_episode
 from predictors.baselines import ConstantVelocity
 from sim.episode import (
-    AttackNotImplementedError,
     EpisodeOptions,
     run_episode,
 )
@@ -125,15 +124,6 @@ def test_sideswipe_across_lanes_is_a_collision_of_our_boxes(tmp_path: Path) -> N
     hit = result.steps[result.steps["collision"] > 0].iloc[0]
     assert abs(hit["adversary_y"] - hit["y"]) > 1.5  # centres still in different lanes
     assert "sumo_collisions" in result.summary  # SUMO's own list, reported beside ours
-
-
-def test_attack_modes_not_yet_in_closed_loop_say_so(tmp_path: Path) -> None:
-    text = SIDESWIPE.replace("  behaviour: waypoints\n",
-                             "  behaviour: waypoints\n  follow_leader: false\n")
-    attack = "attack: {type: ta4tp, mode: replay, target: masking}\n"
-    scenario = load_scenario(write_yaml(tmp_path, text + attack))
-    with pytest.raises(AttackNotImplementedError, match="not implemented in closed loop"):
-        run_episode(scenario, seed=1)
 
 
 def test_episode_ends_when_the_victim_leaves_the_network(tmp_path: Path) -> None:

@@ -43,20 +43,6 @@ def test_bad_option_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture) -> No
     assert "--duration" in capsys.readouterr().err
 
 
-ATTACKER = """\
-adversary: {lane_offset: 1, behaviour: cut_in, follow_leader: false, cut_in: {keep_lane: true}}
-"""
-
-
-def test_attack_mode_not_in_closed_loop_exits_3(tmp_path: Path,
-                                                capsys: pytest.CaptureFixture) -> None:
-    attack = "attack: {type: noise, mode: replay, target: masking}\n"
-    path = write_yaml(tmp_path, MINIMAL + ATTACKER + attack)
-    assert main([str(path), "--out", str(tmp_path / "out")]) == 3
-    assert "not implemented in closed loop" in capsys.readouterr().err
-    assert list((tmp_path / "out").iterdir()) == []  # no empty <name>-seed<N>/ left behind
-
-
 def test_unknown_route_edge_exits_2_before_sumo(tmp_path: Path,
                                                 capsys: pytest.CaptureFixture) -> None:
     path = write_yaml(tmp_path, MINIMAL.replace("[A1B1, B1C1]", "[A1B1, nowhere]"))

@@ -142,6 +142,7 @@ def test_attack_types_validate(tmp_path: Path, attack: str) -> None:
     ("{type: ta4tp, target: explicit}", "'attack.points'"),
     ("{type: ta4tp, target: masking, time: 3.0}", "'attack.time'"),
     ("{type: ta4tp, target: masking, mode: replay, start: 3.0}", "'attack.start'"),
+    ("{type: noise, target: masking, mode: replay}", "'attack.mode'"),
     ("{type: none, target: masking}", "'attack.target'"),
     ("{type: noise, target: masking, optimizer: lbfgs}", "'attack.optimizer'"),
 ])
