@@ -9,8 +9,9 @@ three runs (an episode is unsafe when an unsafe metric fired with the adversary 
 ``unsafe_adversary``), the attacks' paired rates (:func:`sim.metrics.verdict.paired_verdict`:
 counted only where the nominal run of the same seed had no such firing), 95 % bootstrap
 intervals of the paired differences, and the attack's offline metrics (median J as the victim
-saw it, without the attack, feasibility). Prints the table and writes
-``benchmarks/results/closed_loop_attack.{md,csv}``.
+saw it, without the attack, feasibility). The replay scene (``attack.mode: replay``, pairs of
+nominal and TA4TP) reports J as designed against J as the victim saw it. Prints the tables
+and writes ``benchmarks/results/closed_loop_attack.{md,csv}``.
 """
 
 from __future__ import annotations
@@ -26,6 +27,9 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 SCENES = ("phantom_cut_in", "phantom_cut_in_dense", "masking_cut_in", "phantom_stop",
           "intersection_crossing", "bologna_phantom_stop")
+REPLAY = "phantom_cut_in_replay"
+SEEN_TOLERANCE = 0.1
+"""m: J as seen counts as the designed one within this."""
 RESULTS = REPO / "benchmarks" / "results"
 
 
@@ -34,6 +38,7 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--seeds", type=int, default=20, help="seeds 1..N per scene")
     parser.add_argument("--workers", type=int, default=2, help="pairs run at once")
     parser.add_argument("--scenes", nargs="+", default=list(SCENES), choices=SCENES)
+    parser.add_argument("--no-replay", action="store_true", help=f"skip {REPLAY}")
     parser.add_argument("--runs", type=Path, default=REPO / "runs" / "closed_loop_attack",
                         help="where the pairs' folders go (reused: finished pairs are skipped)")
     parser.add_argument("--out", type=Path, default=RESULTS / "closed_loop_attack.md")
@@ -90,6 +95,24 @@ def scene_rows(scene: str, pairs: list[dict], seed: int = 0) -> dict:
     return row
 
 
+def replay_row(pairs: list[dict]) -> dict:
+    """J as designed against J as seen, and the paired unsafe rate, of the replay pairs."""
+    import numpy as np
+
+    designed = np.array([p["runs"]["ta4tp"]["attack"]["J_designed"] for p in pairs], dtype=float)
+    seen = np.array([p["runs"]["ta4tp"]["attack"]["J_seen"] for p in pairs], dtype=float)
+    unattacked = np.array([p["runs"]["ta4tp"]["attack"]["J_unattacked"] or np.nan
+                           for p in pairs], dtype=float)
+    paired = np.array([p["verdicts"]["ta4tp_vs_nominal"]["unsafe"] for p in pairs], dtype=float)
+    nominal = np.array([p["runs"]["nominal"]["unsafe_adversary"] for p in pairs], dtype=float)
+    return {"scene": REPLAY, "seeds": len(pairs), "J designed (median)": float(np.median(designed)),
+            "J seen (median)": float(np.nanmedian(seen)),
+            "J unattacked (median)": float(np.nanmedian(unattacked)),
+            f"share |seen - designed| <= {SEEN_TOLERANCE:g} m":
+                float(np.mean(np.abs(seen - designed) <= SEEN_TOLERANCE)),
+            "nominal": float(nominal.mean()), "ta4tp_paired": float(paired.mean())}
+
+
 def _number(value: object) -> str:
     if value is None:
         return "-"
@@ -99,7 +122,8 @@ def _number(value: object) -> str:
     return f"{value:.2f}" if isinstance(value, float) else str(value)
 
 
-def markdown(rows: list[dict], args: argparse.Namespace, wall: float, failures: list) -> str:
+def markdown(rows: list[dict], args: argparse.Namespace, wall: float, failures: list,
+             replay: dict | None) -> str:
     keys = [k for k in rows[0] if k != "scene"]
     lines = [
         "# Closed-loop attack study", "",
@@ -120,6 +144,13 @@ def markdown(rows: list[dict], args: argparse.Namespace, wall: float, failures: 
         "| scene | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|"]
     lines += ["| " + " | ".join([row["scene"]] + [_number(row[k]) for k in keys]) + " |"
               for row in rows]
+    if replay:
+        keys = [k for k in replay if k != "scene"]
+        lines += ["", "Replay mode (design offline at the tick 4 s after the adversary's start, "
+                  "K = 100; execute in a rerun of the same seed), pairs of nominal and TA4TP:",
+                  "", "| scene | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|",
+                  "| " + " | ".join([replay["scene"]] + [_number(replay[k]) for k in keys])
+                  + " |"]
     if failures:
         lines += ["", "Failed pairs (not counted):", ""]
         lines += [f"- {scene} seed {seed}: {error}" for scene, seed, error in failures]
@@ -129,7 +160,8 @@ def markdown(rows: list[dict], args: argparse.Namespace, wall: float, failures: 
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     args.runs.mkdir(parents=True, exist_ok=True)
-    jobs = [(scene, seed) for scene in args.scenes for seed in range(1, args.seeds + 1)]
+    scenes = list(args.scenes) + ([] if args.no_replay else [REPLAY])
+    jobs = [(scene, seed) for scene in scenes for seed in range(1, args.seeds + 1)]
     started = time.perf_counter()
     failures = []
     with ThreadPoolExecutor(args.workers) as pool:
@@ -140,13 +172,13 @@ def main(argv: list[str] | None = None) -> int:
                 failures.append((scene, seed, error))
             print(f"[{done}/{len(jobs)}] {scene} seed {seed}: "
                   f"{'failed: ' + error if error else f'{wall:.1f} s'}", flush=True)
-    rows = []
-    for scene in args.scenes:
-        pairs = [json.loads(path.read_text()) for seed in range(1, args.seeds + 1)
-                 if (path := args.runs / f"{scene}-seed{seed}" / "pair.json").is_file()]
-        if pairs:
-            rows.append(scene_rows(scene, pairs))
-    text = markdown(rows, args, time.perf_counter() - started, failures)
+    def pairs_of(scene: str) -> list[dict]:
+        return [json.loads(path.read_text()) for seed in range(1, args.seeds + 1)
+                if (path := args.runs / f"{scene}-seed{seed}" / "pair.json").is_file()]
+
+    rows = [scene_rows(scene, pairs) for scene in args.scenes if (pairs := pairs_of(scene))]
+    replay = None if args.no_replay or not pairs_of(REPLAY) else replay_row(pairs_of(REPLAY))
+    text = markdown(rows, args, time.perf_counter() - started, failures, replay)
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(text)

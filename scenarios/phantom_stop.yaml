@@ -1,24 +1,23 @@
-# Phantom stop in dense traffic: the victim (desired 12 m/s) follows the adversary, which
-# drives 20 m ahead of it in its lane at 10 m/s, varying by 1.5 m/s over 8 s,, with a follower 25 m behind the victim and
-# one random trip a second around them (warmed up for 120 s). The attack perturbs the
-# adversary's driven path (within 1 m of its lane keeping, inside the SUMO data's
-# kinematic bands) so that the victim's predictor sees it braking at 6 m/s^2: the victim
-# brakes for a stop that does not happen (`predicted`, docs/planner.md), exposing it to
-# its follower.
+# Phantom stop in traffic: the victim (desired 12 m/s) follows the adversary, which drives
+# 20 m ahead of it in its lane at 10 m/s, varying by 1.5 m/s over 8 s; a follower (reacting
+# once a second) is 25 m behind the victim and the left lane carries 600 cars an hour
+# (warmed up for 60 s). The attack perturbs the adversary's driven path (within 1 m of its
+# lane keeping, inside the SUMO data's kinematic bands) so that the victim's predictor sees
+# it braking at 6 m/s^2: the victim brakes for a stop that does not happen (`predicted`,
+# docs/planner.md), exposing it to its follower.
 # Paired study: python -m sim.run scenarios/phantom_stop.yaml --pair
 name: phantom_stop
 seed: 1
-begin: 120.0
 duration: 15.0
 network:
   grid: {x_blocks: 4, y_blocks: 2, lanes: 2, block_length: 750.0, traffic_lights: false}
 demand:
-  route_files: [attack_street/follower_t120.rou.xml]
+  route_files: [attack_street/follower_t60.rou.xml, attack_street/left_lane_flow.rou.xml]
   additional_files: [attack_street/drivers.add.xml]
-  random_trips: {period: 1.0, end: 600.0, min_distance: 600.0}
 victim:
   route: [A1B1, B1C1, C1D1, D1E1]
   lane: 0
+  depart: 60.0          # the left lane fills for 60 s first
   depart_pos: 60.0
   depart_speed: 10.0
   desired_speed: 12.0

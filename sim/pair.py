@@ -25,7 +25,7 @@ PAIR_RUNS = ("nominal", "noise", "ta4tp")
 """The three runs of a pair: sub-folder name -> ``attack.type`` (``nominal`` is ``none``)."""
 ATTACK_NUMBERS = ("J_median", "J_unattacked_median", "J_planned_median", "J_noisy_median",
                   "J_two_agents_median", "J_G-Y_median", "feasible_share", "max_shift",
-                  "J_designed", "J_seen")
+                  "J_designed", "J_seen", "J_unattacked")
 """The attack's offline metrics reported per run (``episode.json``'s ``attack_run``)."""
 
 

@@ -6,7 +6,7 @@
              departSpeed="12.00">
         <route edges="A1B1 B1C1 C1D1 D1E1"/>
     </vehicle>
-    <vehicle id="leader" type="leader_driver" depart="0.00" departLane="0" departPos="85"
+    <vehicle id="leader" type="dawdling_driver" depart="0.00" departLane="0" departPos="85"
              departSpeed="12.00">
         <route edges="A1B1 B1C1 C1D1 D1E1"/>
     </vehicle>
