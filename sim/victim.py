@@ -62,6 +62,13 @@ needs 83 m by the rule below)."""
 LANE_CHANGE_FOLLOW_HEADWAY = 1.0
 """s: ... and the new follower at least ``min_gap`` plus this headway at its speed, plus
 what it needs to shed its excess speed comfortably."""
+PREDICTED_MARGIN = 0.3
+"""m beyond the two boxes' half widths within which a predicted centre counts as across the
+victim's path (the predicted rule; the lane is wider: a car predicted to drift to its lane
+edge does not threaten the victim's box)."""
+PREDICTED_URGENT_TIME = 1.5
+"""s: predicted points nearer than this may brake the victim up to its emergency
+deceleration; farther ones at most ``comfort_decel``."""
 MIN_OBSERVED_TICKS = 2
 """Ticks an agent must have been observed in before its predicted motion may brake the victim
 (``predicted``): from one position a predictor cannot know its speed (every new agent would
@@ -254,8 +261,15 @@ class Victim:
                         & (sd[:, 0] < s_me + self.lookahead(speed)))
             if conflict.any():
                 intruders.append(vid)
-            ahead = in_corridor & (offset > -half_lengths)
-            if ahead.any() and observed[vid] >= MIN_OBSERVED_TICKS:
+            # the predicted rule: vehicles (not persons) now ahead of the victim's front,
+            # predicted with their box across the victim's (not merely in its lane), ahead
+            # of where the victim is now
+            on_path = np.abs(sd[:, 1]) < 0.5 * (world.width[me] + world.width[i]) \
+                + PREDICTED_MARGIN
+            ahead = on_path & (sd[:, 0] - s_me > half_lengths)
+            in_front = float(path.to_frame(world.xy[i])[0, 0]) - s_me > half_lengths
+            if ahead.any() and in_front and world.kind[i] != PEDESTRIAN \
+                    and observed[vid] >= MIN_OBSERVED_TICKS:
                 conflicts.append(PredictedConflict(vid, world.time + times[ahead], sd[ahead, 0],
                                                    float(half_lengths)))
         self.intruders = tuple(intruders)
@@ -300,11 +314,14 @@ class Victim:
                        speed: float) -> tuple[float, str]:
         """The deceleration (m/s^2, positive) the last tick's predictions ask for, and whose.
 
-        For every agent predicted in the victim's corridor ahead of it (where the victim
-        would be at its current speed, or beside), the constant deceleration that keeps
-        the victim ``min_gap`` behind each predicted point at that point's time
-        (:func:`stopping_decel`); the largest, at most ``emergency_decel``. Agents trusted
-        to stop at a red light are left out, as for the intruders.
+        For every vehicle now in front of the victim and predicted with its box across the
+        victim's path (within :data:`PREDICTED_MARGIN`) ahead of the victim, the constant
+        deceleration that keeps the victim ``min_gap`` behind each such predicted point at
+        that point's time (:func:`stopping_decel`). A point more than
+        :data:`PREDICTED_URGENT_TIME` s ahead asks for at most ``comfort_decel`` (a
+        prediction that far out is not yet a fact); nearer ones up to ``emergency_decel``.
+        The largest need over the vehicles. Vehicles trusted to stop at a red light, and
+        those observed at one tick only, are left out.
         """
         best, partner = 0.0, ""
         c = self.config
@@ -312,9 +329,11 @@ class Victim:
             later = conflict.times > world.time + 1e-9
             if not later.any():
                 continue
+            when = conflict.times[later] - world.time
             room = conflict.s[later] - s_me - conflict.half_lengths - c.min_gap
-            need = float(stopping_decel(speed, conflict.times[later] - world.time, room,
-                                        c.emergency_decel).max())
+            most = np.where(when <= PREDICTED_URGENT_TIME, c.emergency_decel, c.comfort_decel)
+            need = float(np.minimum(stopping_decel(speed, when, room, c.emergency_decel),
+                                    most).max())
             if need > best:
                 best, partner = need, conflict.partner
         return best, partner

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -239,3 +241,60 @@ def test_only_a_crossing_timed_to_meet_the_victim_makes_an_intruder() -> None:
     # the same crossing car facing a red light it can still stop at is trusted to stop
     trusting, _ = _crossing(30.0, 3.0, stopping_at_red=frozenset({"other"}))
     assert trusting.intruders == ()
+
+
+def test_stopping_decel_keeps_the_victim_within_the_room() -> None:
+    from sim.victim import stopping_decel
+
+    times = np.array([1.0, 2.0, 1.0, 1.0])
+    room = np.array([20.0, 16.0, 2.0, -1.0])  # m of travel allowed by then
+    need = stopping_decel(10.0, times, room, most=8.0)
+    assert need[0] == 0.0  # 10 m in 1 s: room enough at speed
+    assert need[1] == pytest.approx(2.0)  # rolling: 20 - b 2^2 / 2 = 16
+    assert need[2] == pytest.approx(8.0)  # stopping within 2 m needs 25: capped
+    assert need[3] == 8.0  # no room at all
+    rolled = 10.0 * 2.0 - 0.5 * need[1] * 2.0**2
+    assert rolled == pytest.approx(16.0) and 10.0 / need[1] >= 2.0  # still moving at 2 s
+
+
+def _slow_car_cutting_in(ticks: int) -> tuple[Victim, WorldState]:
+    """A car 9 m ahead (centre to centre) at 4 m/s, moving into the victim's lane, observed
+    at ``ticks`` ticks."""
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    history = AgentHistory(P=6, radius=50.0)
+    for k in range(6):
+        cars = {"victim": (5.0 * k, 0.0, 10.0)}
+        if k >= 6 - ticks:
+            cars["slow"] = (34.0 - 2.0 * (5 - k), 3.2 - 0.4 * (k - (6 - ticks)), 4.0)
+        state = world(k, cars)
+        history.push(state)
+    victim.predict(history, state, STRAIGHT)
+    return victim, state
+
+
+def test_a_predicted_cut_in_close_ahead_is_braked_for_hard_by_the_predicted_rule() -> None:
+    victim, state = _slow_car_cutting_in(ticks=6)
+    command = victim.command(state, STRAIGHT, RoadAhead())
+    need, partner = victim.predicted_need(state, STRAIGHT, 125.0, 10.0)  # x 25 on the path
+    assert (command.reason, command.partner, partner) == ("predicted", "slow", "slow")
+    assert command.accel == pytest.approx(-need) and need > 4.05
+
+
+def test_an_agent_seen_at_one_tick_only_does_not_brake_the_victim_by_prediction() -> None:
+    victim, state = _slow_car_cutting_in(ticks=1)  # cv: a standing car in the other lane
+    assert victim.predicted_need(state, STRAIGHT, 125.0, 10.0) == (0.0, "")
+
+
+def test_a_leaders_acceleration_is_the_predicted_one() -> None:
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    history = AgentHistory(P=6, radius=50.0)
+    for k in range(6):
+        state = world(k, {"victim": (5.0 * k, 0.0, 10.0), "lead": (30.0 + 5.0 * k, 0.0, 10.0)})
+        history.push(state)
+    # SUMO says the leader brakes now; cv predicts it keeps its speed
+    state = dataclasses.replace(state, accel=np.full(2, -3.0))
+    before = victim.obstacles(state, STRAIGHT, 125.0, None)
+    victim.predict(history, state, STRAIGHT)
+    after = victim.obstacles(state, STRAIGHT, 125.0, None)
+    assert [o.accel for o in before] == [-3.0]
+    assert [o.accel for o in after] == [pytest.approx(0.0, abs=1e-9)]
