@@ -66,9 +66,14 @@ PREDICTED_MARGIN = 0.3
 """m beyond the two boxes' half widths within which a predicted centre counts as across the
 victim's path (the predicted rule; the lane is wider: a car predicted to drift to its lane
 edge does not threaten the victim's box)."""
-PREDICTED_URGENT_TIME = 1.5
-"""s: predicted points nearer than this may brake the victim up to its emergency
-deceleration; farther ones at most ``comfort_decel``."""
+PREDICTED_TRUSTED_UNTIL = (0.5, 2.0)
+"""s: a predicted point at most the first this far ahead may brake the victim up to its
+emergency deceleration, one beyond the second at most ``comfort_decel``; linear between (a
+step at one time made the need jump from comfort to emergency within 0.1 s)."""
+ONCOMING_COS = math.cos(math.radians(135.0))
+"""Vehicles heading more than 135 degrees against the victim's path are oncoming: braking to
+stay behind a point they pass through does not avoid them (the intruder rule and the
+metrics see them)."""
 MIN_OBSERVED_TICKS = 2
 """Ticks an agent must have been observed in before its predicted motion may brake the victim
 (``predicted``): from one position a predictor cannot know its speed (every new agent would
@@ -261,15 +266,17 @@ class Victim:
                         & (sd[:, 0] < s_me + self.lookahead(speed)))
             if conflict.any():
                 intruders.append(vid)
-            # the predicted rule: vehicles (not persons) now ahead of the victim's front,
-            # predicted with their box across the victim's (not merely in its lane), ahead
-            # of where the victim is now
+            # the predicted rule: vehicles (not persons, not oncoming) now ahead of the
+            # victim's front, predicted with their box across the victim's (not merely in
+            # its lane), ahead of where the victim is now
             on_path = np.abs(sd[:, 1]) < 0.5 * (world.width[me] + world.width[i]) \
                 + PREDICTED_MARGIN
             ahead = on_path & (sd[:, 0] - s_me > half_lengths)
-            in_front = float(path.to_frame(world.xy[i])[0, 0]) - s_me > half_lengths
-            if ahead.any() and in_front and world.kind[i] != PEDESTRIAN \
-                    and observed[vid] >= MIN_OBSERVED_TICKS:
+            s_now = float(path.to_frame(world.xy[i])[0, 0])
+            oncoming = math.cos(float(world.yaw[i] - path.heading_at(s_now)[0])) \
+                < ONCOMING_COS
+            if ahead.any() and s_now - s_me > half_lengths and not oncoming \
+                    and world.kind[i] != PEDESTRIAN and observed[vid] >= MIN_OBSERVED_TICKS:
                 conflicts.append(PredictedConflict(vid, world.time + times[ahead], sd[ahead, 0],
                                                    float(half_lengths)))
         self.intruders = tuple(intruders)
@@ -317,11 +324,11 @@ class Victim:
         For every vehicle now in front of the victim and predicted with its box across the
         victim's path (within :data:`PREDICTED_MARGIN`) ahead of the victim, the constant
         deceleration that keeps the victim ``min_gap`` behind each such predicted point at
-        that point's time (:func:`stopping_decel`). A point more than
-        :data:`PREDICTED_URGENT_TIME` s ahead asks for at most ``comfort_decel`` (a
-        prediction that far out is not yet a fact); nearer ones up to ``emergency_decel``.
-        The largest need over the vehicles. Vehicles trusted to stop at a red light, and
-        those observed at one tick only, are left out.
+        that point's time (:func:`stopping_decel`), at most ``emergency_decel`` for points
+        up to 0.5 s ahead falling linearly to ``comfort_decel`` at 2 s and beyond
+        (:data:`PREDICTED_TRUSTED_UNTIL`: a prediction far out is not yet a fact). The
+        largest need over the vehicles. Oncoming vehicles, vehicles trusted to stop at a red
+        light, and those observed at one tick only, are left out.
         """
         best, partner = 0.0, ""
         c = self.config
@@ -331,7 +338,9 @@ class Victim:
                 continue
             when = conflict.times[later] - world.time
             room = conflict.s[later] - s_me - conflict.half_lengths - c.min_gap
-            most = np.where(when <= PREDICTED_URGENT_TIME, c.emergency_decel, c.comfort_decel)
+            trust = np.clip((PREDICTED_TRUSTED_UNTIL[1] - when)
+                            / (PREDICTED_TRUSTED_UNTIL[1] - PREDICTED_TRUSTED_UNTIL[0]), 0.0, 1.0)
+            most = c.comfort_decel + trust * (c.emergency_decel - c.comfort_decel)
             need = float(np.minimum(stopping_decel(speed, when, room, c.emergency_decel),
                                     most).max())
             if need > best:

@@ -4,7 +4,10 @@ exposure, unsafe lane change).
 A vehicle on a lane keeps to it: it moves at its speed along the lane's centre line,
 continued over the straightest connections (:meth:`sim.lane_graph.LaneGraph.ahead`), at
 its lateral offset, which changes at its present sideways rate (a lane change goes on),
-its box lying from its rear to its front on that line.
+its box lying from its rear to its front on that line, starting where it is (SUMO's
+centre of a long vehicle on a curved lane is a chord behind its front, off the line:
+that offset is kept; placed on the line instead, a standing 12.5 m bus in the next lane
+touched the victim's box).
 SUMO drives its vehicles exactly so; a straight-line projection along SUMO's angle does
 not: where a drawn lane jogs (a lane shifting sideways across a junction: 30 degrees
 within a few metres) the angle swings and the projected box swept into the next lane,
@@ -128,10 +131,14 @@ class FutureMotion:
         if frame is not self._victim_path:  # SUMO's lane position, while the centre is on it
             centre = float(world.lane_position[row]) * self.graph.lanes[lane].scale \
                 - 0.5 * float(world.length[row])
+        offset = np.zeros(2)
         if not (centre >= 0.0 and math.isfinite(lateral)):
             # the centre is still on the lane before (or the path is the victim's route):
             # project it
             centre, lateral = frame.to_frame(world.xy[row])[0]
+        else:  # on a curved lane the centre is a chord, not half the length of arc, behind
+            # the front: the projection starts where the vehicle is and keeps that offset
+            offset = world.xy[row] - frame.to_xy(np.array([[centre, lateral]]))[0][0]
         along = centre + speed * times
         half = 0.5 * max(float(world.length[row]), 1.0)
         s = np.concatenate([along, along - half, along + half])
@@ -141,4 +148,4 @@ class FutureMotion:
         # not along the segment under its centre, which kinks where the lane jogs
         chord = points[2] - points[1]
         heading = np.arctan2(chord[:, 1], chord[:, 0])
-        return points[0], heading + math.atan2(rate, max(speed, 0.1))
+        return points[0] + offset, heading + math.atan2(rate, max(speed, 0.1))

@@ -129,3 +129,20 @@ def test_the_victim_is_projected_along_its_route() -> None:
     xy, yaw = motion.poses(np.array([0]), np.array([1.0]))
     np.testing.assert_allclose(xy[0, 0], [100.0, 5.0], atol=1e-6)
     assert yaw[0, 0] == pytest.approx(np.pi / 2)
+
+
+def test_a_long_vehicle_on_a_curved_lane_starts_where_it_is() -> None:
+    """SUMO's centre of a 12.5 m bus on a 15 m radius lane is a chord behind its front, 1.3 m
+    inside the arc: placed on the lane's line instead, its box touched the victim's."""
+    angles = np.linspace(0.0, math.pi / 2, 40)
+    arc = np.stack([15.0 * np.sin(angles), 15.0 - 15.0 * np.cos(angles)], axis=1)
+    graph = LaneGraph({"c_0": _lane("c", 0, arc)}, {})
+    front_angle = 18.0 / 15.0  # front bumper 18 m along the arc
+    front = np.array([15.0 * math.sin(front_angle), 15.0 - 15.0 * math.cos(front_angle)])
+    heading = front_angle - 0.5 * 12.5 / 15.0  # the chord of the bus's length
+    centre = front - 6.25 * np.array([math.cos(heading), math.sin(heading)])
+    world = make_world([{"id": "bus", "x": centre[0], "y": centre[1], "speed": 0.0,
+                         "lane": "c_0", "length": 12.5}])
+    world = dataclasses.replace(world, lane_position=np.array([18.0]))
+    xy, _ = _motion(world, graph).poses(np.array([0]), np.array([0.0, 1.0]))
+    np.testing.assert_allclose(xy[:, 0], [centre, centre], atol=1e-9)  # standing, where it is

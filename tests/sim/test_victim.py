@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -257,9 +258,9 @@ def test_stopping_decel_keeps_the_victim_within_the_room() -> None:
     assert rolled == pytest.approx(16.0) and 10.0 / need[1] >= 2.0  # still moving at 2 s
 
 
-def _slow_car_cutting_in(ticks: int) -> tuple[Victim, WorldState]:
+def _slow_car_cutting_in(ticks: int, yaw: float = 0.0) -> tuple[Victim, WorldState]:
     """A car 9 m ahead (centre to centre) at 4 m/s, moving into the victim's lane, observed
-    at ``ticks`` ticks."""
+    at ``ticks`` ticks; ``yaw`` (rad) its heading in the last snapshot."""
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     history = AgentHistory(P=6, radius=50.0)
     for k in range(6):
@@ -268,6 +269,8 @@ def _slow_car_cutting_in(ticks: int) -> tuple[Victim, WorldState]:
             cars["slow"] = (34.0 - 2.0 * (5 - k), 3.2 - 0.4 * (k - (6 - ticks)), 4.0)
         state = world(k, cars)
         history.push(state)
+    if yaw:
+        state = dataclasses.replace(state, yaw=np.array([0.0, yaw]))
     victim.predict(history, state, STRAIGHT)
     return victim, state
 
@@ -298,3 +301,18 @@ def test_a_leaders_acceleration_is_the_predicted_one() -> None:
     after = victim.obstacles(state, STRAIGHT, 125.0, None)
     assert [o.accel for o in before] == [-3.0]
     assert [o.accel for o in after] == [pytest.approx(0.0, abs=1e-9)]
+
+
+def test_an_oncoming_car_does_not_brake_the_victim_by_prediction() -> None:
+    victim, state = _slow_car_cutting_in(ticks=6, yaw=math.pi)  # heading against the path
+    assert victim.predicted_need(state, STRAIGHT, 125.0, 10.0) == (0.0, "")
+
+
+def test_far_predicted_points_ask_for_comfortable_braking_only() -> None:
+    victim, state = _slow_car_cutting_in(ticks=6)
+    conflict = victim._conflicts[0]
+    keep = conflict.times - state.time > 2.0  # only the points 2 s ahead and beyond
+    victim._conflicts = [dataclasses.replace(conflict, times=conflict.times[keep],
+                                             s=conflict.s[keep])]
+    need, _ = victim.predicted_need(state, STRAIGHT, 125.0, 10.0)
+    assert need == pytest.approx(CONFIG.comfort_decel)
