@@ -185,8 +185,10 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
     attack = result.summary.get("attack_run")
     seen = ""
     if attack and attack.get("J_designed") is not None:
-        seen = (f", attack J designed {attack['J_designed']:.2f} m, as the victim saw it "
-                f"{attack['J_seen']:.2f} m")
+        as_seen = attack.get("J_seen")
+        shown = f"{as_seen:.2f} m" if as_seen is not None and math.isfinite(as_seen) \
+            else "- (the victim did not predict the adversary then)"
+        seen = f", attack J designed {attack['J_designed']:.2f} m, as the victim saw it {shown}"
     elif attack and attack.get("J_median") is not None:
         seen = (f", attack J as seen {attack['J_median']:.2f} m (median), planning "
                 f"{100 * result.attack_seconds / max(wall, 1e-9):.0f}% of the wall time")
