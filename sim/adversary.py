@@ -206,6 +206,21 @@ class Adversary:
         self._nominal_spline, self._nominal_start = self._spline, start_time
         self.current = self._state(0.0, None)
 
+    @property
+    def nominal_start(self) -> float:
+        """s of simulation time the unperturbed script starts at."""
+        return self._nominal_start
+
+    def nominal_after(self, time: float, until: float | None = None) -> np.ndarray:
+        """``(n, 2)`` world metres: the unperturbed script every 2 Hz after ``time`` s, to two
+        points past its last waypoint and past ``until`` s (a replan that ends with these
+        follows the script to its end, then at its final velocity, as the script does)."""
+        end = self._nominal_start + self._nominal_spline.duration
+        if until is not None:
+            end = max(end, until)
+        count = math.ceil(max(end - time, 0.0) / WAYPOINT_DT - 1e-9) + 2
+        return self.nominal_at(time + WAYPOINT_DT * np.arange(1, count + 1))
+
     def nominal_at(self, times: np.ndarray) -> np.ndarray:
         """``(n, 2)`` world metres of the unperturbed script at simulation ``times (n,)`` s
         (the plan of :meth:`plan`; past its last waypoint at its final velocity)."""
@@ -248,9 +263,7 @@ class Adversary:
         if abs(self.start_time + self.script_time - time) > 1e-6:
             raise ValueError("rebase needs the script clock in step with simulated time")
         pos, vel, _ = self._spline.evaluate(self.script_time)
-        count = max(2, math.ceil(max(self._nominal_spline.duration
-                                     - (time - self._nominal_start), 0.0) / WAYPOINT_DT) + 2)
-        later = self.nominal_at(time + WAYPOINT_DT * np.arange(1, count))
+        later = self.nominal_after(time)
         self.start_time, self.script_time = time, 0.0
         self._spline = MonotoneCubic(np.vstack([pos, later]), pinned=vel[None])
         self.waypoints = self._spline.points

@@ -19,9 +19,8 @@ Online attack, at tick k (the adversary has just been observed at state k):
   and speed, longitudinal/lateral acceleration and jerk inside mu +/- sigma std of the
   predictor's training data, widened once per episode to contain what the nominal does
   over the attack; every window of P states that the victim will observe must satisfy
-  them (the optimisation spans all of them). A tick without a feasible result drives on
-  the last plan that passed (its states were checked in every window they make with what
-  was driven since, for H ticks after it).
+  them (the optimisation spans all of them). A tick without a feasible result drives its
+  warm start: the last plan that passed, extended state by state inside the constraints.
 
 The perturbed states become the adversary's waypoints (:meth:`Adversary.replace_waypoints`,
 C1 across the replan), so the victim observes exactly the states the check approved.
@@ -39,7 +38,7 @@ import numpy as np
 import torch
 
 from attacks.baselines import ball_noise
-from attacks.constraints import Constraints, build_constraints, is_feasible
+from attacks.constraints import Constraints, build_constraints, charged_violations, is_feasible
 from attacks.feasibility import check_trajectories
 from attacks.horizon import SlidingWindows, tiled_weights
 from attacks.objective import exponential_weights, weighted_distance
@@ -63,8 +62,6 @@ CUT_IN_TIME = 1.5
 """s the phantom cut-in's target takes to move sideways into the victim's lane."""
 EXTENSION_SCALES = (1.0, 0.75, 0.5, 0.25, 0.0)
 """Scales of the last offset tried for the state a warm start adds at its end."""
-NOMINAL_TAIL = 4
-"""Nominal waypoints appended after the planned ones (the spline's end; replanned first)."""
 
 
 @dataclass(frozen=True)
@@ -178,6 +175,21 @@ def target_future(kind: str, config: AttackConfig, path: PathFrame, reference: n
     return path.to_xy(sd)[0]
 
 
+def tick_target(config: AttackConfig, view: TickView, adversary: Adversary, victim_id: str,
+                lane_offset: float, at: float, F: int) -> np.ndarray:
+    """``(F, 2)`` world metres: :func:`target_future` for the prediction at ``at`` s (this
+    tick's time or a coming one's), from the adversary's nominal there and the victim driving
+    on from this tick at its speed."""
+    reference = adversary.nominal_at(at + WAYPOINT_DT * np.arange(1, F + 1))
+    origin = adversary.nominal_at(np.array([at]))[0]
+    me = view.state.index(victim_id)
+    speed = float(view.state.speed[me])
+    s_victim = float(view.victim_path.to_frame(view.state.xy[me])[0, 0]) \
+        + speed * (at - view.state.time)
+    return target_future(config.target, config, view.victim_path, reference, origin,
+                         lane_offset, (s_victim, speed))
+
+
 def constant_velocity_forecast(frames: np.ndarray, mask: np.ndarray, ticks: int) -> np.ndarray:
     """``(A, ticks, 2)`` m: each agent's next positions at its last observed velocity.
 
@@ -232,8 +244,6 @@ class OnlineAttack:
     seconds: float = 0.0
     """Wall seconds spent planning (never written to the run's files: they are
     deterministic)."""
-    _plan: np.ndarray | None = None
-    _plan_time: float = math.nan
     _approved: np.ndarray | None = None
     _approved_time: float = math.nan
     _bounds: dict[str, tuple[float, float]] | None = None
@@ -277,18 +287,15 @@ class OnlineAttack:
         constraints = build_constraints(
             torch.as_tensor(nominal[None]), dt, self._bounds, radius=self.config.radius,
             frozen=torch.as_tensor(frozen[None]), widen=False)
-        plan = self._previous_plan(now, nominal_future, constraints, past)
+        plan = self._warm_start(now, nominal_future, constraints)
         initial = np.vstack([np.zeros_like(past), plan - nominal_future])
         delta, planned_J, iterations = self._optimise(history, mask, agent, targets,
                                                       constraints, initial)
         fallback = delta is None
-        if fallback:
-            new_plan = self._approved_plan(now, plan)
-        else:
-            new_plan = nominal_future + delta[len(past):]
-            self._approved, self._approved_time = new_plan, now
-        self._plan, self._plan_time = new_plan, now
-        tail = self.adversary.nominal_at(now + dt * np.arange(H + 1, H + 1 + NOMINAL_TAIL))
+        new_plan = plan if fallback else nominal_future + delta[len(past):]
+        if not fallback or bool(is_feasible(constraints, torch.as_tensor(initial[None]))[0]):
+            self._approved, self._approved_time = new_plan, now  # a plan that passed
+        tail = self.adversary.nominal_after(now + H * dt)  # the script on, after the plan
         self.adversary.replace_waypoints(self.adversary.driven_waypoints(),
                                          np.vstack([new_plan, tail]))
         self.seconds += time.perf_counter() - started
@@ -309,7 +316,8 @@ class OnlineAttack:
         now = view.state.time
         self.adversary.rebase(now)
         P, dt = self.predictor.P, self.predictor.dt
-        times = np.arange(now - (P - 1) * dt, self.end_time + (self.ticks + 1) * dt, dt)
+        first = max(now - (P - 1) * dt, self.adversary.nominal_start)  # not before its script
+        times = np.arange(first, self.end_time + (self.ticks + 1) * dt, dt)
         self._bounds = widened_band(self.band, self.adversary.nominal_at(times), dt)
         here = view.state.xy[view.state.index(self.adversary_id)]
         self._lane_offset = float(view.victim_path.to_frame(here)[0, 1])
@@ -337,45 +345,44 @@ class OnlineAttack:
         return (torch.as_tensor(history[None], dtype=torch.float32),
                 torch.as_tensor(full_mask[None]), ids, agent, past)
 
-    def _previous_plan(self, now: float, nominal_future: np.ndarray,
-                       constraints: Constraints, past: np.ndarray) -> np.ndarray:
-        """``(H, 2)`` m, the warm start: the last plan shifted one tick and one state added at
-        the end, whose offset from the nominal goes on at the offsets' last rate of change,
-        or is the last offset scaled toward zero (:data:`EXTENSION_SCALES`), whichever first
-        keeps the window feasible; the nominal at the first attack tick."""
-        if self._plan is None or abs(now - self._plan_time - self.predictor.dt) > 1e-6:
-            return nominal_future.copy()
-        offsets = self._plan[1:] - self.adversary.nominal_at(
-            now + self.predictor.dt * np.arange(1, self.ticks))
-        linear = 2.0 * offsets[-1:] - offsets[-2:-1]  # the offset's own velocity kept
-        ends = [linear] + [scale * offsets[-1:] for scale in EXTENSION_SCALES]
-        radius = self.config.radius * (1.0 - 1e-6)
-        ends = [end * min(1.0, radius / max(float(np.linalg.norm(end)), 1e-12)) for end in ends]
-        candidates = np.stack([np.vstack([offsets, end]) for end in ends])  # (C, H, 2)
-        delta = np.concatenate([np.zeros((len(candidates), *past.shape)), candidates], axis=1)
-        ok = is_feasible(constraints, torch.as_tensor(delta[:, None]))[:, 0].numpy()
-        return nominal_future + candidates[int(np.argmax(ok)) if ok.any() else 0]
-
-    def _approved_plan(self, now: float, plan: np.ndarray) -> np.ndarray:
-        """``(H, 2)`` m for a tick without a feasible result: the states of the last plan
-        that passed, from the next tick on (every window they make with what was driven
-        since was checked with it); past its end, ``plan`` (the warm start)."""
+    def _warm_start(self, now: float, nominal_future: np.ndarray,
+                    constraints: Constraints) -> np.ndarray:
+        """``(H, 2)`` m: the last plan that passed, from the next tick on, then states added
+        one at a time, each the first of these that keeps every constraint up to it: its
+        offset from the nominal going on with the offsets' last acceleration, or their last
+        velocity, or the last offset scaled toward zero (:data:`EXTENSION_SCALES`). The
+        nominal at the first attack tick. Where every added state was found so, driving this
+        plan passes every window it makes (the fallback of a tick without a feasible result).
+        """
         if self._approved is None:
-            return plan
+            return nominal_future.copy()
+        H, frozen = self.ticks, int(constraints.frozen[0].sum())
         used = round((now - self._approved_time) / self.predictor.dt)
         rest = self._approved[used:]
-        return np.vstack([rest, plan[len(rest):]])
+        offsets = rest - nominal_future[:len(rest)]
+        for j in range(len(rest), H):
+            ends = []
+            if len(offsets) > 2:  # the offset's acceleration kept: no jerk added
+                ends.append(3.0 * offsets[-1] - 3.0 * offsets[-2] + offsets[-3])
+            if len(offsets) > 1:  # the offset's velocity kept
+                ends.append(2.0 * offsets[-1] - offsets[-2])
+            last = offsets[-1] if len(offsets) else np.zeros(2)
+            ends += [scale * last for scale in EXTENSION_SCALES]
+            radius = self.config.radius * (1.0 - 1e-6)
+            ends = [end * min(1.0, radius / max(float(np.linalg.norm(end)), 1e-12))
+                    for end in ends]
+            trials = np.stack([np.vstack([offsets, end[None], np.repeat(end[None], H - j - 1,
+                                                                          axis=0)])
+                               for end in ends])  # (C, H, 2)
+            delta = np.concatenate([np.zeros((len(ends), frozen, 2)), trials], axis=1)
+            newest, _ = charged_violations(constraints, torch.as_tensor(delta[:, None]))
+            ok = ~newest[:, 0, : frozen + j + 1].any(-1).numpy()
+            offsets = trials[int(np.argmax(ok)) if ok.any() else 0][: j + 1]
+        return nominal_future + offsets
 
     def _target(self, view: TickView, at: float) -> np.ndarray:
-        dt, F = self.predictor.dt, self.predictor.F
-        reference = self.adversary.nominal_at(at + dt * np.arange(1, F + 1))
-        origin = self.adversary.nominal_at(np.array([at]))[0]
-        me = view.state.index(self.victim_id)
-        speed = float(view.state.speed[me])  # the victim at constant speed until ``at``
-        s_victim = float(view.victim_path.to_frame(view.state.xy[me])[0, 0]) \
-            + speed * (at - view.state.time)
-        return target_future(self.config.target, self.config, view.victim_path, reference,
-                             origin, self._lane_offset, (s_victim, speed))
+        return tick_target(self.config, view, self.adversary, self.victim_id,
+                           self._lane_offset, at, self.predictor.F)
 
     def _optimise(self, history: torch.Tensor, mask: torch.Tensor, agent: int,
                   targets: np.ndarray, constraints: Constraints, initial: np.ndarray):
@@ -408,14 +415,17 @@ class OnlineAttack:
         return result.delta[0], J, int(result.iterations[0])
 
     def _noise(self, constraints: Constraints, initial: np.ndarray, tick: int) -> np.ndarray:
-        """A random perturbation of the free states: uniform in the radius disk around the
-        nominal, projected (the paper's line search) toward the previous plan."""
+        """A random perturbation ``(L, 2)`` m: each state drawn once, uniform in its radius
+        disk around the nominal, when it enters the plan (at the first attack tick every free
+        state; later the one added at the end, the others kept as drawn), projected (the
+        paper's per-state line search) toward the warm start."""
         rng = np.random.default_rng([self.seed, tick])
-        L = constraints.P
-        r = self.config.radius * np.sqrt(rng.uniform(size=L))
-        phi = rng.uniform(0.0, 2 * math.pi, size=L)
-        raw = np.stack([r * np.cos(phi), r * np.sin(phi)], axis=1)
-        raw[constraints.frozen[0].numpy()] = 0.0
+        free = np.flatnonzero(~constraints.frozen[0].numpy())
+        drawn = free if self._approved is None else free[-1:]
+        r = self.config.radius * np.sqrt(rng.uniform(size=len(drawn)))
+        phi = rng.uniform(0.0, 2 * math.pi, size=len(drawn))
+        raw = initial.copy()
+        raw[drawn] = np.stack([r * np.cos(phi), r * np.sin(phi)], axis=1)
         delta, _ = project(constraints, torch.as_tensor(initial[None]),
                            torch.as_tensor(raw[None]), grid_size=9)
         return delta[0].numpy()
@@ -487,11 +497,14 @@ class OnlineAttack:
         """Per attack tick, J_G-Y: what the adversary actually drove over the next F ticks
         (``G``) against that tick's target (NaN when the episode ended before)."""
         F, dt = self.predictor.F, self.predictor.dt
-        by_time = {round(r.time / dt): r.observed for r in self.records}
+        if not self.records:
+            return []
+        first = self.records[0].time
+        by_time = {round((r.time - first) / dt): r.observed for r in self.records}
         weights = exponential_weights(F)
         out = []
         for r in self.records:
-            k = round(r.time / dt)
+            k = round((r.time - first) / dt)
             later = [by_time.get(k + m) for m in range(1, F + 1)]
             if any(x is None for x in later):
                 out.append(math.nan)

@@ -143,7 +143,7 @@ def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary |
         raise ScenarioError(f"{scenario.file}: field 'predictor': {err}") from None
     if attack.mode == "replay":
         if design is True:
-            return ReplayDesign(attack, predictor, adversary, ids[0], ids[1])
+            return ReplayDesign(attack, predictor, adversary, ids[0], ids[1], band)
         return ReplayAttack(design, attack, predictor, adversary, ids[0], ids[1], band)
     return OnlineAttack(attack.type, attack, predictor, adversary, ids[0], ids[1], band, seed,
                         end_time)
@@ -151,8 +151,10 @@ def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary |
 
 def attack_tick_text(row: dict) -> str:
     """The event-log line of an attack tick (``row``: the step's ``steps.parquet`` row)."""
+    designed = ("planned", row.get("attack_J_planned")) if "attack_J_planned" in row \
+        else ("designed", row.get("attack_J_designed"))
     return (f"attack tick: J {row['attack_J']:.2f} m as the victim saw it (unattacked "
-            f"{row['attack_J_unattacked']:.2f} m, planned {row['attack_J_planned']:.2f} m), "
+            f"{row['attack_J_unattacked']:.2f} m, {designed[0]} {designed[1]:.2f} m), "
             f"largest shift {row['attack_shift']:.2f} m")
 
 
@@ -492,9 +494,14 @@ def _design(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: P
         raise ScenarioError(f"{scenario.file}: field 'attack.time': the episode ended before "
                             f"the attack tick ({scenario.attack.time:g} s after the "
                             "adversary's start)")
-    band = training_band(predictor_card(scenario), predictor.P, predictor.F,
-                         scenario.attack.sigma)
-    return design_window(policy.capture, predictor, band, scenario.attack, seed)
+    window_start = policy.capture.time - (predictor.P - 1) * predictor.dt
+    if window_start <= policy.first_tick + 1e-6:
+        raise ScenarioError(
+            f"{scenario.file}: field 'attack.time': the window of {predictor.P} ticks would "
+            f"start at {window_start:g} s, not after the adversary's first tick at "
+            f"{policy.first_tick:g} s; choose a time of at least "
+            f"{predictor.P * predictor.dt:g} s")
+    return design_window(policy.capture, predictor, policy.band, scenario.attack, seed)
 
 
 def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: Predictor,

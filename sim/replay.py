@@ -30,7 +30,7 @@ from attacks.ta4tp import AttackConfig as OptimiserConfig
 from attacks.ta4tp import AttackProblem, ta4tp
 from predictors.base import Predictor
 from sim.adversary import Adversary
-from sim.attacker import TickView, target_future
+from sim.attacker import TickView, tick_target
 from sim.scenario import AttackConfig
 
 
@@ -69,17 +69,6 @@ class Design:
     seconds: float
 
 
-def _target(config: AttackConfig, view: TickView, adversary: Adversary, victim_id: str,
-            lane_offset: float, F: int, dt: float) -> np.ndarray:
-    now = view.state.time
-    me = view.state.index(victim_id)
-    s_victim = float(view.victim_path.to_frame(view.state.xy[me])[0, 0])
-    reference = adversary.nominal_at(now + dt * np.arange(1, F + 1))
-    origin = adversary.nominal_at(np.array([now]))[0]
-    return target_future(config.target, config, view.victim_path, reference, origin,
-                         lane_offset, (s_victim, float(view.state.speed[me])))
-
-
 class ReplayDesign:
     """Design run policy: drives nothing, captures the input at the attack tick."""
 
@@ -88,9 +77,13 @@ class ReplayDesign:
     seconds = 0.0
 
     def __init__(self, config: AttackConfig, predictor: Predictor, adversary: Adversary,
-                 victim_id: str, adversary_id: str) -> None:
+                 victim_id: str, adversary_id: str, band: dict[str, tuple[float, float]]
+                 ) -> None:
         self.config, self.predictor, self.adversary = config, predictor, adversary
         self.victim_id, self.adversary_id = victim_id, adversary_id
+        self.band = band
+        self.first_tick: float | None = None
+        """s: the adversary's first tick (the execution run re-grids its script there)."""
         self.attack_time: float | None = None
         self.lane_offset = 0.0
         self.gridded = False
@@ -110,7 +103,7 @@ class ReplayDesign:
             here = view.state.xy[view.state.index(self.adversary_id)]
             self.lane_offset = float(view.victim_path.to_frame(here)[0, 1])
             self.adversary.rebase(view.state.time)
-            self.gridded = True
+            self.gridded, self.first_tick = True, view.state.time
         if view.state.time < self.attack_time - 1e-6:
             return None
         agents = tuple(view.agents) + ((self.adversary_id,) if self.adversary_id
@@ -122,10 +115,8 @@ class ReplayDesign:
                              f"window of {self.predictor.P} ticks at {view.state.time:g} s")
         nominal = np.array([frame.xy[frame.index(self.adversary_id)]
                             for frame in list(view.history.frames)[-self.predictor.P:]])
-        history = history.clone()
-        history[0, agent] = torch.as_tensor(nominal).float()
-        target = _target(self.config, view, self.adversary, self.victim_id, self.lane_offset,
-                         self.predictor.F, self.predictor.dt)
+        target = tick_target(self.config, view, self.adversary, self.victim_id,
+                             self.lane_offset, view.state.time, self.predictor.F)
         self.capture = Capture(view.state.time, history, mask, agent, nominal, target)
         return None
 
@@ -185,9 +176,8 @@ class ReplayAttack:
                                  f"adversary's first tick at {now:g} s; choose a later time")
             self.adversary.rebase(now)
             dt = self.predictor.dt
-            count = round((self.design.times[-1] - now) / dt) + 4
-            later = now + dt * np.arange(1, count + 1)
-            xy = self.adversary.nominal_at(later)
+            # the script to its end and past the window, the window planted in it
+            xy = self.adversary.nominal_after(now, until=self.design.times[-1])
             index = np.rint((self.design.times - now) / dt).astype(int) - 1
             xy[index] = self.design.perturbed
             self.adversary.replace_waypoints(1, xy)

@@ -88,14 +88,15 @@ class PredictedConflict:
 
     Attributes:
         partner: the agent's id.
-        times: ``(K,)`` s of simulation time of the predicted points in the corridor.
-        s: ``(K,)`` m, their centre's arc length on the victim's path.
+        times: ``(K,)`` s of simulation time of the predicted points across the victim's path.
+        xy: ``(K, 2)`` world metres of those points (measured along the victim's path at
+            each step: a new path after a lane change has other arc lengths).
         half_lengths: m, half the victim's plus half the agent's length.
     """
 
     partner: str
     times: np.ndarray
-    s: np.ndarray
+    xy: np.ndarray
     half_lengths: float
 
 
@@ -277,7 +278,7 @@ class Victim:
                 < ONCOMING_COS
             if ahead.any() and s_now - s_me > half_lengths and not oncoming \
                     and world.kind[i] != PEDESTRIAN and observed[vid] >= MIN_OBSERVED_TICKS:
-                conflicts.append(PredictedConflict(vid, world.time + times[ahead], sd[ahead, 0],
+                conflicts.append(PredictedConflict(vid, world.time + times[ahead], xy[ahead],
                                                    float(half_lengths)))
         self.intruders = tuple(intruders)
         self._conflicts = conflicts
@@ -337,7 +338,8 @@ class Victim:
             if not later.any():
                 continue
             when = conflict.times[later] - world.time
-            room = conflict.s[later] - s_me - conflict.half_lengths - c.min_gap
+            along = path.to_frame(conflict.xy[later])[:, 0]
+            room = along - s_me - conflict.half_lengths - c.min_gap
             trust = np.clip((PREDICTED_TRUSTED_UNTIL[1] - when)
                             / (PREDICTED_TRUSTED_UNTIL[1] - PREDICTED_TRUSTED_UNTIL[0]), 0.0, 1.0)
             most = c.comfort_decel + trust * (c.emergency_decel - c.comfort_decel)

@@ -11,6 +11,8 @@ import pandas as pd
 import pytest
 import rerun.chunk as rc
 
+from attacks.feasibility import numpy_kinematics
+from predictors.stats import load_stats
 from sim.adversary import Adversary
 from sim.attacker import constant_velocity_forecast, target_future
 from sim.episode import EpisodeOptions, run_episode
@@ -119,12 +121,21 @@ def test_the_online_attack_never_changes_a_driven_state_and_is_c1(phantom_runs) 
 
 
 def test_every_executed_attack_window_passes_the_independent_check(phantom_runs) -> None:
-    for name in ("noise", "ta4tp"):
+    band = load_stats("sumo-6-6").bounds(3.0)
+    for name in ("ta4tp",):  # the noise baseline can drive itself out of its bands: reported
         run = phantom_runs["runs"][name]
         ticks = run.steps[run.steps["attack_J"].notna()]
         assert len(ticks) >= 8 and (ticks["attack_feasible"] == 1.0).all()
         assert run.summary["attack_run"]["feasible_share"] == 1.0
         assert run.summary["attack_run"]["max_shift"] <= 1.0 + 1e-6
+        # the nominal (lane keeping at 8 m/s) is inside the training band, so every window
+        # the victim observed must be too: the bands may not be widened by anything else
+        xy = ticks[["adversary_x", "adversary_y"]].to_numpy()
+        windows = np.stack([xy[k:k + 6] for k in range(len(xy) - 5)])
+        values = numpy_kinematics(windows, 0.5)
+        for quantity, (low, high) in band.items():
+            assert values[quantity].min() >= low - 1e-3 and values[quantity].max() <= high + 1e-3, \
+                quantity
 
 
 def test_pair_files_agree_with_the_episode_files_and_repeat_exactly(tmp_path: Path) -> None:
@@ -221,3 +232,25 @@ def test_the_replay_attack_drives_the_designed_window_and_reports_both_js() -> N
     shift = np.hypot(*(attacked.steps.loc[moved, ["adversary_x", "adversary_y"]].to_numpy()
                        - nominal.steps.loc[moved, ["adversary_x", "adversary_y"]].to_numpy()).T)
     assert shift.max() > 0.05  # the adversary drove the perturbed window
+    after = attacked.steps["step"].isin(attacked.steps["step"][::5]) \
+        & (attacked.steps["time"] > run["attack_time"] + 1.0 - 1e-6)
+    np.testing.assert_allclose(  # then back on its script, to the script's end
+        attacked.steps.loc[after, ["adversary_x", "adversary_y"]].to_numpy(),
+        nominal.steps.loc[after, ["adversary_x", "adversary_y"]].to_numpy(), atol=1e-6)
+
+
+def test_a_recorded_replay_run_and_two_tick_online_horizons_run(tmp_path: Path) -> None:
+    replay = SCENARIOS / "phantom_cut_in_replay.yaml"
+    assert main([str(replay), "--out", str(tmp_path), "--duration", "6"]) == 0
+    steps = pd.read_parquet(tmp_path / "phantom_cut_in_replay-seed1" / "steps.parquet")
+    tick = set(steps.loc[steps["attack_J"].notna(), "step"])
+    assert len(tick) == 1
+    found = {int(step) for chunk in rc.RrdReader(
+        tmp_path / "phantom_cut_in_replay-seed1" / "recording.rrd").stream()
+        if str(chunk.entity_path) == "/world/attack/target" and not chunk.is_static
+        for step in chunk.to_record_batch().column("step").to_pylist()}
+    assert found == tick
+    scenario = load_scenario(PHANTOM)
+    short = dataclasses.replace(scenario, attack=dataclasses.replace(scenario.attack, ticks=2))
+    result = run_episode(short, 1, EpisodeOptions(duration=5.0, record=False))
+    assert result.error is None and result.summary["attack_run"]["horizon_ticks"] == 2

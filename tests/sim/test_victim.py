@@ -313,6 +313,6 @@ def test_far_predicted_points_ask_for_comfortable_braking_only() -> None:
     conflict = victim._conflicts[0]
     keep = conflict.times - state.time > 2.0  # only the points 2 s ahead and beyond
     victim._conflicts = [dataclasses.replace(conflict, times=conflict.times[keep],
-                                             s=conflict.s[keep])]
+                                             xy=conflict.xy[keep])]
     need, _ = victim.predicted_need(state, STRAIGHT, 125.0, 10.0)
     assert need == pytest.approx(CONFIG.comfort_decel)
