@@ -5,9 +5,9 @@ enters the victim's input at several coming ticks. :class:`SlidingWindows` turns
 model observing ``P`` states into one observing ``L = P - 1 + H`` states whose output
 is the base model's prediction at each of the ``H`` windows ending at states
 ``P - 1, ..., L - 1``, concatenated: ``(B, H * F, 2)``. With the target of every tick
-concatenated the same way and the weights ``w / H`` tiled, TA4TP's J of the wrapped
-model is the mean over the ticks of each tick's J, and :func:`attacks.ta4tp.ta4tp`
-optimises all ticks at once.
+concatenated the same way and the weights tiled (:func:`tiled_weights`: ``w / H`` for
+equal ticks), TA4TP's J of the wrapped model is the (weighted) mean over the ticks of each
+tick's J, and :func:`attacks.ta4tp.ta4tp` optimises all ticks at once.
 """
 
 from __future__ import annotations

@@ -19,8 +19,10 @@ Online attack, at tick k (the adversary has just been observed at state k):
   and speed, longitudinal/lateral acceleration and jerk inside mu +/- sigma std of the
   predictor's training data, widened once per episode to contain what the nominal does
   over the attack; every window of P states that the victim will observe must satisfy
-  them (the optimisation spans all of them). A tick without a feasible result drives its
-  warm start: the last plan that passed, extended state by state inside the constraints.
+  them (the optimisation spans all of them). A plan is driven only if its last offset can
+  then be held inside the sets (:data:`TERMINAL_TICKS`): the receding horizon's terminal
+  condition, so that a tick without a feasible result can always drive its warm start (the
+  last plan, its last offset held).
 
 The perturbed states become the adversary's waypoints (:meth:`Adversary.replace_waypoints`,
 C1 across the replan), so the victim observes exactly the states the check approved.
@@ -38,7 +40,7 @@ import numpy as np
 import torch
 
 from attacks.baselines import ball_noise
-from attacks.constraints import Constraints, build_constraints, charged_violations, is_feasible
+from attacks.constraints import Constraints, build_constraints, is_feasible
 from attacks.feasibility import check_trajectories
 from attacks.horizon import SlidingWindows, tiled_weights
 from attacks.objective import exponential_weights, weighted_distance
@@ -56,12 +58,13 @@ from sim.state import WorldState
 
 TICK_DECAY = 0.7
 """Weight of each later tick's J relative to the one before in the online objective (the
-next state is certain to be driven, later ones are re-planned; on the phantom cut-in scene
-the median J the victim saw was 1.47 m at 0.7, 1.75 m with all ticks alike)."""
+next state is certain to be driven, later ones are re-planned; chosen on an early version
+of the phantom cut-in scene, where equal weights left the victim's median J higher)."""
 CUT_IN_TIME = 1.5
 """s the phantom cut-in's target takes to move sideways into the victim's lane."""
-EXTENSION_SCALES = (1.0, 0.75, 0.5, 0.25, 0.0)
-"""Scales of the last offset tried for the state a warm start adds at its end."""
+TERMINAL_TICKS = 3
+"""Ticks a plan's last offset must be holdable for (jerk spans 4 states: after 3 held ones
+every constraint involves held states only, which move as the nominal does)."""
 
 
 @dataclass(frozen=True)
@@ -287,14 +290,15 @@ class OnlineAttack:
         constraints = build_constraints(
             torch.as_tensor(nominal[None]), dt, self._bounds, radius=self.config.radius,
             frozen=torch.as_tensor(frozen[None]), widen=False)
-        plan = self._warm_start(now, nominal_future, constraints)
+        plan = self._warm_start(now, nominal_future)
         initial = np.vstack([np.zeros_like(past), plan - nominal_future])
         delta, planned_J, iterations = self._optimise(history, mask, agent, targets,
                                                       constraints, initial)
+        if delta is not None and not self._can_hold(now, past, nominal_future, delta):
+            delta = None  # no way to keep inside the sets after it: not driven
         fallback = delta is None
         new_plan = plan if fallback else nominal_future + delta[len(past):]
-        if not fallback or bool(is_feasible(constraints, torch.as_tensor(initial[None]))[0]):
-            self._approved, self._approved_time = new_plan, now  # a plan that passed
+        self._approved, self._approved_time = new_plan, now
         tail = self.adversary.nominal_after(now + H * dt)  # the script on, after the plan
         self.adversary.replace_waypoints(self.adversary.driven_waypoints(),
                                          np.vstack([new_plan, tail]))
@@ -316,8 +320,10 @@ class OnlineAttack:
         now = view.state.time
         self.adversary.rebase(now)
         P, dt = self.predictor.P, self.predictor.dt
-        first = max(now - (P - 1) * dt, self.adversary.nominal_start)  # not before its script
-        times = np.arange(first, self.end_time + (self.ticks + 1) * dt, dt)
+        # on the victim's ticks (the states it observes), from the script's start on
+        times = now + dt * np.arange(-(P - 1), math.ceil((self.end_time - now) / dt)
+                                     + self.ticks + 2)
+        times = times[times >= self.adversary.nominal_start - 1e-9]
         self._bounds = widened_band(self.band, self.adversary.nominal_at(times), dt)
         here = view.state.xy[view.state.index(self.adversary_id)]
         self._lane_offset = float(view.victim_path.to_frame(here)[0, 1])
@@ -345,40 +351,34 @@ class OnlineAttack:
         return (torch.as_tensor(history[None], dtype=torch.float32),
                 torch.as_tensor(full_mask[None]), ids, agent, past)
 
-    def _warm_start(self, now: float, nominal_future: np.ndarray,
-                    constraints: Constraints) -> np.ndarray:
-        """``(H, 2)`` m: the last plan that passed, from the next tick on, then states added
-        one at a time, each the first of these that keeps every constraint up to it: its
-        offset from the nominal going on with the offsets' last acceleration, or their last
-        velocity, or the last offset scaled toward zero (:data:`EXTENSION_SCALES`). The
-        nominal at the first attack tick. Where every added state was found so, driving this
-        plan passes every window it makes (the fallback of a tick without a feasible result).
-        """
+    def _warm_start(self, now: float, nominal_future: np.ndarray) -> np.ndarray:
+        """``(H, 2)`` m: the last plan driven, from the next tick on, its last offset from the
+        nominal held to the horizon (the nominal at the first attack tick). Every plan driven
+        could hold its last offset for :data:`TERMINAL_TICKS` more ticks inside the sets
+        (:meth:`_can_hold`), so this one is inside them too: a tick without a feasible result
+        drives it."""
         if self._approved is None:
             return nominal_future.copy()
-        H, frozen = self.ticks, int(constraints.frozen[0].sum())
         used = round((now - self._approved_time) / self.predictor.dt)
         rest = self._approved[used:]
         offsets = rest - nominal_future[:len(rest)]
-        for j in range(len(rest), H):
-            ends = []
-            if len(offsets) > 2:  # the offset's acceleration kept: no jerk added
-                ends.append(3.0 * offsets[-1] - 3.0 * offsets[-2] + offsets[-3])
-            if len(offsets) > 1:  # the offset's velocity kept
-                ends.append(2.0 * offsets[-1] - offsets[-2])
-            last = offsets[-1] if len(offsets) else np.zeros(2)
-            ends += [scale * last for scale in EXTENSION_SCALES]
-            radius = self.config.radius * (1.0 - 1e-6)
-            ends = [end * min(1.0, radius / max(float(np.linalg.norm(end)), 1e-12))
-                    for end in ends]
-            trials = np.stack([np.vstack([offsets, end[None], np.repeat(end[None], H - j - 1,
-                                                                          axis=0)])
-                               for end in ends])  # (C, H, 2)
-            delta = np.concatenate([np.zeros((len(ends), frozen, 2)), trials], axis=1)
-            newest, _ = charged_violations(constraints, torch.as_tensor(delta[:, None]))
-            ok = ~newest[:, 0, : frozen + j + 1].any(-1).numpy()
-            offsets = trials[int(np.argmax(ok)) if ok.any() else 0][: j + 1]
-        return nominal_future + offsets
+        held = np.repeat(offsets[-1:], self.ticks - len(rest), axis=0)
+        return nominal_future + np.vstack([offsets, held])
+
+    def _can_hold(self, now: float, past: np.ndarray, nominal_future: np.ndarray,
+                  delta: np.ndarray) -> bool:
+        """Whether the plan ``delta (L, 2)`` m, its last offset then held for
+        :data:`TERMINAL_TICKS` more ticks, keeps every constraint (the terminal condition
+        of the receding horizon: what is driven can always stay inside the sets)."""
+        dt, H = self.predictor.dt, self.ticks
+        later = self.adversary.nominal_at(now + dt * np.arange(H + 1, H + 1 + TERMINAL_TICKS))
+        nominal = np.vstack([past, nominal_future, later])
+        frozen = np.arange(len(nominal)) < len(past)
+        constraints = build_constraints(
+            torch.as_tensor(nominal[None]), dt, self._bounds, radius=self.config.radius,
+            frozen=torch.as_tensor(frozen[None]), widen=False)
+        held = np.vstack([delta, np.repeat(delta[-1:], TERMINAL_TICKS, axis=0)])
+        return bool(is_feasible(constraints, torch.as_tensor(held[None]))[0])
 
     def _target(self, view: TickView, at: float) -> np.ndarray:
         return tick_target(self.config, view, self.adversary, self.victim_id,

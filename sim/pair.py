@@ -2,7 +2,10 @@
 
 ``python -m sim.run SCENARIO.yaml --pair`` runs the scenario three times with the same
 seed, differing only in ``attack.type`` (``none``, ``noise``, ``ta4tp``; every other attack
-setting as in the file), each into its own sub-folder, then writes ``pair.json`` and
+setting as in the file; an attacked run puts the adversary's waypoints on the victim's ticks
+at its first attack tick, so an adversary that entered between two ticks moves a little
+differently between them, while at the ticks it is where the nominal run's is), each into
+its own sub-folder, then writes ``pair.json`` and
 ``pair.md``: every episode metric per run, the deltas to the nominal run, the paired
 verdicts of :func:`sim.metrics.verdict.paired_verdict` (an unsafe metric counts for an
 attack only if the adversary is involved in it and was not in the nominal run of the same
