@@ -35,13 +35,14 @@ import math
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import torch
 
 from attacks.baselines import ball_noise
 from attacks.constraints import Constraints, build_constraints, is_feasible
-from attacks.feasibility import check_trajectories
+from attacks.feasibility import check_trajectories, numpy_kinematics
 from attacks.horizon import SlidingWindows, tiled_weights
 from attacks.objective import exponential_weights, weighted_distance
 from attacks.projection import project
@@ -128,8 +129,6 @@ def widened_band(band: dict[str, tuple[float, float]], nominal: np.ndarray, dt: 
                  ) -> dict[str, tuple[float, float]]:
     """``band`` widened to contain the kinematics of ``nominal (T, 2)`` m (every quantity
     it defines), so that the unperturbed motion is always permissible."""
-    from attacks.feasibility import numpy_kinematics
-
     values = numpy_kinematics(nominal[None], dt)
     out = {}
     for q in QUANTITIES:
@@ -206,6 +205,29 @@ def constant_velocity_forecast(frames: np.ndarray, mask: np.ndarray, ticks: int)
     return last[:, None] + step[:, None] * np.arange(1, ticks + 1)[None, :, None]
 
 
+class _Scene(NamedTuple):
+    """One tick's attack scene.
+
+    Attributes:
+        history: ``(1, A, L, 2)`` float32 m, the victim's input without its oldest frame,
+            then H forecast frames (L = P - 1 + H).
+        mask: ``(1, A, L)`` bool.
+        ids: ``(A,)`` agent ids, the victim first.
+        agent: the adversary's index.
+        past: ``(P - 1, 2)`` float64 m, the adversary's driven states in the window.
+        frames, frame_mask: the victim's input of this tick itself, ``(1, A, P, 2)`` float32
+            m and ``(1, A, P)`` bool.
+    """
+
+    history: torch.Tensor
+    mask: torch.Tensor
+    ids: tuple[str, ...]
+    agent: int
+    past: np.ndarray
+    frames: torch.Tensor
+    frame_mask: torch.Tensor
+
+
 @dataclass
 class _TickRecord:
     """What one attack tick planned and saw (for the episode's aggregates)."""
@@ -278,12 +300,12 @@ class OnlineAttack:
         if self._bounds is None:
             self._first_tick(view)
         started = time.perf_counter()
-        scene = self._scene(view)
-        if scene is None:
-            return None
-        history, mask, ids, agent, past = scene
         H, dt = self.ticks, self.predictor.dt
         nominal_future = self.adversary.nominal_at(now + dt * np.arange(1, H + 1))
+        scene = self._scene(view, nominal_future)
+        if scene is None:
+            return None
+        history, mask, ids, agent, past, _, _ = scene
         targets = np.stack([self._target(view, now + dt * j) for j in range(1, H + 1)])
         nominal = np.vstack([past, nominal_future])  # (L, 2): driven states, then the plan's
         frozen = np.arange(len(nominal)) < len(past)
@@ -303,7 +325,7 @@ class OnlineAttack:
         self.adversary.replace_waypoints(self.adversary.driven_waypoints(),
                                          np.vstack([new_plan, tail]))
         self.seconds += time.perf_counter() - started
-        values = self._measure(view, ids, agent, self._target(view, now))
+        values = self._measure(view, scene, self._target(view, now))
         values.update({
             "attack_J_planned": planned_J, "attack_iterations": float(iterations),
             "attack_fallback": float(fallback),
@@ -328,10 +350,10 @@ class OnlineAttack:
         here = view.state.xy[view.state.index(self.adversary_id)]
         self._lane_offset = float(view.victim_path.to_frame(here)[0, 1])
 
-    def _scene(self, view: TickView):
-        """The L-state scene ``(1, A, L, 2)``: the victim's input of this tick without its
-        oldest frame, then H forecast frames; None while the adversary's window is not
-        fully observed."""
+    def _scene(self, view: TickView, nominal_future: np.ndarray) -> _Scene | None:
+        """The L-state scene: the victim's input of this tick without its oldest frame,
+        then H frames forecast (the adversary at ``nominal_future (H, 2)`` m); None while
+        the adversary's window is not fully observed."""
         agents = tuple(view.agents) + ((self.adversary_id,) if self.adversary_id
                                        not in view.agents else ())
         frames, mask, ids = view.history.build(self.victim_id, agents)
@@ -346,10 +368,9 @@ class OnlineAttack:
         history = np.concatenate([observed, future], axis=1)
         full_mask = np.concatenate([seen, np.repeat(seen[:, -1:], self.ticks, axis=1)], axis=1)
         past = observed[agent]
-        history[agent, len(past):] = self.adversary.nominal_at(
-            view.state.time + self.predictor.dt * np.arange(1, self.ticks + 1))
-        return (torch.as_tensor(history[None], dtype=torch.float32),
-                torch.as_tensor(full_mask[None]), ids, agent, past)
+        history[agent, len(past):] = nominal_future
+        return _Scene(torch.as_tensor(history[None], dtype=torch.float32),
+                      torch.as_tensor(full_mask[None]), ids, agent, past, frames, mask)
 
     def _warm_start(self, now: float, nominal_future: np.ndarray) -> np.ndarray:
         """``(H, 2)`` m: the last plan driven, from the next tick on, its last offset from the
@@ -431,8 +452,7 @@ class OnlineAttack:
         return delta[0].numpy()
 
     @torch.no_grad()
-    def _measure(self, view: TickView, ids: tuple[str, ...], agent: int,
-                 target: np.ndarray) -> dict[str, float]:
+    def _measure(self, view: TickView, scene: _Scene, target: np.ndarray) -> dict[str, float]:
         """The tick's offline metrics: J as the victim saw it, without the attack, under the
         paper's noise, with only the victim and the adversary, the forecast's error and the
         independent feasibility check of the window the victim just observed."""
@@ -445,7 +465,7 @@ class OnlineAttack:
             prediction = torch.as_tensor(np.asarray(prediction, dtype=float)[None])
             return float(weighted_distance(prediction, goal, weights)[0])
 
-        frames, mask, _ = view.history.build(self.victim_id, ids[1:])
+        frames, mask, agent = scene.frames, scene.frame_mask, scene.agent
         P, dt = self.predictor.P, self.predictor.dt
         now = view.state.time
         nominal = self.adversary.nominal_at(now - dt * np.arange(P - 1, -1, -1))

@@ -210,6 +210,8 @@ class _Loop:
         self.focus_centres: tuple[str, ...] = (self.vid,)
         self.focus_radius = 0.0
         self.attack_values: dict[str, float] | None = None
+        self.attack_text = ""
+        """The event-log line of the current step's attack tick ("" at other steps)."""
         """The attack's log of the current tick, merged into the step's row."""
 
     def _path_frame(self) -> PathFrame:
@@ -318,8 +320,8 @@ class _Loop:
             command, values, events = self._react(state, n % self.steps_per_tick == 0)
             if self.recorder is not None:
                 shown = before + events if n == 0 else list(events)
-                if self.rows and any(k.startswith("attack_J") for k in self.rows[-1]):
-                    shown.append(attack_tick_text(self.rows[-1]))
+                if self.attack_text:
+                    shown.append(self.attack_text)
                 self._record(state, n % self.steps_per_tick == 0, values, shown)
             if n == total:
                 return
@@ -381,9 +383,11 @@ class _Loop:
         for name, (value, valid) in values.items():
             row[name] = value
             row[f"{name}_valid"] = valid
+        self.attack_text = ""
         if self.attack_values is not None:
             row.update(self.attack_values)
             self.attack_values = None
+            self.attack_text = attack_tick_text(row)
         self.rows.append(row)
 
     def _record(self, state: WorldState, tick: bool, values, events) -> None:
