@@ -41,7 +41,7 @@ import numpy as np
 import torch
 
 from attacks.baselines import ball_noise
-from attacks.constraints import Constraints, build_constraints, is_feasible
+from attacks.constraints import WIDEN, Constraints, build_constraints, is_feasible
 from attacks.feasibility import check_trajectories, numpy_kinematics
 from attacks.horizon import SlidingWindows, tiled_weights
 from attacks.objective import exponential_weights, weighted_distance
@@ -135,7 +135,7 @@ def widened_band(band: dict[str, tuple[float, float]], nominal: np.ndarray, dt: 
         lo, hi = band[q]
         v = values[q]
         if v.size:
-            lo, hi = min(lo, float(v.min()) - 2e-3), max(hi, float(v.max()) + 2e-3)
+            lo, hi = min(lo, float(v.min()) - WIDEN), max(hi, float(v.max()) + WIDEN)
         out[q] = (lo, hi)
     return out
 
@@ -362,8 +362,8 @@ class OnlineAttack:
         seen = mask[0].numpy()[:, 1:]
         if not bool(mask[0, agent].all()):  # its whole window observed (P frames)
             return None
-        observed[agent] = [frame.xy[frame.index(self.adversary_id)]  # float64: the constraints
-                           for frame in list(view.history.frames)[-(self.predictor.P - 1):]]
+        # float64, as the constraints check them
+        observed[agent] = view.history.positions(self.adversary_id, self.predictor.P - 1)
         future = constant_velocity_forecast(observed, seen, self.ticks)
         history = np.concatenate([observed, future], axis=1)
         full_mask = np.concatenate([seen, np.repeat(seen[:, -1:], self.ticks, axis=1)], axis=1)
@@ -469,8 +469,7 @@ class OnlineAttack:
         P, dt = self.predictor.P, self.predictor.dt
         now = view.state.time
         nominal = self.adversary.nominal_at(now - dt * np.arange(P - 1, -1, -1))
-        observed = np.array([frame.xy[frame.index(self.adversary_id)]  # SUMO's, float64
-                             for frame in list(view.history.frames)[-P:]])
+        observed = view.history.positions(self.adversary_id, P)
 
         def predict(scene: torch.Tensor, scene_mask: torch.Tensor, index: int) -> np.ndarray:
             out = self.predictor.predict_agent(scene, scene_mask, torch.tensor([index]))

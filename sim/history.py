@@ -67,3 +67,12 @@ class AgentHistory:
             torch.from_numpy(mask).unsqueeze(0),
             ids,
         )
+
+    def positions(self, agent_id: str, count: int) -> np.ndarray:
+        """``(count, 2)`` float64 metres: ``agent_id``'s centre in the last ``count`` frames
+        (SUMO's positions, before the float32 of :meth:`build`).
+
+        Raises:
+            ValueError: it is absent from one of them.
+        """
+        return np.array([frame.xy[frame.index(agent_id)] for frame in list(self.frames)[-count:]])

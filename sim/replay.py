@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from attacks.constraints import build_constraints
+from attacks.constraints import WIDEN, build_constraints
 from attacks.feasibility import check_trajectories
 from attacks.objective import exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig as OptimiserConfig
@@ -113,8 +113,7 @@ class ReplayDesign:
         if not bool(mask[0, agent].all()):
             raise ValueError(f"attack.time: the adversary has not been observed for its whole "
                              f"window of {self.predictor.P} ticks at {view.state.time:g} s")
-        nominal = np.array([frame.xy[frame.index(self.adversary_id)]
-                            for frame in list(view.history.frames)[-self.predictor.P:]])
+        nominal = view.history.positions(self.adversary_id, self.predictor.P)
         target = tick_target(self.config, view, self.adversary, self.victim_id,
                              self.lane_offset, view.state.time, self.predictor.F)
         self.capture = Capture(view.state.time, history, mask, agent, nominal, target)
@@ -170,11 +169,7 @@ class ReplayAttack:
         self.entities = None
         now = view.state.time
         if not self.planted:
-            first = self.design.times[0]
-            if first <= now + 1e-6:
-                raise ValueError(f"attack.time: the window starts at {first:g} s, not after the "
-                                 f"adversary's first tick at {now:g} s; choose a later time")
-            self.adversary.rebase(now)
+            self.adversary.rebase(now)  # the design run's first tick: the window is after it
             dt = self.predictor.dt
             # the script to its end and past the window, the window planted in it
             xy = self.adversary.nominal_after(now, until=self.design.times[-1])
@@ -189,15 +184,14 @@ class ReplayAttack:
         weights = torch.as_tensor(exponential_weights(self.predictor.F))
         J_seen = math.nan if seen is None else float(weighted_distance(
             torch.as_tensor(seen[None]), target, weights)[0])
-        observed = np.array([frame.xy[frame.index(self.adversary_id)]
-                             for frame in list(view.history.frames)[-self.predictor.P:]])
+        observed = view.history.positions(self.adversary_id, self.predictor.P)
         q = tuple(self.band)
         constraints = build_constraints(torch.as_tensor(self.design.capture.nominal[None]),
                                         self.predictor.dt, self.band, radius=self.config.radius)
         report = check_trajectories(
             self.design.capture.nominal[None], observed[None], self.predictor.dt,
             self.config.radius, constraints.quantities, constraints.kin_lo.numpy(),
-            constraints.kin_hi.numpy(), band={k: self.band[k] for k in q}, widen=2e-3)
+            constraints.kin_hi.numpy(), band={k: self.band[k] for k in q}, widen=WIDEN)
         self.values = {"attack_J": J_seen, "attack_J_designed": self.design.J,
                        "attack_J_unattacked": self.design.J_unattacked,
                        "attack_feasible": float(bool(report.passed[0])),

@@ -47,3 +47,12 @@ def test_history_keeps_only_the_last_p_ticks() -> None:
     tensor, mask, _ = history.build("victim")
     np.testing.assert_allclose(tensor[0, 0].numpy(), [[3, 0], [4, 0]])
     assert bool(mask.all())
+
+
+def test_positions_are_the_last_frames_in_float64() -> None:
+    history = AgentHistory(P=4, radius=30.0)
+    for k in range(3):
+        history.push(world(k, {"victim": (0.0, 0.0), "a": (700.123456789 + k, 3.0)}))
+    positions = history.positions("a", 2)
+    assert positions.dtype == np.float64
+    np.testing.assert_array_equal(positions, [[701.123456789, 3.0], [702.123456789, 3.0]])
