@@ -256,8 +256,9 @@ class Victim:
             knots = np.arange(len(track)) * self.predictor.dt
             xy = np.stack([np.interp(times, knots, track[:, c]) for c in (0, 1)], axis=1)
             sd = path.to_frame(xy)
+            along = path.to_frame(track[:3])[:, 0]  # now, 0.5 s and 1 s ahead
+            s_now = float(along[0])
             if observed[vid] >= MIN_OBSERVED_TICKS:
-                along = path.to_frame(track[:3])[:, 0]  # now, 0.5 s and 1 s ahead
                 self._predicted_accel[vid] = float(along[2] - 2 * along[1] + along[0]) \
                     / self.predictor.dt**2
             half_lengths = 0.5 * (world.length[me] + world.length[i])
@@ -273,7 +274,6 @@ class Victim:
             on_path = np.abs(sd[:, 1]) < 0.5 * (world.width[me] + world.width[i]) \
                 + PREDICTED_MARGIN
             ahead = on_path & (sd[:, 0] - s_me > half_lengths)
-            s_now = float(path.to_frame(world.xy[i])[0, 0])
             oncoming = math.cos(float(world.yaw[i] - path.heading_at(s_now)[0])) \
                 < ONCOMING_COS
             if ahead.any() and s_now - s_me > half_lengths and not oncoming \
