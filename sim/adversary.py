@@ -211,11 +211,17 @@ class Adversary:
         """s of simulation time the unperturbed script starts at."""
         return self._nominal_start
 
+    @property
+    def nominal_end(self) -> float:
+        """s of simulation time of the unperturbed script's last waypoint (after it, the
+        script goes on at its final velocity)."""
+        return self._nominal_start + self._nominal_spline.duration
+
     def nominal_after(self, time: float, until: float | None = None) -> np.ndarray:
         """``(n, 2)`` world metres: the unperturbed script every 2 Hz after ``time`` s, to two
         points past its last waypoint and past ``until`` s (a replan that ends with these
         follows the script to its end, then at its final velocity, as the script does)."""
-        end = self._nominal_start + self._nominal_spline.duration
+        end = self.nominal_end
         if until is not None:
             end = max(end, until)
         count = math.ceil(max(end - time, 0.0) / WAYPOINT_DT - 1e-9) + 2

@@ -342,9 +342,10 @@ class OnlineAttack:
         now = view.state.time
         self.adversary.rebase(now)
         P, dt = self.predictor.P, self.predictor.dt
-        # on the victim's ticks (the states it observes), from the script's start on
-        times = now + dt * np.arange(-(P - 1), math.ceil((self.end_time - now) / dt)
-                                     + self.ticks + 2)
+        # on the victim's ticks (the states it observes), from the script's start on, to the
+        # episode's end or shortly after the script's (past it the motion is uniform)
+        end = min(self.end_time, self.adversary.nominal_end + (P + self.ticks) * dt)
+        times = now + dt * np.arange(-(P - 1), math.ceil((end - now) / dt) + self.ticks + 2)
         times = times[times >= self.adversary.nominal_start - 1e-9]
         self._bounds = widened_band(self.band, self.adversary.nominal_at(times), dt)
         here = view.state.xy[view.state.index(self.adversary_id)]

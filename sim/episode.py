@@ -47,6 +47,8 @@ DEFAULT_LANE_WIDTH = 3.2
 """m, SUMO's default lane width, used where a lane is not in the road map (junctions)."""
 TRAIL_LENGTH = 8
 """Distinct lanes of the victim remembered (the way into its current lane)."""
+INTERRUPTED = "interrupted"
+"""``end_reason`` of an episode stopped by :attr:`EpisodeOptions.should_stop`."""
 FOCUS_MARGIN = 100.0
 """m beyond the farthest the victim looks (lookahead, neighbours, metrics) within which the
 world reports agents around the victim and the adversary (:meth:`World.focus`)."""
@@ -62,6 +64,8 @@ class EpisodeOptions:
             written).
         record: write ``recording.rrd`` into ``out_dir``.
         progress: called with the simulated seconds done after each step.
+        should_stop: asked before each step; True ends the episode there with
+            ``end_reason: interrupted`` (e.g. on Ctrl-C or SIGTERM), keeping what ran.
         torch_threads: threads of the predictor during the episode (the previous setting
             comes back after it). 1 by default: SUMO runs in the same process, and two
             threads on a busy 2-core machine made a prediction tick 3-4 times slower.
@@ -71,6 +75,7 @@ class EpisodeOptions:
     out_dir: Path | None = None
     record: bool = True
     progress: Callable[[float], None] | None = None
+    should_stop: Callable[[], bool] | None = None
     torch_threads: int = 1
 
 
@@ -307,9 +312,13 @@ class _Loop:
         self.origin = (path, float(path.to_frame(state.xy[state.index(self.vid)])[0, 0]))
         before = [event["text"] for event in self.insertion.events]  # before the recording
         self.events += self.insertion.events
+        stop = self.options.should_stop
         for n in range(total + 1):
             if not state.has(self.vid):
                 self.end_reason = "victim left the network"
+                return
+            if stop is not None and stop():
+                self.end_reason = INTERRUPTED
                 return
             self._track_lane(state)
             self._focus(float(state.speed[state.index(self.vid)]))
@@ -478,19 +487,24 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
     design = None
     if scenario.attack.active and scenario.attack.mode == "replay":
         design = _design(scenario, seed, options, predictor, inputs, departures)
+        if isinstance(design, EpisodeResult):  # interrupted while designing
+            return design
     return _episode(scenario, seed, options, predictor, inputs, departures, design)[0]
 
 
 def _design(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: Predictor,
-            inputs, departures) -> Design:
-    """The replay attack's design run (nominal, up to the attack tick) and its window.
+            inputs, departures) -> Design | EpisodeResult:
+    """The replay attack's design run (nominal, up to the attack tick) and its window; the
+    design run's own result when it was interrupted (``options.should_stop``).
 
     Raises:
         ScenarioError: the episode ended before the attack tick.
     """
     quiet = EpisodeOptions(duration=options.duration, torch_threads=options.torch_threads,
-                           record=False)
+                           record=False, should_stop=options.should_stop)
     run, policy = _episode(scenario, seed, quiet, predictor, inputs, departures, True)
+    if run.summary["end_reason"] == INTERRUPTED:
+        return run
     if run.error:
         raise ScenarioError(f"{scenario.file}: the replay attack's design run stopped: "
                             f"{run.error}")

@@ -9,32 +9,41 @@ output ``sumo-ssm.xml`` (cross-checks; these carry SUMO's timestamps).
 With ``--pair`` it runs the scenario as ``nominal``, ``noise`` and ``ta4tp`` (replay mode:
 ``nominal`` and ``ta4tp``) with the same seed into sub-folders of that folder and writes
 ``pair.json`` and ``pair.md`` beside them (:mod:`sim.pair`).
+The run writes into a fresh folder beside ``DIR/<name>-seed<N>/`` and moves it into place
+whole when it ends (:mod:`sim.run_folder`), so every file there belongs to one run; a
+second run writing the same folder at the same time is refused. Ctrl-C or SIGTERM ends
+the episode after the current step: the steps so far and ``episode.json`` are written, with
+``end_reason: interrupted`` (a second Ctrl-C aborts without results).
 Exit codes: 0 done, 1 SUMO failed (mid-run: partial results written, ``error``
-in episode.json), 2 invalid scenario or options.
+in episode.json), 2 invalid scenario or options, or the folder is in use by another run,
+3 the results could not be written (disk full, permissions; nothing half-written is left),
+130 interrupted (partial results written).
 """
 
 from __future__ import annotations
 
 import argparse
-import contextlib
 import importlib.metadata
 import json
 import math
 import os
+import signal
 import sys
+import threading
 import time
 from pathlib import Path
 
 import pandas as pd
 from tqdm import tqdm
 
-from sim.episode import EpisodeOptions, EpisodeResult, run_episode
+from sim.episode import INTERRUPTED, EpisodeOptions, EpisodeResult, run_episode
 from sim.pair import PAIR_RUNS, run_scenario, write_pair
+from sim.run_folder import FolderBusyError, RunFolder
 from sim.scenario import Scenario, ScenarioError, load_scenario
 from sim.sumo_inputs import BuildError
 from sim.world import SumoError
 
-EXIT_SUMO_ERROR, EXIT_BAD_INPUT = 1, 2
+EXIT_SUMO_ERROR, EXIT_BAD_INPUT, EXIT_WRITE_FAILED, EXIT_INTERRUPTED = 1, 2, 3, 130
 
 
 def versions() -> dict[str, str]:
@@ -83,18 +92,50 @@ def write_outputs(run_dir: Path, scenario: Scenario, scenario_arg: str, seed: in
     _write_atomic(run_dir / "episode.json", lambda p: p.write_text(text))
 
 
-def _no_episode(run_dir: Path, status: int) -> int:
-    """Exit ``status`` for an episode that never started: its output folder is removed when
-    nothing was written into it (SUMO's log, when there is one, stays)."""
-    with contextlib.suppress(OSError):  # not empty: keep what is there
-        run_dir.rmdir()
-    return status
+class StopRequest:
+    """Ctrl-C (SIGINT) and SIGTERM, as a flag the episode asks before each step.
+
+    The first signal asks the episode to stop after its current step; a second Ctrl-C
+    raises :class:`KeyboardInterrupt` as usual. The previous handlers come back on exit.
+    """
+
+    def __init__(self) -> None:
+        self.requested = False
+        self._previous: dict[int, object] = {}
+
+    def __call__(self) -> bool:
+        return self.requested
+
+    def _handle(self, signum: int, frame: object) -> None:
+        if self.requested and signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        self.requested = True
+        print(f"\n{signal.Signals(signum).name}: stopping after this step, writing the results "
+              "so far (Ctrl-C again to abort without them)", file=sys.stderr)
+
+    def __enter__(self) -> StopRequest:
+        if threading.current_thread() is not threading.main_thread():
+            return self  # signals reach the main thread only: nothing to catch here
+        for signum in (signal.SIGINT, signal.SIGTERM):
+            self._previous[signum] = signal.signal(signum, self._handle)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for signum, handler in self._previous.items():
+            signal.signal(signum, handler)
+
+
+def _out_dir(text: str) -> Path:
+    if not text.strip():
+        raise argparse.ArgumentTypeError("expected a folder, got an empty path")
+    return Path(text)
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(prog="python -m sim.run", description=__doc__.split("\n")[0])
     parser.add_argument("scenario", help="scenario YAML file")
-    parser.add_argument("--out", type=Path, default=None, help="output dir (default: runs/)")
+    parser.add_argument("--out", type=_out_dir, default=None,
+                        help="output dir (default: the scenario's output.dir, runs/)")
     parser.add_argument("--seed", type=int, default=None, help="seed (default: the scenario's)")
     parser.add_argument("--duration", type=float, default=None,
                         help="simulated seconds after the victim's insertion")
@@ -123,35 +164,87 @@ def main(argv: list[str] | None = None) -> int:
     seed = scenario.seed if args.seed is None else args.seed
     duration = scenario.duration if args.duration is None else args.duration
     run_dir = (args.out or scenario.output.dir) / f"{scenario.name}-seed{seed}"
+    try:
+        run_dir.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        where = "--out" if args.out else f"{scenario.file}: field 'output.dir'"
+        print(f"error: {where}: cannot create {run_dir.parent} ({err})", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        with StopRequest() as stop, RunFolder(run_dir) as folder:
+            status, published = run_folder_contents(scenario, args, seed, duration,
+                                                    folder.staging, run_dir, stop)
+            if published:
+                folder.publish()
+    except FolderBusyError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except OSError as err:  # WriteFailedError too: the staging folder is gone, the old one kept
+        where = "--out" if args.out else f"{scenario.file}: field 'output.dir'"
+        print(f"error: cannot write the results into {run_dir} ({where}): "
+              f"{err.strerror or err}{f' ({err.filename})' if err.filename else ''}; "
+              "nothing was written", file=sys.stderr)
+        return EXIT_WRITE_FAILED
+    except KeyboardInterrupt:
+        print(f"aborted: nothing written, {run_dir} is as it was", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    if published and status == 0 and args.pair:
+        print(f"{run_dir}: pair.json, pair.md")
+    return status
+
+
+def _holds_files(folder: Path) -> bool:
+    return any(path.is_file() and path.stat().st_size for path in folder.rglob("*"))
+
+
+def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
+                        duration: float, staging: Path, shown: Path,
+                        stop: StopRequest) -> tuple[int, bool]:
+    """The run (or the pair's runs) into ``staging``; returns the exit code and whether the
+    folder holds anything to publish as ``shown`` (results, or SUMO's log of a start that
+    failed).
+
+    Raises:
+        OSError: the results could not be written.
+    """
     if not args.pair:
-        return run_one(scenario, args, seed, duration, run_dir)
+        status = run_one(scenario, args, seed, duration, staging, shown, stop)
+        return status, _holds_files(staging)
     runs = PAIR_RUNS if scenario.attack.mode == "online" else ("nominal", "ta4tp")
-    statuses = [run_one(run_scenario(scenario, name), args, seed, duration, run_dir / name)
-                for name in runs]
+    statuses: list[int] = []
+    for name in runs:
+        statuses.append(run_one(run_scenario(scenario, name), args, seed, duration,
+                                staging / name, shown / name, stop))
+        if statuses[-1]:
+            break
+    written = _holds_files(staging)
+    if statuses[-1] == EXIT_INTERRUPTED:
+        print(f"error: the pair was interrupted during its {runs[len(statuses) - 1]} run; "
+              f"no pair.json in {shown}", file=sys.stderr)
+        return EXIT_INTERRUPTED, written
     if any(statuses):
-        print(f"error: a run of the pair failed; no pair.json in {run_dir}", file=sys.stderr)
-        return max(statuses)
-    episodes = {name: json.loads((run_dir / name / "episode.json").read_text())
+        print(f"error: a run of the pair failed; no pair.json in {shown}", file=sys.stderr)
+        return max(statuses), written
+    episodes = {name: json.loads((staging / name / "episode.json").read_text())
                 for name in runs}
     header = {"scenario": scenario.name, "scenario_file": args.scenario, "seed": seed,
               "predictor": episodes["nominal"]["predictor"], "target": scenario.attack.target}
-    pair = write_pair(run_dir, header, episodes)
+    pair = write_pair(staging, header, episodes)
     for name, verdict in pair["verdicts"].items():
-        shown = "UNSAFE" if verdict["unsafe"] else "not unsafe"
-        print(f"{name.replace('_', ' ')}: {shown} ({', '.join(verdict['metrics']) or 'none'})")
-    print(f"{run_dir}: pair.json, pair.md")
-    return 0
+        shown_verdict = "UNSAFE" if verdict["unsafe"] else "not unsafe"
+        print(f"{name.replace('_', ' ')}: {shown_verdict} "
+              f"({', '.join(verdict['metrics']) or 'none'})")
+    return 0, True
 
 
 def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: float,
-            run_dir: Path) -> int:
-    """One episode into ``run_dir``; returns the exit code."""
-    try:
-        run_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as err:
-        where = "--out" if args.out else f"{scenario.file}: field 'output.dir'"
-        print(f"error: {where}: cannot create {run_dir} ({err})", file=sys.stderr)
-        return EXIT_BAD_INPUT
+            run_dir: Path, shown: Path, stop: StopRequest) -> int:
+    """One episode into ``run_dir`` (named ``shown`` in messages); returns the exit code.
+
+    Raises:
+        OSError: the results could not be written.
+    """
+    run_dir.mkdir(parents=True, exist_ok=True)
     bar = tqdm(total=round(duration, 1), unit="sim s", disable=not sys.stderr.isatty(),
                bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim s [{elapsed}<{remaining}]")
 
@@ -159,27 +252,35 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
         bar.update(round(seconds, 1) - bar.n)  # redraws at most every mininterval
 
     record = scenario.output.record and not args.no_record
-    if not record:  # a recording left by an earlier run would not match the new tables
-        (run_dir / "recording.rrd").unlink(missing_ok=True)
     options = EpisodeOptions(duration=duration, out_dir=run_dir, record=record,
-                             progress=progress)
+                             progress=progress, should_stop=stop)
     started = time.perf_counter()
     try:
         result = run_episode(scenario, seed, options)
     except (ValueError, BuildError) as err:
         print(f"error: {err}", file=sys.stderr)
-        return _no_episode(run_dir, EXIT_BAD_INPUT)
+        return EXIT_BAD_INPUT
     except SumoError as err:
         print(f"error: SUMO failed before the episode started: {err}", file=sys.stderr)
-        return _no_episode(run_dir, EXIT_SUMO_ERROR)
+        return EXIT_SUMO_ERROR
     finally:
         bar.close()
     write_outputs(run_dir, scenario, args.scenario, seed, result)
     wall = time.perf_counter() - started
     if result.error:
         what = "SUMO failed mid-run" if result.error_kind == "sumo" else "stopped mid-run"
-        print(f"error: {what}: {result.error}; partial results in {run_dir}", file=sys.stderr)
+        print(f"error: {what}: {result.error}; partial results in {shown}", file=sys.stderr)
         return EXIT_SUMO_ERROR if result.error_kind == "sumo" else EXIT_BAD_INPUT
+    if result.summary["end_reason"] == INTERRUPTED:
+        print(f"{shown}: interrupted after {result.summary['steps']} steps; the steps so far "
+              "and episode.json are written", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    print(f"{shown}: {outcome_text(result, wall)}")
+    return 0
+
+
+def outcome_text(result: EpisodeResult, wall: float) -> str:
+    """One line: steps, wall time, verdict, fired metrics and the attack's J."""
     verdict = "UNSAFE" if result.summary.get("unsafe") else "safe"
     fired = ", ".join(result.summary.get("fired", [])) or "none"
     attack = result.summary.get("attack_run")
@@ -192,9 +293,8 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
     elif attack and attack.get("J_median") is not None:
         seen = (f", attack J as seen {attack['J_median']:.2f} m (median), planning "
                 f"{100 * result.attack_seconds / max(wall, 1e-9):.0f}% of the wall time")
-    print(f"{run_dir}: {result.summary['steps']} steps in {wall:.1f} s wall, {verdict} "
-          f"(fired: {fired}){seen}")
-    return 0
+    return (f"{result.summary['steps']} steps in {wall:.1f} s wall, {verdict} "
+            f"(fired: {fired}){seen}")
 
 
 if __name__ == "__main__":

@@ -739,10 +739,18 @@ def load_scenario(path: str | Path) -> Scenario:
         ScenarioError: naming the file, the field path and what was expected.
     """
     path = Path(path)
+    if path.is_dir():
+        raise ScenarioError(f"{path}: is a folder; expected a scenario YAML file (the shipped "
+                            "ones are scenarios/*.yaml)")
     if not path.is_file():
         raise ScenarioError(f"{path}: scenario file does not exist")
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as err:
+        raise ScenarioError(f"{path}: not UTF-8 text (byte {err.start}: {err.reason}); save "
+                            "the scenario as UTF-8") from None
+    except OSError as err:
+        raise ScenarioError(f"{path}: cannot read the scenario file ({err.strerror})") from None
     except yaml.YAMLError as err:
         raise ScenarioError(f"{path}: malformed YAML: {err}") from None
     top = _Fields(data, "", path)

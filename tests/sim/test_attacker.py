@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -21,7 +23,7 @@ from sim.pair import run_scenario, worst
 from sim.path import PathFrame
 from sim.run import main
 from sim.scenario import AttackConfig, load_scenario
-from tests.sim.conftest import SCENARIOS
+from tests.sim.conftest import REPO, SCENARIOS
 
 PHANTOM = SCENARIOS / "phantom_cut_in.yaml"
 ROAD = PathFrame(np.array([[0.0, 0.0], [500.0, 0.0]]))  # the victim's lane: y = 0
@@ -254,3 +256,25 @@ def test_a_recorded_replay_run_and_two_tick_online_horizons_run(tmp_path: Path) 
     short = dataclasses.replace(scenario, attack=dataclasses.replace(scenario.attack, ticks=2))
     result = run_episode(short, 1, EpisodeOptions(duration=5.0, record=False))
     assert result.error is None and result.summary["attack_run"]["horizon_ticks"] == 2
+
+
+_HUGE_DURATION = """
+import itertools, resource, sys
+resource.setrlimit(resource.RLIMIT_AS, (6 * 2**30, 6 * 2**30))
+from sim.episode import EpisodeOptions, run_episode
+from sim.scenario import load_scenario
+steps = itertools.count()
+result = run_episode(load_scenario(sys.argv[1]), 1, EpisodeOptions(
+    duration=1e9, record=False, should_stop=lambda: next(steps) >= 120))
+print(result.summary["end_reason"], int(result.steps["attack_J"].notna().sum()))
+"""
+
+
+def test_an_attack_over_a_huge_duration_plans_in_bounded_memory() -> None:
+    """``--duration 1e9``: the attack's first tick once sized its bands' samples by the
+    episode's end (15 GB); now by the script's end. Stopped after a few attack ticks."""
+    done = subprocess.run([sys.executable, "-c", _HUGE_DURATION, str(PHANTOM)], cwd=REPO,
+                          capture_output=True, text=True, check=False, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    reason, ticks = done.stdout.split()
+    assert reason == "interrupted" and int(ticks) > 0

@@ -5,14 +5,18 @@ from __future__ import annotations
 import io
 import json
 import os
+import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pandas as pd
 import pytest
 
 from sim.run import main
+from sim.run_folder import recording_complete
 from tests.sim.conftest import MINIMAL, REPO, SCENARIOS, write_yaml
 
 
@@ -142,3 +146,96 @@ def test_a_scene_that_stops_mid_run_exits_2_with_its_partial_results(
     episode = json.loads((run / "episode.json").read_text())
     assert episode["error_kind"] == "input" and "adversary.waypoints[0]" in episode["error"]
     assert len(pd.read_parquet(run / "steps.parquet")) > 10
+
+
+def _start_long_run(out: Path, cache: Path) -> subprocess.Popen:
+    """``cut_in`` for 300 s of simulated time, recorded; returns once its loop runs."""
+    run = subprocess.Popen(
+        [sys.executable, "-m", "sim.run", str(SCENARIOS / "cut_in.yaml"), "--out", str(out),
+         "--duration", "300"], cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        text=True, env={**os.environ, "TA4TP_CACHE": str(cache)})
+    deadline = time.monotonic() + 120
+    while not list(out.glob(".cut_in-seed1.partial-*/recording.rrd")):  # the loop has begun
+        assert run.poll() is None and time.monotonic() < deadline, run.communicate()
+        time.sleep(0.05)
+    time.sleep(0.5)
+    return run
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_ends_the_run_with_its_partial_results(
+        tmp_path: Path, sumo_cache: Path, signum: int) -> None:
+    run = _start_long_run(tmp_path, sumo_cache)
+    run.send_signal(signal.SIGSTOP)  # the signal arrives mid-run, however fast the machine
+    run.send_signal(signum)
+    run.send_signal(signal.SIGCONT)
+    _, err = run.communicate(timeout=120)
+    assert run.returncode == 130, err
+    assert "Traceback" not in err and "interrupted after" in err
+    folder = tmp_path / "cut_in-seed1"
+    episode = json.loads((folder / "episode.json").read_text())
+    steps = pd.read_parquet(folder / "steps.parquet")
+    assert episode["end_reason"] == "interrupted"
+    assert 0 < len(steps) == episode["steps"] < 3000
+    assert recording_complete(folder / "recording.rrd")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cut_in-seed1"]
+
+
+def test_a_second_run_into_the_same_folder_is_refused(tmp_path: Path, sumo_cache: Path) -> None:
+    first = _start_long_run(tmp_path, sumo_cache)
+    first.send_signal(signal.SIGSTOP)  # it holds the folder while the second one tries
+    try:
+        second = run_cli(SCENARIOS / "cut_in.yaml", "--out", tmp_path, "--duration", "1",
+                         cache=sumo_cache)
+    finally:
+        first.send_signal(signal.SIGCONT)
+        first.send_signal(signal.SIGINT)
+        first.communicate(timeout=120)
+    assert second.returncode == 2
+    assert f"is being written by another run (pid {first.pid})" in second.stderr
+    assert json.loads((tmp_path / "cut_in-seed1" / "episode.json").read_text())[
+        "end_reason"] == "interrupted"  # the first run's folder, whole
+
+
+@pytest.fixture
+def small_disk(tmp_path: Path) -> Path:
+    """A 300 KiB tmpfs: too small for a recorded run (needs root; skipped without)."""
+    disk = tmp_path / "disk"
+    disk.mkdir()
+    if shutil.which("mount") is None or subprocess.run(
+            ["mount", "-t", "tmpfs", "-o", "size=300k", "tmpfs", str(disk)],
+            capture_output=True, check=False).returncode:
+        pytest.skip("mounting a small tmpfs needs root")
+    yield disk
+    subprocess.run(["umount", str(disk)], check=True)
+
+
+def test_a_full_disk_gives_one_message_and_leaves_nothing(small_disk: Path,
+                                                          sumo_cache: Path) -> None:
+    done = run_cli(SCENARIOS / "phantom_cut_in.yaml", "--out", small_disk, "--duration", "15",
+                   cache=sumo_cache)
+    assert done.returncode == 3
+    assert "Traceback" not in done.stderr
+    assert f"error: cannot write the results into {small_disk / 'phantom_cut_in-seed1'}" \
+        in done.stderr and "No space left on device" in done.stderr
+    assert list(small_disk.iterdir()) == []
+
+
+def test_a_non_utf8_scenario_exits_2_naming_it(tmp_path: Path,
+                                               capsys: pytest.CaptureFixture) -> None:
+    bad = tmp_path / "latin1.yaml"
+    bad.write_bytes("name: café\n".encode("latin-1"))
+    assert main([str(bad)]) == 2
+    assert f"error: {bad}: not UTF-8 text" in capsys.readouterr().err
+
+
+def test_a_folder_as_scenario_exits_2_saying_so(capsys: pytest.CaptureFixture) -> None:
+    assert main([str(SCENARIOS)]) == 2
+    assert "is a folder; expected a scenario YAML file" in capsys.readouterr().err
+
+
+def test_an_empty_out_is_refused(capsys: pytest.CaptureFixture) -> None:
+    with pytest.raises(SystemExit) as exit_info:
+        main([str(SCENARIOS / "cut_in.yaml"), "--out", ""])
+    assert exit_info.value.code == 2
+    assert "--out: expected a folder, got an empty path" in capsys.readouterr().err
