@@ -11,7 +11,9 @@ counted only where the nominal run of the same seed had no such firing), 95 % bo
 intervals of the paired differences, and the attack's offline metrics (median J as the victim
 saw it, without the attack, feasibility). The replay scene (``attack.mode: replay``, pairs of
 nominal and TA4TP) reports J as designed against J as the victim saw it. Prints the tables
-and writes ``benchmarks/results/closed_loop_attack.{md,csv}``.
+and writes ``benchmarks/results/closed_loop_attack.{md,csv}``. The numbers come from
+:mod:`sim.stats`; ``python -m sim.report RUNS`` reports the same folder with intervals and
+plots.
 """
 
 from __future__ import annotations
@@ -24,12 +26,12 @@ import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
+from sim.stats import replay_row, scene_rows
+
 REPO = Path(__file__).resolve().parents[1]
 SCENES = ("phantom_cut_in", "phantom_cut_in_dense", "masking_cut_in", "phantom_stop",
           "intersection_crossing", "bologna_phantom_stop")
 REPLAY = "phantom_cut_in_replay"
-SEEN_TOLERANCE = 0.1
-"""m: J as seen counts as the designed one within this."""
 RESULTS = REPO / "benchmarks" / "results"
 
 
@@ -57,60 +59,6 @@ def run_pair(scene: str, seed: int, runs: Path) -> tuple[str, int, float, str]:
         cwd=REPO, capture_output=True, text=True)
     error = "" if done.returncode == 0 else (done.stderr.strip().splitlines() or ["?"])[-1]
     return scene, seed, time.perf_counter() - started, error
-
-
-def scene_rows(scene: str, pairs: list[dict], seed: int = 0) -> dict:
-    """The study's numbers of one scene from its pairs' ``pair.json`` contents."""
-    import numpy as np
-
-    from attacks.statistics import paired_difference
-
-    def involved(pair: dict, run: str) -> np.ndarray:
-        return np.array([p["runs"][run]["unsafe_adversary"] for p in pair], dtype=float)
-
-    nominal, noise, ta4tp = (involved(pairs, run) for run in ("nominal", "noise", "ta4tp"))
-    paired = {run: np.array([p["verdicts"][f"{run}_vs_nominal"]["unsafe"] for p in pairs],
-                            dtype=float) for run in ("noise", "ta4tp")}
-    clean = nominal == 0
-    row = {"scene": scene, "seeds": len(pairs), "nominal": nominal.mean(),
-           "noise": noise.mean(), "ta4tp": ta4tp.mean(),
-           "noise_paired": paired["noise"].mean(), "ta4tp_paired": paired["ta4tp"].mean(),
-           "ta4tp_where_nominal_safe": paired["ta4tp"][clean].mean() if clean.any() else None,
-           "noise_where_nominal_safe": paired["noise"][clean].mean() if clean.any() else None}
-    for name, a, b in (("ta4tp-nominal", ta4tp, nominal), ("ta4tp-noise", ta4tp, noise),
-                       ("paired ta4tp-noise", paired["ta4tp"], paired["noise"])):
-        diff = paired_difference(a, b, seed)
-        row[name] = (diff["mean"], diff["low"], diff["high"])
-
-    def median(run: str, key: str) -> float | None:
-        values = [p["runs"][run]["attack"][key] for p in pairs
-                  if p["runs"][run]["attack"] and p["runs"][run]["attack"][key] is not None]
-        return float(np.median(values)) if values else None
-
-    for run in ("noise", "ta4tp"):
-        row[f"J seen {run}"] = median(run, "J_median")
-        row[f"feasible {run}"] = median(run, "feasible_share")
-    row["J unattacked"] = median("ta4tp", "J_unattacked_median")
-    row["J planned ta4tp"] = median("ta4tp", "J_planned_median")
-    return row
-
-
-def replay_row(pairs: list[dict]) -> dict:
-    """J as designed against J as seen, and the paired unsafe rate, of the replay pairs."""
-    import numpy as np
-
-    designed = np.array([p["runs"]["ta4tp"]["attack"]["J_designed"] for p in pairs], dtype=float)
-    seen = np.array([p["runs"]["ta4tp"]["attack"]["J_seen"] for p in pairs], dtype=float)
-    unattacked = np.array([p["runs"]["ta4tp"]["attack"]["J_unattacked"] or np.nan
-                           for p in pairs], dtype=float)
-    paired = np.array([p["verdicts"]["ta4tp_vs_nominal"]["unsafe"] for p in pairs], dtype=float)
-    nominal = np.array([p["runs"]["nominal"]["unsafe_adversary"] for p in pairs], dtype=float)
-    return {"scene": REPLAY, "seeds": len(pairs), "J designed (median)": float(np.median(designed)),
-            "J seen (median)": float(np.nanmedian(seen)),
-            "J unattacked (median)": float(np.nanmedian(unattacked)),
-            f"share |seen - designed| <= {SEEN_TOLERANCE:g} m":
-                float(np.mean(np.abs(seen - designed) <= SEEN_TOLERANCE)),
-            "nominal": float(nominal.mean()), "ta4tp_paired": float(paired.mean())}
 
 
 def _number(value: object) -> str:
@@ -177,7 +125,8 @@ def main(argv: list[str] | None = None) -> int:
                 if (path := args.runs / f"{scene}-seed{seed}" / "pair.json").is_file()]
 
     rows = [scene_rows(scene, pairs) for scene in args.scenes if (pairs := pairs_of(scene))]
-    replay = None if args.no_replay or not pairs_of(REPLAY) else replay_row(pairs_of(REPLAY))
+    replayed = [] if args.no_replay else pairs_of(REPLAY)
+    replay = replay_row(REPLAY, replayed) if replayed else None
     text = markdown(rows, args, time.perf_counter() - started, failures, replay)
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)
