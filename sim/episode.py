@@ -163,6 +163,12 @@ def attack_tick_text(row: dict) -> str:
             f"largest shift {row['attack_shift']:.2f} m")
 
 
+def demand_args(scenario: Scenario) -> tuple[str, ...]:
+    """SUMO options of the scenario's demand beyond its files (its ``scale``)."""
+    scale = scenario.demand.scale
+    return () if scale == 1.0 else ("--scale", f"{scale:g}")
+
+
 def victim_id(scenario: Scenario) -> str:
     """The victim's SUMO id: the taken-over demand vehicle's, else :data:`VICTIM_ID`."""
     return scenario.victim.vehicle or VICTIM_ID
@@ -531,7 +537,8 @@ def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: 
     world_options = WorldOptions(seed=seed, step_length=scenario.step_length,
                                  begin=scenario.begin, ssm_vehicles=(victim_id(scenario),),
                                  ssm_file=out / "sumo-ssm.xml" if out else None,
-                                 log_file=out / "sumo.log" if out else None)
+                                 log_file=out / "sumo.log" if out else None,
+                                 extra_args=demand_args(scenario))
     with World(inputs, world_options) as world:
         insertion = Insertion(scenario, world, victim_id(scenario), adversary_id(scenario),
                               departures)

@@ -36,6 +36,50 @@ def _owner(lock: Path) -> str:
     return ""
 
 
+class FolderLock:
+    """An exclusive lock on ``path`` (a lock file holding the owner's pid), taken without
+    waiting; removed when released.
+
+    Raises:
+        FolderBusyError: on entry, when another process holds it; ``what`` names the
+            folder in the message.
+    """
+
+    def __init__(self, path: Path, what: Path) -> None:
+        self.path = path
+        self.what = what
+        self._fd: int | None = None
+
+    def __enter__(self) -> FolderLock:
+        while True:  # retried when the file was replaced while we took it
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                os.close(fd)
+                raise FolderBusyError(f"{self.what} is being written by another run"
+                                      f"{_owner(self.path)}; wait for it to end or choose "
+                                      "another output folder") from None
+            try:
+                same = os.stat(self.path).st_ino == os.fstat(fd).st_ino
+            except FileNotFoundError:  # its holder removed it as we took it
+                same = False
+            if same:
+                os.ftruncate(fd, 0)
+                os.write(fd, f"{os.getpid()}\n".encode())
+                self._fd = fd
+                return self
+            os.close(fd)
+
+    def __exit__(self, *exc: object) -> None:
+        if self._fd is None:
+            return
+        with contextlib.suppress(FileNotFoundError):
+            self.path.unlink()
+        os.close(self._fd)
+        self._fd = None
+
+
 class RunFolder:
     """The folder ``final`` of one run, see the module docstring.
 
@@ -47,18 +91,17 @@ class RunFolder:
     def __init__(self, final: Path) -> None:
         self.final = final
         self.staging = final.with_name(f".{final.name}.partial-{os.getpid()}")
-        self._lock_path = final.with_name(f".{final.name}.lock")
-        self._lock_fd: int | None = None
+        self._lock = FolderLock(final.with_name(f".{final.name}.lock"), final)
         self._published = False
 
     def __enter__(self) -> RunFolder:
         self.final.parent.mkdir(parents=True, exist_ok=True)
-        self._lock()
+        self._lock.__enter__()
         try:
             self._clear_leftovers()
             self.staging.mkdir()
         except BaseException:
-            self._unlock()
+            self._lock.__exit__()
             raise
         return self
 
@@ -68,7 +111,7 @@ class RunFolder:
             if not self._published:
                 shutil.rmtree(self.staging, ignore_errors=True)
         finally:
-            self._unlock()
+            self._lock.__exit__()
 
     def publish(self) -> None:
         """Replace ``final`` (if any) by the staging folder.
@@ -92,38 +135,6 @@ class RunFolder:
             raise WriteFailedError(err.errno, err.strerror, str(self.final)) from None
         self._published = True
         shutil.rmtree(old, ignore_errors=True)
-
-    # -- the lock ---------------------------------------------------------------------
-
-    def _lock(self) -> None:
-        """Take the lock file; retried when the file was replaced while we waited."""
-        while True:
-            fd = os.open(self._lock_path, os.O_RDWR | os.O_CREAT, 0o644)
-            try:
-                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except BlockingIOError:
-                os.close(fd)
-                raise FolderBusyError(f"{self.final} is being written by another run"
-                                 f"{_owner(self._lock_path)}; wait for it to end or choose "
-                                 "another output folder") from None
-            try:
-                same = os.stat(self._lock_path).st_ino == os.fstat(fd).st_ino
-            except FileNotFoundError:  # its holder removed it as we took it
-                same = False
-            if same:
-                os.ftruncate(fd, 0)
-                os.write(fd, f"{os.getpid()}\n".encode())
-                self._lock_fd = fd
-                return
-            os.close(fd)
-
-    def _unlock(self) -> None:
-        if self._lock_fd is None:
-            return
-        with contextlib.suppress(FileNotFoundError):
-            self._lock_path.unlink()
-        os.close(self._lock_fd)
-        self._lock_fd = None
 
     def _clear_leftovers(self) -> None:
         """Staging and old folders of earlier writers of this name (dead: we hold the lock)."""

@@ -9,10 +9,11 @@ was expected, before SUMO starts. The schema is documented in
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import math
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -73,11 +74,18 @@ class RandomTrips:
 
 @dataclass(frozen=True)
 class DemandConfig:
-    """Background traffic: generated random trips and/or route files, plus additionals."""
+    """Background traffic: generated random trips and/or route files, plus additionals.
+
+    Attributes:
+        scale: SUMO's ``--scale``: every vehicle of the demand (trips, routes, flows) is
+            inserted this many times on average (0.5 halves the traffic, 2 doubles it); the
+            victim and the adversary, inserted by us, are not scaled.
+    """
 
     random_trips: RandomTrips | None = None
     route_files: tuple[Path, ...] = ()
     additional_files: tuple[Path, ...] = ()
+    scale: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -461,7 +469,8 @@ def _demand(f: _Fields | None) -> DemandConfig:
             min_distance=trips.non_negative("min_distance", d.min_distance),
         )
         trips.finish()
-    demand = DemandConfig(random_trips, f.files("route_files"), f.files("additional_files"))
+    demand = DemandConfig(random_trips, f.files("route_files"), f.files("additional_files"),
+                          f.positive("scale", 1.0))
     f.finish()
     return demand
 
@@ -732,8 +741,14 @@ def _output(f: _Fields | None) -> OutputConfig:
     return output
 
 
-def load_scenario(path: str | Path) -> Scenario:
+def load_scenario(path: str | Path, overrides: Mapping[str, Any] | None = None) -> Scenario:
     """Read and validate one scenario YAML.
+
+    Args:
+        path: the scenario file.
+        overrides: dotted field path -> value set into the file's data before it is
+            validated (e.g. ``{"attack.iterations": 5, "demand.scale": 2}``; a sweep's axes);
+            missing mappings on the way are created.
 
     Raises:
         ScenarioError: naming the file, the field path and what was expected.
@@ -753,6 +768,8 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(f"{path}: cannot read the scenario file ({err.strerror})") from None
     except yaml.YAMLError as err:
         raise ScenarioError(f"{path}: malformed YAML: {err}") from None
+    for dotted, value in (overrides or {}).items():
+        data = _overridden(data, dotted, value, path)
     top = _Fields(data, "", path)
     network = top.sub("network")
     if network is None:
@@ -786,6 +803,29 @@ def load_scenario(path: str | Path) -> Scenario:
         top.fail("step_length", "a divisor of the 0.5 s prediction period (e.g. 0.1, 0.05, 0.25)")
     top.finish()
     return _resolve_departs(scenario, top)
+
+
+def _overridden(data: Any, dotted: str, value: Any, path: Path) -> dict:
+    """A deep copy of the file's ``data`` with the field at ``dotted`` set to ``value``."""
+    if not isinstance(data, dict):
+        raise ScenarioError(f"{path}: expected a mapping at the top level, "
+                            f"got {type(data).__name__}")
+    data = copy.deepcopy(data)
+    keys = dotted.split(".")
+    if not all(keys):
+        raise ScenarioError(f"{path}: override {dotted!r}: expected a dotted field path such as "
+                            "'attack.iterations'")
+    here = data
+    for depth, key in enumerate(keys[:-1]):
+        child = here.get(key)
+        if child is None:
+            child = here[key] = {}
+        if not isinstance(child, dict):
+            raise ScenarioError(f"{path}: override {dotted!r}: field "
+                                f"'{'.'.join(keys[:depth + 1])}' is not a mapping")
+        here = child
+    here[keys[-1]] = value
+    return data
 
 
 def _resolve_departs(scenario: Scenario, top: _Fields) -> Scenario:

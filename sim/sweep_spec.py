@@ -1,0 +1,214 @@
+"""A sweep file: scenes x variants x seeds, validated like a scenario, as a list of jobs.
+
+A sweep file (YAML)::
+
+    name: closed_loop_attack        # optional; the output folder's default name
+    scenes:                         # scenario files, relative to this file
+      - ../phantom_cut_in.yaml
+    seeds: {first: 1, count: 20}    # or a list of integers [1, 2, 5]
+    pair: true                      # each seed a nominal / noise / ta4tp pair (sim.run --pair)
+    record: false                   # write recording.rrd (default false)
+    duration: 15.0                  # optional: s per episode, else each scene's own
+    vary:                           # optional: scenario field -> values; all combinations
+      demand.scale: [0.5, 1.0, 2.0]
+      predictor.name: [cv, grip-sumo-6-6]
+
+Every scene is validated with every combination of ``vary`` before anything runs; path
+values in ``vary`` are read as the scenario reads its own paths (relative to the scenario
+file). Each job is one ``sim.run`` of one scene, variant and seed, keyed
+``<scene>[__<axis>=<value>...]-seed<N>``.
+"""
+
+from __future__ import annotations
+
+import itertools
+import os
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from sim.scenario import ScenarioError, load_scenario
+
+_KNOWN = ("name", "scenes", "seeds", "pair", "record", "duration", "vary")
+_UNSAFE_CHARACTERS = re.compile(r"[^A-Za-z0-9._=-]+")
+
+
+class SweepError(ValueError):
+    """A sweep file is invalid; the message names the file and the field."""
+
+
+@dataclass(frozen=True)
+class Job:
+    """One episode (or one pair) of a sweep.
+
+    Attributes:
+        key: unique name of the job; its folder under ``<out>/runs/``.
+        scene: the scenario's name.
+        scenario_file: the scenario file, absolute (workers load it).
+        scenario_arg: the scenario file as episode.json names it (relative to the working
+            folder when inside it).
+        overrides: dotted scenario field -> value of this variant.
+        variant_label: ``axis=value`` parts joined by ``__`` ("" without ``vary``).
+        seed: the episode's seed.
+        pair: run nominal / noise / ta4tp (``sim.run --pair``).
+        record: write ``recording.rrd``.
+        duration: s of the episode (None: the scene's).
+    """
+
+    key: str
+    scene: str
+    scenario_file: Path
+    scenario_arg: str
+    overrides: dict[str, Any] = field(default_factory=dict)
+    variant_label: str = ""
+    seed: int = 0
+    pair: bool = False
+    record: bool = False
+    duration: float | None = None
+
+    def row(self) -> dict[str, Any]:
+        """The job's fields of an index row (JSON-ready)."""
+        return {"key": self.key, "scene": self.scene, "scenario_file": self.scenario_arg,
+                "variant": self.overrides, "variant_label": self.variant_label,
+                "seed": self.seed, "pair": self.pair}
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """A validated sweep file.
+
+    Attributes:
+        name: the sweep's name.
+        file: the sweep file.
+        jobs: every job, in the order scenes x variants x seeds.
+    """
+
+    name: str
+    file: Path
+    jobs: tuple[Job, ...]
+
+
+def _fail(file: Path, where: str, expected: str) -> SweepError:
+    return SweepError(f"{file}: field '{where}': expected {expected}")
+
+
+def _seeds(file: Path, value: Any) -> list[int]:
+    if isinstance(value, dict) and set(value) == {"first", "count"}:
+        first, count = value["first"], value["count"]
+        if all(isinstance(v, int) and not isinstance(v, bool) for v in (first, count)) \
+                and count >= 1 and first >= 0 and first + count <= 2**31:
+            return list(range(first, first + count))
+    elif isinstance(value, list) and value and all(
+            isinstance(v, int) and not isinstance(v, bool) and 0 <= v < 2**31 for v in value):
+        if len(set(value)) == len(value):
+            return list(value)
+        raise _fail(file, "seeds", "distinct seeds, got a repeated one")
+    raise _fail(file, "seeds", "a list of integers in [0, 2^31) or {first: N, count: M} "
+                               f"with count >= 1, got {value!r}")
+
+
+def _flag(file: Path, data: dict, key: str) -> bool:
+    value = data.get(key, False)
+    if not isinstance(value, bool):
+        raise _fail(file, key, f"true or false, got {value!r}")
+    return value
+
+
+def _plain(value: Any) -> str:
+    text = Path(value).stem if isinstance(value, str) and "/" in value else str(value)
+    return _UNSAFE_CHARACTERS.sub("-", text)
+
+
+def _variants(file: Path, value: Any) -> list[dict[str, Any]]:
+    if value is None:
+        return [{}]
+    if not isinstance(value, dict) or not value:
+        raise _fail(file, "vary", "a mapping of scenario field paths to lists of values")
+    for axis, values in value.items():
+        if not isinstance(values, list) or not values:
+            raise _fail(file, f"vary.{axis}", f"a non-empty list of values, got {values!r}")
+    axes = list(value)
+    return [dict(zip(axes, combination, strict=True))
+            for combination in itertools.product(*(value[axis] for axis in axes))]
+
+
+def _shown(path: Path) -> str:
+    """``path`` as episode files name it: relative to the working folder when inside it."""
+    path = Path(os.path.normpath(path.absolute()))
+    if path.is_relative_to(Path.cwd()):
+        return path.relative_to(Path.cwd()).as_posix()
+    return path.as_posix()
+
+
+def _label(variant: dict[str, Any]) -> str:
+    return "__".join(f"{axis}={_plain(v)}" for axis, v in variant.items())
+
+
+def load_sweep(path: str | Path) -> Sweep:
+    """Read and validate a sweep file, and every scene of it with every variant.
+
+    Raises:
+        SweepError: naming the file and the field (a scene's own error names the scene's
+            file and field too).
+    """
+    file = Path(path)
+    if file.is_dir() or not file.is_file():
+        raise SweepError(f"{file}: no such sweep file")
+    try:
+        data = yaml.safe_load(file.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as err:
+        raise SweepError(f"{file}: not UTF-8 text (byte {err.start}: {err.reason})") from None
+    except yaml.YAMLError as err:
+        raise SweepError(f"{file}: malformed YAML: {err}") from None
+    if not isinstance(data, dict):
+        raise SweepError(f"{file}: expected a mapping with 'scenes' and 'seeds'")
+    unknown = sorted(set(map(str, data)) - set(_KNOWN))
+    if unknown:
+        raise _fail(file, unknown[0], f"no such key (known keys: {', '.join(_KNOWN)})")
+    name = data.get("name", file.stem)
+    if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9._-]+", name) \
+            or name in (".", ".."):
+        raise _fail(file, "name", f"a plain name (letters, digits, '-', '_', '.'), got {name!r}")
+    scenes = data.get("scenes")
+    if not isinstance(scenes, list) or not scenes or not all(isinstance(s, str) for s in scenes):
+        raise _fail(file, "scenes", "a non-empty list of scenario files")
+    if "seeds" not in data:
+        raise _fail(file, "seeds", "a list of seeds or {first: N, count: M} (required)")
+    seeds = _seeds(file, data["seeds"])
+    pair, record = _flag(file, data, "pair"), _flag(file, data, "record")
+    duration = data.get("duration")
+    if duration is not None and (isinstance(duration, bool) or not isinstance(
+            duration, int | float) or not 0 < duration <= 86400):
+        raise _fail(file, "duration", f"seconds in (0, 86400], got {duration!r}")
+    variants = _variants(file, data.get("vary"))
+    labels = [_label(v) for v in variants]
+    if len(set(labels)) != len(labels):
+        raise _fail(file, "vary", "values that stay distinct as folder names "
+                                  f"({', '.join(sorted(labels))})")
+    jobs: list[Job] = []
+    names: dict[str, str] = {}
+    for index, scene in enumerate(scenes):
+        scene_file = (file.parent / scene).resolve()
+        arg = _shown(file.parent / scene)
+        for variant, label in zip(variants, labels, strict=True):
+            try:
+                scenario = load_scenario(scene_file, variant)
+            except ScenarioError as err:
+                where = f" with {label}" if label else ""
+                raise SweepError(f"{file}: field 'scenes[{index}]'{where}: {err}") from None
+            if pair and not scenario.attack.active:
+                raise SweepError(f"{file}: field 'pair': scene {scene} has no attack settings "
+                                 "(attack.type ta4tp or noise, a target) for a pair")
+            if names.setdefault(scenario.name, scene) != scene:
+                raise _fail(file, f"scenes[{index}]", f"scenes with distinct names; "
+                                                      f"{scene} and {names[scenario.name]} "
+                                                      f"are both {scenario.name!r}")
+            jobs += [Job(key=f"{scenario.name}{'__' + label if label else ''}-seed{seed}",
+                         scene=scenario.name, scenario_file=scene_file, scenario_arg=arg,
+                         overrides=variant, variant_label=label, seed=seed, pair=pair,
+                         record=record, duration=None if duration is None else float(duration))
+                     for seed in seeds]
+    return Sweep(name=name, file=file, jobs=tuple(jobs))

@@ -1,0 +1,209 @@
+"""``python -m sim.sweep``: local pool and Ray give the same files; kills, Ctrl-C, a second
+driver and failing episodes lose and duplicate nothing (real SUMO episodes)."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from sim.sweep import main
+from sim.sweep_job import EXIT_CRASHED, run_job
+from sim.sweep_spec import load_sweep
+from tests.sim.conftest import MINIMAL, REPO
+
+STOPS_MID_RUN = MINIMAL.replace("name: minimal", "name: stops").replace(
+    "lanes: 2,", "lanes: 1,") + (
+    "adversary:\n  route: [B1A1]\n  depart: 2.0\n  behaviour: waypoints\n"
+    "  waypoint_frame: world\n  waypoints: [[0, 0], [5, 0]]\n")
+"""A scene whose adversary's first waypoint does not fit what happened: it stops mid-run
+(exit 2, partial results)."""
+
+
+def _write_sweep(folder: Path, text: str) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "good.yaml").write_text(MINIMAL)
+    (folder / "stops.yaml").write_text(STOPS_MID_RUN)
+    path = folder / "sweep.yaml"
+    path.write_text(text)
+    return path
+
+
+def _rows(out: Path) -> list[dict]:
+    return [json.loads(line) for line in (out / "index.jsonl").read_text().splitlines()]
+
+
+def _last_rows(out: Path) -> dict[str, dict]:
+    return {row["key"]: row for row in _rows(out)}
+
+
+def _exactly_once(out: Path, sweep: Path) -> None:
+    """Every job of ``sweep`` done, its folder there once, nothing half-written left."""
+    keys = {job.key for job in load_sweep(sweep).jobs}
+    last = _last_rows(out)
+    assert set(last) == keys and all(row["status"] == "done" for row in last.values())
+    assert {p.name for p in (out / "runs").iterdir()} == keys
+    for key in keys:
+        assert json.loads((out / "runs" / key / "episode.json").read_text())["error"] is None
+
+
+@pytest.fixture(scope="module")
+def local_sweep(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, int]:
+    """Two scenes x two seeds on two local workers: the good scene and one that stops."""
+    folder = tmp_path_factory.mktemp("sweep")
+    sweep = _write_sweep(folder, "scenes: [good.yaml, stops.yaml]\nseeds: [1, 2]\n"
+                                 "duration: 2\n")
+    out = folder / "out"
+    status = main([str(sweep), "--out", str(out), "--workers", "2"])
+    return sweep, out, status
+
+
+def test_a_failing_episode_is_recorded_and_the_sweep_goes_on(local_sweep) -> None:
+    _, out, status = local_sweep
+    assert status == 1
+    last = _last_rows(out)
+    assert sorted(last) == ["minimal-seed1", "minimal-seed2", "stops-seed1", "stops-seed2"]
+    failed = last["stops-seed1"]
+    assert (failed["status"], failed["exit_code"], failed["lost"]) == ("failed", 2, False)
+    assert "stopped mid-run" in failed["error"]
+    partial = json.loads((out / failed["path"] / "episode.json").read_text())
+    assert partial["end_reason"] == "error"  # its partial results are kept
+    assert last["minimal-seed1"]["status"] == "done"
+    assert "stops-seed1" in (out / "report" / "report.md").read_text()  # listed as failed
+
+
+def test_resume_runs_nothing_twice_and_a_plain_rerun_is_refused(
+        local_sweep, capsys: pytest.CaptureFixture) -> None:
+    sweep, out, _ = local_sweep
+    assert main([str(sweep), "--out", str(out)]) == 2
+    assert "already holds a sweep (index.jsonl); pass --resume" in capsys.readouterr().err
+    rows = len(_rows(out))
+    assert main([str(sweep), "--out", str(out), "--resume", "--no-report"]) == 1
+    assert "4 jobs, 0 to run (4 done before)" in capsys.readouterr().out
+    assert len(_rows(out)) == rows
+    assert main([str(sweep), "--out", str(out), "--resume", "--retry-failed",
+                 "--no-report"]) == 1
+    assert len(_rows(out)) == rows + 2  # the two failed ones ran again, nothing else
+    assert len(_last_rows(out)) == 4
+
+
+def test_ray_gives_the_same_files_as_the_local_pool(local_sweep, tmp_path: Path) -> None:
+    sweep, local, _ = local_sweep
+    out = tmp_path / "ray"
+    assert main([str(sweep), "--out", str(out), "--backend", "ray", "--workers", "2",
+                 "--no-report"]) == 1
+    assert _last_rows(out).keys() == _last_rows(local).keys()
+    for key, row in _last_rows(local).items():
+        assert _last_rows(out)[key]["status"] == row["status"]
+        for name in ("episode.json", "steps.parquet"):
+            assert (out / "runs" / key / name).read_bytes() == \
+                (local / "runs" / key / name).read_bytes(), (key, name)
+
+
+def _start_sweep(sweep: Path, out: Path, tmp: Path, *extra: str) -> subprocess.Popen:
+    return subprocess.Popen(
+        [sys.executable, "-m", "sim.sweep", str(sweep), "--out", str(out), "--workers", "1",
+         "--no-report", *extra], cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        text=True, env={**os.environ, "TMPDIR": str(tmp)})
+
+
+def _wait_for(condition, process: subprocess.Popen, seconds: float = 120) -> None:
+    deadline = time.monotonic() + seconds
+    while not condition():
+        assert process.poll() is None and time.monotonic() < deadline, process.communicate()
+        time.sleep(0.02)
+
+
+def test_a_killed_worker_then_resume_gives_every_episode_once(tmp_path: Path) -> None:
+    sweep = _write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: [1, 2, 3]\nduration: 25\n")
+    out, tmp = tmp_path / "out", tmp_path / "tmp"
+    tmp.mkdir()
+    driver = _start_sweep(sweep, out, tmp)
+    _wait_for(lambda: list(tmp.glob("ta4tp-job-*")), driver)
+    worker = int(next(tmp.glob("ta4tp-job-*")).name.split("-")[2])
+    os.kill(worker, signal.SIGKILL)
+    _, err = driver.communicate(timeout=300)
+    assert driver.returncode == 1, err
+    lost = [row for row in _rows(out) if row["lost"]]
+    assert len(lost) == 1 and "died (signal 9 (SIGKILL))" in lost[0]["error"]
+    assert sum(row["status"] == "done" for row in _rows(out)) == 2  # the others ran on
+    again = _start_sweep(sweep, out, tmp, "--resume")
+    assert again.wait(timeout=300) == 0
+    _exactly_once(out, sweep)
+    assert list(tmp.iterdir()) == []  # no worker's temporary folder left
+
+
+def test_ctrl_c_stops_the_sweep_and_resume_finishes_it(tmp_path: Path) -> None:
+    sweep = _write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: [1, 2, 3, 4]\nduration: 8\n")
+    out, tmp = tmp_path / "out", tmp_path / "tmp"
+    tmp.mkdir()
+    driver = _start_sweep(sweep, out, tmp)
+    _wait_for(lambda: (out / "index.jsonl").is_file(), driver)
+    driver.send_signal(signal.SIGINT)
+    _, err = driver.communicate(timeout=120)
+    assert driver.returncode == 130, err
+    assert "Traceback" not in err and "--resume" in err
+    finished = _rows(out)
+    assert finished and len(finished) < 4 and all(row["status"] == "done" for row in finished)
+    assert list(tmp.iterdir()) == []  # the worker was stopped and cleaned up after itself
+    assert main([str(sweep), "--out", str(out), "--resume", "--no-report"]) == 0
+    _exactly_once(out, sweep)
+    assert len(_rows(out)) == 4
+
+
+def test_a_second_driver_on_the_same_folder_is_refused(
+        tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    sweep = _write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: [1]\nduration: 2\n")
+    out = tmp_path / "out"
+    driver = _start_sweep(sweep, out, tmp_path)
+    _wait_for(lambda: (out / ".sweep.lock").is_file(), driver)
+    driver.send_signal(signal.SIGSTOP)
+    try:
+        assert main([str(sweep), "--out", str(out)]) == 2
+    finally:
+        driver.send_signal(signal.SIGCONT)
+        driver.communicate(timeout=120)
+    assert f"is being written by another run (pid {driver.pid})" in capsys.readouterr().err
+    assert driver.returncode == 0
+
+
+def test_an_exception_in_an_episode_is_its_outcome_with_traceback(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    sweep = _write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: [1]\n")
+
+    def crash(*args: object) -> None:
+        raise RuntimeError("the predictor returned NaN")
+
+    monkeypatch.setattr("sim.sweep_job.run_folder_contents", crash)
+    outcome = run_job(load_sweep(sweep).jobs[0])
+    assert outcome.exit_code == EXIT_CRASHED and not outcome.lost
+    assert outcome.error == "RuntimeError: the predictor returned NaN"
+    assert "Traceback" in outcome.traceback and "crash" in outcome.traceback
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--address", "x:1"], "--address needs --backend ray"),
+    (["--retry-failed"], "--retry-failed needs --resume"),
+    (["--workers", "0"], "expected an integer >= 1"),
+    (["--out", ""], "expected a folder, got an empty path"),
+])
+def test_bad_options_exit_2(tmp_path: Path, args: list[str], message: str,
+                            capsys: pytest.CaptureFixture) -> None:
+    sweep = _write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: [1]\n")
+    with pytest.raises(SystemExit) as exit_info:
+        main([str(sweep), *args])
+    assert exit_info.value.code == 2 and message in capsys.readouterr().err
+
+
+def test_a_bad_sweep_file_exits_2_naming_it(tmp_path: Path,
+                                            capsys: pytest.CaptureFixture) -> None:
+    sweep = _write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: many\n")
+    assert main([str(sweep), "--out", str(tmp_path / "out")]) == 2
+    assert f"error: {sweep}: field 'seeds'" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
