@@ -18,18 +18,19 @@ from sim.sweep_job import EXIT_CRASHED, run_job
 from sim.sweep_spec import load_sweep
 from tests.sim.conftest import MINIMAL, REPO
 
-STOPS_MID_RUN = MINIMAL.replace("name: minimal", "name: stops").replace(
-    "lanes: 2,", "lanes: 1,") + (
-    "adversary:\n  route: [B1A1]\n  depart: 2.0\n  behaviour: waypoints\n"
-    "  waypoint_frame: world\n  waypoints: [[0, 0], [5, 0]]\n")
-"""A scene whose adversary's first waypoint does not fit what happened: it stops mid-run
-(exit 2, partial results)."""
+SUMO_FAILS = MINIMAL.replace("name: minimal", "name: sumo_fails") + (
+    "demand: {route_files: [late.rou.xml]}\n")
+LATE_VEHICLE = ('<routes><vehicle id="late" depart="1"><route edges="A1B1 A0B0"/></vehicle>'
+                "</routes>\n")
+"""A demand vehicle whose route is broken: SUMO fails when it loads it, 1 s into the run
+(partial results, exit 1)."""
 
 
 def _write_sweep(folder: Path, text: str) -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "good.yaml").write_text(MINIMAL)
-    (folder / "stops.yaml").write_text(STOPS_MID_RUN)
+    (folder / "sumo_fails.yaml").write_text(SUMO_FAILS)
+    (folder / "late.rou.xml").write_text(LATE_VEHICLE)
     path = folder / "sweep.yaml"
     path.write_text(text)
     return path
@@ -55,9 +56,9 @@ def _exactly_once(out: Path, sweep: Path) -> None:
 
 @pytest.fixture(scope="module")
 def local_sweep(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, int]:
-    """Two scenes x two seeds on two local workers: the good scene and one that stops."""
+    """Two scenes x two seeds on two local workers: the good scene and one where SUMO fails."""
     folder = tmp_path_factory.mktemp("sweep")
-    sweep = _write_sweep(folder, "scenes: [good.yaml, stops.yaml]\nseeds: [1, 2]\n"
+    sweep = _write_sweep(folder, "scenes: [good.yaml, sumo_fails.yaml]\nseeds: [1, 2]\n"
                                  "duration: 2\n")
     out = folder / "out"
     status = main([str(sweep), "--out", str(out), "--workers", "2"])
@@ -68,14 +69,15 @@ def test_a_failing_episode_is_recorded_and_the_sweep_goes_on(local_sweep) -> Non
     _, out, status = local_sweep
     assert status == 1
     last = _last_rows(out)
-    assert sorted(last) == ["minimal-seed1", "minimal-seed2", "stops-seed1", "stops-seed2"]
-    failed = last["stops-seed1"]
-    assert (failed["status"], failed["exit_code"], failed["lost"]) == ("failed", 2, False)
-    assert "stopped mid-run" in failed["error"]
+    assert sorted(last) == ["minimal-seed1", "minimal-seed2", "sumo_fails-seed1",
+                            "sumo_fails-seed2"]
+    failed = last["sumo_fails-seed1"]
+    assert (failed["status"], failed["exit_code"], failed["lost"]) == ("failed", 1, False)
+    assert "SUMO failed mid-run" in failed["error"] and "No connection" in failed["error"]
     partial = json.loads((out / failed["path"] / "episode.json").read_text())
     assert partial["end_reason"] == "error"  # its partial results are kept
     assert last["minimal-seed1"]["status"] == "done"
-    assert "stops-seed1" in (out / "report" / "report.md").read_text()  # listed as failed
+    assert "sumo_fails-seed1" in (out / "report" / "report.md").read_text()  # listed
 
 
 def test_resume_runs_nothing_twice_and_a_plain_rerun_is_refused(
