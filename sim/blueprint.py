@@ -4,11 +4,14 @@ Layout: the map (``/world``) on the left; on the right the event log above
 tabs of time-series plots, one tab per unit so values of one scale share a
 plot, each showing the last :data:`PLOT_WINDOW` seconds up to the time cursor
 (the acceleration tab open); the time panel follows the newest step.
+:func:`map_only` turns a blueprint, in the JSON form the viewer-control client reads
+and writes, into the map view alone, framed on given bounds (headless renders, :mod:`sim.render`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import rerun.blueprint as rrb
 from rerun.encodings import TimeRange
@@ -18,6 +21,7 @@ from sim.metrics.registry import REGISTRY
 WORLD_ROOT = "world"
 METRICS_ROOT = "metrics"
 EVENTS_ENTITY = "events"
+MAP_VIEW_NAME = "map"
 _TAB_OF_UNIT = {"s": "TTC (s)", "m/s^2": "acceleration (m/s^2)", "m/s^3": "jerk (m/s^3)",
                 "rad/s": "yaw rate (rad/s)", "m": "distance (m)"}
 _OTHER_TAB = "collisions and flags"
@@ -36,6 +40,50 @@ def metric_tabs(metric_names: Sequence[str]) -> dict[str, list[str]]:
     return {title: names for title, names in tabs.items() if names}
 
 
+def view_ranges(
+    bounds: tuple[float, float, float, float],
+) -> tuple[tuple[float, float], tuple[float, float]]:
+    """The map view's ``(x_range, y_range)`` showing world ``bounds`` ``(xmin, ymin, xmax, ymax)``
+    (metres, y up): the view's y axis points down and ``/world`` is mirrored to y up."""
+    xmin, ymin, xmax, ymax = (float(b) for b in bounds)
+    return (xmin, xmax), (-ymax, -ymin)
+
+
+def map_only(
+    blueprint: dict[str, Any], bounds: tuple[float, float, float, float]
+) -> dict[str, Any]:
+    """The map view alone, framed on world ``bounds`` (metres, y up), as a whole blueprint.
+
+    Args:
+        blueprint: an episode's blueprint in the viewer-control JSON form
+            (``ViewerClient.get_blueprint``): entity path -> archetype -> field.
+        bounds: ``(xmin, ymin, xmax, ymax)`` the view shows (it keeps the aspect ratio:
+            the larger of the two spans the view's width or height, centred).
+
+    Returns:
+        The blueprint for ``ViewerClient.set_blueprint``: panels as they were, the root
+        container holding only the map view, the other views and containers left out.
+
+    Raises:
+        ValueError: ``blueprint`` has no view named :data:`MAP_VIEW_NAME`.
+    """
+    views = [path for path, fields in blueprint.items()
+             if fields.get("ViewBlueprint", {}).get("display_name") == MAP_VIEW_NAME]
+    if not views:
+        raise ValueError(f"the blueprint has no view named {MAP_VIEW_NAME!r}")
+    view = views[0]
+    root = blueprint["/viewport"]["ViewportBlueprint"]["root_container"]
+    kept = {path: fields for path, fields in blueprint.items()
+            if path == view or path.startswith(f"{view}/")
+            or not path.startswith(("/view/", "/container/"))}
+    x_range, y_range = view_ranges(bounds)
+    kept[f"/container/{root}"] = {"ContainerBlueprint": {
+        "container_kind": "Horizontal", "contents": [view.removeprefix("/")]}}
+    kept[f"{view}/VisualBounds2D"] = {"VisualBounds2D": {"range": {
+        "x_range": list(x_range), "y_range": list(y_range)}}}
+    return kept
+
+
 def episode_blueprint(
     metric_names: Sequence[str],
     bounds: tuple[float, float, float, float] | None = None,
@@ -47,12 +95,11 @@ def episode_blueprint(
         bounds: ``(xmin, ymin, xmax, ymax)`` metres (world frame, y up) the map view
             shows; None = fit all.
     """
-    if bounds is not None:  # the view's y axis points down; /world is mirrored to y up
-        bounds = (bounds[0], -bounds[3], bounds[2], -bounds[1])
+    ranges = None if bounds is None else view_ranges(bounds)
     map_view = rrb.Spatial2DView(
-        origin="/", contents=f"/{WORLD_ROOT}/**", name="map",
-        visual_bounds=None if bounds is None else rrb.VisualBounds2D(
-            x_range=(bounds[0], bounds[2]), y_range=(bounds[1], bounds[3])
+        origin="/", contents=f"/{WORLD_ROOT}/**", name=MAP_VIEW_NAME,
+        visual_bounds=None if ranges is None else rrb.VisualBounds2D(
+            x_range=ranges[0], y_range=ranges[1]
         ),
     )
     window = rrb.TimeAxis(view_range=TimeRange(

@@ -5,6 +5,9 @@ Entities (2-D, metres, world frame):
 - ``world/map/lanes``, ``world/map/junctions``: static line strips.
 - ``world/traffic``: every vehicle but the victim and the adversary, one batched
   entity of closed rotated boxes; ``world/victim``, ``world/adversary``: their boxes.
+- ``world/labels/victim``, ``world/labels/adversary``: the only labels, each on an invisible
+  point outside its box: the southern of the two below its box, the northern above its box
+  (:func:`label_anchors`), so the two never cover each other at the zoom of a render.
 - ``world/predictions``: the victim's predictions of its neighbours (prediction ticks).
 - ``world/adversary_path/nominal`` and ``/executed``: the adversary's paths.
 - ``world/attack/target``, ``/history``, ``/prediction``, ``/unattacked``: at attack ticks,
@@ -13,6 +16,9 @@ Entities (2-D, metres, world frame):
   unperturbed history.
 - ``metrics/<name>``: one scalar series per metric (valid steps only).
 - ``events``: text log (collisions, hard brakes, attack ticks).
+
+The lines carry no labels (several start at the adversary and their labels piled up on
+it); :data:`LEGEND` names their colours.
 
 Timelines: ``step`` (sequence) and ``sim_time`` (duration, seconds). Vehicle
 boxes and metric values are buffered and sent as columns every
@@ -26,11 +32,14 @@ from __future__ import annotations
 import os
 import shutil
 import socket
+import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import rerun as rr
@@ -38,6 +47,9 @@ import rerun as rr
 from sim.blueprint import EVENTS_ENTITY, METRICS_ROOT, WORLD_ROOT, episode_blueprint
 from sim.metrics.boxes import box_corners
 from sim.state import RoadMap, WorldState
+
+if TYPE_CHECKING:
+    from rerun.experimental import ViewerClient
 
 APPLICATION_ID = "ta4tp-closedloop"
 FLUSH_STEPS = 200
@@ -56,20 +68,38 @@ UNATTACKED_COLOR = (120, 220, 255)
 _BOX_RADIUS = 0.15  # m, line half-width of vehicle outlines
 _PATH_RADIUS = 0.2  # m
 _LANE_GAP = 0.1  # m
+LABEL_GAP = 0.5  # m between the southern vehicle's box and the top of its label
+LABEL_LIFT = 3.0  # m from the northern vehicle's box up to its label's anchor (text hangs below)
+LABEL_HYSTERESIS = 1.0  # m the adversary must pass the victim north or south to swap labels
 _SETTLE_SECONDS = 1.0  # s the viewer paints after loading, before the screenshot
-# entity under /world -> (line radius m, colour, draw order, label)
-_STYLES: dict[str, tuple[float, tuple[int, int, int], float, str | None]] = {
-    "traffic": (_BOX_RADIUS, TRAFFIC_COLOR, 2.0, None),
-    "adversary_path/nominal": (_PATH_RADIUS, NOMINAL_COLOR, 3.0, None),
-    "adversary_path/executed": (_PATH_RADIUS, EXECUTED_COLOR, 3.1, None),
-    "predictions": (_PATH_RADIUS, PREDICTION_COLOR, 4.0, None),
-    "attack/target": (_PATH_RADIUS, TARGET_COLOR, 4.1, "target"),
-    "attack/history": (_PATH_RADIUS, EXECUTED_COLOR, 4.2, "perturbed history"),
-    "attack/prediction": (_PATH_RADIUS, ATTACKED_COLOR, 4.3, "prediction under attack"),
-    "attack/unattacked": (_PATH_RADIUS, UNATTACKED_COLOR, 4.3, "unattacked prediction"),
-    "victim": (2 * _BOX_RADIUS, VICTIM_COLOR, 5.0, "victim"),
-    "adversary": (2 * _BOX_RADIUS, ADVERSARY_COLOR, 5.0, "adversary"),
+_VIEWER_START_SECONDS = 60.0  # s a headless viewer gets to answer on its port
+# entity under /world -> (line radius m, colour, draw order)
+_STYLES: dict[str, tuple[float, tuple[int, int, int], float]] = {
+    "traffic": (_BOX_RADIUS, TRAFFIC_COLOR, 2.0),
+    "adversary_path/nominal": (_PATH_RADIUS, NOMINAL_COLOR, 3.0),
+    "adversary_path/executed": (_PATH_RADIUS, EXECUTED_COLOR, 3.1),
+    "predictions": (_PATH_RADIUS, PREDICTION_COLOR, 4.0),
+    "attack/target": (_PATH_RADIUS, TARGET_COLOR, 4.1),
+    "attack/history": (_PATH_RADIUS, EXECUTED_COLOR, 4.2),
+    "attack/prediction": (_PATH_RADIUS, ATTACKED_COLOR, 4.3),
+    "attack/unattacked": (_PATH_RADIUS, UNATTACKED_COLOR, 4.3),
+    "victim": (2 * _BOX_RADIUS, VICTIM_COLOR, 5.0),
+    "adversary": (2 * _BOX_RADIUS, ADVERSARY_COLOR, 5.0),
 }
+_LABELS = {"victim": VICTIM_COLOR, "adversary": ADVERSARY_COLOR}
+"""Role -> colour of the label entities ``world/labels/<role>``."""
+LEGEND: tuple[tuple[str, tuple[int, int, int]], ...] = (
+    ("victim", VICTIM_COLOR),
+    ("adversary", ADVERSARY_COLOR),
+    ("traffic", TRAFFIC_COLOR),
+    ("victim's predictions", PREDICTION_COLOR),
+    ("adversary's nominal path", NOMINAL_COLOR),
+    ("executed path, perturbed history", EXECUTED_COLOR),
+    ("attack target", TARGET_COLOR),
+    ("prediction under attack", ATTACKED_COLOR),
+    ("unattacked prediction", UNATTACKED_COLOR),
+)
+"""What each colour of the map shows (the lines carry no labels)."""
 _WARNING_WORDS = ("braking", "contact", "ttc", "drac", "jerk", "lat acc", "yaw rate",
                   "off-road", "exposure", "lane change", "stall")
 
@@ -91,6 +121,37 @@ def _strips_column(rows: list[np.ndarray | list[np.ndarray]]):
     else:
         flat = [np.asarray(strip, dtype=float) for row in rows for strip in row]
     return rr.LineStrips2D.columns(strips=flat).partition([len(row) for row in rows])
+
+
+def label_anchors(
+    victim_box: np.ndarray | None, adversary_box: np.ndarray | None, adversary_above: bool
+) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """Where the victim's and the adversary's labels hang from (world metres, y up).
+
+    The viewer draws a label centred on its anchor horizontally and hanging below it.
+    The vehicle labelled above gets its anchor :data:`LABEL_LIFT` above its box, the other
+    one its anchor :data:`LABEL_GAP` below its box; a lone victim is labelled below. So a
+    horizontal line between the two vehicles separates the labels whenever a label (about
+    22 px tall) is shorter than ``LABEL_LIFT + LABEL_GAP`` plus the height of a box, 5 m or
+    more: at zooms above about 4.5 px per metre (every render of :mod:`sim.render` at its
+    default radius).
+
+    Args:
+        victim_box, adversary_box: ``(K, 2)`` outlines, metres; None when off the road.
+        adversary_above: label the adversary above its box and the victim below.
+    """
+    def below(box: np.ndarray) -> np.ndarray:
+        return np.array([0.5 * (box[:, 0].min() + box[:, 0].max()), box[:, 1].min() - LABEL_GAP])
+
+    def above(box: np.ndarray) -> np.ndarray:
+        return np.array([0.5 * (box[:, 0].min() + box[:, 0].max()), box[:, 1].max() + LABEL_LIFT])
+
+    if victim_box is None or adversary_box is None:
+        return (None if victim_box is None else below(victim_box),
+                None if adversary_box is None else above(adversary_box))
+    if adversary_above:
+        return below(victim_box), above(adversary_box)
+    return above(victim_box), below(adversary_box)
 
 
 def _event_level(text: str) -> str:
@@ -125,6 +186,8 @@ class EpisodeRecorder:
         self._rec.send_recording_name(recording_name)
         # entity -> (steps, times, per-step values), sent as columns by _flush
         self._strips: dict[str, tuple[list[int], list[float], list]] = {}
+        self._points: dict[str, tuple[list[int], list[float], list[np.ndarray]]] = {}
+        self._adversary_above = True
         self._scalars: dict[str, tuple[list[int], list[float], list[float]]] = {}
         self._last_paths: dict[str, np.ndarray] = {}
         self._steps_buffered = 0
@@ -155,11 +218,16 @@ class EpisodeRecorder:
 
     def _log_styles(self) -> None:
         """Colours, widths and labels once, statically: each step then logs geometry only."""
-        for entity, (radius, color, order, label) in _STYLES.items():
+        for entity, (radius, color, order) in _STYLES.items():
             self._rec.log(
                 f"{WORLD_ROOT}/{entity}",
-                rr.LineStrips2D.from_fields(radii=radius, colors=color, draw_order=order,
-                                            labels=label),
+                rr.LineStrips2D.from_fields(radii=radius, colors=color, draw_order=order),
+                static=True,
+            )
+        for role, color in _LABELS.items():
+            self._rec.log(
+                f"{WORLD_ROOT}/labels/{role}",
+                rr.Points2D.from_fields(radii=0.0, colors=color, labels=role, show_labels=True),
                 static=True,
             )
 
@@ -191,13 +259,16 @@ class EpisodeRecorder:
         special = {victim_id, adversary_id}
         traffic = np.array([i for i, vid in enumerate(world.ids) if vid not in special], dtype=int)
         self._buffer_boxes(world, "traffic", traffic)
-        self._buffer_boxes(world, "victim", self._rows_of(world, victim_id))
+        victim_boxes = self._buffer_boxes(world, "victim", self._rows_of(world, victim_id))
         if world.has(victim_id):
             xy = world.xy[world.index(victim_id)]
             self._victim_lo, self._victim_hi = np.minimum(self._victim_lo, xy), np.maximum(
                 self._victim_hi, xy)
+        adversary_boxes = None
         if adversary_id is not None:
-            self._buffer_boxes(world, "adversary", self._rows_of(world, adversary_id))
+            adversary_boxes = self._buffer_boxes(world, "adversary",
+                                                 self._rows_of(world, adversary_id))
+        self._buffer_labels(world, victim_boxes, adversary_boxes)
         if predictions is not None:
             strips = [np.asarray(p, dtype=float) for p in predictions.values()]
             same = len({strip.shape for strip in strips}) == 1
@@ -239,8 +310,31 @@ class EpisodeRecorder:
         """World rows of one vehicle: one row, or none while it is not on the road."""
         return np.array([world.index(vehicle_id)] if world.has(vehicle_id) else [], dtype=int)
 
-    def _buffer_boxes(self, world: WorldState, entity: str, rows: np.ndarray) -> None:
-        self._buffer_strips(world, entity, _closed_boxes(world, rows))
+    def _buffer_boxes(self, world: WorldState, entity: str, rows: np.ndarray) -> np.ndarray:
+        """Queue the boxes of world ``rows``; returns them, ``(K, 5, 2)`` metres."""
+        boxes = _closed_boxes(world, rows)
+        self._buffer_strips(world, entity, boxes)
+        return boxes
+
+    def _buffer_labels(
+        self, world: WorldState, victim: np.ndarray, adversary: np.ndarray | None
+    ) -> None:
+        """Queue the label anchors of the two roles (:func:`label_anchors`); the adversary
+        swaps sides only once it is :data:`LABEL_HYSTERESIS` past the victim."""
+        victim_box = victim[0] if len(victim) else None
+        adversary_box = adversary[0] if adversary is not None and len(adversary) else None
+        if victim_box is not None and adversary_box is not None:
+            dy = adversary_box[:4, 1].mean() - victim_box[:4, 1].mean()
+            if abs(dy) > LABEL_HYSTERESIS:
+                self._adversary_above = bool(dy > 0)
+        anchors = label_anchors(victim_box, adversary_box, self._adversary_above)
+        for role, anchor in zip(_LABELS, anchors, strict=True):
+            if anchor is None and role == "adversary" and adversary is None:
+                continue  # no adversary in this episode: no entity
+            steps, times, rows = self._points.setdefault(role, ([], [], []))
+            steps.append(world.step)
+            times.append(world.time)
+            rows.append(np.empty((0, 2)) if anchor is None else anchor[None])
 
     def _buffer_strips(
         self, world: WorldState, entity: str, strips: np.ndarray | list[np.ndarray]
@@ -271,6 +365,14 @@ class EpisodeRecorder:
                          rr.TimeColumn("sim_time", duration=times)],
                 columns=_strips_column(rows),
             )
+        for role, (steps, times, rows) in self._points.items():
+            self._rec.send_columns(
+                f"{WORLD_ROOT}/labels/{role}",
+                indexes=[rr.TimeColumn("step", sequence=steps),
+                         rr.TimeColumn("sim_time", duration=times)],
+                columns=rr.Points2D.columns(positions=np.concatenate(rows)).partition(
+                    [len(row) for row in rows]),
+            )
         for name, (steps, times, values) in self._scalars.items():
             self._rec.send_columns(
                 f"{METRICS_ROOT}/{name}",
@@ -279,6 +381,7 @@ class EpisodeRecorder:
                 columns=rr.Scalars.columns(scalars=values),
             )
         self._strips.clear()
+        self._points.clear()
         self._scalars.clear()
         self._steps_buffered = 0
 
@@ -323,44 +426,115 @@ def free_port() -> int:
         return probe.getsockname()[1]
 
 
+class ViewerError(RuntimeError):
+    """The headless Rerun viewer did not start, or did not answer."""
+
+
+VULKAN_HINT = "headless rendering needs a Vulkan driver: apt-get install mesa-vulkan-drivers"
+
+
+def _why(output: bytes) -> str:
+    """The line of a viewer's output that says why it stopped (its panic), else its end."""
+    text = output.decode(errors="replace").strip()
+    panics = [line.strip() for line in text.splitlines() if "panicked at" in line]
+    return panics[0] if panics else text[-600:]
+
+
+@contextmanager
+def headless_viewer(
+    window: tuple[int, int] = (1920, 1080), timeout: float = _VIEWER_START_SECONDS
+) -> Iterator[ViewerClient]:
+    """A private Rerun viewer, headless (no window; software Vulkan works), while in the block.
+
+    Runs ``rerun --headless --window-size WxH`` on a free port with :func:`viewer_env`
+    and connects Rerun's (experimental) viewer-control client to it; the process is
+    ended when the block ends.
+
+    Args:
+        window: ``(width, height)`` of the viewer, logical points (screenshots: pixels).
+        timeout: s the viewer gets to answer.
+
+    Raises:
+        FileNotFoundError: the ``rerun`` CLI is missing.
+        ViewerError: the viewer exited (no Vulkan driver, for one) or did not answer.
+    """
+    from rerun.experimental import ViewerClient
+
+    executable = rerun_executable()
+    if executable is None:
+        raise FileNotFoundError("the rerun CLI is not installed (rerun-sdk provides it)")
+    port = free_port()
+    command = [str(executable), "--headless", "--hide-welcome-screen", "--port", str(port),
+               "--window-size", f"{window[0]}x{window[1]}"]
+    with tempfile.TemporaryFile() as log:
+        process = subprocess.Popen(command, env=viewer_env(), stdout=log,
+                                   stderr=subprocess.STDOUT)
+        try:
+            deadline = time.monotonic() + timeout
+            while True:
+                if process.poll() is not None:
+                    log.seek(0)
+                    raise ViewerError(f"the rerun viewer exited with code {process.returncode} "
+                                      f"({VULKAN_HINT}): {_why(log.read())}")
+                try:
+                    viewer = ViewerClient.connect(f"rerun+http://127.0.0.1:{port}/proxy")
+                    viewer.get_state()
+                    break
+                except ConnectionError:
+                    if time.monotonic() > deadline:
+                        raise ViewerError(f"the rerun viewer did not answer in {timeout} s "
+                                          f"({VULKAN_HINT})") from None
+                    time.sleep(0.2)
+            yield viewer
+        finally:
+            process.terminate()
+            try:
+                process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.wait()
+
+
+def open_recording(viewer: ViewerClient, rrd: Path, timeout: float = 120.0) -> str:
+    """Open ``rrd`` in ``viewer`` and wait until it is fully loaded; returns its store id.
+
+    Raises:
+        TimeoutError: not loaded within ``timeout`` s.
+    """
+    deadline = time.monotonic() + timeout
+    viewer.open(str(Path(rrd).resolve()))
+    while True:
+        state = viewer.get_state()
+        if not state.loading and state.recordings and state.recordings[0].timelines:
+            return state.recordings[0].store_id
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"rerun viewer did not finish loading {rrd} in {timeout} s")
+        time.sleep(0.2)
+
+
 def render_screenshot(
     rrd: Path, png: Path, at_time: float | None = None, timeout: float = 120.0
 ) -> None:
     """Render a recording with the Rerun viewer itself, headless, into a PNG (1920x1080).
 
-    Spawns ``rerun --headless`` (software Vulkan works) on a free port through
-    Rerun's (experimental) viewer-control client, opens the file, waits until
-    it is fully loaded, optionally pauses at ``at_time`` (``sim_time`` seconds;
-    default: the viewer follows to the last step), lets it paint, and saves a
-    screenshot. The CLI's ``rerun FILE --headless --screenshot-to PNG`` paints
-    after a fixed number of frames instead, so on a busy machine it shows a
-    half-loaded recording.
+    Opens the file in a :func:`headless_viewer`, waits until it is fully loaded,
+    optionally pauses at ``at_time`` (``sim_time`` seconds; default: the viewer follows
+    to the last step), lets it paint, and saves a screenshot of the whole viewer (the
+    recording's own layout; :mod:`sim.render` frames the map on the victim instead).
+    The CLI's ``rerun FILE --headless --screenshot-to PNG`` paints after a fixed
+    number of frames instead, so on a busy machine it shows a half-loaded recording.
 
     Raises:
         FileNotFoundError: the recording or the ``rerun`` CLI is missing.
+        ViewerError: the viewer did not start.
         TimeoutError: the viewer did not finish loading within ``timeout``.
     """
-    from rerun.experimental import ViewerClient
-
     rrd, png = Path(rrd).resolve(), Path(png).resolve()
     if not rrd.is_file():
         raise FileNotFoundError(f"recording {rrd} does not exist")
-    executable = rerun_executable()
-    if executable is None:
-        raise FileNotFoundError("the rerun CLI is not installed (rerun-sdk provides it)")
     png.parent.mkdir(parents=True, exist_ok=True)
-    os.environ.setdefault("XDG_RUNTIME_DIR", viewer_env()["XDG_RUNTIME_DIR"])
-    deadline = time.monotonic() + timeout
-    with ViewerClient.spawn(headless=True, port=free_port(), hide_welcome_screen=True,
-                            executable_path=str(executable)) as viewer:
-        viewer.open(str(rrd))
-        while True:
-            state = viewer.get_state()
-            if not state.loading and state.recordings and state.recordings[0].timelines:
-                break
-            if time.monotonic() > deadline:
-                raise TimeoutError(f"rerun viewer did not finish loading {rrd} in {timeout} s")
-            time.sleep(0.2)
+    with headless_viewer() as viewer:
+        open_recording(viewer, rrd, timeout)
         if at_time is not None:
             viewer.set_time("sim_time", duration=at_time, play_state="paused")
         time.sleep(_SETTLE_SECONDS)

@@ -12,7 +12,15 @@ import rerun.chunk as rc
 from sim.blueprint import PLOT_WINDOW
 from sim.episode import EpisodeOptions, run_episode
 from sim.metrics import METRIC_NAMES, build_metrics
-from sim.record import EpisodeRecorder
+from sim.metrics.boxes import box_corners
+from sim.record import (
+    LABEL_GAP,
+    LABEL_HYSTERESIS,
+    LABEL_LIFT,
+    LEGEND,
+    EpisodeRecorder,
+    label_anchors,
+)
 from sim.scenario import load_scenario
 from sim.state import WorldState
 from tests.sim.conftest import SCENARIOS
@@ -212,3 +220,69 @@ def test_real_sumo_episode_recording_matches_its_steps_table(tmp_path: Path) -> 
     for name in ("collision", "min_ttc", "hard_braking", "progress"):
         assert temporal.get(f"/metrics/{name}", 0) == int(steps[f"{name}_valid"].sum()), name
     assert temporal.get("/events", 0) == len(result.summary["events"])
+
+
+def label_positions(path: Path, role: str) -> list[list[list[float]]]:
+    """Per step, the anchors of ``world/labels/<role>`` (empty while it is off the road)."""
+    return [row for chunk in rc.RrdReader(path).stream()
+            if str(chunk.entity_path) == f"/world/labels/{role}" and not chunk.is_static
+            for row in chunk.to_record_batch().column("Points2D:positions").to_pylist()]
+
+
+def test_only_the_victim_and_the_adversary_carry_labels(recording) -> None:
+    path, _ = recording
+    _, _, batches = read_rows(path)
+    labelled = {entity.removeprefix("static:"): batch.column(name).to_pylist()
+                for entity, batch in batches.items() for name in batch.schema.names
+                if name.endswith(":labels")}
+    # the lines' labels piled up on the adversary; LEGEND names their colours instead
+    assert labelled == {"/world/labels/victim": [["victim"]],
+                        "/world/labels/adversary": [["adversary"]]}
+    assert {name for name, _ in LEGEND} >= {"victim", "adversary", "attack target"}
+
+
+def test_labels_hang_outside_their_boxes_the_adversary_above(recording) -> None:
+    path, _ = recording
+    victim, adversary = label_positions(path, "victim"), label_positions(path, "adversary")
+    assert len(victim) == len(adversary) == STEPS
+    for step in range(STEPS):
+        world = scene_world(step)
+        (v,), (a,) = victim[step], adversary[step]
+        # victim 5 x 1.8 m at y = 0: anchor below it; the adversary's above its box, also
+        # once it has cut into the victim's lane (y = 0 from step 16: no swap at a tie)
+        np.testing.assert_allclose(v, [world.xy[0, 0], -0.9 - LABEL_GAP], atol=1e-4)
+        top = box_corners(world.xy[1:2], world.yaw[1:2], world.length[1:2],
+                          world.width[1:2])[0, :, 1].max()
+        np.testing.assert_allclose(a[1], top + LABEL_LIFT, atol=1e-4)
+        assert abs(a[0] - world.xy[1, 0]) < 1e-4
+
+
+def passing_world(adversary_y: float) -> WorldState:
+    return make_world([{"id": "ego", "x": 20.0, "y": 0.0, "speed": 10.0},
+                       {"id": "adv", "x": 26.0, "y": adversary_y, "speed": 10.0}])
+
+
+def test_the_adversary_label_moves_below_once_it_is_clearly_south(tmp_path: Path) -> None:
+    """Labels swap sides only once the adversary is LABEL_HYSTERESIS south of the victim
+    (no flicker while the two drive side by side)."""
+    ys = [3.2, 0.0, -0.5 * LABEL_HYSTERESIS, -3.2, -0.5 * LABEL_HYSTERESIS, 3.2]
+    recorder = EpisodeRecorder(tmp_path / "pass.rrd", straight_road(lanes=3), "pass", [])
+    for y in ys:
+        recorder.log_step(passing_world(y), "ego", "adv", None, None, None, {}, [])
+    recorder.close()
+    victim = [row[0][1] for row in label_positions(tmp_path / "pass.rrd", "victim")]
+    adversary = [row[0][1] for row in label_positions(tmp_path / "pass.rrd", "adversary")]
+    low, high = -0.9 - LABEL_GAP, 0.9 + LABEL_LIFT
+    np.testing.assert_allclose(victim, [low, low, low, high, high, low], atol=1e-4)
+    np.testing.assert_allclose(np.array(adversary) - ys,
+                               [high, high, high, low, low, high], atol=1e-4)
+
+
+def test_label_anchors_of_one_vehicle_alone() -> None:
+    box = np.array([[2.5, 0.9], [-2.5, 0.9], [-2.5, -0.9], [2.5, -0.9], [2.5, 0.9]])
+    victim, adversary = label_anchors(box, None, adversary_above=True)
+    np.testing.assert_allclose(victim, [0.0, -0.9 - LABEL_GAP])
+    assert adversary is None
+    victim, adversary = label_anchors(None, box, adversary_above=False)
+    assert victim is None
+    np.testing.assert_allclose(adversary, [0.0, 0.9 + LABEL_LIFT])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import os
 import subprocess
 from pathlib import Path
@@ -16,6 +17,8 @@ from sim.record import (
     VICTIM_COLOR,
     EpisodeRecorder,
     free_port,
+    headless_viewer,
+    open_recording,
     render_screenshot,
     rerun_executable,
     viewer_env,
@@ -114,6 +117,14 @@ def test_cli_screenshot_command_renders_the_map(scene_rrd: Path, tmp_path: Path)
     image = np.asarray(Image.open(png).convert("RGB"))
     assert image.shape == (1800, 3200, 3) and image.std() > 10  # not blank
     assert count_colour(png, LANE_COLOR) > 20_000
+
+
+def test_a_headless_viewer_has_the_window_size_asked_for(scene_rrd: Path) -> None:
+    with headless_viewer((640, 400)) as viewer:
+        store = open_recording(viewer, scene_rrd)
+        assert store.endswith(":test-scene")
+        shot = Image.open(io.BytesIO(viewer.take_screenshot()))
+    assert shot.size == (640, 400)
 
 
 def test_missing_recording_is_a_clear_error(tmp_path: Path) -> None:
