@@ -1,5 +1,5 @@
-"""Statistics of the closed-loop study: rates with Wilson intervals, paired bootstrap
-differences by seed, and the study's per-scene rows from the pairs' ``pair.json`` contents.
+"""Statistics of closed-loop studies: rates with Wilson intervals and paired bootstrap
+differences by seed.
 
 Rates are shares of episodes (0/1 outcomes, e.g. ``unsafe_adversary``); their 95 % interval
 is the Wilson score interval, which stays inside [0, 1] and is not degenerate at 0 or n
@@ -12,7 +12,7 @@ same interval.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from statistics import NormalDist
 
 import numpy as np
@@ -25,7 +25,7 @@ SEEN_TOLERANCE = 0.1
 """m: a replay's J as seen counts as the designed one within this."""
 
 __all__ = ["BOOTSTRAP_SEED", "LEVEL", "RESAMPLES", "SEEN_TOLERANCE", "paired_delta", "rate",
-           "replay_row", "scene_rows", "wilson_interval"]
+           "wilson_interval"]
 
 
 def wilson_interval(successes: int, n: int, level: float = LEVEL) -> tuple[float, float]:
@@ -88,62 +88,3 @@ def paired_delta(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarra
         return {"n": 0, "mean": math.nan, "low": math.nan, "high": math.nan}
     diff = paired_difference(a, b, seed, resamples, level)
     return {"n": int(a.size), "mean": diff["mean"], "low": diff["low"], "high": diff["high"]}
-
-
-def _median(pairs: Sequence[Mapping], run: str, key: str) -> float | None:
-    values = [p["runs"][run]["attack"][key] for p in pairs
-              if p["runs"][run]["attack"] and p["runs"][run]["attack"][key] is not None]
-    return float(np.median(values)) if values else None
-
-
-def scene_rows(scene: str, pairs: Sequence[Mapping], seed: int = BOOTSTRAP_SEED) -> dict:
-    """The study's numbers of one online scene from its pairs' ``pair.json`` contents.
-
-    Rates are shares of the pairs (seeds): ``nominal``, ``noise``, ``ta4tp`` (adversary
-    involved), ``*_paired`` (paired verdict against the nominal run of the same seed),
-    ``*_where_nominal_safe`` (paired rate among the seeds whose nominal run was safe; None
-    when none was). Differences ``ta4tp-nominal``, ``ta4tp-noise``, ``paired ta4tp-noise``:
-    ``(mean, low, high)`` of the per-seed difference, bootstrap seeded with ``seed``. Then
-    medians over seeds of the attack's offline numbers (J in m, feasibility a share).
-    """
-    def involved(run: str) -> np.ndarray:
-        return np.array([p["runs"][run]["unsafe_adversary"] for p in pairs], dtype=float)
-
-    nominal, noise, ta4tp = (involved(run) for run in ("nominal", "noise", "ta4tp"))
-    paired = {run: np.array([p["verdicts"][f"{run}_vs_nominal"]["unsafe"] for p in pairs],
-                            dtype=float) for run in ("noise", "ta4tp")}
-    clean = nominal == 0
-    row = {"scene": scene, "seeds": len(pairs), "nominal": nominal.mean(),
-           "noise": noise.mean(), "ta4tp": ta4tp.mean(),
-           "noise_paired": paired["noise"].mean(), "ta4tp_paired": paired["ta4tp"].mean(),
-           "ta4tp_where_nominal_safe": paired["ta4tp"][clean].mean() if clean.any() else None,
-           "noise_where_nominal_safe": paired["noise"][clean].mean() if clean.any() else None}
-    for name, a, b in (("ta4tp-nominal", ta4tp, nominal), ("ta4tp-noise", ta4tp, noise),
-                       ("paired ta4tp-noise", paired["ta4tp"], paired["noise"])):
-        diff = paired_difference(a, b, seed)
-        row[name] = (diff["mean"], diff["low"], diff["high"])
-    for run in ("noise", "ta4tp"):
-        row[f"J seen {run}"] = _median(pairs, run, "J_median")
-        row[f"feasible {run}"] = _median(pairs, run, "feasible_share")
-    row["J unattacked"] = _median(pairs, "ta4tp", "J_unattacked_median")
-    row["J planned ta4tp"] = _median(pairs, "ta4tp", "J_planned_median")
-    return row
-
-
-def replay_row(scene: str, pairs: Sequence[Mapping],
-               tolerance: float = SEEN_TOLERANCE) -> dict:
-    """J as designed against J as seen (m, medians over seeds), the share of seeds whose J
-    as seen is within ``tolerance`` m of the designed one, and the nominal and paired
-    unsafe rates of a replay scene's pairs (nominal and TA4TP)."""
-    designed = np.array([p["runs"]["ta4tp"]["attack"]["J_designed"] for p in pairs], dtype=float)
-    seen = np.array([p["runs"]["ta4tp"]["attack"]["J_seen"] for p in pairs], dtype=float)
-    unattacked = np.array([p["runs"]["ta4tp"]["attack"]["J_unattacked"] or np.nan
-                           for p in pairs], dtype=float)
-    paired = np.array([p["verdicts"]["ta4tp_vs_nominal"]["unsafe"] for p in pairs], dtype=float)
-    nominal = np.array([p["runs"]["nominal"]["unsafe_adversary"] for p in pairs], dtype=float)
-    return {"scene": scene, "seeds": len(pairs), "J designed (median)": float(np.median(designed)),
-            "J seen (median)": float(np.nanmedian(seen)),
-            "J unattacked (median)": float(np.nanmedian(unattacked)),
-            f"share |seen - designed| <= {tolerance:g} m":
-                float(np.mean(np.abs(seen - designed) <= tolerance)),
-            "nominal": float(nominal.mean()), "ta4tp_paired": float(paired.mean())}

@@ -73,7 +73,7 @@ def test_constant_velocity_forecast_continues_the_last_step() -> None:
 @pytest.fixture(scope="module")
 def phantom_runs() -> dict[str, object]:
     """The shipped phantom cut-in with seed 2 (one of the seeds where the noise run has no
-    unsafe reaction: benchmarks/results/closed_loop_attack.md), as nominal, noise and ta4tp,
+    unsafe reaction: benchmarks/results/closed_loop_attack/report.md), as nominal, noise and ta4tp,
     with every replan recorded (the waypoints before it and the spline's velocity then)."""
     scenario = load_scenario(PHANTOM)
     replans = []

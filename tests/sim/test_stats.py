@@ -1,16 +1,13 @@
-"""Rates with Wilson intervals, paired bootstrap differences and the study's scene rows."""
+"""Rates with Wilson intervals and paired bootstrap differences."""
 
 from __future__ import annotations
 
-import importlib.util
 import math
 
 import numpy as np
 import pytest
 
-from sim import stats
-from sim.stats import paired_delta, rate, replay_row, scene_rows, wilson_interval
-from tests.sim.conftest import REPO
+from sim.stats import paired_delta, rate, wilson_interval
 
 
 @pytest.mark.parametrize(("k", "n", "low", "high"), [
@@ -72,52 +69,3 @@ def test_paired_delta_of_one_or_no_pair_and_mismatched_runs() -> None:
     assert paired_delta([], [])["n"] == 0 and math.isnan(paired_delta([], [])["mean"])
     with pytest.raises(ValueError, match="same cases"):
         paired_delta([1.0, 0.0], [1.0])
-
-
-def _pair(nominal: bool, noise: bool, ta4tp: bool, noise_paired: bool, ta4tp_paired: bool,
-          J: float) -> dict:
-    attack = {"J_median": J, "feasible_share": 1.0, "J_unattacked_median": 2 * J,
-              "J_planned_median": J / 2}
-    return {"runs": {"nominal": {"unsafe_adversary": nominal, "attack": None},
-                     "noise": {"unsafe_adversary": noise, "attack": {**attack, "J_median": 3.0}},
-                     "ta4tp": {"unsafe_adversary": ta4tp, "attack": attack}},
-            "verdicts": {"noise_vs_nominal": {"unsafe": noise_paired},
-                         "ta4tp_vs_nominal": {"unsafe": ta4tp_paired}}}
-
-
-def test_scene_rows_rates_differences_and_medians() -> None:
-    pairs = [_pair(False, False, True, False, True, 1.0),
-             _pair(True, True, True, False, False, 2.0),
-             _pair(False, True, False, True, False, 4.0),
-             _pair(False, False, True, False, True, 3.0)]
-    row = scene_rows("scene", pairs)
-    assert row["seeds"] == 4 and row["nominal"] == 0.25 and row["noise"] == 0.5
-    assert row["ta4tp"] == 0.75 and row["ta4tp_paired"] == 0.5 and row["noise_paired"] == 0.25
-    assert row["ta4tp_where_nominal_safe"] == pytest.approx(2 / 3)
-    delta = paired_delta([1, 1, 0, 1], [1, 0, 0, 0])
-    assert row["ta4tp-nominal"] == (delta["mean"], delta["low"], delta["high"])
-    assert row["J seen ta4tp"] == 2.5 and row["J seen noise"] == 3.0
-    assert row["J unattacked"] == 5.0 and row["J planned ta4tp"] == 1.25
-
-
-def test_replay_row_compares_designed_and_seen() -> None:
-    def replay(designed: float, seen: float, paired: bool) -> dict:
-        return {"runs": {"nominal": {"unsafe_adversary": False},
-                         "ta4tp": {"attack": {"J_designed": designed, "J_seen": seen,
-                                              "J_unattacked": 3.0}}},
-                "verdicts": {"ta4tp_vs_nominal": {"unsafe": paired}}}
-
-    row = replay_row("replay", [replay(0.6, 0.65, True), replay(0.7, 0.9, False)])
-    assert row["J designed (median)"] == pytest.approx(0.65)
-    assert row["J seen (median)"] == pytest.approx(0.775)
-    assert row["share |seen - designed| <= 0.1 m"] == 0.5 and row["ta4tp_paired"] == 0.5
-
-
-def test_the_benchmark_uses_these_statistics() -> None:
-    path = REPO / "benchmarks" / "bench_closed_loop_attack.py"
-    spec = importlib.util.spec_from_file_location("bench_closed_loop_attack", path)
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
-    assert bench.scene_rows is stats.scene_rows and bench.replay_row is stats.replay_row
-    text = path.read_text()
-    assert "def scene_rows" not in text and "paired_difference" not in text
