@@ -52,10 +52,16 @@ class SweepFolder:
         self.rows: dict[str, dict] = {}
 
     def read_index(self) -> None:
-        """Load the rows written so far; a line cut short by a killed driver is dropped."""
+        """Load the rows written so far; a last line cut short by a killed driver is cut off
+        the file (the next row starts on a line of its own)."""
         if not self.index.is_file():
             return
-        for line in self.index.read_text(encoding="utf-8").splitlines():
+        text = self.index.read_text(encoding="utf-8")
+        if text and not text.endswith("\n"):
+            text = text[:text.rfind("\n") + 1]
+            with self.index.open("r+", encoding="utf-8") as index:
+                index.truncate(len(text.encode()))
+        for line in text.splitlines():
             try:
                 row = json.loads(line)
             except json.JSONDecodeError:

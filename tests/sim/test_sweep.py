@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from sim.sweep import main
-from sim.sweep_job import EXIT_CRASHED, run_job
+from sim.sweep import SweepFolder, main
+from sim.sweep_job import EXIT_CRASHED, JobOutcome, run_job
 from sim.sweep_spec import load_sweep
 from tests.sim.conftest import MINIMAL, REPO
 
@@ -209,3 +209,18 @@ def test_a_bad_sweep_file_exits_2_naming_it(tmp_path: Path,
     assert main([str(sweep), "--out", str(tmp_path / "out")]) == 2
     assert f"error: {sweep}: field 'seeds'" in capsys.readouterr().err
     assert not (tmp_path / "out").exists()
+
+
+def test_a_row_cut_short_by_a_killed_driver_is_dropped_and_the_next_one_is_whole(
+        tmp_path: Path) -> None:
+    job = load_sweep(_write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: [1, 2]\n")).jobs
+    folder = SweepFolder(tmp_path / "out")
+    folder.root.mkdir()
+    folder.write(job[0], JobOutcome(key=job[0].key, exit_code=0))
+    with folder.index.open("a") as index:
+        index.write('{"key": "minimal-seed2", "sta')  # the driver died writing this row
+    again = SweepFolder(folder.root)
+    again.read_index()
+    assert list(again.rows) == ["minimal-seed1"]
+    again.write(job[1], JobOutcome(key=job[1].key, exit_code=0))
+    assert [row["key"] for row in _rows(folder.root)] == ["minimal-seed1", "minimal-seed2"]
