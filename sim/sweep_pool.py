@@ -67,6 +67,7 @@ class _Worker:
             self.process.kill()
             self.process.join()
         self.conn.close()
+        remove_left_folders(self.process.pid)  # stopped as it set up a job's folder
 
 
 class LocalPool:
@@ -95,7 +96,6 @@ class LocalPool:
                         outcome = worker.conn.recv()
                     except (EOFError, ConnectionError):  # it died with the job
                         worker.process.join()
-                        remove_left_folders(worker.process.pid)
                         worker.job = None
                         deliver(job, died(job, worker.process.exitcode))
                         worker.stop()

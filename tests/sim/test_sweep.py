@@ -142,7 +142,8 @@ def test_a_killed_worker_then_resume_gives_every_episode_once(tmp_path: Path) ->
 
 
 def test_ctrl_c_stops_the_sweep_and_resume_finishes_it(tmp_path: Path) -> None:
-    sweep = _write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: [1, 2, 3, 4]\nduration: 8\n")
+    sweep = _write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: [1, 2, 3, 4, 5, 6]\n"
+                                   "duration: 25\n")
     out, tmp = tmp_path / "out", tmp_path / "tmp"
     tmp.mkdir()
     driver = _start_sweep(sweep, out, tmp)
@@ -152,11 +153,11 @@ def test_ctrl_c_stops_the_sweep_and_resume_finishes_it(tmp_path: Path) -> None:
     assert driver.returncode == 130, err
     assert "Traceback" not in err and "--resume" in err
     finished = _rows(out)
-    assert finished and len(finished) < 4 and all(row["status"] == "done" for row in finished)
+    assert finished and len(finished) < 6 and all(row["status"] == "done" for row in finished)
     assert list(tmp.iterdir()) == []  # the worker was stopped and cleaned up after itself
     assert main([str(sweep), "--out", str(out), "--resume", "--no-report"]) == 0
     _exactly_once(out, sweep)
-    assert len(_rows(out)) == 4
+    assert len(_rows(out)) == 6
 
 
 def test_a_second_driver_on_the_same_folder_is_refused(
