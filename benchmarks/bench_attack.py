@@ -24,30 +24,25 @@ import argparse
 import dataclasses
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import numpy as np
-import pandas as pd
-import torch
+if TYPE_CHECKING:  # torch, pandas and the packages are imported late: --help stays fast
+    import pandas as pd
 
-import predictors
-from attacks.experiments import (
-    PAPER_TARGET_OFFSET,
-    default_targets,
-    make_problem,
-    plausible_cases,
-    sample_cases,
-)
-from attacks.objective import exponential_weights, weighted_distance
-from attacks.ta4tp import AttackConfig, perturbed_scene, ta4tp
-from attacks.tables import to_markdown
-from predictors.base import check_horizon
-from predictors.data import DATASETS, horizon, load_windows
+    from attacks.ta4tp import AttackConfig
 
 RESULTS = Path(__file__).resolve().parent / "results"
+# predictors.data.DATASETS, spelt out so that --help needs no torch (a test pins the two)
+DATASETS: tuple[str, ...] = ("apolloscape", "sumo-6-6", "sumo-4-12")
 
 
 def floor_seconds(model, problem, k: int, repeats: int = 20) -> float:
     """Seconds of ``k`` forward+backward passes of the batch (best of 3 x ``repeats``)."""
+    import torch
+
+    from attacks.objective import weighted_distance
+    from attacks.ta4tp import perturbed_scene
+
     x = torch.zeros_like(problem.constraints.nominal, requires_grad=True)
     target, weights = problem.target.double(), problem.weights.double()
     best = float("inf")
@@ -62,10 +57,28 @@ def floor_seconds(model, problem, k: int, repeats: int = 20) -> float:
 
 def attack_seconds(model, problem, config: AttackConfig, repeats: int = 3) -> float:
     """Wall seconds of one TA4TP run of the batch, best of ``repeats``."""
+    from attacks.ta4tp import ta4tp
+
     return min(ta4tp(model, problem, config).wall_seconds for _ in range(repeats))
 
 
 def bench_model(name: str, data: str, cases: int, k: int, single: int, seed: int) -> dict:
+    """One row of the table: model ``name`` on ``cases`` test cases of ``data``."""
+    import numpy as np
+    import torch
+
+    import predictors
+    from attacks.experiments import (
+        PAPER_TARGET_OFFSET,
+        default_targets,
+        make_problem,
+        plausible_cases,
+        sample_cases,
+    )
+    from attacks.objective import exponential_weights
+    from attacks.ta4tp import AttackConfig, ta4tp
+    from predictors.data import load_windows
+
     model = predictors.load(name)
     windows = load_windows(data, "test")
     rng = np.random.default_rng(seed)
@@ -112,6 +125,14 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     for name in ("cases", "k", "single", "threads"):
         if getattr(args, name) < 1:
             parser.error(f"--{name} must be >= 1, got {getattr(args, name)}")
+    import pandas as pd
+    import torch
+
+    import predictors
+    from attacks.tables import to_markdown
+    from predictors.base import check_horizon
+    from predictors.data import horizon
+
     P, F = horizon(args.data)
     for name in args.models:  # every model before any timing
         try:

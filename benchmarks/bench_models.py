@@ -17,19 +17,21 @@ import statistics
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import numpy as np
-import torch
+if TYPE_CHECKING:  # torch and the predictors are imported late: --help stays fast
+    import torch
 
-from predictors.base import Predictor
-from predictors.grip import GripPredictor
-from predictors.trajectron import TrajectronPredictor
+    from predictors.base import Predictor
 
 RESULTS = Path(__file__).parent / "results" / "model_speed.md"
 
 
 def scenes(batch: int, agents: int, P: int, dt: float, seed: int) -> tuple[torch.Tensor, ...]:
     """Seeded straight-line traffic: history ``(B, A, P, 2)`` m, mask ``(B, A, P)`` bool."""
+    import numpy as np
+    import torch
+
     rng = np.random.default_rng(seed)
     start = rng.uniform(-30.0, 30.0, size=(batch, agents, 1, 2))
     velocity = rng.uniform(-10.0, 10.0, size=(batch, agents, 1, 2))
@@ -52,6 +54,7 @@ def time_call(
 
 
 def main() -> None:
+    """Time the predictors and write the table (arguments: see ``--help``)."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--batch", type=int, default=100)
     parser.add_argument("--agents", type=int, default=17)
@@ -63,6 +66,11 @@ def main() -> None:
     for name in ("batch", "agents", "threads", "repeats"):
         if getattr(args, name) < 1:
             parser.error(f"--{name} must be >= 1, got {getattr(args, name)}")
+    import torch
+
+    from predictors.grip import GripPredictor
+    from predictors.trajectron import TrajectronPredictor
+
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)
     rows = []
