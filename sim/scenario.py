@@ -20,6 +20,8 @@ from typing import Any
 
 import yaml
 
+from sim.metrics.registry import METRIC_NAMES
+
 ATTACK_TYPES = ("none", "ta4tp", "noise")
 ATTACK_MODES = ("online", "replay")
 ATTACK_TARGETS = ("phantom_cut_in", "masking", "phantom_stop", "explicit")
@@ -36,6 +38,13 @@ _PLAIN_NAME = re.compile(r"[A-Za-z0-9_.-]+")
 _TAKEN_OVER_KEEPS = {"route": "route", "lane": "lane", "depart_pos": "departure position",
                      "depart_speed": "departure speed"}
 """``victim`` fields -> what the taken-over ``victim.vehicle`` keeps of its own instead."""
+
+
+MAX_FILE_BYTES = 2**20
+"""Largest scenario (and sweep) file read: YAML's node tree of a few MB takes seconds and
+hundreds of MB to build before any field can be checked."""
+YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+"""libyaml's safe loader where PyYAML was built with it (several times faster)."""
 
 
 class ScenarioError(ValueError):
@@ -714,8 +723,6 @@ def _metrics(f: _Fields) -> tuple[str, ...] | None:
     names = f.texts("metrics")
     if names is None:
         return None
-    from sim.metrics import METRIC_NAMES
-
     if not names:
         f.fail("metrics", f"at least one name of sim.metrics.METRIC_NAMES "
                           f"({', '.join(METRIC_NAMES)}), got []")
@@ -759,8 +766,13 @@ def load_scenario(path: str | Path, overrides: Mapping[str, Any] | None = None) 
                             "ones are scenarios/*.yaml)")
     if not path.is_file():
         raise ScenarioError(f"{path}: scenario file does not exist")
+    size = path.stat().st_size
+    if size > MAX_FILE_BYTES:
+        raise ScenarioError(f"{path}: {size / 2**20:.1f} MiB; a scenario file is at most "
+                            f"{MAX_FILE_BYTES // 2**20} MiB (long data such as traffic belongs "
+                            "in the SUMO route or additional files it names)")
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = yaml.load(path.read_text(encoding="utf-8"), Loader=YAML_LOADER)
     except UnicodeDecodeError as err:
         raise ScenarioError(f"{path}: not UTF-8 text (byte {err.start}: {err.reason}); save "
                             "the scenario as UTF-8") from None

@@ -30,7 +30,7 @@ from typing import Any
 
 import yaml
 
-from sim.scenario import ScenarioError, load_scenario
+from sim.scenario import MAX_FILE_BYTES, YAML_LOADER, ScenarioError, load_scenario
 
 _KNOWN = ("name", "scenes", "seeds", "pair", "record", "duration", "vary")
 _UNSAFE_CHARACTERS = re.compile(r"[^A-Za-z0-9._=-]+")
@@ -157,8 +157,10 @@ def load_sweep(path: str | Path) -> Sweep:
     file = Path(path)
     if file.is_dir() or not file.is_file():
         raise SweepError(f"{file}: no such sweep file")
+    if file.stat().st_size > MAX_FILE_BYTES:
+        raise SweepError(f"{file}: larger than {MAX_FILE_BYTES // 2**20} MiB; not a sweep file")
     try:
-        data = yaml.safe_load(file.read_text(encoding="utf-8"))
+        data = yaml.load(file.read_text(encoding="utf-8"), Loader=YAML_LOADER)
     except UnicodeDecodeError as err:
         raise SweepError(f"{file}: not UTF-8 text (byte {err.start}: {err.reason})") from None
     except yaml.YAMLError as err:

@@ -23,7 +23,7 @@ needs that run's summary: ``MetricSet.episode(baseline=...)``. The verdict
 lives in :mod:`sim.metrics.verdict`.
 """
 
-from sim.metrics.base import MetricInput
+from sim.metrics.inputs import MetricInput
 from sim.metrics.metric_set import MetricSet
 from sim.metrics.registry import METRIC_NAMES, build_metrics
 

@@ -1,7 +1,7 @@
-"""The input, threshold and base class every unsafe-reaction metric shares.
+"""The threshold and base class every unsafe-reaction metric shares.
 
 A metric is a small stateful object built fresh for each episode. Once per
-simulation step it receives the step's :class:`MetricInput` and the shared
+simulation step it receives the step's :class:`~sim.metrics.inputs.MetricInput` and the shared
 :class:`~sim.metrics.context.StepContext` (victim row, neighbours, boxes) and
 returns ``(value, valid)``; whether the value *fires* is decided by its
 :class:`Threshold`, so aggregation and events live in one place
@@ -16,13 +16,10 @@ import operator
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, ClassVar
+from typing import ClassVar
 
-from sim.path import PathFrame
-from sim.state import RoadMap, WorldState
-
-if TYPE_CHECKING:
-    from sim.metrics.context import StepContext
+from sim.metrics.context import StepContext
+from sim.metrics.inputs import MetricInput
 
 _OPERATORS: dict[str, Callable[[float, float], bool]] = {
     "<": operator.lt,
@@ -30,36 +27,6 @@ _OPERATORS: dict[str, Callable[[float, float], bool]] = {
     ">": operator.gt,
     ">=": operator.ge,
 }
-
-
-@dataclass(frozen=True)
-class MetricInput:
-    """Everything a metric may read at one simulation step.
-
-    Attributes:
-        world: this step's snapshot.
-        road_map: static network geometry.
-        victim_id: id of the vehicle whose reactions are measured.
-        adversary_id: id of the attacking vehicle, None in unattacked runs.
-        victim_command_accel: m/s^2 the victim's planner asked for this step.
-        victim_lane_changing: whether the victim is executing a lane change.
-        dt: s, simulation step length.
-        victim_command_reason: what limited the command (``sim.victim.Command.reason``).
-        victim_command_partner: who or what (``sim.victim.Command.partner``).
-        victim_path: the victim's path along its route, which projections of its motion
-            follow (None: its lane's straightest continuation).
-    """
-
-    world: WorldState
-    road_map: RoadMap
-    victim_id: str
-    adversary_id: str | None
-    victim_command_accel: float
-    victim_lane_changing: bool
-    dt: float
-    victim_command_reason: str = ""
-    victim_command_partner: str = ""
-    victim_path: PathFrame | None = None
 
 
 @dataclass(frozen=True)

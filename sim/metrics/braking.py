@@ -14,8 +14,9 @@ from collections import deque
 
 import numpy as np
 
-from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.base import Metric, Threshold
 from sim.metrics.context import StepContext
+from sim.metrics.inputs import MetricInput
 from sim.metrics.smoothing import SMOOTHING_WINDOW, MovingAverage
 
 

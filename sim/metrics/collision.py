@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.base import Metric, Threshold
 from sim.metrics.boxes import box_corners, boxes_overlap
 from sim.metrics.context import StepContext, wrap_angle
+from sim.metrics.inputs import MetricInput
 
 STOPPED_SPEED = 0.05  # m/s, below which the other vehicle counts as a stopped track
 _ANY = Threshold(">=", 1.0, "any overlap of the oriented boxes")

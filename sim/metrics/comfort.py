@@ -9,8 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.base import Metric, Threshold
 from sim.metrics.context import StepContext, wrap_angle
+from sim.metrics.inputs import MetricInput
 from sim.metrics.smoothing import MovingAverage
 
 

@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sim.metrics.base import MetricInput
 from sim.metrics.boxes import box_corners, first_overlap_time
+from sim.metrics.inputs import MetricInput
 from sim.metrics.motion import FutureMotion
 
 NEIGHBOUR_RADIUS = 60.0  # m, centre distance

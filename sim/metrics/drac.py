@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.base import Metric, Threshold
 from sim.metrics.context import StepContext, leader
+from sim.metrics.inputs import MetricInput
 
 _MIN_GAP = 0.01  # m, gaps below this are treated as this (boxes already touch)
 

@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from sim.metrics.base import Metric, MetricInput
+from sim.metrics.base import Metric
 from sim.metrics.context import StepContext, follower, leader, ttc_between
+from sim.metrics.inputs import MetricInput
 from sim.metrics.ttc import TTC_UNSAFE
 
 POST_CHANGE_WINDOW = 1.0  # s

@@ -7,8 +7,9 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.base import Metric, Threshold
 from sim.metrics.context import build_context
+from sim.metrics.inputs import MetricInput
 from sim.metrics.motion import FutureMotion
 from sim.metrics.progress import stall_ratio
 from sim.metrics.verdict import adversary_metrics, is_unsafe, paired_verdict, unsafe_fired

@@ -13,8 +13,9 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Polygon
 
-from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.base import Metric, Threshold
 from sim.metrics.context import StepContext
+from sim.metrics.inputs import MetricInput
 from sim.state import RoadMap
 
 

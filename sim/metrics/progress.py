@@ -11,8 +11,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.base import Metric, Threshold
 from sim.metrics.context import StepContext
+from sim.metrics.inputs import MetricInput
 
 STALL = Threshold("<", 0.2, "progress over the paired unattacked run's (docs/metrics.md)")
 

@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from sim.metrics.base import Metric, MetricInput
+from sim.metrics.base import Metric
 from sim.metrics.context import StepContext, follower, ttc_between
+from sim.metrics.inputs import MetricInput
 from sim.metrics.ttc import TTC_UNSAFE
 
 BRAKE_TRIGGER = -2.0  # m/s^2, a deliberate brake, well beyond coasting or engine drag

@@ -13,8 +13,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from sim.metrics.base import Metric, MetricInput, Threshold
+from sim.metrics.base import Metric, Threshold
 from sim.metrics.context import ALIGNED_YAW, StepContext, ttc_between
+from sim.metrics.inputs import MetricInput
 
 TTC_UNSAFE = Threshold("<=", 0.95, "nuPlan time_to_collision_within_bound")
 CONFLICT_TTC = 3.0  # s, SUMO SSM conflict threshold, reported as a count

@@ -571,3 +571,21 @@ def test_the_victim_keeps_sumos_safety_checks_while_the_adversary_waits(tmp_path
     log = (out / "sumo.log").read_text()
     assert "Simulation ended" in log and "collision" not in log.lower()  # held blind, it hit
     assert not result.summary["metrics"]["collision"]["fired"]
+
+
+def test_demand_scale_scales_the_background_traffic() -> None:
+    """``demand.scale`` reaches SUMO as ``--scale``: twice the scale, about twice the cars."""
+    from sim.sumo_inputs import build_inputs
+    from sim.world import World, WorldOptions
+
+    counts = []
+    for scale in (0.5, 2.0):
+        scenario = load_scenario(SCENARIOS / "urban_grid.yaml", {"demand.scale": scale})
+        assert sim_episode.demand_args(scenario) == ("--scale", f"{scale:g}")
+        with World(build_inputs(scenario, 1), WorldOptions(
+                seed=1, extra_args=sim_episode.demand_args(scenario))) as world:
+            for _ in range(600):
+                state = world.step()
+            counts.append(len(state.ids))
+    assert 3.0 < counts[1] / counts[0] < 5.5
+    assert sim_episode.demand_args(load_scenario(SCENARIOS / "urban_grid.yaml")) == ()

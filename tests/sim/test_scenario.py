@@ -254,3 +254,23 @@ def test_an_adversary_of_its_own_gets_its_fields(tmp_path: Path) -> None:
     assert adversary.waypoint_frame == "route" and not adversary.follow_leader
     begin = MINIMAL + "begin: 100.0\n"
     assert load_scenario(write_yaml(tmp_path, begin, "b.yaml")).victim.depart == 100.0
+
+
+def test_a_file_too_large_for_a_scenario_is_refused_before_it_is_parsed(tmp_path: Path) -> None:
+    points = ", ".join(f"[{0.5 * i:.1f}, 0.0]" for i in range(80_000))
+    big = write_yaml(tmp_path, MINIMAL + f"adversary:\n  waypoints: [{points}]\nbogus: 1\n")
+    assert big.stat().st_size > 2**20
+    with pytest.raises(ScenarioError, match=r"MiB; a scenario file is at most 1 MiB"):
+        load_scenario(big)
+
+
+def test_overrides_set_fields_before_validation(tmp_path: Path) -> None:
+    path = write_yaml(tmp_path, MINIMAL)
+    scenario = load_scenario(path, {"demand.scale": 2.5, "victim.lane": 1})
+    assert (scenario.demand.scale, scenario.victim.lane) == (2.5, 1)
+    with pytest.raises(ScenarioError, match=r"field 'victim\.lanez': expected no such key"):
+        load_scenario(path, {"victim.lanez": 1})
+    with pytest.raises(ScenarioError, match=r"override 'name\.x': field 'name' is not a mapping"):
+        load_scenario(path, {"name.x": 1})
+    with pytest.raises(ScenarioError, match=r"field 'demand\.scale': expected a number > 0"):
+        load_scenario(path, {"demand.scale": 0})
