@@ -46,15 +46,14 @@ from attacks.feasibility import check_trajectories, numpy_kinematics
 from attacks.horizon import SlidingWindows, tiled_weights
 from attacks.objective import exponential_weights, weighted_distance
 from attacks.projection import project
-from attacks.ta4tp import AttackConfig as OptimiserConfig
-from attacks.ta4tp import AttackProblem, ta4tp
+from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
 from predictors.base import Predictor
 from predictors.kinematics import QUANTITIES
 from predictors.stats import SHIPPED_DIR, load_stats
 from sim.adversary import Adversary, smoothstep
 from sim.history import AgentHistory
 from sim.path import PathFrame
-from sim.scenario import WAYPOINT_DT, AttackConfig
+from sim.scenario import WAYPOINT_DT, AttackSettings
 from sim.state import WorldState
 
 TICK_DECAY = 0.7
@@ -140,7 +139,7 @@ def widened_band(band: dict[str, tuple[float, float]], nominal: np.ndarray, dt: 
     return out
 
 
-def target_future(kind: str, config: AttackConfig, path: PathFrame, reference: np.ndarray,
+def target_future(kind: str, config: AttackSettings, path: PathFrame, reference: np.ndarray,
                   origin: np.ndarray, lane_offset: float, victim: tuple[float, float]
                   ) -> np.ndarray:
     """``(F, 2)`` world metres: the future the victim should predict for the adversary.
@@ -177,7 +176,7 @@ def target_future(kind: str, config: AttackConfig, path: PathFrame, reference: n
     return path.to_xy(sd)[0]
 
 
-def tick_target(config: AttackConfig, view: TickView, adversary: Adversary, victim_id: str,
+def tick_target(config: AttackSettings, view: TickView, adversary: Adversary, victim_id: str,
                 lane_offset: float, at: float, F: int) -> np.ndarray:
     """``(F, 2)`` world metres: :func:`target_future` for the prediction at ``at`` s (this
     tick's time or a coming one's), from the adversary's nominal there and the victim driving
@@ -255,7 +254,7 @@ class OnlineAttack:
     """
 
     kind: str
-    config: AttackConfig
+    config: AttackSettings
     predictor: Predictor
     adversary: Adversary
     victim_id: str
@@ -428,7 +427,7 @@ class OnlineAttack:
             J = float(weighted_distance(predicted, problem.target, problem.weights)[0])
             ok = bool(is_feasible(constraints, torch.as_tensor(delta[None]))[0])
             return (delta if ok else None), J, 0
-        config = OptimiserConfig(k_max=self.config.k_max, tau=self.config.tau,
+        config = AttackConfig(k_max=self.config.k_max, tau=self.config.tau,
                                  optimizer=self.config.optimizer, init="random")
         result = ta4tp(model, problem, config)
         J = float(result.J[0])

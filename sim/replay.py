@@ -26,12 +26,11 @@ import torch
 from attacks.constraints import WIDEN, build_constraints
 from attacks.feasibility import check_trajectories
 from attacks.objective import exponential_weights, weighted_distance
-from attacks.ta4tp import AttackConfig as OptimiserConfig
-from attacks.ta4tp import AttackProblem, ta4tp
+from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
 from predictors.base import Predictor
 from sim.adversary import Adversary
 from sim.attacker import TickView, tick_target
-from sim.scenario import AttackConfig
+from sim.scenario import AttackSettings
 
 
 @dataclass(frozen=True)
@@ -76,7 +75,7 @@ class ReplayDesign:
     entities = None
     seconds = 0.0
 
-    def __init__(self, config: AttackConfig, predictor: Predictor, adversary: Adversary,
+    def __init__(self, config: AttackSettings, predictor: Predictor, adversary: Adversary,
                  victim_id: str, adversary_id: str, band: dict[str, tuple[float, float]]
                  ) -> None:
         self.config, self.predictor, self.adversary = config, predictor, adversary
@@ -123,7 +122,7 @@ class ReplayDesign:
         return None
 
 
-def design_window(capture: Capture, predictor: Predictor, band: dict, config: AttackConfig,
+def design_window(capture: Capture, predictor: Predictor, band: dict, config: AttackSettings,
                   seed: int) -> Design:
     """Craft the window of ``capture`` (the paper's TA4TP on one case)."""
     started = time.perf_counter()
@@ -134,7 +133,7 @@ def design_window(capture: Capture, predictor: Predictor, band: dict, config: At
         target=torch.as_tensor(capture.target[None]),
         weights=torch.as_tensor(exponential_weights(predictor.F)), constraints=constraints,
         seeds=np.array([seed]))
-    result = ta4tp(predictor, problem, OptimiserConfig(k_max=config.k_max, tau=config.tau,
+    result = ta4tp(predictor, problem, AttackConfig(k_max=config.k_max, tau=config.tau,
                                                        optimizer=config.optimizer))
     with torch.no_grad():
         clean = predictor.predict_agent(capture.history, capture.mask,
@@ -153,7 +152,7 @@ class ReplayAttack:
     entities: dict[str, np.ndarray] | None = None
     finished = False
 
-    def __init__(self, design: Design, config: AttackConfig, predictor: Predictor,
+    def __init__(self, design: Design, config: AttackSettings, predictor: Predictor,
                  adversary: Adversary, victim_id: str, adversary_id: str, band: dict) -> None:
         self.design, self.config, self.predictor = design, config, predictor
         self.adversary, self.victim_id, self.adversary_id = adversary, victim_id, adversary_id

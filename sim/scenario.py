@@ -226,8 +226,9 @@ class PredictorConfig:
 
 
 @dataclass(frozen=True)
-class AttackConfig:
-    """The attack on the victim's predictor (``scenarios/README.md``).
+class AttackSettings:
+    """The attack on the victim's predictor as a scenario sets it (``scenarios/README.md``);
+    the optimiser's own settings are :class:`attacks.ta4tp.AttackConfig`.
 
     Attributes:
         type: ``none``, ``ta4tp`` or ``noise`` (a random perturbation of the same budget
@@ -309,7 +310,7 @@ class Scenario:
     victim: VictimConfig
     adversary: AdversaryConfig | None
     predictor: PredictorConfig = field(default_factory=PredictorConfig)
-    attack: AttackConfig = field(default_factory=AttackConfig)
+    attack: AttackSettings = field(default_factory=AttackSettings)
     metrics: tuple[str, ...] | None = None
     output: OutputConfig = field(default_factory=OutputConfig)
     seed: int = 0
@@ -327,6 +328,7 @@ class _Fields:
             self.fail(path or "<top level>", f"a mapping, got {type(data).__name__}")
         self.data: dict = data
         self.used: set[str] = set()
+        self.asked: set[str] = set()  # keys looked for: known here, even when not read
 
     def fail(self, where: str, expected: str) -> None:
         self.refuse(where, f"expected {expected}")
@@ -338,6 +340,7 @@ class _Fields:
         return f"{self.path}.{key}" if self.path else key
 
     def has(self, key: str) -> bool:
+        self.asked.add(key)
         return key in self.data and self.data[key] is not None
 
     def raw(self, key: str) -> Any:
@@ -433,7 +436,7 @@ class _Fields:
     def finish(self) -> None:
         unknown = sorted(set(map(str, self.data)) - self.used)
         if unknown:
-            known = ", ".join(sorted(self.used))
+            known = ", ".join(sorted(self.used | self.asked))
             self.fail(self.where(unknown[0]), f"no such key (known keys here: {known})")
 
 
@@ -671,10 +674,10 @@ _ATTACK_ONLY = {"start": "online", "ticks": "online", "time": "replay"}
 """Attack keys that only one mode uses."""
 
 
-def _attack(f: _Fields | None) -> AttackConfig:
+def _attack(f: _Fields | None) -> AttackSettings:
     if f is None:
-        return AttackConfig()
-    d = AttackConfig()
+        return AttackSettings()
+    d = AttackSettings()
     kind = f.text("type", d.type, ATTACK_TYPES)
     if kind == "none":
         extra = sorted(k for k in map(str, f.data) if k != "type" and f.data[k] is not None)
@@ -691,7 +694,7 @@ def _attack(f: _Fields | None) -> AttackConfig:
         f.refuse(f.where("mode"), f"replay designs a TA4TP window; type {kind} runs online "
                                   "(every tick, the same schedule as ta4tp online)")
     target = f.text("target", None, ATTACK_TARGETS)
-    attack = AttackConfig(
+    attack = AttackSettings(
         type=kind, mode=mode, target=target,
         start=f.non_negative("start", d.start),
         time=f.non_negative("time", d.time),

@@ -22,7 +22,7 @@ from sim.metrics.verdict import paired_verdict
 from sim.pair import run_scenario, worst
 from sim.path import PathFrame
 from sim.run import main
-from sim.scenario import AttackConfig, load_scenario
+from sim.scenario import AttackSettings, load_scenario
 from tests.sim.conftest import REPO, SCENARIOS
 
 PHANTOM = SCENARIOS / "phantom_cut_in.yaml"
@@ -34,7 +34,7 @@ def _reference(start: float, speed: float, d: float, F: int = 6) -> np.ndarray:
 
 
 def test_a_phantom_cut_in_waits_until_it_would_end_ahead_of_the_victim() -> None:
-    config = AttackConfig(type="ta4tp", target="phantom_cut_in", ahead=10.0)
+    config = AttackSettings(type="ta4tp", target="phantom_cut_in", ahead=10.0)
     ref = _reference(100.0, 8.0, 3.2)
     near = target_future("phantom_cut_in", config, ROAD, ref, np.array([100.0, 3.2]), 3.2,
                          (88.0, 12.0))  # 12 m behind, 4 m/s faster: 10 m ahead at 0.5 s
@@ -46,7 +46,7 @@ def test_a_phantom_cut_in_waits_until_it_would_end_ahead_of_the_victim() -> None
 
 
 def test_masking_keeps_the_lane_and_a_phantom_stop_stops() -> None:
-    config = AttackConfig(type="ta4tp", target="phantom_stop", decel=6.0)
+    config = AttackSettings(type="ta4tp", target="phantom_stop", decel=6.0)
     cutting = np.stack([100 + 4 * np.arange(1, 7), 3.2 - 0.5 * np.arange(1, 7)], axis=1)
     masked = target_future("masking", config, ROAD, cutting, np.array([100.0, 3.2]), 3.2,
                            (80.0, 10.0))
@@ -56,7 +56,7 @@ def test_masking_keeps_the_lane_and_a_phantom_stop_stops() -> None:
     travelled = stop[:, 0] - 100.0
     assert travelled[-1] == pytest.approx(10.0**2 / (2 * 6.0))  # stopped after 100/12 m
     assert np.all(np.diff(travelled) >= 0.0)
-    explicit = AttackConfig(type="ta4tp", target="explicit", points=((2.0, 1.0),) * 6)
+    explicit = AttackSettings(type="ta4tp", target="explicit", points=((2.0, 1.0),) * 6)
     out = target_future("explicit", explicit, ROAD, _reference(100.0, 10.0, 0.0),
                         np.array([100.0, 0.0]), 0.0, (80.0, 10.0))
     np.testing.assert_allclose(out, [[102.0, 1.0]] * 6)
