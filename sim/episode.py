@@ -34,7 +34,7 @@ from sim.path import PathFrame
 from sim.preflight import check_inputs
 from sim.replay import Design, ReplayAttack, ReplayDesign, design_window
 from sim.scenario import Scenario, ScenarioError
-from sim.state import WorldState
+from sim.state import SUMO_LANE_WIDTH, WorldState
 from sim.sumo_inputs import build_inputs
 from sim.victim import LANE_CHANGE_DURATION, SECTION_MARGIN, Command, Victim
 from sim.world import SumoError, World, WorldOptions
@@ -43,8 +43,6 @@ VICTIM_ID = "victim"
 ADVERSARY_ID = "adversary"
 PREDICTION_DT = 0.5
 """s between prediction ticks (2 Hz, the predictors' rate)."""
-DEFAULT_LANE_WIDTH = 3.2
-"""m, SUMO's default lane width, used where a lane is not in the road map (junctions)."""
 TRAIL_LENGTH = 8
 """Distinct lanes of the victim remembered (the way into its current lane)."""
 INTERRUPTED = "interrupted"
@@ -181,8 +179,8 @@ def adversary_id(scenario: Scenario) -> str:
 
 
 def _lane_width(world: WorldState, road_map_widths: dict[str, float], vid: str) -> float:
-    """m, width of ``vid``'s lane (SUMO's default 3.2 m inside junctions)."""
-    return road_map_widths.get(world.lane_id[world.index(vid)], DEFAULT_LANE_WIDTH)
+    """m, width of ``vid``'s lane (SUMO's default inside junctions)."""
+    return road_map_widths.get(world.lane_id[world.index(vid)], SUMO_LANE_WIDTH)
 
 
 class _Loop:

@@ -16,6 +16,8 @@ import numpy as np
 if TYPE_CHECKING:
     from sim.lane_graph import LaneGraph
 
+SUMO_LANE_WIDTH = 3.2
+"""m, SUMO's default lane width (where a lane's own is not known, e.g. inside junctions)."""
 PASSENGER = "passenger"
 PEDESTRIAN = "pedestrian"
 """The ``kind`` of a person on foot (persons riding a vehicle are that vehicle)."""

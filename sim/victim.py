@@ -22,7 +22,7 @@ from sim.car_following import Obstacle, acc_accel, needed_decel
 from sim.history import AgentHistory
 from sim.path import PathFrame
 from sim.scenario import VictimConfig
-from sim.state import PEDESTRIAN, RoadAhead, WorldState
+from sim.state import PEDESTRIAN, SUMO_LANE_WIDTH, RoadAhead, WorldState
 
 EMERGENCY_THRESHOLD = 4.5
 """m/s^2: a needed deceleration beyond this is answered with the emergency deceleration."""
@@ -38,8 +38,8 @@ CURVE_WINDOWS = (6.0, 10.0, 14.0, 20.0)
 """m: the path's curvature is that of the widest of these circles that keeps within
 :data:`CURVE_TOLERANCE` of it (:meth:`sim.path.PathFrame.curvature_within`)."""
 CURVE_TOLERANCE = 0.5
-"""m a car may leave the drawn lane centre to take a smoother line (a 1.8 m car in a
-3.2 m lane has 0.7 m each side): kinks of the lane shape within it are no curve."""
+"""m a car may leave the drawn lane centre to take a smoother line: kinks of the lane shape
+within it are no curve."""
 CURVE_SAMPLE = 1.0
 """m between the path points whose curvature is checked."""
 YELLOW_STOP_DECEL = 3.4
@@ -57,27 +57,22 @@ LANE_CHANGE_DURATION = 3.0
 LANE_CHANGE_LEAD_HEADWAY = 0.5
 """s: a lane change needs at least ``min_gap`` plus this much headway to the new leader."""
 LANE_CHANGE_SEARCH = 150.0
-"""m around the victim searched for the new lane's leader and follower (a follower at 25 m/s
-needs 83 m by the rule below)."""
+"""m around the victim searched for the new lane's leader and follower."""
 LANE_CHANGE_FOLLOW_HEADWAY = 1.0
 """s: ... and the new follower at least ``min_gap`` plus this headway at its speed, plus
 what it needs to shed its excess speed comfortably."""
 PREDICTED_MARGIN = 0.3
 """m beyond the two boxes' half widths within which a predicted centre counts as across the
-victim's path (the predicted rule; the lane is wider: a car predicted to drift to its lane
-edge does not threaten the victim's box)."""
+victim's path (the ``predicted`` rule)."""
 PREDICTED_TRUSTED_UNTIL = (0.5, 2.0)
 """s: a predicted point at most the first this far ahead may brake the victim up to its
-emergency deceleration, one beyond the second at most ``comfort_decel``; linear between (a
-step at one time made the need jump from comfort to emergency within 0.1 s)."""
+emergency deceleration, one beyond the second at most ``comfort_decel``; linear between."""
 ONCOMING_COS = math.cos(math.radians(135.0))
-"""Vehicles heading more than 135 degrees against the victim's path are oncoming: braking to
-stay behind a point they pass through does not avoid them (the intruder rule and the
-metrics see them)."""
+"""Vehicles heading more than 135 degrees against the victim's path are oncoming (not
+followed by the ``predicted`` rule)."""
 MIN_OBSERVED_TICKS = 2
 """Ticks an agent must have been observed in before its predicted motion may brake the victim
-(``predicted``): from one position a predictor cannot know its speed (every new agent would
-be a standing car to a constant-velocity model)."""
+(``predicted``)."""
 REACH_ACCEL = {"vehicle": 3.0, PEDESTRIAN: 1.0}
 """m/s^2 an agent of that kind may speed up by to reach the corridor (relevance bound)."""
 
@@ -152,7 +147,7 @@ class Victim:
         self.predictions: dict[str, np.ndarray] = {}
         self.intruders: tuple[str, ...] = ()
         self.lane_change_until = -math.inf
-        self.lane_width = 3.2
+        self.lane_width = SUMO_LANE_WIDTH
         self.last_accel = 0.0
         self._cached_section: tuple[PathFrame, PathFrame, float, float] | None = None
         self._conflicts: list[PredictedConflict] = []

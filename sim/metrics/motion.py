@@ -26,16 +26,12 @@ import numpy as np
 
 from sim.lane_graph import LaneGraph
 from sim.path import PathFrame
-from sim.state import PEDESTRIAN, WorldState
+from sim.state import PEDESTRIAN, SUMO_LANE_WIDTH, WorldState
 
 MOTION_WINDOW = 0.5
 """s of past positions whose displacement gives the direction of straight-line motion."""
 MIN_DISPLACEMENT = 0.5
 """m: shorter displacements (standing, creeping) keep SUMO's angle."""
-
-
-LANE_WIDTH = 3.2
-"""m, SUMO's default lane width: a lane change ends at the next lane centre."""
 
 
 def sideways(lateral: float, rate: float, times: np.ndarray) -> np.ndarray:
@@ -44,9 +40,9 @@ def sideways(lateral: float, rate: float, times: np.ndarray) -> np.ndarray:
     the lane beyond)."""
     if rate == 0.0:
         return np.full(len(times), lateral)
-    steps = math.floor(lateral / LANE_WIDTH + 1e-9) + 1 if rate > 0 \
-        else math.ceil(lateral / LANE_WIDTH - 1e-9) - 1
-    target = steps * LANE_WIDTH
+    steps = math.floor(lateral / SUMO_LANE_WIDTH + 1e-9) + 1 if rate > 0 \
+        else math.ceil(lateral / SUMO_LANE_WIDTH - 1e-9) - 1
+    target = steps * SUMO_LANE_WIDTH
     moved = lateral + rate * times
     return np.minimum(moved, target) if rate > 0 else np.maximum(moved, target)
 
