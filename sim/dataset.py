@@ -26,7 +26,6 @@ import json
 import math
 import shutil
 import sys
-import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
@@ -35,6 +34,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from sim.folders import built_aside
 from sim.scenario import ScenarioError, load_scenario
 from sim.state import PEDESTRIAN
 from sim.sumo_inputs import SUMO_VERSION, BuildError, build_inputs, content_hash
@@ -121,19 +121,10 @@ def generate(scene: Path, params: DatasetParams, root: Path = DEFAULT_OUT,
             return target, meta
         shutil.rmtree(target)  # damaged (a file or meta.json deleted): generate it again
     inputs = build_inputs(scenario, params.seed)
-    root.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=f".{target.name}-", dir=root))
-    try:
+    with built_aside(target) as work:
         meta = _simulate(scenario.name, scene, inputs, params, scenario.step_length, work,
                          progress)
         (work / "meta.json").write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n")
-        try:
-            work.rename(target)
-        except OSError:  # another process finished the same folder first
-            shutil.rmtree(work, ignore_errors=True)
-    except BaseException:
-        shutil.rmtree(work, ignore_errors=True)
-        raise
     return target, meta
 
 

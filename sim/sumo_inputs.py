@@ -12,10 +12,8 @@ import gzip
 import hashlib
 import json
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
@@ -24,6 +22,7 @@ from typing import IO
 
 import sumo
 
+from sim.folders import built_aside
 from sim.scenario import GridNetwork, RandomTrips, Scenario
 
 SUMO_VERSION = "1.28.0"
@@ -83,17 +82,8 @@ def _build_cached(kind: str, params: dict, build: Callable[[Path], None], filena
     target = target_dir / filename
     if target.is_file():
         return target
-    target_dir.parent.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=f".{kind}-", dir=target_dir.parent))
-    try:
+    with built_aside(target_dir) as work:
         build(work / filename)
-        try:
-            work.rename(target_dir)
-        except OSError:  # another process finished first; its files are identical
-            shutil.rmtree(work, ignore_errors=True)
-    except BaseException:
-        shutil.rmtree(work, ignore_errors=True)
-        raise
     return target
 
 

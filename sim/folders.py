@@ -1,0 +1,30 @@
+"""Folders built aside and renamed into place, so that a reader never sees half of one."""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+
+@contextmanager
+def built_aside(target: Path) -> Iterator[Path]:
+    """A fresh folder beside ``target`` to build ``target`` in.
+
+    When the block ends without error the folder is renamed to ``target``; if another
+    process finished ``target`` first, that one stays (the content is the same: the name
+    is a content hash or a parameter set) and ours is removed. On error it is removed.
+    """
+    target.parent.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix=f".{target.name}-", dir=target.parent))
+    try:
+        yield work
+    except BaseException:
+        shutil.rmtree(work, ignore_errors=True)
+        raise
+    try:
+        work.rename(target)
+    except OSError:  # another process finished the same folder first
+        shutil.rmtree(work, ignore_errors=True)

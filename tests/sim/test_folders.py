@@ -1,0 +1,36 @@
+"""``sim.folders.built_aside``: a folder appears whole or not at all."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from sim.folders import built_aside
+
+
+def test_the_folder_appears_whole_when_the_block_ends(tmp_path: Path) -> None:
+    target = tmp_path / "cache" / "net-abc"
+    with built_aside(target) as work:
+        (work / "net.xml").write_text("<net/>")
+        assert not target.exists()
+    assert (target / "net.xml").read_text() == "<net/>"
+    assert [p.name for p in target.parent.iterdir()] == ["net-abc"]
+
+
+def test_an_error_leaves_nothing(tmp_path: Path) -> None:
+    target = tmp_path / "net-abc"
+    with pytest.raises(RuntimeError), built_aside(target) as work:
+        (work / "net.xml").write_text("half")
+        raise RuntimeError("netgenerate failed")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_first_finisher_wins(tmp_path: Path) -> None:
+    target = tmp_path / "net-abc"
+    with built_aside(target) as work:
+        (work / "net.xml").write_text("ours")
+        target.mkdir()  # another process finished first
+        (target / "net.xml").write_text("theirs")
+    assert (target / "net.xml").read_text() == "theirs"
+    assert [p.name for p in tmp_path.iterdir()] == ["net-abc"]
