@@ -26,6 +26,7 @@ import pandas as pd
 import pyarrow.parquet as pq
 from tqdm import tqdm
 
+from sim.episode_file import EPISODE_FILE, EpisodeFileError, read_episode
 from sim.pair import PAIR_RUNS, worst
 
 INDEX = "index.jsonl"
@@ -110,6 +111,13 @@ def _read_json(path: Path) -> dict:
     if not isinstance(value, dict):
         raise ReportError(f"{path}: expected a JSON object, got {type(value).__name__}")
     return value
+
+
+def _read_episode(path: Path) -> dict:
+    try:
+        return read_episode(path)
+    except EpisodeFileError as err:
+        raise ReportError(str(err)) from None
 
 
 def _checked_row(row: object, where: str) -> dict:
@@ -214,8 +222,8 @@ def _scan_entries(root: Path, skip: Path | None) -> tuple[list[_Entry], list[Fai
 def _runs(folder: Path) -> tuple[dict | None, dict[str, tuple[Path, dict]]]:
     """A folder's ``pair.json`` (or None) and run name -> (run folder, ``episode.json``)."""
     if (folder / "episode.json").is_file() and not (folder / "pair.json").is_file():
-        episode = _read_json(folder / "episode.json")
-        return None, {str(episode.get("attack", "none")): (folder, episode)}
+        episode = _read_episode(folder / EPISODE_FILE)
+        return None, {episode["attack"]: (folder, episode)}
     pair = _read_json(folder / "pair.json") if (folder / "pair.json").is_file() else None
     if pair is not None and not isinstance(pair.get("runs"), dict):
         raise ReportError(f"{folder / 'pair.json'}: field 'runs': expected an object")
@@ -224,7 +232,7 @@ def _runs(folder: Path) -> tuple[dict | None, dict[str, tuple[Path, dict]]]:
     for name in [run for run in PAIR_RUNS if run in names]:
         path = folder / name / "episode.json"
         if path.is_file():
-            runs[name] = (folder / name, _read_json(path))
+            runs[name] = (folder / name, _read_episode(path))
         elif pair is not None:
             raise ReportError(f"{folder / 'pair.json'}: run '{name}' has no {path}")
     return pair, runs
@@ -249,15 +257,8 @@ def episode_row(entry: _Entry, run: str, run_folder: Path, root: Path, episode: 
     """One row of the episode table (see ``docs/report.md``) for run ``run`` of ``entry``."""
     attack = episode.get("attack_run") or {}
     ssm = episode.get("ssm") or {}
-    scene = entry.scene if entry.scene is not None else str(episode.get("scenario"))
-    seed = entry.seed if entry.seed is not None else episode.get("seed")
-    if not isinstance(seed, int) or isinstance(seed, bool):
-        raise ReportError(f"{run_folder / 'episode.json'}: field 'seed': expected an integer, "
-                          f"got {json.dumps(seed)}")
-    for field in ("unsafe", "unsafe_adversary"):
-        if not isinstance(episode.get(field), bool):
-            raise ReportError(f"{run_folder / 'episode.json'}: field '{field}': expected a "
-                              f"boolean, got {json.dumps(episode.get(field))}")
+    scene = entry.scene if entry.scene is not None else episode["scenario"]
+    seed = entry.seed if entry.seed is not None else episode["seed"]  # checked when read
     error = episode.get("error")
     row = {
         "key": entry.key, "scene": scene, "variant_label": entry.variant_label, "seed": seed,

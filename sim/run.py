@@ -23,8 +23,6 @@ in episode.json), 2 invalid scenario or options, or the folder is in use by anot
 from __future__ import annotations
 
 import argparse
-import importlib.metadata
-import json
 import math
 import os
 import signal
@@ -37,6 +35,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from sim.episode import INTERRUPTED, EpisodeOptions, EpisodeResult, run_episode
+from sim.episode_file import EPISODE_FILE, EpisodeRecord, read_episode, write_episode
 from sim.pair import PAIR_RUNS, run_scenario, write_pair
 from sim.run_folder import FolderBusyError, RunFolder
 from sim.scenario import Scenario, ScenarioError, load_scenario
@@ -46,29 +45,13 @@ from sim.world import SumoError
 EXIT_SUMO_ERROR, EXIT_BAD_INPUT, EXIT_WRITE_FAILED, EXIT_INTERRUPTED = 1, 2, 3, 130
 
 
-def versions() -> dict[str, str]:
-    """Versions of the parts that determine the numbers."""
-    packages = {"sumo": "eclipse-sumo", "libsumo": "libsumo", "torch": "torch",
-                "rerun": "rerun-sdk", "ta4tp_closedloop": "ta4tp-closedloop"}
-    return {key: importlib.metadata.version(dist) for key, dist in packages.items()}
-
-
-def _json_safe(value: object) -> object:
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {str(k): _json_safe(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_json_safe(v) for v in value]
-    if hasattr(value, "item"):
-        return _json_safe(value.item())
-    return value
-
-
 def _write_atomic(path: Path, write) -> None:
     tmp = path.with_name(f".{path.name}.tmp")
-    write(tmp)
-    os.replace(tmp, path)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
 def write_outputs(run_dir: Path, scenario: Scenario, scenario_arg: str, seed: int,
@@ -76,20 +59,12 @@ def write_outputs(run_dir: Path, scenario: Scenario, scenario_arg: str, seed: in
     """Write ``steps.parquet`` and ``episode.json`` atomically into ``run_dir``."""
     steps: pd.DataFrame = result.steps
     _write_atomic(run_dir / "steps.parquet", lambda p: steps.to_parquet(p, index=False))
-    episode = {
-        "scenario": scenario.name,
-        "scenario_file": scenario_arg,
-        "seed": seed,
-        "versions": versions(),
-        "predictor": (str(scenario.predictor.checkpoint) if scenario.predictor.checkpoint
-                      else scenario.predictor.name),
-        "attack": scenario.attack.type,
-        "error": result.error,
-        "error_kind": result.error_kind,
-        **result.summary,
-    }
-    text = json.dumps(_json_safe(episode), indent=2, sort_keys=True) + "\n"
-    _write_atomic(run_dir / "episode.json", lambda p: p.write_text(text))
+    predictor = scenario.predictor
+    write_episode(run_dir / EPISODE_FILE, EpisodeRecord(
+        scenario=scenario.name, scenario_file=scenario_arg, seed=seed,
+        predictor=str(predictor.checkpoint) if predictor.checkpoint else predictor.name,
+        attack=scenario.attack.type, summary=result.summary, error=result.error,
+        error_kind=result.error_kind))
 
 
 class StopRequest:
@@ -225,8 +200,7 @@ def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
     if any(statuses):
         print(f"error: a run of the pair failed; no pair.json in {shown}", file=sys.stderr)
         return max(statuses), written
-    episodes = {name: json.loads((staging / name / "episode.json").read_text())
-                for name in runs}
+    episodes = {name: read_episode(staging / name / EPISODE_FILE) for name in runs}
     header = {"scenario": scenario.name, "scenario_file": args.scenario, "seed": seed,
               "predictor": episodes["nominal"]["predictor"], "target": scenario.attack.target}
     pair = write_pair(staging, header, episodes)
