@@ -751,19 +751,8 @@ def _output(f: _Fields | None) -> OutputConfig:
     return output
 
 
-def load_scenario(path: str | Path, overrides: Mapping[str, Any] | None = None) -> Scenario:
-    """Read and validate one scenario YAML.
-
-    Args:
-        path: the scenario file.
-        overrides: dotted field path -> value set into the file's data before it is
-            validated (e.g. ``{"attack.iterations": 5, "demand.scale": 2}``; a sweep's axes);
-            missing mappings on the way are created.
-
-    Raises:
-        ScenarioError: naming the file, the field path and what was expected.
-    """
-    path = Path(path)
+def _read_yaml(path: Path) -> Any:
+    """The scenario file's data, or a :class:`ScenarioError` naming why it cannot be read."""
     if path.is_dir():
         raise ScenarioError(f"{path}: is a folder; expected a scenario YAML file (the shipped "
                             "ones are scenarios/*.yaml)")
@@ -783,6 +772,23 @@ def load_scenario(path: str | Path, overrides: Mapping[str, Any] | None = None) 
         raise ScenarioError(f"{path}: cannot read the scenario file ({err.strerror})") from None
     except yaml.YAMLError as err:
         raise ScenarioError(f"{path}: malformed YAML: {err}") from None
+    return data
+
+
+def load_scenario(path: str | Path, overrides: Mapping[str, Any] | None = None) -> Scenario:
+    """Read and validate one scenario YAML.
+
+    Args:
+        path: the scenario file.
+        overrides: dotted field path -> value set into the file's data before it is
+            validated (e.g. ``{"attack.iterations": 5, "demand.scale": 2}``; a sweep's axes);
+            missing mappings on the way are created.
+
+    Raises:
+        ScenarioError: naming the file, the field path and what was expected.
+    """
+    path = Path(path)
+    data = _read_yaml(path)
     for dotted, value in (overrides or {}).items():
         data = _overridden(data, dotted, value, path)
     top = _Fields(data, "", path)

@@ -30,7 +30,13 @@ from typing import Any
 
 import yaml
 
-from sim.scenario import MAX_FILE_BYTES, YAML_LOADER, ScenarioError, load_scenario
+from sim.scenario import (
+    MAX_FILE_BYTES,
+    YAML_LOADER,
+    Scenario,
+    ScenarioError,
+    load_scenario,
+)
 
 _KNOWN = ("name", "scenes", "seeds", "pair", "record", "duration", "vary")
 _UNSAFE_CHARACTERS = re.compile(r"[^A-Za-z0-9._=-]+")
@@ -147,14 +153,8 @@ def _label(variant: dict[str, Any]) -> str:
     return "__".join(f"{axis}={_plain(v)}" for axis, v in variant.items())
 
 
-def load_sweep(path: str | Path) -> Sweep:
-    """Read and validate a sweep file, and every scene of it with every variant.
-
-    Raises:
-        SweepError: naming the file and the field (a scene's own error names the scene's
-            file and field too).
-    """
-    file = Path(path)
+def _read(file: Path) -> dict:
+    """The sweep file's mapping, its keys checked."""
     if file.is_dir() or not file.is_file():
         raise SweepError(f"{file}: no such sweep file")
     if file.stat().st_size > MAX_FILE_BYTES:
@@ -170,10 +170,35 @@ def load_sweep(path: str | Path) -> Sweep:
     unknown = sorted(set(map(str, data)) - set(_KNOWN))
     if unknown:
         raise _fail(file, unknown[0], f"no such key (known keys: {', '.join(_KNOWN)})")
+    return data
+
+
+def _name(file: Path, data: dict) -> str:
     name = data.get("name", file.stem)
     if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9._-]+", name) \
             or name in (".", ".."):
         raise _fail(file, "name", f"a plain name (letters, digits, '-', '_', '.'), got {name!r}")
+    return name
+
+
+def _duration(file: Path, data: dict) -> float | None:
+    duration = data.get("duration")
+    if duration is not None and (isinstance(duration, bool) or not isinstance(
+            duration, int | float) or not 0 < duration <= 86400):
+        raise _fail(file, "duration", f"seconds in (0, 86400], got {duration!r}")
+    return None if duration is None else float(duration)
+
+
+def load_sweep(path: str | Path) -> Sweep:
+    """Read and validate a sweep file, and every scene of it with every variant.
+
+    Raises:
+        SweepError: naming the file and the field (a scene's own error names the scene's
+            file and field too).
+    """
+    file = Path(path)
+    data = _read(file)
+    name = _name(file, data)
     scenes = data.get("scenes")
     if not isinstance(scenes, list) or not scenes or not all(isinstance(s, str) for s in scenes):
         raise _fail(file, "scenes", "a non-empty list of scenario files")
@@ -181,10 +206,7 @@ def load_sweep(path: str | Path) -> Sweep:
         raise _fail(file, "seeds", "a list of seeds or {first: N, count: M} (required)")
     seeds = _seeds(file, data["seeds"])
     pair, record = _flag(file, data, "pair"), _flag(file, data, "record")
-    duration = data.get("duration")
-    if duration is not None and (isinstance(duration, bool) or not isinstance(
-            duration, int | float) or not 0 < duration <= 86400):
-        raise _fail(file, "duration", f"seconds in (0, 86400], got {duration!r}")
+    duration = _duration(file, data)
     variants = _variants(file, data.get("vary"))
     labels = [_label(v) for v in variants]
     if len(set(labels)) != len(labels):
@@ -196,14 +218,7 @@ def load_sweep(path: str | Path) -> Sweep:
         scene_file = (file.parent / scene).resolve()
         arg = _shown(file.parent / scene)
         for variant, label in zip(variants, labels, strict=True):
-            try:
-                scenario = load_scenario(scene_file, variant)
-            except ScenarioError as err:
-                where = f" with {label}" if label else ""
-                raise SweepError(f"{file}: field 'scenes[{index}]'{where}: {err}") from None
-            if pair and not scenario.attack.active:
-                raise SweepError(f"{file}: field 'pair': scene {scene} has no attack settings "
-                                 "(attack.type ta4tp or noise, a target) for a pair")
+            scenario = _scenario(file, index, scene, scene_file, variant, label, pair)
             if names.setdefault(scenario.name, scene) != scene:
                 raise _fail(file, f"scenes[{index}]", f"scenes with distinct names; "
                                                       f"{scene} and {names[scenario.name]} "
@@ -211,6 +226,20 @@ def load_sweep(path: str | Path) -> Sweep:
             jobs += [Job(key=f"{scenario.name}{'__' + label if label else ''}-seed{seed}",
                          scene=scenario.name, scenario_file=scene_file, scenario_arg=arg,
                          overrides=variant, variant_label=label, seed=seed, pair=pair,
-                         record=record, duration=None if duration is None else float(duration))
+                         record=record, duration=duration)
                      for seed in seeds]
     return Sweep(name=name, file=file, jobs=tuple(jobs))
+
+
+def _scenario(file: Path, index: int, scene: str, scene_file: Path, variant: dict[str, Any],
+              label: str, pair: bool) -> Scenario:
+    """Scene ``index`` with ``variant``, validated."""
+    try:
+        scenario = load_scenario(scene_file, variant)
+    except ScenarioError as err:
+        where = f" with {label}" if label else ""
+        raise SweepError(f"{file}: field 'scenes[{index}]'{where}: {err}") from None
+    if pair and not scenario.attack.active:
+        raise SweepError(f"{file}: field 'pair': scene {scene} has no attack settings "
+                         "(attack.type ta4tp or noise, a target) for a pair")
+    return scenario
