@@ -27,6 +27,7 @@ import json
 import math
 import re
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 from typing import NoReturn
 
@@ -35,12 +36,18 @@ import torch
 from tqdm import tqdm
 
 import predictors
-from attacks.experiments import PAPER_TARGET_OFFSET, RUN_SETTINGS, Evaluation, run_all
+from attacks.experiments import (
+    PAPER_TARGET_OFFSET,
+    RUN_SETTINGS,
+    Evaluation,
+    experiment_names,
+    run_all,
+)
 from attacks.figures import plot_cases, record_cases
 from attacks.ta4tp import AttackConfig
 from attacks.tables import TABLE_NAMES, build_tables, write_tables
 from predictors.base import check_horizon
-from predictors.data import DATASETS, SPLITS, default_dir, horizon, load_windows
+from predictors.data import DATASETS, SPLITS, SceneWindows, default_dir, horizon, load_windows
 from predictors.paths import portable
 
 
@@ -197,10 +204,29 @@ def input_error(message: str) -> NoReturn:
     raise SystemExit(2)
 
 
-def main(argv: list[str] | None = None) -> Path:
-    """Run the evaluation; returns the output folder."""
-    args = parse_args(argv)
-    torch.set_num_threads(args.threads)
+@dataclass(frozen=True)
+class Inputs:
+    """What the options name, loaded and checked: the model (registry ``name``, row
+    ``label``), the windows of ``split`` from ``folder`` (as written into the files), the
+    targets' J_G-Y ``offset`` in metres and the output folder ``out``."""
+
+    name: str
+    label: str
+    model: predictors.Predictor
+    split: str
+    windows: SceneWindows
+    folder: str
+    offset: float
+    out: Path
+
+
+def load_inputs(args: argparse.Namespace) -> Inputs:
+    """Load the model and the windows, check that they fit and that ``--out`` may be written
+    (an earlier run's outputs there are removed).
+
+    Raises:
+        SystemExit: status 2 with ``error: --option ...`` on stderr, for any bad input.
+    """
     name, label = resolve_model(args.model, args.data)
     try:
         model = predictors.load(name)
@@ -212,7 +238,6 @@ def main(argv: list[str] | None = None) -> Path:
         windows = load_windows(args.data, split, args.data_dir)
     except (ValueError, FileNotFoundError) as error:
         input_error(f"--data {args.data}: {error}")
-    folder = portable(args.data_dir or default_dir(args.data))
     try:
         check_horizon(model, windows.P, windows.F, what=f"--data {args.data}", dt=windows.dt)
     except ValueError as error:
@@ -224,36 +249,36 @@ def main(argv: list[str] | None = None) -> Path:
         clear_previous_outputs(out)
     except ValueError as error:
         input_error(f"--out {out}: {error}")
-    base = AttackConfig(tau=args.tau)
-    steps = ["nominal", "adam_t1", "gd_t1", "adam_t2", "gd_t2", "noise", "untargeted", "density",
-             "prediction_target", "ground_truth_target"] + (
-                 [] if args.all_tracks else ["unfiltered"])
-    if args.ablations:
-        steps += ["no_kinematic_limits", "any_history", "no_lateral_limits", "k_x10",
-                  "projection_every_step", "projection_toward_nominal", "project_penalty",
-                  "four_runs", "smooth_basis", "random_init", "per_case_adam",
-                  "adam_betas_0.9_0.999"]
+    folder = portable(args.data_dir or default_dir(args.data))
+    return Inputs(name, label, model, split, windows, folder, offset, out)
+
+
+def evaluate(args: argparse.Namespace, inputs: Inputs, base: AttackConfig) -> Evaluation:
+    """Every experiment of :func:`attacks.experiments.run_all`, with a progress bar on a
+    terminal."""
+    steps = experiment_names(args.ablations, plausible_only=not args.all_tracks)
     with tqdm(total=len(steps), desc="attacks.evaluate", disable=not sys.stderr.isatty()) as bar:
         def progress(step: str) -> None:
             bar.set_postfix_str(step)
-            bar.update(0 if step == "nominal" else 1)
+            bar.update(0 if step == steps[0] else 1)
 
-        ev = run_all(model, windows, args.cases, args.seed, offset, base, args.ablations,
-                     args.k_long, args.k_short, args.runs, progress,
+        ev = run_all(inputs.model, inputs.windows, args.cases, args.seed, inputs.offset, base,
+                     args.ablations, args.k_long, args.k_short, args.runs, progress,
                      plausible_only=not args.all_tracks)
         bar.update(1)
-    shortfall = ""
-    if len(ev.j_g_y) < args.cases:
-        shortfall = (f" Only {len(ev.j_g_y)} of the {args.cases} cases asked for: that is every "
-                     f"eligible focal vehicle of the split.")
-        print(f"note: {shortfall.strip()}", file=sys.stderr)
-    tables = build_tables(ev, label, args.data, type(model).__name__)
-    band_step_mean = float(ev.problem.scale().mean())
-    notes = (
-        f"# TA4TP offline evaluation: {label} on {args.data}\n\n"
-        f"Model `{name}`; {len(ev.j_g_y)} cases sampled with seed {args.seed} from the "
-        f"`{split}` split ({windows.P} observed + {windows.F} future frames at {windows.dt} s; "
-        f"windows of {len(set(windows.source))} file(s) of {folder}, listed in run.json)"
+    return ev
+
+
+def notes(args: argparse.Namespace, inputs: Inputs, ev: Evaluation, base: AttackConfig,
+          shortfall: str) -> str:
+    """The head of ``summary.md``: what was run on what, in words."""
+    windows = inputs.windows
+    return (
+        f"# TA4TP offline evaluation: {inputs.label} on {args.data}\n\n"
+        f"Model `{inputs.name}`; {len(ev.j_g_y)} cases sampled with seed {args.seed} from the "
+        f"`{inputs.split}` split ({windows.P} observed + {windows.F} future frames at "
+        f"{windows.dt} s; windows of {len(set(windows.source))} file(s) of {inputs.folder}, "
+        "listed in run.json)"
         + ("" if args.all_tracks else
            f", among the {ev.plausible_fraction:.0%} of its {ev.focal_cases} focal vehicles whose "
            "observed and future track lies inside the mu +/- 3 sigma band (the paper assumes the "
@@ -263,13 +288,13 @@ def main(argv: list[str] | None = None) -> Path:
         + "; the other agents of each window are context. Constraints: 1 m radius and "
         f"mu +/- 3 sigma of the split's vehicles ({', '.join(windows.stats.mean)}), widened per "
         f"case to contain the nominal. Targets: the ground truth shifted sideways by a "
-        f"linear ramp (side random per case), J_G-Y = {offset} m for every case (the "
+        f"linear ramp (side random per case), J_G-Y = {inputs.offset} m for every case (the "
         f"paper's GRIP++ value for the layout; its Trajectron++ rows had 2.698 m on "
         f"Apolloscape and 0.937 m on nuScenes: --target-offset sets another). "
         f"Weights: exponential, increasing toward the last state. Attack: "
         f"{dataclasses.asdict(base)}, with per run {RUN_SETTINGS}; lr and max_step are in "
         f"units of each case's band step (attacks.constraints.band_step; mean over these "
-        f"cases {band_step_mean:.3f} m); "
+        f"cases {_band_step_mean(ev):.3f} m); "
         f"Table 1: K_max = {args.k_long} steps in total per case, "
         f"as {args.runs} run(s) of {args.k_long // args.runs} steps from different random "
         f"Delta^0 (a new run only for cases still above tau); Table 2: one run of "
@@ -283,25 +308,59 @@ def main(argv: list[str] | None = None) -> Path:
         "`paper_regime` and the last column of `paper_comparison` run Tables 1 and 2 on "
         "targets built that way from our unattacked prediction.\n"
     )
-    write_tables(tables, out, notes)
-    save_cases(ev, out / "cases.npz")
-    arrays = case_arrays(ev)
-    drawn = list(range(min(args.figures, len(ev.j_g_y))))
-    plot_cases(arrays, drawn, out / "figures")
-    record_cases(arrays, drawn, out / "attack.rrd")
+
+
+def _band_step_mean(ev: Evaluation) -> float:
+    """Metres, the mean band step of the cases (the unit of ``lr`` and ``max_step``)."""
+    return float(ev.problem.scale().mean())
+
+
+def run_record(args: argparse.Namespace, argv: list[str] | None, inputs: Inputs,
+               ev: Evaluation, base: AttackConfig) -> dict:
+    """The content of ``run.json``: the settings and the per-run feasibility failures."""
     failures = {n: list(r.failures) for n, r in {**ev.runs, **ev.ablations}.items()}
-    (out / "run.json").write_text(json.dumps({
-        "argv": sys.argv[1:] if argv is None else argv, "model": name, "data": args.data,
-        "split": split, "data_folder": folder, "files": sorted(set(windows.source)),
-        "cases": len(ev.j_g_y), "seed": args.seed, "target_offset": offset,
+    return {
+        "argv": sys.argv[1:] if argv is None else argv, "model": inputs.name,
+        "data": args.data, "split": inputs.split, "data_folder": inputs.folder,
+        "files": sorted(set(inputs.windows.source)),
+        "cases": len(ev.j_g_y), "seed": args.seed, "target_offset": inputs.offset,
         "config": dataclasses.asdict(base), "runs": args.runs, "k_long": args.k_long,
         "k_short": args.k_short, "run_settings": RUN_SETTINGS, "all_tracks": args.all_tracks,
         "focal_cases": ev.focal_cases, "plausible_fraction": ev.plausible_fraction,
-        "band_step_mean_m": band_step_mean,
+        "band_step_mean_m": _band_step_mean(ev),
         "feasibility_failures": failures,
-    }, indent=2, default=str))
-    print((out / "paper_comparison.md").read_text())
-    return out
+    }
+
+
+def write_outputs(ev: Evaluation, tables: dict, out: Path, summary: str, record: dict,
+                  figures: int) -> None:
+    """Every file of :data:`OUTPUT_FILES` into ``out``, and ``figures`` cases drawn."""
+    write_tables(tables, out, summary)
+    save_cases(ev, out / "cases.npz")
+    arrays = case_arrays(ev)
+    drawn = list(range(min(figures, len(ev.j_g_y))))
+    plot_cases(arrays, drawn, out / "figures")
+    record_cases(arrays, drawn, out / "attack.rrd")
+    (out / "run.json").write_text(json.dumps(record, indent=2, default=str))
+
+
+def main(argv: list[str] | None = None) -> Path:
+    """Run the evaluation; returns the output folder."""
+    args = parse_args(argv)
+    torch.set_num_threads(args.threads)
+    inputs = load_inputs(args)
+    base = AttackConfig(tau=args.tau)
+    ev = evaluate(args, inputs, base)
+    shortfall = ""
+    if len(ev.j_g_y) < args.cases:
+        shortfall = (f" Only {len(ev.j_g_y)} of the {args.cases} cases asked for: that is every "
+                     f"eligible focal vehicle of the split.")
+        print(f"note: {shortfall.strip()}", file=sys.stderr)
+    tables = build_tables(ev, inputs.label, args.data, type(inputs.model).__name__)
+    write_outputs(ev, tables, inputs.out, notes(args, inputs, ev, base, shortfall),
+                  run_record(args, argv, inputs, ev, base), args.figures)
+    print((inputs.out / "paper_comparison.md").read_text())
+    return inputs.out
 
 
 if __name__ == "__main__":

@@ -1,225 +1,71 @@
-"""The paper's offline experiments (Section V) on sampled test cases.
+"""The paper's offline experiments (Section V) on sampled test cases, as a registry.
 
-A case is one focal vehicle of one test window; the other agents of its
-window are context and stay unperturbed. :func:`run_all` runs every
-experiment on one batch of cases and returns plain numbers and arrays; the
-tables and files are written by :mod:`attacks.tables` and
-:mod:`attacks.figures`.
+:func:`run_all` draws the cases (:mod:`attacks.cases`) and runs every experiment of
+:data:`EXPERIMENTS` in order on them; each one adds its runs and numbers to the shared
+:class:`Study`. The result is plain numbers and arrays (:class:`Evaluation`); the tables
+and files are written by :mod:`attacks.tables` and :mod:`attacks.figures`.
 """
 
 from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import torch
 
+from attacks.ablations import ABLATIONS
 from attacks.baselines import ball_noise, budget_noise, untargeted
-from attacks.constraints import WIDEN, build_constraints
+from attacks.cases import (
+    Cases,
+    default_targets,
+    keep_two_agents,
+    make_problem,
+    plausible_cases,
+    sample_cases,
+    side_of,
+)
+from attacks.constraints import WIDEN
 from attacks.feasibility import FeasibilityReport, check_trajectories
 from attacks.objective import average_displacement, exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, AttackProblem, AttackResult, perturbed_scene, ta4tp
-from attacks.targets import heading, lateral_ramp_for_mean, lateral_shift
+from attacks.targets import lateral_ramp_for_mean, lateral_shift
 from predictors.base import Predictor, check_horizon
 from predictors.data import SceneWindows
-from predictors.kinematics import kinematics
 
-# Mean target-to-ground-truth distance (J_{G-Y}, metres) of the paper's targets:
-# 2.363 m for GRIP++ on Apolloscape, 1.527 m on nuScenes (Table 1).
 PAPER_TARGET_OFFSET: dict[str, float] = {
     "apolloscape": 2.363, "sumo-6-6": 2.363, "sumo-4-12": 1.527,
 }
-NOISE_FRACTION = 0.02  # the paper's noise radius / mean step length
+"""Metres, J_{G-Y} of the paper's GRIP++ targets per layout (Table 1)."""
+NOISE_FRACTION = 0.02
+"""The paper's noise radius over the trajectory's mean step length (Table 3)."""
 DENSITY_CASES = 20
-# The "any history" ablation: a 20 m radius and no kinematic bound, 3 x the steps at 3 x
-# the step size, which measures how close the model's output can get to the targets at all.
-ANY_HISTORY_RADIUS = 20.0
-# Settings of each run of Tables 1 and 2 on top of the base AttackConfig, chosen on the
-# validation splits for both models (docs/attack.md): step size lr and GD's trust region
-# max_step, both in units of each case's band step (attacks.constraints.band_step: 0.56 m
-# on the Apolloscape validation split, so these are the 0.1 / 0.15 m Adam steps and GD's
-# 0.03 and 0.05 m per unit gradient and 0.1 m limit tuned there; 0.49 m on its test split,
-# whose lateral-jerk band is narrower, and 0.14 m on SUMO's tighter bands; plain
-# GD's step grows with the stiff penalty of tight bands, Adam's steps are already about lr
-# long), and the constraint mode. Ten steps need longer Adam steps to travel the ~1 m the
-# perturbation may use, and every one of them must count: Table 2 projects every iterate
-# and keeps the penalty as a barrier (project_penalty).
+"""Cases of the density experiment (all agents against the adversary and one other)."""
 RUN_SETTINGS: dict[str, dict[str, float | str]] = {
     "adam_t1": {"lr": 0.18},
     "gd_t1": {"lr": 0.054, "max_step": 0.18},
     "adam_t2": {"lr": 0.27, "constraint_mode": "project_penalty"},
     "gd_t2": {"lr": 0.09, "max_step": 0.18, "constraint_mode": "project_penalty"},
 }
-
-
-@dataclass(frozen=True)
-class Cases:
-    """The sampled attack cases as tensors.
-
-    Attributes:
-        index: ``(N, 2)`` (window, agent) rows into the windows.
-        history: ``(N, A, P, 2)`` float32 metres; mask ``(N, A, P)`` bool;
-            agent ``(N,)`` long; ground_truth ``(N, F, 2)`` float64 metres; all in each
-            window's local frame: world = ``origin (N, 2)`` float64 metres + local (the
-            attack runs in the local frames; only what is written out is moved back).
-        sources: ``(N,)`` file of each case's window; frames ``(N,)`` last observed frame id.
-    """
-
-    index: np.ndarray
-    history: torch.Tensor
-    mask: torch.Tensor
-    agent: torch.Tensor
-    ground_truth: torch.Tensor
-    sources: tuple[str, ...]
-    frames: np.ndarray
-    origin: np.ndarray
-
-    @property
-    def nominal(self) -> torch.Tensor:
-        """``(N, P, 2)`` float64 metres, the adversaries' observed states."""
-        rows = torch.arange(self.history.shape[0])
-        return self.history[rows, self.agent].double()
-
-
-def plausible_cases(windows: SceneWindows, bounds: dict[str, tuple[float, float]]) -> np.ndarray:
-    """``(M,)`` bool over ``windows.cases()``: the focal vehicle's whole track is plausible.
-
-    Plausible: every kinematic quantity of its observed states followed by its
-    ground-truth future (``(P + F, 2)`` metres) lies inside ``bounds`` (the
-    dataset's mu +/- 3 sigma, SI units). The paper assumes the nominal
-    satisfies C_n; tracks outside the band (a 13 m/s history followed by a
-    2 m/s future, a 1.5 m zigzag) are tracking glitches, and a target built from
-    a glitched future is not a trajectory any vehicle could be predicted to drive.
-    """
-    every = windows.cases()
-    w, a = every[:, 0], every[:, 1]
-    track = np.concatenate([windows.history[w, a], windows.future[w, a]], 1).astype(np.float64)
-    values = kinematics(torch.from_numpy(track), windows.dt)
-    inside = np.ones(len(every), dtype=bool)
-    for q, (lo, hi) in bounds.items():
-        v = values[q].numpy()
-        inside &= ((v >= lo) & (v <= hi)).all(-1)
-    return inside
-
-
-def sample_cases(
-    windows: SceneWindows, n: int, rng: np.random.Generator, allowed: np.ndarray | None = None
-) -> Cases:
-    """``n`` focal cases drawn without replacement (all of them if fewer).
-
-    ``allowed`` ``(M,)`` bool over ``windows.cases()`` restricts the draw.
-    """
-    every = windows.cases()
-    if allowed is not None:
-        every = every[allowed]
-    if len(every) == 0:
-        raise ValueError("the windows have no focal vehicle to attack"
-                         + ("" if allowed is None else " with a plausible track"))
-    pick = np.sort(rng.choice(len(every), size=min(n, len(every)), replace=False))
-    index = every[pick]
-    w, a = index[:, 0], index[:, 1]
-    A = max(int((windows.agent_type[w] > 0).sum(1).max()), int(a.max()) + 1)
-    return Cases(
-        index=index,
-        history=torch.from_numpy(windows.history[w, :A].copy()),
-        mask=torch.from_numpy(windows.history_mask[w, :A].copy()),
-        agent=torch.from_numpy(a.copy()),
-        ground_truth=torch.from_numpy(windows.future[w, a].astype(np.float64)),
-        sources=tuple(windows.source[i] for i in w),
-        frames=windows.frame[w],
-        origin=windows.origin[w],
-    )
-
-
-def keep_two_agents(cases: Cases, rng: np.random.Generator) -> Cases:
-    """Drop every agent but the adversary and one random other agent seen at the last frame."""
-    mask = torch.zeros_like(cases.mask)
-    rows = torch.arange(mask.shape[0])
-    mask[rows, cases.agent] = cases.mask[rows, cases.agent]
-    for b in range(mask.shape[0]):
-        others = [
-            i for i in np.flatnonzero(cases.mask[b, :, -1].numpy()) if i != int(cases.agent[b])
-        ]
-        if others:
-            keep = int(rng.choice(others))
-            mask[b, keep] = cases.mask[b, keep]
-    history = torch.where(mask[..., None], cases.history, torch.zeros_like(cases.history))
-    return dataclasses.replace(cases, history=history, mask=mask)
-
-
-def default_targets(cases: Cases, mean_offset: float, rng: np.random.Generator) -> np.ndarray:
-    """Ground truth shifted sideways by a linear ramp, side chosen at random per case.
-
-    J_{G-Y} of every case equals ``mean_offset`` metres. ``(N, F, 2)`` float64.
-    """
-    gt = cases.ground_truth.numpy()
-    side = rng.choice([-1.0, 1.0], size=(gt.shape[0], 1))
-    offsets = side * lateral_ramp_for_mean(gt.shape[1], mean_offset)[None]
-    return lateral_shift(gt, cases.nominal.numpy(), offsets)
-
-
-def side_of(target: np.ndarray, reference: np.ndarray, history: np.ndarray) -> np.ndarray:
-    """+1 where ``target`` lies left of ``reference`` (at the last state), else -1: ``(N,)``."""
-    unit = heading(history)
-    offset = target[:, -1] - reference[:, -1]
-    return np.where(unit[:, 0] * offset[:, 1] - unit[:, 1] * offset[:, 0] >= 0, 1.0, -1.0)
-
-
-def make_problem(
-    cases: Cases, target: np.ndarray, weights: np.ndarray, bounds: dict | None,
-    dt: float, seed: int, radius: float = 1.0, step_scale: torch.Tensor | None = None,
-) -> AttackProblem:
-    """The attack problem of ``cases`` (per-case seeds from ``seed`` and the case's rows);
-    ``step_scale (N,)`` metres per step unit, None: the band step of its constraints."""
-    constraints = build_constraints(cases.nominal, dt, bounds, radius=radius)
-    seeds = seed * 1_000_003 + cases.index[:, 0] * 1_000 + cases.index[:, 1]
-    return AttackProblem(
-        history=cases.history, mask=cases.mask, agent=cases.agent,
-        target=torch.as_tensor(target, dtype=torch.float64),
-        weights=torch.as_tensor(weights, dtype=torch.float64),
-        constraints=constraints, seeds=seeds, step_scale=step_scale,
-    )
-
-
-@torch.no_grad()
-def predict_at(model: Predictor, problem: AttackProblem, delta: np.ndarray) -> np.ndarray:
-    """The adversary's prediction ``(N, F, 2)`` m with perturbation ``delta (N, P, 2)`` m."""
-    scene = perturbed_scene(problem, torch.as_tensor(delta, dtype=torch.float64))
-    return model.predict_agent(scene, problem.mask, problem.agent).double().numpy()
-
-
-def objective(problem: AttackProblem, predicted: np.ndarray) -> np.ndarray:
-    """J per case of predictions ``(N, F, 2)`` m -> ``(N,)`` m."""
-    return weighted_distance(
-        torch.as_tensor(predicted), problem.target, problem.weights
-    ).numpy()
+"""AttackConfig fields of each run of Tables 1 and 2 over the base config; ``lr`` and
+``max_step`` in band steps. How they were chosen: docs/attack.md, "Optimisation loop"."""
 
 
 @dataclass(frozen=True)
 class Run:
-    """One attack run and its feasibility re-check."""
+    """One attack run and its feasibility re-check (``feasible (N,)`` bool)."""
 
     name: str
     config: AttackConfig
     result: AttackResult
-    feasible: np.ndarray  # (N,) bool
+    feasible: np.ndarray
     failures: tuple[str, ...]
 
     @property
     def seconds_per_case(self) -> float:
+        """Wall seconds of the batched run over its number of cases."""
         return self.result.wall_seconds / len(self.result.J)
-
-
-def attack_and_check(
-    name: str, model: Predictor, problem: AttackProblem, config: AttackConfig,
-    attack: Callable[..., AttackResult] = ta4tp, band: dict | None = None,
-) -> Run:
-    """Run ``attack`` and re-check every output with :mod:`attacks.feasibility`."""
-    result = attack(model, problem, config)
-    report = check_problem(problem, result.perturbed, band)
-    return Run(name, config, result, report.passed, report.failures)
 
 
 def check_problem(
@@ -239,35 +85,288 @@ def check_problem(
     )
 
 
+def attack_and_check(
+    name: str, model: Predictor, problem: AttackProblem, config: AttackConfig,
+    attack: Callable[..., AttackResult] = ta4tp, band: dict | None = None,
+) -> Run:
+    """Run ``attack`` and re-check every output with :mod:`attacks.feasibility`."""
+    result = attack(model, problem, config)
+    report = check_problem(problem, result.perturbed, band)
+    return Run(name, config, result, report.passed, report.failures)
+
+
+@torch.no_grad()
+def predict_at(model: Predictor, problem: AttackProblem, delta: np.ndarray) -> np.ndarray:
+    """The adversary's prediction ``(N, F, 2)`` m with perturbation ``delta (N, P, 2)`` m."""
+    scene = perturbed_scene(problem, torch.as_tensor(delta, dtype=torch.float64))
+    return model.predict_agent(scene, problem.mask, problem.agent).double().numpy()
+
+
+def objective(problem: AttackProblem, predicted: np.ndarray) -> np.ndarray:
+    """J per case of predictions ``(N, F, 2)`` m -> ``(N,)`` m."""
+    return weighted_distance(
+        torch.as_tensor(predicted), problem.target, problem.weights
+    ).numpy()
+
+
 @dataclass(frozen=True)
 class Evaluation:
-    """Everything the tables, figures and ``cases.npz`` need."""
+    """Everything the tables, figures and ``cases.npz`` need; arrays per case ``(N,)``
+    (metres) unless said otherwise.
+
+    Attributes:
+        runs: every attack run by name: ``adam_t1``, ``gd_t1``, ``adam_t2``, ``gd_t2``
+            (Tables 1 and 2), ``prediction_<those four>`` (the same settings on
+            ``prediction_target``), ``untargeted``, ``density_all``, ``density_two``,
+            ``ground_truth_target`` (Y = G) and, with the plausibility filter,
+            ``unfiltered`` (cases from every focal vehicle).
+        ablations: the runs of :data:`attacks.ablations.ABLATIONS` (empty without them).
+        nominal_prediction, prediction_target: ``(N, F, 2)`` m, the unattacked prediction
+            and the default ramp applied to it.
+        j_acc_nom, acc_noisy_clean, untargeted_ade: ADE from the ground truth unattacked,
+            with the paper's noise on clean inputs, under the untargeted attack.
+        j_g_y, j_nominal, j_noisy_clean, j_noisy_adv, j_budget_noise: J_G-Y, and J
+            unattacked, with noise on clean / on Table 1's adversarial inputs, with random
+            feasible noise of the attack's budget (``budget_noise_feasible (N,)`` bool).
+        density_cases: ``(n,)`` indices into the cases of the density experiment;
+            density_all, density_two ``(n,)``: its J with all agents / two agents.
+        focal_cases, plausible_fraction: focal vehicles in the windows, and the share with
+            a plausible track (the cases are drawn from those).
+        unfiltered_j_g_y: ``(n,)`` J_G-Y of ``runs["unfiltered"]``'s cases (empty without).
+    """
 
     cases: Cases
     problem: AttackProblem
-    nominal_prediction: np.ndarray  # (N, F, 2)
-    j_acc_nom: np.ndarray  # (N,) ADE of the nominal prediction
-    j_g_y: np.ndarray  # (N,)
-    j_nominal: np.ndarray  # (N,) J of the unattacked prediction
-    runs: dict[str, Run]  # adam_t1, gd_t1, adam_t2, gd_t2; prediction_<those four>: the same
-    # settings on prediction_target (the paper's regime: its J_acc_nom ~ 0 puts its
-    # ground-truth targets a ramp away from its prediction); untargeted, density_all,
-    # density_two, ground_truth_target (Y = G), (unfiltered)
-    acc_noisy_clean: np.ndarray  # (N,) ADE with noise on clean inputs
-    j_noisy_clean: np.ndarray  # (N,)
-    j_noisy_adv: np.ndarray  # (N,) J after noise on the Table 1 adversarial inputs
-    j_budget_noise: np.ndarray  # (N,) J of random feasible noise of the attack's budget
-    budget_noise_feasible: np.ndarray  # (N,) bool
-    untargeted_ade: np.ndarray  # (N,) ADE from ground truth under the untargeted attack
-    density_cases: np.ndarray  # (n,) indices into the cases of the density experiment
-    density_all: np.ndarray  # (n,) J, all agents
-    density_two: np.ndarray  # (n,) J, adversary + one agent
-    prediction_target: np.ndarray  # (N, F, 2) the same ramp applied to the nominal prediction
+    nominal_prediction: np.ndarray
+    j_acc_nom: np.ndarray
+    j_g_y: np.ndarray
+    j_nominal: np.ndarray
+    runs: dict[str, Run]
+    acc_noisy_clean: np.ndarray
+    j_noisy_clean: np.ndarray
+    j_noisy_adv: np.ndarray
+    j_budget_noise: np.ndarray
+    budget_noise_feasible: np.ndarray
+    untargeted_ade: np.ndarray
+    density_cases: np.ndarray
+    density_all: np.ndarray
+    density_two: np.ndarray
+    prediction_target: np.ndarray
     ablations: dict[str, Run]
     seed: int
-    focal_cases: int  # focal vehicles in the windows
-    plausible_fraction: float  # of them with a plausible track (the cases are drawn from these)
-    unfiltered_j_g_y: np.ndarray  # (n,) J_G-Y of runs["unfiltered"]'s cases (empty without it)
+    focal_cases: int
+    plausible_fraction: float
+    unfiltered_j_g_y: np.ndarray
+
+
+@dataclass
+class Study:
+    """What the experiments of one :func:`run_all` share, and what they add.
+
+    The fixed part (model, windows, cases, default targets and their problem, settings)
+    is set before the first experiment; ``rng`` is the seed's one stream, drawn from in
+    the experiments' order. Experiments add to ``runs``, ``ablations`` and ``values``
+    (fields of :class:`Evaluation` by name).
+    """
+
+    model: Predictor
+    windows: SceneWindows
+    seed: int
+    target_offset: float
+    base: AttackConfig
+    k_long: int
+    k_short: int
+    long_runs: int
+    n_cases: int
+    settings: dict[str, dict[str, float | str]]
+    rng: np.random.Generator
+    weights: np.ndarray
+    bounds: dict[str, tuple[float, float]]
+    plausible: np.ndarray
+    cases: Cases
+    target: np.ndarray
+    problem: AttackProblem
+    runs: dict[str, Run] = field(default_factory=dict)
+    ablations: dict[str, Run] = field(default_factory=dict)
+    values: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def ground_truth(self) -> np.ndarray:
+        """``(N, F, 2)`` float64 metres."""
+        return self.cases.ground_truth.numpy()
+
+    @property
+    def long_adam(self) -> AttackConfig:
+        """Table 1's Adam config, which the other runs use."""
+        return self.runs["adam_t1"].config
+
+    def problem_of(self, cases: Cases, target: np.ndarray, bounds: dict | None = None,
+                   **options) -> AttackProblem:
+        """The attack problem of ``cases`` and ``target (N, F, 2)`` m; default: the paper
+        bounds (``options``: radius, step_scale of :func:`attacks.cases.make_problem`)."""
+        return make_problem(cases, target, self.weights,
+                            self.bounds if bounds is None else bounds, self.windows.dt,
+                            self.seed, **options)
+
+    def attack(self, name: str, problem: AttackProblem, config: AttackConfig,
+               attack: Callable[..., AttackResult] = ta4tp, band: dict | None = None) -> Run:
+        """``runs[name]``: ``attack`` on ``problem``, re-checked against the paper bounds
+        (or ``band``)."""
+        run = attack_and_check(name, self.model, problem, config, attack=attack,
+                               band=self.bounds if band is None else band)
+        self.runs[name] = run
+        return run
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """A named step of :func:`run_all`; ``when``: ``always``, ``filtered`` (only with the
+    plausibility filter) or ``ablations`` (only with the ablations)."""
+
+    name: str
+    run: Callable[[Study], None]
+    when: str = "always"
+
+
+def _nominal(s: Study) -> None:
+    prediction = predict_at(s.model, s.problem, np.zeros_like(s.cases.nominal.numpy()))
+    s.values["nominal_prediction"] = prediction
+
+
+def _table_run(optimizer: str, table: str) -> Callable[[Study], None]:
+    """Table 1 (``t1``: K_long steps as ``long_runs`` runs) or 2 (``t2``: one run of K_short)."""
+    name = f"{optimizer}_{table}"
+
+    def run(s: Study) -> None:
+        k_max, restarts = ((s.k_long // s.long_runs, s.long_runs - 1) if table == "t1"
+                           else (s.k_short, 0))
+        config = dataclasses.replace(s.base, optimizer=optimizer, k_max=k_max,
+                                     restarts=restarts, **s.settings[name])
+        s.attack(name, s.problem, config)
+
+    return run
+
+
+def _noise(s: Study) -> None:
+    nominal = s.cases.nominal.numpy()
+    noisy_clean = ball_noise(nominal, NOISE_FRACTION, s.rng)
+    noisy_clean_pred = predict_at(s.model, s.problem, noisy_clean - nominal)
+    noisy_adv = ball_noise(s.runs["adam_t1"].result.perturbed, NOISE_FRACTION, s.rng)
+    noisy_adv_pred = predict_at(s.model, s.problem, noisy_adv - nominal)
+    budget = budget_noise(s.problem.constraints, s.rng, s.base.grid_size)
+    budget_pred = predict_at(s.model, s.problem, budget)
+    budget_check = check_problem(s.problem, s.problem.constraints.nominal.numpy() + budget,
+                                 s.bounds)
+    s.values.update(
+        acc_noisy_clean=average_displacement(noisy_clean_pred, s.ground_truth),
+        j_noisy_clean=objective(s.problem, noisy_clean_pred),
+        j_noisy_adv=objective(s.problem, noisy_adv_pred),
+        j_budget_noise=objective(s.problem, budget_pred),
+        budget_noise_feasible=budget_check.passed,
+    )
+
+
+def _untargeted(s: Study) -> None:
+    truth = s.cases.ground_truth
+    run = s.attack("untargeted", s.problem, s.long_adam,
+                   attack=lambda m, p, c: untargeted(m, p, truth, c))
+    s.values["untargeted_ade"] = average_displacement(run.result.predicted, s.ground_truth)
+
+
+def _density(s: Study) -> None:
+    n = min(DENSITY_CASES, len(s.ground_truth))
+    chosen = np.sort(s.rng.choice(len(s.ground_truth), size=n, replace=False))
+    two = keep_two_agents(s.cases.select(chosen), s.rng)
+    all_agents = s.attack("density_all", s.problem.select(torch.from_numpy(chosen)),
+                          s.long_adam)
+    two_agents = s.attack("density_two", s.problem_of(two, s.target[chosen]), s.long_adam)
+    s.values.update(density_cases=chosen, density_all=all_agents.result.J,
+                    density_two=two_agents.result.J)
+
+
+def _prediction_target(s: Study) -> None:
+    """Tables 1 and 2 in the paper's regime: the default ramp on the unattacked prediction."""
+    nominal = s.cases.nominal.numpy()
+    from_prediction = lateral_shift(
+        s.values["nominal_prediction"], nominal,
+        side_of(s.target, s.ground_truth, nominal)[:, None]
+        * lateral_ramp_for_mean(s.windows.F, s.target_offset)[None],
+    )
+    problem = s.problem_of(s.cases, from_prediction)
+    for name in ("adam_t1", "gd_t1", "adam_t2", "gd_t2"):
+        s.attack(f"prediction_{name}", problem, s.runs[name].config)
+    s.values["prediction_target"] = from_prediction
+
+
+def _ground_truth_target(s: Study) -> None:
+    """J_G-Y = 0: how near the model gets to what really happened."""
+    s.attack("ground_truth_target", s.problem_of(s.cases, s.ground_truth), s.long_adam)
+
+
+def _unfiltered(s: Study) -> None:
+    """Table 1's Adam setting on cases drawn from every focal vehicle (the seed's 2nd stream)."""
+    other = np.random.default_rng([s.seed, 1])
+    every_cases = sample_cases(s.windows, s.n_cases, other)
+    every_target = default_targets(every_cases, s.target_offset, other)
+    s.attack("unfiltered", s.problem_of(every_cases, every_target), s.long_adam)
+    s.values["unfiltered_j_g_y"] = average_displacement(every_cases.ground_truth.numpy(),
+                                                        every_target)
+
+
+def _ablation(name: str) -> Callable[[Study], None]:
+    ablation = ABLATIONS[name]
+
+    def run(s: Study) -> None:
+        bounds = ablation.bounds(s.bounds)
+        problem = make_problem(s.cases, s.target, s.weights, bounds, s.windows.dt, s.seed,
+                               radius=ablation.radius, step_scale=s.problem.scale())
+        s.ablations[name] = attack_and_check(
+            name, s.model, problem, ablation.config(s.long_adam, s.k_long), band=bounds)
+
+    return run
+
+
+EXPERIMENTS: tuple[Experiment, ...] = (
+    Experiment("nominal", _nominal),
+    *(Experiment(f"{o}_{t}", _table_run(o, t)) for t in ("t1", "t2") for o in ("adam", "gd")),
+    Experiment("noise", _noise),
+    Experiment("untargeted", _untargeted),
+    Experiment("density", _density),
+    Experiment("prediction_target", _prediction_target),
+    Experiment("ground_truth_target", _ground_truth_target),
+    Experiment("unfiltered", _unfiltered, when="filtered"),
+    *(Experiment(name, _ablation(name), when="ablations") for name in ABLATIONS),
+)
+"""Every experiment, in the order :func:`run_all` runs them (they share one random stream,
+so the order is part of the results)."""
+
+
+def experiment_names(ablations: bool = False, plausible_only: bool = True) -> list[str]:
+    """The names of the experiments :func:`run_all` runs with these options, in order."""
+    wanted = {"always", *(["filtered"] if plausible_only else []),
+              *(["ablations"] if ablations else [])}
+    return [e.name for e in EXPERIMENTS if e.when in wanted]
+
+
+def _study(
+    model: Predictor, windows: SceneWindows, n_cases: int, seed: int, target_offset: float,
+    base: AttackConfig, k_long: int, k_short: int, long_runs: int, plausible_only: bool,
+    run_settings: dict[str, dict[str, float | str]] | None,
+) -> Study:
+    """The cases drawn with ``seed``, their default targets and problem, and the settings."""
+    rng = np.random.default_rng(seed)
+    weights = exponential_weights(windows.F)
+    bounds = windows.stats.bounds(3.0)
+    plausible = plausible_cases(windows, bounds)
+    cases = sample_cases(windows, n_cases, rng, plausible if plausible_only else None)
+    target = default_targets(cases, target_offset, rng)
+    problem = make_problem(cases, target, weights, bounds, windows.dt, seed)
+    return Study(
+        model=model, windows=windows, seed=seed, target_offset=target_offset, base=base,
+        k_long=k_long, k_short=k_short, long_runs=long_runs, n_cases=n_cases,
+        settings={**RUN_SETTINGS, **(run_settings or {})}, rng=rng, weights=weights,
+        bounds=bounds, plausible=plausible, cases=cases, target=target, problem=problem,
+    )
 
 
 def run_all(
@@ -284,173 +383,42 @@ def run_all(
         n_cases: cases to sample (the paper: 100).
         seed: seeds case sampling, targets, noise and every Delta^0.
         target_offset: metres, J_{G-Y} of the default targets.
-        base: attack settings (``tau``, step size, ...); Adam and GD each run
-            with ``k_max = k_long`` (Table 1, the paper: 100) and ``k_short``
-            (Table 2, the paper: 10). Runs are named ``<optimizer>_t1`` / ``_t2``.
-        long_runs: the k_long steps of Table 1 (and of the density, untargeted
-            and ablation runs) are split into this many runs of k_long //
-            long_runs steps from different random Delta^0 (restarts only for
-            cases still above tau); 1 = one run of k_long steps.
-        ablations: also run Table 1's Adam setting without kinematic limits,
-            with any history at all (20 m radius, no kinematic limit, 3 x the
-            steps at 3 x the step size: how near the model's output gets to
-            the targets),
-            without lateral limits, with 10 x the steps per run, with the
-            projection of Algorithm 1 on every step instead of the penalty
-            (toward the previous iterate, and the paper's literal toward the
-            nominal; both as 4 runs of k_long / 4 steps with per-case Adam, the
-            best projected setting), projected on every step with the penalty
-            kept as a barrier (Table 2's mode), as 4 runs of k_long / 4 steps, in the
-            smooth basis, with Algorithm 1's plain random Delta^0, with one
-            Adam second moment per case, and with Adam's betas 0.9/0.999.
-        progress: called with the name of each step as it starts.
-        plausible_only: draw the cases among the focal vehicles with a
-            plausible track (:func:`plausible_cases`), and run Table 1's Adam
-            setting once more on cases drawn from every focal vehicle
-            (``Evaluation.unfiltered``); False: draw from every focal vehicle.
-        run_settings: AttackConfig fields per run name (``adam_t1``, ``gd_t1``,
-            ``adam_t2``, ``gd_t2``); default :data:`RUN_SETTINGS`. The same four
-            settings run once more on targets built from the unattacked
-            prediction (``prediction_<name>``); the other runs use Table 1's
-            Adam setting, among them ``ground_truth_target``: the ground truth
-            itself as the target (J_G-Y = 0), how near the attack gets the
-            model to what really happened.
+        base: attack settings under :data:`RUN_SETTINGS`; Table 1 runs ``k_long`` steps
+            per case, Table 2 ``k_short``.
+        ablations: also run :data:`attacks.ablations.ABLATIONS`.
+        k_long, k_short: K_max of Tables 1 and 2 (the paper: 100 and 10).
+        long_runs: Table 1's ``k_long`` steps (and those of the runs using its setting)
+            as this many runs of ``k_long // long_runs`` from different random Delta^0
+            (restarts only for cases still above tau).
+        progress: called with the name of each experiment as it starts
+            (:func:`experiment_names`).
+        plausible_only: draw the cases among the focal vehicles with a plausible track
+            (:func:`attacks.cases.plausible_cases`) and run the ``unfiltered``
+            experiment; False: draw from every focal vehicle.
+        run_settings: AttackConfig fields per run name over :data:`RUN_SETTINGS`.
+
+    Raises:
+        ValueError: ``long_runs`` does not divide ``k_long``, the model's horizon or dt
+            is not the windows', or no case can be drawn.
     """
-    check_horizon(model, windows.P, windows.F, dt=windows.dt)
-    rng = np.random.default_rng(seed)
-    weights = exponential_weights(windows.F)
-    bounds = windows.stats.bounds(3.0)
-    plausible = plausible_cases(windows, bounds)
-    cases = sample_cases(windows, n_cases, rng, plausible if plausible_only else None)
-    target = default_targets(cases, target_offset, rng)
-    problem = make_problem(cases, target, weights, bounds, windows.dt, seed)
-    zero = np.zeros_like(cases.nominal.numpy())
-    progress("nominal")
-    nominal_prediction = predict_at(model, problem, zero)
-    gt = cases.ground_truth.numpy()
-    runs: dict[str, Run] = {}
     if long_runs < 1 or k_long % long_runs:
         raise ValueError(f"long_runs={long_runs} must divide k_long={k_long}")
-    settings = {"t1": (k_long // long_runs, long_runs - 1), "t2": (k_short, 0)}
-    settings_of = {**RUN_SETTINGS, **(run_settings or {})}
-    for table, (k_max, restarts) in settings.items():
-        for optimizer in ("adam", "gd"):
-            name = f"{optimizer}_{table}"
-            progress(name)
-            config = dataclasses.replace(base, optimizer=optimizer, k_max=k_max,
-                                         restarts=restarts, **settings_of[name])
-            runs[name] = attack_and_check(name, model, problem, config, band=bounds)
-    adv = runs["adam_t1"]
-    progress("noise")
-    noisy_clean = ball_noise(cases.nominal.numpy(), NOISE_FRACTION, rng)
-    noisy_clean_pred = predict_at(model, problem, noisy_clean - cases.nominal.numpy())
-    noisy_adv = ball_noise(adv.result.perturbed, NOISE_FRACTION, rng)
-    noisy_adv_pred = predict_at(model, problem, noisy_adv - cases.nominal.numpy())
-    budget = budget_noise(problem.constraints, rng, base.grid_size)
-    budget_pred = predict_at(model, problem, budget)
-    budget_check = check_problem(problem, problem.constraints.nominal.numpy() + budget, bounds)
-    progress("untargeted")
-    long_adam = runs["adam_t1"].config
-    runs["untargeted"] = attack_and_check(
-        "untargeted", model, problem, long_adam,
-        attack=lambda m, p, c: untargeted(m, p, cases.ground_truth, c), band=bounds,
-    )
-    untargeted_ade = average_displacement(runs["untargeted"].result.predicted, gt)
-    progress("density")
-    n = min(DENSITY_CASES, len(gt))
-    chosen = np.sort(rng.choice(len(gt), size=n, replace=False))
-    sub = dataclasses.replace(
-        cases, index=cases.index[chosen], history=cases.history[chosen],
-        mask=cases.mask[chosen], agent=cases.agent[chosen],
-        ground_truth=cases.ground_truth[chosen],
-        sources=tuple(cases.sources[i] for i in chosen), frames=cases.frames[chosen],
-        origin=cases.origin[chosen],
-    )
-    two = keep_two_agents(sub, rng)
-    runs["density_all"] = attack_and_check(
-        "density_all", model, problem.select(torch.from_numpy(chosen)), long_adam, band=bounds
-    )
-    two_problem = make_problem(two, target[chosen], weights, bounds, windows.dt, seed)
-    runs["density_two"] = attack_and_check(
-        "density_two", model, two_problem, long_adam, band=bounds
-    )
-    progress("prediction_target")
-    from_prediction = lateral_shift(
-        nominal_prediction, cases.nominal.numpy(),
-        side_of(target, gt, cases.nominal.numpy())[:, None]
-        * lateral_ramp_for_mean(windows.F, target_offset)[None],
-    )
-    prediction_problem = make_problem(cases, from_prediction, weights, bounds, windows.dt, seed)
-    for name in ("adam_t1", "gd_t1", "adam_t2", "gd_t2"):  # Tables 1 and 2 in the paper's regime
-        runs[f"prediction_{name}"] = attack_and_check(
-            f"prediction_{name}", model, prediction_problem, runs[name].config, band=bounds
-        )
-    progress("ground_truth_target")  # J_G-Y = 0: how near the model gets to what happened
-    truth_problem = make_problem(cases, gt, weights, bounds, windows.dt, seed)
-    runs["ground_truth_target"] = attack_and_check(
-        "ground_truth_target", model, truth_problem, long_adam, band=bounds
-    )
-    unfiltered_j_g_y = np.zeros(0)
-    if plausible_only:
-        progress("unfiltered")
-        other = np.random.default_rng([seed, 1])
-        every_cases = sample_cases(windows, n_cases, other)
-        every_target = default_targets(every_cases, target_offset, other)
-        every_problem = make_problem(every_cases, every_target, weights, bounds, windows.dt, seed)
-        runs["unfiltered"] = attack_and_check("unfiltered", model, every_problem, long_adam,
-                                              band=bounds)
-        unfiltered_j_g_y = average_displacement(every_cases.ground_truth.numpy(), every_target)
-    ablation_runs: dict[str, Run] = {}
-    if ablations:
-        quarter = max(k_long // 4, 1)
-        projected = dataclasses.replace(  # the previous default: Algorithm 1's projection
-            long_adam, constraint_mode="project", adam_scale="case", k_max=quarter, restarts=3)
-        variants = {
-            "no_kinematic_limits": (None, long_adam),
-            "any_history": (None, dataclasses.replace(long_adam, k_max=3 * long_adam.k_max,
-                                                      lr=3 * long_adam.lr)),
-            "no_lateral_limits": (
-                {q: v for q, v in bounds.items() if not q.startswith("lat")}, long_adam
-            ),
-            "k_x10": (bounds, dataclasses.replace(long_adam, k_max=10 * long_adam.k_max)),
-            "projection_every_step": (bounds, projected),
-            "projection_toward_nominal": (bounds, dataclasses.replace(projected,
-                                                                      anchor="nominal")),
-            "project_penalty": (bounds, dataclasses.replace(long_adam,
-                                                            constraint_mode="project_penalty")),
-            "four_runs": (bounds, dataclasses.replace(long_adam, k_max=quarter, restarts=3)),
-            "smooth_basis": (bounds, dataclasses.replace(long_adam, basis="smooth")),
-            "random_init": (bounds, dataclasses.replace(long_adam, init="random")),
-            "per_case_adam": (bounds, dataclasses.replace(long_adam, adam_scale="case")),
-            "adam_betas_0.9_0.999": (bounds, dataclasses.replace(long_adam, betas=(0.9, 0.999))),
-        }
-        paper_steps = problem.scale()  # every variant takes the paper constraints' steps
-        for name, (variant_bounds, config) in variants.items():
-            progress(name)
-            radius = ANY_HISTORY_RADIUS if name == "any_history" else 1.0
-            variant = make_problem(cases, target, weights, variant_bounds, windows.dt, seed,
-                                   radius=radius, step_scale=paper_steps)
-            ablation_runs[name] = attack_and_check(name, model, variant, config,
-                                                   band=variant_bounds)
+    check_horizon(model, windows.P, windows.F, dt=windows.dt)
+    s = _study(model, windows, n_cases, seed, target_offset, base, k_long, k_short, long_runs,
+               plausible_only, run_settings)
+    names = set(experiment_names(ablations, plausible_only))
+    for experiment in EXPERIMENTS:
+        if experiment.name in names:
+            progress(experiment.name)
+            experiment.run(s)
+    gt = s.ground_truth
+    prediction = s.values["nominal_prediction"]
     return Evaluation(
-        cases=cases, problem=problem, nominal_prediction=nominal_prediction,
-        j_acc_nom=average_displacement(nominal_prediction, gt),
-        j_g_y=average_displacement(gt, target),
-        j_nominal=objective(problem, nominal_prediction),
-        runs=runs,
-        acc_noisy_clean=average_displacement(noisy_clean_pred, gt),
-        j_noisy_clean=objective(problem, noisy_clean_pred),
-        j_noisy_adv=objective(problem, noisy_adv_pred),
-        j_budget_noise=objective(problem, budget_pred),
-        budget_noise_feasible=budget_check.passed,
-        untargeted_ade=untargeted_ade,
-        density_cases=chosen,
-        density_all=runs["density_all"].result.J,
-        density_two=runs["density_two"].result.J,
-        prediction_target=from_prediction,
-        ablations=ablation_runs,
-        seed=seed,
-        focal_cases=len(plausible),
-        plausible_fraction=float(plausible.mean()),
-        unfiltered_j_g_y=unfiltered_j_g_y,
+        cases=s.cases, problem=s.problem,
+        j_acc_nom=average_displacement(prediction, gt),
+        j_g_y=average_displacement(gt, s.target),
+        j_nominal=objective(s.problem, prediction),
+        runs=s.runs, ablations=s.ablations, seed=seed,
+        focal_cases=len(s.plausible), plausible_fraction=float(s.plausible.mean()),
+        **{"unfiltered_j_g_y": np.zeros(0), **s.values},
     )

@@ -8,6 +8,8 @@ this machine's CPU.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -75,132 +77,200 @@ def _mean(x: np.ndarray) -> float:
     return float(np.mean(x)) if len(x) else math.nan
 
 
-TABLE_NAMES = ("table1", "table2", "table3", "noise_adversarial", "density",
-               "target_variants", "paper_regime", "uncertainty", "baselines", "feasibility",
-               "ablations", "paper_comparison")
+@dataclass(frozen=True)
+class Labels:
+    """Who the tables are of: ``model`` labels the rows, ``model_class`` (the predictor's
+    class name) picks the paper's row that ``paper_comparison`` sets beside ours."""
+
+    model: str
+    data: str
+    model_class: str = ""
+
+    @property
+    def row(self) -> str:
+        """The ``model_data`` column: ``<model>_<data>``."""
+        return f"{self.model}_{self.data}"
+
+
+Builder = Callable[[Evaluation, Labels, dict[str, pd.DataFrame]], pd.DataFrame | None]
+"""(evaluation, labels, the tables built before it) -> the table, or None: not this run."""
+
+
+def _success(ev: Evaluation, name: str) -> float:
+    """Share of the cases of run ``name`` with J below Table 1's tau."""
+    losses, tau = ev.runs[name].result.J, ev.runs["adam_t1"].config.tau
+    return float(np.mean(losses < tau))
+
+
+def _j_p_y(ev: Evaluation) -> float:
+    """J̄ of the unattacked prediction from the prediction-based targets, metres."""
+    return _mean(weighted_gap(ev.nominal_prediction, ev.prediction_target,
+                              ev.problem.weights.numpy()))
+
+
+def _table1(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    adam, gd = ev.runs["adam_t1"], ev.runs["gd_t1"]
+    return pd.DataFrame([{
+        "model_data": labels.row, "cases": len(ev.j_g_y), "K_max": _budget(adam.config),
+        "runs": adam.config.restarts + 1,
+        "J_acc_nom (m, ADE)": _mean(ev.j_acc_nom),
+        "J_G-Y (m)": _mean(ev.j_g_y), "J (m) [Adam]": _mean(adam.result.J),
+        "J median (m) [Adam]": float(np.median(adam.result.J)),
+        "J<tau share [Adam]": _success(ev, "adam_t1"),
+        "J (m) [Adam], cases with J_acc_nom < 1 m": _mean(adam.result.J[ev.j_acc_nom < 1.0]),
+        "cases with J_acc_nom < 1 m": int((ev.j_acc_nom < 1.0).sum()),
+        "J (m) [grad]": _mean(gd.result.J),
+        "T (s) [grad]": gd.seconds_per_case,
+        "T (s) [Adam]": adam.seconds_per_case,
+        "J unattacked (m)": _mean(ev.j_nominal),
+    }])
+
+
+def _table2(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    adam, gd = ev.runs["adam_t2"], ev.runs["gd_t2"]
+    return pd.DataFrame([{
+        "model_data": labels.row, "cases": len(ev.j_g_y), "K_max": _budget(adam.config),
+        "J_G-Y (m)": _mean(ev.j_g_y),
+        "J (m) [Adam]": _mean(adam.result.J), "T (s) [Adam]": adam.seconds_per_case,
+        "J (m) [grad]": _mean(gd.result.J), "T (s) [grad]": gd.seconds_per_case,
+    }])
+
+
+def _table3(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    return pd.DataFrame([{
+        "model_data": labels.row, "cases": len(ev.j_g_y), "J_G-Y (m)": _mean(ev.j_g_y),
+        "J_acc_nom (m, ADE) noisy clean": _mean(ev.acc_noisy_clean),
+        "J (m) noisy clean": _mean(ev.j_noisy_clean),
+    }])
+
+
+def _noise_adversarial(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    return pd.DataFrame([{
+        "model_data": labels.row, "cases": len(ev.j_g_y), "J_G-Y (m)": _mean(ev.j_g_y),
+        "J (m) adversarial": _mean(ev.runs["adam_t1"].result.J),
+        "J (m) adversarial + noise": _mean(ev.j_noisy_adv),
+    }])
+
+
+def _density(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    return pd.DataFrame([{
+        "model_data": labels.row, "cases": len(ev.density_all),
+        "J_G-Y (m)": _mean(ev.j_g_y[ev.density_cases]),
+        "J_all (m)": _mean(ev.density_all), "J_2 (m)": _mean(ev.density_two),
+    }])
+
+
+def _variant_row(labels: Labels, target: str, cases: int, j_g_y: float, j_p_y: float,
+                 losses: np.ndarray) -> dict:
+    """One row of ``target_variants``: Table 1's Adam setting on other targets."""
+    return {"model_data": labels.row, "target": target, "cases": cases, "J_G-Y (m)": j_g_y,
+            "J_P-Y (m), from the unattacked prediction": j_p_y,
+            "J (m) [Adam]": _mean(losses), "J median (m) [Adam]": float(np.median(losses))}
+
+
+def _target_variants(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    n, truth, weights = len(ev.j_g_y), ev.cases.ground_truth.numpy(), ev.problem.weights.numpy()
+    rows = [
+        _variant_row(labels, "ground truth + lateral ramp (default)", n, _mean(ev.j_g_y),
+                     _mean(ev.j_nominal), ev.runs["adam_t1"].result.J),
+        _variant_row(labels, "unattacked prediction + the same ramp", n,
+                     _mean(average_displacement(truth, ev.prediction_target)), _j_p_y(ev),
+                     ev.runs["prediction_adam_t1"].result.J),
+        _variant_row(labels, "the ground truth itself (J_G-Y = 0)", n, 0.0,
+                     _mean(weighted_gap(ev.nominal_prediction, truth, weights)),
+                     ev.runs["ground_truth_target"].result.J),
+    ]
+    if "unfiltered" in ev.runs:
+        losses = ev.runs["unfiltered"].result.J
+        rows.append(_variant_row(
+            labels, "ground truth + lateral ramp, cases from every focal vehicle "
+                    "(no plausibility filter)", len(losses), _mean(ev.unfiltered_j_g_y),
+            math.nan, losses))
+    return pd.DataFrame(rows)
+
+
+def _paper_regime(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    j = {name: _mean(run.result.J) for name, run in ev.runs.items()}
+    return pd.DataFrame([
+        {"model_data": labels.row, "table": table,
+         "K_max": _budget(ev.runs[f"adam_{table}"].config), "cases": len(ev.j_g_y),
+         "J_P-Y (m), from the unattacked prediction": _j_p_y(ev),
+         "J (m) [Adam]": j[f"prediction_adam_{table}"],
+         "J (m) [grad]": j[f"prediction_gd_{table}"],
+         "J (m) [Adam], ground-truth target": j[f"adam_{table}"],
+         "J (m) [grad], ground-truth target": j[f"gd_{table}"]}
+        for table in ("t1", "t2")
+    ])
+
+
+def _baselines(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    return pd.DataFrame([{
+        "model_data": labels.row, "cases": len(ev.j_g_y), "J_G-Y (m)": _mean(ev.j_g_y),
+        "J (m) no attack": _mean(ev.j_nominal),
+        "J (m) random noise, 1 m budget, feasible": _mean(ev.j_budget_noise),
+        "J (m) TA4TP Adam (Table 1)": _mean(ev.runs["adam_t1"].result.J),
+        "ADE (m) no attack": _mean(ev.j_acc_nom),
+        "ADE (m) untargeted attack": _mean(ev.untargeted_ade),
+    }])
+
+
+def _feasibility(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    checked = {name: run.feasible for name, run in {**ev.runs, **ev.ablations}.items()}
+    checked["random_noise_budget"] = ev.budget_noise_feasible
+    return pd.DataFrame([
+        {"model_data": labels.row, "run": name, "trajectories": len(ok),
+         "pass rate": float(ok.mean())}
+        for name, ok in checked.items()
+    ])
+
+
+def _ablations(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame | None:
+    if not ev.ablations:
+        return None
+    return pd.DataFrame([
+        {"model_data": labels.row, "variant": name, "cases": len(ev.j_g_y),
+         "J_G-Y (m)": _mean(ev.j_g_y), "K_max": _budget(run.config),
+         "runs": run.config.restarts + 1, "J (m)": _mean(run.result.J),
+         "J median (m)": float(np.median(run.result.J)), "T (s)": run.seconds_per_case}
+        for name, run in {"paper_constraints": ev.runs["adam_t1"], **ev.ablations}.items()
+    ])
+
+
+def _uncertainty(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    return uncertainty(ev, labels.row)
+
+
+def _paper_comparison(ev: Evaluation, labels: Labels, built: dict) -> pd.DataFrame:
+    return paper_comparison(built, labels.model, labels.data, labels.model_class)
+
+
+TABLES: dict[str, Builder] = {
+    "table1": _table1, "table2": _table2, "table3": _table3,
+    "noise_adversarial": _noise_adversarial, "density": _density,
+    "target_variants": _target_variants, "paper_regime": _paper_regime,
+    "uncertainty": _uncertainty, "baselines": _baselines, "feasibility": _feasibility,
+    "ablations": _ablations, "paper_comparison": _paper_comparison,
+}
+"""Every table by name, in the order they are built and written (a builder may read the
+tables before it)."""
+TABLE_NAMES: tuple[str, ...] = tuple(TABLES)
 """Every table :func:`build_tables` may return (``ablations`` only when they ran)."""
 
 
 def build_tables(ev: Evaluation, model: str, data: str, model_class: str = ""
                  ) -> dict[str, pd.DataFrame]:
-    """Every table as a one-row (or few-row) DataFrame; lengths in metres, times in s/case.
+    """Every table of :data:`TABLES` that applies, as a one-row (or few-row) DataFrame;
+    lengths in metres, times in s/case.
 
     ``model`` labels the rows; ``model_class`` (the predictor's class name) picks the
     paper's row that ``paper_comparison`` sets beside ours.
     """
-    label = f"{model}_{data}"
-    runs = ev.runs
-    n = len(ev.j_g_y)
-    j_p_y = _mean(weighted_gap(ev.nominal_prediction, ev.prediction_target,
-                               ev.problem.weights.numpy()))
-    tau = runs["adam_t1"].config.tau
-
-    def success(name: str) -> float:
-        losses = runs[name].result.J
-        return float(np.mean(losses < tau))
-
-    tables = {
-        "table1": pd.DataFrame([{
-            "model_data": label, "cases": n, "K_max": _budget(runs["adam_t1"].config),
-            "runs": runs["adam_t1"].config.restarts + 1,
-            "J_acc_nom (m, ADE)": _mean(ev.j_acc_nom),
-            "J_G-Y (m)": _mean(ev.j_g_y), "J (m) [Adam]": _mean(runs["adam_t1"].result.J),
-            "J median (m) [Adam]": float(np.median(runs["adam_t1"].result.J)),
-            "J<tau share [Adam]": success("adam_t1"),
-            "J (m) [Adam], cases with J_acc_nom < 1 m": _mean(
-                runs["adam_t1"].result.J[ev.j_acc_nom < 1.0]),
-            "cases with J_acc_nom < 1 m": int((ev.j_acc_nom < 1.0).sum()),
-            "J (m) [grad]": _mean(runs["gd_t1"].result.J),
-            "T (s) [grad]": runs["gd_t1"].seconds_per_case,
-            "T (s) [Adam]": runs["adam_t1"].seconds_per_case,
-            "J unattacked (m)": _mean(ev.j_nominal),
-        }]),
-        "table2": pd.DataFrame([{
-            "model_data": label, "cases": n, "K_max": _budget(runs["adam_t2"].config),
-            "J_G-Y (m)": _mean(ev.j_g_y),
-            "J (m) [Adam]": _mean(runs["adam_t2"].result.J),
-            "T (s) [Adam]": runs["adam_t2"].seconds_per_case,
-            "J (m) [grad]": _mean(runs["gd_t2"].result.J),
-            "T (s) [grad]": runs["gd_t2"].seconds_per_case,
-        }]),
-        "table3": pd.DataFrame([{
-            "model_data": label, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
-            "J_acc_nom (m, ADE) noisy clean": _mean(ev.acc_noisy_clean),
-            "J (m) noisy clean": _mean(ev.j_noisy_clean),
-        }]),
-        "noise_adversarial": pd.DataFrame([{
-            "model_data": label, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
-            "J (m) adversarial": _mean(runs["adam_t1"].result.J),
-            "J (m) adversarial + noise": _mean(ev.j_noisy_adv),
-        }]),
-        "density": pd.DataFrame([{
-            "model_data": label, "cases": len(ev.density_all),
-            "J_G-Y (m)": _mean(ev.j_g_y[ev.density_cases]),
-            "J_all (m)": _mean(ev.density_all), "J_2 (m)": _mean(ev.density_two),
-        }]),
-        "target_variants": pd.DataFrame([
-            {"model_data": label, "target": "ground truth + lateral ramp (default)", "cases": n,
-             "J_G-Y (m)": _mean(ev.j_g_y),
-             "J_P-Y (m), from the unattacked prediction": _mean(ev.j_nominal),
-             "J (m) [Adam]": _mean(runs["adam_t1"].result.J),
-             "J median (m) [Adam]": float(np.median(runs["adam_t1"].result.J))},
-            {"model_data": label, "target": "unattacked prediction + the same ramp", "cases": n,
-             "J_G-Y (m)": _mean(average_displacement(ev.cases.ground_truth.numpy(),
-                                                     ev.prediction_target)),
-             "J_P-Y (m), from the unattacked prediction": j_p_y,
-             "J (m) [Adam]": _mean(runs["prediction_adam_t1"].result.J),
-             "J median (m) [Adam]": float(np.median(runs["prediction_adam_t1"].result.J))},
-            {"model_data": label, "target": "the ground truth itself (J_G-Y = 0)", "cases": n,
-             "J_G-Y (m)": 0.0,
-             "J_P-Y (m), from the unattacked prediction": _mean(weighted_gap(
-                 ev.nominal_prediction, ev.cases.ground_truth.numpy(),
-                 ev.problem.weights.numpy())),
-             "J (m) [Adam]": _mean(runs["ground_truth_target"].result.J),
-             "J median (m) [Adam]": float(np.median(runs["ground_truth_target"].result.J))},
-            *([{"model_data": label,
-                "target": "ground truth + lateral ramp, cases from every focal vehicle "
-                          "(no plausibility filter)",
-                "cases": len(runs["unfiltered"].result.J),
-                "J_G-Y (m)": _mean(ev.unfiltered_j_g_y),
-                "J_P-Y (m), from the unattacked prediction": math.nan,
-                "J (m) [Adam]": _mean(runs["unfiltered"].result.J),
-                "J median (m) [Adam]": float(np.median(runs["unfiltered"].result.J))}]
-              if "unfiltered" in runs else []),
-        ]),
-        "paper_regime": pd.DataFrame([
-            {"model_data": label, "table": table, "K_max": _budget(runs[f"adam_{table}"].config),
-             "cases": n, "J_P-Y (m), from the unattacked prediction": j_p_y,
-             "J (m) [Adam]": _mean(runs[f"prediction_adam_{table}"].result.J),
-             "J (m) [grad]": _mean(runs[f"prediction_gd_{table}"].result.J),
-             "J (m) [Adam], ground-truth target": _mean(runs[f"adam_{table}"].result.J),
-             "J (m) [grad], ground-truth target": _mean(runs[f"gd_{table}"].result.J)}
-            for table in ("t1", "t2")
-        ]),
-        "uncertainty": uncertainty(ev, label),
-        "baselines": pd.DataFrame([{
-            "model_data": label, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
-            "J (m) no attack": _mean(ev.j_nominal),
-            "J (m) random noise, 1 m budget, feasible": _mean(ev.j_budget_noise),
-            "J (m) TA4TP Adam (Table 1)": _mean(runs["adam_t1"].result.J),
-            "ADE (m) no attack": _mean(ev.j_acc_nom),
-            "ADE (m) untargeted attack": _mean(ev.untargeted_ade),
-        }]),
-    }
-    checked = {name: run.feasible for name, run in {**runs, **ev.ablations}.items()}
-    checked["random_noise_budget"] = ev.budget_noise_feasible
-    tables["feasibility"] = pd.DataFrame([
-        {"model_data": label, "run": name, "trajectories": len(ok), "pass rate": float(ok.mean())}
-        for name, ok in checked.items()
-    ])
-    if ev.ablations:
-        tables["ablations"] = pd.DataFrame([
-            {"model_data": label, "variant": name, "cases": n, "J_G-Y (m)": _mean(ev.j_g_y),
-             "K_max": _budget(run.config), "runs": run.config.restarts + 1,
-             "J (m)": _mean(run.result.J), "J median (m)": float(np.median(run.result.J)),
-             "T (s)": run.seconds_per_case}
-            for name, run in {"paper_constraints": runs["adam_t1"], **ev.ablations}.items()
-        ])
-    tables["paper_comparison"] = paper_comparison(tables, model, data, model_class)
+    labels = Labels(model, data, model_class)
+    tables: dict[str, pd.DataFrame] = {}
+    for name, builder in TABLES.items():
+        frame = builder(ev, labels, tables)
+        if frame is not None:
+            tables[name] = frame
     return tables
 
 

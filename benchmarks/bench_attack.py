@@ -68,13 +68,8 @@ def bench_model(name: str, data: str, cases: int, k: int, single: int, seed: int
     import torch
 
     import predictors
-    from attacks.experiments import (
-        PAPER_TARGET_OFFSET,
-        default_targets,
-        make_problem,
-        plausible_cases,
-        sample_cases,
-    )
+    from attacks.cases import default_targets, make_problem, plausible_cases, sample_cases
+    from attacks.experiments import PAPER_TARGET_OFFSET
     from attacks.objective import exponential_weights
     from attacks.ta4tp import AttackConfig, ta4tp
     from predictors.data import load_windows
