@@ -20,12 +20,25 @@ def model():
     return LinearPredictor(P, F).eval()
 
 
+@pytest.fixture(scope="module")
+def model64(model):
+    """The same model in float64, for tests of exact batching: in float32 a batch and a
+    lone case round differently (by CPU kernel), and the optimiser carries that to 1e-4 m."""
+    return LinearPredictor(P, F).double().eval()
+
+
+def _in_float64(problem):
+    return dataclasses.replace(problem, history=problem.history.double())
+
+
 def _reachable_problem(model, seed: int, B: int = 4):
     """Targets = the model's prediction for the nominal shifted by a constant.
 
     A constant shift keeps every kinematic quantity, so the optimum J is 0.
     """
     problem = scene_problem(np.random.default_rng(seed), B, 3, P, F)
+    if next(model.parameters()).dtype == torch.float64:
+        problem = _in_float64(problem)
     shift = torch.tensor([0.3, -0.2], dtype=torch.float64).expand(B, P, 2)
     with torch.no_grad():
         target = model.predict_agent(perturbed_scene(problem, shift), problem.mask, problem.agent)
@@ -62,7 +75,8 @@ def test_result_is_consistent(model):
 
 
 @pytest.mark.parametrize("mode", MODES)
-def test_batched_equals_one_at_a_time(model, mode):
+def test_batched_equals_one_at_a_time(model64, mode):
+    model = model64
     problem = _reachable_problem(model, 2, B=5)
     config = AttackConfig(k_max=40, tau=0.05, restarts=1, constraint_mode=mode)
     batched = ta4tp(model, problem, config)
@@ -262,11 +276,12 @@ def test_max_step_limits_every_state_step(model, optimizer, basis):
     assert np.linalg.norm(limited, axis=-1).max() > 0.04
 
 
-def test_batched_equals_one_at_a_time_when_the_last_iterate_is_repaired(model, monkeypatch):
+def test_batched_equals_one_at_a_time_when_the_last_iterate_is_repaired(model64, monkeypatch):
     """A weak penalty and long steps leave the last iterates outside the bands."""
     import attacks.ta4tp as module
 
-    problem = scene_problem(np.random.default_rng(13), 5, 2, P, F)
+    model = model64
+    problem = _in_float64(scene_problem(np.random.default_rng(13), 5, 2, P, F))
     config = AttackConfig(k_max=8, lr=0.6, tau=0.0, penalty_start=1e-3, penalty_end=1e-2)
     repaired = []
     original = module._repair
@@ -314,7 +329,8 @@ def test_steps_are_in_units_of_the_step_scale(model):
 
 
 @pytest.mark.parametrize("mode", MODES)
-def test_batched_equals_one_at_a_time_with_per_case_step_scales(model, mode):
+def test_batched_equals_one_at_a_time_with_per_case_step_scales(model64, mode):
+    model = model64
     problem = _reachable_problem(model, 15, B=5)
     problem = dataclasses.replace(
         problem, step_scale=torch.tensor([0.2, 1.0, 0.5, 2.0, 0.05], dtype=torch.float64))
