@@ -13,6 +13,8 @@ from predictors.checkpoint import save_checkpoint
 from predictors.grip import GripPredictor
 from predictors.paths import REPOSITORY
 
+pytestmark = pytest.mark.slow  # the evaluation CLI end to end
+
 EXCERPT = Path(__file__).resolve().parents[1] / "predictors" / "data"
 TABLES = ("table1", "table2", "table3", "noise_adversarial", "density", "target_variants",
           "paper_regime", "uncertainty",

@@ -228,6 +228,7 @@ def test_stats_errors_name_the_folder_and_split(tmp_path):
         load_windows("apolloscape", "all", tmp_path, cache_dir=None)
 
 
+@pytest.mark.slow
 def test_window_cache_follows_ta4tp_cache(tmp_path):
     code = "import predictors.data as d; print(d.CACHE_DIR)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,

@@ -180,6 +180,7 @@ def one_thread():
 TRAINING_RUN = {"grip": (256, 8, 32, 0.3), "trajectron": (64, 4, 16, 0.1)}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(MODELS))
 def test_a_short_training_run_reduces_the_loss(name: str, one_thread: None) -> None:
     torch.manual_seed(0)

@@ -15,6 +15,8 @@ from sim.insertion import GAP_MATCH
 from sim.scenario import ScenarioError, load_scenario
 from tests.sim.conftest import write_yaml
 
+pytestmark = pytest.mark.slow  # SUMO episodes
+
 TWO_WAY = """\
 name: two_way
 duration: 20.0

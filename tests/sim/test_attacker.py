@@ -99,6 +99,7 @@ def phantom_runs() -> dict[str, object]:
     return {"runs": runs, "replans": replans}
 
 
+@pytest.mark.slow
 def test_ta4tp_makes_the_victim_brake_hard_where_nominal_and_noise_do_not(phantom_runs) -> None:
     runs = phantom_runs["runs"]
     nominal, attacked = runs["nominal"].summary, runs["ta4tp"].summary
@@ -113,6 +114,7 @@ def test_ta4tp_makes_the_victim_brake_hard_where_nominal_and_noise_do_not(phanto
     assert (ticks["attack_J"] < ticks["attack_J_unattacked"]).mean() > 0.5
 
 
+@pytest.mark.slow
 def test_the_online_attack_never_changes_a_driven_state_and_is_c1(phantom_runs) -> None:
     replans = phantom_runs["replans"]
     assert len(replans) > 5
@@ -122,6 +124,7 @@ def test_the_online_attack_never_changes_a_driven_state_and_is_c1(phantom_runs) 
         np.testing.assert_allclose(velocity_after, velocity_before, atol=1e-9)
 
 
+@pytest.mark.slow
 def test_every_executed_attack_window_passes_the_independent_check(phantom_runs) -> None:
     band = load_stats("sumo-6-6").bounds(3.0)
     for name in ("noise", "ta4tp"):
@@ -140,6 +143,7 @@ def test_every_executed_attack_window_passes_the_independent_check(phantom_runs)
                 quantity
 
 
+@pytest.mark.slow
 def test_pair_files_agree_with_the_episode_files_and_repeat_exactly(tmp_path: Path) -> None:
     args = [str(PHANTOM), "--out", str(tmp_path / "a"), "--duration", "6", "--pair"]
     assert main(args) == 0
@@ -195,6 +199,7 @@ ATTACK_SCENES = ("phantom_cut_in", "phantom_cut_in_dense", "masking_cut_in", "ph
                  "intersection_crossing", "bologna_phantom_stop")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("scene", ATTACK_SCENES)
 def test_in_every_attack_scene_the_victim_drives_by_its_predictor(scene: str) -> None:
     """Nominal runs (no attack) with the constant-velocity model and with the scene's learned
@@ -211,6 +216,7 @@ def test_in_every_attack_scene_the_victim_drives_by_its_predictor(scene: str) ->
     assert np.abs(cv - learned).max() > 0.01
 
 
+@pytest.mark.slow
 def test_the_replay_attack_drives_the_designed_window_and_reports_both_js() -> None:
     """Design offline, execute online: before the window the victim sees what it saw in the
     nominal run (the adversary's ticks are the same; between its last two nominal ticks its
@@ -241,6 +247,7 @@ def test_the_replay_attack_drives_the_designed_window_and_reports_both_js() -> N
         nominal.steps.loc[after, ["adversary_x", "adversary_y"]].to_numpy(), atol=1e-6)
 
 
+@pytest.mark.slow
 def test_a_recorded_replay_run_and_two_tick_online_horizons_run(tmp_path: Path) -> None:
     replay = SCENARIOS / "phantom_cut_in_replay.yaml"
     assert main([str(replay), "--out", str(tmp_path), "--duration", "6"]) == 0
@@ -270,6 +277,7 @@ print(result.summary["end_reason"], int(result.steps["attack_J"].notna().sum()))
 """
 
 
+@pytest.mark.slow
 def test_an_attack_over_a_huge_duration_plans_in_bounded_memory() -> None:
     """``--duration 1e9``: the attack's first tick once sized its bands' samples by the
     episode's end (15 GB); now by the script's end. Stopped after a few attack ticks."""

@@ -24,6 +24,7 @@ def _rows(folder: Path, meta: dict) -> np.ndarray:
     return np.concatenate([np.loadtxt(folder / name, ndmin=2) for name in meta["files"]])
 
 
+@pytest.mark.slow
 def test_apolloscape_format(generated: tuple[Path, dict]) -> None:
     folder, meta = generated
     assert folder.name.startswith("urban_grid-seed2-")
@@ -39,6 +40,7 @@ def test_apolloscape_format(generated: tuple[Path, dict]) -> None:
     assert first[0] == "0" and len(first) == 10
 
 
+@pytest.mark.slow
 def test_heading_matches_the_motion(generated: tuple[Path, dict]) -> None:
     folder, meta = generated
     rows = _rows(folder, meta)
@@ -55,6 +57,7 @@ def test_heading_matches_the_motion(generated: tuple[Path, dict]) -> None:
     assert np.percentile(errors, 95) < 0.5  # turns at junctions differ by the chord
 
 
+@pytest.mark.slow
 def test_there_is_lateral_motion_within_lanes(generated: tuple[Path, dict]) -> None:
     folder, meta = generated
     rows = _rows(folder, meta)
@@ -69,6 +72,7 @@ def test_there_is_lateral_motion_within_lanes(generated: tuple[Path, dict]) -> N
     assert meta["moving_windows_12"] > 500
 
 
+@pytest.mark.slow
 def test_same_seed_same_bytes_and_cache_reuse(generated: tuple[Path, dict],
                                               tmp_path: Path) -> None:
     folder, meta = generated
@@ -86,6 +90,7 @@ def test_same_seed_same_bytes_and_cache_reuse(generated: tuple[Path, dict],
             assert (again / name).read_bytes() == (folder / name).read_bytes()
 
 
+@pytest.mark.slow
 def test_other_seed_other_folder(tmp_path: Path) -> None:
     other = DatasetParams(seed=3, duration=2.0, warmup=5.0, chunk=15.0)
     folder, meta = generate(SCENE, other, tmp_path)
@@ -109,6 +114,7 @@ def test_cli_rejects_bad_options(tmp_path: Path, capsys: pytest.CaptureFixture) 
     assert main(["--scene", str(bad), "--out", str(tmp_path)]) == 2
 
 
+@pytest.mark.slow
 def test_cli_writes_meta(tmp_path: Path) -> None:
     assert main(["--scene", str(SCENE), "--seed", "2", "--duration", "1", "--warmup", "2",
                  "--out", str(tmp_path)]) == 0

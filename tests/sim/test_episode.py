@@ -25,6 +25,8 @@ from sim.scenario import PredictorConfig, ScenarioError, load_scenario
 from sim.world import SumoError
 from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
 
+pytestmark = pytest.mark.slow  # SUMO episodes
+
 SIDESWIPE = """\
 name: sideswipe
 duration: 5.0

@@ -12,6 +12,8 @@ from sim.scenario import load_scenario
 from sim.sumo_inputs import sumo_binary
 from tests.sim.conftest import write_yaml
 
+pytestmark = pytest.mark.slow  # SUMO episodes
+
 # A person walks from the south sidewalk of A0B0 across it at B0, over a crossing where
 # pedestrians have priority, while the victim drives east on A0B0 towards it.
 WALKER = """<routes>

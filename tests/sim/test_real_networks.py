@@ -16,6 +16,8 @@ from sim.scenario import load_scenario
 from sim.victim import Victim
 from tests.sim.conftest import SCENARIOS
 
+pytestmark = pytest.mark.slow  # SUMO episodes
+
 
 def _intersection(adversary: bool = False):
     scenario = load_scenario(SCENARIOS / "ingolstadt_intersection.yaml")

@@ -208,6 +208,7 @@ def test_closed_recorder_refuses_more_steps(tmp_path: Path) -> None:
         recorder.log_step(scene_world(0), "ego", None, None, None, None, {}, [])
 
 
+@pytest.mark.slow
 def test_real_sumo_episode_recording_matches_its_steps_table(tmp_path: Path) -> None:
     scenario = load_scenario(SCENARIOS / "cut_in.yaml")
     result = run_episode(scenario, 1, EpisodeOptions(duration=3.0, out_dir=tmp_path))

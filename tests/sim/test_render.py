@@ -31,6 +31,8 @@ from tests.sim.conftest import REPO, SCENARIOS
 from tests.sim.test_metrics_worlds import make_world, straight_road
 from tests.sim.test_viewer import REQUIRE_VIEWER, _viewer_missing
 
+pytestmark = pytest.mark.slow  # a SUMO episode rendered by the viewer
+
 DURATION = 8.0  # s: the attack's first tick at 2.7 s, the victim's braking at 5.3-5.6 s
 BACKGROUND = (13, 13, 13)
 needs_viewer = pytest.mark.skipif(_viewer_missing() is not None

@@ -20,6 +20,8 @@ from sim.report_data import ReportError, collect, read_index
 from sim.stats import paired_delta, wilson_interval
 from tests.sim.conftest import REPO, SCENARIOS
 
+pytestmark = pytest.mark.slow  # reports of real SUMO runs
+
 TRACEBACK = ("Traceback (most recent call last):\n  File \"sim/run.py\", line 1, in main\n"
              "RuntimeError: SUMO died\n")
 

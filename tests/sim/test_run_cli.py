@@ -19,6 +19,8 @@ from sim.run import main
 from sim.run_folder import recording_complete
 from tests.sim.conftest import MINIMAL, REPO, SCENARIOS, write_yaml
 
+pytestmark = pytest.mark.slow  # python -m sim.run over SUMO episodes
+
 
 def run_cli(*args: str | Path, cache: Path) -> subprocess.CompletedProcess:
     return subprocess.run(

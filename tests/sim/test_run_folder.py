@@ -63,6 +63,7 @@ def recording(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return out / "cut_in-seed1" / "recording.rrd"
 
 
+@pytest.mark.slow
 def test_recording_complete_tells_a_cut_file(recording: Path, tmp_path: Path) -> None:
     assert recording_complete(recording)
     cut = tmp_path / "recording.rrd"
@@ -70,6 +71,7 @@ def test_recording_complete_tells_a_cut_file(recording: Path, tmp_path: Path) ->
     assert not recording_complete(cut)
 
 
+@pytest.mark.slow
 def test_a_cut_recording_is_not_published(recording: Path, tmp_path: Path) -> None:
     final = tmp_path / "x-seed1"
     with RunFolder(final) as folder:

@@ -18,6 +18,8 @@ from sim.sweep_job import EXIT_CRASHED, JobOutcome, run_job
 from sim.sweep_spec import load_sweep
 from tests.sim.conftest import MINIMAL, REPO
 
+pytestmark = pytest.mark.slow  # sweeps of SUMO episodes in subprocesses, Ray
+
 SUMO_FAILS = MINIMAL.replace("name: minimal", "name: sumo_fails") + (
     "demand: {route_files: [late.rou.xml]}\n")
 LATE_VEHICLE = ('<routes><vehicle id="late" depart="1"><route edges="A1B1 A0B0"/></vehicle>'

@@ -46,8 +46,9 @@ def _viewer_missing() -> str | None:
     return None
 
 
-pytestmark = pytest.mark.skipif(_viewer_missing() is not None and not os.environ.get(
-    REQUIRE_VIEWER), reason=_viewer_missing() or "")
+pytestmark = [pytest.mark.slow, pytest.mark.skipif(  # slow: the Rerun viewer
+    _viewer_missing() is not None and not os.environ.get(REQUIRE_VIEWER),
+    reason=_viewer_missing() or "")]
 
 
 def test_the_viewer_can_run_where_it_is_required() -> None:
