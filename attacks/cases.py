@@ -13,6 +13,7 @@ import numpy as np
 import torch
 
 from attacks.constraints import build_constraints
+from attacks.seeding import derive_seed
 from attacks.ta4tp import AttackProblem
 from attacks.targets import heading, lateral_ramp_for_mean, lateral_shift
 from predictors.data import SceneWindows
@@ -147,7 +148,8 @@ def make_problem(
     """The attack problem of ``cases`` (per-case seeds from ``seed`` and the case's rows);
     ``step_scale (N,)`` metres per step unit, None: the band step of its constraints."""
     constraints = build_constraints(cases.nominal, dt, bounds, radius=radius)
-    seeds = seed * 1_000_003 + cases.index[:, 0] * 1_000 + cases.index[:, 1]
+    seeds = np.array([derive_seed(seed, int(window), int(agent))
+                      for window, agent in cases.index], dtype=np.int64)
     return AttackProblem(
         history=cases.history, mask=cases.mask, agent=cases.agent,
         target=torch.as_tensor(target, dtype=torch.float64),

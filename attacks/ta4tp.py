@@ -42,6 +42,7 @@ from attacks.constraints import Constraints, band_step, is_feasible
 from attacks.objective import check_weights, weighted_distance
 from attacks.penalty import violation
 from attacks.projection import clip_to_radius, project
+from attacks.seeding import derive_seed
 from predictors.base import Predictor
 
 OPTIMIZERS = ("adam", "gd")
@@ -51,7 +52,6 @@ BASES = ("positions", "smooth")
 INITS = ("random", "rotate")
 ADAM_SCALES = ("coordinate", "case")
 CONSTRAINT_MODES = ("penalty", "project", "project_penalty")
-_RESTART_SEED_STRIDE = 1_000_003
 
 
 @dataclass(frozen=True)
@@ -299,7 +299,7 @@ def random_init(problem: AttackProblem, radius: float, restart: int) -> torch.Te
     B, P, _ = problem.constraints.nominal.shape
     out = torch.zeros(B, P, 2, dtype=torch.float64)
     for b in range(B):
-        gen = torch.Generator().manual_seed(int(problem.seeds[b]) + restart * _RESTART_SEED_STRIDE)
+        gen = torch.Generator().manual_seed(derive_seed(int(problem.seeds[b]), restart))
         u = torch.rand(P, 2, generator=gen, dtype=torch.float64)
         r, phi = radius * torch.sqrt(u[:, 0]), 2 * math.pi * u[:, 1]
         out[b] = torch.stack([r * torch.cos(phi), r * torch.sin(phi)], -1)

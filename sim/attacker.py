@@ -46,6 +46,7 @@ from attacks.feasibility import check_trajectories, numpy_kinematics
 from attacks.horizon import SlidingWindows, tiled_weights
 from attacks.objective import exponential_weights, weighted_distance
 from attacks.projection import project
+from attacks.seeding import derive_seed
 from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
 from predictors.base import Predictor
 from predictors.kinematics import QUANTITIES
@@ -415,7 +416,7 @@ class OnlineAttack:
             history=history, mask=mask, agent=torch.tensor([agent]),
             target=torch.as_tensor(targets.reshape(1, -1, 2)),
             weights=torch.as_tensor(weights), constraints=constraints,
-            seeds=np.array([self.seed * 1_000_003 + tick]),
+            seeds=np.array([derive_seed(self.seed, tick)]),
             initial=torch.as_tensor(initial[None]))
         model = SlidingWindows(self.predictor, H)
         if self.kind == "noise":
