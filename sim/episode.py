@@ -15,6 +15,7 @@ from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -23,6 +24,7 @@ import torch
 import predictors
 import predictors.registry
 from predictors.base import Predictor
+from predictors.defended import RandomizedSmoothing, SmoothedInput
 from sim.adversary import Adversary, waypoints_in_world
 from sim.attacker import OnlineAttack, TickView, Unperturbed, training_band
 from sim.contacts import ContactLog, disagreement_text
@@ -113,6 +115,17 @@ def load_predictor(scenario: Scenario) -> Predictor:
     return model
 
 
+def defended(scenario: Scenario, model: Predictor) -> Predictor:
+    """``model`` behind the scenario's defence (``predictor.defense``), or ``model``."""
+    defense = scenario.predictor.defense
+    if defense.type == "input_smoothing":
+        return SmoothedInput(model, defense.degree).eval()
+    if defense.type == "randomized_smoothing":
+        return RandomizedSmoothing(model, defense.copies, defense.radius, defense.reducer,
+                                   defense.seed).eval()
+    return model
+
+
 def predictor_card(scenario: Scenario) -> Path | None:
     """The model card (``.json`` beside the checkpoint) of the victim's predictor, if any."""
     config = scenario.predictor
@@ -122,6 +135,14 @@ def predictor_card(scenario: Scenario) -> Path | None:
 
 
 Policy = OnlineAttack | Unperturbed | ReplayDesign | ReplayAttack
+
+
+class Models(NamedTuple):
+    """The victim's predictor (defended, if the scenario says so) and the one the attack
+    plans against (the same, or the bare model when the defence is unknown to it)."""
+
+    victim: Predictor
+    attack: Predictor
 
 
 def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary | None,
@@ -186,7 +207,7 @@ def _lane_width(world: WorldState, road_map_widths: dict[str, float], vid: str) 
 class _Loop:
     """The state of one running episode (used only by :func:`run_episode`)."""
 
-    def __init__(self, scenario: Scenario, world: World, predictor: Predictor,
+    def __init__(self, scenario: Scenario, world: World, models: Models,
                  options: EpisodeOptions, duration: float, insertion: Insertion,
                  seed: int, start: float, design: Design | None | bool = None) -> None:
         self.scenario, self.world, self.options = scenario, world, options
@@ -195,11 +216,12 @@ class _Loop:
         self.steps_per_tick = round(PREDICTION_DT / self.step_length)
         self.duration = duration
         self.vid, self.aid = insertion.victim_id, insertion.adversary_id
+        predictor = models.victim
         self.victim = Victim(self.vid, scenario.victim, predictor, self.step_length)
         self.history = AgentHistory(predictor.P, scenario.victim.neighbour_radius)
         config = scenario.adversary
         self.adversary = Adversary(self.aid, config) if config is not None else None
-        self.policy = make_policy(scenario, predictor, self.adversary, (self.vid, self.aid),
+        self.policy = make_policy(scenario, models.attack, self.adversary, (self.vid, self.aid),
                                   seed, start + duration, design)
         self.adversary_on = False
         """True from the adversary's start on (it may enter after the victim)."""
@@ -485,18 +507,20 @@ def run_episode(scenario: Scenario, seed: int, options: EpisodeOptions | None = 
 
 
 def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResult:
-    predictor = load_predictor(scenario)
+    bare = load_predictor(scenario)
+    victim = defended(scenario, bare)
+    models = Models(victim, victim if scenario.attack.knows_defense else bare)
     inputs = build_inputs(scenario, seed)
     departures = check_inputs(scenario, inputs)
     design = None
     if scenario.attack.active and scenario.attack.mode == "replay":
-        design = _design(scenario, seed, options, predictor, inputs, departures)
+        design = _design(scenario, seed, options, models, inputs, departures)
         if isinstance(design, EpisodeResult):  # interrupted while designing
             return design
-    return _episode(scenario, seed, options, predictor, inputs, departures, design)[0]
+    return _episode(scenario, seed, options, models, inputs, departures, design)[0]
 
 
-def _design(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: Predictor,
+def _design(scenario: Scenario, seed: int, options: EpisodeOptions, models: Models,
             inputs, departures) -> Design | EpisodeResult:
     """The replay attack's design run (nominal, up to the attack tick) and its window; the
     design run's own result when it was interrupted (``options.should_stop``).
@@ -506,7 +530,8 @@ def _design(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: P
     """
     quiet = EpisodeOptions(duration=options.duration, torch_threads=options.torch_threads,
                            record=False, should_stop=options.should_stop)
-    run, policy = _episode(scenario, seed, quiet, predictor, inputs, departures, True)
+    run, policy = _episode(scenario, seed, quiet, models, inputs, departures, True)
+    predictor = models.attack
     if run.summary["end_reason"] == INTERRUPTED:
         return run
     if run.error:
@@ -526,7 +551,7 @@ def _design(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: P
     return design_window(policy.capture, predictor, policy.band, scenario.attack, seed)
 
 
-def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: Predictor,
+def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, models: Models,
              inputs, departures, design: Design | None | bool
              ) -> tuple[EpisodeResult, Policy]:
     """One episode in SUMO with the given policy inputs; also returns the policy."""
@@ -541,7 +566,7 @@ def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, predictor: 
         insertion = Insertion(scenario, world, victim_id(scenario), adversary_id(scenario),
                               departures)
         state = insertion.start()
-        loop = _Loop(scenario, world, predictor, options, duration, insertion, seed, state.time,
+        loop = _Loop(scenario, world, models, options, duration, insertion, seed, state.time,
                      design)
         error = kind = None
         try:

@@ -217,12 +217,37 @@ class AdversaryConfig:
         return self.behaviour != "nominal"
 
 
+DEFENSE_TYPES = ("none", "input_smoothing", "randomized_smoothing")
+DEFENSE_REDUCERS = ("median", "mean")
+
+
+@dataclass(frozen=True)
+class DefenseSettings:
+    """How the victim's predictor is defended (``docs/defenses.md``).
+
+    Attributes:
+        type: ``none``, ``input_smoothing`` (each agent's history fitted by a polynomial of
+            ``degree`` in time) or ``randomized_smoothing`` (the ``reducer`` over ``copies``
+            predictions of noisy copies, each position in a disk of ``radius`` x the
+            agent's mean step length, noise seeded by ``seed``).
+    """
+
+    type: str = "none"
+    degree: int = 2
+    copies: int = 16
+    radius: float = 0.1
+    reducer: str = "median"
+    seed: int = 0
+
+
 @dataclass(frozen=True)
 class PredictorConfig:
-    """The victim's predictor: a registry name and optional checkpoint path."""
+    """The victim's predictor: a registry name and optional checkpoint path, and its
+    defence."""
 
     name: str = "cv"
     checkpoint: Path | None = None
+    defense: DefenseSettings = field(default_factory=DefenseSettings)
 
 
 @dataclass(frozen=True)
@@ -260,6 +285,8 @@ class AttackSettings:
             adversary's position at the tick along the victim's path, d m left of it.
         noise_radius: fraction of the mean step length of the paper's noise on the
             adversarial input (logged: the noise robustness of the attack).
+        knows_defense: the attack plans against the victim's defended predictor (white-box,
+            adaptive); false: against the bare model, the defence unknown to it.
     """
 
     type: str = "none"
@@ -278,6 +305,7 @@ class AttackSettings:
     decel: float = 6.0
     points: tuple[tuple[float, float], ...] = ()
     noise_radius: float = 0.02
+    knows_defense: bool = True
 
     @property
     def active(self) -> bool:
@@ -649,10 +677,27 @@ def _predictor(f: _Fields | None) -> PredictorConfig:
     predictor = PredictorConfig(
         name=f.text("name", "cv"),
         checkpoint=f.file_path("checkpoint") if f.has("checkpoint") else None,
+        defense=_defense(f.sub("defense")),
     )
     f.raw("checkpoint")
     f.finish()
     return predictor
+
+
+def _defense(f: _Fields | None) -> DefenseSettings:
+    if f is None:
+        return DefenseSettings()
+    d = DefenseSettings()
+    defense = DefenseSettings(
+        type=f.text("type", d.type, DEFENSE_TYPES),
+        degree=f.integer("degree", d.degree, 1, 4),
+        copies=f.integer("copies", d.copies, 1, 256),
+        radius=f.positive("radius", d.radius),
+        reducer=f.text("reducer", d.reducer, DEFENSE_REDUCERS),
+        seed=f.integer("seed", d.seed, 0, 2**31 - 1),
+    )
+    f.finish()
+    return defense
 
 
 def _points(f: _Fields, key: str) -> tuple[tuple[float, float], ...]:
@@ -709,6 +754,7 @@ def _attack(f: _Fields | None) -> AttackSettings:
         decel=f.positive("decel", d.decel),
         points=_points(f, "points"),
         noise_radius=f.non_negative("noise_radius", d.noise_radius),
+        knows_defense=f.boolean("knows_defense", d.knows_defense),
     )
     if target == "explicit" and not attack.points:
         f.fail(f.where("points"), "the predicted [s, d] points when target is explicit")
