@@ -15,16 +15,12 @@ from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
 import torch
 
-import predictors
-import predictors.registry
 from predictors.base import Predictor
-from predictors.defended import RandomizedSmoothing, SmoothedInput
 from sim.adversary import Adversary, waypoints_in_world
 from sim.attacker import OnlineAttack, TickView, Unperturbed, training_band
 from sim.contacts import ContactLog, disagreement_text
@@ -36,15 +32,14 @@ from sim.path import PathFrame
 from sim.preflight import check_inputs
 from sim.replay import Design, ReplayAttack, ReplayDesign, design_window
 from sim.scenario import Scenario, ScenarioError
-from sim.state import SUMO_LANE_WIDTH, WorldState
+from sim.state import PREDICTION_DT, SUMO_LANE_WIDTH, WorldState
 from sim.sumo_inputs import build_inputs
 from sim.victim import LANE_CHANGE_DURATION, SECTION_MARGIN, Command, Victim
+from sim.victim_models import Models, predictor_card, victim_models
 from sim.world import SumoError, World, WorldOptions
 
 VICTIM_ID = "victim"
 ADVERSARY_ID = "adversary"
-PREDICTION_DT = 0.5
-"""s between prediction ticks (2 Hz, the predictors' rate)."""
 TRAIL_LENGTH = 8
 """Distinct lanes of the victim remembered (the way into its current lane)."""
 INTERRUPTED = "interrupted"
@@ -102,47 +97,7 @@ class EpisodeResult:
     attack_seconds: float = 0.0
 
 
-def load_predictor(scenario: Scenario) -> Predictor:
-    """The victim's predictor (checkpoint path when given, else the registry name)."""
-    config = scenario.predictor
-    try:
-        model = predictors.load(str(config.checkpoint) if config.checkpoint else config.name)
-    except (ValueError, FileNotFoundError) as err:
-        raise ValueError(f"{scenario.file}: field 'predictor': {err}") from None
-    if abs(model.dt - PREDICTION_DT) > 1e-9:
-        raise ValueError(f"{scenario.file}: field 'predictor': the model predicts frames "
-                         f"{model.dt:g} s apart, but the victim observes every {PREDICTION_DT:g} s")
-    return model
-
-
-def defended(scenario: Scenario, model: Predictor) -> Predictor:
-    """``model`` behind the scenario's defence (``predictor.defense``), or ``model``."""
-    defense = scenario.predictor.defense
-    if defense.type == "input_smoothing":
-        return SmoothedInput(model, defense.degree).eval()
-    if defense.type == "randomized_smoothing":
-        return RandomizedSmoothing(model, defense.copies, defense.radius, defense.reducer,
-                                   defense.seed).eval()
-    return model
-
-
-def predictor_card(scenario: Scenario) -> Path | None:
-    """The model card (``.json`` beside the checkpoint) of the victim's predictor, if any."""
-    config = scenario.predictor
-    path = config.checkpoint or predictors.registry.CHECKPOINT_DIR / f"{config.name}.pt"
-    card = Path(path).with_suffix(".json")
-    return card if card.is_file() else None
-
-
 Policy = OnlineAttack | Unperturbed | ReplayDesign | ReplayAttack
-
-
-class Models(NamedTuple):
-    """The victim's predictor (defended, if the scenario says so) and the one the attack
-    plans against (the same, or the bare model when the defence is unknown to it)."""
-
-    victim: Predictor
-    attack: Predictor
 
 
 def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary | None,
@@ -507,9 +462,7 @@ def run_episode(scenario: Scenario, seed: int, options: EpisodeOptions | None = 
 
 
 def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResult:
-    bare = load_predictor(scenario)
-    victim = defended(scenario, bare)
-    models = Models(victim, victim if scenario.attack.knows_defense else bare)
+    models = victim_models(scenario)
     inputs = build_inputs(scenario, seed)
     departures = check_inputs(scenario, inputs)
     design = None

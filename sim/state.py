@@ -16,6 +16,8 @@ import numpy as np
 if TYPE_CHECKING:
     from sim.lane_graph import LaneGraph
 
+PREDICTION_DT = 0.5
+"""s between prediction ticks (2 Hz, the predictors' rate)."""
 SUMO_LANE_WIDTH = 3.2
 """m, SUMO's default lane width (where a lane's own is not known, e.g. inside junctions)."""
 PASSENGER = "passenger"
