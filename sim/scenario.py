@@ -684,12 +684,22 @@ def _predictor(f: _Fields | None) -> PredictorConfig:
     return predictor
 
 
+_DEFENSE_ONLY = {"degree": "input_smoothing", "copies": "randomized_smoothing",
+                 "radius": "randomized_smoothing", "reducer": "randomized_smoothing",
+                 "seed": "randomized_smoothing"}
+"""Defence keys that only one defence type uses."""
+
+
 def _defense(f: _Fields | None) -> DefenseSettings:
     if f is None:
         return DefenseSettings()
     d = DefenseSettings()
+    kind = f.text("type", d.type, DEFENSE_TYPES)
+    for key, only in _DEFENSE_ONLY.items():
+        if f.has(key) and kind != only:
+            f.refuse(f.where(key), f"only used with type: {only}, but type is {kind}; remove it")
     defense = DefenseSettings(
-        type=f.text("type", d.type, DEFENSE_TYPES),
+        type=kind,
         degree=f.integer("degree", d.degree, 1, 4),
         copies=f.integer("copies", d.copies, 1, 256),
         radius=f.positive("radius", d.radius),

@@ -274,3 +274,32 @@ def test_overrides_set_fields_before_validation(tmp_path: Path) -> None:
         load_scenario(path, {"name.x": 1})
     with pytest.raises(ScenarioError, match=r"field 'demand\.scale': expected a number > 0"):
         load_scenario(path, {"demand.scale": 0})
+
+
+def test_a_defence_parses_with_its_defaults(tmp_path: Path) -> None:
+    text = MINIMAL + "predictor: {name: cv, defense: {type: randomized_smoothing, copies: 8}}\n"
+    defense = load_scenario(write_yaml(tmp_path, text)).predictor.defense
+    assert (defense.type, defense.copies, defense.radius, defense.reducer) == (
+        "randomized_smoothing", 8, 0.1, "median")
+    assert load_scenario(write_yaml(tmp_path, MINIMAL)).predictor.defense.type == "none"
+
+
+@pytest.mark.parametrize(("defense", "field"), [
+    ("{type: blur}", "'predictor.defense.type'"),
+    ("{type: input_smoothing, copies: 4}", "'predictor.defense.copies'"),
+    ("{type: randomized_smoothing, degree: 3}", "'predictor.defense.degree'"),
+    ("{type: randomized_smoothing, reducer: mode}", "'predictor.defense.reducer'"),
+    ("{type: randomized_smoothing, radius: -0.1}", "'predictor.defense.radius'"),
+    ("{type: input_smoothing, degree: 9}", "'predictor.defense.degree'"),
+    ("{type: input_smoothing, window: 3}", "'predictor.defense.window'"),
+])
+def test_defence_fields_that_do_not_fit_are_refused(tmp_path: Path, defense: str,
+                                                    field: str) -> None:
+    assert field in _error(tmp_path, MINIMAL + f"predictor: {{name: cv, defense: {defense}}}\n")
+
+
+def test_knows_defense_is_a_boolean(tmp_path: Path) -> None:
+    text = MINIMAL + ATTACKER + "attack: {type: ta4tp, target: masking, knows_defense: false}\n"
+    assert load_scenario(write_yaml(tmp_path, text)).attack.knows_defense is False
+    text = MINIMAL + ATTACKER + "attack: {type: ta4tp, target: masking, knows_defense: 1}\n"
+    assert "'attack.knows_defense'" in _error(tmp_path, text)

@@ -1,0 +1,71 @@
+"""The victim's models: the predictor behind the scenario's defence, and the attack's model."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from predictors.defended import RandomizedSmoothing, SmoothedInput
+from sim.episode import EpisodeOptions, run_episode
+from sim.scenario import load_scenario
+from sim.victim_models import victim_models
+from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
+
+ATTACKER = """\
+adversary: {lane_offset: 1, behaviour: cut_in, follow_leader: false, cut_in: {keep_lane: true}}
+"""
+
+
+def _models(tmp_path: Path, defense: str, attack: str = ""):
+    text = MINIMAL + f"predictor: {{name: cv, defense: {defense}}}\n"
+    if attack:
+        text += ATTACKER + f"attack: {attack}\n"
+    return victim_models(load_scenario(write_yaml(tmp_path, text)))
+
+
+def test_no_defence_is_the_bare_model(tmp_path: Path) -> None:
+    models = _models(tmp_path, "{type: none}")
+    assert models.victim is models.attack
+    assert models.victim.name.startswith("cv")
+
+
+@pytest.mark.parametrize(("defense", "kind"), [
+    ("{type: input_smoothing, degree: 1}", SmoothedInput),
+    ("{type: randomized_smoothing, copies: 4, reducer: mean}", RandomizedSmoothing),
+])
+def test_the_victim_is_defended_and_the_attack_knows_it_by_default(
+        tmp_path: Path, defense: str, kind: type) -> None:
+    models = _models(tmp_path, defense, "{type: ta4tp, target: masking}")
+    assert isinstance(models.victim, kind)
+    assert models.attack is models.victim
+
+
+def test_an_attack_that_does_not_know_the_defence_plans_against_the_bare_model(
+        tmp_path: Path) -> None:
+    models = _models(tmp_path, "{type: input_smoothing}",
+                     "{type: ta4tp, target: masking, knows_defense: false}")
+    assert isinstance(models.victim, SmoothedInput)
+    assert models.attack is models.victim.model
+
+
+@pytest.mark.slow
+def test_a_defended_victim_drives_by_the_defended_predictions() -> None:
+    """Phantom cut-in, 6 s: the defence changes the victim's predictions and the attack's
+    planned J, and so does whether the attack knows the defence."""
+    scenario = SCENARIOS / "phantom_cut_in.yaml"
+    runs = {}
+    for name, overrides in {
+        "bare": {},
+        "defended": {"predictor.defense.type": "input_smoothing"},
+        "unknown": {"predictor.defense.type": "input_smoothing", "attack.knows_defense": False},
+    }.items():
+        runs[name] = run_episode(load_scenario(scenario, overrides), 1,
+                                 EpisodeOptions(record=False, duration=6.0))
+    bare, defended, unknown = (runs[k] for k in ("bare", "defended", "unknown"))
+    adversary = "adversary"
+    assert not np.allclose(bare.predictions[adversary], defended.predictions[adversary])
+    planned = {k: r.steps["attack_J"].dropna().to_numpy() for k, r in runs.items()}
+    assert all(len(p) > 2 for p in planned.values())
+    assert not np.allclose(planned["defended"][:2], planned["unknown"][:2])
