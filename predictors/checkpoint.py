@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import importlib
 import json
-import os
 from pathlib import Path
 
 import torch
 
 from predictors.base import Predictor
+from predictors.files import write_atomic, write_text_atomic
 
 
 class CheckpointError(ValueError):
@@ -38,13 +38,8 @@ def save_checkpoint(model: Predictor, path: Path, card: dict) -> None:
         "config": model.config(),
         "state_dict": {k: v.detach().cpu().clone() for k, v in model.state_dict().items()},
     }
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    torch.save(payload, tmp)
-    os.replace(tmp, path)
-    card_path = path.with_suffix(".json")
-    tmp_card = card_path.with_name(f".{card_path.name}.tmp{os.getpid()}")
-    tmp_card.write_text(json.dumps(card, indent=2) + "\n")
-    os.replace(tmp_card, card_path)
+    write_atomic(path, lambda tmp: torch.save(payload, tmp))
+    write_text_atomic(path.with_suffix(".json"), json.dumps(card, indent=2) + "\n")
 
 
 def _resolve(name: str, source: Path) -> type[Predictor]:

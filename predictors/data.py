@@ -44,6 +44,7 @@ from pathlib import Path
 import numpy as np
 
 from predictors.apolloscape import DT, read_tracks
+from predictors.files import write_atomic, write_text_atomic
 from predictors.stats import KinematicStats, compute_stats, load_stats
 from predictors.windows import SceneWindows, file_windows, stack_windows
 
@@ -202,24 +203,20 @@ def _cache_key(data: str, split: str, folder: Path, files: list[str]) -> str:
 
 def _save(windows: SceneWindows, path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + f".tmp{os.getpid()}.npz")
-    np.savez_compressed(
-        tmp,
-        history=windows.history,
-        history_mask=windows.history_mask,
-        future=windows.future,
-        future_mask=windows.future_mask,
-        agent_type=windows.agent_type,
-        focal=windows.focal,
-        frame=windows.frame,
-        origin=windows.origin,
-        source=np.array(windows.source, dtype=str),
-    )
-    os.replace(tmp, path)
-    stats_path = path.with_suffix(".stats.json")
-    stats_tmp = stats_path.with_name(stats_path.name + f".tmp{os.getpid()}")
-    stats_tmp.write_text(json.dumps(windows.stats.to_json(), indent=2))
-    os.replace(stats_tmp, stats_path)
+    arrays = {
+        "history": windows.history,
+        "history_mask": windows.history_mask,
+        "future": windows.future,
+        "future_mask": windows.future_mask,
+        "agent_type": windows.agent_type,
+        "focal": windows.focal,
+        "frame": windows.frame,
+        "origin": windows.origin,
+        "source": np.array(windows.source, dtype=str),
+    }
+    write_atomic(path, lambda tmp: np.savez_compressed(tmp, **arrays))
+    write_text_atomic(path.with_suffix(".stats.json"),
+                      json.dumps(windows.stats.to_json(), indent=2))
 
 
 def _load(path: Path, P: int, F: int) -> SceneWindows:

@@ -12,10 +12,11 @@ from __future__ import annotations
 import importlib.metadata
 import json
 import math
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+from predictors.files import write_text_atomic
 
 SCHEMA_VERSION = 1
 EPISODE_FILE = "episode.json"
@@ -120,13 +121,7 @@ def write_episode(path: Path, record: EpisodeRecord) -> None:
     Raises:
         OSError: it could not be written (no temporary file is left).
     """
-    text = json.dumps(record.to_json(), indent=2, sort_keys=True) + "\n"
-    tmp = path.with_name(f".{path.name}.tmp")
-    try:
-        tmp.write_text(text)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
+    write_text_atomic(path, json.dumps(record.to_json(), indent=2, sort_keys=True) + "\n")
 
 
 def read_episode(path: Path) -> dict[str, Any]:

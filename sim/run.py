@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import signal
 import sys
 import threading
@@ -34,6 +33,7 @@ from pathlib import Path
 import pandas as pd
 from tqdm import tqdm
 
+from predictors.files import write_atomic
 from sim.episode import INTERRUPTED, EpisodeOptions, EpisodeResult, run_episode
 from sim.episode_file import EPISODE_FILE, EpisodeRecord, read_episode, write_episode
 from sim.pair import PAIR_RUNS, run_scenario, write_pair
@@ -45,20 +45,11 @@ from sim.world import SumoError
 EXIT_SUMO_ERROR, EXIT_BAD_INPUT, EXIT_WRITE_FAILED, EXIT_INTERRUPTED = 1, 2, 3, 130
 
 
-def _write_atomic(path: Path, write) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-
-
 def write_outputs(run_dir: Path, scenario: Scenario, scenario_arg: str, seed: int,
                   result: EpisodeResult) -> None:
     """Write ``steps.parquet`` and ``episode.json`` atomically into ``run_dir``."""
     steps: pd.DataFrame = result.steps
-    _write_atomic(run_dir / "steps.parquet", lambda p: steps.to_parquet(p, index=False))
+    write_atomic(run_dir / "steps.parquet", lambda p: steps.to_parquet(p, index=False))
     predictor = scenario.predictor
     write_episode(run_dir / EPISODE_FILE, EpisodeRecord(
         scenario=scenario.name, scenario_file=scenario_arg, seed=seed,
