@@ -56,54 +56,29 @@ CONSTRAINT_MODES = ("penalty", "project", "project_penalty")
 
 @dataclass(frozen=True)
 class AttackConfig:
-    """Settings of the optimisation loop.
+    """Settings of the optimisation loop (why each default: ``docs/attack.md``).
 
     Attributes:
         optimizer: ``adam`` or ``gd`` (plain gradient descent, eq. 3).
-        k_max: maximum number of gradient steps per case.
-        tau: metres; a case stops as soon as its J is below.
-        lr: step size in units of the case's step scale
-            (:attr:`AttackProblem.step_scale`, by default the band step of
-            :func:`attacks.constraints.band_step`: how far one state may move
-            before a kinematic band stops it; the bands are each split's own
-            mu +/- 3 sigma: 0.56 m on Apolloscape's validation split, 0.49 m on
-            its test split, 0.14 m on SUMO): Adam: about ``lr`` scales per
-            coordinate and step; GD:
-            ``lr`` scales per unit gradient.
-        schedule: ``constant`` or ``cosine`` decay from ``lr`` to
-            ``lr * lr_min_ratio`` over ``k_max`` steps.
-        lr_min_ratio: final step size over initial for ``cosine``.
-        init_radius: metres; Delta^0 is uniform in a disk of this radius per
-            state (then projected), as Algorithm 1's random initialisation.
-        restarts: extra runs from other random Delta^0; the best is kept.
-        anchor: ``previous`` (project toward the last feasible iterate, keeps
-            most of the step) or ``nominal`` (the paper's theta o Delta).
+        k_max: maximum gradient steps per case.
+        tau: metres; a case stops once its loss is below.
+        lr: step size in step scales (:meth:`AttackProblem.scale`, by default the band step)
+            per coordinate (Adam) or per unit gradient (GD).
+        schedule: ``constant``, or ``cosine`` decay from ``lr`` to ``lr * lr_min_ratio``.
+        lr_min_ratio: final over initial step size of ``cosine``.
+        init_radius: metres; Delta^0 is uniform in a disk of this radius per state.
+        restarts: extra runs from other random Delta^0 for cases still >= tau.
+        anchor: projection toward the ``previous`` feasible iterate or the ``nominal``.
         betas: Adam's moment decay rates.
         grid_size: theta values tried per state by the projection.
-        init: ``random`` (Algorithm 1) or ``rotate``: the random Delta^0 plus a
-            rigid rotation of the history about its last state that turns its
-            last heading toward the target's last state, as far as the radius
-            allows (a rigid motion changes no kinematic quantity).
-        adam_scale: Adam's second moment per ``coordinate`` (the standard
-            Adam: sign-like steps) or one per ``case`` (the mean squared
-            gradient of the case: steps keep the gradient's direction, and
-            only their size adapts).
-        basis: what the optimiser's coordinates are: ``positions`` (Delta
-            itself, the paper) or ``smooth`` (Delta = T z with T the
-            piecewise-linear basis of :func:`smooth_basis`: a translation, a
-            linear drift and hinges whose second differences are single
-            acceleration impulses; Adam's per-coordinate steps then bend the
-            history smoothly instead of shaking single states).
-        constraint_mode: ``penalty``, ``project`` or ``project_penalty`` (module
-            docstring).
-        penalty_start, penalty_end: the penalty weight rho at the first and
-            the last step (geometric in between); not used by ``project``.
-        penalty_shrink: fraction of each kinematic band's width the penalty
-            keeps clear on both sides; not used by ``project``.
-        max_step: step scales; each state's step (in positions, after the basis)
-            is shortened to at most this length (a trust region: the penalty
-            of a tight band is stiff, and plain GD's step, proportional to the
-            gradient, would jump out of every band); None: no limit.
+        init: ``random`` Delta^0, or ``rotate``: plus a rigid rotation toward the target.
+        adam_scale: Adam's second moment per ``coordinate`` or one per ``case``.
+        basis: optimise Delta itself (``positions``) or z with Delta = T z (``smooth``,
+            :func:`smooth_basis`).
+        constraint_mode: ``penalty``, ``project`` or ``project_penalty`` (module docstring).
+        penalty_start, penalty_end: penalty weight at the first and last step (geometric).
+        penalty_shrink: fraction of each band's width the penalty keeps clear on each side.
+        max_step: step scales; each state's step is at most this long (None: no limit).
     """
 
     optimizer: str = "adam"
@@ -285,6 +260,9 @@ class AttackResult:
 
 LossFn = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 """(predicted (b, F, 2), case index (b,) long) -> loss (b,) to minimise."""
+SceneLoss = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
+"""(perturbed scene (b, A, P, 2) m, case index (b,) long) -> loss (b,) added to the LossFn's
+(e.g. a detector's score of the perturbed input)."""
 
 
 def perturbed_scene(problem: AttackProblem, delta: torch.Tensor) -> torch.Tensor:
@@ -379,8 +357,23 @@ def _limit(step: torch.Tensor, max_step: torch.Tensor | None) -> torch.Tensor:
     return step * torch.clamp(max_step[:, None, None] / norm.clamp(min=1e-300), max=1.0)
 
 
+def _case_loss(
+    model: Predictor, sub: AttackProblem, x: torch.Tensor, index: torch.Tensor,
+    loss_fn: LossFn, scene_loss: SceneLoss | None,
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Prediction ``(b, F, 2)`` and loss ``(b,)`` of cases ``index (b,)`` (the rows of
+    ``sub``) at perturbation ``x (b, P, 2)`` m."""
+    scene = perturbed_scene(sub, x)
+    pred = model.predict_agent(scene, sub.mask, sub.agent)
+    loss = loss_fn(pred.double(), index)
+    if scene_loss is not None:
+        loss = loss + scene_loss(scene, index).double()
+    return pred, loss
+
+
 def _run_once(
-    model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig, restart: int
+    model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig, restart: int,
+    scene_loss: SceneLoss | None = None,
 ) -> dict[str, torch.Tensor]:
     """One run of Algorithm 1 from the Delta^0 of ``restart``; fields as AttackResult (tensors)."""
     c = problem.constraints
@@ -415,15 +408,14 @@ def _run_once(
         best_pred[index] = torch.where(better[:, None, None], pred.double(), best_pred[index])
 
     with torch.no_grad():  # zero perturbation (feasible unless the bands were not widened)
-        pred = model.predict_agent(perturbed_scene(problem, zero), problem.mask, problem.agent)
-        record(active, zero, pred, loss_fn(pred.double(), active), is_feasible(c, zero))
+        pred, loss = _case_loss(model, problem, zero, active, loss_fn, scene_loss)
+        record(active, zero, pred, loss, is_feasible(c, zero))
     for k in range(config.k_max + 1):
         sub = problem.select(active)
         last = k == config.k_max
         x = delta[active].clone().requires_grad_(not last)
         with torch.set_grad_enabled(not last):
-            pred = model.predict_agent(perturbed_scene(sub, x), sub.mask, sub.agent)
-            loss = loss_fn(pred.double(), active)
+            pred, loss = _case_loss(model, sub, x, active, loss_fn, scene_loss)
         if not torch.isfinite(loss).all():
             raise FloatingPointError(f"attack loss is not finite at step {k} for cases {active}")
         feasible = (is_feasible(sub.constraints, x.detach()) if penalty
@@ -435,7 +427,7 @@ def _run_once(
         if last:
             if penalty and not bool(feasible.all()):
                 _repair(model, problem, loss_fn, config, active[~feasible], x[~feasible],
-                        best_delta, record)
+                        best_delta, record, scene_loss)
             stop_seconds[active[~done]] = time.perf_counter() - start
             break
         objective = loss
@@ -468,21 +460,21 @@ def _run_once(
 def _repair(
     model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig,
     index: torch.Tensor, last: torch.Tensor,
-    best_delta: torch.Tensor, record: Callable[..., None],
+    best_delta: torch.Tensor, record: Callable[..., None], scene_loss: SceneLoss | None,
 ) -> None:
     """Penalty mode: project the infeasible last iterates ``last (b, P, 2)`` of cases
     ``index (b,)`` toward their best feasible iterate (eq. 4's line search) and keep
     them where that lowers J."""
     sub = problem.select(index)
     repaired, _ = project(sub.constraints, best_delta[index], last, config.grid_size)
-    pred = model.predict_agent(perturbed_scene(sub, repaired), sub.mask, sub.agent)
+    pred, loss = _case_loss(model, sub, repaired, index, loss_fn, scene_loss)
     # feasible when the anchor is: always, unless no feasible iterate was found at all
-    record(index, repaired, pred, loss_fn(pred.double(), index),
-           is_feasible(sub.constraints, repaired))
+    record(index, repaired, pred, loss, is_feasible(sub.constraints, repaired))
 
 
 def minimise(
-    model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig
+    model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig,
+    scene_loss: SceneLoss | None = None,
 ) -> AttackResult:
     """Gradient minimisation of ``loss_fn`` over feasible perturbations (penalty or
     projection, ``config.constraint_mode``).
@@ -496,6 +488,8 @@ def minimise(
         loss_fn: per-case loss of the adversary's prediction (metres), given
             the predictions and the case indices into ``problem``.
         config: loop settings; a case stops once its loss < ``config.tau``.
+        scene_loss: a loss of the perturbed scene added to ``loss_fn``'s (the result's
+            ``J`` is the sum); None: none.
 
     Returns:
         The best feasible iterate of each case over all restarts.
@@ -508,7 +502,7 @@ def minimise(
         raise ValueError(f"the constraints were built with dt={problem.constraints.dt:g} s, "
                          f"but the model's frames are {model.dt:g} s apart")
     start = time.perf_counter()
-    best = _run_once(model, problem, loss_fn, config, 0)
+    best = _run_once(model, problem, loss_fn, config, 0, scene_loss)
     for restart in range(1, config.restarts + 1):
         todo = torch.nonzero(best["J"] >= config.tau).squeeze(-1)
         if todo.numel() == 0:
@@ -518,7 +512,11 @@ def minimise(
         def sub_loss(pred: torch.Tensor, index: torch.Tensor, todo=todo) -> torch.Tensor:
             return loss_fn(pred, todo[index])
 
-        run = _run_once(model, problem.select(todo), sub_loss, config, restart)
+        def sub_scene(scene: torch.Tensor, index: torch.Tensor, todo=todo) -> torch.Tensor:
+            return scene_loss(scene, todo[index])
+
+        run = _run_once(model, problem.select(todo), sub_loss, config, restart,
+                        None if scene_loss is None else sub_scene)
         better = run["J"] < best["J"][todo]
         for key in ("delta", "J", "predicted", "iterations"):
             shape = (-1,) + (1,) * (run[key].ndim - 1)

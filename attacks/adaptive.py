@@ -1,0 +1,59 @@
+"""The adaptive attacker: TA4TP that knows the detector (:mod:`attacks.detect`).
+
+It minimises, per case, J + ``weight`` x max(0, score / threshold - ``margin``): the
+targeted loss plus a hinge on the detector's score of the perturbed input, which is zero
+once the score is a safe margin under the threshold. The spread score's noise is drawn
+afresh at every evaluation (expectation over transformation, EOT: the attacker does not
+know the detector's noise seed); the kinematic score has no noise.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+
+import numpy as np
+import torch
+
+from attacks.detect import Detector
+from attacks.objective import weighted_distance
+from attacks.seeding import derive_seed
+from attacks.ta4tp import AttackConfig, AttackProblem, AttackResult, minimise
+from predictors.base import Predictor
+
+ADAPTIVE_WEIGHT = 10.0
+"""Metres of loss per unit of the score's excess over ``margin`` x threshold."""
+ADAPTIVE_MARGIN = 0.8
+"""The hinge starts at this fraction of the threshold (room for the detector's own noise)."""
+
+
+def adaptive_ta4tp(
+    model: Predictor, problem: AttackProblem, config: AttackConfig, detector: Detector,
+    weight: float = ADAPTIVE_WEIGHT, margin: float = ADAPTIVE_MARGIN, eot_seed: int = 1,
+) -> AttackResult:
+    """TA4TP against ``model`` with the detector's hinge in the loss.
+
+    Args:
+        detector: a calibrated detector (finite threshold > 0).
+        eot_seed: the attacker's noise stream: evaluation i draws seed (eot_seed, i).
+
+    Returns:
+        The attack's result; ``J (B,)`` metres is the targeted loss alone (without the hinge)
+        at the kept ``perturbed (B, P, 2)`` metres.
+    """
+    if not np.isfinite(detector.threshold) or detector.threshold <= 0:
+        raise ValueError(f"the detector needs a finite threshold > 0, got {detector.threshold}")
+    target, weights = problem.target.double(), problem.weights.double()
+    calls = itertools.count()
+
+    def loss(pred: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
+        return weighted_distance(pred, target[index], weights)
+
+    def hinge(scene: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
+        seed = derive_seed(eot_seed, next(calls))
+        score = detector.scores(model, scene, problem.mask[index], problem.agent[index], seed)
+        return weight * torch.relu(score / detector.threshold - margin)
+
+    result = minimise(model, problem, loss, config, scene_loss=hinge)
+    pure = weighted_distance(torch.as_tensor(result.predicted), target, weights)
+    return dataclasses.replace(result, J=pure.numpy())
