@@ -14,7 +14,8 @@ Scores of one agent's observed history (higher = more suspicious):
   accelerations without changing the speed much.
 
 A :class:`Detector` is a score and a threshold chosen on clean validation inputs for a
-stated false-positive rate. ``python -m attacks.detect`` measures ROC curves (see
+stated false-positive rate. :class:`FallbackOnDetection` is the defended predictor.
+``python -m attacks.detect`` runs :mod:`attacks.detection_study` (results:
 ``docs/detection.md``).
 """
 
@@ -188,3 +189,10 @@ class FallbackOnDetection(Predictor):
         flagged = self.flagged(scene, mask.repeat_interleave(A, 0), agent).view(B, A, 1, 1)
         own = self.model.predict(history, mask)
         return torch.where(flagged, self.fallback.predict(history, mask).to(own.dtype), own)
+
+
+
+if __name__ == "__main__":  # the command line lives beside the study it runs
+    from attacks.detection_study import main
+
+    main()

@@ -116,3 +116,23 @@ def test_fallback_predict_agrees_with_predict_agent(model, problem):
 def test_fallback_of_another_layout_is_refused(model):
     with pytest.raises(ValueError, match="layout"):
         FallbackOnDetection(model, ConstantVelocity(P, F + 1, 0.5), Detector("kinematic"))
+
+
+def test_cli_refuses_an_unknown_model_with_status_2(tmp_path, capsys):
+    from attacks.detection_study import main
+
+    with pytest.raises(SystemExit) as exit_:
+        main(["--model", "no-such-model", "--data", "sumo-6-6", "--out", str(tmp_path)])
+    assert exit_.value.code == 2
+    assert "error: --model no-such-model" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_cli_writes_roc_curves_and_the_table(tmp_path):
+    from attacks.detection_study import main
+
+    out = main(["--model", "grip", "--data", "sumo-6-6", "--cases", "4", "--out",
+                str(tmp_path / "run")])
+    assert {p.name for p in out.iterdir()} >= {
+        "roc_spread.png", "roc_kinematic.png", "detection.md", "detection.csv", "run.json"}
+    assert "| grip | sumo-6-6 | kinematic | 4 |" in (out / "detection.md").read_text()
