@@ -11,7 +11,8 @@ import pytest
 from predictors.data import DATASETS
 
 REPO = Path(__file__).resolve().parents[2]
-SCRIPTS = ("bench_attack", "bench_models", "bench_episode", "bench_sweep")
+SCRIPTS = ("bench_attack", "bench_models", "bench_episode", "bench_sweep", "bench_defenses",
+           "bench_detect")
 HEAVY = {"torch", "libsumo", "pandas"}
 
 

@@ -1,0 +1,53 @@
+"""Detecting TA4TP inputs, every model on every dataset: ``python -m attacks.detect`` each.
+
+``python benchmarks/bench_detect.py [--models grip trajectron] [--data apolloscape
+sumo-6-6] [--cases 100] [--seed 0] [--threads 1]``
+
+Writes each run to ``benchmarks/results/detection/<model>-<data>/`` (ROC PNGs, table,
+``run.json``), prints the tables together and writes them to
+``benchmarks/results/detection.{md,csv}``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from pathlib import Path
+
+RESULTS = Path(__file__).resolve().parent / "results"
+DATASETS: tuple[str, ...] = ("apolloscape", "sumo-6-6", "sumo-4-12")  # as predictors.data
+
+
+def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--models", nargs="+", default=["grip", "trajectron"])
+    parser.add_argument("--data", nargs="+", choices=DATASETS, default=["apolloscape", "sumo-6-6"])
+    parser.add_argument("--cases", type=int, default=100)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--threads", type=int, default=1)
+    return parser.parse_args(argv)
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = parse_args(argv)
+    from attacks.detection_study import main as detect
+    from attacks.detection_study import write_table
+
+    rows = []
+    for data in args.data:
+        for model in args.models:
+            out = detect(["--model", model, "--data", data, "--cases", str(args.cases),
+                          "--seed", str(args.seed), "--threads", str(args.threads),
+                          "--out", str(RESULTS / "detection" / f"{model}-{data}")])
+            with open(out / "detection.csv", newline="") as handle:
+                rows += list(csv.DictReader(handle))
+    table = write_table(rows, RESULTS, "detection")
+    heading = (f"# Detecting TA4TP inputs ({args.cases} test cases per model and dataset, "
+               f"seed {args.seed}; per run: benchmarks/results/detection/<model>-<data>/)\n\n")
+    (RESULTS / "detection.md").write_text(heading + table)
+    print(heading + table)
+
+
+if __name__ == "__main__":
+    main()
