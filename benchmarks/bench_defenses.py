@@ -67,8 +67,9 @@ def defences(setup) -> dict:
     cv = ConstantVelocity(model.P, model.F, model.dt)
     out = {}
     for name, defended in (("none", model), ("smoothed input, degree 2", SmoothedInput(model)),
-                           ("randomized smoothing, 16 x 0.1, median",
-                            RandomizedSmoothing(model))):
+                           ("randomized smoothing, 16 x 0.1, median", RandomizedSmoothing(model)),
+                           ("randomized smoothing, 16 x 0.02, median",
+                            RandomizedSmoothing(model, radius=0.02))):
         out[name] = (defended, lambda p, c, d=defended: ta4tp(d, p, c))
     for score in ("kinematic", "spread"):
         detector = calibrate(Detector(score, fpr=OPERATING_FPR), model, setup.validation,
