@@ -52,25 +52,30 @@ class PathFrame:
         self.tangent = seg / self.seg_len[:, None]
         self.s0 = start + np.concatenate([[0.0], np.cumsum(self.seg_len)])
         self.length = float(self.s0[-1] - start)
+        # per segment, as contiguous rows: the projections below index and multiply these
+        self._x0, self._y0 = self.points[:-1, 0].copy(), self.points[:-1, 1].copy()
+        self._tx, self._ty = self.tangent[:, 0].copy(), self.tangent[:, 1].copy()
+        self._heading = np.arctan2(self._ty, self._tx)
         self._profiles: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
 
     def to_frame(self, xy: np.ndarray) -> np.ndarray:
         """``(N, 2)`` metres -> ``(N, 2)`` ``(s, d)`` metres, nearest segment."""
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
-        rel = xy[:, None, :] - self.points[None, :-1, :]
-        along = np.einsum("nkc,kc->nk", rel, self.tangent)
-        last = len(self.seg_len) - 1
-        clipped = np.clip(along, 0.0, self.seg_len)
-        clipped[:, 0] = np.minimum(along[:, 0], self.seg_len[0])
-        clipped[:, last] = np.maximum(along[:, last], clipped[:, last])
-        foot = self.points[None, :-1, :] + clipped[..., None] * self.tangent[None]
-        dist = np.linalg.norm(xy[:, None, :] - foot, axis=2)
-        k = np.argmin(dist, axis=1)
+        x, y = xy[:, 0:1], xy[:, 1:2]
+        rx, ry = x - self._x0, y - self._y0  # (N, K) from each segment's start
+        along = rx * self._tx + ry * self._ty
+        clipped = np.minimum(np.maximum(along, 0.0), self.seg_len)
+        clipped[:, 0] = np.minimum(along[:, 0], self.seg_len[0])  # extrapolated before
+        clipped[:, -1] = np.maximum(along[:, -1], clipped[:, -1])  # and beyond the ends
+        dx = x - (self._x0 + clipped * self._tx)
+        dy = y - (self._y0 + clipped * self._ty)
+        k = np.argmin(np.sqrt(dx * dx + dy * dy), axis=1)
         n = np.arange(len(xy))
-        t = self.tangent[k]
-        r = rel[n, k]
-        lateral = t[:, 0] * r[:, 1] - t[:, 1] * r[:, 0]
-        return np.stack([self.s0[k] + clipped[n, k], lateral], axis=1)
+        tx, ty = self._tx[k], self._ty[k]
+        out = np.empty((len(xy), 2))
+        out[:, 0] = self.s0[k] + clipped[n, k]
+        out[:, 1] = tx * ry[n, k] - ty * rx[n, k]
+        return out
 
     def section(self, s_from: float, s_to: float) -> PathFrame:
         """The part of the path covering arc lengths ``s_from``..``s_to`` (m), with the same
@@ -83,11 +88,15 @@ class PathFrame:
     def to_xy(self, sd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(N, 2)`` ``(s, d)`` metres -> ``(N, 2)`` metres and ``(N,)`` path heading, rad."""
         sd = np.atleast_2d(np.asarray(sd, dtype=float))
-        k = np.clip(np.searchsorted(self.s0, sd[:, 0], side="right") - 1, 0, len(self.seg_len) - 1)
-        t = self.tangent[k]
-        normal = np.stack([-t[:, 1], t[:, 0]], axis=1)
-        xy = self.points[k] + (sd[:, 0] - self.s0[k])[:, None] * t + sd[:, 1:2] * normal
-        return xy, np.arctan2(t[:, 1], t[:, 0])
+        s, d = sd[:, 0], sd[:, 1]
+        k = np.searchsorted(self.s0, s, side="right") - 1
+        k = np.minimum(np.maximum(k, 0), len(self.seg_len) - 1)
+        tx, ty = self._tx[k], self._ty[k]
+        a = s - self.s0[k]
+        xy = np.empty((len(sd), 2))
+        xy[:, 0] = self._x0[k] + a * tx + d * -ty
+        xy[:, 1] = self._y0[k] + a * ty + d * tx
+        return xy, self._heading[k]
 
     def heading_at(self, s: np.ndarray, window: float = HEADING_WINDOW) -> np.ndarray:
         """``(N,)`` rad: the direction of the chord from ``s - window/2`` to ``s + window/2``

@@ -31,8 +31,10 @@ def box_corners(
     local_x = _UNIT_CORNERS[:, 0] * np.asarray(length)[..., None]
     local_y = _UNIT_CORNERS[:, 1] * np.asarray(width)[..., None]
     world_x = xy[..., None, 0] + cos * local_x - sin * local_y
-    world_y = xy[..., None, 1] + sin * local_x + cos * local_y
-    return np.stack([world_x, world_y], axis=-1)
+    corners = np.empty((*world_x.shape, 2))
+    corners[..., 0] = world_x
+    corners[..., 1] = xy[..., None, 1] + sin * local_x + cos * local_y
+    return corners
 
 
 def boxes_overlap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -45,13 +47,12 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         ``(...)`` bool.
     """
     a, b = np.broadcast_arrays(a, b)
-    axes = np.stack(
-        [a[..., 0, :] - a[..., 1, :], a[..., 0, :] - a[..., 3, :],
-         b[..., 0, :] - b[..., 1, :], b[..., 0, :] - b[..., 3, :]],
-        axis=-2,
-    )  # (..., 4 axes, 2)
-    proj_a = np.einsum("...kd,...cd->...kc", axes, a)  # (..., 4 axes, 4 corners)
-    proj_b = np.einsum("...kd,...cd->...kc", axes, b)
+    edges = (a[..., 0, :] - a[..., 1, :], a[..., 0, :] - a[..., 3, :],
+             b[..., 0, :] - b[..., 1, :], b[..., 0, :] - b[..., 3, :])
+    axes = np.concatenate([edge[..., None, :] for edge in edges], axis=-2)  # (..., 4 axes, 2)
+    ux, uy = axes[..., 0, None], axes[..., 1, None]
+    proj_a = ux * a[..., None, :, 0] + uy * a[..., None, :, 1]  # (..., 4 axes, 4 corners)
+    proj_b = ux * b[..., None, :, 0] + uy * b[..., None, :, 1]
     separated = (proj_a.max(-1) <= proj_b.min(-1)) | (proj_b.max(-1) <= proj_a.min(-1))
     return ~separated.any(-1)
 

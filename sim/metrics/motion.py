@@ -127,21 +127,25 @@ class FutureMotion:
         if frame is not self._victim_path:  # SUMO's lane position, while the centre is on it
             centre = float(world.lane_position[row]) * self.graph.lanes[lane].scale \
                 - 0.5 * float(world.length[row])
-        offset = np.zeros(2)
-        if not (centre >= 0.0 and math.isfinite(lateral)):
+        projected = not (centre >= 0.0 and math.isfinite(lateral))
+        if projected:
             # the centre is still on the lane before (or the path is the victim's route):
             # project it
             centre, lateral = frame.to_frame(world.xy[row])[0]
-        else:  # on a curved lane the centre is a chord, not half the length of arc, behind
-            # the front: the projection starts where the vehicle is and keeps that offset
-            offset = world.xy[row] - frame.to_xy(np.array([[centre, lateral]]))[0][0]
         along = centre + speed * times
         half = 0.5 * max(float(world.length[row]), 1.0)
-        s = np.concatenate([along, along - half, along + half])
-        d = np.concatenate([sideways(lateral, rate, times), np.zeros(2 * len(times))])
-        points = frame.to_xy(np.stack([s, d], axis=1))[0].reshape(3, len(times), 2)
+        n = len(times)
+        sd = np.zeros((3 * n + 1, 2))
+        sd[:n, 0], sd[n:2 * n, 0], sd[2 * n:3 * n, 0] = along, along - half, along + half
+        sd[:n, 1] = sideways(lateral, rate, times)
+        sd[-1] = centre, lateral  # where the line puts the centre now
+        xy = frame.to_xy(sd)[0]
+        points = xy[:-1].reshape(3, n, 2)
         # the box lies from its rear to its front on the lane (as SUMO sets the angle),
         # not along the segment under its centre, which kinks where the lane jogs
         chord = points[2] - points[1]
         heading = np.arctan2(chord[:, 1], chord[:, 0])
+        # on a curved lane the centre is a chord, not half the length of arc, behind the
+        # front: the projection starts where the vehicle is and keeps that offset
+        offset = 0.0 if projected else world.xy[row] - xy[-1]
         return points[0] + offset, heading + math.atan2(rate, max(speed, 0.1))
