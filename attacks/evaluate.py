@@ -29,7 +29,6 @@ import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import NoReturn
 
 import numpy as np
 import torch
@@ -47,8 +46,12 @@ from attacks.figures import plot_cases, record_cases
 from attacks.ta4tp import AttackConfig
 from attacks.tables import TABLE_NAMES, build_tables, write_tables
 from predictors.base import check_horizon
+from predictors.cli import input_error, phase
 from predictors.data import DATASETS, SPLITS, SceneWindows, default_dir, horizon, load_windows
 from predictors.paths import portable
+
+PROG = "attacks.evaluate"
+"""The name of the command in its progress lines."""
 
 
 def resolve_model(model: str, data: str) -> tuple[str, str]:
@@ -198,12 +201,6 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     return args
 
 
-def input_error(message: str) -> NoReturn:
-    """Bad input: print ``error: message`` on stderr and exit with status 2."""
-    print(f"error: {message}", file=sys.stderr)
-    raise SystemExit(2)
-
-
 @dataclass(frozen=True)
 class Inputs:
     """What the options name, loaded and checked: the model (registry ``name``, row
@@ -254,13 +251,16 @@ def load_inputs(args: argparse.Namespace) -> Inputs:
 
 
 def evaluate(args: argparse.Namespace, inputs: Inputs, base: AttackConfig) -> Evaluation:
-    """Every experiment of :func:`attacks.experiments.run_all`, with a progress bar on a
-    terminal."""
+    """Every experiment of :func:`attacks.experiments.run_all`: a progress bar on a terminal,
+    else a line ``attacks.evaluate: <experiment> (i/n)`` on stderr as each one starts."""
     steps = experiment_names(args.ablations, plausible_only=not args.all_tracks)
-    with tqdm(total=len(steps), desc="attacks.evaluate", disable=not sys.stderr.isatty()) as bar:
+    on_terminal = sys.stderr.isatty()
+    with tqdm(total=len(steps), desc=PROG, disable=not on_terminal) as bar:
         def progress(step: str) -> None:
             bar.set_postfix_str(step)
             bar.update(0 if step == steps[0] else 1)
+            if not on_terminal:
+                phase(PROG, f"{step} ({steps.index(step) + 1}/{len(steps)})")
 
         ev = run_all(inputs.model, inputs.windows, args.cases, args.seed, inputs.offset, base,
                      args.ablations, args.k_long, args.k_short, args.runs, progress,
@@ -360,6 +360,7 @@ def main(argv: list[str] | None = None) -> Path:
     write_outputs(ev, tables, inputs.out, notes(args, inputs, ev, base, shortfall),
                   run_record(args, argv, inputs, ev, base), args.figures)
     print((inputs.out / "paper_comparison.md").read_text())
+    print(f"wrote {inputs.out}")
     return inputs.out
 
 

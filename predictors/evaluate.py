@@ -16,20 +16,21 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import NoReturn
 
 import numpy as np
 import pandas as pd
 import torch
 
 from predictors.base import Predictor, check_horizon
+from predictors.cli import input_error, phase
 from predictors.data import DATASETS, SceneWindows, horizon, load_windows
 from predictors.registry import CHECKPOINT_DIR, load
 
 COLUMNS: tuple[str, ...] = ("model", "data", "cases", "ADE", "FDE")
+PROG = "predictors.evaluate"
+"""The name of the command in its progress lines."""
 DEFAULT_OUT = Path("runs") / "accuracy"
 """Where a run writes without ``--out`` (one folder per data set and data folder)."""
 
@@ -93,17 +94,20 @@ def shipped_for(data: str) -> list[str]:
     return names
 
 
-def evaluate(data: str, windows: SceneWindows, models: list[str] | None = None) -> pd.DataFrame:
+def evaluate(data: str, windows: SceneWindows, models: list[str] | None = None,
+             progress: Callable[[str], None] = lambda label: None) -> pd.DataFrame:
     """Table (columns :data:`COLUMNS`) of ``models`` (registry names or ``.pt`` paths;
     default: every shipped model for ``data``) and constant velocity.
 
-    ``windows`` are the scene windows to score (e.g. the test split of ``data``).
+    ``windows`` are the scene windows to score (e.g. the test split of ``data``);
+    ``progress`` is called with each model's label before it is scored.
     """
     P, F = horizon(data)
     rows = []
     names = shipped_for(data) if models is None else models
     for name in [*names, *([] if f"cv-{P}-{F}" in names else [f"cv-{P}-{F}"])]:
         label = Path(name).stem if name.endswith(".pt") else name
+        progress(label)
         rows.append({"model": label, "data": data, **accuracy(load(name), windows)})
     return pd.DataFrame(rows, columns=list(COLUMNS))
 
@@ -144,12 +148,6 @@ def write_table(table: pd.DataFrame, out: Path) -> Path:
     return path
 
 
-def input_error(message: str) -> NoReturn:
-    """Bad input of a CLI: print ``error: message`` on stderr and exit with status 2."""
-    print(f"error: {message}", file=sys.stderr)
-    raise SystemExit(2)
-
-
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m predictors.evaluate", description=__doc__)
     parser.add_argument("--data", choices=DATASETS, required=True)
@@ -176,14 +174,17 @@ def main(argv: list[str] | None = None) -> None:
         existing_table(args.out)
     except ValueError as error:
         input_error(f"--out {args.out}: {error}")
+    phase(PROG, f"reading the windows of {args.data}")
     try:  # a missing folder, a malformed track file (file:line in the message), no window
         windows = load_windows(args.data, "all" if args.data_dir is not None else "test",
                                args.data_dir)
     except (FileNotFoundError, ValueError) as error:
         input_error(f"--data {args.data}: {error}")
-    table = evaluate(args.data, windows, args.model)
+    table = evaluate(args.data, windows, args.model,
+                     lambda label: phase(PROG, f"scoring {label} on {len(windows)} windows"))
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
-    print(f"wrote {write_table(table, args.out)}")
+    write_table(table, args.out)
+    print(f"wrote {args.out}")
 
 
 if __name__ == "__main__":

@@ -34,8 +34,9 @@ from tqdm import tqdm
 from predictors.base import Predictor
 from predictors.baselines import ConstantVelocity
 from predictors.checkpoint import class_path, save_checkpoint
+from predictors.cli import input_error
 from predictors.data import DATASETS, SceneWindows, dataset_files, horizon, load_windows
-from predictors.evaluate import accuracy, batches, input_error
+from predictors.evaluate import accuracy, batches
 from predictors.paths import portable
 
 MODELS: dict[str, str] = {

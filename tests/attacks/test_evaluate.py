@@ -250,6 +250,18 @@ def test_fewer_eligible_cases_than_asked_is_said(tmp_path, capsys):
     assert f"note: Only {n} of the 1000 cases" in capsys.readouterr().err
 
 
+def test_a_line_per_experiment_off_a_terminal_and_the_folder_at_the_end(tmp_path, capsys):
+    from attacks.experiments import experiment_names
+
+    out = main(["--model", "cv", *FAST, "--out", str(tmp_path / "logged")])
+    captured = capsys.readouterr()
+    names = experiment_names(False, plausible_only=True)
+    lines = [line for line in captured.err.splitlines() if line.startswith("attacks.evaluate: ")]
+    assert lines == [f"attacks.evaluate: {name} ({i}/{len(names)})"
+                     for i, name in enumerate(names, 1)]
+    assert captured.out.splitlines()[-1] == f"wrote {out}"
+
+
 def test_a_rerun_leaves_no_output_of_the_earlier_run(tmp_path, capsys):
     out = tmp_path / "run"
     main(["--model", "cv", *FAST, "--out", str(out)])  # --figures 2

@@ -56,6 +56,17 @@ def test_cli_writes_and_merges_accuracy_csv(tmp_path, capsys):
     assert "| cv-6-6 | apolloscape |" in (out / "accuracy.md").read_text()
 
 
+def test_cli_says_each_phase_on_stderr_and_the_folder_at_the_end(tmp_path, capsys):
+    main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--model", "cv",
+          "--out", str(tmp_path)])
+    captured = capsys.readouterr()
+    n = len(load_windows("apolloscape", "all", EXCERPT_DIR, cache_dir=None))
+    assert captured.err.splitlines() == [
+        "predictors.evaluate: reading the windows of apolloscape",
+        f"predictors.evaluate: scoring cv-6-6 on {n} windows"]
+    assert captured.out.splitlines()[-1] == f"wrote {tmp_path}"
+
+
 def test_without_out_no_tracked_table_changes(tmp_path, monkeypatch, capsys):
     """The README's command rewrote benchmarks/results/accuracy.* (and, through a 4-decimal
     round trip, another data set's row); --model mine.pt replaced the stored rows."""
@@ -74,7 +85,8 @@ def test_cli_names_a_missing_data_dir(tmp_path, capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(["--data", "apolloscape", "--data-dir", str(tmp_path / "nowhere")])
     assert exit_info.value.code == 2
-    assert capsys.readouterr().err.startswith("error: --data apolloscape: data folder not found")
+    err = capsys.readouterr().err.splitlines()[-1]
+    assert err.startswith("error: --data apolloscape: data folder not found")
     with pytest.raises(SystemExit) as exit_info:
         main(["--data", "apolloscape", "--data-dir", str(tmp_path)])  # a folder without tracks
     assert exit_info.value.code == 2
@@ -91,7 +103,8 @@ def test_cli_malformed_track_file_is_an_error_line_naming_file_and_line(tmp_path
     with pytest.raises(SystemExit) as exit_info:
         main(["--data", "apolloscape", "--data-dir", str(data), "--out", str(out)])
     assert exit_info.value.code == 2
-    err = capsys.readouterr().err
+    phase, err = capsys.readouterr().err.split("\n", 1)
+    assert phase == "predictors.evaluate: reading the windows of apolloscape"
     assert err.startswith(f"error: --data apolloscape: {bad}:21: expected 10 fields")
     assert err.count("\n") == 1 and "Traceback" not in err
     assert not out.exists()
@@ -103,7 +116,7 @@ def test_cli_data_without_a_window_is_an_error_line(tmp_path, capsys):
     with pytest.raises(SystemExit) as exit_info:
         main(["--data", "apolloscape", "--data-dir", str(tmp_path), "--out", str(tmp_path)])
     assert exit_info.value.code == 2
-    err = capsys.readouterr().err
+    err = capsys.readouterr().err.splitlines()[-1]
     assert err.startswith(f"error: --data apolloscape: {tmp_path} (all split: 1 file(s), "
                           "short.txt): no window of P=6, F=6")
 
