@@ -13,7 +13,6 @@ import argparse
 import csv
 import dataclasses
 import json
-import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -277,7 +276,8 @@ def main(argv: list[str] | None = None) -> Path:
         plot_roc(score, curves, f"{label}, {args.data}", out / f"roc_{score}.png")
     table = write_table(detection_rows(result, label, args.data), out, "detection")
     record = {
-        "argv": sys.argv[1:] if argv is None else argv, "model": name, "data": args.data,
+        "options": {k: portable(v) if isinstance(v, Path) else v for k, v in vars(args).items()},
+        "model": name, "data": args.data,
         "data_folder": portable(args.data_dir or default_dir(args.data)),
         "cases": int(len(result.j_ta4tp)), "validation_cases": int(len(setup.validation.agent)),
         "seed": args.seed, "config": dataclasses.asdict(setup.config),

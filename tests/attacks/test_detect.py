@@ -136,3 +136,4 @@ def test_cli_writes_roc_curves_and_the_table(tmp_path):
     assert {p.name for p in out.iterdir()} >= {
         "roc_spread.png", "roc_kinematic.png", "detection.md", "detection.csv", "run.json"}
     assert "| grip | sumo-6-6 | kinematic | 4 |" in (out / "detection.md").read_text()
+    assert str(tmp_path) not in (out / "run.json").read_text()  # no absolute path
