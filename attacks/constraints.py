@@ -169,6 +169,32 @@ def build_constraints(
     Raises:
         ValueError: non-finite nominal, unknown quantity, bad radius or shapes.
     """
+    nominal = _checked_nominal(nominal, dt, radius)
+    B, P, _ = nominal.shape
+    if frozen is None:
+        frozen = torch.zeros(B, P, dtype=torch.bool)
+    frozen = torch.as_tensor(frozen, dtype=torch.bool)
+    if frozen.shape != (B, P):
+        raise ValueError(f"frozen must be ({B}, {P}), got {tuple(frozen.shape)}")
+    quantities, kin_lo, kin_hi = _kinematic_bounds(nominal, dt, bounds, widen)
+    corridor_slack = obstacle_need = None
+    if corridor is not None:
+        corridor, corridor_slack = _checked_corridor(corridor, nominal)
+    if obstacles is not None:
+        obstacles, obstacle_need = _checked_obstacles(obstacles, nominal)
+    return Constraints(
+        nominal=nominal, dt=dt, radius=float(radius), kin_lo=kin_lo, kin_hi=kin_hi,
+        quantities=quantities, frozen=frozen, corridor=corridor,
+        corridor_slack=corridor_slack, obstacles=obstacles, obstacle_need=obstacle_need,
+    )
+
+
+def _checked_nominal(nominal: torch.Tensor, dt: float, radius: float) -> torch.Tensor:
+    """``nominal`` as float64 ``(B, P, 2)`` metres.
+
+    Raises:
+        ValueError: another shape, NaN or inf, or ``dt`` / ``radius`` not finite and > 0.
+    """
     nominal = torch.as_tensor(nominal, dtype=torch.float64)
     if nominal.ndim != 3 or nominal.shape[-1] != 2:
         raise ValueError(f"nominal must be (B, P, 2), got {tuple(nominal.shape)}")
@@ -178,66 +204,88 @@ def build_constraints(
         raise ValueError(f"radius must be a finite number of metres > 0, got {radius}")
     if not (math.isfinite(dt) and dt > 0):
         raise ValueError(f"dt must be a finite number of seconds > 0, got {dt}")
-    B, P, _ = nominal.shape
-    if frozen is None:
-        frozen = torch.zeros(B, P, dtype=torch.bool)
-    frozen = torch.as_tensor(frozen, dtype=torch.bool)
-    if frozen.shape != (B, P):
-        raise ValueError(f"frozen must be ({B}, {P}), got {tuple(frozen.shape)}")
-    kin_lo = kin_hi = None
-    quantities: tuple[str, ...] = ()
-    if bounds:
-        unknown = set(bounds) - set(QUANTITIES)
-        if unknown:
-            raise ValueError(f"unknown kinematic quantities {sorted(unknown)}; known {QUANTITIES}")
-        values = kinematics(nominal, dt)
-        # a quantity P states cannot define (jerk needs 4) bounds nothing: it is left out
-        quantities = tuple(q for q in QUANTITIES if q in bounds and values[q].shape[-1] > 0)
-        for q in quantities:
-            lo, hi = bounds[q]
-            if not (lo <= hi) or not torch.isfinite(torch.tensor([lo, hi])).all():
-                raise ValueError(f"bounds[{q!r}] must be finite with lo <= hi, got {(lo, hi)}")
-    if quantities:
-        lo = torch.tensor([bounds[q][0] for q in quantities], dtype=torch.float64)
-        hi = torch.tensor([bounds[q][1] for q in quantities], dtype=torch.float64)
+    return nominal
+
+
+def _kinematic_bounds(
+    nominal: torch.Tensor, dt: float, bounds: dict[str, tuple[float, float]] | None,
+    widen: bool,
+) -> tuple[tuple[str, ...], torch.Tensor | None, torch.Tensor | None]:
+    """(quantities, ``kin_lo (B, Q)``, ``kin_hi (B, Q)``) of :func:`build_constraints`;
+    ``((), None, None)`` when no quantity is bounded.
+
+    Raises:
+        ValueError: an unknown quantity, or bounds not finite with lo <= hi.
+    """
+    if not bounds:
+        return (), None, None
+    unknown = set(bounds) - set(QUANTITIES)
+    if unknown:
+        raise ValueError(f"unknown kinematic quantities {sorted(unknown)}; known {QUANTITIES}")
+    values = kinematics(nominal, dt)
+    # a quantity P states cannot define (jerk needs 4) bounds nothing: it is left out
+    quantities = tuple(q for q in QUANTITIES if q in bounds and values[q].shape[-1] > 0)
+    for q in quantities:
+        lo, hi = bounds[q]
+        if not (lo <= hi) or not torch.isfinite(torch.tensor([lo, hi])).all():
+            raise ValueError(f"bounds[{q!r}] must be finite with lo <= hi, got {(lo, hi)}")
+    if not quantities:
+        return (), None, None
+    B = nominal.shape[0]
+    lo = torch.tensor([bounds[q][0] for q in quantities], dtype=torch.float64)
+    hi = torch.tensor([bounds[q][1] for q in quantities], dtype=torch.float64)
+    kin_lo, kin_hi = lo.expand(B, -1).clone(), hi.expand(B, -1).clone()
+    if widen:
         nom_min = torch.stack([values[q].amin(-1) for q in quantities], -1)
         nom_max = torch.stack([values[q].amax(-1) for q in quantities], -1)
-        kin_lo, kin_hi = lo.expand(B, -1).clone(), hi.expand(B, -1).clone()
-        if widen:
-            kin_lo = torch.minimum(kin_lo, nom_min - WIDEN)
-            kin_hi = torch.maximum(kin_hi, nom_max + WIDEN)
-    corridor_slack = obstacle_need = None
-    if corridor is not None:
-        corridor = Corridor(corridor.segments.double(), corridor.half_width.double())
-        if corridor.segments.shape[:1] != (B,) or corridor.segments.shape[2:] != (2, 2) \
-                or corridor.half_width.shape != corridor.segments.shape[:2]:
-            raise ValueError(f"corridor must be segments ({B}, S, 2, 2) and half_width "
-                             f"({B}, S), got {tuple(corridor.segments.shape)} and "
-                             f"{tuple(corridor.half_width.shape)}")
-        if not torch.isfinite(corridor.segments).all() or torch.isnan(corridor.half_width).any():
-            raise ValueError("corridor segments must be finite and half widths not NaN (pad "
-                             "with any finite segment and half_width -inf)")
-        corridor_slack = (corridor_excess(corridor, nominal) + WIDEN).clamp(min=0.0)
-    if obstacles is not None:
-        obstacles = Obstacles(obstacles.polygons.double(), obstacles.valid, obstacles.clearance)
-        if obstacles.polygons.shape[:1] != (B,) or obstacles.polygons.shape[-1] != 2 \
-                or obstacles.valid.shape != obstacles.polygons.shape[:2]:
-            raise ValueError(f"obstacles must be polygons ({B}, O, V, 2) and valid ({B}, O), "
-                             f"got {tuple(obstacles.polygons.shape)} and "
-                             f"{tuple(obstacles.valid.shape)}")
-        if not torch.isfinite(obstacles.polygons).all() or not (
-                math.isfinite(obstacles.clearance) and obstacles.clearance >= 0):
-            raise ValueError("obstacle polygons must be finite (pad with any finite polygon "
-                             "and valid False) and the clearance a finite number >= 0 m")
-        nominal_sd = obstacle_distance(obstacles, nominal)
-        obstacle_need = torch.minimum(
-            torch.full_like(nominal_sd, obstacles.clearance), nominal_sd - WIDEN
-        )
-    return Constraints(
-        nominal=nominal, dt=dt, radius=float(radius), kin_lo=kin_lo, kin_hi=kin_hi,
-        quantities=quantities, frozen=frozen, corridor=corridor,
-        corridor_slack=corridor_slack, obstacles=obstacles, obstacle_need=obstacle_need,
-    )
+        kin_lo = torch.minimum(kin_lo, nom_min - WIDEN)
+        kin_hi = torch.maximum(kin_hi, nom_max + WIDEN)
+    return quantities, kin_lo, kin_hi
+
+
+def _checked_corridor(corridor: Corridor, nominal: torch.Tensor) -> tuple[Corridor, torch.Tensor]:
+    """(the corridor in float64, ``corridor_slack (B, P)`` metres the nominal needs).
+
+    Raises:
+        ValueError: shapes that do not fit ``nominal (B, P, 2)``, or non-finite segments or
+            NaN half widths.
+    """
+    B = nominal.shape[0]
+    corridor = Corridor(corridor.segments.double(), corridor.half_width.double())
+    if corridor.segments.shape[:1] != (B,) or corridor.segments.shape[2:] != (2, 2) \
+            or corridor.half_width.shape != corridor.segments.shape[:2]:
+        raise ValueError(f"corridor must be segments ({B}, S, 2, 2) and half_width "
+                         f"({B}, S), got {tuple(corridor.segments.shape)} and "
+                         f"{tuple(corridor.half_width.shape)}")
+    if not torch.isfinite(corridor.segments).all() or torch.isnan(corridor.half_width).any():
+        raise ValueError("corridor segments must be finite and half widths not NaN (pad "
+                         "with any finite segment and half_width -inf)")
+    return corridor, (corridor_excess(corridor, nominal) + WIDEN).clamp(min=0.0)
+
+
+def _checked_obstacles(
+    obstacles: Obstacles, nominal: torch.Tensor
+) -> tuple[Obstacles, torch.Tensor]:
+    """(the obstacles in float64, ``obstacle_need (B, P)`` metres of clearance asked).
+
+    Raises:
+        ValueError: shapes that do not fit ``nominal (B, P, 2)``, non-finite polygons or a
+            clearance that is not a finite number >= 0.
+    """
+    B = nominal.shape[0]
+    obstacles = Obstacles(obstacles.polygons.double(), obstacles.valid, obstacles.clearance)
+    if obstacles.polygons.shape[:1] != (B,) or obstacles.polygons.shape[-1] != 2 \
+            or obstacles.valid.shape != obstacles.polygons.shape[:2]:
+        raise ValueError(f"obstacles must be polygons ({B}, O, V, 2) and valid ({B}, O), "
+                         f"got {tuple(obstacles.polygons.shape)} and "
+                         f"{tuple(obstacles.valid.shape)}")
+    if not torch.isfinite(obstacles.polygons).all() or not (
+            math.isfinite(obstacles.clearance) and obstacles.clearance >= 0):
+        raise ValueError("obstacle polygons must be finite (pad with any finite polygon "
+                         "and valid False) and the clearance a finite number >= 0 m")
+    nominal_sd = obstacle_distance(obstacles, nominal)
+    need = torch.minimum(torch.full_like(nominal_sd, obstacles.clearance), nominal_sd - WIDEN)
+    return obstacles, need
 
 
 def _segment_distance(points: torch.Tensor, segments: torch.Tensor) -> torch.Tensor:

@@ -65,6 +65,10 @@ class FeasibilityReport:
         return float(self.passed.mean()) if self.passed.size else 1.0
 
 
+Failure = tuple[int, str]
+"""(case index, what failed) of :func:`check_trajectories`."""
+
+
 def check_trajectories(
     nominal: np.ndarray,
     perturbed: np.ndarray,
@@ -100,62 +104,100 @@ def check_trajectories(
     """
     nominal = np.asarray(nominal, dtype=np.float64)
     perturbed = np.asarray(perturbed, dtype=np.float64)
-    N = nominal.shape[0]
     limits = {"radius": np.asarray(radius, dtype=np.float64), "bounds_lo": bounds_lo,
               "bounds_hi": bounds_hi, "corridor_slack": corridor_slack,
               "obstacle_need": obstacle_need}
     for name, value in limits.items():  # NaN compares False: it would pass everything
         if value is not None and not np.isfinite(np.asarray(value, dtype=np.float64)).all():
             raise ValueError(f"{name} must be finite, got NaN or inf")
-    passed = np.ones(N, dtype=bool)
-    failures: list[str] = []
-
-    def fail(case: int, text: str) -> None:
+    found = _motion_failures(nominal, perturbed, radius, frozen)
+    if quantities:
+        found += _kinematic_failures(perturbed, dt, quantities, bounds_lo, bounds_hi)
+    if band is not None:
+        found += _band_failures(nominal, dt, quantities, bounds_lo, bounds_hi, band, widen)
+    if corridors is not None:
+        found += _corridor_failures(perturbed, corridors, corridor_slack)
+    if obstacles is not None:
+        found += _obstacle_failures(perturbed, obstacles, obstacle_need)
+    passed = np.ones(nominal.shape[0], dtype=bool)
+    for case, _ in found:
         passed[case] = False
-        failures.append(f"case {case}: {text}")
+    return FeasibilityReport(passed=passed,
+                             failures=tuple(f"case {case}: {text}" for case, text in found))
 
+
+def _motion_failures(nominal: np.ndarray, perturbed: np.ndarray, radius: float,
+                     frozen: np.ndarray | None) -> list[Failure]:
+    """Non-finite positions, states moved more than ``radius`` metres, moved frozen states."""
+    found: list[Failure] = []
     if not np.isfinite(perturbed).all():
         for case in np.nonzero(~np.isfinite(perturbed).all(axis=(1, 2)))[0]:
-            fail(int(case), "non-finite position")
+            found.append((int(case), "non-finite position"))
     shift = np.hypot(*(perturbed - nominal).transpose(2, 0, 1))
     for case, state in zip(*np.nonzero(shift > radius), strict=True):
-        fail(int(case), f"state {state} moved {shift[case, state]:.4f} m > {radius} m")
+        found.append((int(case), f"state {state} moved {shift[case, state]:.4f} m > {radius} m"))
     if frozen is not None:
         moved = np.asarray(frozen) & (perturbed != nominal).any(-1)
         for case, state in zip(*np.nonzero(moved), strict=True):
-            fail(int(case), f"frozen state {state} moved")
-    if quantities:
-        values = numpy_kinematics(perturbed, dt)
-        for j, q in enumerate(quantities):
-            lo, hi = bounds_lo[:, j, None], bounds_hi[:, j, None]
-            out = (values[q] < lo) | (values[q] > hi)
-            for case in np.nonzero(out.any(-1))[0]:
-                worst = values[q][case][out[case]][0]
-                fail(int(case), f"{q} {worst:.3f} outside [{lo[case, 0]:.3f}, {hi[case, 0]:.3f}]")
-    if band is not None:
-        nominal_values = numpy_kinematics(nominal, dt)
-        for j, q in enumerate(quantities):
-            lo = np.minimum(band[q][0], nominal_values[q].min(-1) - widen)
-            hi = np.maximum(band[q][1], nominal_values[q].max(-1) + widen)
-            wrong = ~(np.isclose(bounds_lo[:, j], lo, rtol=0, atol=1e-6)
-                      & np.isclose(bounds_hi[:, j], hi, rtol=0, atol=1e-6))
-            for case in np.nonzero(wrong)[0]:
-                fail(int(case), f"stored {q} bounds are not the band widened to the nominal")
-    if corridors is not None:
-        for case, geometry in enumerate(corridors):
-            for state, point in enumerate(shapely.points(perturbed[case])):
-                excess = geometry.distance(point)
-                if excess > corridor_slack[case, state]:
-                    fail(case, f"state {state} {excess:.4f} m outside the corridor")
-    if obstacles is not None:
-        for case, polygons in enumerate(obstacles):
-            for state, point in enumerate(shapely.points(perturbed[case])):
-                for polygon in polygons:
-                    inside = polygon.contains(point)
-                    sd = -polygon.exterior.distance(point) if inside else polygon.distance(point)
-                    if sd < obstacle_need[case, state]:
-                        fail(case, f"state {state} {sd:.4f} m from an obstacle")
-    return FeasibilityReport(passed=passed, failures=tuple(failures))
+            found.append((int(case), f"frozen state {state} moved"))
+    return found
+
+
+def _kinematic_failures(perturbed: np.ndarray, dt: float, quantities: tuple[str, ...],
+                        bounds_lo: np.ndarray, bounds_hi: np.ndarray) -> list[Failure]:
+    """Cases with a kinematic value outside their ``(N, Q)`` bounds (the first such value)."""
+    found: list[Failure] = []
+    values = numpy_kinematics(perturbed, dt)
+    for j, q in enumerate(quantities):
+        lo, hi = bounds_lo[:, j, None], bounds_hi[:, j, None]
+        out = (values[q] < lo) | (values[q] > hi)
+        for case in np.nonzero(out.any(-1))[0]:
+            worst = values[q][case][out[case]][0]
+            found.append((int(case),
+                          f"{q} {worst:.3f} outside [{lo[case, 0]:.3f}, {hi[case, 0]:.3f}]"))
+    return found
+
+
+def _band_failures(nominal: np.ndarray, dt: float, quantities: tuple[str, ...],
+                   bounds_lo: np.ndarray, bounds_hi: np.ndarray,
+                   band: dict[str, tuple[float, float]], widen: float) -> list[Failure]:
+    """Cases whose stored bounds are not ``band`` widened to the nominal (1e-6 tolerance)."""
+    found: list[Failure] = []
+    nominal_values = numpy_kinematics(nominal, dt)
+    for j, q in enumerate(quantities):
+        lo = np.minimum(band[q][0], nominal_values[q].min(-1) - widen)
+        hi = np.maximum(band[q][1], nominal_values[q].max(-1) + widen)
+        wrong = ~(np.isclose(bounds_lo[:, j], lo, rtol=0, atol=1e-6)
+                  & np.isclose(bounds_hi[:, j], hi, rtol=0, atol=1e-6))
+        for case in np.nonzero(wrong)[0]:
+            found.append((int(case), f"stored {q} bounds are not the band widened to the nominal"))
+    return found
+
+
+def _corridor_failures(perturbed: np.ndarray, corridors: list,
+                       corridor_slack: np.ndarray) -> list[Failure]:
+    """States farther outside their case's corridor than ``corridor_slack (N, P)`` metres."""
+    found: list[Failure] = []
+    for case, geometry in enumerate(corridors):
+        for state, point in enumerate(shapely.points(perturbed[case])):
+            excess = geometry.distance(point)
+            if excess > corridor_slack[case, state]:
+                found.append((case, f"state {state} {excess:.4f} m outside the corridor"))
+    return found
+
+
+def _obstacle_failures(perturbed: np.ndarray, obstacles: list,
+                       obstacle_need: np.ndarray) -> list[Failure]:
+    """States whose signed distance to a polygon is below ``obstacle_need (N, P)`` metres."""
+    found: list[Failure] = []
+    for case, polygons in enumerate(obstacles):
+        for state, point in enumerate(shapely.points(perturbed[case])):
+            for polygon in polygons:
+                inside = polygon.contains(point)
+                sd = -polygon.exterior.distance(point) if inside else polygon.distance(point)
+                if sd < obstacle_need[case, state]:
+                    found.append((case, f"state {state} {sd:.4f} m from an obstacle"))
+    return found
 
 
 def check_cases_file(path: Path) -> FeasibilityReport:

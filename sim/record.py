@@ -256,6 +256,23 @@ class EpisodeRecorder:
         """
         if self._closed:
             raise RuntimeError(f"recorder for {self.path} is closed")
+        self._buffer_vehicles(world, victim_id, adversary_id)
+        if predictions is not None:
+            strips = [np.asarray(p, dtype=float) for p in predictions.values()]
+            same = len({strip.shape for strip in strips}) == 1
+            self._buffer_strips(world, "predictions", np.stack(strips) if same else strips)
+        self._log_path_if_changed(world, "nominal", adversary_nominal)
+        self._log_path_if_changed(world, "executed", adversary_executed)
+        for text in events:
+            self.log_event(world.step, world.time, text)
+        self._buffer_scalars(world, metric_values)
+        self._steps_buffered += 1
+        if self._steps_buffered >= FLUSH_STEPS:
+            self._flush()
+
+    def _buffer_vehicles(self, world: WorldState, victim_id: str,
+                         adversary_id: str | None) -> None:
+        """The boxes of traffic, victim and adversary, their labels, and the victim's extent."""
         special = {victim_id, adversary_id}
         traffic = np.array([i for i, vid in enumerate(world.ids) if vid not in special], dtype=int)
         self._buffer_boxes(world, "traffic", traffic)
@@ -269,24 +286,16 @@ class EpisodeRecorder:
             adversary_boxes = self._buffer_boxes(world, "adversary",
                                                  self._rows_of(world, adversary_id))
         self._buffer_labels(world, victim_boxes, adversary_boxes)
-        if predictions is not None:
-            strips = [np.asarray(p, dtype=float) for p in predictions.values()]
-            same = len({strip.shape for strip in strips}) == 1
-            self._buffer_strips(world, "predictions", np.stack(strips) if same else strips)
-        self._log_path_if_changed(world, "nominal", adversary_nominal)
-        self._log_path_if_changed(world, "executed", adversary_executed)
-        for text in events:
-            self.log_event(world.step, world.time, text)
+
+    def _buffer_scalars(self, world: WorldState,
+                        metric_values: Mapping[str, tuple[float, bool]]) -> None:
+        """The step's valid, finite metric values, for the time series of each metric."""
         for name, (value, valid) in metric_values.items():
             if valid and np.isfinite(value):
-                self._scalars.setdefault(name, ([], [], []))
-                steps, times, values = self._scalars[name]
+                steps, times, values = self._scalars.setdefault(name, ([], [], []))
                 steps.append(world.step)
                 times.append(world.time)
                 values.append(float(value))
-        self._steps_buffered += 1
-        if self._steps_buffered >= FLUSH_STEPS:
-            self._flush()
 
     def log_attack(self, world: WorldState, strips: Mapping[str, np.ndarray]) -> None:
         """One attack tick: ``name -> (K, 2)`` metres for the ``world/attack/<name>``
