@@ -145,8 +145,11 @@ def _valid(values: Sequence[float]) -> np.ndarray:
 
 def centre_from_front(front: np.ndarray, yaw: np.ndarray, length: np.ndarray) -> np.ndarray:
     """``(N, 2)`` front-bumper positions -> ``(N, 2)`` centres (metres), yaw in rad."""
-    heading = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
-    return front - 0.5 * length[..., None] * heading
+    half = 0.5 * np.asarray(length)
+    centre = np.empty(np.broadcast_shapes(np.shape(front), np.shape(half) + (2,)))
+    centre[..., 0] = front[..., 0] - half * np.cos(yaw)
+    centre[..., 1] = front[..., 1] - half * np.sin(yaw)
+    return centre
 
 
 def yaw_from_compass(angle_deg: np.ndarray) -> np.ndarray:
@@ -376,37 +379,41 @@ class World:
         ids = (*vehicles, *persons)
         rows = (*vehicles.values(), *persons.values())
         static = [self._static[vid] for vid in ids]
-        length = np.array([fact[0] for fact in static], dtype=float)
-        yaw = yaw_from_compass(np.array([r[tc.VAR_ANGLE] for r in rows], dtype=float))
-        front = np.array([r[tc.VAR_POSITION] for r in rows], dtype=float).reshape(-1, 2)
-        accel = [r[tc.VAR_ACCELERATION] for r in vehicles.values()] + [0.0] * len(persons)
-        lane_index = [r[tc.VAR_LANE_INDEX] for r in vehicles.values()] + [-1] * len(persons)
-        lateral = [r[tc.VAR_LANEPOSITION_LAT] for r in vehicles.values()] + [0.0] * len(persons)
+        sizes = np.array([fact[:2] for fact in static], dtype=float).reshape(-1, 2)
+        length = sizes[:, 0]
+        # one pass over SUMO's values: x, y of the front, compass angle, speed, lane position
+        common = np.array([(*r[tc.VAR_POSITION], r[tc.VAR_ANGLE], r[tc.VAR_SPEED],
+                            r[tc.VAR_LANEPOSITION]) for r in rows], dtype=float).reshape(-1, 5)
+        own = np.array([(r[tc.VAR_ACCELERATION], r[tc.VAR_LANE_INDEX], r[tc.VAR_LANEPOSITION_LAT])
+                        for r in vehicles.values()], dtype=float).reshape(-1, 3)
+        if persons:  # on foot: no acceleration, lane index or lateral offset of their own
+            own = np.concatenate([own, np.tile([0.0, -1.0, 0.0], (len(persons), 1))])
+        yaw = yaw_from_compass(common[:, 2])
         collisions = tuple(
             (self._agent_id(c.collider, vehicles), self._agent_id(c.victim, vehicles))
             for c in libsumo.simulation.getCollisions())
-        speed = np.array([r[tc.VAR_SPEED] for r in rows], dtype=float)
-        accel = np.array(accel, dtype=float)
+        speed, accel = common[:, 3].copy(), own[:, 0].copy()
         for vid, (placed_speed, placed_accel) in self._placed.items():
             if vid in vehicles:
                 i = ids.index(vid)
                 speed[i], accel[i] = placed_speed, placed_accel
+        lane_index = own[:, 1].astype(int)
         return WorldState(
             step=self.step_index,
             time=self.time,
             ids=ids,
-            xy=centre_from_front(front, yaw, length),
+            xy=centre_from_front(common[:, :2], yaw, length),
             yaw=yaw,
             speed=speed,
             accel=accel,
             length=length,
-            width=np.array([fact[1] for fact in static], dtype=float),
+            width=sizes[:, 1],
             lane_id=tuple(r[tc.VAR_LANE_ID] for r in rows),
-            lane_index=np.where(np.array(lane_index) < 0, -1, lane_index).astype(int),
-            lateral_offset=_valid(lateral),
+            lane_index=np.where(lane_index < 0, -1, lane_index),
+            lateral_offset=_valid(own[:, 2]),
             sumo_collisions=collisions,
             kind=tuple(fact[2] for fact in static),
-            lane_position=_valid([r[tc.VAR_LANEPOSITION] for r in rows]),
+            lane_position=_valid(common[:, 4]),
         )
 
     def _agent_id(self, sumo_id: str, vehicles: dict) -> str:

@@ -122,8 +122,11 @@ def first_overlap_time(
     result = np.full(xy.shape[1], np.inf)
     if xy.shape[1] == 0:
         return result
-    ego_box = box_corners(ego_xy, ego_yaw, ego_len, ego_wid)  # (T, 4, 2)
-    boxes = box_corners(xy, yaw, length[None], width[None])  # (T, R, 4, 2)
-    hit = boxes_overlap(ego_box[:, None], boxes)  # (T, R)
+    # the ego as column 0 beside the others: one corner computation for all
+    boxes = box_corners(np.concatenate([np.reshape(ego_xy, (-1, 1, 2)), xy], axis=1),
+                        np.concatenate([np.reshape(ego_yaw, (-1, 1)), yaw], axis=1),
+                        np.concatenate([[ego_len], length])[None],
+                        np.concatenate([[ego_wid], width])[None])  # (T, 1 + R, 4, 2)
+    hit = boxes_overlap(boxes[:, :1], boxes[:, 1:])  # (T, R)
     first = np.argmax(hit, axis=0)
     return np.where(hit.any(axis=0), times[first], result)

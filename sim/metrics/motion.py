@@ -136,8 +136,8 @@ class FutureMotion:
         half = 0.5 * max(float(world.length[row]), 1.0)
         n = len(times)
         sd = np.zeros((3 * n + 1, 2))
-        sd[:n, 0], sd[n:2 * n, 0], sd[2 * n:3 * n, 0] = along, along - half, along + half
-        sd[:n, 1] = sideways(lateral, rate, times)
+        sd[:-1, 0] = (along + np.array([[0.0], [-half], [half]])).ravel()  # centre, rear, front
+        sd[:n, 1] = sideways(lateral, rate, times) if rate else lateral
         sd[-1] = centre, lateral  # where the line puts the centre now
         xy = frame.to_xy(sd)[0]
         points = xy[:-1].reshape(3, n, 2)
