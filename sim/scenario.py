@@ -233,9 +233,9 @@ class DefenseSettings:
     """
 
     type: str = "none"
-    degree: int = 2
+    degree: int = 3
     copies: int = 16
-    radius: float = 0.1
+    radius: float = 0.02
     reducer: str = "median"
     seed: int = 0
 

@@ -280,7 +280,7 @@ def test_a_defence_parses_with_its_defaults(tmp_path: Path) -> None:
     text = MINIMAL + "predictor: {name: cv, defense: {type: randomized_smoothing, copies: 8}}\n"
     defense = load_scenario(write_yaml(tmp_path, text)).predictor.defense
     assert (defense.type, defense.copies, defense.radius, defense.reducer) == (
-        "randomized_smoothing", 8, 0.1, "median")
+        "randomized_smoothing", 8, 0.02, "median")
     assert load_scenario(write_yaml(tmp_path, MINIMAL)).predictor.defense.type == "none"
 
 
