@@ -14,9 +14,8 @@ _EPS = 1e-9
 
 
 MIN_HEADING_STEP = 0.5
-"""m: a last observed displacement shorter than this (1 m/s at 2 Hz) is mostly tracking
-noise as a direction: a vehicle stopping at the last frame moved 7 mm, 118 degrees off
-its path, and its "lateral" target shift was mostly along the road."""
+"""m, the shortest last observed displacement taken as the direction of travel (1 m/s at
+2 Hz); below it :func:`heading` uses the whole history's (why: docs/attack.md, Targets)."""
 
 
 def heading(history: np.ndarray) -> np.ndarray:

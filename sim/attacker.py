@@ -58,9 +58,8 @@ from sim.scenario import WAYPOINT_DT, AttackSettings
 from sim.state import WorldState
 
 TICK_DECAY = 0.7
-"""Weight of each later tick's J relative to the one before in the online objective (the
-next state is certain to be driven, later ones are re-planned; chosen on an early version
-of the phantom cut-in scene, where equal weights left the victim's median J higher)."""
+"""Weight of each later tick's J relative to the one before in the online objective: tick h
+weighs ``TICK_DECAY ** h`` (why: docs/attack.md, "In the closed loop")."""
 CUT_IN_TIME = 1.5
 """s the phantom cut-in's target takes to move sideways into the victim's lane."""
 TERMINAL_TICKS = 3

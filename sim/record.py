@@ -17,14 +17,12 @@ Entities (2-D, metres, world frame):
 - ``metrics/<name>``: one scalar series per metric (valid steps only).
 - ``events``: text log (collisions, hard brakes, attack ticks).
 
-The lines carry no labels (several start at the adversary and their labels piled up on
-it); :data:`LEGEND` names their colours.
+The lines carry no labels; :data:`LEGEND` names their colours.
 
 Timelines: ``step`` (sequence) and ``sim_time`` (duration, seconds). Vehicle
 boxes and metric values are buffered and sent as columns every
-:data:`FLUSH_STEPS` steps and at :meth:`EpisodeRecorder.close` (about 20x
-cheaper than one log call per entity per step); adversary paths are logged
-when they change.
+:data:`FLUSH_STEPS` steps and at :meth:`EpisodeRecorder.close`; adversary
+paths are logged when they change.
 """
 
 from __future__ import annotations
