@@ -1,12 +1,8 @@
 """The victim: a prediction-aware planner on top of a trajectory predictor.
 
-At each 0.5 s prediction tick :meth:`Victim.predict` predicts the agents that can reach
-its corridor within the horizon and marks as *intruders* those predicted to enter its
-path where and when it will be there. Every simulation step :meth:`Victim.command`
-follows the closest of its leader, the intruders and a red light with the ACC law
-(:mod:`sim.car_following`), slows for curves and junctions, and names what limited it
-(``Command.reason`` and ``Command.partner``). The rules and their constants are
-described in ``docs/planner.md``.
+:meth:`Victim.predict` runs at each 0.5 s prediction tick, :meth:`Victim.command` every
+simulation step and returns a :class:`Command` naming what bound it. SI units (m, s,
+m/s, m/s^2, rad). The rules and why they are so: ``docs/planner.md``.
 """
 
 from __future__ import annotations
@@ -218,29 +214,17 @@ class Victim:
     def predict(self, history: AgentHistory, world: WorldState, path: PathFrame,
                 stopping_at_red: frozenset[str] = frozenset(),
                 agents: tuple[str, ...] | None = None) -> None:
-        """Prediction tick: predict the ``agents`` (None: :meth:`relevant`) and find the
-        intruders.
-
-        An agent is an intruder when its predicted motion (interpolated to
-        :data:`CONFLICT_DT`) enters the victim's corridor within a safe following
-        distance ahead of, or beside, where the victim will be at its current speed.
+        """Prediction tick: predict the ``agents`` (None: :meth:`relevant`), then set
+        :attr:`predictions`, :attr:`intruders` (:meth:`_intrudes`), the conflicts of the
+        ``predicted`` rule (:meth:`_conflict`) and the agents' predicted accelerations.
         Agents in ``stopping_at_red`` (facing a red light they can still stop at) are
-        trusted to stop and are never intruders.
-        """
+        trusted to stop: neither intruders nor conflicts."""
         if agents is None:
             agents = self.relevant(world, path)
-        tensor, mask, ids = history.build(self.id, agents)
-        with torch.no_grad():
-            future = self.predictor.predict(tensor, mask)[0].double().numpy()
-        self.predictions = {vid: future[a] for a, vid in enumerate(ids) if vid != self.id}
-        observed = dict(zip(ids, mask[0].sum(-1).tolist(), strict=True))
+        observed = self._run_predictor(history, agents)
         path, s_me = self._section(world, path)
-        me = world.index(self.id)
-        speed = float(world.speed[me])
         horizon = self.predictor.F * self.predictor.dt
         times = np.arange(1, round(horizon / CONFLICT_DT) + 1) * CONFLICT_DT
-        s_me_future = s_me + speed * times
-        ahead_gap = self.config.min_gap + self.config.time_headway * speed
         intruders, conflicts = [], []
         self._predicted_accel = {}
         for vid, points in self.predictions.items():
@@ -252,42 +236,67 @@ class Victim:
             xy = np.stack([np.interp(times, knots, track[:, c]) for c in (0, 1)], axis=1)
             sd = path.to_frame(xy)
             along = path.to_frame(track[:3])[:, 0]  # now, 0.5 s and 1 s ahead
-            s_now = float(along[0])
-            if observed[vid] >= MIN_OBSERVED_TICKS:
+            seen = observed[vid] >= MIN_OBSERVED_TICKS
+            if seen:
                 self._predicted_accel[vid] = float(along[2] - 2 * along[1] + along[0]) \
                     / self.predictor.dt**2
-            half_lengths = 0.5 * (world.length[me] + world.length[i])
-            offset = sd[:, 0] - s_me_future
-            in_corridor = self.in_corridor(world, np.full(len(sd), i), sd[:, 1])
-            conflict = (in_corridor & (offset > -half_lengths) & (offset < half_lengths + ahead_gap)
-                        & (sd[:, 0] < s_me + self.lookahead(speed)))
-            if conflict.any():
+            if self._intrudes(world, i, sd, s_me, times):
                 intruders.append(vid)
-            # the predicted rule: vehicles (not persons, not oncoming) now ahead of the
-            # victim's front, predicted with their box across the victim's (not merely in
-            # its lane), ahead of where the victim is now
-            on_path = np.abs(sd[:, 1]) < 0.5 * (world.width[me] + world.width[i]) \
-                + PREDICTED_MARGIN
-            ahead = on_path & (sd[:, 0] - s_me > half_lengths)
-            oncoming = math.cos(float(world.yaw[i] - path.heading_at(s_now)[0])) \
-                < ONCOMING_COS
-            if ahead.any() and s_now - s_me > half_lengths and not oncoming \
-                    and world.kind[i] != PEDESTRIAN and observed[vid] >= MIN_OBSERVED_TICKS:
-                conflicts.append(PredictedConflict(vid, world.time + times[ahead], xy[ahead],
-                                                   float(half_lengths)))
+            conflict = self._conflict(world, path, i, sd, xy, s_me, float(along[0]), times)
+            if conflict is not None and seen:
+                conflicts.append(conflict)
         self.intruders = tuple(intruders)
         self._conflicts = conflicts
 
+    def _run_predictor(self, history: AgentHistory, agents: tuple[str, ...]) -> dict[str, int]:
+        """Predict the victim and ``agents`` into :attr:`predictions` (``(F, 2)`` m each,
+        the victim's left out); returns the ticks each was observed in (id -> count)."""
+        tensor, mask, ids = history.build(self.id, agents)
+        with torch.no_grad():
+            future = self.predictor.predict(tensor, mask)[0].double().numpy()
+        self.predictions = {vid: future[a] for a, vid in enumerate(ids) if vid != self.id}
+        return dict(zip(ids, mask[0].sum(-1).tolist(), strict=True))
+
+    def _intrudes(self, world: WorldState, i: int, sd: np.ndarray, s_me: float,
+                  times: np.ndarray) -> bool:
+        """Whether agent row ``i``, predicted at ``sd`` ``(K, 2)`` (s, d) m at ``times``
+        ``(K,)`` s from now, enters the corridor within a safe following distance ahead of,
+        or beside, where the victim will be at its current speed (within its lookahead)."""
+        me = world.index(self.id)
+        speed = float(world.speed[me])
+        half_lengths = 0.5 * (world.length[me] + world.length[i])
+        offset = sd[:, 0] - (s_me + speed * times)
+        ahead_gap = self.config.min_gap + self.config.time_headway * speed
+        in_corridor = self.in_corridor(world, np.full(len(sd), i), sd[:, 1])
+        return bool((in_corridor & (offset > -half_lengths) & (offset < half_lengths + ahead_gap)
+                     & (sd[:, 0] < s_me + self.lookahead(speed))).any())
+
+    def _conflict(self, world: WorldState, path: PathFrame, i: int, sd: np.ndarray,
+                  xy: np.ndarray, s_me: float, s_now: float, times: np.ndarray
+                  ) -> PredictedConflict | None:
+        """The ``predicted`` rule's conflict of agent row ``i`` (predicted at ``sd`` ``(K, 2)``
+        (s, d) m, ``xy`` ``(K, 2)`` world m, at ``times`` ``(K,)`` s from now; ``s_now``: m
+        along the path now), or None: a vehicle (no person, not oncoming) now ahead of the
+        victim's front, predicted with its box across the victim's (not merely in its lane)
+        ahead of where the victim is now."""
+        me = world.index(self.id)
+        half_lengths = 0.5 * (world.length[me] + world.length[i])
+        on_path = np.abs(sd[:, 1]) < 0.5 * (world.width[me] + world.width[i]) + PREDICTED_MARGIN
+        ahead = on_path & (sd[:, 0] - s_me > half_lengths)
+        oncoming = math.cos(float(world.yaw[i] - path.heading_at(s_now)[0])) < ONCOMING_COS
+        if not (ahead.any() and s_now - s_me > half_lengths) or oncoming \
+                or world.kind[i] == PEDESTRIAN:
+            return None
+        return PredictedConflict(world.ids[i], world.time + times[ahead], xy[ahead],
+                                 float(half_lengths))
+
     def obstacles(self, world: WorldState, path: PathFrame, s_me: float,
                   red_light: float | None) -> list[Obstacle]:
-        """Agents in the corridor ahead (leaders), intruders ahead, and a red light.
+        """Agents in the corridor ahead (leaders), intruders ahead, and a red light
+        (``red_light`` m ahead, None: none), ``s_me`` being the victim's centre on ``path``.
 
-        Speeds and accelerations are along the path's direction at each agent
-        (:meth:`PathFrame.heading_at`), so a kink where lane shapes join does not turn a
-        moving car into a standing one. An agent's acceleration is the one its last
-        prediction implies over its first second (second difference of the predicted
-        along-path positions now, in 0.5 s and in 1 s) where there is one: the ACC law
-        anticipates what the predictor expects; else SUMO's measured one.
+        Speeds and accelerations are along the path at each agent; the acceleration is the
+        one the last prediction implies (:meth:`predict`), else SUMO's measured one.
         """
         me = world.index(self.id)
         ahead = self.lookahead(float(world.speed[me]))
@@ -315,17 +324,10 @@ class Victim:
 
     def predicted_need(self, world: WorldState, path: PathFrame, s_me: float,
                        speed: float) -> tuple[float, str]:
-        """The deceleration (m/s^2, positive) the last tick's predictions ask for, and whose.
-
-        For every vehicle now in front of the victim and predicted with its box across the
-        victim's path (within :data:`PREDICTED_MARGIN`) ahead of the victim, the constant
-        deceleration that keeps the victim ``min_gap`` behind each such predicted point at
-        that point's time (:func:`stopping_decel`), at most ``emergency_decel`` for points
-        up to 0.5 s ahead falling linearly to ``comfort_decel`` at 2 s and beyond
-        (:data:`PREDICTED_TRUSTED_UNTIL`: a prediction far out is not yet a fact). The
-        largest need over the vehicles. Oncoming vehicles, vehicles trusted to stop at a red
-        light, and those observed at one tick only, are left out.
-        """
+        """The deceleration (m/s^2, positive) the last tick's conflicts (:meth:`_conflict`)
+        ask for at ``speed`` m/s, and whose (``""``: none): per predicted point the constant
+        deceleration keeping ``min_gap`` behind it at its time (:func:`stopping_decel`),
+        capped by :data:`PREDICTED_TRUSTED_UNTIL`; the largest over the agents."""
         best, partner = 0.0, ""
         c = self.config
         for conflict in self._conflicts:
