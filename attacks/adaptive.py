@@ -2,9 +2,11 @@
 
 It minimises, per case, J + ``weight`` x max(0, score / threshold - ``margin``): the
 targeted loss plus a hinge on the detector's score of the perturbed input, which is zero
-once the score is a safe margin under the threshold. The spread score's noise is drawn
-afresh at every evaluation (expectation over transformation, EOT: the attacker does not
-know the detector's noise seed); the kinematic score has no noise.
+once the score is a safe margin under the threshold. It starts from the non-adaptive
+attack's result (a case that result already hides costs nothing), and the best iterate is
+the one of lowest J + hinge. The spread score's noise is drawn afresh at every evaluation
+(expectation over transformation, EOT: the attacker does not know the detector's noise
+seed); the kinematic score has no noise.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ import torch
 from attacks.detect import Detector
 from attacks.objective import weighted_distance
 from attacks.seeding import derive_seed
-from attacks.ta4tp import AttackConfig, AttackProblem, AttackResult, minimise
+from attacks.ta4tp import AttackConfig, AttackProblem, AttackResult, minimise, ta4tp
 from predictors.base import Predictor
 
 ADAPTIVE_WEIGHT = 10.0
@@ -30,12 +32,15 @@ ADAPTIVE_MARGIN = 0.8
 def adaptive_ta4tp(
     model: Predictor, problem: AttackProblem, config: AttackConfig, detector: Detector,
     weight: float = ADAPTIVE_WEIGHT, margin: float = ADAPTIVE_MARGIN, eot_seed: int = 1,
+    start: np.ndarray | None = None,
 ) -> AttackResult:
     """TA4TP against ``model`` with the detector's hinge in the loss.
 
     Args:
         detector: a calibrated detector (finite threshold > 0).
         eot_seed: the attacker's noise stream: evaluation i draws seed (eot_seed, i).
+        start: ``(B, P, 2)`` metres, the Delta to start from; None: the result of
+            ``ta4tp(model, problem, config)`` (run here).
 
     Returns:
         The attack's result; ``J (B,)`` metres is the targeted loss alone (without the hinge)
@@ -54,6 +59,9 @@ def adaptive_ta4tp(
         score = detector.scores(model, scene, problem.mask[index], problem.agent[index], seed)
         return weight * torch.relu(score / detector.threshold - margin)
 
-    result = minimise(model, problem, loss, config, scene_loss=hinge)
+    if start is None:
+        start = ta4tp(model, problem, config).delta
+    warm = dataclasses.replace(problem, initial=torch.as_tensor(start, dtype=torch.float64))
+    result = minimise(model, warm, loss, config, scene_loss=hinge)
     pure = weighted_distance(torch.as_tensor(result.predicted), target, weights)
     return dataclasses.replace(result, J=pure.numpy())

@@ -152,7 +152,7 @@ def run_detection(s: Setup, progress: Callable[[str], None] = print) -> Detectio
                              OPERATING_FPR)
         strict = calibrate(Detector(name, fpr=0.01), s.model, s.validation, 0.01)
         progress(f"{name}: adaptive attack")
-        adaptive = adaptive_ta4tp(s.model, p, s.config, detector)
+        adaptive = adaptive_ta4tp(s.model, p, s.config, detector, start=attack.delta)
         out[name] = ScoreResult(
             detector=detector, threshold_1=strict.threshold,
             clean=scores_at(detector, s.model, p, zero),

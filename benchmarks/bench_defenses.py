@@ -54,8 +54,9 @@ def milliseconds(model, problem, repeats: int = 3) -> float:
     return 1000 * best / problem.agent.numel()
 
 
-def defences(setup) -> dict:
-    """name -> (defended predictor, adaptive attack ``(problem, config) -> AttackResult``)."""
+def defences(setup, plain) -> dict:
+    """name -> (defended predictor, adaptive attack ``(problem, config) -> AttackResult``);
+    the fallback's adaptive attack starts from ``plain``, the non-adaptive result."""
     from attacks.adaptive import adaptive_ta4tp
     from attacks.detect import Detector, FallbackOnDetection
     from attacks.detection_study import OPERATING_FPR, calibrate
@@ -76,7 +77,7 @@ def defences(setup) -> dict:
                              OPERATING_FPR)
         out[f"fallback to cv, {score} @ 5 % FPR"] = (
             FallbackOnDetection(model, cv, detector),
-            lambda p, c, det=detector: adaptive_ta4tp(model, p, c, det))
+            lambda p, c, det=detector: adaptive_ta4tp(model, p, c, det, start=plain.delta))
     return out
 
 
@@ -99,7 +100,7 @@ def measure(label: str, data: str, cases: int, seed: int) -> list[dict]:
     plain = ta4tp(model, p, setup.config)
     bare_ade = float(average_displacement(predict_at(model, p, zero), setup.ground_truth).mean())
     rows = []
-    for name, (defended, attack) in defences(setup).items():
+    for name, (defended, attack) in defences(setup, plain).items():
         print(f"bench_defenses: {label} {data} {name}", flush=True)
         ade = float(average_displacement(predict_at(defended, p, zero),
                                          setup.ground_truth).mean())

@@ -63,6 +63,14 @@ def test_adaptive_attack_stays_under_the_threshold_and_passes_the_independent_ch
     assert result.J.mean() >= plain.J.mean() - 1e-9  # staying hidden costs J
 
 
+def test_a_detector_the_plain_attack_already_evades_costs_the_adaptive_attack_nothing(
+        model, problem):
+    plain = ta4tp(model, problem, CONFIG)
+    lenient = Detector("kinematic", threshold=1e9)
+    result = adaptive_ta4tp(model, problem, CONFIG, lenient, start=plain.delta)
+    assert bool((result.J <= plain.J + 1e-9).all())
+
+
 def test_adaptive_result_reports_the_targeted_loss_alone(model, problem):
     detector, _ = _calibrated("kinematic", model, problem)
     result = adaptive_ta4tp(model, problem, CONFIG, detector)
