@@ -12,6 +12,11 @@ recursively (:mod:`sim.report_data`). Writes into ``OUTDIR`` (default ``DIR/repo
 - ``rates.png``, ``deltas.png``, ``attack_J.png``, ``min_ttc.png`` (those with data);
 - ``episodes.parquet``: one row per episode (columns: ``docs/report.md``).
 
+``--baseline AXIS=VALUE`` (e.g. ``predictor.defense.type=none``) adds the comparison of every
+other value of that ``vary`` axis with the baseline, paired by scene, the other axes and seed:
+per run the difference of the unsafe-reaction rates, and the difference of the attack's
+increase (ta4tp - nominal) over the baseline's.
+
 The same inputs give byte-identical files (no timestamps, fixed bootstrap seed). Exit
 codes: 0 written, 2 bad input (``DIR`` missing, no runs found, a malformed file).
 """
@@ -85,6 +90,91 @@ def delta_table(episodes: pd.DataFrame) -> pd.DataFrame:
                          **delta})
     return pd.DataFrame(rows, columns=["scene", "variant_label", "comparison", "n", "mean",
                                        "low", "high"])
+
+
+class BaselineError(ReportError):
+    """``--baseline`` names no axis value of the sweep."""
+
+
+def parse_baseline(text: str) -> tuple[str, str]:
+    """``AXIS=VALUE`` -> ``(AXIS, VALUE)``.
+
+    Raises:
+        BaselineError: no ``=``, or an empty side.
+    """
+    axis, sep, value = text.partition("=")
+    if not sep or not axis.strip() or not value.strip():
+        raise BaselineError(f"--baseline: expected AXIS=VALUE (e.g. predictor.defense.type="
+                            f"none), got {text!r}")
+    return axis.strip(), value.strip()
+
+
+def _wide_by_baseline(episodes: pd.DataFrame, axis: str, value: str) -> pd.DataFrame:
+    """The counted pair episodes' ``unsafe_adversary`` as 0/1, indexed by the match (scene,
+    the other variant columns, seed) and columns (axis value, run)."""
+    column = f"variant.{axis}"
+    if column not in episodes:
+        axes = sorted(c.removeprefix("variant.") for c in episodes if c.startswith("variant."))
+        raise BaselineError(f"--baseline: the runs vary no axis {axis!r} (they vary: "
+                            f"{', '.join(axes) or 'nothing'})")
+    values = episodes[column].astype(str)
+    if not (values == value).any():
+        raise BaselineError(f"--baseline: axis {axis!r} has no value {value!r} (it has: "
+                            f"{', '.join(sorted(set(values)))})")
+    counted = episodes[episodes["counted"] & episodes["pair"]].copy()
+    counted["_value"] = counted[column].astype(str)
+    others = [c for c in counted if c.startswith("variant.") and c != column]
+    counted["_match"] = counted[["scene", *others, "seed"]].astype(str).agg("/".join, axis=1)
+    counted["_unsafe"] = counted["unsafe_adversary"].astype(float)
+    return counted.pivot_table(index="_match", columns=["_value", "run"], values="_unsafe")
+
+
+def baseline_table(episodes: pd.DataFrame, axis: str, value: str) -> pd.DataFrame:
+    """Every other value of ``axis`` against ``value``, pooled over scenes and the other axes
+    and paired by (scene, other axes, seed): per run the mean difference of
+    ``unsafe_adversary`` (``run``: nominal, noise, ta4tp), and of the attack's increase
+    (``run``: ``ta4tp - nominal``); ``n`` matched pairs, bootstrap 95 % interval, and the
+    baseline's and the variant's own means (``base``, ``variant``).
+
+    Raises:
+        BaselineError: the axis or the value is not in the runs.
+    """
+    wide = _wide_by_baseline(episodes, axis, value)
+    rows = []
+    for other in sorted({v for v, _ in wide.columns} - {value}):
+        for run in [r for r in RUN_ORDER if (other, r) in wide and (value, r) in wide]:
+            both = wide[[(other, run), (value, run)]].dropna()
+            rows.append({"value": other, "run": run, "base": both[(value, run)].mean(),
+                         "variant": both[(other, run)].mean(),
+                         **paired_delta(both[(other, run)].to_numpy(),
+                                        both[(value, run)].to_numpy())})
+        columns = [(other, "ta4tp"), (other, "nominal"), (value, "ta4tp"), (value, "nominal")]
+        if all(c in wide for c in columns):
+            both = wide[columns].dropna()
+            mine = (both[columns[0]] - both[columns[1]]).to_numpy()
+            base = (both[columns[2]] - both[columns[3]]).to_numpy()
+            rows.append({"value": other, "run": "ta4tp - nominal", "base": base.mean(),
+                         "variant": mine.mean(), **paired_delta(mine, base)})
+    return pd.DataFrame(rows, columns=["value", "run", "n", "base", "variant", "mean", "low",
+                                       "high"])
+
+
+def _baseline_section(table: pd.DataFrame, axis: str, value: str) -> list[str]:
+    lines = ["", f"## Against the baseline `{axis}={value}`", "",
+             f"Every other value of `{axis}` against `{value}`, pooled over the scenes and the "
+             "other axes, each episode matched with the baseline's of the same scene, other "
+             "axes and seed: the baseline's and the variant's unsafe-reaction rate "
+             "(`unsafe_adversary`) per run, their mean paired difference (variant - "
+             "baseline) with its 95 % bootstrap interval; `ta4tp - nominal`: the attack's "
+             "increase of the rate over the same seed's nominal run, variant against baseline "
+             "(negative: the variant takes some of the attack's effect away).", ""]
+    if table.empty:
+        return lines + ["No matched pairs."]
+    return lines + _table(
+        ["value", "run", "pairs", "baseline", "variant", "variant - baseline", "95 % interval"],
+        [[_text(r.value), _text(r.run), str(r.n), _f(r.base), _f(r.variant),
+          _f(r.mean, sign=True), _interval(r.low, r.high, sign=True)]
+         for r in table.itertuples()])
 
 
 def _quantiles(values: pd.Series) -> tuple[float, float, float]:
@@ -338,19 +428,22 @@ def _plots(out: Path, rates: pd.DataFrame, deltas: pd.DataFrame, episodes: pd.Da
 
 
 def write_report(root: Path, out: Path | None = None,
-                 log: Callable[[str], None] | None = None) -> Path:
+                 log: Callable[[str], None] | None = None,
+                 baseline: tuple[str, str] | None = None) -> Path:
     """Write the report of the runs under ``root`` into ``out`` (default ``root/report``).
 
     Args:
         root: a sweep folder (``index.jsonl``) or a folder of run and pair folders.
         out: the report's folder (created; its files are replaced).
         log: called with a line per phase (None: silent).
+        baseline: ``(axis, value)`` of a ``vary`` axis to compare the other values with.
 
     Returns:
         The report's folder.
 
     Raises:
-        ReportError: ``root`` missing, no runs found, or a malformed file.
+        ReportError: ``root`` missing, no runs found, a malformed file, or a baseline
+            the runs do not vary.
     """
     root = Path(root)
     out = Path(out) if out is not None else root / "report"
@@ -360,6 +453,7 @@ def write_report(root: Path, out: Path | None = None,
     episodes = data.episodes
     rates = rate_table(episodes) if len(episodes) else pd.DataFrame(columns=["rate"])
     deltas = delta_table(episodes) if len(episodes) else pd.DataFrame(columns=["mean"])
+    against = baseline_table(episodes, *baseline) if baseline and len(episodes) else None
     out.mkdir(parents=True, exist_ok=True)
     for name in PLOTS.values():  # a plot left by an earlier report would not match
         (out / name).unlink(missing_ok=True)
@@ -369,6 +463,8 @@ def write_report(root: Path, out: Path | None = None,
     lines = _summary(data, root)
     if len(episodes):
         lines += _rates_section(rates, written) + _delta_section(deltas, written)
+        if against is not None:
+            lines += _baseline_section(against, *baseline)
         lines += _j_section(j_table(episodes, data.ticks), written)
         lines += _ttc_section(ttc_table(episodes), written)
         lines += _replay_section(replay_table(episodes))
@@ -385,13 +481,17 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("dir", type=Path, help="a sweep folder or a folder of runs")
     parser.add_argument("--out", type=Path, default=None,
                         help="the report's folder (default: DIR/report)")
+    parser.add_argument("--baseline", default=None, metavar="AXIS=VALUE",
+                        help="compare every other value of this vary axis with VALUE, paired "
+                             "by seed (e.g. predictor.defense.type=none)")
     return parser.parse_args(argv)
 
 
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     try:
-        out = write_report(args.dir, args.out, log=print)
+        baseline = parse_baseline(args.baseline) if args.baseline is not None else None
+        out = write_report(args.dir, args.out, log=print, baseline=baseline)
     except ReportError as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT

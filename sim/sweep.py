@@ -252,7 +252,7 @@ def _run(sweep: Sweep, root: Path, args: argparse.Namespace) -> int:
     if not args.no_report:
         from sim.report import write_report
 
-        print(f"report: {write_report(root)}")
+        print(f"report: {write_report(root, baseline=sweep.baseline)}")
     print(f"{root}: {len(sweep.jobs) - len(failed)} of {len(sweep.jobs)} jobs done"
           f"{f', {len(failed)} failed: ' + ', '.join(failed) if failed else ''}")
     return EXIT_FAILED_JOBS if failed else 0

@@ -12,6 +12,7 @@ A sweep file (YAML)::
     vary:                           # optional: scenario field -> values; all combinations
       demand.scale: [0.5, 1.0, 2.0]
       predictor.name: [cv, grip-sumo-6-6]
+    baseline: predictor.name=cv     # optional: the report compares the other values with it
 
 Every scene is validated with every combination of ``vary`` before anything runs; path
 values in ``vary`` are read as the scenario reads its own paths (relative to the scenario
@@ -38,7 +39,7 @@ from sim.scenario import (
     load_scenario,
 )
 
-_KNOWN = ("name", "scenes", "seeds", "pair", "record", "duration", "vary")
+_KNOWN = ("name", "scenes", "seeds", "pair", "record", "duration", "vary", "baseline")
 _UNSAFE_CHARACTERS = re.compile(r"[^A-Za-z0-9._=-]+")
 
 
@@ -90,11 +91,13 @@ class Sweep:
         name: the sweep's name.
         file: the sweep file.
         jobs: every job, in the order scenes x variants x seeds.
+        baseline: ``(axis, value)`` the report compares the axis's other values with.
     """
 
     name: str
     file: Path
     jobs: tuple[Job, ...]
+    baseline: tuple[str, str] | None = None
 
 
 def _fail(file: Path, where: str, expected: str) -> SweepError:
@@ -139,6 +142,22 @@ def _variants(file: Path, value: Any) -> list[dict[str, Any]]:
     axes = list(value)
     return [dict(zip(axes, combination, strict=True))
             for combination in itertools.product(*(value[axis] for axis in axes))]
+
+
+def _baseline(file: Path, data: dict) -> tuple[str, str] | None:
+    """The ``baseline: AXIS=VALUE`` of the sweep, checked against its ``vary``."""
+    text = data.get("baseline")
+    if text is None:
+        return None
+    vary = data.get("vary") or {}
+    axis, sep, value = str(text).partition("=") if isinstance(text, str) else ("", "", "")
+    if not sep or axis not in vary:
+        raise _fail(file, "baseline", f"AXIS=VALUE with AXIS one of vary's axes "
+                                      f"({', '.join(vary) or 'none'}), got {text!r}")
+    if value not in [str(v) for v in vary[axis]]:
+        raise _fail(file, "baseline", f"a value of vary.{axis} "
+                                      f"({', '.join(map(str, vary[axis]))}), got {value!r}")
+    return axis, value
 
 
 def _shown(path: Path) -> str:
@@ -208,6 +227,7 @@ def load_sweep(path: str | Path) -> Sweep:
     pair, record = _flag(file, data, "pair"), _flag(file, data, "record")
     duration = _duration(file, data)
     variants = _variants(file, data.get("vary"))
+    baseline = _baseline(file, data)
     labels = [_label(v) for v in variants]
     if len(set(labels)) != len(labels):
         raise _fail(file, "vary", "values that stay distinct as folder names "
@@ -228,7 +248,7 @@ def load_sweep(path: str | Path) -> Sweep:
                          overrides=variant, variant_label=label, seed=seed, pair=pair,
                          record=record, duration=duration)
                      for seed in seeds]
-    return Sweep(name=name, file=file, jobs=tuple(jobs))
+    return Sweep(name=name, file=file, jobs=tuple(jobs), baseline=baseline)
 
 
 def _scenario(file: Path, index: int, scene: str, scene_file: Path, variant: dict[str, Any],

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -15,7 +16,14 @@ import pytest
 from PIL import Image
 
 from sim import run
-from sim.report import delta_table, main, rate_table, write_report
+from sim.report import (
+    BaselineError,
+    baseline_table,
+    delta_table,
+    main,
+    rate_table,
+    write_report,
+)
 from sim.report_data import ReportError, collect, read_index
 from sim.stats import paired_delta, wilson_interval
 from tests.sim.conftest import REPO, SCENARIOS
@@ -280,3 +288,35 @@ def test_the_command_line_prints_the_report_folder(runs: Path, tmp_path: Path) -
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip().splitlines()[-1].startswith(str(tmp_path / "out"))
     assert (tmp_path / "out" / "report.md").is_file()
+
+
+def _defence_episodes() -> pd.DataFrame:
+    """Two seeds x {none, smooth} x {nominal, ta4tp}: the attack fires on both seeds bare and
+    on one seed smoothed; nominal fires once, smoothed, on seed 2."""
+    unsafe = {("none", 1, "nominal"): False, ("none", 1, "ta4tp"): True,
+              ("none", 2, "nominal"): False, ("none", 2, "ta4tp"): True,
+              ("smooth", 1, "nominal"): False, ("smooth", 1, "ta4tp"): False,
+              ("smooth", 2, "nominal"): True, ("smooth", 2, "ta4tp"): True}
+    return pd.DataFrame([{"scene": "s", "seed": seed, "run": run, "counted": True, "pair": True,
+                          "variant.predictor.defense.type": value, "unsafe_adversary": fired}
+                         for (value, seed, run), fired in unsafe.items()])
+
+
+def test_the_baseline_comparison_is_paired_by_seed() -> None:
+    table = baseline_table(_defence_episodes(), "predictor.defense.type", "none")
+    rows = {row.run: row for row in table.itertuples()}
+    assert set(table["value"]) == {"smooth"}
+    assert (rows["nominal"].base, rows["nominal"].variant, rows["nominal"].mean) == (0, 0.5, 0.5)
+    assert (rows["ta4tp"].base, rows["ta4tp"].variant, rows["ta4tp"].mean) == (1, 0.5, -0.5)
+    # increase over nominal: bare 1 and 1, smoothed 0 and 0
+    increase = rows["ta4tp - nominal"]
+    assert (increase.n, increase.base, increase.variant, increase.mean) == (2, 1.0, 0.0, -1.0)
+
+
+@pytest.mark.parametrize(("baseline", "message"), [
+    (("predictor.name", "cv"), "vary no axis 'predictor.name'"),
+    (("predictor.defense.type", "blur"), "has no value 'blur' (it has: none, smooth)"),
+])
+def test_a_baseline_the_runs_do_not_vary_is_refused(baseline, message) -> None:
+    with pytest.raises(BaselineError, match=re.escape(message)):
+        baseline_table(_defence_episodes(), *baseline)

@@ -33,7 +33,7 @@ def test_scenes_variants_and_seeds_multiply_into_keyed_jobs(tmp_path: Path) -> N
 
 
 @pytest.mark.parametrize("name", ["closed_loop_attack", "phantom_cut_in_quick",
-                                  "traffic_density"])
+                                  "traffic_density", "defended_closed_loop"])
 def test_the_shipped_sweeps_are_valid(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(REPO)
     sweep = load_sweep(SWEEPS / f"{name}.yaml")
@@ -66,12 +66,26 @@ def test_the_attack_study_is_seven_scenes_by_twenty_seeds() -> None:
     ("scenes: [nope.yaml]\nseeds: [1]\n", "field 'scenes[0]': "),
     ("scenes: [scene.yaml\n", "malformed YAML"),
     ("name: a/b\nscenes: [scene.yaml]\nseeds: [1]\n", "field 'name'"),
+    ("scenes: [scene.yaml]\nseeds: [1]\nbaseline: victim.lane=0\n",
+     "field 'baseline': expected AXIS=VALUE with AXIS one of vary's axes (none)"),
+    ("scenes: [scene.yaml]\nseeds: [1]\nvary: {victim.lane: [0, 1]}\nbaseline: victim.lane\n",
+     "field 'baseline': expected AXIS=VALUE"),
+    ("scenes: [scene.yaml]\nseeds: [1]\nvary: {victim.lane: [0, 1]}\nbaseline: victim.lane=2\n",
+     "field 'baseline': expected a value of vary.victim.lane (0, 1), got '2'"),
 ])
 def test_a_bad_sweep_names_its_file_and_field(tmp_path: Path, text: str, message: str) -> None:
     path = _sweep(tmp_path, text)
     with pytest.raises(SweepError) as error:
         load_sweep(path)
     assert str(error.value).startswith(str(path)) and message in str(error.value)
+
+
+def test_a_baseline_names_an_axis_value(tmp_path: Path) -> None:
+    sweep = load_sweep(_sweep(tmp_path, "scenes: [scene.yaml]\nseeds: [1]\n"
+                                        "vary: {victim.lane: [0, 1]}\nbaseline: victim.lane=0\n"))
+    assert sweep.baseline == ("victim.lane", "0")
+    assert load_sweep(SWEEPS / "defended_closed_loop.yaml").baseline == (
+        "predictor.defense.type", "none")
 
 
 def test_a_scene_error_names_the_scene_file_and_field_too(tmp_path: Path) -> None:
