@@ -75,6 +75,36 @@ def _integer(value: float, name: str, where: str) -> int:
     return int(value)
 
 
+def _parse_line(parts: list[str], where: str) -> tuple[int, int, int, float, float]:
+    """(frame, object id, object type, x, y) of one data line split into its fields.
+
+    Raises:
+        TrackFormatError: not the 10 finite numbers of :data:`FIELDS`, a negative or
+            non-integer id, or a type outside 1-5; the message starts with ``where``.
+    """
+    if len(parts) != len(FIELDS):
+        raise TrackFormatError(
+            f"{where}: expected {len(FIELDS)} fields ({' '.join(FIELDS)}), got {len(parts)}"
+        )
+    values: list[float] = []
+    for name, text in zip(FIELDS, parts, strict=True):
+        try:
+            value = float(text)
+        except ValueError:
+            raise TrackFormatError(f"{where}: field {name} is not a number: {text!r}") from None
+        if not math.isfinite(value):
+            raise TrackFormatError(f"{where}: field {name} is not finite: {text!r}")
+        values.append(value)
+    frame = _integer(values[0], "frame_id", where)
+    object_id = _integer(values[1], "object_id", where)
+    object_type = _integer(values[2], "object_type", where)
+    if frame < 0 or object_id < 0:
+        raise TrackFormatError(f"{where}: frame_id and object_id must be >= 0")
+    if object_type not in OBJECT_TYPES:
+        raise TrackFormatError(f"{where}: field object_type must be 1-5, got {object_type}")
+    return frame, object_id, object_type, values[3], values[4]
+
+
 def read_tracks(path: Path) -> Tracks:
     """Read and validate one Apolloscape-format file (``.txt`` or ``.txt.gz``).
 
@@ -98,26 +128,8 @@ def read_tracks(path: Path) -> Tracks:
         if not parts or parts[0].startswith("#"):
             continue
         where = f"{path}:{number}"
-        if len(parts) != len(FIELDS):
-            raise TrackFormatError(
-                f"{where}: expected {len(FIELDS)} fields ({' '.join(FIELDS)}), got {len(parts)}"
-            )
-        values: list[float] = []
-        for name, text in zip(FIELDS, parts, strict=True):
-            try:
-                value = float(text)
-            except ValueError:
-                raise TrackFormatError(f"{where}: field {name} is not a number: {text!r}") from None
-            if not math.isfinite(value):
-                raise TrackFormatError(f"{where}: field {name} is not finite: {text!r}")
-            values.append(value)
-        frame = _integer(values[0], "frame_id", where)
-        object_id = _integer(values[1], "object_id", where)
-        object_type = _integer(values[2], "object_type", where)
-        if frame < 0 or object_id < 0:
-            raise TrackFormatError(f"{where}: frame_id and object_id must be >= 0")
-        if object_type not in OBJECT_TYPES:
-            raise TrackFormatError(f"{where}: field object_type must be 1-5, got {object_type}")
+        row = _parse_line(parts, where)
+        frame, object_id = row[0], row[1]
         key = (frame, object_id)
         if key in seen:
             raise TrackFormatError(
@@ -125,7 +137,7 @@ def read_tracks(path: Path) -> Tracks:
                 f"(first on line {seen[key]})"
             )
         seen[key] = number
-        rows.append((frame, object_id, object_type, values[3], values[4]))
+        rows.append(row)
     if not rows:
         raise TrackFormatError(f"{path}: no data lines")
     frames = np.unique([row[0] for row in rows])

@@ -233,7 +233,8 @@ def train(
     return card
 
 
-def main(argv: list[str] | None = None) -> None:
+def _parser() -> argparse.ArgumentParser:
+    """The command line of ``python -m predictors.train``."""
     parser = argparse.ArgumentParser(prog="python -m predictors.train", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--model", choices=tuple(MODELS), required=True)
@@ -254,6 +255,16 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--val-windows", type=int, default=None,
                         help="evenly spaced validation windows for model selection (default: all)")
     parser.add_argument("--hparams", type=str, default="{}", help='JSON, e.g. \'{"hidden": 32}\'')
+    return parser
+
+
+def parse_args(argv: list[str] | None) -> tuple[argparse.Namespace, dict]:
+    """The options, checked, and ``--hparams`` as a dict.
+
+    Raises:
+        SystemExit: status 2 with the usage and the bad option on stderr.
+    """
+    parser = _parser()
     args = parser.parse_args(argv)
     try:
         hparams = json.loads(args.hparams)
@@ -279,6 +290,12 @@ def main(argv: list[str] | None = None) -> None:
     if target.exists() and not args.force:
         parser.error(f"--out: {target} exists; pass --force to replace it (or choose another "
                      "--out)")
+    return args, hparams
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Train one model on one data set and write its checkpoint and model card."""
+    args, hparams = parse_args(argv)
     try:  # a missing folder or split, a malformed track file (file:line in the message)
         splits = load_splits(args.data, args.data_dir, args.val_windows)
     except (FileNotFoundError, ValueError) as error:
