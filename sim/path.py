@@ -56,6 +56,9 @@ class PathFrame:
         self._x0, self._y0 = self.points[:-1, 0].copy(), self.points[:-1, 1].copy()
         self._tx, self._ty = self.tangent[:, 0].copy(), self.tangent[:, 1].copy()
         self._heading = np.arctan2(self._ty, self._tx)
+        # a foot is clipped to its segment, but extrapolated before the first and beyond the last
+        self._lowest, self._highest = np.zeros(len(self.seg_len)), self.seg_len.copy()
+        self._lowest[0], self._highest[-1] = -np.inf, np.inf
         self._profiles: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
 
     def to_frame(self, xy: np.ndarray) -> np.ndarray:
@@ -64,9 +67,7 @@ class PathFrame:
         x, y = xy[:, 0:1], xy[:, 1:2]
         rx, ry = x - self._x0, y - self._y0  # (N, K) from each segment's start
         along = rx * self._tx + ry * self._ty
-        clipped = np.minimum(np.maximum(along, 0.0), self.seg_len)
-        clipped[:, 0] = np.minimum(along[:, 0], self.seg_len[0])  # extrapolated before
-        clipped[:, -1] = np.maximum(along[:, -1], clipped[:, -1])  # and beyond the ends
+        clipped = np.minimum(np.maximum(along, self._lowest), self._highest)
         dx = x - (self._x0 + clipped * self._tx)
         dy = y - (self._y0 + clipped * self._ty)
         k = np.argmin(np.sqrt(dx * dx + dy * dy), axis=1)

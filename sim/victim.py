@@ -225,28 +225,43 @@ class Victim:
         path, s_me = self._section(world, path)
         horizon = self.predictor.F * self.predictor.dt
         times = np.arange(1, round(horizon / CONFLICT_DT) + 1) * CONFLICT_DT
+        ids = [vid for vid in self.predictions if vid not in stopping_at_red]
+        rows = [world.index(vid) for vid in ids]
+        xys, sd_all, headings = self._projected(world, path, ids, rows, times)
+        n = len(times)
         intruders, conflicts = [], []
         self._predicted_accel = {}
-        for vid, points in self.predictions.items():
-            if vid in stopping_at_red:
-                continue
-            i = world.index(vid)
-            track = np.concatenate([world.xy[i][None], points])
-            knots = np.arange(len(track)) * self.predictor.dt
-            xy = np.stack([np.interp(times, knots, track[:, c]) for c in (0, 1)], axis=1)
-            sd = path.to_frame(xy)
-            along = path.to_frame(track[:3])[:, 0]  # now, 0.5 s and 1 s ahead
+        for k, (vid, i) in enumerate(zip(ids, rows, strict=True)):
+            sd, along = sd_all[k, :n], sd_all[k, n:, 0]
             seen = observed[vid] >= MIN_OBSERVED_TICKS
             if seen:
                 self._predicted_accel[vid] = float(along[2] - 2 * along[1] + along[0]) \
                     / self.predictor.dt**2
             if self._intrudes(world, i, sd, s_me, times):
                 intruders.append(vid)
-            conflict = self._conflict(world, path, i, sd, xy, s_me, float(along[0]), times)
+            conflict = self._conflict(world, i, sd, xys[k], s_me, float(along[0]),
+                                      float(headings[k]), times)
             if conflict is not None and seen:
                 conflicts.append(conflict)
         self.intruders = tuple(intruders)
         self._conflicts = conflicts
+
+    def _projected(self, world: WorldState, path: PathFrame, ids: list[str], rows: list[int],
+                   times: np.ndarray) -> tuple[list[np.ndarray], np.ndarray, np.ndarray]:
+        """The predictions of agents ``ids`` (world ``rows``) interpolated to ``times`` ``(K,)``
+        s from now: ``(K, 2)`` world m each; ``(A, K + 3, 2)`` (s, d) m on ``path`` of those
+        points and of the agents now, in 0.5 s and in 1 s (one projection for all); ``(A,)``
+        rad, the path's direction where each agent is now."""
+        tracks = [np.concatenate([world.xy[i][None], self.predictions[vid]])
+                  for vid, i in zip(ids, rows, strict=True)]
+        xys = [np.stack([np.interp(times, np.arange(len(track)) * self.predictor.dt,
+                                   track[:, c]) for c in (0, 1)], axis=1) for track in tracks]
+        if not ids:
+            return xys, np.empty((0, len(times) + 3, 2)), np.empty(0)
+        sd = path.to_frame(np.concatenate(
+            [np.concatenate([xy, track[:3]]) for xy, track in zip(xys, tracks, strict=True)]
+        )).reshape(len(ids), len(times) + 3, 2)
+        return xys, sd, path.heading_at(sd[:, len(times), 0])
 
     def _run_predictor(self, history: AgentHistory, agents: tuple[str, ...]) -> dict[str, int]:
         """Predict the victim and ``agents`` into :attr:`predictions` (``(F, 2)`` m each,
@@ -271,19 +286,19 @@ class Victim:
         return bool((in_corridor & (offset > -half_lengths) & (offset < half_lengths + ahead_gap)
                      & (sd[:, 0] < s_me + self.lookahead(speed))).any())
 
-    def _conflict(self, world: WorldState, path: PathFrame, i: int, sd: np.ndarray,
-                  xy: np.ndarray, s_me: float, s_now: float, times: np.ndarray
+    def _conflict(self, world: WorldState, i: int, sd: np.ndarray, xy: np.ndarray,
+                  s_me: float, s_now: float, heading: float, times: np.ndarray
                   ) -> PredictedConflict | None:
         """The ``predicted`` rule's conflict of agent row ``i`` (predicted at ``sd`` ``(K, 2)``
-        (s, d) m, ``xy`` ``(K, 2)`` world m, at ``times`` ``(K,)`` s from now; ``s_now``: m
-        along the path now), or None: a vehicle (no person, not oncoming) now ahead of the
-        victim's front, predicted with its box across the victim's (not merely in its lane)
-        ahead of where the victim is now."""
+        (s, d) m, ``xy`` ``(K, 2)`` world m, at ``times`` ``(K,)`` s from now; now ``s_now`` m
+        along the path, whose direction there is ``heading`` rad), or None: a vehicle (no
+        person, not oncoming) now ahead of the victim's front, predicted with its box across
+        the victim's (not merely in its lane) ahead of where the victim is now."""
         me = world.index(self.id)
         half_lengths = 0.5 * (world.length[me] + world.length[i])
         on_path = np.abs(sd[:, 1]) < 0.5 * (world.width[me] + world.width[i]) + PREDICTED_MARGIN
         ahead = on_path & (sd[:, 0] - s_me > half_lengths)
-        oncoming = math.cos(float(world.yaw[i] - path.heading_at(s_now)[0])) < ONCOMING_COS
+        oncoming = math.cos(float(world.yaw[i] - heading)) < ONCOMING_COS
         if not (ahead.any() and s_now - s_me > half_lengths) or oncoming \
                 or world.kind[i] == PEDESTRIAN:
             return None

@@ -73,20 +73,25 @@ class FutureMotion:
         self.heading = np.array(world.yaw, dtype=float)
         tracks: dict[str, deque[np.ndarray]] = {}
         sideways: dict[str, tuple[str, float, float]] = {}
-        for row in rows:
+        rows = np.asarray(rows, dtype=int)
+        now = world.xy[rows]  # a copy: the tracks keep its rows
+        first = np.empty_like(now)
+        for k, (row, lateral) in enumerate(zip(rows.tolist(),
+                                               world.lateral_offset[rows].tolist(), strict=True)):
             vid = world.ids[row]
             track = self._tracks.get(vid) or deque(maxlen=self._length)
-            track.append(world.xy[row].copy())
+            track.append(now[k])
             tracks[vid] = track
-            shift = track[-1] - track[0]
-            if np.hypot(*shift) >= MIN_DISPLACEMENT:
-                self.heading[row] = np.arctan2(shift[1], shift[0])
-            lane, lateral = world.lane_id[row], float(world.lateral_offset[row])
+            first[k] = track[0]
+            lane = world.lane_id[row]
             before = self._sideways.get(vid)
             rate = 0.0
             if before is not None:  # a lane switch mid-change jumps the offset: keep the rate
                 rate = (lateral - before[1]) / self.dt if before[0] == lane else before[2]
             sideways[vid] = (lane, lateral, rate if math.isfinite(rate) else 0.0)
+        shift = now - first
+        moved = np.hypot(shift[:, 0], shift[:, 1]) >= MIN_DISPLACEMENT
+        self.heading[rows[moved]] = np.arctan2(shift[moved, 1], shift[moved, 0])
         self._tracks, self._sideways = tracks, sideways
 
     def poses(self, rows: np.ndarray, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
