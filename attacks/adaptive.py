@@ -25,19 +25,22 @@ from predictors.base import Predictor
 
 ADAPTIVE_WEIGHT = 10.0
 """Metres of loss per unit of the score's excess over ``margin`` x threshold."""
-ADAPTIVE_MARGIN = 0.8
-"""The hinge starts at this fraction of the threshold (room for the detector's own noise)."""
+ADAPTIVE_MARGIN: dict[str, float] = {"spread": 0.8, "kinematic": 0.98}
+"""Per score, the fraction of the threshold where the hinge starts: room for the detector's
+own noise (the spread score's seed is unknown to the attacker; the kinematic score is exact)."""
 
 
 def adaptive_ta4tp(
     model: Predictor, problem: AttackProblem, config: AttackConfig, detector: Detector,
-    weight: float = ADAPTIVE_WEIGHT, margin: float = ADAPTIVE_MARGIN, eot_seed: int = 1,
+    weight: float = ADAPTIVE_WEIGHT, margin: float | None = None, eot_seed: int = 1,
     start: np.ndarray | None = None,
 ) -> AttackResult:
     """TA4TP against ``model`` with the detector's hinge in the loss.
 
     Args:
         detector: a calibrated detector (finite threshold > 0).
+        margin: where the hinge starts, a fraction of the threshold; None:
+            :data:`ADAPTIVE_MARGIN` of the detector's score.
         eot_seed: the attacker's noise stream: evaluation i draws seed (eot_seed, i).
         start: ``(B, P, 2)`` metres, the Delta to start from; None: the result of
             ``ta4tp(model, problem, config)`` (run here).
@@ -48,6 +51,7 @@ def adaptive_ta4tp(
     """
     if not np.isfinite(detector.threshold) or detector.threshold <= 0:
         raise ValueError(f"the detector needs a finite threshold > 0, got {detector.threshold}")
+    margin = ADAPTIVE_MARGIN[detector.score] if margin is None else margin
     target, weights = problem.target.double(), problem.weights.double()
     calls = itertools.count()
 
