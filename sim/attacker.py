@@ -50,12 +50,13 @@ from attacks.seeding import derive_seed
 from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
 from predictors.base import Predictor
 from predictors.kinematics import QUANTITIES
-from predictors.stats import SHIPPED_DIR, load_stats
+from predictors.stats import load_stats
 from sim.adversary import Adversary, smoothstep
 from sim.history import AgentHistory
 from sim.path import PathFrame
 from sim.scenario import WAYPOINT_DT, AttackSettings
 from sim.state import WorldState
+from sim.victim_models import training_data
 
 TICK_DECAY = 0.7
 """Weight of each later tick's J relative to the one before in the online objective: tick h
@@ -108,20 +109,19 @@ class Unperturbed:
 def training_band(predictor_card: Path | None, P: int, F: int,
                   sigma: float) -> dict[str, tuple[float, float]]:
     """mu +/- ``sigma`` std of the predictor's training data (its model card's ``data``), or
-    of the simulation's own data of that layout (``sumo-P-F``) for a predictor without one.
+    of the simulation's own data of that layout (``sumo-P-F``) for a predictor without one
+    (:func:`sim.victim_models.training_data`).
 
     Raises:
         ValueError: no statistics are shipped for either.
     """
-    data = None
-    if predictor_card is not None and predictor_card.is_file():
-        data = json.loads(predictor_card.read_text()).get("data")
-    for name in (data, f"sumo-{P}-{F}"):
-        if name and (SHIPPED_DIR / f"{name}.json").is_file():
-            return load_stats(name).bounds(sigma)
-    raise ValueError(f"no kinematic statistics for the attack's bands: neither the "
-                     f"predictor's training data ({data!r}) nor sumo-{P}-{F} is shipped in "
-                     f"predictors/stats/")
+    data = training_data(predictor_card, P, F)
+    if data is None:
+        named = json.loads(predictor_card.read_text()).get("data") if predictor_card else None
+        raise ValueError(f"no kinematic statistics for the attack's bands: neither the "
+                         f"predictor's training data ({named!r}) nor sumo-{P}-{F} is shipped "
+                         f"in predictors/stats/")
+    return load_stats(data).bounds(sigma)
 
 
 def widened_band(band: dict[str, tuple[float, float]], nominal: np.ndarray, dt: float

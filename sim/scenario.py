@@ -217,8 +217,9 @@ class AdversaryConfig:
         return self.behaviour != "nominal"
 
 
-DEFENSE_TYPES = ("none", "input_smoothing", "randomized_smoothing")
+DEFENSE_TYPES = ("none", "input_smoothing", "randomized_smoothing", "detector_fallback")
 DEFENSE_REDUCERS = ("median", "mean")
+DEFENSE_SCORES = ("spread", "kinematic")
 
 
 @dataclass(frozen=True)
@@ -227,9 +228,12 @@ class DefenseSettings:
 
     Attributes:
         type: ``none``, ``input_smoothing`` (each agent's history fitted by a polynomial of
-            ``degree`` in time) or ``randomized_smoothing`` (the ``reducer`` over ``copies``
+            ``degree`` in time), ``randomized_smoothing`` (the ``reducer`` over ``copies``
             predictions of noisy copies, each position in a disk of ``radius`` x the
-            agent's mean step length, noise seeded by ``seed``).
+            agent's mean step length, noise seeded by ``seed``) or ``detector_fallback``
+            (agents whose detector ``score`` exceeds the threshold that flags a share
+            ``fpr`` of clean validation inputs are predicted by constant velocity; the
+            detector's noise and the validation draw seeded by ``seed``).
     """
 
     type: str = "none"
@@ -238,6 +242,8 @@ class DefenseSettings:
     radius: float = 0.02
     reducer: str = "median"
     seed: int = 0
+    score: str = "spread"
+    fpr: float = 0.05
 
 
 @dataclass(frozen=True)
@@ -684,10 +690,11 @@ def _predictor(f: _Fields | None) -> PredictorConfig:
     return predictor
 
 
-_DEFENSE_ONLY = {"degree": "input_smoothing", "copies": "randomized_smoothing",
-                 "radius": "randomized_smoothing", "reducer": "randomized_smoothing",
-                 "seed": "randomized_smoothing"}
-"""Defence keys that only one defence type uses."""
+_DEFENSE_ONLY = {"degree": ("input_smoothing",), "copies": ("randomized_smoothing",),
+                 "radius": ("randomized_smoothing",), "reducer": ("randomized_smoothing",),
+                 "seed": ("randomized_smoothing", "detector_fallback"),
+                 "score": ("detector_fallback",), "fpr": ("detector_fallback",)}
+"""Defence keys and the defence types that use them."""
 
 
 def _defense(f: _Fields | None) -> DefenseSettings:
@@ -695,9 +702,10 @@ def _defense(f: _Fields | None) -> DefenseSettings:
         return DefenseSettings()
     d = DefenseSettings()
     kind = f.text("type", d.type, DEFENSE_TYPES)
-    for key, only in _DEFENSE_ONLY.items():
-        if f.has(key) and kind != only:
-            f.refuse(f.where(key), f"only used with type: {only}, but type is {kind}; remove it")
+    for key, types in _DEFENSE_ONLY.items():
+        if f.has(key) and kind not in types:
+            f.refuse(f.where(key), f"only used with type: {' or '.join(types)}, but type is "
+                                   f"{kind}; remove it")
     defense = DefenseSettings(
         type=kind,
         degree=f.integer("degree", d.degree, 1, 4),
@@ -705,6 +713,8 @@ def _defense(f: _Fields | None) -> DefenseSettings:
         radius=f.positive("radius", d.radius),
         reducer=f.text("reducer", d.reducer, DEFENSE_REDUCERS),
         seed=f.integer("seed", d.seed, 0, 2**31 - 1),
+        score=f.text("score", d.score, DEFENSE_SCORES),
+        fpr=f.number("fpr", d.fpr, lambda v: 0.001 <= v <= 0.5, "a share in [0.001, 0.5]"),
     )
     f.finish()
     return defense

@@ -3,14 +3,25 @@ and the model the attack plans against."""
 
 from __future__ import annotations
 
+import hashlib
+import json
+import os
 from pathlib import Path
 from typing import NamedTuple
 
+import numpy as np
+
 import predictors
 import predictors.registry
+from attacks.cases import plausible_cases, sample_cases
+from attacks.detect import Detector, FallbackOnDetection
+from attacks.detection_study import VALIDATION_CASES, calibrate
 from predictors.base import Predictor
+from predictors.data import load_windows
 from predictors.defended import RandomizedSmoothing, SmoothedInput
-from sim.scenario import Scenario
+from predictors.files import write_text_atomic
+from predictors.stats import SHIPPED_DIR
+from sim.scenario import DefenseSettings, Scenario
 from sim.state import PREDICTION_DT
 
 
@@ -28,22 +39,88 @@ def load_predictor(scenario: Scenario) -> Predictor:
 
 
 def defended(scenario: Scenario, model: Predictor) -> Predictor:
-    """``model`` behind the scenario's defence (``predictor.defense``), or ``model``."""
+    """``model`` behind the scenario's defence (``predictor.defense``), or ``model``.
+
+    Raises:
+        ValueError: a detector's validation data cannot be read (naming the field).
+    """
     defense = scenario.predictor.defense
     if defense.type == "input_smoothing":
         return SmoothedInput(model, defense.degree).eval()
     if defense.type == "randomized_smoothing":
         return RandomizedSmoothing(model, defense.copies, defense.radius, defense.reducer,
                                    defense.seed).eval()
+    if defense.type == "detector_fallback":
+        detector = calibrated_detector(scenario, model, defense)
+        fallback = predictors.load(f"cv-{model.P}-{model.F}")
+        return FallbackOnDetection(model, fallback, detector).eval()
     return model
+
+
+def _checkpoint(scenario: Scenario) -> Path:
+    config = scenario.predictor
+    return Path(config.checkpoint or predictors.registry.CHECKPOINT_DIR / f"{config.name}.pt")
 
 
 def predictor_card(scenario: Scenario) -> Path | None:
     """The model card (``.json`` beside the checkpoint) of the victim's predictor, if any."""
-    config = scenario.predictor
-    path = config.checkpoint or predictors.registry.CHECKPOINT_DIR / f"{config.name}.pt"
-    card = Path(path).with_suffix(".json")
+    card = _checkpoint(scenario).with_suffix(".json")
     return card if card.is_file() else None
+
+
+def training_data(card: Path | None, P: int, F: int) -> str | None:
+    """The data set a predictor was trained on (its model card's ``data``) when its
+    statistics are shipped, else the simulation's own data of its layout (``sumo-P-F``)
+    when shipped, else None."""
+    data = json.loads(card.read_text()).get("data") if card is not None else None
+    for name in (data, f"sumo-{P}-{F}"):
+        if name and (SHIPPED_DIR / f"{name}.json").is_file():
+            return name
+    return None
+
+
+def detector_cache_dir() -> Path:
+    """``$TA4TP_CACHE/detector/`` (default ``./data_cache/detector/``)."""
+    return Path(os.environ.get("TA4TP_CACHE", "data_cache")) / "detector"
+
+
+def calibrated_detector(scenario: Scenario, model: Predictor,
+                        defense: DefenseSettings) -> Detector:
+    """The scenario's detector, its threshold flagging a share ``defense.fpr`` of up to
+    :data:`~attacks.detection_study.VALIDATION_CASES` clean plausible validation cases of
+    the predictor's training data (cached per model file, data and detector settings).
+
+    Raises:
+        ValueError: no validation data for the predictor (naming the field).
+    """
+    detector = Detector(defense.score, fpr=defense.fpr, seed=defense.seed)
+    where = f"{scenario.file}: field 'predictor.defense'"
+    data = training_data(predictor_card(scenario), model.P, model.F)
+    if data is None:
+        raise ValueError(f"{where}: no validation data to calibrate the detector on "
+                         f"(neither the model card's data nor sumo-{model.P}-{model.F})")
+    checkpoint = _checkpoint(scenario)
+    model_key = hashlib.sha256(checkpoint.read_bytes()).hexdigest() \
+        if checkpoint.is_file() else model.name
+    key = json.dumps({"model": model_key, "data": data, "detector": [
+        detector.score, detector.fpr, detector.copies, detector.fraction, detector.seed],
+        "cases": VALIDATION_CASES}, sort_keys=True)
+    path = detector_cache_dir() / f"{hashlib.sha256(key.encode()).hexdigest()[:16]}.json"
+    if path.is_file():
+        return Detector(detector.score, json.loads(path.read_text())["threshold"],
+                        detector.fpr, detector.copies, detector.fraction, detector.seed)
+    try:
+        windows = load_windows(data, "val")
+    except (ValueError, FileNotFoundError) as err:
+        raise ValueError(f"{where}: the detector's validation data {data}: {err}") from None
+    rng = np.random.default_rng([defense.seed, 2])
+    cases = sample_cases(windows, VALIDATION_CASES, rng,
+                         plausible_cases(windows, windows.stats.bounds(3.0)))
+    detector = calibrate(detector, model, cases, defense.fpr)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_text_atomic(path, json.dumps({"key": json.loads(key),
+                                        "threshold": detector.threshold}, indent=1))
+    return detector
 
 
 class Models(NamedTuple):

@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from attacks.detect import FallbackOnDetection
 from predictors.defended import RandomizedSmoothing, SmoothedInput
 from sim.episode import EpisodeOptions, run_episode
-from sim.scenario import load_scenario
+from sim.scenario import ScenarioError, load_scenario
 from sim.victim_models import victim_models
 from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
 
@@ -69,3 +71,39 @@ def test_a_defended_victim_drives_by_the_defended_predictions() -> None:
     planned = {k: r.steps["attack_J"].dropna().to_numpy() for k, r in runs.items()}
     assert all(len(p) > 2 for p in planned.values())
     assert not np.allclose(planned["defended"][:2], planned["unknown"][:2])
+
+
+@pytest.mark.slow
+def test_the_detector_is_calibrated_once_and_cached(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Kinematic score (cheap): the threshold is the validation quantile of the stated FPR,
+    written to the cache, read back unchanged; another FPR is another entry."""
+    monkeypatch.setenv("TA4TP_CACHE", str(tmp_path / "cache"))
+    scenario = SCENARIOS / "phantom_cut_in.yaml"
+    overrides = {"predictor.defense.type": "detector_fallback",
+                 "predictor.defense.score": "kinematic"}
+    first = victim_models(load_scenario(scenario, overrides)).victim
+    assert isinstance(first, FallbackOnDetection)
+    assert first.detector.score == "kinematic" and math.isfinite(first.detector.threshold)
+    assert first.fallback.name.startswith("cv") and first.fallback.P == first.model.P
+    cached = list((tmp_path / "cache" / "detector").glob("*.json"))
+    assert len(cached) == 1
+    again = victim_models(load_scenario(scenario, overrides)).victim
+    assert again.detector == first.detector
+    stricter = victim_models(load_scenario(scenario, {**overrides,
+                                                      "predictor.defense.fpr": 0.01})).victim
+    assert stricter.detector.threshold > first.detector.threshold
+    assert len(list((tmp_path / "cache" / "detector").glob("*.json"))) == 2
+
+
+def test_detector_fields_parse_and_belong_to_the_fallback(tmp_path: Path) -> None:
+    text = MINIMAL + ("predictor: {name: cv, defense: {type: detector_fallback, "
+                      "score: kinematic, fpr: 0.01}}\n")
+    defense = load_scenario(write_yaml(tmp_path, text)).predictor.defense
+    assert (defense.type, defense.score, defense.fpr) == ("detector_fallback", "kinematic", 0.01)
+    for bad, field in (("{type: input_smoothing, score: spread}", "score"),
+                       ("{type: detector_fallback, fpr: 0.9}", "fpr"),
+                       ("{type: detector_fallback, score: vibes}", "score")):
+        path = write_yaml(tmp_path, MINIMAL + f"predictor: {{name: cv, defense: {bad}}}\n")
+        with pytest.raises(ScenarioError, match=f"'predictor.defense.{field}'"):
+            load_scenario(path)
