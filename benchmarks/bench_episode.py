@@ -7,7 +7,8 @@ by wrapping their methods for the run (only the time inside the loop counts, not
 warm-up): SUMO's own stepping (``libsumo.simulationStep``), reading the state
 (``World.snapshot``), prediction, command, metrics, contacts and recording. The loop's
 cost is reported as ratios measured side by side in the same run: loop / SUMO step and
-loop / (SUMO step + state reading).
+loop / (SUMO step + state reading), and loop / SUMO step in this thread's CPU time
+(``time.thread_time``: other processes on a shared machine do not inflate it).
 
 With ``--attack-scene``, an attack scene runs as nominal, noise and TA4TP (recording on),
 side by side, with the share of the loop's time the attack's planning took
@@ -62,7 +63,9 @@ def timed_parts():
 
 
 class LoopTimer:
-    """Wraps the parts' methods; counts their time only while ``_Loop.run`` runs."""
+    """Wraps the parts' methods; counts their wall time (``totals``) and this thread's CPU
+    time (``cpu``: what other processes on a shared machine do not inflate), in seconds,
+    only while ``_Loop.run`` runs."""
 
     def __init__(self) -> None:
         import sim.episode
@@ -70,6 +73,7 @@ class LoopTimer:
         self.parts = timed_parts()
         self.loop_owner = sim.episode._Loop
         self.totals = dict.fromkeys((*PARTS, "loop"), 0.0)
+        self.cpu = dict.fromkeys((*PARTS, "loop"), 0.0)
         self.ticks = 0
         self._inside = False
         self._originals: dict[str, tuple[object, str, object]] = {}
@@ -82,11 +86,12 @@ class LoopTimer:
         def wrapper(*args, **kwargs):
             if not timer._inside:
                 return original(*args, **kwargs)
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.thread_time()
             try:
                 return original(*args, **kwargs)
             finally:
                 timer.totals[key] += time.perf_counter() - start
+                timer.cpu[key] += time.thread_time() - start_cpu
                 timer.ticks += key == "predict"
 
         setattr(owner, name, wrapper)
@@ -100,11 +105,12 @@ class LoopTimer:
 
         def timed_run(loop, state):
             timer._inside = True
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.thread_time()
             try:
                 return run(loop, state)
             finally:
                 timer.totals["loop"] += time.perf_counter() - start
+                timer.cpu["loop"] += time.thread_time() - start_cpu
                 timer._inside = False
 
         self.loop_owner.run = timed_run
@@ -147,6 +153,7 @@ def run_once(scene: Path, predictor: str | None, duration: float, record: bool,
         "predict_ms_per_tick": 1e3 * t["predict"] / max(timer.ticks, 1),
         "loop_over_sumo": t["loop"] / t["sumo_step"],
         "loop_over_sumo_and_state": t["loop"] / (t["sumo_step"] + t["snapshot"]),
+        "loop_over_sumo_cpu": timer.cpu["loop"] / timer.cpu["sumo_step"],
         "attack_share": result.attack_seconds / t["loop"],
     }
     row["other_ms_per_step"] = row["loop_ms_per_step"] - sum(
@@ -268,7 +275,9 @@ def main() -> None:
         "(EpisodeOptions.torch_threads). Times are inside the step loop only (no warm-up); "
         "loop_over_sumo = loop time / time in libsumo.simulationStep during the loop, "
         "loop_over_sumo_and_state adds reading the state (World.snapshot) to SUMO's side; "
-        "both measured in the same run; attack_share = the attack's planning time / loop time. "
+        "both measured in the same run; loop_over_sumo_cpu is loop_over_sumo in this "
+        "thread's CPU time (what other processes on the machine do not inflate); "
+        "attack_share = the attack's planning time / loop time. "
         "An episode ends early when the victim leaves the "
         f"network (column end). Load average (1 min) {load_before:.1f} before, "
         f"{load_after:.1f} after.\n\n"

@@ -487,4 +487,4 @@ class Victim:
                     max(self.last_accel, 0.0) + MAX_RISE_JERK * dt)
         if not urgent:
             accel = max(accel, self.last_accel - MAX_COMFORT_JERK * dt)
-        return float(np.clip(accel, -self.config.emergency_decel, self.config.max_accel))
+        return float(min(max(accel, -self.config.emergency_decel), self.config.max_accel))

@@ -117,8 +117,8 @@ class Collision(Metric):
         rows = ctx.near[ks]
         rel_before = np.array([self._previous[world.ids[row]][0] for row in rows]) - before[0]
         motion = (world.xy[rows] - after[0]) - rel_before
-        u = np.clip(-(rel_before * motion).sum(-1) / np.maximum((motion**2).sum(-1), 1e-12),
-                    0.0, 1.0)
+        u = np.minimum(np.maximum(
+            -(rel_before * motion).sum(-1) / np.maximum((motion**2).sum(-1), 1e-12), 0.0), 1.0)
         closest = np.hypot(*(rel_before + u[:, None] * motion).T)
         meet = closest < radius[rows] + radius[ctx.victim]  # the circumscribed circles meet
         for k, row in zip(np.array(ks)[meet], rows[meet], strict=True):
