@@ -74,9 +74,8 @@ class MonotoneCubic:
     Per coordinate, a piecewise cubic Hermite whose tangents are the harmonic mean
     of the neighbouring secants, or 0 where the coordinate turns (Fritsch & Butland
     1984, the uniform-grid PCHIP); the end tangents are the end secants. Between two
-    waypoints each coordinate stays between their values, so a script that stops
-    stays put (a Catmull-Rom spline overshot the stop, drove backwards and turned the
-    car around) and position and velocity are continuous.
+    waypoints each coordinate stays between their values (a script that stops stays
+    put, never overshoots), and position and velocity are continuous.
     """
 
     def __init__(self, points: np.ndarray, dt: float = WAYPOINT_DT,
