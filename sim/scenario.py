@@ -242,7 +242,7 @@ class DefenseSettings:
     radius: float = 0.02
     reducer: str = "median"
     seed: int = 0
-    score: str = "spread"
+    score: str = "kinematic"
     fpr: float = 0.05
 
 
