@@ -121,22 +121,11 @@ def fit(
     best_state, best_ade = copy.deepcopy(model.state_dict()), math.inf
     bar = _progress(range(epochs), desc=f"train {model.name}", unit="epoch")
     for epoch in bar:
-        model.train()
-        losses = []
         order = order_rng.permutation(len(train))[:windows_per_epoch]
-        for batch in batches(train, order, batch_size):
-            history, future = augment(batch, generator)
-            loss, _ = model.training_loss(
-                history, batch["mask"], future, batch["future_mask"], batch["focal"], epoch
-            )
-            optimiser.zero_grad()
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(model.parameters(), clip)
-            optimiser.step()
-            losses.append(float(loss.detach()))
+        loss = _train_epoch(model, train, order, batch_size, generator, optimiser, clip, epoch)
         schedule.step()
         scores = accuracy(model, val)
-        log.append({"epoch": epoch, "loss": float(np.mean(losses)), "val_ADE": scores["ADE"],
+        log.append({"epoch": epoch, "loss": loss, "val_ADE": scores["ADE"],
                     "val_FDE": scores["FDE"]})  # NaN stays NaN here; the card writes null
         if scores["ADE"] < best_ade:
             best_ade, best_state = scores["ADE"], copy.deepcopy(model.state_dict())
@@ -149,6 +138,26 @@ def fit(
                                  "nothing worth saving; try a smaller --lr")
     model.load_state_dict(best_state)
     return model.eval(), log
+
+
+def _train_epoch(model: Predictor, train: SceneWindows, order: np.ndarray, batch_size: int,
+                 generator: torch.Generator, optimiser: torch.optim.Optimizer, clip: float,
+                 epoch: int) -> float:
+    """One pass over the training windows ``order`` (augmented, gradient norm clipped at
+    ``clip``); returns the mean training loss."""
+    model.train()
+    losses = []
+    for batch in batches(train, order, batch_size):
+        history, future = augment(batch, generator)
+        loss, _ = model.training_loss(
+            history, batch["mask"], future, batch["future_mask"], batch["focal"], epoch
+        )
+        optimiser.zero_grad()
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), clip)
+        optimiser.step()
+        losses.append(float(loss.detach()))
+    return float(np.mean(losses))
 
 
 def load_splits(
@@ -198,9 +207,22 @@ def train(
     net, log = fit(net, splits["train"], splits["val"], epochs, seed, batch_size, lr,
                    windows_per_epoch=windows_per_epoch)
     seconds = time.perf_counter() - started
+    card = _model_card(net, model, data, splits, log, seconds, epochs, seed, data_dir,
+                       threads, batch_size, lr, windows_per_epoch)
+    save_checkpoint(net, Path(out) / f"{model}-{data}.pt", card)
+    return card
+
+
+def _model_card(net: Predictor, model: str, data: str, splits: dict[str, SceneWindows],
+                log: list[dict], seconds: float, epochs: int, seed: int,
+                data_dir: Path | None, threads: int, batch_size: int, lr: float,
+                windows_per_epoch: int | None) -> dict:
+    """The model card of a trained ``net``: settings, split files, epoch log (NaN as None)
+    and its test ADE/FDE (metres) beside constant velocity's."""
+    P, F = horizon(data)
     finite = [row for row in log if math.isfinite(row["val_ADE"])]
     best = min(finite, key=lambda row: row["val_ADE"]) if finite else None
-    card = {
+    return {
         "name": f"{model}-{data}",
         "model": model,
         "class": class_path(net),
@@ -229,8 +251,6 @@ def train(
                        for k, v in row.items()} for row in log],
         "torch": torch.__version__,
     }
-    save_checkpoint(net, Path(out) / f"{model}-{data}.pt", card)
-    return card
 
 
 def _parser() -> argparse.ArgumentParser:
