@@ -29,24 +29,43 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     return parser.parse_args(argv)
 
 
-def main(argv: list[str] | None = None) -> None:
-    args = parse_args(argv)
-    from attacks.detection_study import main as detect
+def _value(text: str) -> int | float | str:
+    """A csv cell back as the number it was written from (or the text)."""
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
+
+
+def gather(args: argparse.Namespace) -> str:
+    """The runs' tables as one, written to ``benchmarks/results/detection.{md,csv}``."""
     from attacks.detection_study import write_table
 
     rows = []
     for data in args.data:
         for model in args.models:
-            out = detect(["--model", model, "--data", data, "--cases", str(args.cases),
-                          "--seed", str(args.seed), "--threads", str(args.threads),
-                          "--out", str(RESULTS / "detection" / f"{model}-{data}")])
-            with open(out / "detection.csv", newline="") as handle:
-                rows += list(csv.DictReader(handle))
+            with open(RESULTS / "detection" / f"{model}-{data}" / "detection.csv",
+                      newline="") as handle:
+                rows += [{k: _value(v) for k, v in row.items()} for row in csv.DictReader(handle)]
     table = write_table(rows, RESULTS, "detection")
     heading = (f"# Detecting TA4TP inputs ({args.cases} test cases per model and dataset, "
                f"seed {args.seed}; per run: benchmarks/results/detection/<model>-<data>/)\n\n")
     (RESULTS / "detection.md").write_text(heading + table)
-    print(heading + table)
+    return heading + table
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = parse_args(argv)
+    from attacks.detection_study import main as detect
+
+    for data in args.data:
+        for model in args.models:
+            detect(["--model", model, "--data", data, "--cases", str(args.cases),
+                    "--seed", str(args.seed), "--threads", str(args.threads),
+                    "--out", str(RESULTS / "detection" / f"{model}-{data}")])
+    print(gather(args))
 
 
 if __name__ == "__main__":
