@@ -245,7 +245,7 @@ def parse_args() -> argparse.Namespace:
     if args.repeats < 1:
         parser.error(f"--repeats must be >= 1, got {args.repeats}")
     known = {path.stem for path in (REPO / "scenarios").glob("*.yaml")}
-    unknown = sorted(set(args.scenes) | ({args.attack_scene} - {None}) - known)
+    unknown = sorted((set(args.scenes) | {args.attack_scene} - {None}) - known)
     if unknown:
         parser.error(f"--scenes: no shipped scene {unknown}; known: {', '.join(sorted(known))}")
     return args
