@@ -91,7 +91,7 @@ def interval_plot(table: pd.DataFrame, series: str, value: str, path: Path, titl
     _group_axis(axis, [group_label(*g) for g in groups])
     axis.set_xlim(*xlim)
     axis.set_xlabel(xlabel)
-    axis.set_title(title)
+    figure.suptitle(title)  # over the whole figure: long group labels push the axes right
     axis.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), frameon=False)
     return _save(figure, path)
 
