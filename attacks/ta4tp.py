@@ -371,45 +371,78 @@ def _case_loss(
     return pred, loss
 
 
-def _run_once(
-    model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig, restart: int,
-    scene_loss: SceneLoss | None = None,
-) -> dict[str, torch.Tensor]:
-    """One run of Algorithm 1 from the Delta^0 of ``restart``; fields as AttackResult (tensors)."""
+def _initial_delta(problem: AttackProblem, config: AttackConfig, restart: int) -> torch.Tensor:
+    """Delta^0 of ``restart`` (the warm start, else seeded random, plus the rotation),
+    projected onto the sets: ``(B, P, 2)`` m."""
     c = problem.constraints
-    B = c.B
-    penalty = config.constraint_mode == "penalty"  # iterates may leave the bands
-    penalised = config.constraint_mode != "project"  # the loss carries the penalty
-    zero = torch.zeros_like(c.nominal)
     if problem.initial is not None and restart == 0:
         initial = problem.initial.double()
     else:
         initial = random_init(problem, config.init_radius, restart)
         if config.init == "rotate":
             initial = initial + rotation_init(problem)
-    delta, _ = project(c, zero, initial, config.grid_size)
-    best_delta, best_J = zero.clone(), torch.full((B,), math.inf, dtype=torch.float64)
-    best_pred = torch.zeros_like(problem.target)
-    moment1, moment2 = torch.zeros_like(delta), torch.zeros_like(delta)
-    T = basis_matrix(config, c.P)
-    scale = problem.scale()  # (B,) metres per unit of lr and max_step
-    iterations = torch.full((B,), config.k_max, dtype=torch.long)
-    stop_seconds = torch.zeros(B, dtype=torch.float64)
-    active = torch.arange(B)
-    start = time.perf_counter()
+    delta, _ = project(c, torch.zeros_like(c.nominal), initial, config.grid_size)
+    return delta
 
-    def record(index: torch.Tensor, x: torch.Tensor, pred: torch.Tensor, loss: torch.Tensor,
-               feasible: torch.Tensor) -> None:
+
+class _Best:
+    """Each case's best feasible iterate: ``delta (B, P, 2)`` m, its loss ``J (B,)`` m and
+    prediction ``pred (B, F, 2)`` m (``J`` inf until one is recorded)."""
+
+    def __init__(self, problem: AttackProblem) -> None:
+        self.delta = torch.zeros_like(problem.constraints.nominal)
+        self.J = torch.full((problem.constraints.B,), math.inf, dtype=torch.float64)
+        self.pred = torch.zeros_like(problem.target)
+
+    def record(self, index: torch.Tensor, x: torch.Tensor, pred: torch.Tensor,
+               loss: torch.Tensor, feasible: torch.Tensor) -> None:
         """Keep, for cases ``index (b,)``, the iterates ``x (b, P, 2)`` m with predictions
         ``pred (b, F, 2)`` m that are ``feasible (b,)`` and lower ``loss (b,)`` m."""
-        better = feasible & (loss < best_J[index])
-        best_J[index] = torch.where(better, loss, best_J[index])
-        best_delta[index] = torch.where(better[:, None, None], x, best_delta[index])
-        best_pred[index] = torch.where(better[:, None, None], pred.double(), best_pred[index])
+        better = feasible & (loss < self.J[index])
+        self.J[index] = torch.where(better, loss, self.J[index])
+        self.delta[index] = torch.where(better[:, None, None], x, self.delta[index])
+        self.pred[index] = torch.where(better[:, None, None], pred.double(), self.pred[index])
 
+
+def _descend(config: AttackConfig, k: int, c: Constraints, active: torch.Tensor,
+             x: torch.Tensor, grad: torch.Tensor, scale: torch.Tensor,
+             moments: tuple[torch.Tensor, torch.Tensor], delta: torch.Tensor) -> None:
+    """Write the next iterate of cases ``active (b,)`` into ``delta (B, P, 2)`` m: a step of
+    the optimiser along ``grad (b, P, 2)`` from ``x (b, P, 2)`` m, in the basis, ``scale
+    (B,)`` m per unit, clipped to the radius (penalty) or projected onto the sets."""
+    T = basis_matrix(config, c.P)
+    grad = torch.einsum("pq,bpc->bqc", T, grad)  # gradient w.r.t. z, Delta = T z
+    dz = _optimizer_step(config, k, grad, *moments, active)
+    step = torch.einsum("pq,bqc->bpc", T, dz) * scale[active][:, None, None]
+    candidate = x - _limit(step, None if config.max_step is None
+                           else config.max_step * scale[active])
+    sub_c = c.select(active)
+    if config.constraint_mode == "penalty":
+        delta[active] = clip_to_radius(sub_c, candidate)
+    else:
+        anchor = x if config.anchor == "previous" else torch.zeros_like(x)
+        delta[active], _ = project(sub_c, anchor, candidate, config.grid_size)
+
+
+def _run_once(
+    model: Predictor, problem: AttackProblem, loss_fn: LossFn, config: AttackConfig, restart: int,
+    scene_loss: SceneLoss | None = None,
+) -> dict[str, torch.Tensor]:
+    """One run of Algorithm 1 from the Delta^0 of ``restart``; fields as AttackResult (tensors)."""
+    c = problem.constraints
+    penalty = config.constraint_mode == "penalty"  # iterates may leave the bands
+    delta = _initial_delta(problem, config, restart)
+    best = _Best(problem)
+    moments = (torch.zeros_like(delta), torch.zeros_like(delta))
+    scale = problem.scale()  # (B,) metres per unit of lr and max_step
+    iterations = torch.full((c.B,), config.k_max, dtype=torch.long)
+    stop_seconds = torch.zeros(c.B, dtype=torch.float64)
+    active = torch.arange(c.B)
+    start = time.perf_counter()
     with torch.no_grad():  # zero perturbation (feasible unless the bands were not widened)
+        zero = torch.zeros_like(c.nominal)
         pred, loss = _case_loss(model, problem, zero, active, loss_fn, scene_loss)
-        record(active, zero, pred, loss, is_feasible(c, zero))
+        best.record(active, zero, pred, loss, is_feasible(c, zero))
     for k in range(config.k_max + 1):
         sub = problem.select(active)
         last = k == config.k_max
@@ -420,18 +453,18 @@ def _run_once(
             raise FloatingPointError(f"attack loss is not finite at step {k} for cases {active}")
         feasible = (is_feasible(sub.constraints, x.detach()) if penalty
                     else torch.ones_like(active, dtype=torch.bool))
-        record(active, x.detach(), pred.detach(), loss.detach(), feasible)
-        done = best_J[active] < config.tau  # a feasible iterate (or Delta = 0) is good enough
+        best.record(active, x.detach(), pred.detach(), loss.detach(), feasible)
+        done = best.J[active] < config.tau  # a feasible iterate (or Delta = 0) is good enough
         iterations[active[done]] = k
         stop_seconds[active[done]] = time.perf_counter() - start
         if last:
             if penalty and not bool(feasible.all()):
                 _repair(model, problem, loss_fn, config, active[~feasible], x[~feasible],
-                        best_delta, record, scene_loss)
+                        best.delta, best.record, scene_loss)
             stop_seconds[active[~done]] = time.perf_counter() - start
             break
         objective = loss
-        if penalised:
+        if config.constraint_mode != "project":  # the loss carries the penalty
             objective = loss + config.penalty_weight(k) * violation(
                 sub.constraints, x, config.penalty_shrink)
         (grad,) = torch.autograd.grad(objective.sum(), x)
@@ -439,19 +472,9 @@ def _run_once(
         active, grad, x = active[keep], grad[keep], x.detach()[keep]
         if active.numel() == 0:
             break
-        grad = torch.einsum("pq,bpc->bqc", T, grad)  # gradient w.r.t. z, Delta = T z
-        dz = _optimizer_step(config, k, grad, moment1, moment2, active)
-        step = torch.einsum("pq,bqc->bpc", T, dz) * scale[active][:, None, None]
-        candidate = x - _limit(step, None if config.max_step is None
-                               else config.max_step * scale[active])
-        sub_c = c.select(active)
-        if penalty:
-            delta[active] = clip_to_radius(sub_c, candidate)
-        else:
-            anchor = x if config.anchor == "previous" else torch.zeros_like(x)
-            delta[active], _ = project(sub_c, anchor, candidate, config.grid_size)
+        _descend(config, k, c, active, x, grad, scale, moments, delta)
     return {
-        "delta": best_delta, "J": best_J, "predicted": best_pred,
+        "delta": best.delta, "J": best.J, "predicted": best.pred,
         "iterations": iterations, "stop_seconds": stop_seconds,
     }
 
