@@ -110,11 +110,17 @@ def test_ray_gives_the_same_files_as_the_local_pool(local_sweep, tmp_path: Path)
                 (local / "runs" / key / name).read_bytes(), (key, name)
 
 
+def _default_sigint() -> None:
+    """In the child: SIGINT as a terminal delivers it (a suite started in the background by
+    a shell inherits it ignored, and Python then never raises KeyboardInterrupt)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _start_sweep(sweep: Path, out: Path, tmp: Path, *extra: str) -> subprocess.Popen:
     return subprocess.Popen(
         [sys.executable, "-m", "sim.sweep", str(sweep), "--out", str(out), "--workers", "1",
          "--no-report", *extra], cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-        text=True, env={**os.environ, "TMPDIR": str(tmp)})
+        text=True, env={**os.environ, "TMPDIR": str(tmp)}, preexec_fn=_default_sigint)
 
 
 def _wait_for(condition, process: subprocess.Popen, seconds: float = 120) -> None:
