@@ -68,6 +68,7 @@ def defences(setup, plain) -> dict:
     cv = ConstantVelocity(model.P, model.F, model.dt)
     out = {}
     for name, defended in (("none", model), ("smoothed input, degree 2", SmoothedInput(model)),
+                           ("smoothed input, degree 3", SmoothedInput(model, degree=3)),
                            ("randomized smoothing, 16 x 0.1, median", RandomizedSmoothing(model)),
                            ("randomized smoothing, 16 x 0.02, median",
                             RandomizedSmoothing(model, radius=0.02))):
