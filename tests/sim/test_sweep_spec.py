@@ -34,7 +34,7 @@ def test_scenes_variants_and_seeds_multiply_into_keyed_jobs(tmp_path: Path) -> N
 
 @pytest.mark.parametrize("name", ["closed_loop_attack", "phantom_cut_in_quick",
                                   "traffic_density", "defended_closed_loop",
-                                  "defended_scene_library"])
+                                  "defended_scene_library", "defended_trajectron"])
 def test_the_shipped_sweeps_are_valid(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(REPO)
     sweep = load_sweep(SWEEPS / f"{name}.yaml")
