@@ -24,17 +24,23 @@ DPI = 110
 
 
 def group_label(scene: str, variant_label: str) -> str:
-    """How a group is named on an axis: the scene, and its variant in brackets."""
-    return f"{scene} [{variant_label}]" if variant_label else scene
+    """How a group is named on an axis: the scene, then each ``axis=value`` of its variant
+    on a line of its own."""
+    return "\n".join([scene, *variant_label.split("__")]) if variant_label else scene
 
 
 def _colour(name: str, names: Sequence[str]) -> str:
     return COLOURS.get(name, OTHER[list(names).index(name) % len(OTHER)])
 
 
-def _figure(groups: int, panels: int = 1) -> tuple[Figure, list]:
-    figure = Figure(figsize=(6.0 * panels + 2.5, 1.0 + 0.55 * max(groups, 1)), dpi=DPI,
-                    layout="constrained")
+def _figure(labels: Sequence[str], panels: int = 1) -> tuple[Figure, list]:
+    """A figure for one row per group label, sized so that the labels leave the panels
+    their width (inches: about 0.075 per character at the tick font, 0.2 per line)."""
+    lines = [label.split("\n") for label in labels] or [[""]]
+    label_width = 0.075 * max(len(line) for label in lines for line in label)
+    row_height = max(0.55, 0.2 * max(len(label) for label in lines) + 0.15)
+    figure = Figure(figsize=(6.0 * panels + max(2.5, label_width + 1.5),
+                             1.0 + row_height * len(lines)), dpi=DPI, layout="constrained")
     FigureCanvasAgg(figure)
     axes = figure.subplots(1, panels, sharey=True, squeeze=False)[0]
     return figure, list(axes)
@@ -75,7 +81,7 @@ def interval_plot(table: pd.DataFrame, series: str, value: str, path: Path, titl
         return False
     groups = list(dict.fromkeys(zip(table["scene"], table["variant_label"], strict=True)))
     names = list(dict.fromkeys(table[series]))
-    figure, (axis,) = _figure(len(groups))
+    figure, (axis,) = _figure([group_label(*g) for g in groups])
     offsets = dict(zip(names, _offsets(len(names)), strict=True))
     for name in names:
         part = table[table[series] == name]
@@ -114,7 +120,7 @@ def distribution_plot(panels: Sequence[tuple[pd.DataFrame, str, str]], runs: Seq
                      for g in zip(frame["scene"], frame["variant_label"], strict=True)})
     shown = [run for run in runs if any((frame["run"] == run).any() for frame, _, _ in panels)]
     offsets = dict(zip(shown, _offsets(len(shown)), strict=True))
-    figure, axes = _figure(len(groups), len(panels))
+    figure, axes = _figure([group_label(*g) for g in groups], len(panels))
     height = 0.8 * STEP / len(shown)
     for axis, (frame, column, xlabel) in zip(axes, panels, strict=True):
         for run in shown:
