@@ -72,14 +72,27 @@ def _mean_step(track: torch.Tensor, seen: torch.Tensor) -> torch.Tensor:
     return (steps * pair).sum(-1) / pair.sum(-1).clamp(min=1.0)
 
 
-def kinematic_score(track: torch.Tensor, dt: float, min_speed: float = 0.5) -> torch.Tensor:
+def kinematic_score(track: torch.Tensor, dt: float, min_speed: float = 0.5,
+                    seen: torch.Tensor | None = None) -> torch.Tensor:
     """``(B,)`` 1/s^2: variance of the acceleration vectors of ``track (B, P, 2)`` metres
-    (sum over x and y, m^2/s^4) over the mean squared speed (at least ``min_speed`` m/s)."""
+    (sum over x and y, m^2/s^4) over the mean squared speed (at least ``min_speed`` m/s).
+
+    With ``seen (B, P)`` bool only velocities between two seen frames and accelerations
+    over three count (a history padded by repeating a position is no acceleration); a
+    track with no such acceleration scores 0.
+    """
+    if seen is None:
+        seen = torch.ones(track.shape[:2], dtype=torch.bool, device=track.device)
     velocity = (track[:, 1:] - track[:, :-1]) / dt
+    v_ok = (seen[:, 1:] & seen[:, :-1]).to(track.dtype)  # (B, P-1)
     acceleration = (velocity[:, 1:] - velocity[:, :-1]) / dt  # (B, P-2, 2)
-    variance = ((acceleration - acceleration.mean(1, keepdim=True)) ** 2).sum(-1).mean(-1)
-    speed2 = (velocity**2).sum(-1).mean(-1).clamp(min=min_speed**2)
-    return variance / speed2
+    a_ok = v_ok[:, 1:] * v_ok[:, :-1]  # (B, P-2)
+    count = a_ok.sum(-1)
+    mean = (acceleration * a_ok[..., None]).sum(1, keepdim=True) / count.clamp(min=1)[:, None, None]
+    variance = (((acceleration - mean) ** 2).sum(-1) * a_ok).sum(-1) / count.clamp(min=1)
+    speed2 = ((velocity**2).sum(-1) * v_ok).sum(-1) / v_ok.sum(-1).clamp(min=1)
+    return torch.where(count > 0, variance / speed2.clamp(min=min_speed**2),
+                       torch.zeros_like(variance))
 
 
 @dataclass(frozen=True)
@@ -111,7 +124,8 @@ class Detector:
         """``(B,)`` scores of ``agent (B,)`` in scenes ``(B, A, P, 2)`` m, ``(B, A, P)`` bool,
         differentiable in ``history``; ``seed`` replaces the detector's noise seed."""
         if self.score == "kinematic":
-            return kinematic_score(history[_rows(agent), agent], model.dt)
+            rows = _rows(agent)
+            return kinematic_score(history[rows, agent], model.dt, seen=mask[rows, agent])
         return spread_score(model, history, mask, agent, self.copies, self.fraction,
                             self.seed if seed is None else seed)
 

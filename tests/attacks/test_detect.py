@@ -56,6 +56,19 @@ def test_kinematic_score_of_a_hand_computable_track():
     assert float(kinematic_score(straight, 1.0)) == pytest.approx(0.0)
 
 
+def test_kinematic_score_ignores_frames_the_history_only_pads():
+    """The loop pads an agent seen late by repeating its first position: standing, then
+    10 m/s is no acceleration. Unmasked it scores 1.25 1/s^2, 57x a 5 % threshold."""
+    track = torch.zeros(2, 6, 2, dtype=torch.float64)
+    track[:, :, 0] = torch.tensor([10.0, 10.0, 10.0, 15.0, 20.0, 25.0])
+    seen = torch.tensor([[False, False, True, True, True, True], [True] * 6])
+    scores = kinematic_score(track, 0.5, seen=seen)
+    assert scores[0] == 0.0 and scores[1] > 1.0
+    assert torch.equal(kinematic_score(track, 0.5), kinematic_score(track, 0.5, seen=seen[[1, 1]]))
+    few = torch.tensor([[False, False, False, False, True, True]] * 2)
+    assert torch.equal(kinematic_score(track, 0.5, seen=few), torch.zeros(2, dtype=torch.float64))
+
+
 def test_spread_scores_are_deterministic_for_a_seed(model, problem):
     args = (model, problem.history, problem.mask, problem.agent)
     first, again = spread_score(*args, seed=4), spread_score(*args, seed=4)
