@@ -51,7 +51,7 @@ def spread_score(
     Args:
         history: ``(B, A, P, 2)`` metres; mask ``(B, A, P)`` bool; agent ``(B,)`` long.
         fraction: noise radius over each agent's mean observed step length.
-        seed: the noise's seed (a score is a deterministic function of its input).
+        seed: the noise's seed (a score is a deterministic function of its input batch).
     """
     noise = RandomizedSmoothing(model, copies=copies, radius=fraction, seed=seed)
     noisy = noise.noisy_copies(history, mask)  # (N, B, A, P, 2)

@@ -8,8 +8,11 @@ import numpy as np
 def derive_seed(*keys: int) -> int:
     """A seed in [0, 2**63) for the key tuple (e.g. run seed, case, restart).
 
-    Distinct tuples give independent streams (``numpy.random.SeedSequence``), unlike
-    arithmetic strides, where ``(s, r + 1)`` and ``(s + 1, r)`` can meet.
+    The tuple feeds ``numpy.random.SeedSequence``, unlike an arithmetic stride, where
+    ``(s, r + 1)`` and ``(s + 1, r)`` meet. SeedSequence splits each key into 32-bit words
+    and ignores trailing zero words, so ``(1,)`` and ``(1, 0)``, or ``(2**32,)`` and
+    ``(0, 1)``, give the same seed: tuples of one fixed length with keys below 2**32 never
+    meet, and every caller uses one length.
 
     Raises:
         ValueError: a key is negative.

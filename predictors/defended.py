@@ -8,7 +8,8 @@ with its input or its output hardened against perturbed histories (``docs/defens
 - :class:`RandomizedSmoothing`: the median (or mean) prediction over noisy copies of the
   input, the noise of the paper's Table 3 protocol (each observed position uniform in a disk
   of ``radius`` x the agent's mean step length). The noise is drawn from a fixed seed at
-  every call, so a prediction is a deterministic function of its input.
+  every call, so a prediction is a deterministic function of its input batch (the draw fills
+  the batch's shape in order: the same scene in a batch of another size gets other noise).
 
 Both are differentiable in the history (the median through the selected copy), so a
 white-box attacker can attack the defended model itself.

@@ -34,6 +34,7 @@ import pandas as pd
 from sim.report_data import RUN_ORDER, Collection, ReportError, collect
 from sim.report_plots import distribution_plot, interval_plot
 from sim.stats import BOOTSTRAP_SEED, LEVEL, RESAMPLES, SEEN_TOLERANCE, paired_delta, rate
+from sim.sweep_spec import baseline_text, variant_text
 
 EXIT_BAD_INPUT = 2
 GROUP = ["scene", "variant_label"]
@@ -117,16 +118,21 @@ def _wide_by_baseline(episodes: pd.DataFrame, axis: str, value: str) -> pd.DataF
         axes = sorted(c.removeprefix("variant.") for c in episodes if c.startswith("variant."))
         raise BaselineError(f"--baseline: the runs vary no axis {axis!r} (they vary: "
                             f"{', '.join(axes) or 'nothing'})")
-    values = episodes[column].astype(str)
+    values = episodes[column].map(variant_text)
     if not (values == value).any():
         raise BaselineError(f"--baseline: axis {axis!r} has no value {value!r} (it has: "
                             f"{', '.join(sorted(set(values)))})")
     counted = episodes[episodes["counted"] & episodes["pair"]].copy()
-    counted["_value"] = counted[column].astype(str)
+    counted["_value"] = counted[column].map(variant_text)
     others = [c for c in counted if c.startswith("variant.") and c != column]
     counted["_match"] = counted[["scene", *others, "seed"]].astype(str).agg("/".join, axis=1)
     counted["_unsafe"] = counted["unsafe_adversary"].astype(float)
-    return counted.pivot_table(index="_match", columns=["_value", "run"], values="_unsafe")
+    twice = counted.duplicated(["_match", "_value", "run"])
+    if twice.any():
+        row = counted[twice].iloc[0]
+        raise BaselineError(f"--baseline: two episodes of {row['scene']}, seed {row['seed']}, "
+                            f"{axis}={row['_value']}, run {row['run']} (runs found twice?)")
+    return counted.pivot(index="_match", columns=["_value", "run"], values="_unsafe")
 
 
 def baseline_table(episodes: pd.DataFrame, axis: str, value: str) -> pd.DataFrame:
@@ -139,6 +145,7 @@ def baseline_table(episodes: pd.DataFrame, axis: str, value: str) -> pd.DataFram
     Raises:
         BaselineError: the axis or the value is not in the runs.
     """
+    value = baseline_text(value)
     wide = _wide_by_baseline(episodes, axis, value)
     rows = []
     for other in sorted({v for v, _ in wide.columns} - {value}):

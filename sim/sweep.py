@@ -250,9 +250,12 @@ def _run(sweep: Sweep, root: Path, args: argparse.Namespace) -> int:
     failed = sorted(key for key, row in folder.rows.items() if row["status"] == "failed"
                     and key in {job.key for job in sweep.jobs})
     if not args.no_report:
-        from sim.report import write_report
+        from sim.report import ReportError, write_report
 
-        print(f"report: {write_report(root, baseline=sweep.baseline)}")
+        try:
+            print(f"report: {write_report(root, baseline=sweep.baseline)}")
+        except ReportError as err:  # the episodes are kept; python -m sim.report DIR retries
+            print(f"error: the report failed: {err}", file=sys.stderr)
     print(f"{root}: {len(sweep.jobs) - len(failed)} of {len(sweep.jobs)} jobs done"
           f"{f', {len(failed)} failed: ' + ', '.join(failed) if failed else ''}")
     return EXIT_FAILED_JOBS if failed else 0

@@ -23,6 +23,7 @@ file). Each job is one ``sim.run`` of one scene, variant and seed, keyed
 from __future__ import annotations
 
 import itertools
+import json
 import os
 import re
 from dataclasses import dataclass, field
@@ -144,6 +145,23 @@ def _variants(file: Path, value: Any) -> list[dict[str, Any]]:
             for combination in itertools.product(*(value[axis] for axis in axes))]
 
 
+def variant_text(value: Any) -> str:
+    """A ``vary`` value as sweeps and reports compare it: numbers as floats (``1`` and
+    ``1.0`` are one value), text as it is, anything else as JSON (``true``, lists)."""
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return repr(float(value))
+    return value if isinstance(value, str) else json.dumps(value, sort_keys=True)
+
+
+def baseline_text(value: str) -> str:
+    """The ``VALUE`` of ``AXIS=VALUE`` as :func:`variant_text` writes it (read as YAML:
+    ``0`` is the number, ``true`` the boolean)."""
+    try:
+        return variant_text(yaml.safe_load(value))
+    except yaml.YAMLError:
+        return value
+
+
 def _baseline(file: Path, data: dict) -> tuple[str, str] | None:
     """The ``baseline: AXIS=VALUE`` of the sweep, checked against its ``vary``."""
     text = data.get("baseline")
@@ -154,9 +172,10 @@ def _baseline(file: Path, data: dict) -> tuple[str, str] | None:
     if not sep or axis not in vary:
         raise _fail(file, "baseline", f"AXIS=VALUE with AXIS one of vary's axes "
                                       f"({', '.join(vary) or 'none'}), got {text!r}")
-    if value not in [str(v) for v in vary[axis]]:
-        raise _fail(file, "baseline", f"a value of vary.{axis} "
-                                      f"({', '.join(map(str, vary[axis]))}), got {value!r}")
+    values = [variant_text(v) for v in vary[axis]]
+    if baseline_text(value) not in values:
+        raise _fail(file, "baseline", f"a value of vary.{axis} ({', '.join(values)}), "
+                                      f"got {value!r}")
     return axis, value
 
 

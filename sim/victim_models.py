@@ -42,10 +42,15 @@ def defended(scenario: Scenario, model: Predictor) -> Predictor:
     """``model`` behind the scenario's defence (``predictor.defense``), or ``model``.
 
     Raises:
-        ValueError: a detector's validation data cannot be read (naming the field).
+        ValueError: a smoothing degree the model's history cannot smooth, or a detector's
+            validation data that cannot be read (naming the field).
     """
     defense = scenario.predictor.defense
     if defense.type == "input_smoothing":
+        if defense.degree >= model.P - 1:
+            raise ValueError(f"{scenario.file}: field 'predictor.defense.degree': a polynomial "
+                             f"of degree {defense.degree} (nearly) fits the model's {model.P} "
+                             f"observed frames and smooths nothing; use at most {model.P - 2}")
         return SmoothedInput(model, defense.degree).eval()
     if defense.type == "randomized_smoothing":
         return RandomizedSmoothing(model, defense.copies, defense.radius, defense.reducer,

@@ -313,6 +313,27 @@ def test_the_baseline_comparison_is_paired_by_seed() -> None:
     assert (increase.n, increase.base, increase.variant, increase.mean) == (2, 1.0, 0.0, -1.0)
 
 
+@pytest.mark.parametrize(("column", "values", "given"), [
+    ("variant.attack.noise_radius", {"none": 0, "smooth": 0.02}, "0"),
+    ("variant.attack.knows_defense", {"none": True, "smooth": False}, "true"),
+])
+def test_a_numeric_or_boolean_baseline_matches_as_the_sweep_wrote_it(
+        column: str, values: dict, given: str) -> None:
+    from sim.report_data import _variant_column
+
+    episodes = _defence_episodes()
+    episodes[column] = _variant_column(
+        episodes.pop("variant.predictor.defense.type").map(values))
+    table = baseline_table(episodes, column.removeprefix("variant."), given)
+    assert table.loc[table["run"] == "ta4tp - nominal", "mean"].item() == -1.0
+
+
+def test_a_pair_found_twice_is_refused_by_the_baseline() -> None:
+    episodes = pd.concat([_defence_episodes(), _defence_episodes().iloc[:1]])
+    with pytest.raises(BaselineError, match="found twice"):
+        baseline_table(episodes, "predictor.defense.type", "none")
+
+
 @pytest.mark.parametrize(("baseline", "message"), [
     (("predictor.name", "cv"), "vary no axis 'predictor.name'"),
     (("predictor.defense.type", "blur"), "has no value 'blur' (it has: none, smooth)"),

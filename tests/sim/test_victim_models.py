@@ -44,6 +44,13 @@ def test_the_victim_is_defended_and_the_attack_knows_it_by_default(
     assert models.attack is models.victim
 
 
+def test_a_degree_the_history_cannot_smooth_is_refused(tmp_path: Path) -> None:
+    text = MINIMAL + ("predictor: {name: cv-4-12, defense: {type: input_smoothing, "
+                      "degree: 3}}\n")
+    with pytest.raises(ValueError, match=r"'predictor.defense.degree'.*at most 2"):
+        victim_models(load_scenario(write_yaml(tmp_path, text)))
+
+
 def test_an_attack_that_does_not_know_the_defence_plans_against_the_bare_model(
         tmp_path: Path) -> None:
     models = _models(tmp_path, "{type: input_smoothing}",
