@@ -267,8 +267,14 @@ def main(argv: list[str] | None = None) -> Path:
     torch.set_num_threads(args.threads)
     name, label, model, test, validation = _load(args)
     out = args.out or Path("runs") / "detect" / f"{label}-{args.data}"
-    out.mkdir(parents=True, exist_ok=True)
-    setup = make_setup(model, args.data, test, validation, args.cases, args.seed)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:  # a file in the way, no permission
+        input_error(f"--out {out}: cannot make the folder ({error.strerror or error})")
+    try:
+        setup = make_setup(model, args.data, test, validation, args.cases, args.seed)
+    except ValueError as error:  # no (plausible) focal case to draw in a split
+        input_error(f"--data {args.data}: {error}")
     result = run_detection(setup, lambda step: print(f"attacks.detect: {step}", flush=True))
     for score, r in result.scores.items():
         curves = {"TA4TP": (r.clean, r.ta4tp), "random noise": (r.clean, r.noise),

@@ -140,6 +140,30 @@ def test_cli_refuses_an_unknown_model_with_status_2(tmp_path, capsys):
     assert "error: --model no-such-model" in capsys.readouterr().err
 
 
+def test_cli_refuses_an_out_folder_that_is_a_file_with_status_2(tmp_path, capsys):
+    from attacks.detection_study import main
+
+    blocker = tmp_path / "taken"
+    blocker.write_text("a file")
+    with pytest.raises(SystemExit) as exit_:
+        main(["--model", "grip", "--data", "sumo-6-6", "--out", str(blocker / "sub")])
+    assert exit_.value.code == 2
+    assert f"error: --out {blocker / 'sub'}: cannot make the folder" in capsys.readouterr().err
+
+
+def test_cli_names_the_data_when_a_split_has_no_case_to_draw(tmp_path, capsys, monkeypatch):
+    import attacks.detection_study as study
+
+    def no_cases(*args, **kwargs):
+        raise ValueError("no focal vehicle (that is allowed) to draw from")
+
+    monkeypatch.setattr(study, "make_setup", no_cases)
+    with pytest.raises(SystemExit) as exit_:
+        study.main(["--model", "grip", "--data", "sumo-6-6", "--out", str(tmp_path)])
+    assert exit_.value.code == 2
+    assert "error: --data sumo-6-6: no focal vehicle" in capsys.readouterr().err
+
+
 @pytest.mark.slow
 def test_cli_writes_roc_curves_and_the_table(tmp_path):
     from attacks.detection_study import main
