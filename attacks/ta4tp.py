@@ -405,12 +405,12 @@ class _Best:
 
 
 def _descend(config: AttackConfig, k: int, c: Constraints, active: torch.Tensor,
-             x: torch.Tensor, grad: torch.Tensor, scale: torch.Tensor,
+             x: torch.Tensor, grad: torch.Tensor, T: torch.Tensor, scale: torch.Tensor,
              moments: tuple[torch.Tensor, torch.Tensor], delta: torch.Tensor) -> None:
     """Write the next iterate of cases ``active (b,)`` into ``delta (B, P, 2)`` m: a step of
-    the optimiser along ``grad (b, P, 2)`` from ``x (b, P, 2)`` m, in the basis, ``scale
-    (B,)`` m per unit, clipped to the radius (penalty) or projected onto the sets."""
-    T = basis_matrix(config, c.P)
+    the optimiser along ``grad (b, P, 2)`` from ``x (b, P, 2)`` m, in the basis ``T (P, P)``
+    (Delta = T z), ``scale (B,)`` m per unit, clipped to the radius (penalty) or projected
+    onto the sets."""
     grad = torch.einsum("pq,bpc->bqc", T, grad)  # gradient w.r.t. z, Delta = T z
     dz = _optimizer_step(config, k, grad, *moments, active)
     step = torch.einsum("pq,bqc->bpc", T, dz) * scale[active][:, None, None]
@@ -434,6 +434,7 @@ def _run_once(
     delta = _initial_delta(problem, config, restart)
     best = _Best(problem)
     moments = (torch.zeros_like(delta), torch.zeros_like(delta))
+    T = basis_matrix(config, c.P)
     scale = problem.scale()  # (B,) metres per unit of lr and max_step
     iterations = torch.full((c.B,), config.k_max, dtype=torch.long)
     stop_seconds = torch.zeros(c.B, dtype=torch.float64)
@@ -472,7 +473,7 @@ def _run_once(
         active, grad, x = active[keep], grad[keep], x.detach()[keep]
         if active.numel() == 0:
             break
-        _descend(config, k, c, active, x, grad, scale, moments, delta)
+        _descend(config, k, c, active, x, grad, T, scale, moments, delta)
     return {
         "delta": best.delta, "J": best.J, "predicted": best.pred,
         "iterations": iterations, "stop_seconds": stop_seconds,
