@@ -31,9 +31,7 @@ if TYPE_CHECKING:  # torch, pandas and the packages are imported late: --help st
 
     from attacks.ta4tp import AttackConfig
 
-RESULTS = Path(__file__).resolve().parent / "results"
-# predictors.data.DATASETS, spelt out so that --help needs no torch (a test pins the two)
-DATASETS: tuple[str, ...] = ("apolloscape", "sumo-6-6", "sumo-4-12")
+from cli_options import DATASETS, RESULTS
 
 
 def floor_seconds(model, problem, k: int, repeats: int = 20) -> float:

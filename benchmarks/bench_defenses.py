@@ -23,21 +23,12 @@ from __future__ import annotations
 
 import argparse
 import time
-from pathlib import Path
 
-RESULTS = Path(__file__).resolve().parent / "results"
-DATASETS: tuple[str, ...] = ("apolloscape", "sumo-6-6", "sumo-4-12")  # as predictors.data
+from cli_options import RESULTS, model_data_args
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--models", nargs="+", default=["grip", "trajectron"])
-    parser.add_argument("--data", nargs="+", choices=DATASETS, default=["apolloscape", "sumo-6-6"])
-    parser.add_argument("--cases", type=int, default=100)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--threads", type=int, default=1)
-    return parser.parse_args(argv)
+    return model_data_args(__doc__, argv)
 
 
 def milliseconds(model, problem, repeats: int = 3) -> float:
