@@ -18,12 +18,6 @@ P, F = 6, 6
 
 
 @pytest.fixture(scope="module")
-def model():
-    torch.set_num_threads(1)
-    return LinearPredictor(P, F).eval()
-
-
-@pytest.fixture(scope="module")
 def problem():
     return scene_problem(np.random.default_rng(3), 8, 3, P, F)
 

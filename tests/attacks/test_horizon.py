@@ -6,15 +6,9 @@ from attacks.constraints import build_constraints, is_feasible
 from attacks.horizon import SlidingWindows, tiled_weights
 from attacks.objective import exponential_weights
 from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
-from tests.attacks.helpers import BOUNDS, LinearPredictor, curved_histories
+from tests.attacks.helpers import BOUNDS, curved_histories
 
 P, F, H = 6, 6, 4
-
-
-@pytest.fixture(scope="module")
-def model():
-    torch.set_num_threads(1)
-    return LinearPredictor(P, F).eval()
 
 
 def _scene(rng: np.random.Generator, A: int = 3) -> tuple[torch.Tensor, torch.Tensor]:

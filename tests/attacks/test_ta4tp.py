@@ -15,12 +15,6 @@ P, F = 6, 6
 
 
 @pytest.fixture(scope="module")
-def model():
-    torch.set_num_threads(1)
-    return LinearPredictor(P, F).eval()
-
-
-@pytest.fixture(scope="module")
 def model64(model):
     """The same model in float64, for tests of exact batching: in float32 a batch and a
     lone case round differently (by CPU kernel), and the optimiser carries that to 1e-4 m."""
