@@ -21,13 +21,16 @@ stated false-positive rate. :class:`FallbackOnDetection` is the defended predict
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
 import numpy as np
 import torch
 
+from attacks.cases import Cases, plausible_cases, sample_cases
 from predictors.base import Predictor
+from predictors.data import SceneWindows
 from predictors.defended import RandomizedSmoothing
 
 SCORES = ("spread", "kinematic")
@@ -134,7 +137,34 @@ class Detector:
         ``clean_scores (N,)``: their (1 - fpr) quantile."""
         fpr = self.fpr if fpr is None else fpr
         threshold = float(np.quantile(np.asarray(clean_scores, dtype=np.float64), 1 - fpr))
-        return Detector(self.score, threshold, fpr, self.copies, self.fraction, self.seed)
+        return dataclasses.replace(self, threshold=threshold, fpr=fpr)
+
+
+VALIDATION_CASES = 500
+"""Clean validation cases the thresholds are chosen on (fewer if the split has fewer)."""
+
+
+def validation_cases(windows: SceneWindows, seed: int) -> Cases:
+    """Up to :data:`VALIDATION_CASES` clean, plausible focal cases of ``windows`` (inside
+    their mu +/- 3 sigma band), drawn with the seed's stream 2.
+
+    Raises:
+        ValueError: no plausible focal case to draw.
+    """
+    return sample_cases(windows, VALIDATION_CASES, np.random.default_rng([seed, 2]),
+                        plausible_cases(windows, windows.stats.bounds(3.0)))
+
+
+@torch.no_grad()
+def clean_scores(detector: Detector, model: Predictor, validation: Cases) -> np.ndarray:
+    """``(N,)`` scores of the ``validation`` cases' focal agents."""
+    return detector.scores(model, validation.history, validation.mask,
+                           validation.agent).double().numpy()
+
+
+def calibrate(detector: Detector, model: Predictor, validation: Cases) -> Detector:
+    """``detector`` with its threshold at its ``fpr`` of the clean ``validation`` scores."""
+    return detector.calibrated(clean_scores(detector, model, validation))
 
 
 def roc_curve(negatives: np.ndarray, positives: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

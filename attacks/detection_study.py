@@ -34,8 +34,16 @@ from attacks.cases import (  # noqa: E402
     plausible_cases,
     sample_cases,
 )
-from attacks.detect import SCORES, Detector, auc, roc_curve, tpr_at_fpr  # noqa: E402
-from attacks.evaluate import input_error, resolve_model  # noqa: E402
+from attacks.detect import (  # noqa: E402
+    SCORES,
+    Detector,
+    auc,
+    clean_scores,
+    roc_curve,
+    tpr_at_fpr,
+    validation_cases,
+)
+from attacks.evaluate import resolve_model  # noqa: E402
 from attacks.experiments import PAPER_TARGET_OFFSET, RUN_SETTINGS, check_problem  # noqa: E402
 from attacks.objective import exponential_weights  # noqa: E402
 from attacks.ta4tp import (  # noqa: E402
@@ -46,6 +54,7 @@ from attacks.ta4tp import (  # noqa: E402
     ta4tp,
 )
 from predictors.base import Predictor, check_horizon  # noqa: E402
+from predictors.cli import input_error  # noqa: E402
 from predictors.data import DATASETS, SceneWindows, default_dir, load_windows  # noqa: E402
 from predictors.paths import portable  # noqa: E402
 
@@ -64,10 +73,6 @@ and ``run.json``.
 
 OPERATING_FPR = 0.05
 """The detector's false-positive rate on clean validation inputs (its operating point)."""
-VALIDATION_CASES = 500
-"""Clean validation cases the thresholds are chosen on (fewer if the split has fewer)."""
-
-
 @dataclass(frozen=True)
 class Setup:
     """The model, the test problem (Table 1's cases and targets), clean validation cases,
@@ -85,14 +90,13 @@ class Setup:
 def make_setup(model: Predictor, data: str, test: SceneWindows, validation: SceneWindows,
                cases: int, seed: int) -> Setup:
     """Draw ``cases`` test cases with ``seed`` (as :func:`attacks.experiments.run_all`) and
-    up to :data:`VALIDATION_CASES` clean validation cases (the seed's stream 2)."""
+    up to :data:`attacks.detect.VALIDATION_CASES` clean validation cases (the seed's stream 2)."""
     rng = np.random.default_rng(seed)
     bounds = test.stats.bounds(3.0)
     drawn = sample_cases(test, cases, rng, plausible_cases(test, bounds))
     target = default_targets(drawn, PAPER_TARGET_OFFSET[data], rng)
     problem = make_problem(drawn, target, exponential_weights(test.F), bounds, test.dt, seed)
-    val = sample_cases(validation, VALIDATION_CASES, np.random.default_rng([seed, 2]),
-                       plausible_cases(validation, validation.stats.bounds(3.0)))
+    val = validation_cases(validation, seed)
     config = dataclasses.replace(AttackConfig(), k_max=100, **RUN_SETTINGS["adam_t1"])
     return Setup(model, problem, drawn.ground_truth.numpy(), val, config, bounds, seed)
 
@@ -103,13 +107,6 @@ def scores_at(detector: Detector, model: Predictor, problem: AttackProblem,
     """``(N,)`` detector scores of the adversaries moved by ``delta (N, P, 2)`` metres."""
     scene = perturbed_scene(problem, torch.as_tensor(delta, dtype=torch.float64))
     return detector.scores(model, scene, problem.mask, problem.agent).double().numpy()
-
-
-@torch.no_grad()
-def calibrate(detector: Detector, model: Predictor, validation: Cases, fpr: float) -> Detector:
-    """``detector`` with its threshold at ``fpr`` of the clean ``validation`` scores."""
-    clean = detector.scores(model, validation.history, validation.mask, validation.agent)
-    return detector.calibrated(clean.double().numpy(), fpr)
 
 
 @dataclass(frozen=True)
@@ -148,9 +145,9 @@ def run_detection(s: Setup, progress: Callable[[str], None] = print) -> Detectio
     out = {}
     for name in SCORES:
         progress(f"{name}: validation thresholds and scores")
-        detector = calibrate(Detector(name, fpr=OPERATING_FPR), s.model, s.validation,
-                             OPERATING_FPR)
-        strict = calibrate(Detector(name, fpr=0.01), s.model, s.validation, 0.01)
+        clean_validation = clean_scores(Detector(name), s.model, s.validation)
+        detector = Detector(name).calibrated(clean_validation, OPERATING_FPR)
+        strict = Detector(name).calibrated(clean_validation, 0.01)
         progress(f"{name}: adaptive attack")
         adaptive = adaptive_ta4tp(s.model, p, s.config, detector, start=attack.delta)
         out[name] = ScoreResult(

@@ -49,8 +49,8 @@ def defences(setup, plain) -> dict:
     """name -> (defended predictor, adaptive attack ``(problem, config) -> AttackResult``);
     the fallback's adaptive attack starts from ``plain``, the non-adaptive result."""
     from attacks.adaptive import adaptive_ta4tp
-    from attacks.detect import Detector, FallbackOnDetection
-    from attacks.detection_study import OPERATING_FPR, calibrate
+    from attacks.detect import Detector, FallbackOnDetection, calibrate
+    from attacks.detection_study import OPERATING_FPR
     from attacks.ta4tp import ta4tp
     from predictors.baselines import ConstantVelocity
     from predictors.defended import RandomizedSmoothing, SmoothedInput
@@ -65,8 +65,7 @@ def defences(setup, plain) -> dict:
                             RandomizedSmoothing(model, radius=0.02))):
         out[name] = (defended, lambda p, c, d=defended: ta4tp(d, p, c))
     for score in ("kinematic", "spread"):
-        detector = calibrate(Detector(score, fpr=OPERATING_FPR), model, setup.validation,
-                             OPERATING_FPR)
+        detector = calibrate(Detector(score, fpr=OPERATING_FPR), model, setup.validation)
         out[f"fallback to cv, {score} @ 5 % FPR"] = (
             FallbackOnDetection(model, cv, detector),
             lambda p, c, det=detector: adaptive_ta4tp(model, p, c, det, start=plain.delta))

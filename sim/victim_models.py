@@ -3,19 +3,22 @@ and the model the attack plans against."""
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import os
 from pathlib import Path
 from typing import NamedTuple
 
-import numpy as np
-
 import predictors
 import predictors.registry
-from attacks.cases import plausible_cases, sample_cases
-from attacks.detect import Detector, FallbackOnDetection
-from attacks.detection_study import VALIDATION_CASES, calibrate
+from attacks.detect import (
+    VALIDATION_CASES,
+    Detector,
+    FallbackOnDetection,
+    calibrate,
+    validation_cases,
+)
 from predictors.base import Predictor
 from predictors.data import load_windows
 from predictors.defended import RandomizedSmoothing, SmoothedInput
@@ -92,7 +95,7 @@ def detector_cache_dir() -> Path:
 def calibrated_detector(scenario: Scenario, model: Predictor,
                         defense: DefenseSettings) -> Detector:
     """The scenario's detector, its threshold flagging a share ``defense.fpr`` of up to
-    :data:`~attacks.detection_study.VALIDATION_CASES` clean plausible validation cases of
+    :data:`~attacks.detect.VALIDATION_CASES` clean plausible validation cases of
     the predictor's training data (cached per model file, data and detector settings).
 
     Raises:
@@ -107,21 +110,17 @@ def calibrated_detector(scenario: Scenario, model: Predictor,
     checkpoint = _checkpoint(scenario)
     model_key = hashlib.sha256(checkpoint.read_bytes()).hexdigest() \
         if checkpoint.is_file() else model.name
-    key = json.dumps({"model": model_key, "data": data, "detector": [
-        detector.score, detector.fpr, detector.copies, detector.fraction, detector.seed],
-        "cases": VALIDATION_CASES}, sort_keys=True)
+    settings = {k: v for k, v in dataclasses.asdict(detector).items() if k != "threshold"}
+    key = json.dumps({"model": model_key, "data": data, "detector": settings,
+                      "cases": VALIDATION_CASES}, sort_keys=True)
     path = detector_cache_dir() / f"{hashlib.sha256(key.encode()).hexdigest()[:16]}.json"
     if path.is_file():
-        return Detector(detector.score, json.loads(path.read_text())["threshold"],
-                        detector.fpr, detector.copies, detector.fraction, detector.seed)
+        return dataclasses.replace(detector, threshold=json.loads(path.read_text())["threshold"])
     try:
         windows = load_windows(data, "val")
     except (ValueError, FileNotFoundError) as err:
         raise ValueError(f"{where}: the detector's validation data {data}: {err}") from None
-    rng = np.random.default_rng([defense.seed, 2])
-    cases = sample_cases(windows, VALIDATION_CASES, rng,
-                         plausible_cases(windows, windows.stats.bounds(3.0)))
-    detector = calibrate(detector, model, cases, defense.fpr)
+    detector = calibrate(detector, model, validation_cases(windows, defense.seed))
     path.parent.mkdir(parents=True, exist_ok=True)
     write_text_atomic(path, json.dumps({"key": json.loads(key),
                                         "threshold": detector.threshold}, indent=1))
