@@ -1,12 +1,21 @@
-"""Folders built aside and renamed into place, so that a reader never sees half of one."""
+"""The simulation's cache folders, and folders built aside and renamed into place, so that a
+reader never sees half of one."""
 
 from __future__ import annotations
 
+import os
 import shutil
 import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
+
+
+def cache_dir(kind: str) -> Path:
+    """``$TA4TP_CACHE/<kind>/`` (default ``./data_cache/<kind>/``, relative to the working
+    folder): where generated SUMO inputs (``sumo-net``) and detector thresholds
+    (``detector``) are kept."""
+    return Path(os.environ.get("TA4TP_CACHE", "data_cache")) / kind
 
 
 @contextmanager

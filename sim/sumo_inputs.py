@@ -11,7 +11,6 @@ from __future__ import annotations
 import gzip
 import hashlib
 import json
-import os
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -22,7 +21,7 @@ from typing import IO
 
 import sumo
 
-from sim.folders import built_aside
+from sim.folders import built_aside, cache_dir
 from sim.scenario import GridNetwork, RandomTrips, Scenario
 
 SUMO_VERSION = "1.28.0"
@@ -47,7 +46,7 @@ class BuildError(RuntimeError):
 
 def cache_root() -> Path:
     """``$TA4TP_CACHE`` or ``./data_cache``; generated SUMO files go under ``sumo-net/``."""
-    return Path(os.environ.get("TA4TP_CACHE", "data_cache")) / "sumo-net"
+    return cache_dir("sumo-net")
 
 
 def content_hash(params: dict) -> str:

@@ -6,7 +6,6 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
-import os
 from pathlib import Path
 from typing import NamedTuple
 
@@ -24,6 +23,7 @@ from predictors.data import load_windows
 from predictors.defended import RandomizedSmoothing, SmoothedInput
 from predictors.files import write_text_atomic
 from predictors.stats import SHIPPED_DIR
+from sim.folders import cache_dir
 from sim.scenario import DefenseSettings, Scenario
 from sim.state import PREDICTION_DT
 
@@ -87,11 +87,6 @@ def training_data(card: Path | None, P: int, F: int) -> str | None:
     return None
 
 
-def detector_cache_dir() -> Path:
-    """``$TA4TP_CACHE/detector/`` (default ``./data_cache/detector/``)."""
-    return Path(os.environ.get("TA4TP_CACHE", "data_cache")) / "detector"
-
-
 def calibrated_detector(scenario: Scenario, model: Predictor,
                         defense: DefenseSettings) -> Detector:
     """The scenario's detector, its threshold flagging a share ``defense.fpr`` of up to
@@ -113,7 +108,7 @@ def calibrated_detector(scenario: Scenario, model: Predictor,
     settings = {k: v for k, v in dataclasses.asdict(detector).items() if k != "threshold"}
     key = json.dumps({"model": model_key, "data": data, "detector": settings,
                       "cases": VALIDATION_CASES}, sort_keys=True)
-    path = detector_cache_dir() / f"{hashlib.sha256(key.encode()).hexdigest()[:16]}.json"
+    path = cache_dir("detector") / f"{hashlib.sha256(key.encode()).hexdigest()[:16]}.json"
     if path.is_file():
         return dataclasses.replace(detector, threshold=json.loads(path.read_text())["threshold"])
     try:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from sim.folders import built_aside
+from sim.folders import built_aside, cache_dir
 
 
 def test_the_folder_appears_whole_when_the_block_ends(tmp_path: Path) -> None:
@@ -34,3 +34,10 @@ def test_the_first_finisher_wins(tmp_path: Path) -> None:
         (target / "net.xml").write_text("theirs")
     assert (target / "net.xml").read_text() == "theirs"
     assert [p.name for p in tmp_path.iterdir()] == ["net-abc"]
+
+
+def test_cache_folders_follow_ta4tp_cache(monkeypatch, tmp_path) -> None:
+    monkeypatch.delenv("TA4TP_CACHE", raising=False)
+    assert cache_dir("detector") == Path("data_cache") / "detector"
+    monkeypatch.setenv("TA4TP_CACHE", str(tmp_path))
+    assert cache_dir("sumo-net") == tmp_path / "sumo-net"
