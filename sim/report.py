@@ -34,7 +34,7 @@ import pandas as pd
 from sim.report_data import RUN_ORDER, Collection, ReportError, collect
 from sim.report_plots import distribution_plot, interval_plot
 from sim.stats import BOOTSTRAP_SEED, LEVEL, RESAMPLES, SEEN_TOLERANCE, paired_delta, rate
-from sim.sweep_spec import baseline_text, variant_text
+from sim.sweep_spec import baseline_text, split_baseline, variant_text
 
 EXIT_BAD_INPUT = 2
 GROUP = ["scene", "variant_label"]
@@ -103,11 +103,11 @@ def parse_baseline(text: str) -> tuple[str, str]:
     Raises:
         BaselineError: no ``=``, or an empty side.
     """
-    axis, sep, value = text.partition("=")
-    if not sep or not axis.strip() or not value.strip():
+    parts = split_baseline(text)
+    if parts is None:
         raise BaselineError(f"--baseline: expected AXIS=VALUE (e.g. predictor.defense.type="
                             f"none), got {text!r}")
-    return axis.strip(), value.strip()
+    return parts
 
 
 def _wide_by_baseline(episodes: pd.DataFrame, axis: str, value: str) -> pd.DataFrame:

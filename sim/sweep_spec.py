@@ -162,14 +162,21 @@ def baseline_text(value: str) -> str:
         return value
 
 
+def split_baseline(text: object) -> tuple[str, str] | None:
+    """``AXIS=VALUE`` -> ``(AXIS, VALUE)``, stripped; None when it is not of that form."""
+    axis, sep, value = text.partition("=") if isinstance(text, str) else ("", "", "")
+    axis, value = axis.strip(), value.strip()
+    return (axis, value) if sep and axis and value else None
+
+
 def _baseline(file: Path, data: dict) -> tuple[str, str] | None:
     """The ``baseline: AXIS=VALUE`` of the sweep, checked against its ``vary``."""
     text = data.get("baseline")
     if text is None:
         return None
     vary = data.get("vary") or {}
-    axis, sep, value = str(text).partition("=") if isinstance(text, str) else ("", "", "")
-    if not sep or axis not in vary:
+    axis, value = split_baseline(text) or ("", "")
+    if axis not in vary:
         raise _fail(file, "baseline", f"AXIS=VALUE with AXIS one of vary's axes "
                                       f"({', '.join(vary) or 'none'}), got {text!r}")
     values = [variant_text(v) for v in vary[axis]]
