@@ -341,3 +341,12 @@ def test_a_pair_found_twice_is_refused_by_the_baseline() -> None:
 def test_a_baseline_the_runs_do_not_vary_is_refused(baseline, message) -> None:
     with pytest.raises(BaselineError, match=re.escape(message)):
         baseline_table(_defence_episodes(), *baseline)
+
+
+def test_the_baseline_option_is_axis_equals_value() -> None:
+    from sim.report import parse_baseline
+
+    assert parse_baseline(" predictor.defense.type = none ") == ("predictor.defense.type", "none")
+    for text in ("predictor.defense.type", "=none", "axis="):
+        with pytest.raises(BaselineError, match="expected AXIS=VALUE"):
+            parse_baseline(text)

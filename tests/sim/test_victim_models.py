@@ -114,3 +114,12 @@ def test_detector_fields_parse_and_belong_to_the_fallback(tmp_path: Path) -> Non
         path = write_yaml(tmp_path, MINIMAL + f"predictor: {{name: cv, defense: {bad}}}\n")
         with pytest.raises(ScenarioError, match=f"'predictor.defense.{field}'"):
             load_scenario(path)
+
+
+def test_the_scenario_names_the_defences_choices_as_their_modules_do() -> None:
+    """sim.scenario spells them out (it loads without torch); these pin the copies."""
+    from attacks.detect import SCORES
+    from predictors.defended import REDUCERS
+    from sim.scenario import DEFENSE_REDUCERS, DEFENSE_SCORES
+
+    assert DEFENSE_SCORES == SCORES and DEFENSE_REDUCERS == REDUCERS
