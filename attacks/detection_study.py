@@ -240,8 +240,9 @@ def plot_roc(score: str, curves: dict[str, tuple[np.ndarray, np.ndarray]], title
     plt.close(figure)
 
 
-def write_table(rows: list[dict], out: Path, stem: str) -> str:
-    """``<stem>.csv`` and ``<stem>.md`` in ``out``; returns the Markdown."""
+def write_table(rows: list[dict], out: Path, stem: str, heading: str = "") -> str:
+    """``<stem>.csv`` and ``<stem>.md`` (``heading``, then the table) in ``out``; returns the
+    Markdown."""
     columns = list(rows[0])
     with open(out / f"{stem}.csv", "w", newline="") as handle:
         writer = csv.DictWriter(handle, columns)
@@ -253,7 +254,7 @@ def write_table(rows: list[dict], out: Path, stem: str) -> str:
 
     lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
     lines += ["| " + " | ".join(cell(row[c]) for c in columns) + " |" for row in rows]
-    text = "\n".join(lines) + "\n"
+    text = heading + "\n".join(lines) + "\n"
     (out / f"{stem}.md").write_text(text)
     return text
 

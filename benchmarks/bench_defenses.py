@@ -120,9 +120,7 @@ def main(argv: list[str] | None = None) -> None:
     RESULTS.mkdir(exist_ok=True)
     heading = (f"# Offline defences against TA4TP ({args.cases} cases per model and dataset, "
                f"seed {args.seed}, CPU, {args.threads} torch thread(s))\n\n")
-    table = write_table(rows, RESULTS, "defenses")
-    (RESULTS / "defenses.md").write_text(heading + table)
-    print(heading + table)
+    print(write_table(rows, RESULTS, "defenses", heading))
 
 
 if __name__ == "__main__":

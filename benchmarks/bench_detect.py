@@ -40,11 +40,9 @@ def gather(args: argparse.Namespace) -> str:
             with open(RESULTS / "detection" / f"{model}-{data}" / "detection.csv",
                       newline="") as handle:
                 rows += [{k: _value(v) for k, v in row.items()} for row in csv.DictReader(handle)]
-    table = write_table(rows, RESULTS, "detection")
     heading = (f"# Detecting TA4TP inputs ({args.cases} test cases per model and dataset, "
                f"seed {args.seed}; per run: benchmarks/results/detection/<model>-<data>/)\n\n")
-    (RESULTS / "detection.md").write_text(heading + table)
-    return heading + table
+    return write_table(rows, RESULTS, "detection", heading)
 
 
 def main(argv: list[str] | None = None) -> None:
