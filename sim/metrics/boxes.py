@@ -7,10 +7,14 @@ functions broadcast over leading dimensions.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 # Corner order around the box: front-left, rear-left, rear-right, front-right.
 _UNIT_CORNERS = np.array([[0.5, 0.5], [-0.5, 0.5], [-0.5, -0.5], [0.5, -0.5]])
+CLOSE_SLACK = 1e-6
+"""m added to two circumscribed radii before a pair is ruled out (rounding)."""
 
 
 def box_corners(
@@ -122,11 +126,21 @@ def first_overlap_time(
     result = np.full(xy.shape[1], np.inf)
     if xy.shape[1] == 0:
         return result
-    # the ego as column 0 beside the others: one corner computation for all
-    boxes = box_corners(np.concatenate([np.reshape(ego_xy, (-1, 1, 2)), xy], axis=1),
-                        np.concatenate([np.reshape(ego_yaw, (-1, 1)), yaw], axis=1),
-                        np.concatenate([[ego_len], length])[None],
-                        np.concatenate([[ego_wid], width])[None])  # (T, 1 + R, 4, 2)
-    hit = boxes_overlap(boxes[:, :1], boxes[:, 1:])  # (T, R)
-    first = np.argmax(hit, axis=0)
-    return np.where(hit.any(axis=0), times[first], result)
+    ego_xy = np.reshape(ego_xy, (-1, 2))
+    ego_yaw = np.broadcast_to(np.reshape(ego_yaw, (-1,)), (len(ego_xy),))
+    # boxes lie inside their circumscribed circles: only (time, other) pairs whose centres
+    # are closer than the two radii can overlap, and only those are tested (the same answer)
+    reach = CLOSE_SLACK + 0.5 * (math.hypot(ego_len, ego_wid)
+                                 + np.hypot(np.asarray(length), np.asarray(width)))
+    offset = xy - ego_xy[:, None]
+    t, r = np.nonzero((offset**2).sum(-1) < reach**2)  # (T, R) -> the close pairs
+    if not len(t):
+        return result
+    length = np.broadcast_to(np.asarray(length, dtype=float), (xy.shape[1],))
+    width = np.broadcast_to(np.asarray(width, dtype=float), (xy.shape[1],))
+    hit = boxes_overlap(box_corners(ego_xy[t], ego_yaw[t], ego_len, ego_wid),
+                        box_corners(xy[t, r], yaw[t, r], length[r], width[r]))
+    # np.nonzero lists the pairs time-major: the first hit of each other is its earliest
+    hit_r, first = np.unique(r[hit], return_index=True)
+    result[hit_r] = times[t[hit][first]]
+    return result

@@ -1,7 +1,12 @@
 import numpy as np
 import pytest
 
-from sim.metrics.boxes import box_corners, boxes_overlap, projected_time_to_collision
+from sim.metrics.boxes import (
+    box_corners,
+    boxes_overlap,
+    first_overlap_time,
+    projected_time_to_collision,
+)
 
 
 def _box(x, y, yaw=0.0, length=5.0, width=2.0):
@@ -70,5 +75,31 @@ def test_prefiltered_ttc_matches_checking_every_pair() -> None:
                 expected[k] = t
                 break
     got = projected_time_to_collision(ego, others)
+    assert np.isfinite(expected).sum() > 10  # the sample has real conflicts
+    np.testing.assert_array_equal(got, expected)
+
+
+def test_first_overlap_time_of_turning_boxes_matches_checking_every_pair() -> None:
+    """Poses that turn along the times (as lane-following motion gives): the close-pair
+    prefilter finds the same first overlap as testing every time and pair."""
+    rng = np.random.default_rng(7)
+    times = np.arange(31) * 0.1
+    ego_xy = np.stack([10.0 * times, 0.5 * times**2], axis=1)
+    ego_yaw = 0.4 * times
+    m = 200
+    start = rng.uniform(-30, 40, (m, 2))
+    heading = rng.uniform(-np.pi, np.pi, m)[None] + rng.uniform(-0.5, 0.5, m)[None] * times[:, None]
+    speed = rng.uniform(0, 15, m)
+    xy = start[None] + speed[None, :, None] * times[:, None, None] * np.stack(
+        [np.cos(heading), np.sin(heading)], axis=-1)
+    length, width = rng.uniform(3, 12, m), rng.uniform(1.5, 2.6, m)
+    expected = np.full(m, np.inf)
+    for k in range(m):
+        for j, t in enumerate(times):
+            if boxes_overlap(box_corners(ego_xy[j], ego_yaw[j], 4.5, 1.9),
+                             box_corners(xy[j, k], heading[j, k], length[k], width[k])):
+                expected[k] = t
+                break
+    got = first_overlap_time((ego_xy, ego_yaw, 4.5, 1.9), (xy, heading, length, width), times)
     assert np.isfinite(expected).sum() > 10  # the sample has real conflicts
     np.testing.assert_array_equal(got, expected)
