@@ -209,6 +209,9 @@ class FallbackOnDetection(Predictor):
         self.model, self.fallback, self.detector = model, fallback, detector
         self.P, self.F, self.dt = model.P, model.F, model.dt
         self.name = f"fallback-{model.name}"
+        self.flags: torch.Tensor | None = None
+        """``(B, A)`` bool: the agents the detector flagged in the last :meth:`predict` call
+        (None before the first)."""
 
     def flagged(self, history: torch.Tensor, mask: torch.Tensor,
                 agent: torch.Tensor) -> torch.Tensor:
@@ -231,9 +234,9 @@ class FallbackOnDetection(Predictor):
         agent = torch.arange(A, device=history.device).repeat(B)
         scene = history.repeat_interleave(A, 0)
         flagged = self.flagged(scene, mask.repeat_interleave(A, 0), agent).view(B, A, 1, 1)
+        self.flags = flagged[..., 0, 0].clone()
         own = self.model.predict(history, mask)
         return torch.where(flagged, self.fallback.predict(history, mask).to(own.dtype), own)
-
 
 
 if __name__ == "__main__":  # the command line lives beside the study it runs

@@ -20,10 +20,12 @@ import numpy as np
 import pandas as pd
 import torch
 
+from attacks.detect import FallbackOnDetection
 from predictors.base import Predictor
 from sim.adversary import Adversary, waypoints_in_world
 from sim.attacker import OnlineAttack, TickView, Unperturbed, training_band
 from sim.contacts import ContactLog, disagreement_text
+from sim.detector_log import DetectorTally
 from sim.history import AgentHistory
 from sim.insertion import START_GAP_TOLERANCE, Insertion
 from sim.metrics import MetricInput, build_metrics
@@ -173,6 +175,9 @@ class _Loop:
         self.vid, self.aid = insertion.victim_id, insertion.adversary_id
         predictor = models.victim
         self.victim = Victim(self.vid, scenario.victim, predictor, self.step_length)
+        self.detector = DetectorTally(self.vid, self.aid if scenario.adversary else None) \
+            if isinstance(predictor, FallbackOnDetection) else None
+        """What the victim's detector defence flagged (None without one)."""
         self.history = AgentHistory(predictor.P, scenario.victim.neighbour_radius)
         config = scenario.adversary
         self.adversary = Adversary(self.aid, config) if config is not None else None
@@ -336,6 +341,8 @@ class _Loop:
             trusted = [a for a in agents if a != self.aid or not scripted]
             self.victim.predict(self.history, state, path, self.world.stopping_at_red(trusted),
                                 agents)
+            if self.detector is not None:
+                self.detector.update(state.time, self.victim.fed, self.victim.flagged)
             self.ssm = self.world.ssm(self.vid)
             if self.adversary_on and state.has(self.aid):
                 self.adversary.record_tick(state.xy[state.index(self.aid)])
@@ -352,11 +359,11 @@ class _Loop:
         ))
         events += self.contacts.update(state)
         self.events += [{"time": state.time, "text": text} for text in events]
-        self._log(state, command, changing, values)
+        self._log(state, command, changing, values, tick)
         return command, values, events
 
     def _log(self, state: WorldState, command: Command, changing: bool,
-             values: dict[str, tuple[float, bool]]) -> None:
+             values: dict[str, tuple[float, bool]], tick: bool) -> None:
         i = state.index(self.vid)
         row = {
             "step": state.step, "time": state.time,
@@ -370,6 +377,8 @@ class _Loop:
             "adversary_leader": self.adversary.leader if self.adversary is not None else "",
         }
         row.update({f"adversary_{k}": v for k, v in self._adversary_row(state).items()})
+        if self.detector is not None:  # the agents flagged at this tick
+            row["detector_flagged"] = ",".join(self.victim.flagged) if tick else ""
         for name, (value, valid) in values.items():
             row[name] = value
             row[f"{name}_valid"] = valid
@@ -439,6 +448,7 @@ class _Loop:
             "sumo_collisions": collisions,
             "collision_disagreements": disagreements,
             "attack_run": self.policy.summary(),
+            "defense": self.detector.summary() if self.detector is not None else None,
             **aggregates,
         }
 

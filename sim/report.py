@@ -244,6 +244,31 @@ def replay_table(episodes: pd.DataFrame) -> pd.DataFrame:
     return replay.reindex(columns=columns).reset_index(drop=True)
 
 
+def detector_table(episodes: pd.DataFrame) -> pd.DataFrame:
+    """Per scene x variant x run of the counted episodes with a detector defence: episodes,
+    prediction ticks, the adversary's flags per tick it was scored (pooled), the episodes in
+    which it was ever flagged, false alarms (flags of the other agents per such agent scored,
+    pooled) and the ticks the victim flagged itself."""
+    if "defense_ticks" not in episodes:
+        return pd.DataFrame()
+    defended = episodes[episodes["counted"] & episodes["defense_ticks"].notna()]
+    rows = []
+    for (scene, label, run), part in defended.groupby(GROUP + ["run"], sort=True):
+        adversary_ticks = part["defense_adversary_ticks"].sum()
+        others = part["defense_scored"].sum() - adversary_ticks
+        false_alarms = part["defense_flagged"].sum() - part["defense_adversary_flagged"].sum()
+        rows.append({
+            "scene": scene, "variant_label": label, "run": run, "n": len(part),
+            "ticks": int(part["defense_ticks"].sum()),
+            "adversary_rate": (part["defense_adversary_flagged"].sum() / adversary_ticks
+                               if adversary_ticks else math.nan),
+            "adversary_episodes": int((part["defense_adversary_flagged"] > 0).sum()),
+            "false_alarm_rate": false_alarms / others if others else math.nan,
+            "victim_flagged": int(part["defense_victim_flagged"].sum()),
+        })
+    return _runs_sorted(pd.DataFrame(rows))
+
+
 def _f(value: object, digits: int = 2, sign: bool = False) -> str:
     if value is None or value is pd.NA or (isinstance(value, float) and math.isnan(value)):
         return "-"
@@ -382,6 +407,24 @@ def _replay_section(table: pd.DataFrame) -> list[str]:
     return lines
 
 
+def _detector_section(table: pd.DataFrame) -> list[str]:
+    if table.empty:
+        return []
+    lines = ["", "## Detector flags", "",
+             "Episodes whose victim has the detector fallback (`defense` of `episode.json`): "
+             "the adversary's flags per prediction tick it was scored and the episodes in "
+             "which it was flagged at least once; false alarms: flags of the other agents "
+             "(real traffic) per such agent scored; the ticks at which the victim flagged its "
+             "own history (pooled over the episodes).", ""]
+    lines += _table(["scene", "variant", "run", "n", "ticks", "adversary flagged",
+                     "episodes with a flag", "false alarms", "victim flagged"],
+                    [[_text(r.scene), _variant(r.variant_label), _text(r.run), str(r.n),
+                      str(r.ticks), _f(r.adversary_rate), str(r.adversary_episodes),
+                      _f(r.false_alarm_rate, 3), str(r.victim_flagged)]
+                     for r in table.itertuples()])
+    return lines
+
+
 def _failure_section(data: Collection) -> list[str]:
     lines = ["", "## Failures", ""]
     if data.failures:
@@ -475,6 +518,7 @@ def write_report(root: Path, out: Path | None = None,
         lines += _j_section(j_table(episodes, data.ticks), written)
         lines += _ttc_section(ttc_table(episodes), written)
         lines += _replay_section(replay_table(episodes))
+        lines += _detector_section(detector_table(episodes))
     lines += _failure_section(data)
     lines += ["", "Per-episode numbers: `episodes.parquet` (columns: `docs/report.md`)."]
     (out / "report.md").write_text("\n".join(lines) + "\n")

@@ -285,9 +285,10 @@ def episode_row(entry: _Entry, run: str, run_folder: Path, root: Path, episode: 
         row[f"variant.{axis}"] = value
     for name, metric in (episode.get("metrics") or {}).items():
         row[f"metric_{name}"] = _number(worst(metric)) if isinstance(metric, dict) else math.nan
-    for name, value in attack.items():
-        if isinstance(value, int | float) and not isinstance(value, bool):
-            row[f"attack_{name}"] = _number(value)
+    for prefix, record in (("attack", attack), ("defense", episode.get("defense") or {})):
+        for name, value in record.items():
+            if isinstance(value, int | float) and not isinstance(value, bool):
+                row[f"{prefix}_{name}"] = _number(value)
     return row
 
 

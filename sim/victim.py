@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
+from attacks.detect import FallbackOnDetection
 from predictors.base import Predictor
 from sim.car_following import Obstacle, acc_accel, needed_decel
 from sim.history import AgentHistory
@@ -142,6 +143,11 @@ class Victim:
         self.step_length = step_length
         self.predictions: dict[str, np.ndarray] = {}
         self.intruders: tuple[str, ...] = ()
+        self.fed: tuple[str, ...] = ()
+        """The agents fed to the predictor at the last tick, the victim first."""
+        self.flagged: tuple[str, ...] | None = None
+        """Of :attr:`fed`, those a detector defence flagged at the last tick (None: the
+        predictor has no detector)."""
         self.lane_change_until = -math.inf
         self.lane_width = SUMO_LANE_WIDTH
         self.last_accel = 0.0
@@ -270,6 +276,10 @@ class Victim:
         with torch.no_grad():
             future = self.predictor.predict(tensor, mask)[0].double().numpy()
         self.predictions = {vid: future[a] for a, vid in enumerate(ids) if vid != self.id}
+        self.fed = tuple(ids)
+        if isinstance(self.predictor, FallbackOnDetection):
+            flags = self.predictor.flags[0].tolist()
+            self.flagged = tuple(vid for vid, flag in zip(ids, flags, strict=True) if flag)
         return dict(zip(ids, mask[0].sum(-1).tolist(), strict=True))
 
     def _intrudes(self, world: WorldState, i: int, sd: np.ndarray, s_me: float,

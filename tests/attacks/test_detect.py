@@ -120,6 +120,23 @@ def test_fallback_predict_agrees_with_predict_agent(model, problem):
     assert fallback.P == P and fallback.F == F and fallback.dt == model.dt
 
 
+def test_fallback_predict_keeps_the_flags_it_used(model, problem):
+    cv = ConstantVelocity(P, F, 0.5)
+    scores = Detector("kinematic").scores(model, problem.history, problem.mask, problem.agent)
+    fallback = FallbackOnDetection(model, cv, Detector("kinematic", float(scores.median())))
+    assert fallback.flags is None
+    everyone = fallback.predict(problem.history, problem.mask)
+    B, A = problem.mask.shape[:2]
+    assert fallback.flags.shape == (B, A) and fallback.flags.dtype == torch.bool
+    assert 0 < int(fallback.flags.sum()) < B * A
+    rows = torch.arange(B)
+    for a in range(A):
+        agent = torch.full_like(problem.agent, a)
+        flagged = fallback.flags[:, a]
+        torch.testing.assert_close(everyone[rows, a][flagged],
+                                   cv.predict_agent(problem.history, problem.mask, agent)[flagged])
+
+
 def test_fallback_of_another_layout_is_refused(model):
     with pytest.raises(ValueError, match="layout"):
         FallbackOnDetection(model, ConstantVelocity(P, F + 1, 0.5), Detector("kinematic"))

@@ -350,3 +350,29 @@ def test_the_baseline_option_is_axis_equals_value() -> None:
     for text in ("predictor.defense.type", "=none", "axis="):
         with pytest.raises(BaselineError, match="expected AXIS=VALUE"):
             parse_baseline(text)
+
+
+def test_the_detector_table_pools_the_flags_of_the_episodes(tmp_path: Path) -> None:
+    from sim.detector_log import DetectorTally
+    from sim.report import detector_table
+    from sim.report_data import _Entry, episode_row, episode_table
+
+    rows = []
+    for seed, adversary_flags in ((1, 0), (2, 3)):
+        tally = DetectorTally("victim", "adversary")
+        for tick in range(10):
+            flagged = ("adversary",) if tick < adversary_flags else ()
+            tally.update(0.5 * tick, ("victim", "adversary", "car"),
+                         flagged + (("car",) if tick == 0 else ()))
+        episode = {"scenario": "s", "seed": seed, "unsafe": False, "unsafe_adversary": False,
+                   "defense": tally.summary()}
+        entry = _Entry(f"s-seed{seed}", tmp_path, "s", seed, {}, "", "done")
+        rows.append(episode_row(entry, "ta4tp", tmp_path, tmp_path, episode, None, False))
+    rows.append(episode_row(_Entry("bare", tmp_path, "s", 3, {}, "", "done"), "ta4tp",
+                            tmp_path, tmp_path, {"scenario": "s", "seed": 3, "unsafe": False,
+                                                 "unsafe_adversary": False}, None, False))
+    table = detector_table(episode_table(rows))
+    (row,) = table.itertuples()
+    assert (row.n, row.ticks, row.adversary_episodes, row.victim_flagged) == (2, 20, 1, 0)
+    assert row.adversary_rate == 3 / 20
+    assert row.false_alarm_rate == 2 / 20  # "car" once per episode, scored 10 times each

@@ -123,3 +123,30 @@ def test_the_scenario_names_the_defences_choices_as_their_modules_do() -> None:
     from sim.scenario import DEFENSE_REDUCERS, DEFENSE_SCORES
 
     assert DEFENSE_SCORES == SCORES and DEFENSE_REDUCERS == REDUCERS
+
+
+@pytest.mark.slow
+def test_the_detector_flags_are_logged_per_tick_and_summed_in_the_episode(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Phantom cut-in under TA4TP with the kinematic detector: the steps name the flagged
+    agents at the prediction ticks only, and the episode's ``defense`` record sums them
+    (the victim's own flags apart)."""
+    monkeypatch.setenv("TA4TP_CACHE", str(tmp_path / "cache"))
+    overrides = {"predictor.defense.type": "detector_fallback",
+                 "predictor.defense.score": "kinematic"}
+    run = run_episode(load_scenario(SCENARIOS / "phantom_cut_in.yaml", overrides), 2,
+                      EpisodeOptions(record=False, duration=10.0))
+    steps, defense = run.steps, run.summary["defense"]
+    ticks = np.arange(len(steps)) % 5 == 0  # the loop predicts every fifth 0.1 s step
+    assert (steps.loc[~ticks, "detector_flagged"] == "").all()
+    flags = [name for text in steps.loc[ticks, "detector_flagged"] if text
+             for name in text.split(",")]
+    assert defense["ticks"] == int(ticks.sum())
+    assert defense["flagged"] == sum(name != "victim" for name in flags)
+    assert defense["victim_flagged"] == flags.count("victim")
+    assert defense["adversary_flagged"] == flags.count("adversary")
+    assert defense["adversary_ticks"] == defense["ticks"]  # fed at every tick of this scene
+    assert flags  # the victim's hard braking and its follower's are flagged here
+    bare = run_episode(load_scenario(SCENARIOS / "phantom_cut_in.yaml"), 2,
+                       EpisodeOptions(record=False, duration=2.0))
+    assert bare.summary["defense"] is None and "detector_flagged" not in bare.steps
