@@ -2,7 +2,8 @@
 
 Composable parts, each optional except the radius:
 
-1. radius: every perturbed position within ``radius`` metres of its nominal;
+1. radius: every perturbed position within ``radius`` metres of its nominal (or of its own
+   smaller ``state_radius``: the closed loop's states of a slow nominal);
 2. kinematics: speed, longitudinal/lateral acceleration and jerk (SI units,
    :mod:`predictors.kinematics`) inside per-case bounds, by default the
    dataset's mu +/- 3 sigma widened per case to include the nominal values;
@@ -25,6 +26,7 @@ import functools
 import math
 from dataclasses import dataclass
 
+import numpy as np
 import torch
 
 from predictors.kinematics import QUANTITIES, kinematics
@@ -92,6 +94,8 @@ class Constraints:
         obstacles: obstacles or None; ``obstacle_need (B, P)`` metres is the
             signed distance each state must keep (the clearance unless the
             nominal is closer).
+        state_radius: ``(B, P)`` metres, each state's own radius (at most ``radius``), or
+            None: ``radius`` for every state.
     """
 
     nominal: torch.Tensor
@@ -105,6 +109,11 @@ class Constraints:
     corridor_slack: torch.Tensor | None = None
     obstacles: Obstacles | None = None
     obstacle_need: torch.Tensor | None = None
+    state_radius: torch.Tensor | None = None
+
+    def limit(self) -> torch.Tensor | float:
+        """Metres each state may move: ``(B, P)`` with ``state_radius``, else ``radius``."""
+        return self.radius if self.state_radius is None else self.state_radius
 
     @property
     def B(self) -> int:  # noqa: N802 (the batch size's name in every docstring)
@@ -135,7 +144,7 @@ class Constraints:
             kin_lo=pick(self.kin_lo), kin_hi=pick(self.kin_hi), quantities=self.quantities,
             frozen=self.frozen[index], corridor=corridor,
             corridor_slack=pick(self.corridor_slack), obstacles=obstacles,
-            obstacle_need=pick(self.obstacle_need),
+            obstacle_need=pick(self.obstacle_need), state_radius=pick(self.state_radius),
         )
 
 
@@ -148,6 +157,7 @@ def build_constraints(
     corridor: Corridor | None = None,
     obstacles: Obstacles | None = None,
     widen: bool = True,
+    state_radius: torch.Tensor | None = None,
 ) -> Constraints:
     """Constraints for ``nominal (B, P, 2)`` metres, widened to contain it.
 
@@ -165,6 +175,8 @@ def build_constraints(
             ``bounds``; a caller whose nominal is a splice of driven and planned states
             (the closed-loop attack) passes bounds that already contain what the unperturbed
             motion does, and zero perturbation may be infeasible.
+        state_radius: ``(B, P)`` metres >= 0, each state's own radius, capped at ``radius``
+            (None: ``radius`` for all).
 
     Raises:
         ValueError: non-finite nominal, unknown quantity, bad radius or shapes.
@@ -182,11 +194,40 @@ def build_constraints(
         corridor, corridor_slack = _checked_corridor(corridor, nominal)
     if obstacles is not None:
         obstacles, obstacle_need = _checked_obstacles(obstacles, nominal)
+    if state_radius is not None:
+        state_radius = torch.as_tensor(state_radius, dtype=torch.float64)
+        if state_radius.shape != (B, P) or not bool(
+                (torch.isfinite(state_radius) & (state_radius >= 0)).all()):
+            raise ValueError(f"state_radius must be ({B}, {P}) finite metres >= 0, got "
+                             f"{tuple(state_radius.shape)}")
+        state_radius = state_radius.clamp(max=float(radius))
     return Constraints(
         nominal=nominal, dt=dt, radius=float(radius), kin_lo=kin_lo, kin_hi=kin_hi,
         quantities=quantities, frozen=frozen, corridor=corridor,
         corridor_slack=corridor_slack, obstacles=obstacles, obstacle_need=obstacle_need,
+        state_radius=state_radius,
     )
+
+
+def forward_radius(nominal: np.ndarray, radius: float, max_turn: float) -> np.ndarray:
+    """Each state's radius (m) such that no perturbation reverses a step of the nominal or
+    turns it by much more than ``max_turn``: two neighbouring states then move at most
+    ``tan(max_turn)`` x the shorter nominal step around them apart (turning a step by at
+    most ``asin(tan(max_turn))``), capped at ``radius``; 0 for a state that does not move.
+
+    Args:
+        nominal: ``(..., T + 2, 2)`` metres, the states and one more before and after; NaN
+            rows where the nominal is not known (a step to one counts as not there).
+        radius: metres, the cap.
+        max_turn: radians, in (0, pi / 4).
+
+    Returns:
+        ``(..., T)`` metres, of the inner T states (``radius`` for one without a known step).
+    """
+    nominal = np.asarray(nominal, dtype=np.float64)
+    steps = np.linalg.norm(np.diff(nominal, axis=-2), axis=-1)  # (..., T + 1), NaN: unknown
+    shorter = np.fmin(steps[..., :-1], steps[..., 1:])
+    return np.fmin(0.5 * math.tan(max_turn) * shorter, radius)
 
 
 def _checked_nominal(nominal: torch.Tensor, dt: float, radius: float) -> torch.Tensor:
@@ -380,7 +421,7 @@ def charged_violations(
     """
     c = constraints
     positions = c.nominal + delta
-    bad = torch.linalg.norm(delta, dim=-1) > c.radius
+    bad = torch.linalg.norm(delta, dim=-1) > c.limit()
     bad = bad | (c.frozen & (delta != 0).any(-1))
     if c.corridor is not None or c.obstacles is not None:
         lead = positions.shape[:-3]

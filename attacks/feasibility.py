@@ -73,7 +73,7 @@ def check_trajectories(
     nominal: np.ndarray,
     perturbed: np.ndarray,
     dt: float,
-    radius: float,
+    radius: float | np.ndarray,
     quantities: tuple[str, ...] = (),
     bounds_lo: np.ndarray | None = None,
     bounds_hi: np.ndarray | None = None,
@@ -90,7 +90,8 @@ def check_trajectories(
     Args:
         nominal, perturbed: ``(N, P, 2)`` metres.
         dt: seconds between states.
-        radius: metres of allowed displacement per state.
+        radius: metres of allowed displacement per state, or ``(N, P)`` metres, each
+            state's own.
         quantities: names of the bounded kinematic quantities.
         bounds_lo, bounds_hi: ``(N, len(quantities))`` SI units, per case.
         frozen: ``(N, P)`` bool, states that must equal the nominal exactly.
@@ -126,7 +127,7 @@ def check_trajectories(
                              failures=tuple(f"case {case}: {text}" for case, text in found))
 
 
-def _motion_failures(nominal: np.ndarray, perturbed: np.ndarray, radius: float,
+def _motion_failures(nominal: np.ndarray, perturbed: np.ndarray, radius: float | np.ndarray,
                      frozen: np.ndarray | None) -> list[Failure]:
     """Non-finite positions, states moved more than ``radius`` metres, moved frozen states."""
     found: list[Failure] = []
@@ -134,8 +135,10 @@ def _motion_failures(nominal: np.ndarray, perturbed: np.ndarray, radius: float,
         for case in np.nonzero(~np.isfinite(perturbed).all(axis=(1, 2)))[0]:
             found.append((int(case), "non-finite position"))
     shift = np.hypot(*(perturbed - nominal).transpose(2, 0, 1))
-    for case, state in zip(*np.nonzero(shift > radius), strict=True):
-        found.append((int(case), f"state {state} moved {shift[case, state]:.4f} m > {radius} m"))
+    limit = np.broadcast_to(np.asarray(radius, dtype=np.float64), shift.shape)
+    for case, state in zip(*np.nonzero(shift > limit), strict=True):
+        found.append((int(case), f"state {state} moved {shift[case, state]:.4f} m > "
+                                 f"{limit[case, state]:g} m"))
     if frozen is not None:
         moved = np.asarray(frozen) & (perturbed != nominal).any(-1)
         for case, state in zip(*np.nonzero(moved), strict=True):

@@ -32,7 +32,9 @@ SCALE_GRID = 17  # common scale factors tried when the greedy pass dead-ends
 
 def clip_to_radius(constraints: Constraints, delta: torch.Tensor) -> torch.Tensor:
     """Frozen states to zero and each state into its disk: ``(B, P, 2)`` m."""
-    limit = constraints.radius * (1.0 - RADIUS_SHRINK)
+    limit = constraints.radius if constraints.state_radius is None \
+        else constraints.state_radius[..., None]
+    limit = limit * (1.0 - RADIUS_SHRINK)
     norm = torch.linalg.norm(delta, dim=-1, keepdim=True)
     scale = torch.where(norm > limit, limit / norm.clamp(min=1e-300), torch.ones_like(norm))
     clipped = delta * scale

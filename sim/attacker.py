@@ -41,7 +41,13 @@ import numpy as np
 import torch
 
 from attacks.baselines import ball_noise
-from attacks.constraints import WIDEN, Constraints, build_constraints, is_feasible
+from attacks.constraints import (
+    WIDEN,
+    Constraints,
+    build_constraints,
+    forward_radius,
+    is_feasible,
+)
 from attacks.feasibility import check_trajectories, numpy_kinematics
 from attacks.horizon import SlidingWindows, tiled_weights
 from attacks.objective import exponential_weights, weighted_distance
@@ -66,6 +72,10 @@ CUT_IN_TIME = 1.5
 TERMINAL_TICKS = 3
 """Ticks a plan's last offset must be holdable for (jerk spans 4 states: after 3 held ones
 every constraint involves held states only, which move as the nominal does)."""
+MAX_TURN = math.radians(30.0)
+"""How far a perturbation may turn a step of the nominal (about, :func:`attacks.constraints.
+forward_radius`): each state's radius shrinks with the nominal's progress, so that a slow or
+standing adversary is not moved sideways or backwards, which no car can drive."""
 
 
 @dataclass(frozen=True)
@@ -191,6 +201,17 @@ def tick_target(config: AttackSettings, view: TickView, adversary: Adversary, vi
                          lane_offset, (s_victim, speed))
 
 
+def state_radius(adversary: Adversary, first: float, count: int, dt: float,
+                 radius: float) -> np.ndarray:
+    """``(count,)`` m: each state's radius at ``first`` s and the ``count - 1`` ticks of
+    ``dt`` s after it, from ``adversary``'s nominal around them (:data:`MAX_TURN`; before
+    the script's start the nominal is not known)."""
+    times = first + dt * np.arange(-1, count + 1)
+    nominal = adversary.nominal_at(times)
+    nominal[times < adversary.nominal_start - 1e-9] = np.nan
+    return forward_radius(nominal, radius, MAX_TURN)
+
+
 def constant_velocity_forecast(frames: np.ndarray, mask: np.ndarray, ticks: int) -> np.ndarray:
     """``(A, ticks, 2)`` m: each agent's next positions at its last observed velocity.
 
@@ -310,7 +331,8 @@ class OnlineAttack:
         frozen = np.arange(len(nominal)) < len(past)
         constraints = build_constraints(
             torch.as_tensor(nominal[None]), dt, self._bounds, radius=self.config.radius,
-            frozen=torch.as_tensor(frozen[None]), widen=False)
+            frozen=torch.as_tensor(frozen[None]), widen=False,
+            state_radius=self._state_radius(now - (len(past) - 1) * dt, len(nominal))[None])
         plan = self._warm_start(now, nominal_future)
         initial = np.vstack([np.zeros_like(past), plan - nominal_future])
         delta, planned_J, iterations = self._optimise(history, mask, agent, targets,
@@ -397,9 +419,16 @@ class OnlineAttack:
         frozen = np.arange(len(nominal)) < len(past)
         constraints = build_constraints(
             torch.as_tensor(nominal[None]), dt, self._bounds, radius=self.config.radius,
-            frozen=torch.as_tensor(frozen[None]), widen=False)
+            frozen=torch.as_tensor(frozen[None]), widen=False,
+            state_radius=self._state_radius(now - (len(past) - 1) * dt, len(nominal))[None])
         held = np.vstack([delta, np.repeat(delta[-1:], TERMINAL_TICKS, axis=0)])
         return bool(is_feasible(constraints, torch.as_tensor(held[None]))[0])
+
+    def _state_radius(self, first: float, count: int) -> np.ndarray:
+        """``(count,)`` m: the radius of the states at ``first`` s and the ``count - 1``
+        ticks after it (:data:`MAX_TURN`, from the nominal around them)."""
+        return state_radius(self.adversary, first, count, self.predictor.dt,
+                            self.config.radius)
 
     def _target(self, view: TickView, at: float) -> np.ndarray:
         return tick_target(self.config, view, self.adversary, self.victim_id,
@@ -486,7 +515,8 @@ class OnlineAttack:
         q = tuple(self._bounds)
         low = np.array([[self._bounds[k][0] for k in q]])
         high = np.array([[self._bounds[k][1] for k in q]])
-        report = check_trajectories(nominal[None], observed[None], dt, self.config.radius, q,
+        radius = self._state_radius(now - (P - 1) * dt, P)
+        report = check_trajectories(nominal[None], observed[None], dt, radius[None], q,
                                     low, high)
         errors = [float(np.linalg.norm(view.state.xy[view.state.index(vid)] - xy))
                   for vid, xy in self._forecast.items()

@@ -10,9 +10,10 @@ libsumo; a SUMO error mid-run ends it early and the partial result carries the e
 
 from __future__ import annotations
 
+import contextlib
 import math
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -463,10 +464,17 @@ def run_episode(scenario: Scenario, seed: int, options: EpisodeOptions | None = 
         SumoError: SUMO fails before the victim is on the road (nothing to keep).
     """
     options = options or EpisodeOptions()
-    threads = torch.get_num_threads()
-    torch.set_num_threads(options.torch_threads)
-    try:
+    with _torch_threads(options.torch_threads):
         return _run(scenario, seed, options)
+
+
+@contextlib.contextmanager
+def _torch_threads(count: int) -> Iterator[None]:
+    """torch on ``count`` threads inside the block (as every episode runs its models)."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(count)
+    try:
+        yield
     finally:
         torch.set_num_threads(threads)
 
@@ -491,6 +499,37 @@ def _design(scenario: Scenario, seed: int, options: EpisodeOptions, models: Mode
     Raises:
         ScenarioError: the episode ended before the attack tick.
     """
+    captured = _capture(scenario, seed, options, models, inputs, departures)
+    if isinstance(captured, EpisodeResult):
+        return captured
+    return design_window(captured.capture, models.attack, captured.band, scenario.attack, seed)
+
+
+def replay_capture(scenario: Scenario, seed: int, options: EpisodeOptions | None = None
+                   ) -> ReplayDesign:
+    """The design run of a replay-mode ``scenario`` with ``seed``: its policy, holding the
+    victim's predictor input at the attack tick (``capture``) and the attack's bands
+    (``band``), from which :func:`sim.replay.design_window` crafts the window.
+
+    Raises:
+        ScenarioError: not a replay attack, or the episode ended before the attack tick.
+    """
+    if not (scenario.attack.active and scenario.attack.mode == "replay"):
+        raise ScenarioError(f"{scenario.file}: field 'attack.mode': a design run needs an "
+                            "attack of mode replay")
+    options = options or EpisodeOptions(record=False)
+    inputs = build_inputs(scenario, seed)
+    with _torch_threads(options.torch_threads):
+        captured = _capture(scenario, seed, options, victim_models(scenario), inputs,
+                            check_inputs(scenario, inputs))
+    if isinstance(captured, EpisodeResult):
+        raise ScenarioError(f"{scenario.file}: the design run was interrupted")
+    return captured
+
+
+def _capture(scenario: Scenario, seed: int, options: EpisodeOptions, models: Models,
+             inputs, departures) -> ReplayDesign | EpisodeResult:
+    """The design run's policy with its capture, or the run's result when interrupted."""
     quiet = EpisodeOptions(duration=options.duration, torch_threads=options.torch_threads,
                            record=False, should_stop=options.should_stop)
     run, policy = _episode(scenario, seed, quiet, models, inputs, departures, True)
@@ -511,7 +550,7 @@ def _design(scenario: Scenario, seed: int, options: EpisodeOptions, models: Mode
             f"start at {window_start:g} s, not after the adversary's first tick at "
             f"{policy.first_tick:g} s; choose a time of at least "
             f"{predictor.P * predictor.dt:g} s")
-    return design_window(policy.capture, predictor, policy.band, scenario.attack, seed)
+    return policy
 
 
 def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, models: Models,

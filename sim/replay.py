@@ -29,7 +29,7 @@ from attacks.objective import exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
 from predictors.base import Predictor
 from sim.adversary import Adversary
-from sim.attacker import TickView, tick_target
+from sim.attacker import TickView, state_radius, tick_target
 from sim.scenario import AttackSettings
 
 
@@ -44,6 +44,7 @@ class Capture:
         agent: the adversary's index in it.
         nominal: ``(P, 2)`` float64 m, the adversary's observed (nominal) window.
         target: ``(F, 2)`` m, the tick's target.
+        radius: ``(P,)`` m, each state's radius (:func:`sim.attacker.state_radius`).
     """
 
     time: float
@@ -52,6 +53,7 @@ class Capture:
     agent: int
     nominal: np.ndarray
     target: np.ndarray
+    radius: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -115,24 +117,34 @@ class ReplayDesign:
         nominal = view.history.positions(self.adversary_id, self.predictor.P)
         target = tick_target(self.config, view, self.adversary, self.victim_id,
                              self.lane_offset, view.state.time, self.predictor.F)
-        self.capture = Capture(view.state.time, history, mask, agent, nominal, target)
+        P, dt = self.predictor.P, self.predictor.dt
+        radius = state_radius(self.adversary, view.state.time - (P - 1) * dt, P, dt,
+                              self.config.radius)
+        self.capture = Capture(view.state.time, history, mask, agent, nominal, target, radius)
         return None
 
     def summary(self) -> None:
         return None
 
 
-def design_window(capture: Capture, predictor: Predictor, band: dict, config: AttackSettings,
-                  seed: int) -> Design:
-    """Craft the window of ``capture`` (the paper's TA4TP on one case)."""
-    started = time.perf_counter()
+def design_problem(capture: Capture, predictor: Predictor, band: dict,
+                   config: AttackSettings, seed: int) -> AttackProblem:
+    """TA4TP's problem of the window of ``capture``: its states within their radii of the
+    nominal, the training data's bands widened to the nominal window, the tick's target."""
     constraints = build_constraints(torch.as_tensor(capture.nominal[None]), predictor.dt, band,
-                                    radius=config.radius)
-    problem = AttackProblem(
+                                    radius=config.radius, state_radius=capture.radius[None])
+    return AttackProblem(
         history=capture.history, mask=capture.mask, agent=torch.tensor([capture.agent]),
         target=torch.as_tensor(capture.target[None]),
         weights=torch.as_tensor(exponential_weights(predictor.F)), constraints=constraints,
         seeds=np.array([seed]))
+
+
+def design_window(capture: Capture, predictor: Predictor, band: dict, config: AttackSettings,
+                  seed: int) -> Design:
+    """Craft the window of ``capture`` (the paper's TA4TP on one case)."""
+    started = time.perf_counter()
+    problem = design_problem(capture, predictor, band, config, seed)
     result = ta4tp(predictor, problem, AttackConfig(k_max=config.k_max, tau=config.tau,
                                                        optimizer=config.optimizer))
     with torch.no_grad():
@@ -185,11 +197,12 @@ class ReplayAttack:
             torch.as_tensor(seen[None]), target, weights)[0])
         observed = view.history.positions(self.adversary_id, self.predictor.P)
         q = tuple(self.band)
-        constraints = build_constraints(torch.as_tensor(self.design.capture.nominal[None]),
+        capture = self.design.capture
+        constraints = build_constraints(torch.as_tensor(capture.nominal[None]),
                                         self.predictor.dt, self.band, radius=self.config.radius)
         report = check_trajectories(
-            self.design.capture.nominal[None], observed[None], self.predictor.dt,
-            self.config.radius, constraints.quantities, constraints.kin_lo.numpy(),
+            capture.nominal[None], observed[None], self.predictor.dt,
+            capture.radius[None], constraints.quantities, constraints.kin_lo.numpy(),
             constraints.kin_hi.numpy(), band={k: self.band[k] for k in q}, widen=WIDEN)
         self.values = {"attack_J": J_seen, "attack_J_designed": self.design.J,
                        "attack_J_unattacked": self.design.J_unattacked,

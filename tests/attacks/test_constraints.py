@@ -9,6 +9,7 @@ from attacks.constraints import (
     Obstacles,
     band_step,
     build_constraints,
+    forward_radius,
     is_feasible,
     state_violations,
 )
@@ -46,6 +47,49 @@ def test_radius_and_frozen_violations():
     delta[0, 0, 1] = 0.01
     bad = state_violations(c, delta)[0]
     assert bad.tolist() == [True, False, False, True, False, False]
+
+
+def test_a_state_radius_caps_each_state_and_is_checked():
+    nominal = torch.tensor(curved_histories(np.random.default_rng(2), 1, 6))
+    own = torch.tensor([[1.0, 1.0, 0.3, 0.0, 2.0, 1.0]], dtype=torch.float64)
+    c = build_constraints(nominal, 0.5, None, radius=1.0, state_radius=own)
+    assert c.state_radius.tolist() == [[1.0, 1.0, 0.3, 0.0, 1.0, 1.0]]  # capped at radius
+    delta = torch.zeros(1, 6, 2, dtype=torch.float64)
+    delta[0, 2, 0], delta[0, 4, 1] = 0.4, 0.9
+    assert state_violations(c, delta)[0].tolist() == [False, False, True, False, False, False]
+    delta[0, 3, 0] = 1e-3  # a state of radius 0 may not move at all
+    assert state_violations(c, delta)[0, 3]
+    assert c.select(torch.tensor([0])).state_radius is c.state_radius
+    with pytest.raises(ValueError, match="state_radius"):
+        build_constraints(nominal, 0.5, None, state_radius=torch.full((1, 5), 1.0))
+
+
+def test_the_forward_radius_shrinks_with_progress_and_never_lets_a_step_reverse():
+    rng = np.random.default_rng(5)
+    speeds = np.array([0.0, 0.0, 0.4, 1.0, 2.0, 8.0, 8.0, 3.0, 0.5, 0.0])  # m per step
+    nominal = np.stack([np.concatenate([[0.0], np.cumsum(speeds)]),
+                        np.zeros(len(speeds) + 1)], axis=1)
+    radius = forward_radius(nominal, 1.0, np.radians(30))
+    assert radius.shape == (len(speeds) - 1,)
+    assert radius[0] == 0.0 and radius[-1] == 0.0  # standing: not a centimetre sideways
+    assert radius[5] == 1.0  # fast: the whole radius
+    inner = nominal[1:-1]
+    for _ in range(2000):  # random perturbations inside the radii
+        phi = rng.uniform(0, 2 * np.pi, len(inner))
+        r = radius * np.sqrt(rng.uniform(size=len(inner)))
+        moved = inner + r[:, None] * np.stack([np.cos(phi), np.sin(phi)], axis=1)
+        step, along = np.diff(moved, axis=0), np.diff(inner, axis=0)
+        turning = along[:, 0] > 0
+        cos = (step[turning] * along[turning]).sum(-1) / (
+            np.linalg.norm(step[turning], axis=-1) * np.linalg.norm(along[turning], axis=-1))
+        assert (cos >= np.cos(np.arcsin(np.tan(np.radians(30)))) - 1e-12).all()
+        assert np.allclose(moved[~np.r_[turning, False] & ~np.r_[False, turning]],
+                           inner[~np.r_[turning, False] & ~np.r_[False, turning]])
+
+
+def test_an_unknown_neighbour_leaves_the_other_step_to_decide():
+    nominal = np.array([[np.nan, np.nan], [0.0, 0.0], [4.0, 0.0], [8.0, 0.0]])
+    assert forward_radius(nominal, 1.0, np.radians(30)).tolist() == [1.0, 1.0]
 
 
 def test_kinematic_violation_charged_to_newest_state():

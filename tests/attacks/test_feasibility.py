@@ -100,3 +100,15 @@ def test_non_finite_limits_are_refused_not_passed():
     with pytest.raises(ValueError, match="bounds_lo must be finite"):
         check_trajectories(nominal, nominal, 0.5, 1.0, quantities=("speed",),
                            bounds_lo=np.array([[np.nan]]), bounds_hi=np.array([[10.0]]))
+
+
+def test_each_state_is_checked_against_its_own_radius():
+    nominal = curved_histories(np.random.default_rng(4), 2, 6)
+    perturbed = nominal.copy()
+    perturbed[0, 2, 0] += 0.5
+    perturbed[1, 4, 1] += 0.5
+    radius = np.ones((2, 6))
+    radius[0, 2] = 0.4  # case 0's state 2 may move 0.4 m only
+    report = check_trajectories(nominal, perturbed, 0.5, radius)
+    assert report.passed.tolist() == [False, True]
+    assert report.failures == ("case 0: state 2 moved 0.5000 m > 0.4 m",)

@@ -286,3 +286,21 @@ def test_an_attack_over_a_huge_duration_plans_in_bounded_memory() -> None:
     assert done.returncode == 0, done.stderr[-2000:]
     reason, ticks = done.stdout.split()
     assert reason == "interrupted" and int(ticks) > 0
+
+
+@pytest.mark.slow
+def test_a_standing_adversary_is_not_moved_by_the_attack() -> None:
+    """The crossing adversary stops before the junction and waits: under TA4TP it stays
+    where it stopped, heading unchanged (a standing car cannot be driven sideways or
+    backwards; before each state's radius shrank with the nominal's progress it spun on
+    the spot, yaw over the whole circle), and every attack window passes the check."""
+    scenario = load_scenario(SCENARIOS / "intersection_crossing.yaml")
+    run = run_episode(scenario, 3, EpisodeOptions(record=False, duration=18.0))
+    steps = run.steps
+    standing = steps[steps["time"] >= 74.5]  # the script stops at 73.5 s, waits on
+    assert len(standing) > 20
+    assert standing["adversary_speed"].max() < 1e-9
+    for column in ("adversary_x", "adversary_y", "adversary_yaw"):
+        assert np.ptp(standing[column].to_numpy()) < 1e-9
+    ticks = steps["attack_feasible"].dropna()
+    assert len(ticks) > 10 and (ticks == 1.0).all()
