@@ -41,11 +41,25 @@ def smoothstep(u: np.ndarray) -> np.ndarray:
 
 
 def cut_in_waypoint_count(config: AdversaryConfig) -> int:
-    """Waypoints a cut-in needs: past the end of its lateral move the adversary keeps its
-    final velocity (the spline's extrapolation), so no more are needed however long the
-    episode."""
+    """Waypoints of a cut-in's lateral move and a few after it (:func:`along_frame` carries
+    the script on along its frame to the episode's end)."""
     cut = config.cut_in
     return max(2, math.ceil((cut.start + cut.duration) / WAYPOINT_DT) + 3)
+
+
+def along_frame(sd: np.ndarray, frame: PathFrame, cover: float) -> np.ndarray:
+    """``sd (K, 2)`` (s, d) m of 2 Hz waypoints on ``frame``, carried on to cover ``cover`` s:
+    s at the last step's rate, d kept (the script goes on along its path, round its bends,
+    not straight off it), to the path's end at most (past it the spline's extrapolation is
+    the path's own straight continuation)."""
+    count = math.ceil(cover / WAYPOINT_DT - 1e-9) + 1 - len(sd)
+    rate = sd[-1, 0] - sd[-2, 0] if len(sd) >= 2 else 0.0
+    if count <= 0 or rate <= 0:
+        return sd
+    end = frame.s0[-1] + rate  # one waypoint past the path's end
+    count = min(count, max(0, math.ceil((end - sd[-1, 0]) / rate)))
+    more = sd[-1] + np.outer(np.arange(1, count + 1), [rate, 0.0])
+    return np.vstack([sd, more])
 
 
 def cut_in_waypoints(config: AdversaryConfig, start: tuple[float, float],
@@ -120,8 +134,10 @@ class MonotoneCubic:
 
 def waypoints_in_world(config: AdversaryConfig, start: np.ndarray,
                        victim_frame: tuple[PathFrame, float],
-                       own_route: PathFrame | None = None) -> np.ndarray:
-    """``(K, 2)`` world metres of the scripted adversary's waypoints.
+                       own_route: PathFrame | None = None, cover: float = 0.0) -> np.ndarray:
+    """``(K, 2)`` world metres of the scripted adversary's waypoints; in the ``victim`` and
+    ``route`` frames (and a cut-in's) carried on along the frame to cover ``cover`` s
+    (:func:`along_frame`).
 
     Args:
         config: the adversary (behaviour, waypoint frame, waypoints, cut-in).
@@ -131,19 +147,20 @@ def waypoints_in_world(config: AdversaryConfig, start: np.ndarray,
             where ``start`` is in it and moves ``d`` to 0).
         own_route: the adversary's own route path from where it is (``route`` frame:
             ``s`` from ``start``'s projection, ``d`` left of its lane centre).
+        cover: s from the script's start it must reach (the episode's end).
     """
     path, s_origin = victim_frame
     if config.behaviour == "cut_in":
         s, d = path.to_frame(start)[0]
         sd = cut_in_waypoints(config, (float(s - s_origin), float(d)),
                               cut_in_waypoint_count(config))
-        return path.to_xy(sd + [s_origin, 0.0])[0]
+        return path.to_xy(along_frame(sd + [s_origin, 0.0], path, cover))[0]
     points = np.array(config.waypoints, dtype=float)
     if config.waypoint_frame == "victim":
-        return path.to_xy(points + [s_origin, 0.0])[0]
+        return path.to_xy(along_frame(points + [s_origin, 0.0], path, cover))[0]
     if config.waypoint_frame == "route":
         s0 = float(own_route.to_frame(start)[0, 0])
-        return own_route.to_xy(points + [s0, 0.0])[0]
+        return own_route.to_xy(along_frame(points + [s0, 0.0], own_route, cover))[0]
     return points
 
 

@@ -173,6 +173,8 @@ class _Loop:
         self.step_length = scenario.step_length
         self.steps_per_tick = round(PREDICTION_DT / self.step_length)
         self.duration = duration
+        self.start = start
+        """s of simulation time of the episode's first step."""
         self.vid, self.aid = insertion.victim_id, insertion.adversary_id
         predictor = models.victim
         self.victim = Victim(self.vid, scenario.victim, predictor, self.step_length)
@@ -248,7 +250,8 @@ class _Loop:
         a = self.scenario.adversary
         own = PathFrame(self.world.route_path_from(self.aid)) \
             if a.behaviour == "waypoints" and a.waypoint_frame == "route" else None
-        return waypoints_in_world(a, state.xy[state.index(self.aid)], self.origin, own)
+        cover = self.start + self.duration - state.time  # to the episode's end
+        return waypoints_in_world(a, state.xy[state.index(self.aid)], self.origin, own, cover)
 
     def _check_first_waypoint(self, state: WorldState, first: np.ndarray) -> None:
         """The script must start where the adversary is.

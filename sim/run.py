@@ -17,12 +17,16 @@ the episode after the current step: the steps so far and ``episode.json`` are wr
 Exit codes: 0 done, 1 SUMO failed (mid-run: partial results written, ``error``
 in episode.json), 2 invalid scenario or options, or the folder is in use by another run,
 3 the results could not be written (disk full, permissions; nothing half-written is left),
-130 interrupted (partial results written).
+130 interrupted (partial results written). A crash inside SUMO itself (a signal such as
+SIGSEGV) ends the process: Python's fault handler prints the stack where it happened, and
+the folder is left as it was before the run; what the run had done is lost with it (a
+pair's finished runs too), and its hidden staging folder is removed by the next run there.
 """
 
 from __future__ import annotations
 
 import argparse
+import faulthandler
 import math
 import signal
 import sys
@@ -114,6 +118,7 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
 
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
+    faulthandler.enable()  # a crash inside SUMO prints where it happened, not only its signal
     try:
         scenario = load_scenario(args.scenario)
         if args.duration is not None and not (math.isfinite(args.duration) and args.duration > 0):

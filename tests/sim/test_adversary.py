@@ -223,3 +223,22 @@ def test_rebase_puts_the_grid_on_now_without_a_jump() -> None:
     assert after.speed == pytest.approx(before.speed, abs=1e-6)
     # 0.3 s, then 0.5 s more, at 10 m/s
     np.testing.assert_allclose(adversary.waypoints[1], [3.0 + 5.0, 0.0], atol=1e-6)
+
+
+def test_a_lane_keeping_script_goes_on_round_the_bend_to_the_episodes_end() -> None:
+    """A keep-lane cut-in on a curved road: past its lateral move the script carries on
+    along the victim's path at its lane offset (it drove straight off the road before,
+    at its final velocity), for as long as the episode and not past the path's end."""
+    angle = np.linspace(0.0, np.pi / 2, 60)
+    bend = PathFrame(np.stack([200.0 * np.sin(angle), 200.0 * (1 - np.cos(angle))], axis=1))
+    cut = AdversaryConfig(behaviour="cut_in",
+                          cut_in=CutIn(start=0.0, duration=1.0, speed=8.0, keep_lane=True))
+    start = bend.to_xy(np.array([[30.0, 3.2]]))[0][0]
+    xy = waypoints_in_world(cut, start, (bend, 10.0), cover=20.0)
+    assert len(xy) == 41  # 20 s at 2 Hz, the start included
+    sd = bend.to_frame(xy)
+    np.testing.assert_allclose(sd[:, 1], 3.2, atol=0.05)  # in its lane all the way
+    np.testing.assert_allclose(np.diff(sd[:, 0]), 4.0 * (200 - 3.2) / 200, rtol=0.02)
+    longer = waypoints_in_world(cut, start, (bend, 10.0), cover=1e9)  # bounded by the path
+    last = bend.to_frame(longer[-1:])[0, 0]
+    assert bend.length < last <= bend.length + 2 * 4.0  # one or two waypoints past its end
