@@ -33,6 +33,7 @@ from __future__ import annotations
 import json
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
@@ -72,6 +73,9 @@ CUT_IN_TIME = 1.5
 TERMINAL_TICKS = 3
 """Ticks a plan's last offset must be holdable for (jerk spans 4 states: after 3 held ones
 every constraint involves held states only, which move as the nominal does)."""
+NOISE_SCALES = (1.0, 0.5, 0.25, 0.125, 0.0625)
+"""Fractions of its random move from the warm start the noise baseline tries, largest
+first (:meth:`OnlineAttack._noise`)."""
 MAX_TURN = math.radians(30.0)
 """How far a perturbation may turn a step of the nominal (about, :func:`attacks.constraints.
 forward_radius`): each state's radius shrinks with the nominal's progress, so that a slow or
@@ -335,8 +339,9 @@ class OnlineAttack:
             state_radius=self._state_radius(now - (len(past) - 1) * dt, len(nominal))[None])
         plan = self._warm_start(now, nominal_future)
         initial = np.vstack([np.zeros_like(past), plan - nominal_future])
-        delta, planned_J, iterations = self._optimise(history, mask, agent, targets,
-                                                      constraints, initial)
+        delta, planned_J, iterations = self._optimise(
+            history, mask, agent, targets, constraints, initial,
+            lambda d: self._can_hold(now, past, nominal_future, d))
         if delta is not None and not self._can_hold(now, past, nominal_future, delta):
             delta = None  # no way to keep inside the sets after it: not driven
         fallback = delta is None
@@ -435,9 +440,11 @@ class OnlineAttack:
                            self._lane_offset, at, self.predictor.F)
 
     def _optimise(self, history: torch.Tensor, mask: torch.Tensor, agent: int,
-                  targets: np.ndarray, constraints: Constraints, initial: np.ndarray):
+                  targets: np.ndarray, constraints: Constraints, initial: np.ndarray,
+                  holds: Callable[[np.ndarray], bool]):
         """The free states' perturbation ``(L, 2)`` m (None: nothing feasible), the planned J
-        (m, mean over the coming ticks) and the iterations run."""
+        (m, mean over the coming ticks) and the iterations run; ``holds``: the terminal
+        condition of a perturbation (:meth:`_can_hold`)."""
         H, tick = self.ticks, len(self.records)
         weights = tiled_weights(exponential_weights(self.predictor.F), H, TICK_DECAY)
         problem = AttackProblem(
@@ -448,14 +455,15 @@ class OnlineAttack:
             initial=torch.as_tensor(initial[None]))
         model = SlidingWindows(self.predictor, H)
         if self.kind == "noise":
-            delta = self._noise(constraints, initial, tick)
+            delta = self._noise(constraints, initial, tick, holds)
+            if delta is None:
+                return None, math.nan, 0
             with torch.no_grad():
                 scene = history.clone()
                 scene[0, agent] = (constraints.nominal[0] + torch.as_tensor(delta)).float()
                 predicted = model.predict_agent(scene, mask, torch.tensor([agent])).double()
-            J = float(weighted_distance(predicted, problem.target, problem.weights)[0])
-            ok = bool(is_feasible(constraints, torch.as_tensor(delta[None]))[0])
-            return (delta if ok else None), J, 0
+            return delta, float(weighted_distance(predicted, problem.target,
+                                                   problem.weights)[0]), 0
         config = AttackConfig(k_max=self.config.k_max, tau=self.config.tau,
                                  optimizer=self.config.optimizer, init="random")
         result = ta4tp(model, problem, config)
@@ -464,21 +472,31 @@ class OnlineAttack:
             return None, math.nan, int(result.iterations[0])
         return result.delta[0], J, int(result.iterations[0])
 
-    def _noise(self, constraints: Constraints, initial: np.ndarray, tick: int) -> np.ndarray:
-        """A random perturbation ``(L, 2)`` m: each state drawn once, uniform in its radius
-        disk around the nominal, when it enters the plan (at the first attack tick every free
-        state; later the one added at the end, the others kept as drawn), projected (the
-        paper's per-state line search) toward the warm start."""
+    def _noise(self, constraints: Constraints, initial: np.ndarray, tick: int,
+               holds: Callable[[np.ndarray], bool]) -> np.ndarray | None:
+        """A random perturbation ``(L, 2)`` m, or None when none is permissible: each state
+        drawn once, uniform in its disk around the nominal, when it enters the plan (at the
+        first attack tick every free state; later the one added at the end, the others kept
+        as drawn); the draw is taken whole if it is feasible and ``holds`` (the terminal
+        condition), else the largest of :data:`NOISE_SCALES` of its move from the warm start
+        that is, each projected (the paper's per-state line search) toward the warm start.
+        So the noise spends as much of its budget as the sets let it, as TA4TP does."""
         rng = np.random.default_rng([self.seed, tick])
         free = np.flatnonzero(~constraints.frozen[0].numpy())
         drawn = free if self._approved is None else free[-1:]
-        r = self.config.radius * np.sqrt(rng.uniform(size=len(drawn)))
+        limit = np.broadcast_to(np.asarray(constraints.limit(), dtype=float),
+                                constraints.frozen.shape)[0]
+        r = limit[drawn] * np.sqrt(rng.uniform(size=len(drawn)))
         phi = rng.uniform(0.0, 2 * math.pi, size=len(drawn))
         raw = initial.copy()
         raw[drawn] = np.stack([r * np.cos(phi), r * np.sin(phi)], axis=1)
-        delta, _ = project(constraints, torch.as_tensor(initial[None]),
-                           torch.as_tensor(raw[None]), grid_size=9)
-        return delta[0].numpy()
+        start = torch.as_tensor(initial[None])
+        for scale in NOISE_SCALES:
+            candidate = torch.as_tensor((initial + scale * (raw - initial))[None])
+            delta, _ = project(constraints, start, candidate, grid_size=9)
+            if bool(is_feasible(constraints, delta)[0]) and holds(delta[0].numpy()):
+                return delta[0].numpy()
+        return None
 
     @torch.no_grad()
     def _measure(self, view: TickView, scene: _Scene, target: np.ndarray) -> dict[str, float]:
@@ -581,4 +599,23 @@ class OnlineAttack:
         out["feasible_share"] = float(np.mean(feasible)) if feasible else None
         out["fallback_ticks"] = int(sum(r.values["attack_fallback"] for r in self.records))
         out["max_shift"] = max((r.values["attack_shift"] for r in self.records), default=None)
+        out["ticks_seen"] = sum(math.isfinite(r.values["attack_J"]) for r in self.records)
         return out
+
+    def before_reaction(self, reaction: float | None) -> dict:
+        """J as seen at the last tick before the victim's ``reaction`` (s of simulation time
+        of its first unsafe metric with the adversary involved; None: after every tick),
+        and the medians of J as seen and without the attack over the ticks before it: what
+        made it react, unmixed with the ticks after, when the scene has changed (a braking
+        victim makes many targets easy)."""
+        ticks = [r for r in self.records if reaction is None or r.time < reaction - 1e-9]
+
+        def median(name: str) -> float | None:
+            values = [r.values[name] for r in ticks if math.isfinite(r.values[name])]
+            return float(np.median(values)) if values else None
+
+        last = ticks[-1].values["attack_J"] if ticks else math.nan
+        return {"reaction_time": reaction, "ticks_before_reaction": len(ticks),
+                "J_last_before_reaction": last if math.isfinite(last) else None,
+                "J_median_before_reaction": median("attack_J"),
+                "J_unattacked_median_before_reaction": median("attack_J_unattacked")}

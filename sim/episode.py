@@ -440,6 +440,11 @@ class _Loop:
                 "contacts": self.contacts.of(self.aid),
                 "followed_leader_steps": sum(bool(row["adversary_leader"]) for row in self.rows),
             }
+        attack_run = self.policy.summary()
+        if isinstance(self.policy, OnlineAttack):
+            times = [aggregates["metrics"][name]["first_fire_time"]
+                     for name in aggregates["unsafe_adversary_metrics"]]
+            attack_run.update(self.policy.before_reaction(min(times) if times else None))
         return {
             "victim_id": self.vid,
             "adversary": adversary,
@@ -451,7 +456,7 @@ class _Loop:
             "events": self.events,
             "sumo_collisions": collisions,
             "collision_disagreements": disagreements,
-            "attack_run": self.policy.summary(),
+            "attack_run": attack_run,
             "defense": self.detector.summary() if self.detector is not None else None,
             **aggregates,
         }

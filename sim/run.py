@@ -263,6 +263,9 @@ def outcome_text(result: EpisodeResult, wall: float) -> str:
     elif attack and attack.get("J_median") is not None:
         seen = (f", attack J as seen {attack['J_median']:.2f} m (median), planning "
                 f"{100 * result.attack_seconds / max(wall, 1e-9):.0f}% of the wall time")
+    elif attack and attack.get("ticks"):
+        seen = (f", attack never seen: the victim's predictor was not fed the adversary at "
+                f"any of the {attack['ticks']} attack ticks")
     return (f"{result.summary['steps']} steps in {wall:.1f} s wall, {verdict} "
             f"(fired: {fired}){seen}")
 
