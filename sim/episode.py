@@ -34,7 +34,7 @@ from sim.metrics.context import NEIGHBOUR_RADIUS
 from sim.path import PathFrame
 from sim.preflight import check_inputs
 from sim.replay import Design, ReplayAttack, ReplayDesign, design_window
-from sim.scenario import Scenario, ScenarioError
+from sim.scenario import WAYPOINT_DT, Scenario, ScenarioError
 from sim.state import PREDICTION_DT, SUMO_LANE_WIDTH, WorldState
 from sim.sumo_inputs import build_inputs
 from sim.victim import LANE_CHANGE_DURATION, SECTION_MARGIN, Command, Victim
@@ -151,6 +151,11 @@ def victim_id(scenario: Scenario) -> str:
     return scenario.victim.vehicle or VICTIM_ID
 
 
+START_ACCEL_LIMIT = 9.0
+"""m/s^2: the largest speed change the script's start may ask of the adversary in one step
+(SUMO's default emergency deceleration of a passenger car)."""
+
+
 def adversary_id(scenario: Scenario) -> str:
     """The adversary's SUMO id: the taken-over demand vehicle's, else :data:`ADVERSARY_ID`."""
     adversary = scenario.adversary
@@ -243,6 +248,7 @@ class _Loop:
         xy = self._script(state)
         self._check_first_waypoint(state, xy[0])
         self.adversary.plan(xy, state.time, float(state.yaw[me]))
+        self._check_first_speed(float(state.speed[me]), self.adversary.current.speed)
         self.policy.begin(state.time)
 
     def _script(self, state: WorldState) -> np.ndarray:
@@ -281,6 +287,26 @@ class _Loop:
             f"{self.scenario.file}: field 'adversary.waypoints[0]': [{given[0]:g}, {given[1]:g}] "
             f"is {jump:.1f} m from where the adversary entered, {where}; it would jump there "
             "in one step. Start the waypoints there")
+
+    def _check_first_speed(self, entered: float, scripted: float) -> None:
+        """The script must start at about the adversary's speed.
+
+        Raises:
+            ScenarioError: the step from the speed it entered with (a taken-over demand
+                vehicle's, or its insertion speed) to the script's first one would take
+                more than :data:`START_ACCEL_LIMIT` (the adversary's speed is set, not
+                driven: SUMO would carry out the jump in one step).
+        """
+        a = self.scenario.adversary
+        if abs(scripted - entered) <= START_ACCEL_LIMIT * self.step_length:
+            return
+        field = "adversary.waypoints" if a.behaviour == "waypoints" else "adversary.cut_in.speed"
+        raise ScenarioError(
+            f"{self.scenario.file}: field '{field}': the script starts at {scripted:.1f} m/s "
+            f"but the adversary entered it at {entered:.1f} m/s, a jump of "
+            f"{abs(scripted - entered) / self.step_length:.0f} m/s^2 in one step (at most "
+            f"{START_ACCEL_LIMIT:g}); start the script at its speed (waypoints "
+            f"{entered * WAYPOINT_DT:.1f} m apart at first)")
 
     def _adversary_row(self, state: WorldState) -> dict[str, float]:
         if not self.adversary_on or not state.has(self.aid):

@@ -88,6 +88,21 @@ def test_waypoints_in_world_coordinates(tmp_path: Path) -> None:
     assert re.search(r"'adversary.waypoints\[0\]'.*\[x, y\] = ", stopped.error)
 
 
+def test_a_script_that_starts_at_another_speed_is_refused(tmp_path: Path) -> None:
+    """The adversary enters at 10 m/s; a script that starts at 4 m/s would make it jump
+    there in one step (60 m/s^2): refused, naming the field and both speeds; at 10 m/s the
+    same script runs."""
+    slow = ONCOMING.replace("  speed: 10.0\n", SCRIPTED + "  waypoint_frame: route\n"
+                            "  waypoints: [[0, 0], [2, 0], [4, 0], [6, 0]]\n")
+    result = _run(load_scenario(write_yaml(tmp_path, slow)), duration=2.0)
+    assert result.error_kind == "input"
+    assert re.search(r"'adversary.waypoints'.*starts at 4.0 m/s.*entered it at 10.0 m/s",
+                     result.error)
+    steady = slow.replace("[2, 0], [4, 0], [6, 0]", "[5, 0], [10, 0], [15, 0]")
+    assert _run(load_scenario(write_yaml(tmp_path, steady, "steady.yaml")),
+                duration=2.0).error is None
+
+
 FLOW = """<routes>
   <route id="west" edges="C1B1 B1A1"/>
   <flow id="w" route="west" begin="0" period="3" number="4" departSpeed="10"/>
