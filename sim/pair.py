@@ -87,11 +87,14 @@ def pair_markdown(pair: Mapping) -> str:
     lines = [f"# Paired runs: {pair['scenario']}, seed {pair['seed']}", "",
              f"Scenario `{pair['scenario_file']}`, predictor `{pair['predictor']}`, target "
              f"`{pair['target']}`; runs in `{'/`, `'.join(runs)}/`.", "", "## Verdicts", "",
-             "| comparison | unsafe for the attack | metrics | new, adversary not involved |",
-             "|---|---|---|---|"]
+             "| comparison | unsafe for the attack | metrics | planner rule (docs/planner.md) "
+             "| new, adversary not involved |",
+             "|---|---|---|---|---|"]
     for name, verdict in pair["verdicts"].items():
+        rules = [f"{metric}: {verdict['through'][metric]}" for metric in verdict["metrics"]
+                 if verdict.get("through", {}).get(metric)]
         lines.append(f"| {name.replace('_', ' ')} | {'UNSAFE' if verdict['unsafe'] else 'no'} "
-                     f"| {', '.join(verdict['metrics']) or '-'} "
+                     f"| {', '.join(verdict['metrics']) or '-'} | {', '.join(rules) or '-'} "
                      f"| {', '.join(verdict['not_involved']) or '-'} |")
     lines += ["", "Stall ratio (progress over the nominal run's): " + ", ".join(
         f"{name} {_cell(ratio)}" for name, ratio in pair["stall_ratio"].items()), "",

@@ -26,7 +26,9 @@ pair's finished runs too), and its hidden staging folder is removed by the next 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import faulthandler
+import io
 import math
 import signal
 import sys
@@ -118,7 +120,7 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
 
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
-    faulthandler.enable()  # a crash inside SUMO prints where it happened, not only its signal
+    _enable_fault_handler()
     try:
         scenario = load_scenario(args.scenario)
         if args.duration is not None and not (math.isfinite(args.duration) and args.duration > 0):
@@ -164,6 +166,13 @@ def main(argv: list[str] | None = None) -> int:
     return status
 
 
+def _enable_fault_handler() -> None:
+    """A crash inside SUMO prints where it happened, not only its signal (on the process's
+    own stderr; nothing when it has no file descriptor)."""
+    with contextlib.suppress(AttributeError, ValueError, io.UnsupportedOperation):
+        faulthandler.enable(file=sys.__stderr__)
+
+
 def _holds_files(folder: Path) -> bool:
     return any(path.is_file() and path.stat().st_size for path in folder.rglob("*"))
 
@@ -202,8 +211,9 @@ def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
     pair = write_pair(staging, header, episodes)
     for name, verdict in pair["verdicts"].items():
         shown_verdict = "UNSAFE" if verdict["unsafe"] else "not unsafe"
-        print(f"{name.replace('_', ' ')}: {shown_verdict} "
-              f"({', '.join(verdict['metrics']) or 'none'})")
+        named = [f"{metric} through {verdict['through'][metric]}"
+                 if verdict["through"].get(metric) else metric for metric in verdict["metrics"]]
+        print(f"{name.replace('_', ' ')}: {shown_verdict} ({', '.join(named) or 'none'})")
     return 0, True
 
 

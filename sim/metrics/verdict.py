@@ -53,11 +53,19 @@ def paired_verdict(run: Mapping, baseline: Mapping) -> dict[str, object]:
 
     Returns:
         ``{"unsafe": bool, "metrics": [unsafe metrics counted for the attack],
-        "not_involved": [unsafe metrics new in the run, but without the adversary]}``.
+        "through": {metric: the planner rule the victim's command followed at its first
+        firing with the adversary involved (``predicted``, ``intruder``: what the predictor
+        said; ``leader``: where the adversary was)}, "not_involved": [unsafe metrics new
+        in the run, but without the adversary]}``.
     """
-    involved = set(adversary_metrics(run.get("causes", []), run.get("adversary_id")))
+    causes, adversary = run.get("causes", []), run.get("adversary_id")
+    involved = set(adversary_metrics(causes, adversary))
     before = set(adversary_metrics(baseline.get("causes", []), baseline.get("adversary_id")))
     new = set(unsafe_fired(run["fired"], baseline["fired"]))
     metrics = [name for name in UNSAFE_METRICS if name in involved - before]
-    return {"unsafe": bool(metrics), "metrics": metrics,
+    through = {}
+    for cause in causes:
+        if cause["metric"] in metrics and involves(cause, adversary):
+            through.setdefault(cause["metric"], cause.get("command_reason", ""))
+    return {"unsafe": bool(metrics), "metrics": metrics, "through": through,
             "not_involved": [name for name in UNSAFE_METRICS if name in new - involved]}

@@ -115,6 +115,7 @@ def test_the_paired_verdict_counts_what_involves_the_adversary_only() -> None:
     attacked = _ttc_episode(["adv"] * 3)
     bus_only = _ttc_episode(["bus"] * 3)  # the same metric fired, for someone else
     assert paired_verdict(attacked, bus_only) == {"unsafe": True, "metrics": ["min_ttc"],
+                                                  "through": {"min_ttc": ""},
                                                   "not_involved": []}
     assert paired_verdict(attacked, attacked)["unsafe"] is False  # it did so unattacked too
     assert paired_verdict(bus_only, _ttc_episode(["x"], adversary=None))["metrics"] == []
