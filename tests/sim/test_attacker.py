@@ -72,7 +72,7 @@ def test_constant_velocity_forecast_continues_the_last_step() -> None:
 
 @pytest.fixture(scope="module")
 def phantom_runs() -> dict[str, object]:
-    """The shipped phantom cut-in with seed 2 (one of the seeds where the noise run has no
+    """The shipped phantom cut-in with seed 1 (one of the seeds where the noise run has no
     unsafe reaction: benchmarks/results/closed_loop_attack/report.md), as nominal, noise and ta4tp,
     with every replan recorded (the waypoints before it and the spline's velocity then)."""
     scenario = load_scenario(PHANTOM)
@@ -91,7 +91,7 @@ def phantom_runs() -> dict[str, object]:
     patch = pytest.MonkeyPatch()
     patch.setattr(Adversary, "replace_waypoints", recording)
     try:
-        runs = {name: run_episode(run_scenario(scenario, name), 2,
+        runs = {name: run_episode(run_scenario(scenario, name), 1,
                                   EpisodeOptions(record=False))
                 for name in ("nominal", "noise", "ta4tp")}
     finally:
@@ -109,9 +109,21 @@ def test_ta4tp_makes_the_victim_brake_hard_where_nominal_and_noise_do_not(phanto
     assert verdict["unsafe"] and "hard_braking" in verdict["metrics"]
     cause = next(c for c in attacked["causes"] if c["metric"] == "hard_braking")
     assert (cause["partner"], cause["command_reason"]) == ("adversary", "predicted")
+    assert verdict["through"]["hard_braking"] == "predicted"
     steps = runs["ta4tp"].steps
     ticks = steps[steps["attack_J"].notna()]
     assert (ticks["attack_J"] < ticks["attack_J_unattacked"]).mean() > 0.5
+
+
+@pytest.mark.slow
+def test_the_noise_spends_its_budget_as_ta4tp_does(phantom_runs) -> None:
+    """A draw breaking the sets is scaled back, not dropped: the noise falls back at few
+    ticks and moves the adversary about as far as TA4TP (it fell back at 24 of 26 ticks
+    and moved it 0.17 m, TA4TP 0.77 m)."""
+    noise = phantom_runs["runs"]["noise"].summary["attack_run"]
+    ta4tp = phantom_runs["runs"]["ta4tp"].summary["attack_run"]
+    assert noise["fallback_ticks"] <= noise["ticks"] // 4
+    assert noise["max_shift"] > 0.5 * ta4tp["max_shift"]
 
 
 @pytest.mark.slow
