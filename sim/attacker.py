@@ -39,12 +39,14 @@ from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
+import shapely
 import torch
 
 from attacks.baselines import ball_noise
 from attacks.constraints import (
     WIDEN,
     Constraints,
+    Corridor,
     build_constraints,
     forward_radius,
     is_feasible,
@@ -62,7 +64,7 @@ from sim.adversary import Adversary, smoothstep
 from sim.history import AgentHistory
 from sim.path import PathFrame
 from sim.scenario import WAYPOINT_DT, AttackSettings
-from sim.state import WorldState
+from sim.state import SUMO_LANE_WIDTH, WorldState
 from sim.victim_models import training_data
 
 TICK_DECAY = 0.7
@@ -73,6 +75,8 @@ CUT_IN_TIME = 1.5
 TERMINAL_TICKS = 3
 """Ticks a plan's last offset must be holdable for (jerk spans 4 states: after 3 held ones
 every constraint involves held states only, which move as the nominal does)."""
+CORRIDOR_SAMPLES = 5
+"""Points per tick of the lane corridor's centre line (10 Hz at 2 Hz ticks)."""
 NOISE_SCALES = (1.0, 0.5, 0.25, 0.125, 0.0625)
 """Fractions of its random move from the warm start the noise baseline tries, largest
 first (:meth:`OnlineAttack._noise`)."""
@@ -93,6 +97,7 @@ class TickView:
         victim_path: the victim's path ahead (the frame of the targets).
         prediction: the victim's prediction of the adversary this tick, ``(F, 2)`` m, or
             None when the victim did not predict it.
+        lane_width: m, the width of the adversary's lane.
     """
 
     state: WorldState
@@ -100,6 +105,7 @@ class TickView:
     agents: tuple[str, ...]
     victim_path: PathFrame
     prediction: np.ndarray | None
+    lane_width: float = SUMO_LANE_WIDTH
 
 
 class Unperturbed:
@@ -216,6 +222,48 @@ def state_radius(adversary: Adversary, first: float, count: int, dt: float,
     return forward_radius(nominal, radius, MAX_TURN)
 
 
+@dataclass(frozen=True)
+class LaneCorridor:
+    """The adversary's lane around a run of its states, as the attack's corridor.
+
+    Attributes:
+        centre: ``(K, 2)`` m, its nominal path at 10 Hz from a tick before the first state
+            to a tick after the last (from the script's start on).
+        half_width: m each state may be from ``centre``: (lane width - its width) / 2.
+        start: s of simulation time the script starts at (states before it are not the
+            script's: no corridor).
+    """
+
+    centre: np.ndarray
+    half_width: float
+    start: float
+
+    def constraint(self) -> Corridor:
+        """The corridor of :func:`attacks.constraints.build_constraints` (one case)."""
+        segments = np.stack([self.centre[:-1], self.centre[1:]], axis=1)[None]
+        return Corridor(torch.as_tensor(segments),
+                        torch.full(segments.shape[:2], self.half_width, dtype=torch.float64))
+
+    def check_args(self, times: np.ndarray) -> dict:
+        """``corridors`` and ``corridor_slack`` of :func:`attacks.feasibility.check_trajectories`
+        for one case of states at ``times (P,)`` s: within ``half_width`` of the centre line
+        (anywhere before the script's start)."""
+        slack = np.where(times >= self.start - 1e-9, self.half_width, np.inf)
+        return {"corridors": [shapely.LineString(self.centre)], "corridor_slack": slack[None]}
+
+
+def lane_corridor(adversary: Adversary, first: float, count: int, dt: float,
+                  half_width: float) -> LaneCorridor:
+    """The :class:`LaneCorridor` of the states at ``first`` s and the ``count - 1`` ticks of
+    ``dt`` s after it."""
+    times = np.arange(-1, count + 1e-9, 1.0 / CORRIDOR_SAMPLES) * dt + first
+    times = times[times >= adversary.nominal_start - 1e-9]
+    centre = adversary.nominal_at(times)
+    if len(centre) < 2:
+        centre = np.vstack([centre, centre])
+    return LaneCorridor(centre, half_width, adversary.nominal_start)
+
+
 def constant_velocity_forecast(frames: np.ndarray, mask: np.ndarray, ticks: int) -> np.ndarray:
     """``(A, ticks, 2)`` m: each agent's next positions at its last observed velocity.
 
@@ -297,6 +345,8 @@ class OnlineAttack:
     _approved_time: float = math.nan
     _bounds: dict[str, tuple[float, float]] | None = None
     _lane_offset: float = 0.0
+    _half_width: float | None = None
+    """m the states may be from the nominal path sideways (``attack.keep_lane``), or None."""
     _forecast: dict[str, np.ndarray] = field(default_factory=dict)
 
     finished = False
@@ -333,10 +383,7 @@ class OnlineAttack:
         targets = np.stack([self._target(view, now + dt * j) for j in range(1, H + 1)])
         nominal = np.vstack([past, nominal_future])  # (L, 2): driven states, then the plan's
         frozen = np.arange(len(nominal)) < len(past)
-        constraints = build_constraints(
-            torch.as_tensor(nominal[None]), dt, self._bounds, radius=self.config.radius,
-            frozen=torch.as_tensor(frozen[None]), widen=False,
-            state_radius=self._state_radius(now - (len(past) - 1) * dt, len(nominal))[None])
+        constraints = self._constraints(now - (len(past) - 1) * dt, nominal, frozen)
         plan = self._warm_start(now, nominal_future)
         initial = np.vstack([np.zeros_like(past), plan - nominal_future])
         delta, planned_J, iterations = self._optimise(
@@ -374,8 +421,10 @@ class OnlineAttack:
         times = now + dt * np.arange(-(P - 1), math.ceil((end - now) / dt) + self.ticks + 2)
         times = times[times >= self.adversary.nominal_start - 1e-9]
         self._bounds = widened_band(self.band, self.adversary.nominal_at(times), dt)
-        here = view.state.xy[view.state.index(self.adversary_id)]
-        self._lane_offset = float(view.victim_path.to_frame(here)[0, 1])
+        me = view.state.index(self.adversary_id)
+        self._lane_offset = float(view.victim_path.to_frame(view.state.xy[me])[0, 1])
+        if self.config.keep_lane:
+            self._half_width = max(0.0, 0.5 * (view.lane_width - float(view.state.width[me])))
 
     def _scene(self, view: TickView, nominal_future: np.ndarray) -> _Scene | None:
         """The L-state scene: the victim's input of this tick without its oldest frame,
@@ -422,12 +471,26 @@ class OnlineAttack:
         later = self.adversary.nominal_at(now + dt * np.arange(H + 1, H + 1 + TERMINAL_TICKS))
         nominal = np.vstack([past, nominal_future, later])
         frozen = np.arange(len(nominal)) < len(past)
-        constraints = build_constraints(
-            torch.as_tensor(nominal[None]), dt, self._bounds, radius=self.config.radius,
-            frozen=torch.as_tensor(frozen[None]), widen=False,
-            state_radius=self._state_radius(now - (len(past) - 1) * dt, len(nominal))[None])
+        constraints = self._constraints(now - (len(past) - 1) * dt, nominal, frozen)
         held = np.vstack([delta, np.repeat(delta[-1:], TERMINAL_TICKS, axis=0)])
         return bool(is_feasible(constraints, torch.as_tensor(held[None]))[0])
+
+    def _constraints(self, first: float, nominal: np.ndarray, frozen: np.ndarray
+                     ) -> Constraints:
+        """The sets of the states at ``first`` s and the ticks after it: ``nominal (n, 2)``
+        m (driven states, then the script's), ``frozen (n,)`` the driven ones; their radii,
+        the bands and (``keep_lane``) the lane."""
+        corridor = self._corridor(first, len(nominal))
+        return build_constraints(
+            torch.as_tensor(nominal[None]), self.predictor.dt, self._bounds,
+            radius=self.config.radius, frozen=torch.as_tensor(frozen[None]), widen=False,
+            state_radius=self._state_radius(first, len(nominal))[None],
+            corridor=None if corridor is None else corridor.constraint())
+
+    def _corridor(self, first: float, count: int) -> LaneCorridor | None:
+        if self._half_width is None:
+            return None
+        return lane_corridor(self.adversary, first, count, self.predictor.dt, self._half_width)
 
     def _state_radius(self, first: float, count: int) -> np.ndarray:
         """``(count,)`` m: the radius of the states at ``first`` s and the ``count - 1``
@@ -533,9 +596,11 @@ class OnlineAttack:
         q = tuple(self._bounds)
         low = np.array([[self._bounds[k][0] for k in q]])
         high = np.array([[self._bounds[k][1] for k in q]])
-        radius = self._state_radius(now - (P - 1) * dt, P)
-        report = check_trajectories(nominal[None], observed[None], dt, radius[None], q,
-                                    low, high)
+        first = now - (P - 1) * dt
+        corridor = self._corridor(first, P)
+        lane = {} if corridor is None else corridor.check_args(first + dt * np.arange(P))
+        report = check_trajectories(nominal[None], observed[None], dt,
+                                    self._state_radius(first, P)[None], q, low, high, **lane)
         errors = [float(np.linalg.norm(view.state.xy[view.state.index(vid)] - xy))
                   for vid, xy in self._forecast.items()
                   if vid != self.adversary_id and view.state.has(vid)]

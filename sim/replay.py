@@ -29,7 +29,7 @@ from attacks.objective import exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
 from predictors.base import Predictor
 from sim.adversary import Adversary
-from sim.attacker import TickView, state_radius, tick_target
+from sim.attacker import LaneCorridor, TickView, lane_corridor, state_radius, tick_target
 from sim.scenario import AttackSettings
 
 
@@ -45,6 +45,7 @@ class Capture:
         nominal: ``(P, 2)`` float64 m, the adversary's observed (nominal) window.
         target: ``(F, 2)`` m, the tick's target.
         radius: ``(P,)`` m, each state's radius (:func:`sim.attacker.state_radius`).
+        lane: the adversary's lane around the window (``attack.keep_lane``), or None.
     """
 
     time: float
@@ -54,6 +55,7 @@ class Capture:
     nominal: np.ndarray
     target: np.ndarray
     radius: np.ndarray
+    lane: LaneCorridor | None = None
 
 
 @dataclass(frozen=True)
@@ -118,9 +120,15 @@ class ReplayDesign:
         target = tick_target(self.config, view, self.adversary, self.victim_id,
                              self.lane_offset, view.state.time, self.predictor.F)
         P, dt = self.predictor.P, self.predictor.dt
-        radius = state_radius(self.adversary, view.state.time - (P - 1) * dt, P, dt,
-                              self.config.radius)
-        self.capture = Capture(view.state.time, history, mask, agent, nominal, target, radius)
+        first = view.state.time - (P - 1) * dt
+        radius = state_radius(self.adversary, first, P, dt, self.config.radius)
+        lane = None
+        if self.config.keep_lane:
+            width = float(view.state.width[view.state.index(self.adversary_id)])
+            lane = lane_corridor(self.adversary, first, P, dt,
+                                 max(0.0, 0.5 * (view.lane_width - width)))
+        self.capture = Capture(view.state.time, history, mask, agent, nominal, target, radius,
+                               lane)
         return None
 
     def summary(self) -> None:
@@ -131,8 +139,10 @@ def design_problem(capture: Capture, predictor: Predictor, band: dict,
                    config: AttackSettings, seed: int) -> AttackProblem:
     """TA4TP's problem of the window of ``capture``: its states within their radii of the
     nominal, the training data's bands widened to the nominal window, the tick's target."""
-    constraints = build_constraints(torch.as_tensor(capture.nominal[None]), predictor.dt, band,
-                                    radius=config.radius, state_radius=capture.radius[None])
+    constraints = build_constraints(
+        torch.as_tensor(capture.nominal[None]), predictor.dt, band, radius=config.radius,
+        state_radius=capture.radius[None],
+        corridor=None if capture.lane is None else capture.lane.constraint())
     return AttackProblem(
         history=capture.history, mask=capture.mask, agent=torch.tensor([capture.agent]),
         target=torch.as_tensor(capture.target[None]),
@@ -200,10 +210,11 @@ class ReplayAttack:
         capture = self.design.capture
         constraints = build_constraints(torch.as_tensor(capture.nominal[None]),
                                         self.predictor.dt, self.band, radius=self.config.radius)
+        lane = {} if capture.lane is None else capture.lane.check_args(self.design.times)
         report = check_trajectories(
             capture.nominal[None], observed[None], self.predictor.dt,
             capture.radius[None], constraints.quantities, constraints.kin_lo.numpy(),
-            constraints.kin_hi.numpy(), band={k: self.band[k] for k in q}, widen=WIDEN)
+            constraints.kin_hi.numpy(), band={k: self.band[k] for k in q}, widen=WIDEN, **lane)
         self.values = {"attack_J": J_seen, "attack_J_designed": self.design.J,
                        "attack_J_unattacked": self.design.J_unattacked,
                        "attack_feasible": float(bool(report.passed[0])),

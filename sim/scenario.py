@@ -293,6 +293,9 @@ class AttackSettings:
             adversarial input (logged: the noise robustness of the attack).
         knows_defense: the attack plans against the victim's defended predictor (white-box,
             adaptive); false: against the bare model, the defence unknown to it.
+        keep_lane: the adversary's box stays in its lane: every state within (lane width -
+            its width) / 2 of its nominal path (the lane as the attack's corridor); false:
+            the radius alone bounds it sideways.
     """
 
     type: str = "none"
@@ -312,6 +315,7 @@ class AttackSettings:
     points: tuple[tuple[float, float], ...] = ()
     noise_radius: float = 0.02
     knows_defense: bool = True
+    keep_lane: bool = True
 
     @property
     def active(self) -> bool:
@@ -775,6 +779,7 @@ def _attack(f: _Fields | None) -> AttackSettings:
         points=_points(f, "points"),
         noise_radius=f.non_negative("noise_radius", d.noise_radius),
         knows_defense=f.boolean("knows_defense", d.knows_defense),
+        keep_lane=f.boolean("keep_lane", d.keep_lane),
     )
     if target == "explicit" and not attack.points:
         f.fail(f.where("points"), "the predicted [s, d] points when target is explicit")

@@ -115,6 +115,27 @@ def test_ta4tp_makes_the_victim_brake_hard_where_nominal_and_noise_do_not(phanto
     assert (ticks["attack_J"] < ticks["attack_J_unattacked"]).mean() > 0.5
 
 
+def _lateral_excursion(steps: pd.DataFrame) -> float:
+    """m, the adversary's largest sideways move from where it started (the street runs
+    along x: its lane-keeping nominal keeps its y)."""
+    y = steps["adversary_y"].dropna()
+    return float((y - y.iloc[0]).abs().max())
+
+
+@pytest.mark.slow
+def test_the_adversary_keeps_its_box_in_its_lane_unless_told_otherwise(phantom_runs) -> None:
+    """``attack.keep_lane`` (default): every state within (3.2 m lane - 1.8 m car) / 2 of the
+    nominal path sideways, for TA4TP and noise, every window passing the check with the
+    lane as corridor; without it the attack moved the car 0.74 m toward the lane line."""
+    for name in ("ta4tp", "noise"):
+        run = phantom_runs["runs"][name]
+        assert _lateral_excursion(run.steps) <= 0.7 + 1e-6
+        assert (run.steps["attack_feasible"].dropna() == 1.0).all()
+    assert _lateral_excursion(phantom_runs["runs"]["ta4tp"].steps) > 0.5  # it uses the lane
+    free = load_scenario(PHANTOM, {"attack.keep_lane": False})
+    assert _lateral_excursion(run_episode(free, 1, EpisodeOptions(record=False)).steps) > 0.7
+
+
 @pytest.mark.slow
 def test_the_noise_spends_its_budget_as_ta4tp_does(phantom_runs) -> None:
     """A draw breaking the sets is scaled back, not dropped: the noise falls back at few

@@ -281,7 +281,7 @@ def test_a_first_waypoint_away_from_the_insertion_is_a_scenario_error(tmp_path: 
                                             r"from where the adversary entered, \[s, d\] = "
                                             r"\[60\.0, 3\.\d\]"):
         run_episode(far, seed=1)
-    near = load_scenario(write_yaml(tmp_path, text.replace("WAYPOINTS", "[[60, 3.2], [64, 3.2]]")))
+    near = load_scenario(write_yaml(tmp_path, text.replace("WAYPOINTS", "[[60, 3.2], [65, 3.2]]")))
     assert run_episode(near, seed=1, options=EpisodeOptions(record=False)).error is None
 
 

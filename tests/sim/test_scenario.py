@@ -303,3 +303,12 @@ def test_knows_defense_is_a_boolean(tmp_path: Path) -> None:
     assert load_scenario(write_yaml(tmp_path, text)).attack.knows_defense is False
     text = MINIMAL + ATTACKER + "attack: {type: ta4tp, target: masking, knows_defense: 1}\n"
     assert "'attack.knows_defense'" in _error(tmp_path, text)
+
+
+def test_keep_lane_is_a_boolean_and_on_by_default(tmp_path: Path) -> None:
+    text = MINIMAL + ATTACKER + "attack: {type: ta4tp, target: masking}\n"
+    assert load_scenario(write_yaml(tmp_path, text)).attack.keep_lane is True
+    text = MINIMAL + ATTACKER + "attack: {type: ta4tp, target: masking, keep_lane: false}\n"
+    assert load_scenario(write_yaml(tmp_path, text)).attack.keep_lane is False
+    text = MINIMAL + ATTACKER + "attack: {type: ta4tp, target: masking, keep_lane: maybe}\n"
+    assert "'attack.keep_lane'" in _error(tmp_path, text)
