@@ -17,10 +17,10 @@ the episode after the current step: the steps so far and ``episode.json`` are wr
 Exit codes: 0 done, 1 SUMO failed (mid-run: partial results written, ``error``
 in episode.json), 2 invalid scenario or options, or the folder is in use by another run,
 3 the results could not be written (disk full, permissions; nothing half-written is left),
-130 interrupted (partial results written). A crash inside SUMO itself (a signal such as
-SIGSEGV) ends the process: Python's fault handler prints the stack where it happened, and
-the folder is left as it was before the run; what the run had done is lost with it (a
-pair's finished runs too), and its hidden staging folder is removed by the next run there.
+130 interrupted (partial results written). Each run (each of a pair's) runs in a child
+process (:mod:`sim.isolated`): a crash inside SUMO itself (a signal such as SIGSEGV; Python's
+fault handler prints where) costs that run only: exit 1 with a message naming the run, its
+folder keeps SUMO's log, a pair's other runs are kept (no ``pair.json``).
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ import signal
 import sys
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import pandas as pd
@@ -42,6 +43,7 @@ from tqdm import tqdm
 from predictors.files import write_atomic
 from sim.episode import INTERRUPTED, EpisodeOptions, EpisodeResult, run_episode
 from sim.episode_file import EPISODE_FILE, EpisodeRecord, read_episode, write_episode
+from sim.isolated import run_in_child
 from sim.pair import PAIR_RUNS, run_scenario, write_pair
 from sim.run_folder import FolderBusyError, RunFolder
 from sim.scenario import Scenario, ScenarioError, load_scenario
@@ -146,7 +148,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with StopRequest() as stop, RunFolder(run_dir) as folder:
             status, published = run_folder_contents(scenario, args, seed, duration,
-                                                    folder.staging, run_dir, stop)
+                                                    folder.staging, run_dir, stop, isolate=True)
             if published:
                 folder.publish()
     except FolderBusyError as err:
@@ -179,22 +181,29 @@ def _holds_files(folder: Path) -> bool:
 
 def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
                         duration: float, staging: Path, shown: Path,
-                        stop: StopRequest) -> tuple[int, bool]:
+                        stop: Callable[[], bool], isolate: bool = False) -> tuple[int, bool]:
     """The run (or the pair's runs) into ``staging``; returns the exit code and whether the
     folder holds anything to publish as ``shown`` (results, or SUMO's log of a start that
-    failed).
+    failed). ``isolate``: each run in a child process (:mod:`sim.isolated`), so that a crash
+    inside SUMO costs that run only.
 
     Raises:
         OSError: the results could not be written.
     """
+    def one(run: Scenario, name: str, folder: Path, named: Path) -> int:
+        def work() -> int:
+            return run_one(run, args, seed, duration, folder, named, stop)
+
+        return run_in_child(work, stop, name, named) if isolate else work()
+
     if not args.pair:
-        status = run_one(scenario, args, seed, duration, staging, shown, stop)
+        status = one(scenario, "the run", staging, shown)
         return status, _holds_files(staging)
     runs = PAIR_RUNS if scenario.attack.mode == "online" else ("nominal", "ta4tp")
     statuses: list[int] = []
     for name in runs:
-        statuses.append(run_one(run_scenario(scenario, name), args, seed, duration,
-                                staging / name, shown / name, stop))
+        statuses.append(one(run_scenario(scenario, name), f"the {name} run", staging / name,
+                            shown / name))
         if statuses[-1]:
             break
     written = _holds_files(staging)
