@@ -39,18 +39,10 @@ from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
-import shapely
 import torch
 
 from attacks.baselines import ball_noise
-from attacks.constraints import (
-    WIDEN,
-    Constraints,
-    Corridor,
-    build_constraints,
-    forward_radius,
-    is_feasible,
-)
+from attacks.constraints import WIDEN, Constraints, build_constraints, is_feasible
 from attacks.feasibility import check_trajectories, numpy_kinematics
 from attacks.horizon import SlidingWindows, tiled_weights
 from attacks.objective import exponential_weights, weighted_distance
@@ -61,6 +53,7 @@ from predictors.base import Predictor
 from predictors.kinematics import QUANTITIES
 from predictors.stats import load_stats
 from sim.adversary import Adversary, smoothstep
+from sim.attack_sets import LaneCorridor, lane_corridor, state_radius
 from sim.history import AgentHistory
 from sim.path import PathFrame
 from sim.scenario import WAYPOINT_DT, AttackSettings
@@ -75,15 +68,9 @@ CUT_IN_TIME = 1.5
 TERMINAL_TICKS = 3
 """Ticks a plan's last offset must be holdable for (jerk spans 4 states: after 3 held ones
 every constraint involves held states only, which move as the nominal does)."""
-CORRIDOR_SAMPLES = 5
-"""Points per tick of the lane corridor's centre line (10 Hz at 2 Hz ticks)."""
 NOISE_SCALES = (1.0, 0.5, 0.25, 0.125, 0.0625)
 """Fractions of its random move from the warm start the noise baseline tries, largest
 first (:meth:`OnlineAttack._noise`)."""
-MAX_TURN = math.radians(30.0)
-"""How far a perturbation may turn a step of the nominal (about, :func:`attacks.constraints.
-forward_radius`): each state's radius shrinks with the nominal's progress, so that a slow or
-standing adversary is not moved sideways or backwards, which no car can drive."""
 
 
 @dataclass(frozen=True)
@@ -209,59 +196,6 @@ def tick_target(config: AttackSettings, view: TickView, adversary: Adversary, vi
         + speed * (at - view.state.time)
     return target_future(config.target, config, view.victim_path, reference, origin,
                          lane_offset, (s_victim, speed))
-
-
-def state_radius(adversary: Adversary, first: float, count: int, dt: float,
-                 radius: float) -> np.ndarray:
-    """``(count,)`` m: each state's radius at ``first`` s and the ``count - 1`` ticks of
-    ``dt`` s after it, from ``adversary``'s nominal around them (:data:`MAX_TURN`; before
-    the script's start the nominal is not known)."""
-    times = first + dt * np.arange(-1, count + 1)
-    nominal = adversary.nominal_at(times)
-    nominal[times < adversary.nominal_start - 1e-9] = np.nan
-    return forward_radius(nominal, radius, MAX_TURN)
-
-
-@dataclass(frozen=True)
-class LaneCorridor:
-    """The adversary's lane around a run of its states, as the attack's corridor.
-
-    Attributes:
-        centre: ``(K, 2)`` m, its nominal path at 10 Hz from a tick before the first state
-            to a tick after the last (from the script's start on).
-        half_width: m each state may be from ``centre``: (lane width - its width) / 2.
-        start: s of simulation time the script starts at (states before it are not the
-            script's: no corridor).
-    """
-
-    centre: np.ndarray
-    half_width: float
-    start: float
-
-    def constraint(self) -> Corridor:
-        """The corridor of :func:`attacks.constraints.build_constraints` (one case)."""
-        segments = np.stack([self.centre[:-1], self.centre[1:]], axis=1)[None]
-        return Corridor(torch.as_tensor(segments),
-                        torch.full(segments.shape[:2], self.half_width, dtype=torch.float64))
-
-    def check_args(self, times: np.ndarray) -> dict:
-        """``corridors`` and ``corridor_slack`` of :func:`attacks.feasibility.check_trajectories`
-        for one case of states at ``times (P,)`` s: within ``half_width`` of the centre line
-        (anywhere before the script's start)."""
-        slack = np.where(times >= self.start - 1e-9, self.half_width, np.inf)
-        return {"corridors": [shapely.LineString(self.centre)], "corridor_slack": slack[None]}
-
-
-def lane_corridor(adversary: Adversary, first: float, count: int, dt: float,
-                  half_width: float) -> LaneCorridor:
-    """The :class:`LaneCorridor` of the states at ``first`` s and the ``count - 1`` ticks of
-    ``dt`` s after it."""
-    times = np.arange(-1, count + 1e-9, 1.0 / CORRIDOR_SAMPLES) * dt + first
-    times = times[times >= adversary.nominal_start - 1e-9]
-    centre = adversary.nominal_at(times)
-    if len(centre) < 2:
-        centre = np.vstack([centre, centre])
-    return LaneCorridor(centre, half_width, adversary.nominal_start)
 
 
 def constant_velocity_forecast(frames: np.ndarray, mask: np.ndarray, ticks: int) -> np.ndarray:
@@ -494,7 +428,7 @@ class OnlineAttack:
 
     def _state_radius(self, first: float, count: int) -> np.ndarray:
         """``(count,)`` m: the radius of the states at ``first`` s and the ``count - 1``
-        ticks after it (:data:`MAX_TURN`, from the nominal around them)."""
+        ticks after it (:data:`sim.attack_sets.MAX_TURN`, from the nominal around them)."""
         return state_radius(self.adversary, first, count, self.predictor.dt,
                             self.config.radius)
 

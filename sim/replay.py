@@ -29,7 +29,8 @@ from attacks.objective import exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
 from predictors.base import Predictor
 from sim.adversary import Adversary
-from sim.attacker import LaneCorridor, TickView, lane_corridor, state_radius, tick_target
+from sim.attack_sets import LaneCorridor, lane_corridor, state_radius
+from sim.attacker import TickView, tick_target
 from sim.scenario import AttackSettings
 
 
