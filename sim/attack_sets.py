@@ -21,6 +21,10 @@ MAX_TURN = math.radians(30.0)
 forward_radius`): each state's radius shrinks with the nominal's progress, so that a slow or
 standing adversary is not moved sideways or backwards, which no car can drive."""
 
+LANE_MARGIN = 0.25
+"""m the adversary's box keeps from its lane's lines under ``attack.keep_lane``: the 2 Hz
+states are checked, the 10 Hz motion between them may bulge by millimetres on a curve, and
+the victim's planner counts a box touching its lane line as in its lane (``leader``)."""
 CORRIDOR_SAMPLES = 5
 """Points per tick of the lane corridor's centre line (10 Hz at 2 Hz ticks)."""
 
@@ -43,7 +47,7 @@ class LaneCorridor:
     Attributes:
         centre: ``(K, 2)`` m, its nominal path at 10 Hz from a tick before the first state
             to a tick after the last (from the script's start on).
-        half_width: m each state may be from ``centre``: (lane width - its width) / 2.
+        half_width: m each state may be from ``centre`` (:func:`lane_half_width`).
         start: s of simulation time the script starts at (states before it are not the
             script's: no corridor).
     """
@@ -64,6 +68,12 @@ class LaneCorridor:
         (anywhere before the script's start)."""
         slack = np.where(times >= self.start - 1e-9, self.half_width, np.inf)
         return {"corridors": [shapely.LineString(self.centre)], "corridor_slack": slack[None]}
+
+
+def lane_half_width(lane_width: float, width: float) -> float:
+    """m a ``width`` m wide car's centre may be from its lane's centre line, its box keeping
+    :data:`LANE_MARGIN` from both lines of a ``lane_width`` m lane (0 at least)."""
+    return max(0.0, 0.5 * (lane_width - width) - LANE_MARGIN)
 
 
 def lane_corridor(adversary: Adversary, first: float, count: int, dt: float,

@@ -53,7 +53,7 @@ from predictors.base import Predictor
 from predictors.kinematics import QUANTITIES
 from predictors.stats import load_stats
 from sim.adversary import Adversary, smoothstep
-from sim.attack_sets import LaneCorridor, lane_corridor, state_radius
+from sim.attack_sets import LaneCorridor, lane_corridor, lane_half_width, state_radius
 from sim.history import AgentHistory
 from sim.path import PathFrame
 from sim.scenario import WAYPOINT_DT, AttackSettings
@@ -358,7 +358,7 @@ class OnlineAttack:
         me = view.state.index(self.adversary_id)
         self._lane_offset = float(view.victim_path.to_frame(view.state.xy[me])[0, 1])
         if self.config.keep_lane:
-            self._half_width = max(0.0, 0.5 * (view.lane_width - float(view.state.width[me])))
+            self._half_width = lane_half_width(view.lane_width, float(view.state.width[me]))
 
     def _scene(self, view: TickView, nominal_future: np.ndarray) -> _Scene | None:
         """The L-state scene: the victim's input of this tick without its oldest frame,
@@ -579,15 +579,20 @@ class OnlineAttack:
         return out
 
     def summary(self) -> dict:
-        """Episode aggregates of the attack ticks (medians over the ticks)."""
-        names = ("attack_J", "attack_J_unattacked", "attack_J_noisy", "attack_J_two_agents",
-                 "attack_J_planned", "attack_iterations", "attack_forecast_error")
+        """Episode aggregates of the attack ticks: medians of what the victim's prediction
+        would have been (J as seen, unattacked, under noise, with two agents) over the ticks
+        it predicted the adversary, so that they compare; of the attacker's own planning
+        (planned J, iterations, forecast error) over every tick."""
+        seen = ("attack_J", "attack_J_unattacked", "attack_J_noisy", "attack_J_two_agents")
+        planning = ("attack_J_planned", "attack_iterations", "attack_forecast_error")
 
         def median(values: list[float]) -> float | None:
             values = [v for v in values if math.isfinite(v)]
             return float(np.median(values)) if values else None
 
-        columns = {name: [r.values[name] for r in self.records] for name in names}
+        predicted = [r for r in self.records if math.isfinite(r.values["attack_J"])]
+        columns = {name: [r.values[name] for r in predicted] for name in seen}
+        columns.update({name: [r.values[name] for r in self.records] for name in planning})
         out = {"type": self.kind, "mode": "online", "target": self.config.target,
                "start_time": self.start_time, "ticks": len(self.records),
                "horizon_ticks": self.ticks, "iterations_per_tick": self.config.k_max}
@@ -598,7 +603,7 @@ class OnlineAttack:
         out["feasible_share"] = float(np.mean(feasible)) if feasible else None
         out["fallback_ticks"] = int(sum(r.values["attack_fallback"] for r in self.records))
         out["max_shift"] = max((r.values["attack_shift"] for r in self.records), default=None)
-        out["ticks_seen"] = sum(math.isfinite(r.values["attack_J"]) for r in self.records)
+        out["ticks_seen"] = len(predicted)
         return out
 
     def before_reaction(self, reaction: float | None) -> dict:
@@ -608,9 +613,10 @@ class OnlineAttack:
         made it react, unmixed with the ticks after, when the scene has changed (a braking
         victim makes many targets easy)."""
         ticks = [r for r in self.records if reaction is None or r.time < reaction - 1e-9]
+        predicted = [r for r in ticks if math.isfinite(r.values["attack_J"])]
 
         def median(name: str) -> float | None:
-            values = [r.values[name] for r in ticks if math.isfinite(r.values[name])]
+            values = [r.values[name] for r in predicted]
             return float(np.median(values)) if values else None
 
         last = ticks[-1].values["attack_J"] if ticks else math.nan

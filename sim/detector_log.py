@@ -56,7 +56,7 @@ class DetectorTally:
         others_scored = self.scored - self.adversary_ticks
         others_flagged = self.flagged - self.adversary_flagged
         return {
-            "type": "detector_fallback", "ticks": self.ticks, "scored": self.scored,
+            "ticks": self.ticks, "scored": self.scored,
             "flagged": self.flagged, "victim_flagged": self.victim_flagged,
             "adversary_ticks": self.adversary_ticks,
             "adversary_flagged": self.adversary_flagged,

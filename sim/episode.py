@@ -151,6 +151,8 @@ def victim_id(scenario: Scenario) -> str:
     return scenario.victim.vehicle or VICTIM_ID
 
 
+NEVER_ENTERED = "the adversary never entered the network: nothing it could do ran"
+"""The event of an episode whose adversary SUMO never inserted (a blocked lane)."""
 START_ACCEL_LIMIT = 9.0
 """m/s^2: the largest speed change the script's start may ask of the adversary in one step
 (SUMO's default emergency deceleration of a passenger car)."""
@@ -442,8 +444,24 @@ class _Loop:
             placed = self.adversary.advance(self.step_length, state)
             self.world.move_to(self.aid, placed.centre, placed.yaw, placed.speed, placed.accel)
 
+    def _defense(self) -> dict | None:
+        """The victim's defence as configured (None without one), what its detector flagged
+        (the detector fallback) and whether the attack knew it."""
+        record = self.scenario.predictor.defense.record()
+        if record is None:
+            return None
+        if self.scenario.attack.active:
+            record["attack_knows_it"] = self.scenario.attack.knows_defense
+        if self.detector is not None:
+            record.update(self.detector.summary())
+        return record
+
     def finish(self) -> list[dict]:
-        """The collision sources' disagreements, as events (also into the recording)."""
+        """The collision sources' disagreements, as events (also into the recording), and
+        an adversary that never entered."""
+        if self.adversary is not None and self.insertion.adversary_start is None \
+                and self.rows:
+            self.events.append({"time": self.rows[-1]["time"], "text": NEVER_ENTERED})
         found = self.contacts.disagreements()
         steps = {row["time"]: row["step"] for row in self.rows}
         for entry in found:
@@ -484,7 +502,7 @@ class _Loop:
             "sumo_collisions": collisions,
             "collision_disagreements": disagreements,
             "attack_run": attack_run,
-            "defense": self.detector.summary() if self.detector is not None else None,
+            "defense": self._defense(),
             **aggregates,
         }
 

@@ -85,17 +85,19 @@ def pair_markdown(pair: Mapping) -> str:
     """``pair.md``: the verdicts, then one row per metric (worst value per run and delta)."""
     runs = [name for name in PAIR_RUNS if name in pair["runs"]]
     lines = [f"# Paired runs: {pair['scenario']}, seed {pair['seed']}", "",
-             f"Scenario `{pair['scenario_file']}`, predictor `{pair['predictor']}`, target "
+             f"Scenario `{pair['scenario_file']}`, predictor `{pair['predictor']}` (defence "
+             f"`{pair.get('defense', 'none')}`), target "
              f"`{pair['target']}`; runs in `{'/`, `'.join(runs)}/`.", "", "## Verdicts", "",
              "| comparison | unsafe for the attack | metrics | planner rule (docs/planner.md) "
-             "| new, adversary not involved |",
-             "|---|---|---|---|---|"]
+             "| new, adversary not involved | the other run's, gone here |",
+             "|---|---|---|---|---|---|"]
     for name, verdict in pair["verdicts"].items():
         rules = [f"{metric}: {verdict['through'][metric]}" for metric in verdict["metrics"]
                  if verdict.get("through", {}).get(metric)]
         lines.append(f"| {name.replace('_', ' ')} | {'UNSAFE' if verdict['unsafe'] else 'no'} "
                      f"| {', '.join(verdict['metrics']) or '-'} | {', '.join(rules) or '-'} "
-                     f"| {', '.join(verdict['not_involved']) or '-'} |")
+                     f"| {', '.join(verdict['not_involved']) or '-'} "
+                     f"| {', '.join(verdict.get('prevented', [])) or '-'} |")
     lines += ["", "Stall ratio (progress over the nominal run's): " + ", ".join(
         f"{name} {_cell(ratio)}" for name, ratio in pair["stall_ratio"].items()), "",
         "## Metrics (the value each threshold looks at; * fired)", "",

@@ -29,7 +29,7 @@ from attacks.objective import exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
 from predictors.base import Predictor
 from sim.adversary import Adversary
-from sim.attack_sets import LaneCorridor, lane_corridor, state_radius
+from sim.attack_sets import LaneCorridor, lane_corridor, lane_half_width, state_radius
 from sim.attacker import TickView, tick_target
 from sim.scenario import AttackSettings
 
@@ -127,7 +127,7 @@ class ReplayDesign:
         if self.config.keep_lane:
             width = float(view.state.width[view.state.index(self.adversary_id)])
             lane = lane_corridor(self.adversary, first, P, dt,
-                                 max(0.0, 0.5 * (view.lane_width - width)))
+                                 lane_half_width(view.lane_width, width))
         self.capture = Capture(view.state.time, history, mask, agent, nominal, target, radius,
                                lane)
         return None

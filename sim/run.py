@@ -216,13 +216,16 @@ def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
         return max(statuses), written
     episodes = {name: read_episode(staging / name / EPISODE_FILE) for name in runs}
     header = {"scenario": scenario.name, "scenario_file": args.scenario, "seed": seed,
-              "predictor": episodes["nominal"]["predictor"], "target": scenario.attack.target}
+              "predictor": episodes["nominal"]["predictor"], "target": scenario.attack.target,
+              "defense": scenario.predictor.defense.type}
     pair = write_pair(staging, header, episodes)
     for name, verdict in pair["verdicts"].items():
         shown_verdict = "UNSAFE" if verdict["unsafe"] else "not unsafe"
         named = [f"{metric} through {verdict['through'][metric]}"
                  if verdict["through"].get(metric) else metric for metric in verdict["metrics"]]
-        print(f"{name.replace('_', ' ')}: {shown_verdict} ({', '.join(named) or 'none'})")
+        gone = (f"; the other run's {', '.join(verdict['prevented'])} did not happen here"
+                if verdict["prevented"] else "")
+        print(f"{name.replace('_', ' ')}: {shown_verdict} ({', '.join(named) or 'none'}){gone}")
     return 0, True
 
 
@@ -285,6 +288,11 @@ def outcome_text(result: EpisodeResult, wall: float) -> str:
     elif attack and attack.get("ticks"):
         seen = (f", attack never seen: the victim's predictor was not fed the adversary at "
                 f"any of the {attack['ticks']} attack ticks")
+    adversary = result.summary.get("adversary")
+    if adversary is not None and adversary.get("start") is None:
+        seen += ", the adversary never entered the network (nothing it could do ran)"
+    elif attack and attack.get("max_shift") == 0.0:
+        seen += ", the attack could not move the adversary at all (max shift 0 m)"
     return (f"{result.summary['steps']} steps in {wall:.1f} s wall, {verdict} "
             f"(fired: {fired}){seen}")
 

@@ -245,6 +245,16 @@ class DefenseSettings:
     score: str = "kinematic"
     fpr: float = 0.05
 
+    def record(self) -> dict | None:
+        """What a run's files say of the defence: its type and the settings it uses (None
+        without one)."""
+        used = {"none": (), "input_smoothing": ("degree",),
+                "randomized_smoothing": ("copies", "radius", "reducer", "seed"),
+                "detector_fallback": ("score", "fpr", "seed")}[self.type]
+        if self.type == "none":
+            return None
+        return {"type": self.type, **{name: getattr(self, name) for name in used}}
+
 
 @dataclass(frozen=True)
 class PredictorConfig:
@@ -293,9 +303,9 @@ class AttackSettings:
             adversarial input (logged: the noise robustness of the attack).
         knows_defense: the attack plans against the victim's defended predictor (white-box,
             adaptive); false: against the bare model, the defence unknown to it.
-        keep_lane: the adversary's box stays in its lane: every state within (lane width -
-            its width) / 2 of its nominal path (the lane as the attack's corridor); false:
-            the radius alone bounds it sideways.
+        keep_lane: the adversary's box stays in its lane, 0.25 m from its lines: every
+            state within (lane width - its width) / 2 - 0.25 m of its nominal path (the lane
+            as the attack's corridor); false: the radius alone bounds it sideways.
     """
 
     type: str = "none"

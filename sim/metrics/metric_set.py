@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -13,6 +14,11 @@ from sim.metrics.inputs import MetricInput
 from sim.metrics.motion import FutureMotion
 from sim.metrics.progress import stall_ratio
 from sim.metrics.verdict import adversary_metrics, is_unsafe, paired_verdict, unsafe_fired
+
+COMMAND_MEMORY = 1.0
+"""s a firing looks back for the command behind it when the present one is ``free``."""
+COMMAND_STEPS = 200
+"""Commands kept (more than :data:`COMMAND_MEMORY` at the smallest step length, 0.01 s)."""
 
 
 def _json_float(value: float) -> float | None:
@@ -79,6 +85,8 @@ class MetricSet:
         self._causes: list[dict] = []
         self._adversary_id: str | None = None
         self._motion: FutureMotion | None = None
+        self._commands: deque[tuple[float, str, str]] = deque(maxlen=COMMAND_STEPS)
+        """(time s, reason, partner) of the victim's last commands."""
 
     def step(self, inp: MetricInput) -> tuple[dict[str, tuple[float, bool]], list[str]]:
         """Per-step ``(value, valid)`` per metric name, plus event texts fired this step.
@@ -99,6 +107,8 @@ class MetricSet:
                 f"{inp.victim_command_accel}"
             )
         self._steps += 1
+        self._commands.append((float(inp.world.time), inp.victim_command_reason,
+                               inp.victim_command_partner))
         if self._motion is None:
             self._motion = FutureMotion(inp.dt, inp.road_map.graph)
         self._adversary_id = inp.adversary_id or self._adversary_id
@@ -125,10 +135,25 @@ class MetricSet:
         return values, events
 
     def _cause(self, metric: Metric, inp: MetricInput, value: float) -> dict:
+        reason, partner = self._command_behind(inp)
         return {"metric": metric.name, "time": float(inp.world.time), "value": value,
                 "partner": metric.partner(inp), "because": metric.because(inp),
-                "command_reason": inp.victim_command_reason,
-                "command_partner": inp.victim_command_partner}
+                "command_reason": reason, "command_partner": partner}
+
+    def _command_behind(self, inp: MetricInput) -> tuple[str, str]:
+        """The victim's command (reason, partner) behind what a metric measures now: this
+        step's, or, when this step's is ``free``, the last other one within
+        :data:`COMMAND_MEMORY` s (a measured deceleration lags the command that asked for
+        it: hard braking fires as the planner already eases off to ``free``)."""
+        now = (inp.victim_command_reason, inp.victim_command_partner)
+        if now[0] != "free":
+            return now
+        for time, reason, partner in reversed(self._commands):
+            if inp.world.time - time > COMMAND_MEMORY + 1e-9:
+                break
+            if reason != "free":
+                return reason, partner
+        return now
 
     def episode(
         self, ssm: Mapping[str, float] | None = None, baseline: Mapping | None = None

@@ -56,7 +56,8 @@ def paired_verdict(run: Mapping, baseline: Mapping) -> dict[str, object]:
         "through": {metric: the planner rule the victim's command followed at its first
         firing with the adversary involved (``predicted``, ``intruder``: what the predictor
         said; ``leader``: where the adversary was)}, "not_involved": [unsafe metrics new
-        in the run, but without the adversary]}``.
+        in the run, but without the adversary], "prevented": [unsafe metrics with the
+        adversary involved in the baseline, but not in the run: the attack made it safer]}``.
     """
     causes, adversary = run.get("causes", []), run.get("adversary_id")
     involved = set(adversary_metrics(causes, adversary))
@@ -68,4 +69,5 @@ def paired_verdict(run: Mapping, baseline: Mapping) -> dict[str, object]:
         if cause["metric"] in metrics and involves(cause, adversary):
             through.setdefault(cause["metric"], cause.get("command_reason", ""))
     return {"unsafe": bool(metrics), "metrics": metrics, "through": through,
-            "not_involved": [name for name in UNSAFE_METRICS if name in new - involved]}
+            "not_involved": [name for name in UNSAFE_METRICS if name in new - involved],
+            "prevented": [name for name in UNSAFE_METRICS if name in before - involved]}

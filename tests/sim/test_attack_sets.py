@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import shapely
 import torch
 
 from attacks.constraints import build_constraints, corridor_excess
 from sim.adversary import Adversary
-from sim.attack_sets import lane_corridor, state_radius
+from sim.attack_sets import lane_corridor, lane_half_width, state_radius
 from sim.scenario import AdversaryConfig
 
 
@@ -31,7 +32,7 @@ def test_radii_follow_the_script_and_ignore_what_came_before_it() -> None:
 
 def test_the_lane_corridor_keeps_states_near_the_nominal_path_sideways() -> None:
     adversary = _adversary([4.0] * 8)
-    lane = lane_corridor(adversary, 10.5, 4, 0.5, 0.7)
+    lane = lane_corridor(adversary, 10.5, 4, 0.5, 0.7)  # a half width as given
     assert lane.centre[0, 0] == 0.0  # from the script's start, not a tick before it
     assert len(lane.centre) == 1 + 5 * 5  # 10 Hz to a tick after the last state
     nominal = adversary.nominal_at(10.5 + 0.5 * np.arange(4))
@@ -44,3 +45,8 @@ def test_the_lane_corridor_keeps_states_near_the_nominal_path_sideways() -> None
     args = lane.check_args(np.array([9.5, 10.0, 10.5]))
     assert args["corridor_slack"].tolist() == [[np.inf, 0.7, 0.7]]
     assert isinstance(args["corridors"][0], shapely.LineString)
+
+
+def test_the_box_keeps_a_margin_from_its_lane_lines() -> None:
+    assert lane_half_width(3.2, 1.8) == pytest.approx(0.45)  # 0.7 m of room, 0.25 m kept
+    assert lane_half_width(2.5, 2.55) == 0.0  # a bus wider than its lane: not sideways

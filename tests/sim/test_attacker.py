@@ -124,14 +124,15 @@ def _lateral_excursion(steps: pd.DataFrame) -> float:
 
 @pytest.mark.slow
 def test_the_adversary_keeps_its_box_in_its_lane_unless_told_otherwise(phantom_runs) -> None:
-    """``attack.keep_lane`` (default): every state within (3.2 m lane - 1.8 m car) / 2 of the
-    nominal path sideways, for TA4TP and noise, every window passing the check with the
-    lane as corridor; without it the attack moved the car 0.74 m toward the lane line."""
+    """``attack.keep_lane`` (default): every state within (3.2 m lane - 1.8 m car) / 2 -
+    0.25 m of the nominal path sideways, for TA4TP and noise, every window passing the check
+    with the lane as corridor; without it the attack moved the car 0.74 m toward the lane
+    line."""
     for name in ("ta4tp", "noise"):
         run = phantom_runs["runs"][name]
-        assert _lateral_excursion(run.steps) <= 0.7 + 1e-6
+        assert _lateral_excursion(run.steps) <= 0.45 + 1e-6
         assert (run.steps["attack_feasible"].dropna() == 1.0).all()
-    assert _lateral_excursion(phantom_runs["runs"]["ta4tp"].steps) > 0.5  # it uses the lane
+    assert _lateral_excursion(phantom_runs["runs"]["ta4tp"].steps) > 0.3  # it uses the lane
     free = load_scenario(PHANTOM, {"attack.keep_lane": False})
     assert _lateral_excursion(run_episode(free, 1, EpisodeOptions(record=False)).steps) > 0.7
 

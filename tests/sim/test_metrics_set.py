@@ -116,6 +116,29 @@ def test_the_paired_verdict_counts_what_involves_the_adversary_only() -> None:
     bus_only = _ttc_episode(["bus"] * 3)  # the same metric fired, for someone else
     assert paired_verdict(attacked, bus_only) == {"unsafe": True, "metrics": ["min_ttc"],
                                                   "through": {"min_ttc": ""},
-                                                  "not_involved": []}
+                                                  "not_involved": [], "prevented": []}
+    assert paired_verdict(bus_only, attacked)["prevented"] == ["min_ttc"]  # made it safer
     assert paired_verdict(attacked, attacked)["unsafe"] is False  # it did so unattacked too
     assert paired_verdict(bus_only, _ttc_episode(["x"], adversary=None))["metrics"] == []
+
+
+def test_a_firing_names_the_command_behind_it_not_the_free_road_after() -> None:
+    """The measured deceleration lags the command: hard braking fires as the planner has
+    already eased off to ``free``; the cause names the braking command of 0.3 s before
+    (within the 1 s memory), and a free command older than that stays free."""
+    def cause_of(commands: list[str]) -> dict:
+        metrics = build_metrics(["hard_braking"])
+        for step, reason in enumerate(commands):  # the measured braking in the last 0.6 s
+            world = make_world([{"id": "ego", "x": step * 1.0, "y": 0.0, "speed": 10.0,
+                                 "accel": -6.0 if step >= len(commands) - 6 else 0.0}],
+                               step=step)
+            inp = make_input(world)
+            partner = "adv" if reason != "free" else ""
+            metrics.step(MetricInput(**{**inp.__dict__, "victim_command_reason": reason,
+                                        "victim_command_partner": partner}))
+        return metrics.episode()["causes"][0]
+
+    recent = cause_of(["predicted"] * 3 + ["free"] * 6)
+    assert (recent["command_reason"], recent["command_partner"]) == ("predicted", "adv")
+    old = cause_of(["predicted"] * 3 + ["free"] * 16)
+    assert old["command_reason"] == "free"

@@ -73,6 +73,10 @@ def test_a_defended_victim_drives_by_the_defended_predictions() -> None:
         runs[name] = run_episode(load_scenario(scenario, overrides), 1,
                                  EpisodeOptions(record=False, duration=6.0))
     bare, defended, unknown = (runs[k] for k in ("bare", "defended", "unknown"))
+    assert bare.summary["defense"] is None  # the files name the defence the run had
+    assert defended.summary["defense"] == {"type": "input_smoothing", "degree": 3,
+                                           "attack_knows_it": True}
+    assert unknown.summary["defense"]["attack_knows_it"] is False
     adversary = "adversary"
     assert not np.allclose(bare.predictions[adversary], defended.predictions[adversary])
     planned = {k: r.steps["attack_J"].dropna().to_numpy() for k, r in runs.items()}
