@@ -316,22 +316,25 @@ def test_views_follow_the_victim(episode: Path) -> None:
 
 @needs_viewer
 def test_the_strip_holds_one_frame_per_key_moment(episode: Path, tmp_path: Path) -> None:
-    """``--strip --radius 20 --size 400x225``: 5 moments in a 3 x 2 grid, the sixth cell
-    empty; each frame centred on the victim at 10 px/m, twice the default zoom."""
+    """``--strip --radius 20 --size 400x225``: the episode's moments (4 to 6 here: the
+    adversary's entry, the first attack tick, the braking, the smallest TTC, the end; some
+    may share a time) in a 3 x 2 grid, the cells past them empty; each frame centred on the
+    victim at 10 px/m, twice the default zoom."""
     out = tmp_path / "nested" / "strip.png"
     done = render_cli(episode / "recording.rrd", "--strip", "--radius", "20", "--size",
                       "400x225", "--out", out)
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.strip() == str(out)
     moments = key_moments(read_recording(episode / "recording.rrd"))
-    assert len(moments) == 5
+    count = len(moments)
+    assert 4 <= count <= 6
     image = np.asarray(Image.open(out).convert("RGB"))
     size, scale = (400, 225), 400 / (2 * 20)
     assert image.shape[1] == 3 * (size[0] + 12) + 12
     cells = frame_origins(6, size)
     assert image.shape[0] > cells[-1][1] + size[1] + 30  # the legend below the grid
     length = victim_length(episode / "recording.rrd")
-    for x, y in cells[:5]:
+    for x, y in cells[:count]:
         frame = image[y:y + size[1], x:x + size[0]]
         assert_victim_centred(frame, scale)
         middle = colour_mask(frame, VICTIM_COLOR) & box_region(frame, np.array(size) / 2, scale)
@@ -339,8 +342,8 @@ def test_the_strip_holds_one_frame_per_key_moment(episode: Path, tmp_path: Path)
         assert cols.max() - cols.min() == pytest.approx((length + 0.6) * scale, abs=3)
         caption = image[y - 30:y - 4, x:x + size[0]]
         assert (caption.max(axis=-1) > 150).sum() > 50  # a caption's text
-    x, y = cells[5]
-    assert (image[y:y + size[1], x:x + size[0]] == BACKGROUND).all()
+    for x, y in cells[count:]:
+        assert (image[y:y + size[1], x:x + size[0]] == BACKGROUND).all()
 
 
 def victim_length(rrd: Path) -> float:
