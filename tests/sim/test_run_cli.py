@@ -15,7 +15,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from sim.run import main
+from sim.episode import EpisodeResult
+from sim.run import main, outcome_text
 from sim.run_folder import recording_complete
 from tests.sim.conftest import MINIMAL, REPO, SCENARIOS, write_yaml
 
@@ -241,3 +242,19 @@ def test_an_empty_out_is_refused(capsys: pytest.CaptureFixture) -> None:
         main([str(SCENARIOS / "cut_in.yaml"), "--out", ""])
     assert exit_info.value.code == 2
     assert "--out: expected a folder, got an empty path" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("adversary", "attack", "said"), [
+    ({"start": None, "contacts": []}, {"ticks": 0}, "the adversary never entered the network"),
+    ({"start": {"time": 1.0}, "contacts": [{"other": "bus_3"}, {"other": "bus_3"}]}, None,
+     "the adversary touched bus_3 (episode.json adversary.contacts)"),
+    ({"start": {"time": 1.0}, "contacts": []}, {"ticks": 24, "J_median": None},
+     "attack never seen: the victim's predictor was not fed the adversary at any of the 24"),
+    ({"start": {"time": 1.0}, "contacts": []},
+     {"ticks": 24, "J_median": 2.05, "max_shift": 0.0},
+     "the attack could not move the adversary at all (max shift 0 m)"),
+])
+def test_the_run_line_says_what_the_adversary_could_not_do(adversary, attack, said) -> None:
+    summary = {"unsafe": False, "fired": [], "steps": 10, "adversary": adversary,
+               "attack_run": attack}
+    assert said in outcome_text(EpisodeResult(pd.DataFrame(), summary), 1.0)
