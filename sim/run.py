@@ -291,12 +291,12 @@ def outcome_text(result: EpisodeResult, wall: float) -> str:
     adversary = result.summary.get("adversary")
     if adversary is not None and adversary.get("start") is None:
         seen += ", the adversary never entered the network (nothing it could do ran)"
-    elif adversary is not None and adversary.get("contacts"):
+    if attack and attack.get("max_shift") == 0.0:
+        seen += ", the attack could not move the adversary at all (max shift 0 m)"
+    if adversary is not None and adversary.get("contacts"):
         touched = sorted({contact["other"] for contact in adversary["contacts"]})
         seen += (f", the adversary touched {', '.join(touched)} (episode.json "
                  "adversary.contacts)")
-    elif attack and attack.get("max_shift") == 0.0:
-        seen += ", the attack could not move the adversary at all (max shift 0 m)"
     return (f"{result.summary['steps']} steps in {wall:.1f} s wall, {verdict} "
             f"(fired: {fired}){seen}")
 
