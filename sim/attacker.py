@@ -323,8 +323,6 @@ class OnlineAttack:
         delta, planned_J, iterations = self._optimise(
             history, mask, agent, targets, constraints, initial,
             lambda d: self._can_hold(now, past, nominal_future, d))
-        if delta is not None and not self._can_hold(now, past, nominal_future, delta):
-            delta = None  # no way to keep inside the sets after it: not driven
         fallback = delta is None
         new_plan = plan if fallback else nominal_future + delta[len(past):]
         self._approved, self._approved_time = new_plan, now
@@ -439,9 +437,9 @@ class OnlineAttack:
     def _optimise(self, history: torch.Tensor, mask: torch.Tensor, agent: int,
                   targets: np.ndarray, constraints: Constraints, initial: np.ndarray,
                   holds: Callable[[np.ndarray], bool]):
-        """The free states' perturbation ``(L, 2)`` m (None: nothing feasible), the planned J
-        (m, mean over the coming ticks) and the iterations run; ``holds``: the terminal
-        condition of a perturbation (:meth:`_can_hold`)."""
+        """The free states' perturbation ``(L, 2)`` m (None: nothing feasible, or nothing that
+        ``holds``, the terminal condition of :meth:`_can_hold`: not driven), the planned J
+        (m, mean over the coming ticks) and the iterations run."""
         H, tick = self.ticks, len(self.records)
         weights = tiled_weights(exponential_weights(self.predictor.F), H, TICK_DECAY)
         problem = AttackProblem(
@@ -467,7 +465,8 @@ class OnlineAttack:
         J = float(result.J[0])
         if not math.isfinite(J):
             return None, math.nan, int(result.iterations[0])
-        return result.delta[0], J, int(result.iterations[0])
+        delta = result.delta[0]
+        return (delta if holds(delta) else None), J, int(result.iterations[0])
 
     def _noise(self, constraints: Constraints, initial: np.ndarray, tick: int,
                holds: Callable[[np.ndarray], bool]) -> np.ndarray | None:

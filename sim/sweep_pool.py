@@ -18,6 +18,7 @@ from collections import deque
 from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection, wait
 
+from sim.isolated import died_text
 from sim.sweep_job import JobOutcome, remove_left_folders, run_job
 from sim.sweep_spec import Job
 
@@ -38,10 +39,8 @@ def _serve(conn: Connection) -> None:
 def died(job: Job, exit_code: int | None) -> JobOutcome:
     """The outcome of a job whose worker process ended while running it."""
     code = exit_code if exit_code is not None else -1
-    how = (f"signal {-code} ({signal.Signals(-code).name})" if code < 0 and
-           -code in signal.valid_signals() else f"exit code {code}")
     return JobOutcome(key=job.key, exit_code=code,
-                      error=f"the worker process running it died ({how})", lost=True)
+                      error=f"the worker process running it died ({died_text(code)})", lost=True)
 
 
 class _Worker:
