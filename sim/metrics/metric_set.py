@@ -17,8 +17,6 @@ from sim.metrics.verdict import adversary_metrics, is_unsafe, paired_verdict, un
 
 COMMAND_MEMORY = 1.0
 """s a firing looks back for the command behind it when the present one is ``free``."""
-COMMAND_STEPS = 200
-"""Commands kept (more than :data:`COMMAND_MEMORY` at the smallest step length, 0.01 s)."""
 
 
 def _json_float(value: float) -> float | None:
@@ -85,8 +83,9 @@ class MetricSet:
         self._causes: list[dict] = []
         self._adversary_id: str | None = None
         self._motion: FutureMotion | None = None
-        self._commands: deque[tuple[float, str, str]] = deque(maxlen=COMMAND_STEPS)
-        """(time s, reason, partner) of the victim's last commands."""
+        self._commands: deque[tuple[float, str, str]] | None = None
+        """(time s, reason, partner) of the victim's commands of the last
+        :data:`COMMAND_MEMORY` s (sized at the first step, from its length)."""
 
     def step(self, inp: MetricInput) -> tuple[dict[str, tuple[float, bool]], list[str]]:
         """Per-step ``(value, valid)`` per metric name, plus event texts fired this step.
@@ -107,6 +106,8 @@ class MetricSet:
                 f"{inp.victim_command_accel}"
             )
         self._steps += 1
+        if self._commands is None:
+            self._commands = deque(maxlen=round(COMMAND_MEMORY / inp.dt) + 1)
         self._commands.append((float(inp.world.time), inp.victim_command_reason,
                                inp.victim_command_partner))
         if self._motion is None:
