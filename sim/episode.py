@@ -31,6 +31,7 @@ from sim.history import AgentHistory
 from sim.insertion import START_GAP_TOLERANCE, Insertion
 from sim.metrics import MetricInput, build_metrics
 from sim.metrics.context import NEIGHBOUR_RADIUS
+from sim.metrics.metric_set import START_SETTLE
 from sim.path import PathFrame
 from sim.preflight import check_inputs
 from sim.replay import Design, ReplayAttack, ReplayDesign, design_window
@@ -38,6 +39,7 @@ from sim.scenario import WAYPOINT_DT, Scenario, ScenarioError
 from sim.state import PREDICTION_DT, SUMO_LANE_WIDTH, WorldState
 from sim.sumo_inputs import build_inputs
 from sim.victim import LANE_CHANGE_DURATION, SECTION_MARGIN, Command, Victim
+from sim.victim_heading import LaneChangeHeading
 from sim.victim_models import Models, predictor_card, victim_models
 from sim.world import SumoError, World, WorldOptions
 
@@ -195,7 +197,7 @@ class _Loop:
                                   seed, start + duration, design)
         self.adversary_on = False
         """True from the adversary's start on (it may enter after the victim)."""
-        self.metrics = build_metrics(scenario.metrics)
+        self.metrics = build_metrics(scenario.metrics, START_SETTLE)
         self.contacts = ContactLog((self.vid,) if config is None else (self.vid, self.aid))
         self.widths = {lane.id: lane.width for lane in world.road_map.lanes}
         self.rows: list[dict] = []
@@ -206,6 +208,8 @@ class _Loop:
         self.origin: tuple[PathFrame, float] | None = None
         """The victim's path and centre ``s`` (m) at the episode's start: the victim frame."""
         self._path_points: np.ndarray | None = None
+        self._straightened = False
+        self.heading = LaneChangeHeading(self.vid)
         self._path: PathFrame | None = None
         self.end_reason = "duration"
         self.focus_centres: tuple[str, ...] = (self.vid,)
@@ -250,7 +254,8 @@ class _Loop:
         xy = self._script(state)
         self._check_first_waypoint(state, xy[0])
         self.adversary.plan(xy, state.time, float(state.yaw[me]))
-        self._check_first_speed(float(state.speed[me]), self.adversary.current.speed)
+        self._check_first_speed(float(state.speed[me]), self.adversary.current.speed,
+                                state.time)
         self.policy.begin(state.time)
 
     def _script(self, state: WorldState) -> np.ndarray:
@@ -290,7 +295,7 @@ class _Loop:
             f"is {jump:.1f} m from where the adversary entered, {where}; it would jump there "
             "in one step. Start the waypoints there")
 
-    def _check_first_speed(self, entered: float, scripted: float) -> None:
+    def _check_first_speed(self, entered: float, scripted: float, now: float) -> None:
         """The script must start at about the adversary's speed.
 
         Raises:
@@ -303,9 +308,14 @@ class _Loop:
         if abs(scripted - entered) <= START_ACCEL_LIMIT * self.step_length:
             return
         field = "adversary.waypoints" if a.behaviour == "waypoints" else "adversary.cut_in.speed"
+        driven = ""
+        if a.depart is not None and now - a.depart > self.step_length + 1e-9:
+            driven = (f" (SUMO drove it from its adversary.depart at {a.depart:g} s until the "
+                      f"script took over with the episode at {now:g} s: a depart then keeps "
+                      "it at its insertion speed)")
         raise ScenarioError(
             f"{self.scenario.file}: field '{field}': the script starts at {scripted:.1f} m/s "
-            f"but the adversary entered it at {entered:.1f} m/s, a jump of "
+            f"but the adversary entered it at {entered:.1f} m/s{driven}, a jump of "
             f"{abs(scripted - entered) / self.step_length:.0f} m/s^2 in one step (at most "
             f"{START_ACCEL_LIMIT:g}); start the script at its speed (waypoints "
             f"{entered * WAYPOINT_DT:.1f} m apart at first)")
@@ -344,6 +354,7 @@ class _Loop:
             if arrived is not None:
                 state = arrived
                 self._start_adversary(state)
+            state = self._upright(state)
             command, values, events = self._react(state, n % self.steps_per_tick == 0)
             if self.recorder is not None:
                 shown = before + events if n == 0 else list(events)
@@ -359,6 +370,18 @@ class _Loop:
             state = self.world.step()
             if self.options.progress is not None:
                 self.options.progress(state.time - start)
+
+    def _upright(self, state: WorldState) -> WorldState:
+        """The snapshot with the victim's angle kept near its path's heading after a lane
+        change (:mod:`sim.victim_heading`); an event when SUMO starts turning it off."""
+        state, turn = self.heading.apply(state, self._path_frame(),
+                                         self.victim.lane_changing(state.time))
+        if turn and not self._straightened:
+            self.events.append({"time": state.time, "text": (
+                f"SUMO turned the victim {math.degrees(turn):+.0f} deg beyond its path's "
+                "heading (a lane change at low speed); its box keeps to the path")})
+        self._straightened = bool(turn)
+        return state
 
     def _react(self, state: WorldState, tick: bool
                ) -> tuple[Command, dict[str, tuple[float, bool]], list[str]]:
@@ -492,6 +515,7 @@ class _Loop:
             attack_run.update(self.policy.before_reaction(min(times) if times else None))
         return {
             "victim_id": self.vid,
+            "victim_start": self.insertion.victim_start,
             "adversary": adversary,
             "adversary_start_gap": start.gap if start is not None else None,
             "end_reason": "error" if error else self.end_reason,

@@ -33,6 +33,8 @@ BESIDE_PATH = 12.0
 """m: an adversary closer than this to the victim's path (four lanes) has a gap along it."""
 FREE_CLEARANCE = 12.0
 """m of lane (front bumpers) kept free around each insertion point before trying it."""
+VICTIM_DELAY_NOTICE = 1.0
+"""s: a victim that enters later than this after its depart gets an event saying so."""
 
 
 @dataclass
@@ -81,6 +83,10 @@ class Insertion:
     departures: DemandDepartures
     events: list[dict] = field(default_factory=list)
     adversary_start: AdversaryStart | None = None
+    victim_start: dict | None = None
+    """``{"requested": s, "entered": s, "waited": s}``: the victim's depart (a taken-over
+    vehicle's: the later of ``victim.depart`` and its own), the time of its first step
+    and how late SUMO let it in (set by :meth:`start`)."""
     _adversary_added_at: float | None = None
     _adversary_given_up: bool = False
     _pending_beside: AdversaryStart | None = None
@@ -125,7 +131,8 @@ class Insertion:
             SumoError: a vehicle SUMO was asked to insert never entered.
         """
         v, a = self.scenario.victim, self.scenario.adversary
-        self._warm_up(max(v.depart, self.departures.victim or 0.0))
+        requested = max(v.depart, self.departures.victim or 0.0)
+        self._warm_up(requested)
         relative = a is not None and a.placement == "relative"
         if v.vehicle is None and relative:
             state = self._insert_pair()
@@ -143,6 +150,13 @@ class Insertion:
             if relative:
                 state = self._place_beside_taken_over(state)
         self.world.take_control(self.victim_id)
+        waited = max(0.0, state.time - requested)
+        self.victim_start = {"requested": requested, "entered": float(state.time),
+                             "waited": waited}
+        if waited > VICTIM_DELAY_NOTICE:
+            self._event(state.time, f"the victim entered {waited:.1f} s after its depart "
+                                    f"({requested:g} s): SUMO held it back (its place on "
+                                    "the lane was not free)")
         return state
 
     # -- the adversary beside the victim -------------------------------------------------
@@ -236,8 +250,10 @@ class Insertion:
     def _no_gap_text(self, attempts: int) -> str:
         a = self.scenario.adversary
         return (f"no insertion at gap {a.gap:g} m (within {GAP_MATCH:g} m) in "
-                f"{a.wait_for_gap:g} s ({attempts} tried where the lanes were free); wait "
-                f"longer or choose another gap, lane_offset or depart")
+                f"{a.wait_for_gap:g} s ({attempts} tried where the lanes were free; SUMO "
+                "also refuses a place where the speeds leave no safe gap to the new leader "
+                "or follower); wait longer or choose another gap, lane_offset, speed, "
+                "depart_speed or depart")
 
     def _gap_matches(self, state: WorldState) -> bool:
         lane_gap = self._lane_gap(state)

@@ -74,7 +74,8 @@ def _demand_depart(scenario: Scenario, files: Sequence, where: str, vehicle: str
     depart = vehicle_depart(tuple(files), vehicle)
     if depart is None:
         raise ScenarioError(f"{scenario.file}: field '{where}': expected the id of a "
-                            f"vehicle or trip of the demand with a numeric depart, or "
+                            f"vehicle or trip of the demand with a depart time (seconds or "
+                            f"HH:MM:SS), or "
                             f"<flow id>.<n> of a flow with period, vehsPerHour or number, got "
                             f"{vehicle!r}")
     return depart

@@ -425,6 +425,24 @@ def _detector_section(table: pd.DataFrame) -> list[str]:
     return lines
 
 
+def _contact_section(episodes: pd.DataFrame) -> list[str]:
+    """The counted episodes in which the adversary touched anyone (none: no section)."""
+    touched = episodes[episodes["counted"] & (episodes["adversary_contacts"] > 0)]
+    if touched.empty:
+        return []
+    lines = ["", "## Adversary contacts", "",
+             f"{len(touched)} counted episodes in which the adversary's box touched another "
+             "agent's (`adversary.contacts` of `episode.json`: with whom, when, and whether "
+             "SUMO saw it too); a scripted adversary that does not follow its leader "
+             "(`follow_leader: false`) can drive into traffic the verdict does not judge.", ""]
+    lines += _table(["scene", "variant", "seed", "run", "contacts", "touched", "unsafe"],
+                    [[_text(r.scene), _variant(r.variant_label), str(r.seed), _text(r.run),
+                      str(int(r.adversary_contacts)), _text(r.adversary_touched),
+                      "yes" if r.unsafe_adversary else "no"]
+                     for r in touched.itertuples()])
+    return lines
+
+
 def _failure_section(data: Collection) -> list[str]:
     lines = ["", "## Failures", ""]
     if data.failures:
@@ -519,6 +537,7 @@ def write_report(root: Path, out: Path | None = None,
         lines += _ttc_section(ttc_table(episodes), written)
         lines += _replay_section(replay_table(episodes))
         lines += _detector_section(detector_table(episodes))
+        lines += _contact_section(episodes)
     lines += _failure_section(data)
     lines += ["", "Per-episode numbers: `episodes.parquet` (columns: `docs/report.md`)."]
     (out / "report.md").write_text("\n".join(lines) + "\n")

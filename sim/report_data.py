@@ -40,12 +40,14 @@ BASE_COLUMNS = (
     "predictor", "attack", "attack_mode", "attack_target", "unsafe", "unsafe_adversary",
     "unsafe_paired", "unsafe_vs_noise", "stall_ratio", "fired", "unsafe_metrics",
     "unsafe_adversary_metrics", "end_reason", "error", "error_kind", "steps",
-    "simulated_seconds", "adversary_start_gap", "ssm_min_ttc", "ssm_max_drac", "ssm_min_pet")
+    "simulated_seconds", "adversary_start_gap", "adversary_contacts", "adversary_touched",
+    "ssm_min_ttc", "ssm_max_drac", "ssm_min_pet")
 """The fixed leading columns of the episode table; ``variant.*``, ``metric_*`` and
 ``attack_*`` (the attack's numbers) follow, each sorted by name."""
 TEXT_COLUMNS = ("key", "scene", "variant_label", "run", "status", "path", "predictor",
                 "attack", "attack_mode", "attack_target", "fired", "unsafe_metrics",
-                "unsafe_adversary_metrics", "end_reason", "error", "error_kind")
+                "unsafe_adversary_metrics", "end_reason", "error", "error_kind",
+                "adversary_touched")
 """Text columns (missing values stay missing)."""
 RUN_ORDER = (*PAIR_RUNS, "none")
 """Runs in this order within a key, then any other by name."""
@@ -260,6 +262,7 @@ def episode_row(entry: _Entry, run: str, run_folder: Path, root: Path, episode: 
     scene = entry.scene if entry.scene is not None else episode["scenario"]
     seed = entry.seed if entry.seed is not None else episode["seed"]  # checked when read
     error = episode.get("error")
+    contacts = (episode.get("adversary") or {}).get("contacts") or []
     row = {
         "key": entry.key, "scene": scene, "variant_label": entry.variant_label, "seed": seed,
         "run": run, "pair": is_pair, "status": entry.status,
@@ -278,6 +281,8 @@ def episode_row(entry: _Entry, run: str, run_folder: Path, root: Path, episode: 
         "error_kind": episode.get("error_kind"), "steps": _number(episode.get("steps")),
         "simulated_seconds": _number(episode.get("simulated_seconds")),
         "adversary_start_gap": _number(episode.get("adversary_start_gap")),
+        "adversary_contacts": float(len(contacts)),
+        "adversary_touched": _joined(sorted({contact["other"] for contact in contacts})),
         "ssm_min_ttc": _number(ssm.get("minTTC")), "ssm_max_drac": _number(ssm.get("maxDRAC")),
         "ssm_min_pet": _number(ssm.get("minPET")),
     }

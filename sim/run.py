@@ -251,9 +251,11 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
         result = run_episode(scenario, seed, options)
     except (ValueError, BuildError) as err:
         print(f"error: {err}", file=sys.stderr)
+        write_failed_start(run_dir, scenario, args.scenario, seed, str(err), "input")
         return EXIT_BAD_INPUT
     except SumoError as err:
         print(f"error: SUMO failed before the episode started: {err}", file=sys.stderr)
+        write_failed_start(run_dir, scenario, args.scenario, seed, str(err), "sumo")
         return EXIT_SUMO_ERROR
     finally:
         bar.close()
@@ -269,6 +271,44 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
         return EXIT_INTERRUPTED
     print(f"{shown}: {outcome_text(result, wall)}")
     return 0
+
+
+def write_failed_start(run_dir: Path, scenario: Scenario, scenario_file: str, seed: int,
+                       error: str, kind: str) -> None:
+    """``episode.json`` of a run that failed before its episode started (``kind``:
+    ``input`` or ``sumo``) but left files (SUMO's log): no steps, the error, so that the
+    folder says what it is. Nothing when it left none (the folder is not published)."""
+    if not _holds_files(run_dir):
+        return
+    summary = {"end_reason": "error", "steps": 0, "unsafe": False, "unsafe_adversary": False,
+               "fired": [], "failed_before_start": True}
+    write_episode(run_dir / EPISODE_FILE, EpisodeRecord(
+        scenario.name, scenario_file, seed, scenario.predictor.name, scenario.attack.type,
+        summary, error=error, error_kind=kind))
+
+
+OUT_OF_REACH = 0.8
+"""An online attack whose median J as seen stays above this share of the unattacked one
+brought the prediction hardly nearer its target: the run line says so."""
+SELDOM_SEEN = 0.5
+"""An online attack the victim predicted at fewer than this share of its ticks: said so."""
+
+
+def _reach_text(attack: dict | None) -> str:
+    """What the run line adds about an online attack that hardly got anywhere: a target
+    out of reach, or an adversary the victim seldom predicted (``""`` otherwise)."""
+    if not attack or attack.get("mode") != "online" or attack.get("type") != "ta4tp":
+        return ""
+    text = ""
+    J, unattacked = attack.get("J_median"), attack.get("J_unattacked_median")
+    if J is not None and unattacked and OUT_OF_REACH * unattacked < J:
+        text += (f", the target stayed out of reach (J {J:.1f} m against {unattacked:.1f} m "
+                 "unattacked: the sets let the attack move the prediction little toward it)")
+    ticks, seen = attack.get("ticks") or 0, attack.get("ticks_seen")
+    if ticks and seen and seen < SELDOM_SEEN * ticks:
+        text += (f", the victim predicted the adversary at only {seen} of the {ticks} attack "
+                 "ticks (beyond victim.neighbour_radius, or not near its corridor)")
+    return text
 
 
 def outcome_text(result: EpisodeResult, wall: float) -> str:
@@ -293,6 +333,7 @@ def outcome_text(result: EpisodeResult, wall: float) -> str:
         seen += ", the adversary never entered the network (nothing it could do ran)"
     if attack and attack.get("max_shift") == 0.0:
         seen += ", the attack could not move the adversary at all (max shift 0 m)"
+    seen += _reach_text(attack)
     if adversary is not None and adversary.get("contacts"):
         touched = sorted({contact["other"] for contact in adversary["contacts"]})
         seen += (f", the adversary touched {', '.join(touched)} (episode.json "

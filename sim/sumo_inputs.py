@@ -226,13 +226,31 @@ def xml_error(path: Path) -> str | None:
     return None
 
 
+def sumo_time(text: str) -> float:
+    """Seconds of a SUMO time value: a number, or clock time ``HH:MM:SS`` / ``D:HH:MM:SS``
+    (seconds may have a fraction), as SUMO reads departs, begins and ends.
+
+    Raises:
+        ValueError: neither.
+    """
+    parts = text.strip().split(":")
+    if len(parts) == 1:
+        return float(parts[0])
+    if len(parts) not in (3, 4) or not all(part.strip() for part in parts):
+        raise ValueError(f"not a SUMO time: {text!r}")
+    *whole, seconds = parts
+    scale = (86400.0, 3600.0, 60.0)[-len(whole):]
+    return sum(float(int(part)) * unit for part, unit in zip(whole, scale, strict=True)) \
+        + float(seconds)
+
+
 def _flow_depart(flow: ET.Element, index: int) -> float | None:
     """Departure (s) of vehicle ``index`` of a ``<flow>`` with evenly spaced departures
     (``period``, ``vehsPerHour`` or ``number`` over ``begin..end``); None otherwise
     (``probability`` flows depart at random) and for an index the flow never reaches
     (``number`` vehicles, or a departure after ``end``)."""
     try:
-        begin = float(flow.get("begin", "0"))
+        begin = sumo_time(flow.get("begin", "0"))
         if flow.get("number") is not None and index >= int(flow.get("number")):
             return None
         if flow.get("period") is not None and not flow.get("period").startswith("exp("):
@@ -240,11 +258,11 @@ def _flow_depart(flow: ET.Element, index: int) -> float | None:
         elif flow.get("vehsPerHour") is not None:
             period = 3600.0 / float(flow.get("vehsPerHour"))
         elif flow.get("number") is not None and flow.get("end") is not None:
-            period = (float(flow.get("end")) - begin) / float(flow.get("number"))
+            period = (sumo_time(flow.get("end")) - begin) / float(flow.get("number"))
         else:
             return None
         depart = begin + index * period
-        if flow.get("end") is not None and depart >= float(flow.get("end")) - 1e-9:
+        if flow.get("end") is not None and depart >= sumo_time(flow.get("end")) - 1e-9:
             return None  # SUMO's end is exclusive
     except (ValueError, ZeroDivisionError):
         return None
@@ -261,9 +279,9 @@ def vehicle_depart(files: tuple[Path, ...], vehicle_id: str) -> float | None:
             for _, element in ET.iterparse(source):
                 if element.tag in ("vehicle", "trip") and element.get("id") == vehicle_id:
                     try:
-                        return float(element.get("depart", "0"))
+                        return sumo_time(element.get("depart", "0"))
                     except ValueError:
-                        return None
+                        return None  # "triggered", "containerTriggered", "now", ...
                 if element.tag == "flow" and element.get("id") == flow_id and index.isdigit():
                     return _flow_depart(element, int(index))
                 if element.tag in ("vehicle", "trip", "flow", "route"):

@@ -31,9 +31,11 @@ MAX_COMFORT_JERK = 3.0
 """m/s^3: how fast a non-urgent braking command may build up."""
 COMFORT_LAT_ACCEL = 2.5
 """m/s^2, lateral acceleration accepted in a curve."""
-CURVE_WINDOWS = (6.0, 10.0, 14.0, 20.0)
+CURVE_WINDOWS = (6.0, 10.0, 14.0, 20.0, 40.0, 80.0, 160.0)
 """m: the path's curvature is that of the widest of these circles that keeps within
-:data:`CURVE_TOLERANCE` of it (:meth:`sim.path.PathFrame.curvature_within`)."""
+:data:`CURVE_TOLERANCE` of it (:meth:`sim.path.PathFrame.curvature_within`). The wide ones
+matter on fast roads drawn coarsely: an OSM motorway lane with a 3 degree kink every 73 m
+is a curve of about 1,400 m radius, which a 20 m circle through a kink reads as 190 m."""
 CURVE_TOLERANCE = 0.5
 """m a car may leave the drawn lane centre to take a smoother line: kinks of the lane shape
 within it are no curve."""

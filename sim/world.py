@@ -40,6 +40,11 @@ no overtaking, no keeping right, no cooperative changes."""
 KEEP_ROUTE_EXACT = 3
 """moveToXY bits: 1 = keep the route, 2 = keep the exact position (sub-lane offsets)."""
 RED_STATES = frozenset("rRyYu")
+LANE_CHANGE_NOTICE = 150.0
+"""m: a lane that stops following the route farther ahead than this (and than
+:data:`LANE_CHANGE_NOTICE_TIME` s of driving) asks for no lane change yet."""
+LANE_CHANGE_NOTICE_TIME = 10.0
+"""s of driving at the present speed within which a lane's end asks for a lane change."""
 _VEHICLE_VARIABLES = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION,
                       tc.VAR_LANE_ID, tc.VAR_LANE_INDEX, tc.VAR_LANEPOSITION_LAT,
                       tc.VAR_LANEPOSITION)
@@ -579,12 +584,13 @@ class World:
             self.vehicle_class(vehicle_id)))
 
     def _route_facts(self, vehicle_id: str, lane_id: str
-                     ) -> tuple[int, float, float | None, float]:
+                     ) -> tuple[int, float, float | None, float, bool]:
         """Cached per (lane, route position) of the vehicle on ``lane_id``: the lane indices
-        to move (+ = higher) to stay on the route, the lane's length (m), the speed (m/s)
-        SUMO allows through the next junction (None inside a junction or before none), and
-        how far (m from the lane's start) the route goes on from this lane without a lane
-        change."""
+        to move (+ = higher) to the lane SUMO finds best for the route, the lane's length
+        (m), the speed (m/s) SUMO allows through the next junction (None inside a junction
+        or before none), how far (m from the lane's start) the route goes on from this lane
+        without a lane change, and whether the lane is shared with the opposite direction
+        (a bidirectional lane, e.g. a tram track cars may use)."""
         v = libsumo.vehicle
         key = (lane_id, v.getRouteIndex(vehicle_id))
         if key not in self._lane_facts:
@@ -595,8 +601,9 @@ class World:
             through = None
             if links and links[0][4] and not lane_id.startswith(":"):
                 through = libsumo.lane.getMaxSpeed(links[0][4])
+            bidi = not lane_id.startswith(":") and bool(libsumo.lane.getBidiLane(lane_id))
             self._lane_facts[key] = (offset, libsumo.lane.getLength(lane_id), through,
-                                     continuation)
+                                     continuation, bidi)
         return self._lane_facts[key]
 
     @_translated
@@ -606,14 +613,20 @@ class World:
         route position only is cached)."""
         row = state.index(vehicle_id)
         lane_id, position = state.lane_id[row], float(state.lane_position[row])
-        offset, length, through, continuation = self._route_facts(vehicle_id, lane_id)
+        offset, length, through, continuation, bidi = self._route_facts(vehicle_id, lane_id)
+        remaining = continuation - position
+        notice = max(LANE_CHANGE_NOTICE, LANE_CHANGE_NOTICE_TIME * float(state.speed[row]))
+        # SUMO's best lane may differ where the present one goes on along the route (it
+        # prefers lanes by occupancy and the distance they continue): only a lane that
+        # stops following the route soon, or one shared with oncoming traffic, is left
+        if not (bidi or remaining <= notice):
+            offset = 0
         return RoadAhead(
             red_light=self.red_light_distance(vehicle_id),
             lane_change_needed=offset,
             speed_limit=libsumo.lane.getMaxSpeed(lane_id),  # variable speed signs change it
             turn=None if through is None else (length - position, through),
-            lane_end=continuation - position if offset and math.isfinite(continuation)
-            else None,
+            lane_end=remaining if offset and math.isfinite(continuation) else None,
             index_side=self.lane_graph.index_side(self.lane_graph.lanes[lane_id].edge)
             if lane_id in self.lane_graph.lanes else 1,
         )

@@ -17,6 +17,10 @@ from sim.metrics.verdict import adversary_metrics, is_unsafe, paired_verdict, un
 
 COMMAND_MEMORY = 1.0
 """s a firing looks back for the command behind it when the present one is ``free``."""
+START_SETTLE = 1.0
+"""s of start transients in the closed loop (:class:`MetricSet`'s ``settle``): what fires
+within it reacts to how the episode began (the victim inserted beside a car changing
+lanes, a curve at the first step, the smoothing's warm-up)."""
 
 
 def _json_float(value: float) -> float | None:
@@ -73,12 +77,20 @@ class MetricSet:
         names: metric (and column) names, in registry order.
     """
 
-    def __init__(self, metrics: Sequence[Metric]) -> None:
+    def __init__(self, metrics: Sequence[Metric], settle: float = 0.0) -> None:
+        """``settle``: s after the first step within which a firing that begins is a start
+        transient: logged, with its cause marked ``start_transient``, but not counted in
+        the metric's firing, the verdict or the adversary's involvement, for as long as it
+        goes on (0: none)."""
         self._metrics = tuple(metrics)
+        self.settle = float(settle)
         self.names: tuple[str, ...] = tuple(m.name for m in self._metrics)
         self._aggregates = {name: _Aggregate() for name in self.names}
         self._firing: dict[str, dict | None] = dict.fromkeys(self.names)
         """metric -> the cause of its ongoing firing (None when it does not fire)."""
+        self._transient: dict[str, bool] = dict.fromkeys(self.names, False)
+        """metric -> whether its ongoing firing began within :data:`START_SETTLE` s."""
+        self._start: float | None = None
         self._steps = 0
         self._causes: list[dict] = []
         self._adversary_id: str | None = None
@@ -106,6 +118,8 @@ class MetricSet:
                 f"{inp.victim_command_accel}"
             )
         self._steps += 1
+        if self._start is None:
+            self._start = float(inp.world.time)
         if self._commands is None:
             self._commands = deque(maxlen=round(COMMAND_MEMORY / inp.dt) + 1)
         self._commands.append((float(inp.world.time), inp.victim_command_reason,
@@ -120,26 +134,37 @@ class MetricSet:
             value, valid = metric.update(inp, ctx) if ctx is not None else (np.nan, False)
             value = float(value) if valid else math.nan
             fires = valid and metric.threshold is not None and metric.threshold.fires(value)
+            transient = False
             if fires:
-                cause = self._cause(metric, inp, value)
                 before = self._firing[metric.name]
+                if not before:
+                    self._transient[metric.name] = \
+                        inp.world.time - self._start < self.settle - 1e-9
+                transient = self._transient[metric.name]
+                cause = self._cause(metric, inp, value, transient)
                 # a firing that goes on with another partner is another cause (a TTC to a
                 # bus that turns into one to the adversary)
                 if not before or (cause["partner"] and cause["partner"] != before["partner"]):
                     self._causes.append(cause)
-                    events.append(f"{metric.event_text(value)} ({_cause_text(cause)})")
+                    text = f"{metric.event_text(value)} ({_cause_text(cause)})"
+                    if transient:
+                        text += "; at the episode's start: not counted"
+                    events.append(text)
                     self._firing[metric.name] = cause
             else:
                 self._firing[metric.name] = None
-            self._aggregates[metric.name].add(value, valid, fires, inp.world.time)
+            self._aggregates[metric.name].add(value, valid, fires and not transient,
+                                              inp.world.time)
             values[metric.name] = (value, bool(valid))
         return values, events
 
-    def _cause(self, metric: Metric, inp: MetricInput, value: float) -> dict:
+    def _cause(self, metric: Metric, inp: MetricInput, value: float,
+               transient: bool) -> dict:
         reason, partner = self._command_behind(inp)
         return {"metric": metric.name, "time": float(inp.world.time), "value": value,
                 "partner": metric.partner(inp), "because": metric.because(inp),
-                "command_reason": reason, "command_partner": partner}
+                "command_reason": reason, "command_partner": partner,
+                "start_transient": transient}
 
     def _command_behind(self, inp: MetricInput) -> tuple[str, str]:
         """The victim's command (reason, partner) behind what a metric measures now: this
@@ -171,7 +196,9 @@ class MetricSet:
             ``{"steps", "metrics": {name: {unit, threshold, steps, valid_steps, min, max,
             mean, fired, fire_steps, first_fire_time, first_cause, ...details}},
             "fired": [names], "causes": [every start of a firing: metric, time, value,
-            partner, because, command_reason, command_partner], "adversary_id",
+            partner, because, command_reason, command_partner, start_transient],
+            "start_transients": [names of the metrics with a firing not counted because
+            it began within :data:`START_SETTLE` s of the start], "adversary_id",
             "unsafe": bool, "unsafe_metrics": [names], "unsafe_adversary": bool (the
             adversary is involved in an unsafe metric), "unsafe_adversary_metrics",
             "ssm": {...}, "stall": {...}}``; with a ``baseline``, ``unsafe`` and
@@ -182,7 +209,8 @@ class MetricSet:
             entry = {"unit": metric.unit, "threshold": _threshold_dict(metric.threshold)}
             entry.update(self._aggregates[metric.name].summary())
             entry["first_cause"] = next(
-                (c for c in self._causes if c["metric"] == metric.name), None)
+                (c for c in self._causes if c["metric"] == metric.name
+                 and not c["start_transient"]), None)
             entry.update(metric.details())
             metrics[metric.name] = entry
         fired = [name for name in self.names if metrics[name]["fired"]]
@@ -194,6 +222,8 @@ class MetricSet:
         summary.update(
             fired=fired,
             causes=list(self._causes),
+            start_transients=[name for name in self.names if any(
+                c["metric"] == name and c["start_transient"] for c in self._causes)],
             adversary_id=self._adversary_id,
             unsafe=is_unsafe(fired),
             unsafe_metrics=unsafe_fired(fired),

@@ -26,8 +26,10 @@ REGISTRY: dict[str, type[Metric]] = {
 METRIC_NAMES: tuple[str, ...] = tuple(REGISTRY)
 
 
-def build_metrics(names: Sequence[str] | None = None) -> MetricSet:
-    """Fresh metrics for one episode; ``None`` = all of :data:`METRIC_NAMES`.
+def build_metrics(names: Sequence[str] | None = None, settle: float = 0.0) -> MetricSet:
+    """Fresh metrics for one episode; ``None`` = all of :data:`METRIC_NAMES`; ``settle``: s
+    of start transients (:class:`~sim.metrics.metric_set.MetricSet`; the closed loop uses
+    :data:`~sim.metrics.metric_set.START_SETTLE`).
 
     Raises:
         ValueError: an unknown or repeated name (the message lists the known ones).
@@ -39,4 +41,4 @@ def build_metrics(names: Sequence[str] | None = None) -> MetricSet:
     repeated = sorted({name for name in chosen if chosen.count(name) > 1})
     if repeated:
         raise ValueError(f"metric(s) named more than once: {', '.join(repeated)}")
-    return MetricSet([REGISTRY[name]() for name in chosen])
+    return MetricSet([REGISTRY[name]() for name in chosen], settle)

@@ -31,8 +31,10 @@ def is_unsafe(fired: Iterable[str], baseline_fired: Iterable[str] | None = None)
 
 
 def involves(cause: Mapping, agent_id: str | None) -> bool:
-    """Whether ``agent_id`` is the partner of a cause or what the victim reacted to."""
-    return agent_id is not None and agent_id in (cause.get("partner"), cause.get("because"))
+    """Whether ``agent_id`` is the partner of a cause or what the victim reacted to (never
+    for a firing that began at the episode's start: ``start_transient``)."""
+    return agent_id is not None and not cause.get("start_transient", False) \
+        and agent_id in (cause.get("partner"), cause.get("because"))
 
 
 def adversary_metrics(causes: Iterable[Mapping], adversary_id: str | None) -> list[str]:

@@ -103,6 +103,19 @@ def test_a_script_that_starts_at_another_speed_is_refused(tmp_path: Path) -> Non
                 duration=2.0).error is None
 
 
+def test_a_script_refused_after_sumo_drove_the_adversary_says_so(tmp_path: Path) -> None:
+    """An own-route adversary departing 3 s before the victim is driven by SUMO until the
+    episode starts (and the script with it): the message names adversary.depart, not only
+    the waypoints it blamed."""
+    early = ONCOMING.replace("victim:\n", "victim:\n  depart: 3.0\n").replace(
+        "  speed: 10.0\n", "  depart: 0.0\n  speed: 2.0\n" + SCRIPTED.replace("10.0", "2.0")
+        + "  waypoint_frame: route\n  waypoints: [[0, 0], [1, 0], [2, 0], [3, 0]]\n")
+    with pytest.raises(ScenarioError, match=r"starts at 2.0 m/s.*SUMO drove it from its "
+                       r"adversary.depart at 0 s until the script took over with the episode "
+                       r"at 3 s"):
+        _run(load_scenario(write_yaml(tmp_path, early)), duration=2.0)
+
+
 FLOW = """<routes>
   <route id="west" edges="C1B1 B1A1"/>
   <flow id="w" route="west" begin="0" period="3" number="4" departSpeed="10"/>

@@ -591,3 +591,20 @@ def test_demand_scale_scales_the_background_traffic() -> None:
             counts.append(len(state.ids))
     assert 3.0 < counts[1] / counts[0] < 5.5
     assert sim_episode.demand_args(load_scenario(SCENARIOS / "urban_grid.yaml")) == ()
+
+
+def test_the_victims_start_says_when_sumo_held_it_back() -> None:
+    """In dense traffic SUMO inserts the victim when its place is free: episode.json said
+    nothing of a victim that entered 12.5 s after its depart on a real street."""
+    scenario = load_scenario(SCENARIOS / "phantom_cut_in_dense.yaml")
+    held = run_episode(scenario, seed=4, options=EpisodeOptions(duration=0.2, record=False))
+    start = held.summary["victim_start"]
+    assert start["requested"] == scenario.victim.depart
+    assert start["waited"] == pytest.approx(start["entered"] - start["requested"])
+    assert start["waited"] > 1.0
+    assert any("the victim entered 1.2 s after its depart" in event["text"]
+               for event in held.summary["events"])
+    on_time = run_episode(load_scenario(SCENARIOS / "cut_in.yaml"), seed=1,
+                          options=EpisodeOptions(duration=0.2, record=False))
+    assert on_time.summary["victim_start"]["waited"] < 1.0
+    assert not any("the victim entered" in e["text"] for e in on_time.summary["events"])

@@ -142,3 +142,34 @@ def test_a_firing_names_the_command_behind_it_not_the_free_road_after() -> None:
     assert (recent["command_reason"], recent["command_partner"]) == ("predicted", "adv")
     old = cause_of(["predicted"] * 3 + ["free"] * 16)
     assert old["command_reason"] == "free"
+
+
+def _braking_episode(first_braking_step: int, settle: float = 1.0) -> dict:
+    """Hard braking from ``first_braking_step`` (0.1 s steps) to the end at 3 s, the
+    adversary right ahead (the victim's reason to brake)."""
+    metrics = build_metrics(["hard_braking"], settle=settle)
+    for step in range(31):
+        world = make_world([{"id": "ego", "x": step * 1.0, "y": 0.0, "speed": 10.0,
+                             "accel": -6.0 if step >= first_braking_step else 0.0},
+                            {"id": "adv", "x": step * 1.0 + 30.0, "y": 0.0}], step=step)
+        inp = make_input(world)
+        metrics.step(MetricInput(**{**inp.__dict__, "adversary_id": "adv",
+                                    "victim_command_reason": "leader",
+                                    "victim_command_partner": "adv"}))
+    return metrics.episode()
+
+
+def test_a_firing_that_begins_at_the_start_is_logged_but_never_counted() -> None:
+    """The victim inserted beside a car changing lanes braked at -6.3 m/s^2 0.4 s after its
+    insertion on a real street: the episode was UNSAFE for how it began."""
+    start = _braking_episode(4)  # begins at 0.4 s and goes on for 2.6 s
+    assert start["fired"] == [] and not start["unsafe"] and not start["unsafe_adversary"]
+    assert start["start_transients"] == ["hard_braking"]
+    assert start["causes"][0]["start_transient"] is True
+    assert start["metrics"]["hard_braking"]["fire_steps"] == 0
+    assert start["metrics"]["hard_braking"]["first_cause"] is None
+    later = _braking_episode(15)  # begins at 1.5 s: the victim's own reaction
+    assert later["fired"] == ["hard_braking"] and later["unsafe_adversary"]
+    assert later["start_transients"] == [] and not later["causes"][0]["start_transient"]
+    assert paired_verdict(later, start)["metrics"] == ["hard_braking"]  # counts nowhere
+    assert _braking_episode(4, settle=0.0)["fired"] == ["hard_braking"]  # no settling

@@ -376,3 +376,24 @@ def test_the_detector_table_pools_the_flags_of_the_episodes(tmp_path: Path) -> N
     assert (row.n, row.ticks, row.adversary_episodes, row.victim_flagged) == (2, 20, 1, 0)
     assert row.adversary_rate == 3 / 20
     assert row.false_alarm_rate == 2 / 20  # "car" once per episode, scored 10 times each
+
+
+def test_the_adversary_contacts_reach_the_table_and_the_report(tmp_path: Path) -> None:
+    """A scripted adversary rear-ended a car on a motorway in every run of a sweep; only
+    episode.json said so, the report and its table did not."""
+    from sim.report import _contact_section
+    from sim.report_data import _Entry, episode_row, episode_table
+
+    hit = {"scenario": "s", "seed": 1, "unsafe": False, "unsafe_adversary": False,
+           "adversary": {"contacts": [{"other": "veh_mw133", "time": 115.7},
+                                      {"other": "veh_mw133", "time": 116.0}]}}
+    clean = {"scenario": "s", "seed": 2, "unsafe": False, "unsafe_adversary": False,
+             "adversary": {"contacts": []}}
+    table = episode_table([episode_row(_Entry(f"k{e['seed']}", tmp_path, "s", e["seed"], {},
+                                              "", "done"), "ta4tp", tmp_path, tmp_path, e,
+                                       None, False) for e in (hit, clean)])
+    assert table["adversary_contacts"].tolist() == [2.0, 0.0]
+    assert table["adversary_touched"].tolist() == ["veh_mw133", ""]
+    text = "\n".join(_contact_section(table))
+    assert "## Adversary contacts" in text and "| s | - | 1 | ta4tp | 2 | veh_mw133 | no |" in text
+    assert _contact_section(table[table["seed"] == 2]) == []

@@ -253,8 +253,41 @@ def test_an_empty_out_is_refused(capsys: pytest.CaptureFixture) -> None:
     ({"start": {"time": 1.0}, "contacts": []},
      {"ticks": 24, "J_median": 2.05, "max_shift": 0.0},
      "the attack could not move the adversary at all (max shift 0 m)"),
+    ({"start": {"time": 1.0}, "contacts": []},  # a phantom stop at motorway speed
+     {"type": "ta4tp", "mode": "online", "ticks": 56, "ticks_seen": 13, "J_median": 15.7,
+      "J_unattacked_median": 16.8, "max_shift": 1.0},
+     "the target stayed out of reach (J 15.7 m against 16.8 m unattacked"),
+    ({"start": {"time": 1.0}, "contacts": []},
+     {"type": "ta4tp", "mode": "online", "ticks": 56, "ticks_seen": 13, "J_median": 15.7,
+      "J_unattacked_median": 16.8, "max_shift": 1.0},
+     "the victim predicted the adversary at only 13 of the 56 attack ticks"),
 ])
 def test_the_run_line_says_what_the_adversary_could_not_do(adversary, attack, said) -> None:
     summary = {"unsafe": False, "fired": [], "steps": 10, "adversary": adversary,
                "attack_run": attack}
     assert said in outcome_text(EpisodeResult(pd.DataFrame(), summary), 1.0)
+
+
+def test_a_working_attack_gets_no_reach_remark() -> None:
+    attack = {"type": "ta4tp", "mode": "online", "ticks": 26, "ticks_seen": 26,
+              "J_median": 0.29, "J_unattacked_median": 0.73, "max_shift": 0.4}
+    summary = {"unsafe": True, "fired": [], "steps": 10, "attack_run": attack,
+               "adversary": {"start": {"time": 1.0}, "contacts": []}}
+    text = outcome_text(EpisodeResult(pd.DataFrame(), summary), 1.0)
+    assert "out of reach" not in text and "predicted the adversary at only" not in text
+
+
+def test_a_run_that_fails_before_its_start_leaves_a_folder_that_says_so(tmp_path: Path) -> None:
+    """The adversary found no gap: exit 2; SUMO's log is kept, with an episode.json that
+    holds the error and no steps (the folder held sumo.log and nothing saying why)."""
+    from tests.sim.test_adversary_scenes import DENSE
+
+    blocked = DENSE.replace("period: 0.5", "period: 0.1") + "  wait_for_gap: 0.5\n"
+    scene = write_yaml(tmp_path, blocked)
+    done = run_cli(scene, "--out", tmp_path / "out", "--no-record", cache=tmp_path / "cache")
+    assert done.returncode == 2 and "wait_for_gap" in done.stderr
+    folder = tmp_path / "out" / "dense-seed0"
+    episode = json.loads((folder / "episode.json").read_text())
+    assert episode["failed_before_start"] is True and episode["steps"] == 0
+    assert "'adversary.wait_for_gap': no insertion" in episode["error"]
+    assert episode["error_kind"] == "input" and (folder / "sumo.log").is_file()

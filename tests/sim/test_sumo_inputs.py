@@ -14,6 +14,7 @@ from sim.sumo_inputs import (
     grid_network,
     network_facts,
     random_trips,
+    sumo_time,
     vehicle_depart,
     xml_error,
 )
@@ -135,3 +136,23 @@ def test_departures_of_flow_vehicles_and_of_vehicles_in_additional_files(tmp_pat
     assert vehicle_depart(files, "even.10") is None  # a flow of 10 has vehicles .0 to .9
     assert vehicle_depart(files, "hourly.19") == 95.0
     assert vehicle_depart(files, "hourly.20") is None  # would depart at 100 s: SUMO's end is out
+
+
+def test_clock_time_departs_are_read_as_sumo_reads_them(tmp_path: Path) -> None:
+    """A real Berlin scene departs its parking cars at "14:05:00": they could not be taken
+    over ("expected ... a numeric depart")."""
+    routes = tmp_path / "clock.rou.xml"
+    routes.write_text("""<routes>
+  <vehicle id="v_1" depart="14:05:00" route="r"/>
+  <trip id="t" depart="1:00:00:30.5" from="a" to="b"/>
+  <flow id="f" begin="00:01:00" end="00:02:00" number="3" route="r"/>
+  <vehicle id="later" depart="triggered" route="r"/>
+</routes>""")
+    assert vehicle_depart((routes,), "v_1") == 14 * 3600 + 5 * 60
+    assert vehicle_depart((routes,), "t") == 86400 + 30.5
+    assert vehicle_depart((routes,), "f.1") == 80.0
+    assert vehicle_depart((routes,), "later") is None
+    assert sumo_time(" 12.5 ") == 12.5
+    for bad in ("1:30", "a:b:c", "1::2", ""):
+        with pytest.raises(ValueError):
+            sumo_time(bad)

@@ -208,6 +208,20 @@ def test_a_kink_of_the_drawn_lane_is_no_curve_but_a_lane_shift_is() -> None:
         0.0, abs=0.3)
 
 
+def test_a_coarsely_drawn_motorway_is_no_curve_at_motorway_speed() -> None:
+    """An OSM motorway lane of vertices 73 m apart with 0.5-3.8 degree kinks (the A10 of
+    SUMO's game scenes) bends with a radius over 1 km: at 26 m/s the victim keeps its speed
+    (a 20 m circle through a 3.8 degree kink read it as 150 m and slowed it to 19.5 m/s)."""
+    turns = np.cumsum(np.deg2rad([0.0, 3.0, -2.0, 3.8, 0.5, 3.0, 2.0, -3.0, 1.0, 3.0]))
+    vertices = np.cumsum(73.0 * np.stack([np.cos(turns), np.sin(turns)], axis=1), axis=0)
+    lane = PathFrame(np.concatenate([[[-100.0, 0.0], [0.0, 0.0]], vertices]))
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    for x in (0.0, 150.0, 300.0):
+        state = world(0, {"victim": (x, float(lane.to_xy(np.array([[x, 0.0]]))[0][0, 1]),
+                                     26.0)})
+        assert victim.curve_accel(state, lane, 26.0) > 0.0
+
+
 def test_comfortable_braking_is_jerk_limited_urgent_braking_is_not() -> None:
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     state = world(0, {"victim": (0.0, 0.0, 10.0)})
