@@ -8,6 +8,7 @@ classes of the ``predictors`` package are rebuilt.
 from __future__ import annotations
 
 import importlib
+import io
 import json
 from pathlib import Path
 
@@ -38,7 +39,9 @@ def save_checkpoint(model: Predictor, path: Path, card: dict) -> None:
         "config": model.config(),
         "state_dict": {k: v.detach().cpu().clone() for k, v in model.state_dict().items()},
     }
-    write_atomic(path, lambda tmp: torch.save(payload, tmp))
+    buffer = io.BytesIO()  # saved to a path, the archive's entries carry the temporary name
+    torch.save(payload, buffer)
+    write_atomic(path, lambda tmp: tmp.write_bytes(buffer.getvalue()))
     write_text_atomic(path.with_suffix(".json"), json.dumps(card, indent=2) + "\n")
 
 

@@ -189,7 +189,11 @@ def dataset_files(data: str, split: str, data_dir: Path | None = None) -> tuple[
         _warn_about_the_folder(folder, files)
     chosen = split_files(files)[split]
     if not chosen:
-        raise ValueError(f"split {split!r} of {folder} is empty ({len(files)} files in all)")
+        raise ValueError(f"split {split!r} of {folder} is empty ({len(files)} files in all): "
+                         "the files are split in sorted order, every 5th from the 4th to "
+                         "'val' and from the 5th to 'test', the rest to 'train', so training "
+                         "needs at least 5 files (python -m sim.dataset writes one per "
+                         "--chunk seconds)")
     return folder, chosen
 
 

@@ -106,10 +106,22 @@ def evaluate(data: str, windows: SceneWindows, models: list[str] | None = None,
     rows = []
     names = shipped_for(data) if models is None else models
     for name in [*names, *([] if f"cv-{P}-{F}" in names else [f"cv-{P}-{F}"])]:
-        label = Path(name).stem if name.endswith(".pt") else name
+        label = _label(name)
         progress(label)
         rows.append({"model": label, "data": data, **accuracy(load(name), windows)})
     return pd.DataFrame(rows, columns=list(COLUMNS))
+
+
+def _label(name: str) -> str:
+    """A model's row name: a registry name as given; a checkpoint file by its stem, or by
+    the path as given where the stem is a shipped model's name and the file another (one's
+    own ``grip-sumo-6-6.pt`` beside the shipped one read as two rows ``grip-sumo-6-6``)."""
+    if not name.endswith(".pt"):
+        return name
+    stem, shipped = Path(name).stem, CHECKPOINT_DIR / f"{Path(name).stem}.pt"
+    if shipped.is_file() and Path(name).resolve() != shipped.resolve():
+        return name
+    return stem
 
 
 def existing_table(out: Path) -> pd.DataFrame | None:

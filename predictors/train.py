@@ -234,6 +234,7 @@ def _model_card(net: Predictor, model: str, data: str, splits: dict[str, SceneWi
         "split": {"rule": SPLIT_RULE,
                   **{s: dataset_files(data, s, data_dir)[1] for s in ("train", "val", "test")}},
         "train_windows": len(splits["train"]),
+        "kinematic_stats": splits["train"].stats.to_json(),
         "data_folder": portable(dataset_files(data, "train", data_dir)[0]),
         "windows_per_epoch": min(windows_per_epoch or len(splits["train"]), len(splits["train"])),
         "val_windows": len(splits["val"]),

@@ -51,14 +51,13 @@ from attacks.seeding import derive_seed
 from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
 from predictors.base import Predictor
 from predictors.kinematics import QUANTITIES
-from predictors.stats import load_stats
 from sim.adversary import Adversary, smoothstep
 from sim.attack_sets import LaneCorridor, lane_corridor, lane_half_width, state_radius
 from sim.history import AgentHistory
 from sim.path import PathFrame
 from sim.scenario import WAYPOINT_DT, AttackSettings
 from sim.state import SUMO_LANE_WIDTH, WorldState
-from sim.victim_models import training_data
+from sim.victim_models import band_stats
 
 TICK_DECAY = 0.7
 """Weight of each later tick's J relative to the one before in the online objective: tick h
@@ -115,20 +114,20 @@ class Unperturbed:
 
 def training_band(predictor_card: Path | None, P: int, F: int,
                   sigma: float) -> dict[str, tuple[float, float]]:
-    """mu +/- ``sigma`` std of the predictor's training data (its model card's ``data``), or
-    of the simulation's own data of that layout (``sumo-P-F``) for a predictor without one
-    (:func:`sim.victim_models.training_data`).
+    """mu +/- ``sigma`` std of the predictor's training data (its model card's own statistics,
+    else the shipped ones of its ``data``), or of the simulation's own data of that layout
+    (``sumo-P-F``) for a predictor without either (:func:`sim.victim_models.band_stats`).
 
     Raises:
-        ValueError: no statistics are shipped for either.
+        ValueError: no statistics for either.
     """
-    data = training_data(predictor_card, P, F)
-    if data is None:
+    found = band_stats(predictor_card, P, F)
+    if found is None:
         named = json.loads(predictor_card.read_text()).get("data") if predictor_card else None
         raise ValueError(f"no kinematic statistics for the attack's bands: neither the "
-                         f"predictor's training data ({named!r}) nor sumo-{P}-{F} is shipped "
-                         f"in predictors/stats/")
-    return load_stats(data).bounds(sigma)
+                         f"predictor's model card nor its training data ({named!r}) nor "
+                         f"sumo-{P}-{F} in predictors/stats/ has them")
+    return found[0].bounds(sigma)
 
 
 def widened_band(band: dict[str, tuple[float, float]], nominal: np.ndarray, dt: float
@@ -497,8 +496,10 @@ class OnlineAttack:
     @torch.no_grad()
     def _measure(self, view: TickView, scene: _Scene, target: np.ndarray) -> dict[str, float]:
         """The tick's offline metrics: J as the victim saw it, without the attack, under the
-        paper's noise, with only the victim and the adversary, the forecast's error and the
-        independent feasibility check of the window the victim just observed."""
+        paper's noise, with only the victim and the adversary (all NaN at a tick the victim
+        did not predict the adversary: there is no prediction of it to compare), the
+        forecast's error and the independent feasibility check of the window the victim
+        just observed."""
         weights = torch.as_tensor(exponential_weights(self.predictor.F))
         goal = torch.as_tensor(target[None])
 
@@ -541,11 +542,13 @@ class OnlineAttack:
                          "unattacked": unattacked}
         if view.prediction is not None:
             self.entities["prediction"] = view.prediction
+        seen = view.prediction is not None  # else what it "would have seen" is no one's
         return {
             "attack_J": objective(view.prediction),
-            "attack_J_unattacked": objective(unattacked),
-            "attack_J_noisy": objective(predict(noisy, mask, agent)),
-            "attack_J_two_agents": objective(predict(two, mask[:, [0, agent]], 1)),
+            "attack_J_unattacked": objective(unattacked) if seen else math.nan,
+            "attack_J_noisy": objective(predict(noisy, mask, agent)) if seen else math.nan,
+            "attack_J_two_agents": objective(predict(two, mask[:, [0, agent]], 1))
+            if seen else math.nan,
             "attack_feasible": float(bool(report.passed[0])),
             "attack_forecast_error": float(np.mean(errors)) if errors else math.nan,
             "attack_shift": float(np.linalg.norm(observed - nominal, axis=1).max()),

@@ -192,14 +192,21 @@ def _simulate(name: str, scene: Path, inputs, params: DatasetParams, step_length
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(prog="python -m sim.dataset",
-                                     description="SUMO traffic -> Apolloscape-format tracks")
+                                     description="SUMO traffic -> Apolloscape-format tracks "
+                                     "(one file per --chunk seconds; training needs at least "
+                                     "5 files: duration >= 5 x chunk)")
     parser.add_argument("--scene", type=Path, required=True, help="scenario YAML")
     parser.add_argument("--seed", type=int, default=None, help="seed (default: the scene's)")
     parser.add_argument("--duration", type=float, default=DatasetParams.duration,
-                        help="s of traffic recorded after the warm-up")
-    parser.add_argument("--warmup", type=float, default=DatasetParams.warmup)
-    parser.add_argument("--chunk", type=float, default=DatasetParams.chunk, help="s per file")
-    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
+                        help="s of traffic recorded after the warm-up (default: "
+                        f"{DatasetParams.duration:g})")
+    parser.add_argument("--warmup", type=float, default=DatasetParams.warmup,
+                        help="s of traffic simulated before recording (default: "
+                        f"{DatasetParams.warmup:g})")
+    parser.add_argument("--chunk", type=float, default=DatasetParams.chunk,
+                        help=f"s per file (default: {DatasetParams.chunk:g})")
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT,
+                        help=f"output folder (default: {DEFAULT_OUT})")
     return parser.parse_args(argv)
 
 

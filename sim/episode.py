@@ -24,6 +24,7 @@ import torch
 from attacks.detect import FallbackOnDetection
 from predictors.base import Predictor
 from sim.adversary import Adversary, waypoints_in_world
+from sim.adversary_road import AdversaryRoad
 from sim.attacker import OnlineAttack, TickView, Unperturbed, training_band
 from sim.contacts import ContactLog, disagreement_text
 from sim.detector_log import DetectorTally
@@ -36,11 +37,12 @@ from sim.path import PathFrame
 from sim.preflight import check_inputs
 from sim.replay import Design, ReplayAttack, ReplayDesign, design_window
 from sim.scenario import WAYPOINT_DT, Scenario, ScenarioError
+from sim.standstill import StandstillLog
 from sim.state import PREDICTION_DT, SUMO_LANE_WIDTH, WorldState
 from sim.sumo_inputs import build_inputs
 from sim.victim import LANE_CHANGE_DURATION, SECTION_MARGIN, Command, Victim
 from sim.victim_heading import LaneChangeHeading
-from sim.victim_models import Models, predictor_card, victim_models
+from sim.victim_models import Models, band_stats, predictor_card, victim_models
 from sim.world import SumoError, World, WorldOptions
 
 VICTIM_ID = "victim"
@@ -210,6 +212,9 @@ class _Loop:
         self._path_points: np.ndarray | None = None
         self._straightened = False
         self.heading = LaneChangeHeading(self.vid)
+        self.standstill = StandstillLog()
+        self.road: AdversaryRoad | None = None
+        """Where the scripted adversary drives (None: not scripted, or not yet on)."""
         self._path: PathFrame | None = None
         self.end_reason = "duration"
         self.focus_centres: tuple[str, ...] = (self.vid,)
@@ -250,6 +255,7 @@ class _Loop:
         if not self.adversary.scripted:
             return
         self.world.take_control(self.aid)
+        self.road = AdversaryRoad(self.world.road_map, self.world.lane_is_shared)
         me = state.index(self.aid)
         xy = self._script(state)
         self._check_first_waypoint(state, xy[0])
@@ -284,8 +290,11 @@ class _Loop:
         if a.waypoint_frame == "victim":
             path, s_origin = self.origin
             s, d = path.to_frame(state.xy[it])[0]
-            where = f"[s, d] = [{s - s_origin:.1f}, {d:.1f}] (adversary.gap and lane_offset " \
-                    "place it; d is left of the victim's lane centre)"
+            placed = "adversary.gap and lane_offset place it" if a.placement == "relative" \
+                else "where it was when the episode started; waypoint_frame: route starts " \
+                     "[0, 0] there"
+            where = f"[s, d] = [{s - s_origin:.1f}, {d:.1f}] ({placed}; d is left of the " \
+                    "victim's lane centre)"
         elif a.waypoint_frame == "route":
             where = "[s, d] = [0, 0] of its own route"
         else:
@@ -387,6 +396,7 @@ class _Loop:
                ) -> tuple[Command, dict[str, tuple[float, bool]], list[str]]:
         """Predict (at a tick), command, measure and log one step."""
         path = self._path_frame()
+        road_events: list[str] = []
         self.victim.lane_width = _lane_width(state, self.widths, self.vid)
         if tick:
             self.history.push(state)
@@ -400,6 +410,8 @@ class _Loop:
                 self.detector.update(state.time, self.victim.fed, self.victim.flagged)
             self.ssm = self.world.ssm(self.vid)
             if self.adversary_on and state.has(self.aid):
+                if self.road is not None:
+                    road_events = self.road.update(state, self.aid)
                 self.adversary.record_tick(state.xy[state.index(self.aid)])
                 self.attack_values = self.policy.tick(TickView(
                     state, self.history, agents, path, self.victim.predictions.get(self.aid),
@@ -413,7 +425,9 @@ class _Loop:
             dt=self.step_length, victim_command_reason=command.reason,
             victim_command_partner=command.partner, victim_path=path,
         ))
-        events += self.contacts.update(state)
+        events += road_events + self.contacts.update(state)
+        events += self.standstill.update(state.time, float(state.speed[state.index(self.vid)]),
+                                         command.reason, command.partner)
         self.events += [{"time": state.time, "text": text} for text in events]
         self._log(state, command, changing, values, tick)
         return command, values, events
@@ -467,6 +481,15 @@ class _Loop:
             placed = self.adversary.advance(self.step_length, state)
             self.world.move_to(self.aid, placed.centre, placed.yaw, placed.speed, placed.accel)
 
+    def _band_source(self) -> str | None:
+        """Where the attack's kinematic bands come from (None without an attack)."""
+        attack = self.scenario.attack
+        if not attack.active or self.adversary is None:
+            return None
+        P, F = self.victim.predictor.P, self.victim.predictor.F
+        found = band_stats(predictor_card(self.scenario), P, F)
+        return found[1] if found is not None else None
+
     def _defense(self) -> dict | None:
         """The victim's defence as configured (None without one), what its detector flagged
         (the detector fallback) and whether the attack knew it."""
@@ -506,6 +529,7 @@ class _Loop:
                 "id": self.aid, "placement": a.placement, "behaviour": a.behaviour,
                 "start": start.summary() if start is not None else None,
                 "contacts": self.contacts.of(self.aid),
+                "road": self.road.summary() if self.road is not None else None,
                 "followed_leader_steps": sum(bool(row["adversary_leader"]) for row in self.rows),
             }
         attack_run = self.policy.summary()
@@ -516,6 +540,7 @@ class _Loop:
         return {
             "victim_id": self.vid,
             "victim_start": self.insertion.victim_start,
+            "standstill": self.standstill.summary(),
             "adversary": adversary,
             "adversary_start_gap": start.gap if start is not None else None,
             "end_reason": "error" if error else self.end_reason,
@@ -526,6 +551,7 @@ class _Loop:
             "sumo_collisions": collisions,
             "collision_disagreements": disagreements,
             "attack_run": attack_run,
+            "attack_bands": self._band_source(),
             "defense": self._defense(),
             **aggregates,
         }

@@ -98,6 +98,11 @@ def pair_markdown(pair: Mapping) -> str:
                      f"| {', '.join(verdict['metrics']) or '-'} | {', '.join(rules) or '-'} "
                      f"| {', '.join(verdict['not_involved']) or '-'} "
                      f"| {', '.join(verdict.get('prevented', [])) or '-'} |")
+    if pair.get("target") == "masking":
+        lines += ["", "Target `masking`: the attack aims to hide a real manoeuvre of the "
+                  "adversary, so a metric of the nominal run with the adversary involved that "
+                  "is gone here (last column) is the attack's success, a late or weaker "
+                  "reaction, not a safer drive: compare the braking per run below."]
     lines += ["", "Stall ratio (progress over the nominal run's): " + ", ".join(
         f"{name} {_cell(ratio)}" for name, ratio in pair["stall_ratio"].items()), "",
         "## Metrics (the value each threshold looks at; * fired)", "",

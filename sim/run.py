@@ -225,6 +225,8 @@ def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
                  if verdict["through"].get(metric) else metric for metric in verdict["metrics"]]
         gone = (f"; the other run's {', '.join(verdict['prevented'])} did not happen here"
                 if verdict["prevented"] else "")
+        if gone and scenario.attack.target == "masking":
+            gone += " (masked: the attack's aim, a reaction to a real manoeuvre suppressed)"
         print(f"{name.replace('_', ' ')}: {shown_verdict} ({', '.join(named) or 'none'}){gone}")
     return 0, True
 
@@ -287,6 +289,9 @@ def write_failed_start(run_dir: Path, scenario: Scenario, scenario_file: str, se
         summary, error=error, error_kind=kind))
 
 
+LONG_STANDSTILL = 20.0
+"""s: a longer standstill of the victim, other than at a red light, is named on the run line
+(a stall a single run cannot measure against a nominal run)."""
 OUT_OF_REACH = 0.8
 """An online attack whose median J as seen stays above this share of the unattacked one
 brought the prediction hardly nearer its target: the run line says so."""
@@ -334,6 +339,19 @@ def outcome_text(result: EpisodeResult, wall: float) -> str:
     if attack and attack.get("max_shift") == 0.0:
         seen += ", the attack could not move the adversary at all (max shift 0 m)"
     seen += _reach_text(attack)
+    standstill = result.summary.get("standstill") or {}
+    if (standstill.get("longest") or 0.0) >= LONG_STANDSTILL \
+            and not standstill.get("longest_behind", "").startswith("red_light"):
+        seen += (f", the victim stood {standstill['longest']:.0f} s from "
+                 f"{standstill['longest_start']:g} s (command: "
+                 f"{standstill['longest_behind'] or '-'}; episode.json standstill)")
+    road = (adversary or {}).get("road") or {}
+    if road.get("offroad_time") is not None:
+        seen += (f", the scripted adversary left the road by up to {road['offroad_max']:.1f} m "
+                 f"(from {road['offroad_time']:g} s)")
+    if road.get("wrong_way_time") is not None:
+        seen += (f", the scripted adversary drove against lane {road['wrong_way_lane']} "
+                 f"(from {road['wrong_way_time']:g} s)")
     if adversary is not None and adversary.get("contacts"):
         touched = sorted({contact["other"] for contact in adversary["contacts"]})
         seen += (f", the adversary touched {', '.join(touched)} (episode.json "

@@ -777,7 +777,7 @@ def _attack(f: _Fields | None) -> AttackSettings:
         type=kind, mode=mode, target=target,
         start=f.non_negative("start", d.start),
         time=f.non_negative("time", d.time),
-        iterations=f.integer("iterations", -1, 0, 100000) if f.has("iterations") else None,
+        iterations=f.integer("iterations", -1, 1, 100000) if f.has("iterations") else None,
         ticks=f.integer("ticks", -1, 2, 20) if f.has("ticks") else None,
         tau=f.non_negative("tau", d.tau),
         radius=f.positive("radius", d.radius),

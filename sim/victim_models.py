@@ -22,7 +22,7 @@ from predictors.base import Predictor
 from predictors.data import load_windows
 from predictors.defended import RandomizedSmoothing, SmoothedInput
 from predictors.files import write_text_atomic
-from predictors.stats import SHIPPED_DIR
+from predictors.stats import SHIPPED_DIR, KinematicStats, load_stats
 from sim.folders import cache_dir
 from sim.scenario import DefenseSettings, Scenario
 from sim.state import PREDICTION_DT
@@ -85,6 +85,24 @@ def training_data(card: Path | None, P: int, F: int) -> str | None:
         if name and (SHIPPED_DIR / f"{name}.json").is_file():
             return name
     return None
+
+
+def band_stats(card: Path | None, P: int, F: int) -> tuple[KinematicStats, str] | None:
+    """The kinematic statistics the attack's bands come from, and where they come from: the
+    model card's own (``kinematic_stats``: the training split of the data it was trained
+    on, written by ``predictors.train``), else the shipped ones of :func:`training_data`;
+    None when there are neither."""
+    if card is not None:
+        own = json.loads(card.read_text()).get("kinematic_stats")
+        if own is not None:
+            try:
+                return KinematicStats.from_json(own), f"model card {card.name}"
+            except ValueError as err:
+                raise ValueError(f"{card}: field 'kinematic_stats': {err}") from None
+    data = training_data(card, P, F)
+    if data is None:
+        return None
+    return load_stats(data), f"predictors/stats/{data}.json"
 
 
 def calibrated_detector(scenario: Scenario, model: Predictor,

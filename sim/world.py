@@ -202,7 +202,9 @@ class World:
         """centre id -> radius (m) of its context subscription; empty: every agent."""
         self._static: dict[str, tuple[float, float, str]] = {}
         """id -> (length m, width m, kind) of every subscribed agent."""
-        self._lane_facts: dict[tuple[str, int], tuple[int, float, float | None, float]] = {}
+        self._lane_facts: dict[tuple[str, int],
+                               tuple[int, float, float | None, float, bool]] = {}
+        self._bidi: dict[str, bool] = {}
         if World._running:
             raise SumoError("a SUMO simulation is already running in this process (libsumo "
                             "allows one); close it first")
@@ -601,7 +603,7 @@ class World:
             through = None
             if links and links[0][4] and not lane_id.startswith(":"):
                 through = libsumo.lane.getMaxSpeed(links[0][4])
-            bidi = not lane_id.startswith(":") and bool(libsumo.lane.getBidiLane(lane_id))
+            bidi = not lane_id.startswith(":") and self.lane_is_shared(lane_id)
             self._lane_facts[key] = (offset, libsumo.lane.getLength(lane_id), through,
                                      continuation, bidi)
         return self._lane_facts[key]
@@ -630,6 +632,13 @@ class World:
             index_side=self.lane_graph.index_side(self.lane_graph.lanes[lane_id].edge)
             if lane_id in self.lane_graph.lanes else 1,
         )
+
+    @_translated
+    def lane_is_shared(self, lane_id: str) -> bool:
+        """Whether ``lane_id`` is shared with the opposite direction (a bidirectional lane)."""
+        if lane_id not in self._bidi:
+            self._bidi[lane_id] = bool(libsumo.lane.getBidiLane(lane_id))
+        return self._bidi[lane_id]
 
     @_translated
     def red_light_distance(self, vehicle_id: str) -> float | None:

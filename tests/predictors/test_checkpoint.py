@@ -42,6 +42,16 @@ def test_round_trip_gives_identical_outputs(tmp_path):
         assert torch.equal(again.predict(*_inputs()), model.predict(*_inputs()))
 
 
+def test_the_same_model_gives_the_same_bytes_whatever_the_file_is_called(tmp_path):
+    """The archive's entries were named after the temporary file (with the process id): two
+    trainings of one seed gave equal weights but files that differed at byte 49."""
+    model = _model().eval()
+    save_checkpoint(model, tmp_path / "first.pt", {})
+    (tmp_path / "other").mkdir()
+    save_checkpoint(model, tmp_path / "other" / "second.pt", {})
+    assert (tmp_path / "first.pt").read_bytes() == (tmp_path / "other" / "second.pt").read_bytes()
+
+
 def test_bad_checkpoints_name_the_file(tmp_path):
     with pytest.raises(FileNotFoundError, match="nope.pt"):
         predictors.load(str(tmp_path / "nope.pt"))

@@ -146,6 +146,12 @@ def test_a_checkpoint_of_ones_own_is_scored(tmp_path, capsys):
           "--model", "cv", "--out", str(out)])
     # "cv" is the data's cv-6-6, scored once
     assert sorted(pd.read_csv(out / "accuracy.csv")["model"]) == ["cv-6-6", "mine"]
+    # one's own file named like a shipped model is named by its path, the shipped one not
+    from predictors.evaluate import _label
+    from predictors.registry import CHECKPOINT_DIR
+
+    assert _label(str(tmp_path / "grip-sumo-6-6.pt")) == str(tmp_path / "grip-sumo-6-6.pt")
+    assert _label(str(CHECKPOINT_DIR / "grip-sumo-6-6.pt")) == "grip-sumo-6-6"
     with pytest.raises(SystemExit) as exit_info:
         main(["--data", "apolloscape", "--data-dir", str(EXCERPT_DIR), "--model", "cv-4-12",
               "--out", str(out)])

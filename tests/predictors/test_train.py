@@ -12,6 +12,7 @@ import torch
 import predictors
 from predictors.data import load_windows
 from predictors.evaluate import batches
+from predictors.stats import KinematicStats
 from predictors.train import augment, build_model, fit, main
 
 EXCERPT_DIR = Path(__file__).parent / "data"
@@ -101,6 +102,9 @@ def test_cli_writes_checkpoint_and_card(tmp_path):
     assert card["windows_per_epoch"] == 5 and card["val_windows"] == 3
     assert card["test"]["cases"] == card["cv_test"]["cases"] > 0
     assert card["test"]["ADE"] > 0 and card["training_seconds"] >= 0
+    # the training split's kinematics: the closed-loop attack's bands for this checkpoint
+    stats = KinematicStats.from_json(card["kinematic_stats"])
+    assert stats.count["speed"] > 0 and stats.std["speed"] > 0
     model = predictors.load(str(tmp_path / "out" / "lstm-apolloscape.pt"))
     assert model.config()["hidden"] == 8
     with pytest.raises(SystemExit):

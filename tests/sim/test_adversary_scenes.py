@@ -88,6 +88,27 @@ def test_waypoints_in_world_coordinates(tmp_path: Path) -> None:
     assert re.search(r"'adversary.waypoints\[0\]'.*\[x, y\] = ", stopped.error)
 
 
+def test_a_script_off_the_road_is_told(tmp_path: Path) -> None:
+    """World waypoints that leave the street sideways: the run says so (it said nothing
+    of a bus driven 25 m off every lane of a real district)."""
+    first = load_scenario(write_yaml(tmp_path, ONCOMING))
+    entered = _run(first).summary["adversary"]["start"]
+    x, y = entered["x"], entered["y"]
+    points = [[x - 5.0 * k, y + 1.5 * k] for k in range(12)]
+    text = ONCOMING.replace("  speed: 10.0\n", SCRIPTED + "  waypoint_frame: world\n"
+                            "  follow_leader: false\n"
+                            f"  waypoints: {points}\n")
+    result = _run(load_scenario(write_yaml(tmp_path, text, "off.yaml")), duration=6.0)
+    road = result.summary["adversary"]["road"]
+    assert road["offroad_time"] is not None and road["offroad_max"] > 5.0
+    assert any("the adversary's box left the road" in e["text"]
+               for e in result.summary["events"])
+    stays = _run(load_scenario(write_yaml(tmp_path, ONCOMING.replace(
+        "  speed: 10.0\n", SCRIPTED + "  waypoint_frame: route\n  waypoints: "
+        "[[0, 0], [5, 0], [10, 0], [15, 0]]\n"), "on.yaml")), duration=6.0)
+    assert stays.summary["adversary"]["road"]["offroad_time"] is None
+
+
 def test_a_script_that_starts_at_another_speed_is_refused(tmp_path: Path) -> None:
     """The adversary enters at 10 m/s; a script that starts at 4 m/s would make it jump
     there in one step (60 m/s^2): refused, naming the field and both speeds; at 10 m/s the

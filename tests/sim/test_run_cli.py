@@ -277,6 +277,18 @@ def test_a_working_attack_gets_no_reach_remark() -> None:
     assert "out of reach" not in text and "predicted the adversary at only" not in text
 
 
+def test_the_run_line_names_a_long_standstill_but_not_at_a_red_light() -> None:
+    """The victim queued 30 s behind a parked car and the run read plain "safe"."""
+    def line(behind: str) -> str:
+        summary = {"unsafe": False, "fired": [], "steps": 10, "adversary": None,
+                   "standstill": {"seconds": 30.0, "longest": 30.0, "longest_start": 50741.5,
+                                  "longest_behind": behind}}
+        return outcome_text(EpisodeResult(pd.DataFrame(), summary), 1.0)
+
+    assert "the victim stood 30 s from 50741.5 s (command: leader v_1" in line("leader v_1")
+    assert "stood" not in line("red_light red_light")
+
+
 def test_a_run_that_fails_before_its_start_leaves_a_folder_that_says_so(tmp_path: Path) -> None:
     """The adversary found no gap: exit 2; SUMO's log is kept, with an episode.json that
     holds the error and no steps (the folder held sumo.log and nothing saying why)."""

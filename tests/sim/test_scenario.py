@@ -145,6 +145,8 @@ def test_attack_types_validate(tmp_path: Path, attack: str) -> None:
     ("{type: noise, target: masking, mode: replay}", "'attack.mode'"),
     ("{type: none, target: masking}", "'attack.target'"),
     ("{type: noise, target: masking, optimizer: lbfgs}", "'attack.optimizer'"),
+    # no iteration at all: labelled ta4tp, it moved nothing (max shift 3e-13 m)
+    ("{type: ta4tp, target: masking, iterations: 0}", "'attack.iterations'"),
 ])
 def test_attack_fields_that_do_not_fit_are_refused(tmp_path: Path, attack: str,
                                                    field: str) -> None:

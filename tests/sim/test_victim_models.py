@@ -154,3 +154,27 @@ def test_the_detector_flags_are_logged_per_tick_and_summed_in_the_episode(
     bare = run_episode(load_scenario(SCENARIOS / "phantom_cut_in.yaml"), 2,
                        EpisodeOptions(record=False, duration=2.0))
     assert bare.summary["defense"] is None and "detector_flagged" not in bare.steps
+
+
+def test_the_attack_bands_come_from_the_checkpoints_own_training_data(tmp_path: Path) -> None:
+    """A checkpoint trained on one's own tracks got the bands of the shipped SUMO data, and
+    nothing said which."""
+    import json
+
+    from predictors.stats import SHIPPED_DIR, load_stats
+    from sim.victim_models import band_stats
+
+    shipped = load_stats("sumo-6-6")
+    own = {**shipped.to_json(), "mean": {**shipped.mean, "speed": 3.0}}
+    card = tmp_path / "mine.json"
+    card.write_text(json.dumps({"data": "sumo-6-6", "kinematic_stats": own}))
+    stats, source = band_stats(card, 6, 6)
+    assert stats.mean["speed"] == 3.0 and source == "model card mine.json"
+    card.write_text(json.dumps({"data": "sumo-6-6"}))  # a card written before: the shipped
+    stats, source = band_stats(card, 6, 6)
+    assert stats == shipped and source == "predictors/stats/sumo-6-6.json"
+    assert (SHIPPED_DIR / "sumo-6-6.json").is_file()
+    assert band_stats(None, 6, 6)[1] == "predictors/stats/sumo-6-6.json"
+    card.write_text(json.dumps({"kinematic_stats": {"mean": {}}}))
+    with pytest.raises(ValueError, match="mine.json: field 'kinematic_stats'"):
+        band_stats(card, 6, 6)

@@ -1,0 +1,41 @@
+"""Where a scripted adversary drives (sim.adversary_road)."""
+
+from __future__ import annotations
+
+import math
+
+from sim.adversary_road import AdversaryRoad
+from tests.sim.test_metrics_worlds import make_world, straight_road
+
+
+def _road(shared: bool = False) -> AdversaryRoad:
+    return AdversaryRoad(straight_road(lanes=2), lambda lane: shared)
+
+
+def test_a_box_off_every_lane_is_told_once_per_spell() -> None:
+    """A taken-over bus drove 19-25 m off every lane of a real district for 10 s; the run
+    said nothing."""
+    road = _road()
+    texts = []
+    for step, y in enumerate([0.0, 3.0, 25.0, 25.0, 3.2, 25.0]):
+        texts += road.update(make_world([{"id": "adv", "x": 100.0, "y": y}], step=step), "adv")
+    assert texts == ["the adversary's box left the road by 21.1 m at [100.0, 25.0] (its "
+                     "script drives it there)"] * 2
+    summary = road.summary()
+    assert summary["offroad_time"] == 0.2 and summary["offroad_max"] > 21.0
+    assert summary["wrong_way_time"] is None
+
+
+def test_driving_against_a_lane_is_told_but_not_on_a_shared_lane() -> None:
+    """A script carried a parked car's offset onto a one-lane side street, into the lane of
+    the oncoming traffic."""
+    against = make_world([{"id": "adv", "x": 100.0, "y": 3.2, "yaw": math.pi,
+                           "lane": "e_1"}])
+    road = _road()
+    assert road.update(against, "adv") == [
+        "the adversary drives against the direction of lane e_1 (its script put it on the "
+        "other side of the road)"]
+    assert road.summary()["wrong_way_lane"] == "e_1"
+    assert _road(shared=True).update(against, "adv") == []  # a bidirectional lane
+    along = make_world([{"id": "adv", "x": 100.0, "y": 3.2, "yaw": 0.2, "lane": "e_1"}])
+    assert _road().update(along, "adv") == []
