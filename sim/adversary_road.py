@@ -15,6 +15,8 @@ import math
 from collections.abc import Callable
 
 import numpy as np
+import shapely
+from shapely.geometry import LineString
 
 from sim.metrics.boxes import box_corners
 from sim.metrics.offroad import DrivableArea
@@ -40,7 +42,11 @@ class AdversaryRoad:
 
     def __init__(self, road_map: RoadMap, shared: Callable[[str], bool]) -> None:
         self._area = DrivableArea(road_map)
-        self._shapes = {lane.id: lane.shape for lane in road_map.lanes}
+        lanes = [lane for lane in road_map.lanes if len(lane.shape) >= 2]
+        self._ids = [lane.id for lane in lanes]
+        self._shapes = {lane.id: lane.shape for lane in lanes}
+        self._lanes = shapely.STRtree([
+            LineString(lane.shape).buffer(0.5 * lane.width, cap_style="flat") for lane in lanes])
         self._frames: dict[str, PathFrame] = {}
         self._shared = shared
         self.offroad_max = 0.0
@@ -65,9 +71,8 @@ class AdversaryRoad:
             events.append(f"the adversary's box left the road by {off:.1f} m at "
                           f"[{x:.1f}, {y:.1f}] (its script drives it there)")
         self._off = off > OFFROAD_NOTICE
-        lane = state.lane_id[row]
-        wrong = bool(lane) and not lane.startswith(":") and lane in self._shapes \
-            and not self._shared(lane) and self._against(lane, state, row)
+        lane = self._wrong_lane(state, row)
+        wrong = lane is not None
         if wrong and not self._wrong:
             if self.wrong_way_time is None:
                 self.wrong_way_time, self.wrong_way_lane = state.time, lane
@@ -75,6 +80,20 @@ class AdversaryRoad:
                           "(its script put it on the other side of the road)")
         self._wrong = wrong
         return events
+
+    def _wrong_lane(self, state: WorldState, row: int) -> str | None:
+        """A lane under the adversary's centre against whose direction it drives, when every
+        lane under it (outside junctions) is such a lane and none is shared with the
+        opposite direction; None otherwise. Geometry, not SUMO's lane: a vehicle placed
+        by its script stays mapped to its route's lane wherever it is."""
+        under = self._lanes.query(shapely.points(state.xy[row]), predicate="intersects")
+        lanes = [self._ids[i] for i in sorted(under.tolist())]
+        lanes = [lane for lane in lanes if not lane.startswith(":")]
+        if not lanes or any(self._shared(lane) for lane in lanes):
+            return None
+        if all(self._against(lane, state, row) for lane in lanes):
+            return lanes[0]
+        return None
 
     def _against(self, lane: str, state: WorldState, row: int) -> bool:
         if lane not in self._frames:

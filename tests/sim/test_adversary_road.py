@@ -36,6 +36,10 @@ def test_driving_against_a_lane_is_told_but_not_on_a_shared_lane() -> None:
         "the adversary drives against the direction of lane e_1 (its script put it on the "
         "other side of the road)"]
     assert road.summary()["wrong_way_lane"] == "e_1"
+    # SUMO keeps a placed vehicle on its route's lane wherever it is: geometry decides
+    mapped = make_world([{"id": "adv", "x": 100.0, "y": 3.2, "yaw": math.pi, "lane": "e_0"}])
+    assert _road().update(mapped, "adv")[0].startswith("the adversary drives against the "
+                                                      "direction of lane e_1")
     assert _road(shared=True).update(against, "adv") == []  # a bidirectional lane
     along = make_world([{"id": "adv", "x": 100.0, "y": 3.2, "yaw": 0.2, "lane": "e_1"}])
     assert _road().update(along, "adv") == []
