@@ -153,6 +153,8 @@ def clear_previous_outputs(out: Path) -> None:
     for path in (out / "figures").glob("case_*.png"):
         if re.fullmatch(r"case_\d+\.png", path.name):
             path.unlink()
+    if (out / "figures").is_dir() and not any((out / "figures").iterdir()):
+        (out / "figures").rmdir()
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
@@ -334,13 +336,15 @@ def run_record(args: argparse.Namespace, argv: list[str] | None, inputs: Inputs,
 
 def write_outputs(ev: Evaluation, tables: dict, out: Path, summary: str, record: dict,
                   figures: int) -> None:
-    """Every file of :data:`OUTPUT_FILES` into ``out``, and ``figures`` cases drawn."""
+    """Every file of :data:`OUTPUT_FILES` into ``out``, and ``figures`` cases drawn (none:
+    no ``figures/`` and no ``attack.rrd``)."""
     write_tables(tables, out, summary)
     save_cases(ev, out / "cases.npz")
     arrays = case_arrays(ev)
     drawn = list(range(min(figures, len(ev.j_g_y))))
-    plot_cases(arrays, drawn, out / "figures")
-    record_cases(arrays, drawn, out / "attack.rrd")
+    if drawn:  # --figures 0: neither an empty figures/ nor an empty recording
+        plot_cases(arrays, drawn, out / "figures")
+        record_cases(arrays, drawn, out / "attack.rrd")
     (out / "run.json").write_text(json.dumps(record, indent=2, default=str))
 
 

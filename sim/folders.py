@@ -4,8 +4,8 @@ reader never sees half of one."""
 from __future__ import annotations
 
 import os
+import secrets
 import shutil
-import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -27,7 +27,9 @@ def built_aside(target: Path) -> Iterator[Path]:
     is a content hash or a parameter set) and ours is removed. On error it is removed.
     """
     target.parent.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=f".{target.name}-", dir=target.parent))
+    # a unique name made with mkdir, not mkdtemp: its 0700 would outlive the rename
+    work = target.parent / f".{target.name}-{os.getpid()}-{secrets.token_hex(6)}"
+    work.mkdir()
     try:
         yield work
     except BaseException:

@@ -271,6 +271,9 @@ def test_a_rerun_leaves_no_output_of_the_earlier_run(tmp_path, capsys):
     assert not (out / "ablations.md").exists() and (out / "my_notes.txt").read_text() == "kept"
     assert sorted(p.name for p in (out / "figures").iterdir()) == ["case_0.png"]
     assert (out / "table1.csv").is_file() and (out / "run.json").is_file()
+    main(["--model", "cv", *FAST[:-1], "0", "--out", str(out)])  # --figures 0: none
+    assert not (out / "figures").exists() and not (out / "attack.rrd").exists()
+    assert (out / "table1.csv").is_file() and (out / "run.json").is_file()
 
 
 @pytest.mark.parametrize("names", [("thesis.tex",), ("todo.md", "data.csv")])

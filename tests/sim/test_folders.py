@@ -41,3 +41,14 @@ def test_cache_folders_follow_ta4tp_cache(monkeypatch, tmp_path) -> None:
     assert cache_dir("detector") == Path("data_cache") / "detector"
     monkeypatch.setenv("TA4TP_CACHE", str(tmp_path))
     assert cache_dir("sumo-net") == tmp_path / "sumo-net"
+
+
+def test_the_folder_gets_the_permissions_mkdir_gives(tmp_path: Path) -> None:
+    """Built with mkdtemp, the track folders of sim.dataset were 0700; others 0755."""
+    import os
+
+    target = tmp_path / "built"
+    with built_aside(target) as work:
+        (work / "a.txt").write_text("a")
+    (tmp_path / "plain").mkdir()
+    assert os.stat(target).st_mode & 0o777 == os.stat(tmp_path / "plain").st_mode & 0o777
