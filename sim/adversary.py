@@ -146,10 +146,18 @@ def waypoints_in_world(config: AdversaryConfig, start: np.ndarray,
             (``victim`` frame: ``s`` from there, ``d`` left of that path; a cut-in starts
             where ``start`` is in it and moves ``d`` to 0).
         own_route: the adversary's own route path from where it is (``route`` frame:
-            ``s`` from ``start``'s projection, ``d`` left of its lane centre).
+            ``s`` from ``start``'s projection, ``d`` left of its lane centre; a lane-keeping
+            cut-in drives along it).
         cover: s from the script's start it must reach (the episode's end).
     """
     path, s_origin = victim_frame
+    if config.behaviour == "cut_in" and config.cut_in.keep_lane and own_route is not None:
+        # keeping its lane: along its own lane's centre line, through junctions where lanes
+        # change number and width (a constant offset from the victim's path folds back
+        # there: it reversed at 93 m/s^2 on a real network)
+        s, d = own_route.to_frame(start)[0]
+        sd = cut_in_waypoints(config, (float(s), float(d)), cut_in_waypoint_count(config))
+        return own_route.to_xy(along_frame(sd, own_route, cover))[0]
     if config.behaviour == "cut_in":
         s, d = path.to_frame(start)[0]
         sd = cut_in_waypoints(config, (float(s - s_origin), float(d)),

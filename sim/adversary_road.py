@@ -77,7 +77,7 @@ class AdversaryRoad:
             if self.wrong_way_time is None:
                 self.wrong_way_time, self.wrong_way_lane = state.time, lane
             events.append(f"the adversary drives against the direction of lane {lane} "
-                          "(its script put it on the other side of the road)")
+                          "(where its script drives it)")
         self._wrong = wrong
         return events
 

@@ -214,6 +214,8 @@ class _Loop:
         self.heading = LaneChangeHeading(self.vid)
         self.standstill = StandstillLog()
         self.road: AdversaryRoad | None = None
+        self._path_end: float | None = None
+        """s of script time at which a script along a path reaches its end (None: never)."""
         """Where the scripted adversary drives (None: not scripted, or not yet on)."""
         self._path: PathFrame | None = None
         self.end_reason = "duration"
@@ -265,12 +267,23 @@ class _Loop:
         self.policy.begin(state.time)
 
     def _script(self, state: WorldState) -> np.ndarray:
-        """``(K, 2)`` world metres: the adversary's waypoints from the scenario's frame."""
+        """``(K, 2)`` world metres: the adversary's waypoints from the scenario's frame; sets
+        when a script along a path reaches that path's end (:attr:`_path_end`)."""
         a = self.scenario.adversary
-        own = PathFrame(self.world.route_path_from(self.aid)) \
-            if a.behaviour == "waypoints" and a.waypoint_frame == "route" else None
+        on_route = (a.behaviour == "waypoints" and a.waypoint_frame == "route") or (
+            a.behaviour == "cut_in" and a.cut_in.keep_lane)
+        own = PathFrame(self.world.route_path_from(self.aid)) if on_route else None
         cover = self.start + self.duration - state.time  # to the episode's end
-        return waypoints_in_world(a, state.xy[state.index(self.aid)], self.origin, own, cover)
+        xy = waypoints_in_world(a, state.xy[state.index(self.aid)], self.origin, own, cover)
+        frame = own if own is not None else self.origin[0]
+        if a.behaviour == "cut_in" or a.waypoint_frame in ("victim", "route"):
+            s = frame.to_frame(xy)[:, 0]
+            beyond = np.flatnonzero(s >= frame.s0[-1] - 1e-6)
+            if len(beyond) and beyond[0] > 0:
+                k = int(beyond[0])  # between waypoints k - 1 and k, linearly
+                fraction = (frame.s0[-1] - s[k - 1]) / max(s[k] - s[k - 1], 1e-9)
+                self._path_end = state.time + WAYPOINT_DT * (k - 1 + fraction)
+        return xy
 
     def _check_first_waypoint(self, state: WorldState, first: np.ndarray) -> None:
         """The script must start where the adversary is.
@@ -478,8 +491,21 @@ class _Loop:
             lane = int(state.lane_index[state.index(self.vid)]) + command.lane_change
             self.world.change_lane(self.vid, lane, LANE_CHANGE_DURATION)
         if self.adversary_on and self.adversary.scripted and state.has(self.aid):
+            if self._path_ended():
+                self.world.remove_vehicle(self.aid)
+                self.events.append({"time": state.time, "text": (
+                    "the adversary reached the end of the path its script follows and left "
+                    "the network (as SUMO's vehicles do at their route's end)")})
+                return
             placed = self.adversary.advance(self.step_length, state)
             self.world.move_to(self.aid, placed.centre, placed.yaw, placed.speed, placed.accel)
+
+    def _path_ended(self) -> bool:
+        """Whether a script along a path (the victim's, its own route's, a cut-in's) has
+        reached the path's end, beyond which it would drive off the road at its final
+        velocity (world waypoints go on so, as documented)."""
+        return self._path_end is not None \
+            and self.adversary.start_time + self.adversary.script_time >= self._path_end
 
     def _band_source(self) -> str | None:
         """Where the attack's kinematic bands come from (None without an attack)."""

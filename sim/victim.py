@@ -26,7 +26,11 @@ EMERGENCY_THRESHOLD = 4.5
 MAX_RISE_JERK = 2.0
 """m/s^3: how fast a positive command may rise (braking is never delayed)."""
 MAX_RELEASE_JERK = 3.5
-"""m/s^3: how fast a braking command may ease off."""
+"""m/s^3: how fast a braking command may ease off (within the comfortable deceleration)."""
+MAX_EMERGENCY_RELEASE_JERK = 15.0
+"""m/s^3: how fast a braking command harder than the comfortable deceleration eases off to
+it once its cause is gone (about half a second from -8 m/s^2, a foot lifted off the
+pedal; at 3.5 m/s^3 a 0.3 s phantom braked a 10 m/s victim to a stop)."""
 MAX_COMFORT_JERK = 3.0
 """m/s^3: how fast a non-urgent braking command may build up."""
 COMFORT_LAT_ACCEL = 2.5
@@ -153,6 +157,8 @@ class Victim:
         self.lane_change_until = -math.inf
         self.lane_width = SUMO_LANE_WIDTH
         self.last_accel = 0.0
+        self.last_reason, self.last_partner = "free", ""
+        """The last command's rule and partner (a brake still easing off keeps them)."""
         self._cached_section: tuple[PathFrame, PathFrame, float, float] | None = None
         self._conflicts: list[PredictedConflict] = []
         self._predicted_accel: dict[str, float] = {}
@@ -447,10 +453,16 @@ class Victim:
         urgent |= predicted > c.comfort_decel
         if emergency is not None:
             accel, reason, partner = -c.emergency_decel, "emergency", emergency.partner
+        asked = accel
         accel = self._jerk_limited(accel, urgent)
+        if accel < asked - 1e-9 and self.last_accel < 0.0:
+            # still easing off the last brake: that brake's rule and partner bind, not the
+            # rule that asked for less (a leader 40 m ahead took the blame for a phantom's)
+            reason, partner = self.last_reason, self.last_partner
         new_speed = max(0.0, speed + accel * self.step_length)
         accel = (new_speed - speed) / self.step_length
         self.last_accel = accel
+        self.last_reason, self.last_partner = reason, partner
         change = 0
         if road.lane_change_needed and not self.lane_changing(world.time):
             direction = int(np.sign(road.lane_change_needed))
@@ -495,8 +507,11 @@ class Victim:
     def _jerk_limited(self, accel: float, urgent: bool) -> float:
         """``accel`` after the jerk limits (braking builds up gently unless ``urgent``)."""
         dt = self.step_length
-        accel = min(accel, self.last_accel + MAX_RELEASE_JERK * dt,
-                    max(self.last_accel, 0.0) + MAX_RISE_JERK * dt)
+        last, comfort = self.last_accel, self.config.comfort_decel
+        release = last + MAX_RELEASE_JERK * dt
+        if last < -comfort:  # an emergency brake lets off fast down to the comfortable one
+            release = min(last + MAX_EMERGENCY_RELEASE_JERK * dt, max(-comfort, release))
+        accel = min(accel, release, max(last, 0.0) + MAX_RISE_JERK * dt)
         if not urgent:
             accel = max(accel, self.last_accel - MAX_COMFORT_JERK * dt)
         return float(min(max(accel, -self.config.emergency_decel), self.config.max_accel))

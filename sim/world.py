@@ -496,9 +496,14 @@ class World:
 
     @_translated
     def remove_vehicle(self, vehicle_id: str) -> None:
-        """Take a vehicle out of the network (or out of SUMO's insertion queue)."""
-        if self._static.pop(vehicle_id, None) is not None and not self._focus:
-            libsumo.vehicle.unsubscribe(vehicle_id)  # else the next step fails on it
+        """Take a vehicle out of the network (or out of SUMO's insertion queue), and out of
+        the focus when it is one of its centres."""
+        known = self._static.pop(vehicle_id, None) is not None
+        if self._focus.pop(vehicle_id, None) is not None:  # else the next step fails on it
+            libsumo.vehicle.unsubscribeContext(vehicle_id, tc.CMD_GET_VEHICLE_VARIABLE, 0.0)
+            libsumo.vehicle.unsubscribe(vehicle_id)
+        elif known and not self._focus:
+            libsumo.vehicle.unsubscribe(vehicle_id)
         libsumo.vehicle.remove(vehicle_id)
 
     @_translated

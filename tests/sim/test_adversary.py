@@ -242,3 +242,19 @@ def test_a_lane_keeping_script_goes_on_round_the_bend_to_the_episodes_end() -> N
     longer = waypoints_in_world(cut, start, (bend, 10.0), cover=1e9)  # bounded by the path
     last = bend.to_frame(longer[-1:])[0, 0]
     assert bend.length < last <= bend.length + 2 * 4.0  # one or two waypoints past its end
+
+
+def test_a_lane_keeping_script_follows_its_own_lane_where_the_victims_path_jogs() -> None:
+    """Where lanes change number and width the victim's path jogs 1.5 m sideways within 3 m;
+    a constant 3.2 m offset from it folds back there (the adversary reversed at 93 m/s^2 on a
+    real network). Given its own lane, a lane-keeping cut-in drives along that."""
+    victim_path = PathFrame(np.array([[0.0, 0.0], [100.0, 0.0], [103.0, -1.5], [300.0, -1.5]]))
+    own_lane = PathFrame(np.array([[0.0, 3.2], [300.0, 3.2]]))
+    cut = AdversaryConfig(behaviour="cut_in",
+                          cut_in=CutIn(start=0.0, duration=1.0, speed=8.0, keep_lane=True))
+    start = np.array([60.0, 3.2])
+    offset = waypoints_in_world(cut, start, (victim_path, 0.0), cover=20.0)
+    assert (np.diff(offset[:, 0]) < 0.0).any() or np.abs(np.diff(offset[:, 1])).max() > 1.0
+    xy = waypoints_in_world(cut, start, (victim_path, 0.0), own_lane, cover=20.0)
+    np.testing.assert_allclose(xy[:, 1], 3.2, atol=1e-9)  # in its own lane all the way
+    np.testing.assert_allclose(np.diff(xy[:, 0]), 4.0, atol=1e-9)  # 8 m/s at 2 Hz

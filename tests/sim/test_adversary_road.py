@@ -33,8 +33,8 @@ def test_driving_against_a_lane_is_told_but_not_on_a_shared_lane() -> None:
                            "lane": "e_1"}])
     road = _road()
     assert road.update(against, "adv") == [
-        "the adversary drives against the direction of lane e_1 (its script put it on the "
-        "other side of the road)"]
+        "the adversary drives against the direction of lane e_1 (where its script drives "
+        "it)"]
     assert road.summary()["wrong_way_lane"] == "e_1"
     # SUMO keeps a placed vehicle on its route's lane wherever it is: geometry decides
     mapped = make_world([{"id": "adv", "x": 100.0, "y": 3.2, "yaw": math.pi, "lane": "e_0"}])

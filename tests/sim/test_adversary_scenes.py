@@ -286,3 +286,25 @@ def test_a_late_adversary_whose_script_does_not_fit_keeps_what_ran(tmp_path: Pat
     assert result.error_kind == "input" and "'adversary.waypoints[0]'" in result.error
     assert result.steps["time"].iloc[-1] == pytest.approx(3.0, abs=0.15)
     assert result.summary["end_reason"] == "error"
+
+
+def test_a_lane_keeping_script_leaves_the_network_at_its_paths_end(tmp_path: Path) -> None:
+    """Past the end of its route the script went on at its last velocity, 109 m off the
+    road on a real network; now it leaves as SUMO's vehicles do."""
+    text = """\
+name: path_end
+duration: 30.0
+network:
+  grid: {x_blocks: 2, y_blocks: 2, lanes: 2, block_length: 150.0, traffic_lights: false}
+victim: {route: [A1B1, B1C1], depart_pos: 10.0, depart_speed: 3.0, desired_speed: 3.0}
+adversary: {lane_offset: 1, gap: 10.0, speed: 12.0, behaviour: cut_in, follow_leader: false,
+            cut_in: {speed: 12.0, keep_lane: true}}
+"""
+    result = _run(load_scenario(write_yaml(tmp_path, text)), duration=30.0)
+    assert result.error is None
+    left = [e for e in result.summary["events"]
+            if e["text"].startswith("the adversary reached the end of the path")]
+    assert len(left) == 1 and 20.0 < left[0]["time"] - result.steps["time"].iloc[0] < 28.0
+    assert result.summary["adversary"]["road"]["offroad_time"] is None
+    steps = result.steps
+    assert steps["adversary_x"].iloc[-1] != steps["adversary_x"].iloc[-1]  # NaN: gone

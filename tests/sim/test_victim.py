@@ -15,6 +15,7 @@ from sim.scenario import VictimConfig
 from sim.state import WorldState
 from sim.victim import (
     MAX_COMFORT_JERK,
+    MAX_EMERGENCY_RELEASE_JERK,
     MAX_RELEASE_JERK,
     MAX_RISE_JERK,
     RoadAhead,
@@ -90,11 +91,13 @@ def test_red_light_ahead_is_an_obstacle_unless_too_late() -> None:
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     state = world(0, {"victim": (0.0, 0.0, 10.0)})
     assert victim.command(state, STRAIGHT, RoadAhead(red_light=30.0)).reason == "red_light"
+    victim.last_accel = 0.0  # no brake of before to ease off
     assert victim.command(state, STRAIGHT, RoadAhead(red_light=3.0)).reason == "free"
     # a light turning 20 m ahead: stop at the constant 2.5 m/s^2 that suffices, not IDM's harder
     victim.last_accel = 0.0
     assert victim.command(state, STRAIGHT, RoadAhead(red_light=20.0)).accel == pytest.approx(-2.5)
     # 14 m ahead would need 3.6 m/s^2, beyond the yellow-interval 3.4: cross
+    victim.last_accel = 0.0
     assert victim.command(state, STRAIGHT, RoadAhead(red_light=14.0)).reason == "free"
 
 
@@ -145,9 +148,14 @@ def test_acceleration_rises_smoothly_but_braking_is_immediate() -> None:
 def test_a_brake_is_released_quickly_and_speeding_up_stays_smooth() -> None:
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     slow = world(0, {"victim": (0.0, 0.0, 2.0)})  # free road, well below desired
-    victim.last_accel = -6.0
+    victim.last_accel = -6.0  # an emergency brake lets off fast ...
     assert victim.command(slow, STRAIGHT, RoadAhead()).accel == pytest.approx(
-        -6.0 + MAX_RELEASE_JERK * 0.1)
+        -6.0 + MAX_EMERGENCY_RELEASE_JERK * 0.1)
+    victim.last_accel = -2.6  # ... down to the comfortable deceleration (2 m/s^2) ...
+    assert victim.command(slow, STRAIGHT, RoadAhead()).accel == pytest.approx(-2.0)
+    victim.last_accel = -1.5  # ... and a comfortable one gently
+    assert victim.command(slow, STRAIGHT, RoadAhead()).accel == pytest.approx(
+        -1.5 + MAX_RELEASE_JERK * 0.1)
     victim.last_accel = -0.1  # crossing zero: the rise above zero is the smooth one
     assert victim.command(slow, STRAIGHT, RoadAhead()).accel == pytest.approx(
         MAX_RISE_JERK * 0.1)
@@ -162,6 +170,9 @@ def test_speed_limit_and_slowing_for_sumos_junction_speed() -> None:
     assert turn[0].reason == "turn"
     assert turn[0].accel == pytest.approx(-MAX_COMFORT_JERK * 0.1)  # comfortable: eased in
     assert turn[-1].accel == pytest.approx((25.0 - 100.0) / 50.0)
+    # the turn allows its speed: the brake eases off, still the turn's ...
+    assert victim.command(state, STRAIGHT, RoadAhead(turn=(25.0, 12.0))).reason == "turn"
+    victim.last_accel = 0.0  # ... and once it has, the road is free
     assert victim.command(state, STRAIGHT, RoadAhead(turn=(25.0, 12.0))).reason == "free"
 
 
@@ -330,3 +341,17 @@ def test_far_predicted_points_ask_for_comfortable_braking_only() -> None:
                                              xy=conflict.xy[keep])]
     need, _ = victim.predicted_need(state, STRAIGHT, 125.0, 10.0)
     assert need == pytest.approx(CONFIG.comfort_decel)
+
+
+def test_a_brake_easing_off_keeps_the_rule_and_partner_it_braked_for() -> None:
+    """After a 0.3 s emergency brake for a phantom, the victim eased off for 1.3 s while its
+    commands named the leader 40 m ahead: hard braking was blamed on that leader."""
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    state = world(0, {"victim": (0.0, 0.0, 10.0), "lead": (45.0, 0.0, 2.0)})
+    victim.last_accel, victim.last_reason, victim.last_partner = -8.0, "emergency", "adversary"
+    easing = victim.command(state, STRAIGHT, RoadAhead())
+    assert easing.accel == pytest.approx(-8.0 + MAX_EMERGENCY_RELEASE_JERK * 0.1)
+    assert (easing.reason, easing.partner) == ("emergency", "adversary")
+    victim.last_accel = 0.0  # nothing to ease off: the leader's rule speaks for itself
+    own = victim.command(state, STRAIGHT, RoadAhead())
+    assert (own.reason, own.partner) == ("leader", "lead")
