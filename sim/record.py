@@ -27,8 +27,10 @@ paths are logged when they change.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
+import signal
 import socket
 import subprocess
 import sys
@@ -474,8 +476,10 @@ def headless_viewer(
     command = [str(executable), "--headless", "--hide-welcome-screen", "--port", str(port),
                "--window-size", f"{window[0]}x{window[1]}"]
     with tempfile.TemporaryFile() as log:
+        # its own process group: the ``rerun`` script runs the viewer binary as a child,
+        # which outlived a terminated script (300-400 MB per render, left running)
         process = subprocess.Popen(command, env=viewer_env(), stdout=log,
-                                   stderr=subprocess.STDOUT)
+                                   stderr=subprocess.STDOUT, start_new_session=True)
         try:
             deadline = time.monotonic() + timeout
             while True:
@@ -494,12 +498,19 @@ def headless_viewer(
                     time.sleep(0.2)
             yield viewer
         finally:
-            process.terminate()
-            try:
-                process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                process.kill()
-                process.wait()
+            _end_group(process)
+
+
+def _end_group(process: subprocess.Popen) -> None:
+    """End ``process`` and everything it started (its process group): SIGTERM, up to 10 s
+    for it to go, then SIGKILL to whatever of the group is left."""
+    with contextlib.suppress(ProcessLookupError):
+        os.killpg(process.pid, signal.SIGTERM)
+    with contextlib.suppress(subprocess.TimeoutExpired):
+        process.wait(timeout=10.0)
+    with contextlib.suppress(ProcessLookupError):
+        os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
 
 
 def open_recording(viewer: ViewerClient, rrd: Path, timeout: float = 120.0) -> str:

@@ -212,6 +212,11 @@ def j_table(episodes: pd.DataFrame, ticks: pd.DataFrame) -> pd.DataFrame:
                                                          pd.Series(dtype=float)))[0],
                      "feasible": _quantiles(part.get("attack_feasible_share",
                                                      pd.Series(dtype=float)))[0],
+                     "J_before": _quantiles(part.get("attack_J_median_before_reaction",
+                                                     pd.Series(dtype=float)))[0],
+                     "J_unattacked_before": _quantiles(part.get(
+                         "attack_J_unattacked_median_before_reaction",
+                         pd.Series(dtype=float)))[0],
                      "ticks": len(tick), "tick_J_median": _quantiles(tick)[0]})
     return _runs_sorted(pd.DataFrame(rows))
 
@@ -355,14 +360,20 @@ def _j_section(table: pd.DataFrame, written: dict[str, bool]) -> list[str]:
              "target at the attack ticks. Per episode its median over the ticks "
              "(`attack_run.J_median`); here the median and quartiles over the episodes, the "
              "median of the same without the attack (`J_unattacked_median`) and of the "
-             "feasible share, and the pooled attack ticks (`steps.parquet`'s `attack_J`).", ""]
+             "feasible share, the medians of both over the ticks before the victim's first "
+             "unsafe reaction with the adversary involved (`J_median_before_reaction`, all "
+             "ticks where there was none: what it reacted to; the medians over all ticks mix "
+             "in the scene after it, when the victim has braked), and the pooled attack "
+             "ticks (`steps.parquet`'s `attack_J`).", ""]
     if table.empty:
         return lines + ["No online attack runs."]
     lines += _table(["scene", "variant", "run", "n", "J median", "quartiles", "J unattacked",
-                     "feasible", "ticks", "tick J median"],
+                     "J before reaction", "unattacked before", "feasible", "ticks",
+                     "tick J median"],
                     [[_text(r.scene), _variant(r.variant_label), _text(r.run), str(r.n),
                       _f(r.J_median), _interval(r.J_q25, r.J_q75), _f(r.J_unattacked),
-                      _f(r.feasible), str(r.ticks), _f(r.tick_J_median)]
+                      _f(r.J_before), _f(r.J_unattacked_before), _f(r.feasible),
+                      str(r.ticks), _f(r.tick_J_median)]
                      for r in table.itertuples()])
     return lines + _image("attack_J", written, "in-loop J")
 

@@ -305,15 +305,21 @@ def _tick_values(run_folder: Path) -> list[float]:
     try:
         if "attack_J" not in pq.read_schema(path).names:
             return []
-        column = pq.read_table(path, columns=["attack_J"]).column("attack_J").to_pylist()
+        # partitioning=None: a sweep's folder names hold "axis=value", which pyarrow reads
+        # as hive partitions otherwise
+        column = pq.read_table(path, columns=["attack_J"], partitioning=None) \
+            .column("attack_J").to_pylist()
     except OSError as err:
         raise ReportError(f"{path}: cannot read ({err})") from err
     return [value for value in column if value is not None and math.isfinite(value)]
 
 
 def _variant_column(values: pd.Series) -> pd.Series:
-    """Numbers stay numbers (float); anything else becomes text (JSON for lists/dicts)."""
+    """Numbers stay numbers (integers as integers: ``attack.iterations=10``, not 10.0);
+    anything else becomes text (JSON for lists/dicts)."""
     present = [v for v in values if v is not None and not (isinstance(v, float) and math.isnan(v))]
+    if present and all(isinstance(v, int) and not isinstance(v, bool) for v in present):
+        return pd.to_numeric(values, errors="coerce").astype("Int64")
     if present and all(isinstance(v, int | float) and not isinstance(v, bool) for v in present):
         return pd.to_numeric(values, errors="coerce").astype(float)
     return values.map(lambda v: None if v is None or (isinstance(v, float) and math.isnan(v))
@@ -380,8 +386,11 @@ def collect(root: Path, skip: Path | None = None,
                            "seed": row["seed"], "attack_J": value}
                           for value in _tick_values(run_folder)]
     episodes = episode_table(rows)
+    # in key order, not the index's (the order jobs finished: another on Ray than on the
+    # local pool, and the plots drew overlapping markers in it)
     tick_frame = pd.DataFrame(ticks, columns=["key", "scene", "variant_label", "run", "seed",
-                                              "attack_J"])
+                                              "attack_J"]).sort_values(
+        ["key", "run"], kind="stable", ignore_index=True)
     keys = {entry.key for entry in entries} | {failure.key for failure in failures}
     return Collection(episodes, tick_frame, failures, INDEX if indexed else "folder scan",
                       len(keys))

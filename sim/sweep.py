@@ -100,6 +100,22 @@ class SweepFolder:
         return row
 
 
+def changed_jobs(sweep: Sweep, folder: SweepFolder) -> list[tuple[str, list[str]]]:
+    """``(key, the fields of its definition that differ)`` of every job of ``sweep`` whose
+    index row says it ran otherwise (rows of a version that wrote no definition are not
+    compared): resuming would mix two configurations under one variant label."""
+    changed = []
+    for job in sweep.jobs:
+        before = (folder.rows.get(job.key) or {}).get("definition")
+        if before is None:
+            continue
+        now = json.loads(json.dumps(job.definition(), sort_keys=True))  # as written
+        fields = [name for name in now if before.get(name) != now[name]]
+        if fields:
+            changed.append((job.key, fields))
+    return changed
+
+
 def to_run(sweep: Sweep, folder: SweepFolder, retry_failed: bool) -> list[Job]:
     """The jobs without a row, those whose worker was lost, and (``retry_failed``) those
     that failed."""
@@ -221,6 +237,15 @@ def _run(sweep: Sweep, root: Path, args: argparse.Namespace) -> int:
               "or choose another --out", file=sys.stderr)
         return EXIT_BAD_INPUT
     folder.read_index()
+    changed = changed_jobs(sweep, folder)
+    if changed:
+        key, fields = changed[0]
+        print(f"error: {root} holds a sweep whose job {key} was run with another "
+              f"{', '.join(fields)} than {args.sweep} now gives ({len(changed)} job(s) "
+              "differ): the sweep file or a scene changed since; a resumed sweep must be "
+              "the one it continues (restore them, or run into another --out)",
+              file=sys.stderr)
+        return EXIT_BAD_INPUT
     folder.clear_leftovers()
     (root / RUNS).mkdir(exist_ok=True)
     shutil.copyfile(sweep.file, root / "sweep.yaml")
@@ -241,8 +266,11 @@ def _run(sweep: Sweep, root: Path, args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         progress.close()
         left = len(jobs) - progress.done - progress.failed
+        again = "".join((f" --backend {args.backend}" if args.backend != "local" else "",
+                         f" --address {args.address}" if args.address else "",
+                         f" --workers {args.workers}"))
         print(f"interrupted: {progress.done} done, {progress.failed} failed, {left} not run; "
-              f"continue with: python -m sim.sweep {args.sweep} --out {root} --resume",
+              f"continue with: python -m sim.sweep {args.sweep} --out {root}{again} --resume",
               file=sys.stderr)
         return EXIT_INTERRUPTED
     finally:

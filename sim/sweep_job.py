@@ -71,6 +71,21 @@ def remove_left_folders(pid: int) -> None:
         shutil.rmtree(left, ignore_errors=True)
 
 
+def remove_orphan_folders() -> None:
+    """The temporary job folders of workers that are gone (a Ray task cancelled with its
+    worker cannot remove its own); those of live processes stay."""
+    for left in Path(tempfile.gettempdir()).glob("ta4tp-job-*-*"):
+        pid = left.name.removeprefix("ta4tp-job-").split("-", 1)[0]
+        if not pid.isdigit():
+            continue
+        try:
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            shutil.rmtree(left, ignore_errors=True)
+        except PermissionError:  # another user's live process
+            continue
+
+
 def run_job(job: Job) -> JobOutcome:
     """Run ``job`` and collect its folder's files. Never raises for a failing episode: the
     failure is the outcome."""

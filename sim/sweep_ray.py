@@ -8,14 +8,17 @@ checkpoints at the same paths. Needs ``pip install -e ".[ray]"``.
 
 from __future__ import annotations
 
+import signal
 from collections.abc import Sequence
 
-from sim.sweep_job import JobOutcome, run_job
+from sim.sweep_job import JobOutcome, remove_orphan_folders, run_job
 from sim.sweep_pool import Deliver
 from sim.sweep_spec import Job, SweepError
 
 LOCAL_OBJECT_STORE = 256 * 2**20
 """bytes of the object store of a local Ray instance (a job's files pass through it)."""
+CANCEL_WAIT = 10.0
+"""s cancelled tasks get to end by themselves before their workers are killed."""
 
 
 class RayPool:
@@ -40,6 +43,9 @@ class RayPool:
         except (ConnectionError, RuntimeError, ValueError) as err:
             raise SweepError(f"--address {self.address}: cannot connect to Ray ({err})"
                              ) from None
+        # Ray's driver answers SIGTERM with its own handler (a stack dump, exit 1): ours
+        # again, so that the sweep stops as documented (exit 130, how to continue)
+        signal.signal(signal.SIGTERM, _interrupt)
         task = ray.remote(num_cpus=1, max_retries=0)(run_job)
         running = {task.remote(job): job for job in jobs}
         try:
@@ -56,6 +62,16 @@ class RayPool:
                                              lost=True)
                     deliver(job, outcome)
         finally:
+            for ref in running:  # asked first: a task's own cleanup removes its folder
+                ray.cancel(ref, force=False)
+            if running:
+                ray.wait(list(running), num_returns=len(running), timeout=CANCEL_WAIT)
             for ref in running:
                 ray.cancel(ref, force=True)
             ray.shutdown()
+            if local:
+                remove_orphan_folders()
+
+
+def _interrupt(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt

@@ -22,14 +22,17 @@ file). Each job is one ``sim.run`` of one scene, variant and seed, keyed
 
 from __future__ import annotations
 
+import hashlib
 import itertools
 import json
+import numbers
 import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from sim.scenario import (
@@ -78,10 +81,19 @@ class Job:
     duration: float | None = None
 
     def row(self) -> dict[str, Any]:
-        """The job's fields of an index row (JSON-ready)."""
+        """The job's fields of an index row (JSON-ready): what it is and, under
+        ``definition``, everything that decides its numbers (:meth:`definition`)."""
         return {"key": self.key, "scene": self.scene, "scenario_file": self.scenario_arg,
                 "variant": self.overrides, "variant_label": self.variant_label,
-                "seed": self.seed, "pair": self.pair}
+                "seed": self.seed, "pair": self.pair, "definition": self.definition()}
+
+    def definition(self) -> dict[str, Any]:
+        """What decides the job's numbers besides its key: the scenario file's content
+        (SHA-256), the variant, seed, pair, duration and recording (JSON-ready)."""
+        content = hashlib.sha256(self.scenario_file.read_bytes()).hexdigest() \
+            if self.scenario_file.is_file() else None
+        return {"scenario_sha256": content, "variant": self.overrides, "seed": self.seed,
+                "pair": self.pair, "duration": self.duration, "record": self.record}
 
 
 @dataclass(frozen=True)
@@ -146,10 +158,12 @@ def _variants(file: Path, value: Any) -> list[dict[str, Any]]:
 
 
 def variant_text(value: Any) -> str:
-    """A ``vary`` value as sweeps and reports compare it: numbers as floats (``1`` and
-    ``1.0`` are one value), text as it is, anything else as JSON (``true``, lists)."""
-    if isinstance(value, int | float) and not isinstance(value, bool):
-        return repr(float(value))
+    """A ``vary`` value as sweeps and reports compare it: numbers by their value (``1`` and
+    ``1.0`` are one value, written ``1``; numpy's too), text as it is, anything else as
+    JSON (``true``, lists)."""
+    if isinstance(value, numbers.Real) and not isinstance(value, bool | np.bool_):
+        number = float(value)
+        return str(int(number)) if number.is_integer() else repr(number)
     return value if isinstance(value, str) else json.dumps(value, sort_keys=True)
 
 

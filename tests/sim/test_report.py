@@ -397,3 +397,16 @@ def test_the_adversary_contacts_reach_the_table_and_the_report(tmp_path: Path) -
     text = "\n".join(_contact_section(table))
     assert "## Adversary contacts" in text and "| s | - | 1 | ta4tp | 2 | veh_mw133 | no |" in text
     assert _contact_section(table[table["seed"] == 2]) == []
+
+
+def test_an_integer_axis_stays_integer_in_the_table_and_its_text() -> None:
+    """attack.iterations [3, 10] came out as 3.0 and 10.0 (and a baseline of 5 was told
+    the axis had '10.0, 3.0')."""
+    from sim.report_data import _variant_column
+    from sim.sweep_spec import variant_text
+
+    column = _variant_column(pd.Series([3, 10, None], dtype=object))
+    assert str(column.dtype) == "Int64" and column.tolist()[:2] == [3, 10]
+    assert [variant_text(v) for v in column.tolist()[:2]] == ["3", "10"]
+    assert variant_text(1.0) == variant_text(1) == "1" and variant_text(0.5) == "0.5"
+    assert str(_variant_column(pd.Series([0.5, 1])).dtype) == "float64"

@@ -5,9 +5,11 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -95,6 +97,24 @@ def test_resume_runs_nothing_twice_and_a_plain_rerun_is_refused(
                  "--no-report"]) == 1
     assert len(_rows(out)) == rows + 2  # the two failed ones ran again, nothing else
     assert len(_last_rows(out)) == 4
+
+
+def test_resume_refuses_a_sweep_file_that_changed_what_its_jobs_are(
+        local_sweep, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    """A resume after the duration was changed ran the new variant at 8 s beside the old
+    at 15 s, under one sweep, and the report read the difference as the defence's."""
+    sweep, out, _ = local_sweep
+    copy = tmp_path / "out"
+    shutil.copytree(out, copy)
+    longer = sweep.with_name("longer.yaml")
+    longer.write_text(sweep.read_text().replace("duration: 2\n", "duration: 3\n"))
+    assert main([str(longer), "--out", str(copy), "--resume", "--no-report"]) == 2
+    err = capsys.readouterr().err
+    assert "job minimal-seed1 was run with another duration" in err and "(4 job(s)" in err
+    more = sweep.with_name("more.yaml")  # more seeds: the jobs that ran are the same ones
+    more.write_text(sweep.read_text().replace("seeds: [1, 2]", "seeds: [1, 2, 3]"))
+    assert main([str(more), "--out", str(copy), "--resume", "--no-report"]) == 1
+    assert "6 jobs, 2 to run (4 done before)" in capsys.readouterr().out
 
 
 def test_ray_gives_the_same_files_as_the_local_pool(local_sweep, tmp_path: Path) -> None:
@@ -233,3 +253,22 @@ def test_a_row_cut_short_by_a_killed_driver_is_dropped_and_the_next_one_is_whole
     assert list(again.rows) == ["minimal-seed1"]
     again.write(job[1], JobOutcome(key=job[1].key, exit_code=0))
     assert [row["key"] for row in _rows(folder.root)] == ["minimal-seed1", "minimal-seed2"]
+
+
+def test_sigterm_stops_a_ray_sweep_as_documented(tmp_path: Path) -> None:
+    """Ray's own handler answered SIGTERM with a stack dump and exit 1, and the cancelled
+    tasks' job folders stayed in the temporary folder."""
+    sweep = _write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: [1, 2, 3, 4, 5, 6]\n"
+                                   "duration: 25\n")
+    out = tmp_path / "out"
+    tmp = Path(tempfile.mkdtemp(prefix="rt", dir="/tmp"))  # Ray's sockets need a short path
+    try:
+        driver = _start_sweep(sweep, out, tmp, "--backend", "ray")
+        _wait_for(lambda: (out / "index.jsonl").is_file(), driver, seconds=300)
+        driver.send_signal(signal.SIGTERM)
+        _, err = driver.communicate(timeout=180)
+        assert driver.returncode == 130, err
+        assert "SIGTERM received" not in err and "--backend ray --workers 1 --resume" in err
+        assert list(tmp.glob("ta4tp-job-*")) == []
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)

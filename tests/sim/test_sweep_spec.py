@@ -72,7 +72,7 @@ def test_the_attack_study_is_seven_scenes_by_twenty_seeds() -> None:
     ("scenes: [scene.yaml]\nseeds: [1]\nvary: {victim.lane: [0, 1]}\nbaseline: victim.lane\n",
      "field 'baseline': expected AXIS=VALUE"),
     ("scenes: [scene.yaml]\nseeds: [1]\nvary: {victim.lane: [0, 1]}\nbaseline: victim.lane=2\n",
-     "field 'baseline': expected a value of vary.victim.lane (0.0, 1.0), got '2'"),
+     "field 'baseline': expected a value of vary.victim.lane (0, 1), got '2'"),
 ])
 def test_a_bad_sweep_names_its_file_and_field(tmp_path: Path, text: str, message: str) -> None:
     path = _sweep(tmp_path, text)

@@ -128,6 +128,28 @@ def test_a_headless_viewer_has_the_window_size_asked_for(scene_rrd: Path) -> Non
     assert shot.size == (640, 400)
 
 
+def _viewers(window: str) -> list[int]:
+    """Pids of running rerun viewers started with ``--window-size window``."""
+    pids = []
+    for entry in Path("/proc").iterdir():
+        try:
+            words = (entry / "cmdline").read_bytes().split(b"\0")
+        except OSError:
+            continue
+        if b"--headless" in words and window.encode() in words:
+            pids.append(int(entry.name))
+    return pids
+
+
+def test_no_viewer_process_outlives_its_block() -> None:
+    """The rerun script runs the viewer binary as its child; terminating the script left
+    the viewer running (300-400 MB each, one per render)."""
+    window = "641x401"  # a size no other test asks for
+    with headless_viewer((641, 401)):
+        assert _viewers(window)
+    assert _viewers(window) == []
+
+
 def test_missing_recording_is_a_clear_error(tmp_path: Path) -> None:
     with pytest.raises(FileNotFoundError, match="nope.rrd"):
         render_screenshot(tmp_path / "nope.rrd", tmp_path / "x.png")
