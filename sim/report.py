@@ -30,6 +30,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import pandas as pd
+import yaml
 
 from sim.report_data import RUN_ORDER, Collection, ReportError, collect
 from sim.report_plots import distribution_plot, interval_plot
@@ -305,6 +306,19 @@ def _image(name: str, written: dict[str, bool], alt: str) -> list[str]:
     return ["", f"![{alt}]({PLOTS[name]})"] if written.get(name) else []
 
 
+def _title(root: Path) -> str:
+    """The sweep's ``name`` (its ``sweep.yaml`` beside the index), else the folder's name."""
+    stored = root / "sweep.yaml"
+    if stored.is_file():
+        try:
+            name = (yaml.safe_load(stored.read_text(encoding="utf-8")) or {}).get("name")
+        except (yaml.YAMLError, UnicodeDecodeError, AttributeError):
+            name = None
+        if isinstance(name, str) and name:
+            return name
+    return root.resolve().name
+
+
 def _summary(data: Collection, root: Path) -> list[str]:
     episodes = data.episodes
     errors = int(episodes["error"].notna().sum()) if len(episodes) else 0
@@ -312,7 +326,7 @@ def _summary(data: Collection, root: Path) -> list[str]:
               if data.source == "index.jsonl" else f"a folder scan ({data.keys} folders)")
     pairs = episodes.loc[episodes["pair"], "key"].nunique() if len(episodes) else 0
     singles = int((~episodes["pair"]).sum()) if len(episodes) else 0
-    return [f"# Closed-loop report: `{root.resolve().name}`", "",
+    return [f"# Closed-loop report: `{_title(root)}`", "",
             f"Read from {source}: {len(episodes)} episodes ({pairs} pairs, {singles} single "
             f"runs); {int(episodes['counted'].sum()) if len(episodes) else 0} counted, "
             f"{errors} ended with an error, {len(data.failures)} failed keys. Counted: the "

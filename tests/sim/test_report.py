@@ -229,6 +229,16 @@ def test_a_sweep_index_labels_variants_and_lists_failures(sweep: Path, tmp_path:
     assert "`index.jsonl` (7 keys" in text
 
 
+def test_the_title_is_the_sweeps_name_when_the_folder_has_its_file(tmp_path: Path) -> None:
+    """The title was the output folder's name, not the sweep's ``name``."""
+    from sim.report import _title
+
+    (tmp_path / "sweep.yaml").write_text("name: my_study\nscenes: [a.yaml]\n")
+    assert _title(tmp_path) == "my_study"
+    (tmp_path / "sweep.yaml").write_text(": not yaml [")
+    assert _title(tmp_path) == tmp_path.name
+
+
 def test_read_index_takes_the_last_row_of_a_key(tmp_path: Path) -> None:
     path = tmp_path / "index.jsonl"
     rows = [{"key": "k", "scene": "s", "seed": 1, "status": "failed"},
