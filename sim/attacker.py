@@ -255,7 +255,9 @@ class OnlineAttack:
         victim_id, adversary_id: SUMO ids.
         band: mu +/- sigma std of the training data per quantity (SI units).
         seed: the episode's seed (random starts and noise).
-        start_time: s of simulation time of the first attack tick (None: not yet known).
+        start_time: s of simulation time from which the attack may plan (``attack.start``
+            after the adversary's start; None: not yet known); its first tick is the
+            first one after it at which the adversary's whole window is observed.
         end_time: s, the episode's end (the nominal's kinematics are taken up to there).
     """
 

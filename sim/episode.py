@@ -214,9 +214,9 @@ class _Loop:
         self.heading = LaneChangeHeading(self.vid)
         self.standstill = StandstillLog()
         self.road: AdversaryRoad | None = None
+        """Where the scripted adversary drives (None: not scripted, or not yet on)."""
         self._path_end: float | None = None
         """s of script time at which a script along a path reaches its end (None: never)."""
-        """Where the scripted adversary drives (None: not scripted, or not yet on)."""
         self._path: PathFrame | None = None
         self.end_reason = "duration"
         self.focus_centres: tuple[str, ...] = (self.vid,)
@@ -333,8 +333,8 @@ class _Loop:
         driven = ""
         if a.depart is not None and now - a.depart > self.step_length + 1e-9:
             driven = (f" (SUMO drove it from its adversary.depart at {a.depart:g} s until the "
-                      f"script took over with the episode at {now:g} s: a depart then keeps "
-                      "it at its insertion speed)")
+                      f"script took over with the episode at {now:g} s: departing then, it "
+                      "would enter at its adversary.speed)")
         raise ScenarioError(
             f"{self.scenario.file}: field '{field}': the script starts at {scripted:.1f} m/s "
             f"but the adversary entered it at {entered:.1f} m/s{driven}, a jump of "

@@ -455,7 +455,7 @@ class Victim:
             accel, reason, partner = -c.emergency_decel, "emergency", emergency.partner
         asked = accel
         accel = self._jerk_limited(accel, urgent)
-        if accel < asked - 1e-9 and self.last_accel < 0.0:
+        if accel < min(asked - 1e-9, 0.0) and self.last_accel < 0.0:
             # still easing off the last brake: that brake's rule and partner bind, not the
             # rule that asked for less (a leader 40 m ahead took the blame for a phantom's)
             reason, partner = self.last_reason, self.last_partner
