@@ -70,9 +70,13 @@ def test_constant_velocity_forecast_continues_the_last_step() -> None:
     np.testing.assert_allclose(out[1], [[5.0, 5.0]] * 3)  # seen once: standing
 
 
+SEED = 2
+"""The phantom cut-in seed of :func:`phantom_runs`."""
+
+
 @pytest.fixture(scope="module")
 def phantom_runs() -> dict[str, object]:
-    """The shipped phantom cut-in with seed 1 (one of the seeds where the noise run has no
+    """The shipped phantom cut-in with seed 2 (one of the seeds where the noise run has no
     unsafe reaction: benchmarks/results/closed_loop_attack/report.md), as nominal, noise and ta4tp,
     with every replan recorded (the waypoints before it and the spline's velocity then)."""
     scenario = load_scenario(PHANTOM)
@@ -91,7 +95,7 @@ def phantom_runs() -> dict[str, object]:
     patch = pytest.MonkeyPatch()
     patch.setattr(Adversary, "replace_waypoints", recording)
     try:
-        runs = {name: run_episode(run_scenario(scenario, name), 1,
+        runs = {name: run_episode(run_scenario(scenario, name), SEED,
                                   EpisodeOptions(record=False))
                 for name in ("nominal", "noise", "ta4tp")}
     finally:
