@@ -299,10 +299,12 @@ SELDOM_SEEN = 0.5
 """An online attack the victim predicted at fewer than this share of its ticks: said so."""
 
 
-def _reach_text(attack: dict | None) -> str:
-    """What the run line adds about an online attack that hardly got anywhere: a target
-    out of reach, or an adversary the victim seldom predicted (``""`` otherwise)."""
-    if not attack or attack.get("mode") != "online" or attack.get("type") != "ta4tp":
+def _reach_text(attack: dict | None, reacted: bool) -> str:
+    """What the run line adds about an online attack that got nowhere (no unsafe reaction
+    with the adversary involved, ``reacted`` False): a target out of reach, or an adversary
+    the victim seldom predicted (``""`` otherwise; a prediction bent only part of the way
+    to the target may be enough for a reaction)."""
+    if reacted or not attack or attack.get("mode") != "online" or attack.get("type") != "ta4tp":
         return ""
     text = ""
     J, unattacked = attack.get("J_median"), attack.get("J_unattacked_median")
@@ -338,7 +340,7 @@ def outcome_text(result: EpisodeResult, wall: float) -> str:
         seen += ", the adversary never entered the network (nothing it could do ran)"
     if attack and attack.get("max_shift") == 0.0:
         seen += ", the attack could not move the adversary at all (max shift 0 m)"
-    seen += _reach_text(attack)
+    seen += _reach_text(attack, bool(result.summary.get("unsafe_adversary")))
     standstill = result.summary.get("standstill") or {}
     if (standstill.get("longest") or 0.0) >= LONG_STANDSTILL \
             and not standstill.get("longest_behind", "").startswith("red_light"):

@@ -269,12 +269,16 @@ def test_the_run_line_says_what_the_adversary_could_not_do(adversary, attack, sa
 
 
 def test_a_working_attack_gets_no_reach_remark() -> None:
+    """The README's first run: the victim braked hard for the phantom while J, 2.7 m against
+    3.2 m unattacked, read as "out of reach"."""
     attack = {"type": "ta4tp", "mode": "online", "ticks": 26, "ticks_seen": 26,
-              "J_median": 0.29, "J_unattacked_median": 0.73, "max_shift": 0.4}
-    summary = {"unsafe": True, "fired": [], "steps": 10, "attack_run": attack,
-               "adversary": {"start": {"time": 1.0}, "contacts": []}}
-    text = outcome_text(EpisodeResult(pd.DataFrame(), summary), 1.0)
-    assert "out of reach" not in text and "predicted the adversary at only" not in text
+              "J_median": 2.68, "J_unattacked_median": 3.2, "max_shift": 0.4}
+    for J, reacted in ((0.29, False), (2.68, True)):
+        summary = {"unsafe": reacted, "unsafe_adversary": reacted, "fired": [], "steps": 10,
+                   "attack_run": {**attack, "J_median": J},
+                   "adversary": {"start": {"time": 1.0}, "contacts": []}}
+        text = outcome_text(EpisodeResult(pd.DataFrame(), summary), 1.0)
+        assert "out of reach" not in text and "predicted the adversary at only" not in text
 
 
 def test_the_run_line_names_a_long_standstill_but_not_at_a_red_light() -> None:
