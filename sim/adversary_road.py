@@ -15,8 +15,6 @@ import math
 from collections.abc import Callable
 
 import numpy as np
-import shapely
-from shapely.geometry import LineString
 
 from sim.metrics.boxes import box_corners
 from sim.metrics.offroad import DrivableArea
@@ -42,11 +40,7 @@ class AdversaryRoad:
 
     def __init__(self, road_map: RoadMap, shared: Callable[[str], bool]) -> None:
         self._area = DrivableArea(road_map)
-        lanes = [lane for lane in road_map.lanes if len(lane.shape) >= 2]
-        self._ids = [lane.id for lane in lanes]
-        self._shapes = {lane.id: lane.shape for lane in lanes}
-        self._lanes = shapely.STRtree([
-            LineString(lane.shape).buffer(0.5 * lane.width, cap_style="flat") for lane in lanes])
+        self._shapes = {lane.id: lane.shape for lane in road_map.lanes}
         self._frames: dict[str, PathFrame] = {}
         self._shared = shared
         self.offroad_max = 0.0
@@ -86,9 +80,8 @@ class AdversaryRoad:
         lane under it (outside junctions) is such a lane and none is shared with the
         opposite direction; None otherwise. Geometry, not SUMO's lane: a vehicle placed
         by its script stays mapped to its route's lane wherever it is."""
-        under = self._lanes.query(shapely.points(state.xy[row]), predicate="intersects")
-        lanes = [self._ids[i] for i in sorted(under.tolist())]
-        lanes = [lane for lane in lanes if not lane.startswith(":")]
+        lanes = [lane for lane in self._area.lanes_at(state.xy[row])
+                 if not lane.startswith(":")]
         if not lanes or any(self._shared(lane) for lane in lanes):
             return None
         if all(self._against(lane, state, row) for lane in lanes):

@@ -477,7 +477,7 @@ def headless_viewer(
                "--window-size", f"{window[0]}x{window[1]}"]
     with tempfile.TemporaryFile() as log:
         # its own process group: the ``rerun`` script runs the viewer binary as a child,
-        # which outlived a terminated script (300-400 MB per render, left running)
+        # which outlived a terminated script (260-400 MB per render, left running)
         process = subprocess.Popen(command, env=viewer_env(), stdout=log,
                                    stderr=subprocess.STDOUT, start_new_session=True)
         try:

@@ -28,6 +28,7 @@ import numpy as np
 
 from sim.path import PathFrame
 from sim.state import WorldState
+from sim.world import centre_from_front
 
 HEADING_SLACK = math.radians(5.0)
 """rad the victim's angle may differ from its path's heading (curves: SUMO's angle is the
@@ -54,7 +55,7 @@ def clamp_heading(state: WorldState, vehicle_id: str, path: PathFrame, lane_chan
     half = 0.5 * float(state.length[row])
     front = state.xy[row] + half * np.array([math.cos(old), math.sin(old)])
     xy, yaw = state.xy.copy(), state.yaw.copy()
-    xy[row] = front - half * np.array([math.cos(yaw_new), math.sin(yaw_new)])
+    xy[row] = centre_from_front(front, yaw_new, state.length[row])
     yaw[row] = math.remainder(yaw_new, 2.0 * math.pi)
     return dataclasses.replace(state, xy=xy, yaw=yaw, _index={}), skew - math.copysign(slack, skew)
 

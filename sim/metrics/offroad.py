@@ -23,19 +23,25 @@ class DrivableArea:
     """Spatial index over lane and junction polygons of a road map."""
 
     def __init__(self, road_map: RoadMap) -> None:
-        polygons = [
-            LineString(lane.shape).buffer(0.5 * lane.width, cap_style="flat")
-            for lane in road_map.lanes
-            if len(lane.shape) >= 2
-        ]
-        polygons += [Polygon(shape) for shape in road_map.junctions if len(shape) >= 3]
-        polygons = [p for p in polygons if not p.is_empty]
+        lanes = [(lane.id, LineString(lane.shape).buffer(0.5 * lane.width, cap_style="flat"))
+                 for lane in road_map.lanes if len(lane.shape) >= 2]
+        lanes = [(lane_id, polygon) for lane_id, polygon in lanes if not polygon.is_empty]
+        polygons = [polygon for _, polygon in lanes]
+        polygons += [p for p in (Polygon(shape) for shape in road_map.junctions
+                                 if len(shape) >= 3) if not p.is_empty]
         if not polygons:
             raise ValueError("road map has no lane or junction polygons to drive on")
         shapely.prepare(polygons)
         self._polygons = polygons
+        self._lane_ids = [lane_id for lane_id, _ in lanes]
+        """Ids of the lanes whose polygons come first in :attr:`_polygons`."""
         self._tree = shapely.STRtree(polygons)
         self._last_hit = 0  # polygon that held the last query's points (vehicles stay put)
+
+    def lanes_at(self, point: np.ndarray) -> list[str]:
+        """Ids of the lanes whose polygon holds ``point (2,)`` m, in road-map order."""
+        hits = self._tree.query(shapely.points(point), predicate="intersects")
+        return [self._lane_ids[i] for i in sorted(hits.tolist()) if i < len(self._lane_ids)]
 
     def distance_outside(self, points: np.ndarray) -> np.ndarray:
         """``(K,)`` metres from each of ``points (K, 2)`` to the area (0 inside)."""

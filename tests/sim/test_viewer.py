@@ -143,7 +143,7 @@ def _viewers(window: str) -> list[int]:
 
 def test_no_viewer_process_outlives_its_block() -> None:
     """The rerun script runs the viewer binary as its child; terminating the script left
-    the viewer running (300-400 MB each, one per render)."""
+    the viewer running (260-400 MB each, one per render)."""
     window = "641x401"  # a size no other test asks for
     with headless_viewer((641, 401)):
         assert _viewers(window)
