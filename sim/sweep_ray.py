@@ -17,8 +17,6 @@ from sim.sweep_spec import Job, SweepError
 
 LOCAL_OBJECT_STORE = 256 * 2**20
 """bytes of the object store of a local Ray instance (a job's files pass through it)."""
-CANCEL_WAIT = 10.0
-"""s cancelled tasks get to end by themselves before their workers are killed."""
 
 
 class RayPool:
@@ -62,12 +60,9 @@ class RayPool:
                                              lost=True)
                     deliver(job, outcome)
         finally:
-            for ref in running:  # asked first: a task's own cleanup removes its folder
-                ray.cancel(ref, force=False)
-            if running:
-                ray.wait(list(running), num_returns=len(running), timeout=CANCEL_WAIT)
-            for ref in running:
-                ray.cancel(ref, force=True)
+            # no ray.cancel: cancelling a task that is just finishing aborts Ray's driver
+            # ("Tried to complete task that was not pending"); the driver's shutdown ends
+            # the tasks it owns, and the killed workers' folders are removed after it
             ray.shutdown()
             if local:
                 remove_orphan_folders()
