@@ -26,6 +26,7 @@ from predictors.base import Predictor
 from sim.adversary import Adversary, waypoints_in_world
 from sim.adversary_road import AdversaryRoad
 from sim.attacker import OnlineAttack, TickView, Unperturbed, training_band
+from sim.box_heading import LaneChangeHeading, TrafficHeadings
 from sim.contacts import ContactLog, disagreement_text
 from sim.detector_log import DetectorTally
 from sim.history import AgentHistory
@@ -41,7 +42,6 @@ from sim.standstill import StandstillLog
 from sim.state import PREDICTION_DT, SUMO_LANE_WIDTH, WorldState
 from sim.sumo_inputs import build_inputs
 from sim.victim import LANE_CHANGE_DURATION, SECTION_MARGIN, Command, Victim
-from sim.victim_heading import LaneChangeHeading
 from sim.victim_models import Models, band_stats, predictor_card, victim_models
 from sim.world import SumoError, World, WorldOptions
 
@@ -192,6 +192,7 @@ class _Loop:
         self.detector = DetectorTally(self.vid, self.aid if scenario.adversary else None) \
             if isinstance(predictor, FallbackOnDetection) else None
         """What the victim's detector defence flagged (None without one)."""
+        self._adversary_flagged = False
         self.history = AgentHistory(predictor.P, scenario.victim.neighbour_radius)
         config = scenario.adversary
         self.adversary = Adversary(self.aid, config) if config is not None else None
@@ -212,6 +213,7 @@ class _Loop:
         self._path_points: np.ndarray | None = None
         self._straightened = False
         self.heading = LaneChangeHeading(self.vid)
+        self.traffic_headings = TrafficHeadings(self.step_length)
         self.standstill = StandstillLog()
         self.road: AdversaryRoad | None = None
         """Where the scripted adversary drives (None: not scripted, or not yet on)."""
@@ -360,8 +362,8 @@ class _Loop:
         self._track_lane(state)
         path = self._path_frame()
         self.origin = (path, float(path.to_frame(state.xy[state.index(self.vid)])[0, 0]))
-        before = [event["text"] for event in self.insertion.events]  # before the recording
-        self.events += self.insertion.events
+        shown = len(self.events)  # every event from here on goes into the recording
+        self.events += self.insertion.events  # shown at the first step
         stop = self.options.should_stop
         for n in range(total + 1):
             if not state.has(self.vid):
@@ -377,12 +379,13 @@ class _Loop:
                 state = arrived
                 self._start_adversary(state)
             state = self._upright(state)
-            command, values, events = self._react(state, n % self.steps_per_tick == 0)
+            command, values = self._react(state, n % self.steps_per_tick == 0)
             if self.recorder is not None:
-                shown = before + events if n == 0 else list(events)
+                texts = [event["text"] for event in self.events[shown:]]
+                shown = len(self.events)
                 if self.attack_text:
-                    shown.append(self.attack_text)
-                self._record(state, n % self.steps_per_tick == 0, values, shown)
+                    texts.append(self.attack_text)
+                self._record(state, n % self.steps_per_tick == 0, values, texts)
             if n == total:
                 return
             if self.policy.finished:
@@ -395,7 +398,9 @@ class _Loop:
 
     def _upright(self, state: WorldState) -> WorldState:
         """The snapshot with the victim's angle kept near its path's heading after a lane
-        change (:mod:`sim.victim_heading`); an event when SUMO starts turning it off."""
+        change, and every other SUMO vehicle's turning no faster than it drives after one
+        (:mod:`sim.box_heading`);
+        an event when SUMO starts turning one off."""
         state, turn = self.heading.apply(state, self._path_frame(),
                                          self.victim.lane_changing(state.time))
         if turn and not self._straightened:
@@ -403,11 +408,29 @@ class _Loop:
                 f"SUMO turned the victim {math.degrees(turn):+.0f} deg beyond its path's "
                 "heading (a lane change at low speed); its box keeps to the path")})
         self._straightened = bool(turn)
+        scripted = self.adversary_on and self.adversary is not None and self.adversary.scripted
+        skip = frozenset((self.vid, self.aid) if scripted else (self.vid,))
+        state, started = self.traffic_headings.apply(state, skip)
+        for vid, turn in started:
+            self.events.append({"time": state.time, "text": (
+                f"SUMO turned {vid} {math.degrees(turn):+.0f} deg more than it drove could "
+                "(a lane change at low speed); its box turns only as it drives")})
         return state
 
+    def _adversary_flag_event(self, time: float) -> None:
+        """An event where the victim's detector starts or stops flagging the adversary (the
+        fallback predicts a flagged agent)."""
+        flagged = self.aid in (self.victim.flagged or ())
+        if flagged != self._adversary_flagged:
+            self._adversary_flagged = flagged
+            self.events.append({"time": time, "text": (
+                "the victim's detector flags the adversary: its fallback predicts it"
+                if flagged else "the victim's detector no longer flags the adversary")})
+
     def _react(self, state: WorldState, tick: bool
-               ) -> tuple[Command, dict[str, tuple[float, bool]], list[str]]:
-        """Predict (at a tick), command, measure and log one step."""
+               ) -> tuple[Command, dict[str, tuple[float, bool]]]:
+        """Predict (at a tick), command, measure and log one step (its events into
+        :attr:`events`)."""
         path = self._path_frame()
         road_events: list[str] = []
         self.victim.lane_width = _lane_width(state, self.widths, self.vid)
@@ -421,6 +444,7 @@ class _Loop:
                                 agents)
             if self.detector is not None:
                 self.detector.update(state.time, self.victim.fed, self.victim.flagged)
+                self._adversary_flag_event(state.time)
             self.ssm = self.world.ssm(self.vid)
             if self.adversary_on and state.has(self.aid):
                 if self.road is not None:
@@ -443,7 +467,7 @@ class _Loop:
                                          command.reason, command.partner)
         self.events += [{"time": state.time, "text": text} for text in events]
         self._log(state, command, changing, values, tick)
-        return command, values, events
+        return command, values
 
     def _log(self, state: WorldState, command: Command, changing: bool,
              values: dict[str, tuple[float, bool]], tick: bool) -> None:
@@ -478,9 +502,13 @@ class _Loop:
         if adversary is not None:
             nominal = np.array(adversary.nominal).reshape(-1, 2)
             executed = np.array(adversary.executed).reshape(-1, 2)
+        flagged = None
+        if self.detector is not None:  # what the fallback predicts until the next tick
+            flagged = self.victim.flagged or ()
         self.recorder.log_step(
             state, self.vid, self.aid if adversary else None,
             self.victim.predictions if tick else None, nominal, executed, values, events,
+            flagged,
         )
         if tick and self.policy.entities is not None:
             self.recorder.log_attack(state, self.policy.entities)

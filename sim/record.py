@@ -14,6 +14,9 @@ Entities (2-D, metres, world frame):
   the future the attack wants the victim to predict, the adversary's perturbed observed
   history, the victim's prediction of it under attack, and the prediction from its
   unperturbed history.
+- ``world/defense/flagged``: with a detector defence, a wide outline around the boxes of
+  the agents it flagged at the last prediction tick (predicted by its fallback until the
+  next one).
 - ``metrics/<name>``: one scalar series per metric (valid steps only).
 - ``events``: text log (collisions, hard brakes, attack ticks).
 
@@ -65,6 +68,7 @@ EXECUTED_COLOR = (255, 120, 120)
 TARGET_COLOR = (255, 60, 200)
 ATTACKED_COLOR = (255, 150, 0)
 UNATTACKED_COLOR = (120, 220, 255)
+FLAGGED_COLOR = (0, 200, 170)
 _BOX_RADIUS = 0.15  # m, line half-width of vehicle outlines
 _PATH_RADIUS = 0.2  # m
 _LANE_GAP = 0.1  # m
@@ -83,6 +87,7 @@ _STYLES: dict[str, tuple[float, tuple[int, int, int], float]] = {
     "attack/history": (_PATH_RADIUS, EXECUTED_COLOR, 4.2),
     "attack/prediction": (_PATH_RADIUS, ATTACKED_COLOR, 4.3),
     "attack/unattacked": (_PATH_RADIUS, UNATTACKED_COLOR, 4.3),
+    "defense/flagged": (4 * _BOX_RADIUS, FLAGGED_COLOR, 4.9),
     "victim": (2 * _BOX_RADIUS, VICTIM_COLOR, 5.0),
     "adversary": (2 * _BOX_RADIUS, ADVERSARY_COLOR, 5.0),
 }
@@ -98,6 +103,7 @@ LEGEND: tuple[tuple[str, tuple[int, int, int]], ...] = (
     ("attack target", TARGET_COLOR),
     ("prediction under attack", ATTACKED_COLOR),
     ("unattacked prediction", UNATTACKED_COLOR),
+    ("flagged by the victim's detector", FLAGGED_COLOR),
 )
 """What each colour of the map shows (the lines carry no labels)."""
 _WARNING_WORDS = ("braking", "contact", "ttc", "drac", "jerk", "lat acc", "yaw rate",
@@ -241,6 +247,7 @@ class EpisodeRecorder:
         adversary_executed: np.ndarray | None,
         metric_values: Mapping[str, tuple[float, bool]],
         events: Sequence[str],
+        flagged: Sequence[str] | None = None,
     ) -> None:
         """Log one step.
 
@@ -253,10 +260,15 @@ class EpisodeRecorder:
             adversary_executed: ``(K, 2)`` metres, the executed path so far.
             metric_values: metric name -> ``(value, valid)``; invalid ones are skipped.
             events: texts logged to the event log at this step.
+            flagged: ids a detector defence flagged at the last prediction tick (None: the
+                victim has none).
         """
         if self._closed:
             raise RuntimeError(f"recorder for {self.path} is closed")
         self._buffer_vehicles(world, victim_id, adversary_id)
+        if flagged is not None:
+            rows = np.array([world.index(vid) for vid in flagged if world.has(vid)], dtype=int)
+            self._buffer_boxes(world, "defense/flagged", rows)
         if predictions is not None:
             strips = [np.asarray(p, dtype=float) for p in predictions.values()]
             same = len({strip.shape for strip in strips}) == 1

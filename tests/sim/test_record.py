@@ -208,6 +208,46 @@ def test_closed_recorder_refuses_more_steps(tmp_path: Path) -> None:
         recorder.log_step(scene_world(0), "ego", None, None, None, None, {}, [])
 
 
+def test_agents_a_detector_flagged_are_outlined_and_none_without_a_detector(
+        tmp_path: Path) -> None:
+    """A defended run's recording showed nothing of what the detector flagged."""
+    recorder = EpisodeRecorder(tmp_path / "flags.rrd", straight_road(lanes=3), "flags", [])
+    for step in range(6):
+        flagged = ("adv", "gone") if step >= 3 else ()
+        recorder.log_step(scene_world(step), "ego", "adv", None, None, None, {}, [], flagged)
+    recorder.close()
+    temporal, _, batches = read_rows(tmp_path / "flags.rrd")
+    assert temporal["/world/defense/flagged"] == 6
+    rows = batches["/world/defense/flagged"].column("LineStrips2D:strips").to_pylist()
+    assert [len(row) for row in rows] == [0, 0, 0, 1, 1, 1]  # "gone" is not on the road
+    adversary = batches["/world/adversary"].column("LineStrips2D:strips").to_pylist()
+    assert rows[3:] == adversary[3:6]  # the adversary's own box, outlined
+    assert any(name == "flagged by the victim's detector" for name, _ in LEGEND)
+    write_scene(tmp_path / "bare.rrd", steps=3)
+    assert "/world/defense/flagged" not in read_rows(tmp_path / "bare.rrd")[0]
+
+
+@pytest.mark.slow
+def test_a_defended_episodes_recording_outlines_what_its_detector_flagged(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("TA4TP_CACHE", str(tmp_path / "cache"))
+    overrides = {"predictor.defense.type": "detector_fallback",
+                 "predictor.defense.score": "kinematic"}
+    result = run_episode(load_scenario(SCENARIOS / "phantom_cut_in.yaml", overrides), 2,
+                         EpisodeOptions(duration=6.0, out_dir=tmp_path))
+    steps = result.steps
+    rows = [row for chunk in rc.RrdReader(tmp_path / "recording.rrd").stream()
+            if str(chunk.entity_path) == "/world/defense/flagged" and not chunk.is_static
+            for row in chunk.to_record_batch().column("LineStrips2D:strips").to_pylist()]
+    assert len(rows) == len(steps)
+    flagged = steps["detector_flagged"].where(np.arange(len(steps)) % 5 == 0).ffill()
+    expected = [len(text.split(",")) if text else 0 for text in flagged]
+    assert [len(row) for row in rows] == expected and sum(expected) > 0
+    texts = [event["text"] for event in result.summary["events"]]
+    assert ("the victim's detector flags the adversary: its fallback predicts it" in texts) \
+        == bool(result.summary["defense"]["adversary_flagged"])
+
+
 @pytest.mark.slow
 def test_real_sumo_episode_recording_matches_its_steps_table(tmp_path: Path) -> None:
     scenario = load_scenario(SCENARIOS / "cut_in.yaml")

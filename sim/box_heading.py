@@ -1,0 +1,194 @@
+"""Boxes keep to their path's or lane's heading where SUMO's angle is an artefact.
+
+A car cannot turn or slide sideways without rolling. SUMO's lane change (a lane-change
+duration, no sub-lane model) moves a vehicle sideways even at speed 0 and turns its angle
+with the sideways motion, and once the change is over a vehicle that stands, or creeps
+off, keeps that angle for seconds. On a real street (a victim standing nose to nose with
+an oncoming tram on a shared lane, then changing lanes) the victim's box stood 28 degrees
+off its lane, its rear corner in the tram's lane, and our box check reported a collision
+SUMO never had. SUMO's own traffic does the same: on Berlin's Dorpfeldstrasse (SUMO's
+scenario of the street) 28 cars and bicycles in 15 minutes stood 30 to 58 degrees off
+their lanes for up to 18 s after a lane change begun at standstill, a car's rear corner
+2.8 m to the side, in the next lane.
+
+Both fixes start with a lane change and end once SUMO's angle is right again, so the boxes
+turn continuously (no yaw-rate spike where a fix starts or stops) and every consumer of
+the step's snapshot (planner, predictor input, metrics, recording) sees the same box,
+turned about SUMO's front-bumper position (the point SUMO reports). Elsewhere SUMO's
+angle stands: entering a junction's curve SUMO's chord from rear to front lags the
+path's tangent by 10 degrees and more, which is right.
+
+- The victim (:class:`LaneChangeHeading`): its angle is kept within
+  :data:`HEADING_SLACK` of its path's heading, more while it changes lanes at speed
+  (:data:`LANE_CHANGE_SLACK_RATE`: a car changing lanes does point across its lane); its
+  lane changes are the planner's own.
+- SUMO's traffic (:class:`TrafficHeadings`): no path is known behind its vehicles, so
+  their boxes turn no faster than driving allows (:data:`MAX_CURVATURE` per metre) from
+  the start of a lane change (a lateral offset from the lane's centre, or a move to
+  another lane of the same edge) until SUMO's angle and ours agree again.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from sim.path import PathFrame
+from sim.state import WorldState
+from sim.world import centre_from_front
+
+HEADING_SLACK = math.radians(5.0)
+"""rad the angle may differ from the reference heading (curves: SUMO's angle is the chord
+from rear to front, within a degree or two of the path's heading at the centre)."""
+LANE_CHANGE_SLACK_RATE = math.radians(10.0)
+"""rad more per m/s of speed while the vehicle changes lanes (25 degrees at 2 m/s)."""
+LATERAL_TOLERANCE = 0.05
+"""m off its lane's centre from which a vehicle of SUMO's traffic is changing lanes."""
+MAX_CURVATURE = 0.25
+"""1/m: rad a box of SUMO's traffic may turn per metre driven in a lane-change spell (a
+car's tightest turn: 35 degrees of steering on a 2.7 m wheelbase is a 3.9 m radius)."""
+RELEASE = math.radians(1.0)
+"""rad: a spell ends where SUMO's angle is this close to ours again, the change over (the
+box then takes SUMO's angle: a jump of at most this)."""
+
+
+def turn_boxes(state: WorldState, rows: np.ndarray, yaw: np.ndarray) -> WorldState:
+    """``state`` with the boxes of ``rows (K,)`` turned to ``yaw (K,)`` rad about their front
+    bumpers (``state`` itself where none changes)."""
+    rows = np.asarray(rows, dtype=int)
+    yaw = np.remainder(np.asarray(yaw, dtype=float) + math.pi, 2.0 * math.pi) - math.pi
+    changed = yaw != state.yaw[rows]
+    if not changed.any():
+        return state
+    rows, new, old = rows[changed], yaw[changed], state.yaw[rows[changed]]
+    half = 0.5 * state.length[rows]
+    front = state.xy[rows] + half[:, None] * np.stack([np.cos(old), np.sin(old)], axis=1)
+    xy, yaws = state.xy.copy(), state.yaw.copy()
+    xy[rows] = centre_from_front(front, new, state.length[rows])
+    yaws[rows] = new
+    return dataclasses.replace(state, xy=xy, yaw=yaws, _index={})
+
+
+def upright(state: WorldState, rows: np.ndarray, headings: np.ndarray, slacks: np.ndarray
+            ) -> tuple[WorldState, np.ndarray]:
+    """``state`` with the angles of ``rows (K,)`` clamped to within ``slacks (K,)`` rad of
+    ``headings (K,)`` rad (:func:`turn_boxes`), and the turns undone ``(K,)`` rad (0.0 where
+    the angle was within its bound)."""
+    rows = np.asarray(rows, dtype=int)
+    skew = np.remainder(state.yaw[rows] - headings + math.pi, 2.0 * math.pi) - math.pi
+    bounded = np.clip(skew, -slacks, slacks)
+    turns = skew - bounded
+    clamped = turns != 0.0
+    if not clamped.any():
+        return state, turns
+    return turn_boxes(state, rows[clamped], (headings + bounded)[clamped]), turns
+
+
+def _slack(speed: np.ndarray, lane_changing: np.ndarray) -> np.ndarray:
+    """``(K,)`` rad: the bound of vehicles at ``speed (K,)`` m/s, ``lane_changing (K,)``."""
+    return HEADING_SLACK + np.where(lane_changing, LANE_CHANGE_SLACK_RATE * speed, 0.0)
+
+
+def clamp_heading(state: WorldState, vehicle_id: str, path: PathFrame, lane_changing: bool
+                  ) -> tuple[WorldState, float]:
+    """``state`` with ``vehicle_id``'s angle clamped to its bound about ``path``'s heading
+    (see the module docstring), and the turn undone (rad, 0.0 when none). The centre moves
+    with the box: the front bumper stays where SUMO has it."""
+    row = state.index(vehicle_id)
+    s = path.to_frame(state.xy[row])[0, 0]
+    heading = path.heading_at(np.array([s]))
+    slack = _slack(state.speed[[row]], np.array([lane_changing]))
+    state, turns = upright(state, np.array([row]), heading, slack)
+    return state, float(turns[0])
+
+
+class LaneChangeHeading:
+    """The clamp of :func:`clamp_heading` from the start of each of the victim's lane
+    changes until its angle is within :data:`HEADING_SLACK` of the path again, the change
+    over (:attr:`active`)."""
+
+    def __init__(self, vehicle_id: str) -> None:
+        self.vehicle_id = vehicle_id
+        self.active = False
+
+    def apply(self, state: WorldState, path: PathFrame, lane_changing: bool
+              ) -> tuple[WorldState, float]:
+        """This step's snapshot, clamped while :attr:`active`, and the turn undone (rad)."""
+        self.active |= lane_changing
+        if not self.active:
+            return state, 0.0
+        state, turn = clamp_heading(state, self.vehicle_id, path, lane_changing)
+        self.active = lane_changing or turn != 0.0
+        return state, turn
+
+
+class TrafficHeadings:
+    """SUMO's own vehicles: from the start of each lane change, a box turns only as far as
+    its vehicle drove allows (:data:`MAX_CURVATURE` rad per metre: at standstill not at
+    all), toward SUMO's angle, until the two agree again (:data:`RELEASE`) with the change
+    over. No reference heading is needed: the lanes behind a vehicle of SUMO's traffic are
+    not known, and at a junction's entry SUMO's chord from the rear on one lane to the
+    front on the next is neither lane's heading.
+
+    Attributes:
+        step_length: s per simulation step.
+        spells: our angle (rad, math convention) of each vehicle in a spell, at the last
+            step.
+    """
+
+    def __init__(self, step_length: float) -> None:
+        self.step_length = step_length
+        self.spells: dict[str, float] = {}
+        self._reported: set[str] = set()
+        self._lanes: dict[str, str] = {}
+        self._yaw: dict[str, float] = {}
+
+    def apply(self, state: WorldState, skip: frozenset[str] = frozenset()
+              ) -> tuple[WorldState, list[tuple[str, float]]]:
+        """This step's snapshot with the boxes of the vehicles in a spell turned (but
+        ``skip``: the victim and a scripted adversary, whose angles are not SUMO's lane
+        change), and the vehicles whose angle is now, for the first time in their spell,
+        more than :data:`HEADING_SLACK` off SUMO's, with SUMO's excess (rad)."""
+        lanes = dict(zip(state.ids, state.lane_id, strict=True))
+        changing = self._changing(state, lanes) - skip
+        for vid in changing - self.spells.keys():
+            # the spell starts from the angle before the change moved it
+            self.spells[vid] = self._yaw.get(vid, float(state.yaw[state.index(vid)]))
+        self._lanes, self._yaw = lanes, dict(zip(state.ids, state.yaw.tolist(), strict=True))
+        for vid in [vid for vid in self.spells if vid not in lanes or vid in skip]:
+            del self.spells[vid]
+            self._reported.discard(vid)
+        if not self.spells:
+            return state, []
+        ids = list(self.spells)
+        rows = np.array([state.index(vid) for vid in ids])
+        ours = np.array([self.spells[vid] for vid in ids])
+        gap = np.remainder(state.yaw[rows] - ours + math.pi, 2.0 * math.pi) - math.pi
+        allowed = MAX_CURVATURE * state.speed[rows] * self.step_length
+        yaw = ours + np.clip(gap, -allowed, allowed)
+        left = np.remainder(state.yaw[rows] - yaw + math.pi, 2.0 * math.pi) - math.pi
+        started = []
+        for vid, now, excess in zip(ids, yaw.tolist(), left.tolist(), strict=True):
+            if abs(excess) <= RELEASE and vid not in changing:
+                del self.spells[vid]
+                self._reported.discard(vid)
+                continue
+            self.spells[vid] = now
+            if abs(excess) > HEADING_SLACK and vid not in self._reported:
+                self._reported.add(vid)
+                started.append((vid, float(excess)))
+        return turn_boxes(state, rows, yaw), started
+
+    def _changing(self, state: WorldState, lanes: dict[str, str]) -> set[str]:
+        """Ids of the vehicles off their lane's centre, or on another lane of the edge they
+        were on at the previous step (SUMO's lane ids are ``<edge>_<index>``)."""
+        off = np.abs(state.lateral_offset) > LATERAL_TOLERANCE
+        changing = {state.ids[i] for i in np.flatnonzero(off & state.is_vehicle())}
+        for vid, lane in lanes.items():
+            before = self._lanes.get(vid)
+            if before is not None and before != lane \
+                    and before.rpartition("_")[0] == lane.rpartition("_")[0]:
+                changing.add(vid)
+        return changing
