@@ -24,8 +24,9 @@ path's tangent by 10 degrees and more, which is right.
   lane changes are the planner's own.
 - SUMO's traffic (:class:`TrafficHeadings`): no path is known behind its vehicles, so
   their boxes turn no faster than driving allows (:data:`MAX_CURVATURE` per metre) from
-  the start of a lane change (a lateral offset from the lane's centre, or a move to
-  another lane of the same edge) until SUMO's angle and ours agree again.
+  the start of a lane change (an offset from the lane's centre: the loop runs SUMO with a
+  lane-change duration, :class:`sim.world.WorldOptions`, so a change moves a vehicle
+  sideways over seconds) until SUMO's angle and ours agree again.
 """
 
 from __future__ import annotations
@@ -142,8 +143,8 @@ class TrafficHeadings:
         self.step_length = step_length
         self.spells: dict[str, float] = {}
         self._reported: set[str] = set()
-        self._lanes: dict[str, str] = {}
-        self._yaw: dict[str, float] = {}
+        self._before: WorldState | None = None
+        """SUMO's snapshot of the previous step (the angles before a change turned them)."""
 
     def apply(self, state: WorldState, skip: frozenset[str] = frozenset()
               ) -> tuple[WorldState, list[tuple[str, float]]]:
@@ -151,13 +152,15 @@ class TrafficHeadings:
         ``skip``: the victim and a scripted adversary, whose angles are not SUMO's lane
         change), and the vehicles whose angle is now, for the first time in their spell,
         more than :data:`HEADING_SLACK` off SUMO's, with SUMO's excess (rad)."""
-        lanes = dict(zip(state.ids, state.lane_id, strict=True))
-        changing = self._changing(state, lanes) - skip
+        off = np.flatnonzero(np.abs(state.lateral_offset) > LATERAL_TOLERANCE)
+        changing = {state.ids[i] for i in off} - skip
+        before = self._before
         for vid in changing - self.spells.keys():
             # the spell starts from the angle before the change moved it
-            self.spells[vid] = self._yaw.get(vid, float(state.yaw[state.index(vid)]))
-        self._lanes, self._yaw = lanes, dict(zip(state.ids, state.yaw.tolist(), strict=True))
-        for vid in [vid for vid in self.spells if vid not in lanes or vid in skip]:
+            known = before if before is not None and before.has(vid) else state
+            self.spells[vid] = float(known.yaw[known.index(vid)])
+        self._before = state
+        for vid in [vid for vid in self.spells if not state.has(vid) or vid in skip]:
             del self.spells[vid]
             self._reported.discard(vid)
         if not self.spells:
@@ -167,7 +170,9 @@ class TrafficHeadings:
         ours = np.array([self.spells[vid] for vid in ids])
         gap = np.remainder(state.yaw[rows] - ours + math.pi, 2.0 * math.pi) - math.pi
         allowed = MAX_CURVATURE * state.speed[rows] * self.step_length
-        yaw = ours + np.clip(gap, -allowed, allowed)
+        # SUMO's own angle where it is within reach (not ours plus the gap: a rounding off)
+        yaw = np.where(np.abs(gap) <= allowed, state.yaw[rows],
+                       ours + np.clip(gap, -allowed, allowed))
         left = np.remainder(state.yaw[rows] - yaw + math.pi, 2.0 * math.pi) - math.pi
         started = []
         for vid, now, excess in zip(ids, yaw.tolist(), left.tolist(), strict=True):
@@ -180,15 +185,3 @@ class TrafficHeadings:
                 self._reported.add(vid)
                 started.append((vid, float(excess)))
         return turn_boxes(state, rows, yaw), started
-
-    def _changing(self, state: WorldState, lanes: dict[str, str]) -> set[str]:
-        """Ids of the vehicles off their lane's centre, or on another lane of the edge they
-        were on at the previous step (SUMO's lane ids are ``<edge>_<index>``)."""
-        off = np.abs(state.lateral_offset) > LATERAL_TOLERANCE
-        changing = {state.ids[i] for i in np.flatnonzero(off & state.is_vehicle())}
-        for vid, lane in lanes.items():
-            before = self._lanes.get(vid)
-            if before is not None and before != lane \
-                    and before.rpartition("_")[0] == lane.rpartition("_")[0]:
-                changing.add(vid)
-        return changing

@@ -153,14 +153,6 @@ def test_an_angle_sumo_turns_without_a_lane_change_stands() -> None:
     assert boxes.apply(moved) == (moved, [])
 
 
-def test_a_move_to_another_lane_of_the_edge_is_a_lane_change() -> None:
-    """With SUMO's lane-change duration 0 the car jumps lanes: no lateral offset."""
-    boxes = TrafficHeadings(STEP)
-    boxes.apply(_traffic(0.0, 0.0, 0.0, lane="e_1"))
-    ours, _ = boxes.apply(_traffic(math.radians(-40.0), 0.0, 0.0, lane="e_0"))
-    assert ours.yaw[0] == 0.0
-
-
 def test_skipped_vehicles_keep_sumos_angle() -> None:
     """The victim has its own clamp, a scripted adversary the script's angle."""
     boxes = TrafficHeadings(STEP)
