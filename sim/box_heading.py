@@ -55,41 +55,26 @@ RELEASE = math.radians(1.0)
 box then takes SUMO's angle: a jump of at most this)."""
 
 
+def _wrapped(angles: np.ndarray) -> np.ndarray:
+    """``(K,)`` rad wrapped to [-pi, pi] (``math.remainder``, one by one: K is small)."""
+    return np.array([math.remainder(float(a), 2.0 * math.pi) for a in np.ravel(angles)])
+
+
 def turn_boxes(state: WorldState, rows: np.ndarray, yaw: np.ndarray) -> WorldState:
     """``state`` with the boxes of ``rows (K,)`` turned to ``yaw (K,)`` rad about their front
     bumpers (``state`` itself where none changes)."""
-    rows = np.asarray(rows, dtype=int)
-    yaw = np.remainder(np.asarray(yaw, dtype=float) + math.pi, 2.0 * math.pi) - math.pi
-    changed = yaw != state.yaw[rows]
-    if not changed.any():
+    turned = [(int(row), float(new)) for row, new in zip(rows, yaw, strict=True)
+              if math.remainder(new, 2.0 * math.pi) != state.yaw[row]]
+    if not turned:
         return state
-    rows, new, old = rows[changed], yaw[changed], state.yaw[rows[changed]]
-    half = 0.5 * state.length[rows]
-    front = state.xy[rows] + half[:, None] * np.stack([np.cos(old), np.sin(old)], axis=1)
     xy, yaws = state.xy.copy(), state.yaw.copy()
-    xy[rows] = centre_from_front(front, new, state.length[rows])
-    yaws[rows] = new
+    for row, new in turned:
+        old = float(state.yaw[row])
+        half = 0.5 * float(state.length[row])
+        front = state.xy[row] + half * np.array([math.cos(old), math.sin(old)])
+        xy[row] = centre_from_front(front, new, state.length[row])
+        yaws[row] = math.remainder(new, 2.0 * math.pi)
     return dataclasses.replace(state, xy=xy, yaw=yaws, _index={})
-
-
-def upright(state: WorldState, rows: np.ndarray, headings: np.ndarray, slacks: np.ndarray
-            ) -> tuple[WorldState, np.ndarray]:
-    """``state`` with the angles of ``rows (K,)`` clamped to within ``slacks (K,)`` rad of
-    ``headings (K,)`` rad (:func:`turn_boxes`), and the turns undone ``(K,)`` rad (0.0 where
-    the angle was within its bound)."""
-    rows = np.asarray(rows, dtype=int)
-    skew = np.remainder(state.yaw[rows] - headings + math.pi, 2.0 * math.pi) - math.pi
-    bounded = np.clip(skew, -slacks, slacks)
-    turns = skew - bounded
-    clamped = turns != 0.0
-    if not clamped.any():
-        return state, turns
-    return turn_boxes(state, rows[clamped], (headings + bounded)[clamped]), turns
-
-
-def _slack(speed: np.ndarray, lane_changing: np.ndarray) -> np.ndarray:
-    """``(K,)`` rad: the bound of vehicles at ``speed (K,)`` m/s, ``lane_changing (K,)``."""
-    return HEADING_SLACK + np.where(lane_changing, LANE_CHANGE_SLACK_RATE * speed, 0.0)
 
 
 def clamp_heading(state: WorldState, vehicle_id: str, path: PathFrame, lane_changing: bool
@@ -98,11 +83,15 @@ def clamp_heading(state: WorldState, vehicle_id: str, path: PathFrame, lane_chan
     (see the module docstring), and the turn undone (rad, 0.0 when none). The centre moves
     with the box: the front bumper stays where SUMO has it."""
     row = state.index(vehicle_id)
+    slack = HEADING_SLACK + (LANE_CHANGE_SLACK_RATE * float(state.speed[row])
+                             if lane_changing else 0.0)
     s = path.to_frame(state.xy[row])[0, 0]
-    heading = path.heading_at(np.array([s]))
-    slack = _slack(state.speed[[row]], np.array([lane_changing]))
-    state, turns = upright(state, np.array([row]), heading, slack)
-    return state, float(turns[0])
+    heading = float(path.heading_at(np.array([s]))[0])
+    skew = math.remainder(float(state.yaw[row]) - heading, 2.0 * math.pi)
+    if abs(skew) <= slack:
+        return state, 0.0
+    yaw = heading + math.copysign(slack, skew)
+    return turn_boxes(state, np.array([row]), np.array([yaw])), skew - math.copysign(slack, skew)
 
 
 class LaneChangeHeading:
@@ -168,12 +157,12 @@ class TrafficHeadings:
         ids = list(self.spells)
         rows = np.array([state.index(vid) for vid in ids])
         ours = np.array([self.spells[vid] for vid in ids])
-        gap = np.remainder(state.yaw[rows] - ours + math.pi, 2.0 * math.pi) - math.pi
+        gap = _wrapped(state.yaw[rows] - ours)
         allowed = MAX_CURVATURE * state.speed[rows] * self.step_length
         # SUMO's own angle where it is within reach (not ours plus the gap: a rounding off)
         yaw = np.where(np.abs(gap) <= allowed, state.yaw[rows],
                        ours + np.clip(gap, -allowed, allowed))
-        left = np.remainder(state.yaw[rows] - yaw + math.pi, 2.0 * math.pi) - math.pi
+        left = _wrapped(state.yaw[rows] - yaw)
         started = []
         for vid, now, excess in zip(ids, yaw.tolist(), left.tolist(), strict=True):
             if abs(excess) <= RELEASE and vid not in changing:
