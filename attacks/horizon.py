@@ -8,13 +8,19 @@ is the base model's prediction at each of the ``H`` windows ending at states
 concatenated the same way and the weights tiled (:func:`tiled_weights`: ``w / H`` for
 equal ticks), TA4TP's J of the wrapped model is the (weighted) mean over the ticks of each
 tick's J, and :func:`attacks.ta4tp.ta4tp` optimises all ticks at once.
+:func:`ticks_objective` also gives the soft minimum over the ticks: a target the victim
+reacts to at the first tick that shows it is reached by one tick.
 """
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable
+
 import numpy as np
 import torch
 
+from attacks.objective import weighted_distance
 from predictors.base import Predictor
 
 
@@ -70,3 +76,38 @@ def tiled_weights(weights: np.ndarray, ticks: int, decay: float = 1.0) -> np.nda
     scale = float(decay) ** np.arange(ticks)
     tiled = np.asarray(weights, dtype=np.float64)[None] * (scale / scale.sum())[:, None]
     return tiled.reshape(-1)
+
+
+def ticks_objective(kind: str, weights: torch.Tensor, ticks: int, temperature: float
+                    ) -> Callable[[torch.Tensor, torch.Tensor], torch.Tensor]:
+    """The objective over ``ticks`` windows: ``(B, H F, 2)`` m prediction and target ->
+    ``(B,)`` m.
+
+    Args:
+        kind: ``mean``, J with the tiled ``weights`` (the weighted mean of the ticks' J);
+            ``soft_min``, ``-T log sum_h pi_h exp(-J_h / T)``, J_h each tick's J with the
+            base weights and pi_h each tick's share of ``weights`` (from above by the
+            smallest J_h plus ``T log(1 / pi_h)``, toward the mean as T grows).
+        weights: ``(H F,)`` tiled weights (:func:`tiled_weights`), summing to 1.
+        ticks: H.
+        temperature: T, m (``soft_min`` only).
+    """
+    weights = torch.as_tensor(weights, dtype=torch.float64)
+    if kind == "mean":
+        return lambda predicted, target: weighted_distance(predicted, target, weights)
+    if kind != "soft_min":
+        raise ValueError(f"kind must be mean or soft_min, got {kind!r}")
+    if not math.isfinite(temperature) or temperature <= 0:
+        raise ValueError(f"temperature must be > 0, got {temperature}")
+    per_tick = weights.reshape(ticks, -1)
+    prior = per_tick.sum(-1)  # (H,)
+    base = per_tick[0] / prior[0]  # (F,): every tick's weights, summing to 1
+    log_prior = torch.log(prior)
+
+    def soft_min(predicted: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+        B, F = predicted.shape[0], base.shape[0]
+        J = weighted_distance(predicted.reshape(B * ticks, F, 2),
+                              target.reshape(B * ticks, F, 2), base).reshape(B, ticks)
+        return -temperature * torch.logsumexp(log_prior - J / temperature, dim=-1)
+
+    return soft_min

@@ -44,11 +44,11 @@ import torch
 from attacks.baselines import ball_noise
 from attacks.constraints import WIDEN, Constraints, build_constraints, is_feasible
 from attacks.feasibility import check_trajectories, numpy_kinematics
-from attacks.horizon import SlidingWindows, tiled_weights
+from attacks.horizon import SlidingWindows, ticks_objective, tiled_weights
 from attacks.objective import exponential_weights, weighted_distance
 from attacks.projection import project
 from attacks.seeding import derive_seed
-from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
+from attacks.ta4tp import AttackConfig, AttackProblem, minimise
 from predictors.base import Predictor
 from predictors.kinematics import QUANTITIES
 from sim.adversary import Adversary, smoothstep
@@ -450,6 +450,8 @@ class OnlineAttack:
             seeds=np.array([derive_seed(self.seed, tick)]),
             initial=torch.as_tensor(initial[None]))
         model = SlidingWindows(self.predictor, H)
+        objective = ticks_objective(self.config.objective, problem.weights, H,
+                                    self.config.tick_temperature)
         if self.kind == "noise":
             delta = self._noise(constraints, initial, tick, holds)
             if delta is None:
@@ -458,11 +460,12 @@ class OnlineAttack:
                 scene = history.clone()
                 scene[0, agent] = (constraints.nominal[0] + torch.as_tensor(delta)).float()
                 predicted = model.predict_agent(scene, mask, torch.tensor([agent])).double()
-            return delta, float(weighted_distance(predicted, problem.target,
-                                                   problem.weights)[0]), 0
+            return delta, float(objective(predicted, problem.target.double())[0]), 0
         config = AttackConfig(k_max=self.config.k_max, tau=self.config.tau,
                                  optimizer=self.config.optimizer, init="random")
-        result = ta4tp(model, problem, config)
+        target = problem.target.double()
+        result = minimise(model, problem, lambda pred, index: objective(pred, target[index]),
+                          config)
         J = float(result.J[0])
         if not math.isfinite(J):
             return None, math.nan, int(result.iterations[0])
@@ -599,7 +602,10 @@ class OnlineAttack:
         columns.update({name: [r.values[name] for r in self.records] for name in planning})
         out = {"type": self.kind, "mode": "online", "target": self.config.target,
                "start_time": self.start_time, "ticks": len(self.records),
-               "horizon_ticks": self.ticks, "iterations_per_tick": self.config.k_max}
+               "horizon_ticks": self.ticks, "iterations_per_tick": self.config.k_max,
+               "tick_objective": self.config.objective,
+               "tick_temperature": self.config.tick_temperature
+               if self.config.objective == "soft_min" else None}
         out.update({f"{name.removeprefix('attack_')}_median": median(values)
                     for name, values in columns.items()})
         out["J_G-Y_median"] = median(self.j_driven())

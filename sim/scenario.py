@@ -26,6 +26,12 @@ ATTACK_TYPES = ("none", "ta4tp", "noise")
 ATTACK_MODES = ("online", "replay")
 ATTACK_TARGETS = ("phantom_cut_in", "masking", "phantom_stop", "explicit")
 ATTACK_OPTIMIZERS = ("adam", "gd")
+TICK_OBJECTIVES = ("soft_min", "mean")
+"""How the online objective weighs the coming ticks' J (``AttackSettings.tick_objective``)."""
+ANY_TICK_TARGETS = ("phantom_cut_in", "phantom_stop")
+"""Targets the victim reacts to at the first tick it predicts them: their online objective
+is by default the soft minimum over the coming ticks (one tick that shows the phantom is
+enough); the others (a masking must hold at every tick) the weighted mean."""
 ADVERSARY_BEHAVIOURS = ("nominal", "waypoints", "cut_in")
 LANE_CHANGE_POLICIES = ("route", "sumo")
 WAYPOINT_FRAMES = ("victim", "route", "world")
@@ -285,8 +291,15 @@ class AttackSettings:
         time: s after the adversary's start of the prediction the replay attack crafts.
         iterations: TA4TP K_max per tick (online) or for the window (replay); None: 10
             online, 100 replay.
-        ticks: H, the coming ticks the online objective sums over (its free states);
-            None: the predictor's P.
+        ticks: H, the coming ticks the online objective weighs (its free states); None: the
+            predictor's P.
+        tick_objective: how the online objective weighs the coming ticks' J: ``soft_min``
+            (``-T log sum_h pi_h exp(-J_h / T)``, temperature ``tick_temperature``, prior
+            ``pi_h`` falling 0.7 per tick: one tick that shows the target is enough) or
+            ``mean`` (the weighted mean with those weights); None: ``soft_min`` for the
+            phantom targets (:data:`ANY_TICK_TARGETS`), ``mean`` for the others.
+        tick_temperature: m, the soft minimum's temperature (toward 0 the smallest tick's J,
+            large the weighted mean).
         tau: m, early stop on J.
         radius: m every state may be from its nominal.
         sigma: the kinematic bands are the predictor's training data's mu +/- sigma std.
@@ -315,6 +328,8 @@ class AttackSettings:
     time: float = 5.0
     iterations: int | None = None
     ticks: int | None = None
+    tick_objective: str | None = None
+    tick_temperature: float = 0.1
     tau: float = 0.02
     radius: float = 1.0
     sigma: float = 3.0
@@ -330,6 +345,14 @@ class AttackSettings:
     @property
     def active(self) -> bool:
         return self.type != "none"
+
+    @property
+    def objective(self) -> str:
+        """The online objective's weighing of the coming ticks (``tick_objective``, or the
+        target's default)."""
+        if self.tick_objective is not None:
+            return self.tick_objective
+        return "soft_min" if self.target in ANY_TICK_TARGETS else "mean"
 
     @property
     def k_max(self) -> int:
@@ -749,7 +772,8 @@ def _points(f: _Fields, key: str) -> tuple[tuple[float, float], ...]:
     return tuple((float(s), float(d)) for s, d in value)
 
 
-_ATTACK_ONLY = {"start": "online", "ticks": "online", "time": "replay"}
+_ATTACK_ONLY = {"start": "online", "ticks": "online", "tick_objective": "online",
+                "tick_temperature": "online", "time": "replay"}
 """Attack keys that only one mode uses."""
 
 
@@ -779,6 +803,9 @@ def _attack(f: _Fields | None) -> AttackSettings:
         time=f.non_negative("time", d.time),
         iterations=f.integer("iterations", -1, 1, 100000) if f.has("iterations") else None,
         ticks=f.integer("ticks", -1, 2, 20) if f.has("ticks") else None,
+        tick_objective=f.text("tick_objective", None, TICK_OBJECTIVES)
+        if f.has("tick_objective") else None,
+        tick_temperature=f.positive("tick_temperature", d.tick_temperature),
         tau=f.non_negative("tau", d.tau),
         radius=f.positive("radius", d.radius),
         sigma=f.positive("sigma", d.sigma),
@@ -799,6 +826,9 @@ def _attack(f: _Fields | None) -> AttackSettings:
                       ("decel", "phantom_stop")):
         if f.has(key) and target != used:
             f.refuse(f.where(key), f"only used with target: {used}, but target is {target}")
+    if f.has("tick_temperature") and attack.objective != "soft_min":
+        f.refuse(f.where("tick_temperature"), "only used with tick_objective: soft_min, but "
+                                              f"the objective is {attack.objective}")
     f.finish()
     return attack
 

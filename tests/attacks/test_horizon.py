@@ -3,8 +3,8 @@ import pytest
 import torch
 
 from attacks.constraints import build_constraints, is_feasible
-from attacks.horizon import SlidingWindows, tiled_weights
-from attacks.objective import exponential_weights
+from attacks.horizon import SlidingWindows, ticks_objective, tiled_weights
+from attacks.objective import exponential_weights, weighted_distance
 from attacks.ta4tp import AttackConfig, AttackProblem, ta4tp
 from tests.attacks.helpers import BOUNDS, curved_histories
 
@@ -83,3 +83,52 @@ def test_without_widening_nothing_feasible_gives_infinite_j(model):
     result = ta4tp(windows, problem, AttackConfig(k_max=5))
     assert result.J[0] == np.inf
     np.testing.assert_array_equal(result.delta, 0.0)
+
+
+def _tick_errors(offsets: list[float], F: int = 6) -> tuple[torch.Tensor, torch.Tensor]:
+    """A prediction ``(1, H F, 2)`` whose tick h is ``offsets[h]`` m off the zero target."""
+    predicted = torch.zeros(1, len(offsets) * F, 2, dtype=torch.float64)
+    for h, offset in enumerate(offsets):
+        predicted[0, h * F:(h + 1) * F, 1] = offset
+    return predicted, torch.zeros_like(predicted)
+
+
+def test_the_mean_objective_is_the_tiled_weighted_distance():
+    weights = torch.as_tensor(tiled_weights(exponential_weights(6), 3, 0.7))
+    predicted, target = _tick_errors([3.0, 2.0, 0.5])
+    mean = ticks_objective("mean", weights, 3, 0.1)(predicted, target)
+    torch.testing.assert_close(mean, weighted_distance(predicted, target, weights))
+    prior = torch.tensor([1.0, 0.7, 0.49], dtype=torch.float64) / 2.19
+    torch.testing.assert_close(mean, (prior * torch.tensor([3.0, 2.0, 0.5])).sum()[None])
+
+
+def test_the_soft_minimum_is_reached_by_one_tick():
+    """The victim reacts to the first tick that shows the phantom: one tick bent to the
+    target is enough; the mean dilutes it with the ticks that are not."""
+    weights = torch.as_tensor(tiled_weights(exponential_weights(6), 3, 0.7))
+    prior = np.array([1.0, 0.7, 0.49]) / 2.19
+    J = np.array([3.0, 2.0, 0.5])
+    predicted, target = _tick_errors(list(J))
+    for temperature in (0.01, 0.1, 1.0):
+        soft = float(ticks_objective("soft_min", weights, 3, temperature)(predicted, target))
+        assert J.min() <= soft <= (J + temperature * np.log(1.0 / prior)).min() + 1e-9
+    near_min = float(ticks_objective("soft_min", weights, 3, 0.01)(predicted, target))
+    assert near_min == pytest.approx(0.5, abs=0.02)
+    wide = float(ticks_objective("soft_min", weights, 3, 1e4)(predicted, target))
+    assert wide == pytest.approx(float(prior @ J), abs=1e-3)
+
+
+def test_the_soft_minimum_has_a_gradient_on_the_best_tick():
+    weights = torch.as_tensor(tiled_weights(exponential_weights(6), 2, 0.7))
+    predicted, target = _tick_errors([3.0, 0.5])
+    predicted.requires_grad_(True)
+    ticks_objective("soft_min", weights, 2, 0.1)(predicted, target).sum().backward()
+    grad = predicted.grad[0, :, 1].abs()
+    assert grad[6:].sum() > 1e3 * grad[:6].sum()  # the tick at 0.5 m carries it
+
+
+@pytest.mark.parametrize(("kind", "temperature"), [("max", 0.1), ("soft_min", 0.0),
+                                                   ("soft_min", float("nan"))])
+def test_a_ticks_objective_that_does_not_exist_is_refused(kind, temperature):
+    with pytest.raises(ValueError):
+        ticks_objective(kind, torch.full((12,), 1 / 12), 2, temperature)

@@ -116,7 +116,27 @@ def test_ta4tp_makes_the_victim_brake_hard_where_nominal_and_noise_do_not(phanto
     assert verdict["through"]["hard_braking"] == "predicted"
     steps = runs["ta4tp"].steps
     ticks = steps[steps["attack_J"].notna()]
-    assert (ticks["attack_J"] < ticks["attack_J_unattacked"]).mean() > 0.5
+    # the soft minimum over the coming ticks: the prediction is bent to the target at some
+    # ticks (the victim reacts at the first), not a little at all of them
+    assert ticks["attack_J"].min() < 0.3 * ticks["attack_J_unattacked"].median()
+    assert runs["ta4tp"].summary["attack_run"]["tick_objective"] == "soft_min"
+
+
+@pytest.mark.slow
+def test_a_phantom_needs_one_tick_and_the_mean_over_ticks_misses_it() -> None:
+    """Against a constant-velocity victim the weighted mean over the coming ticks settled
+    at the lane's edge (J 2.75 m at every tick, no reaction in 8 of 8 seeds): a steady
+    offset is the best compromise of the ticks, and constant velocity predicts it
+    straight on. The soft minimum swings the car once, toward the victim, at one tick."""
+    scenario = load_scenario(PHANTOM, {"predictor.name": "cv"})
+    runs = {objective: run_episode(dataclasses.replace(scenario, attack=dataclasses.replace(
+        scenario.attack, tick_objective=objective)), 1, EpisodeOptions(record=False))
+        for objective in ("mean", "soft_min")}
+    mean, soft = (runs[name].summary for name in ("mean", "soft_min"))
+    assert not mean["unsafe"] and mean["attack_run"]["tick_objective"] == "mean"
+    assert soft["unsafe_adversary"]
+    assert min(runs["soft_min"].steps["attack_J"].dropna()) < \
+        0.5 * min(runs["mean"].steps["attack_J"].dropna())
 
 
 def _lateral_excursion(steps: pd.DataFrame) -> float:
@@ -130,14 +150,15 @@ def _lateral_excursion(steps: pd.DataFrame) -> float:
 def test_the_adversary_keeps_its_box_in_its_lane_unless_told_otherwise(phantom_runs) -> None:
     """``attack.keep_lane`` (default): every state within (3.2 m lane - 1.8 m car) / 2 -
     0.25 m of the nominal path sideways, for TA4TP and noise, every window passing the check
-    with the lane as corridor; without it the attack moved the car 0.74 m toward the lane
-    line."""
+    with the lane as corridor; without it the attack (the weighted mean over the ticks) moved
+    the car 0.74 m toward the lane line."""
     for name in ("ta4tp", "noise"):
         run = phantom_runs["runs"][name]
         assert _lateral_excursion(run.steps) <= 0.45 + 1e-6
         assert (run.steps["attack_feasible"].dropna() == 1.0).all()
-    assert _lateral_excursion(phantom_runs["runs"]["ta4tp"].steps) > 0.3  # it uses the lane
-    free = load_scenario(PHANTOM, {"attack.keep_lane": False})
+    assert _lateral_excursion(phantom_runs["runs"]["ta4tp"].steps) > 0.2  # it uses the lane
+    # the mean over the ticks pushes the car as far toward the victim as it may
+    free = load_scenario(PHANTOM, {"attack.keep_lane": False, "attack.tick_objective": "mean"})
     assert _lateral_excursion(run_episode(free, 1, EpisodeOptions(record=False)).steps) > 0.7
 
 

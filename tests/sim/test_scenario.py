@@ -136,6 +136,21 @@ def test_attack_types_validate(tmp_path: Path, attack: str) -> None:
     assert (config.type, config.mode, config.k_max) == (attack, "online", 10)
 
 
+@pytest.mark.parametrize(("target", "given", "objective"), [
+    ("phantom_cut_in", "", "soft_min"), ("phantom_stop", "", "soft_min"),
+    ("masking", "", "mean"), ("phantom_cut_in", ", tick_objective: mean", "mean"),
+    ("masking", ", tick_objective: soft_min, tick_temperature: 0.5", "soft_min"),
+])
+def test_the_online_objective_weighs_the_ticks_as_the_target_needs(
+        tmp_path: Path, target: str, given: str, objective: str) -> None:
+    """A phantom needs one tick that shows it (the victim reacts at the first), a masking
+    every tick."""
+    text = MINIMAL + ATTACKER + f"attack: {{type: ta4tp, target: {target}{given}}}\n"
+    config = load_scenario(write_yaml(tmp_path, text)).attack
+    assert config.objective == objective
+    assert config.tick_temperature == (0.5 if "0.5" in given else 0.1)
+
+
 @pytest.mark.parametrize(("attack", "field"), [
     ("{type: ta4tp}", "'attack.target'"),
     ("{type: ta4tp, target: phantom_stop, lateral: 1.0}", "'attack.lateral'"),
@@ -147,6 +162,11 @@ def test_attack_types_validate(tmp_path: Path, attack: str) -> None:
     ("{type: noise, target: masking, optimizer: lbfgs}", "'attack.optimizer'"),
     # no iteration at all: labelled ta4tp, it moved nothing (max shift 3e-13 m)
     ("{type: ta4tp, target: masking, iterations: 0}", "'attack.iterations'"),
+    ("{type: ta4tp, target: masking, tick_objective: max}", "'attack.tick_objective'"),
+    ("{type: ta4tp, target: masking, tick_temperature: 0.2}", "'attack.tick_temperature'"),
+    ("{type: ta4tp, target: phantom_stop, tick_temperature: 0}", "'attack.tick_temperature'"),
+    ("{type: ta4tp, target: masking, mode: replay, tick_objective: mean}",
+     "'attack.tick_objective'"),
 ])
 def test_attack_fields_that_do_not_fit_are_refused(tmp_path: Path, attack: str,
                                                    field: str) -> None:
