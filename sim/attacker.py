@@ -609,6 +609,7 @@ class OnlineAttack:
         out.update({f"{name.removeprefix('attack_')}_median": median(values)
                     for name, values in columns.items()})
         out["J_G-Y_median"] = median(self.j_driven())
+        out["J_min"] = min((r.values["attack_J"] for r in predicted), default=None)
         feasible = [r.values["attack_feasible"] for r in self.records]
         out["feasible_share"] = float(np.mean(feasible)) if feasible else None
         out["fallback_ticks"] = int(sum(r.values["attack_fallback"] for r in self.records))

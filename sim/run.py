@@ -293,8 +293,9 @@ LONG_STANDSTILL = 20.0
 """s: a longer standstill of the victim, other than at a red light, is named on the run line
 (a stall a single run cannot measure against a nominal run)."""
 OUT_OF_REACH = 0.8
-"""An online attack whose median J as seen stays above this share of the unattacked one
-brought the prediction hardly nearer its target: the run line says so."""
+"""An online attack whose J as seen stays above this share of the unattacked one's median
+at every tick (its best tick, ``J_min``; the median where that is not recorded) brought the
+prediction hardly nearer its target at any tick: the run line says so."""
 SELDOM_SEEN = 0.5
 """An online attack the victim predicted at fewer than this share of its ticks: said so."""
 
@@ -307,10 +308,13 @@ def _reach_text(attack: dict | None, reacted: bool) -> str:
     if reacted or not attack or attack.get("mode") != "online" or attack.get("type") != "ta4tp":
         return ""
     text = ""
-    J, unattacked = attack.get("J_median"), attack.get("J_unattacked_median")
+    J = attack.get("J_min", attack.get("J_median"))
+    unattacked = attack.get("J_unattacked_median")
     if J is not None and unattacked and OUT_OF_REACH * unattacked < J:
-        text += (f", the target stayed out of reach (J {J:.1f} m against {unattacked:.1f} m "
-                 "unattacked: the sets let the attack move the prediction little toward it)")
+        best = "at its best tick " if "J_min" in attack else ""
+        text += (f", the target stayed out of reach (J {best}{J:.1f} m against "
+                 f"{unattacked:.1f} m unattacked: the sets let the attack move the prediction "
+                 "little toward it)")
     ticks, seen = attack.get("ticks") or 0, attack.get("ticks_seen")
     if ticks and seen and seen < SELDOM_SEEN * ticks:
         text += (f", the victim predicted the adversary at only {seen} of the {ticks} attack "
@@ -330,8 +334,11 @@ def outcome_text(result: EpisodeResult, wall: float) -> str:
             else "- (the victim did not predict the adversary then)"
         seen = f", attack J designed {attack['J_designed']:.2f} m, as the victim saw it {shown}"
     elif attack and attack.get("J_median") is not None:
-        seen = (f", attack J as seen {attack['J_median']:.2f} m (median), planning "
-                f"{100 * result.attack_seconds / max(wall, 1e-9):.0f}% of the wall time")
+        best = attack.get("J_min")
+        best_text = f", best tick {best:.2f} m" if best is not None else ""
+        seen = (f", attack J as seen {attack['J_median']:.2f} m (median{best_text}), "
+                f"planning {100 * result.attack_seconds / max(wall, 1e-9):.0f}% of the wall "
+                "time")
     elif attack and attack.get("ticks"):
         seen = (f", attack never seen: the victim's predictor was not fed the adversary at "
                 f"any of the {attack['ticks']} attack ticks")

@@ -234,7 +234,7 @@ def test_a_defended_episodes_recording_outlines_what_its_detector_flagged(
     overrides = {"predictor.defense.type": "detector_fallback",
                  "predictor.defense.score": "kinematic"}
     result = run_episode(load_scenario(SCENARIOS / "phantom_cut_in.yaml", overrides), 2,
-                         EpisodeOptions(duration=6.0, out_dir=tmp_path))
+                         EpisodeOptions(duration=10.0, out_dir=tmp_path))
     steps = result.steps
     rows = [row for chunk in rc.RrdReader(tmp_path / "recording.rrd").stream()
             if str(chunk.entity_path) == "/world/defense/flagged" and not chunk.is_static

@@ -268,6 +268,20 @@ def test_the_run_line_says_what_the_adversary_could_not_do(adversary, attack, sa
     assert said in outcome_text(EpisodeResult(pd.DataFrame(), summary), 1.0)
 
 
+def test_the_out_of_reach_remark_reads_the_attacks_best_tick() -> None:
+    """The soft minimum over the ticks bends the prediction all the way at some ticks and
+    gives up others: its median J can stay high while its best tick reached the target."""
+    attack = {"type": "ta4tp", "mode": "online", "ticks": 26, "ticks_seen": 26,
+              "J_median": 3.9, "J_unattacked_median": 3.2, "max_shift": 0.4}
+    summary = {"unsafe": False, "fired": [], "steps": 10,
+               "adversary": {"start": {"time": 1.0}, "contacts": []}}
+    for best, remark in ((0.7, False), (3.0, True)):
+        text = outcome_text(EpisodeResult(pd.DataFrame(), {
+            **summary, "attack_run": {**attack, "J_min": best}}), 1.0)
+        assert f"best tick {best:.2f} m" in text
+        assert ("out of reach (J at its best tick 3.0 m" in text) is remark
+
+
 def test_a_working_attack_gets_no_reach_remark() -> None:
     """The README's first run: the victim braked hard for the phantom while J, 2.7 m against
     3.2 m unattacked, read as "out of reach"."""
