@@ -1,4 +1,4 @@
-"""Boxes keep to their path's or lane's heading where SUMO's angle is an artefact.
+"""Boxes that turn only as a car can, where SUMO's angle is a lane-change artefact.
 
 A car cannot turn or slide sideways without rolling. SUMO's lane change (a lane-change
 duration, no sub-lane model) moves a vehicle sideways even at speed 0 and turns its angle
@@ -6,7 +6,7 @@ with the sideways motion, and once the change is over a vehicle that stands, or 
 off, keeps that angle for seconds. On a real street (a victim standing nose to nose with
 an oncoming tram on a shared lane, then changing lanes) the victim's box stood 28 degrees
 off its lane, its rear corner in the tram's lane, and our box check reported a collision
-SUMO never had. SUMO's own traffic does the same: on Berlin's Dorpfeldstrasse (SUMO's
+SUMO never had. SUMO's own traffic does the same: on Berlin's Dorpfeldstrasse (DLR's SUMO
 scenario of the street) 28 cars and bicycles in 15 minutes stood 30 to 58 degrees off
 their lanes for up to 18 s after a lane change begun at standstill, a car's rear corner
 2.8 m to the side, in the next lane.

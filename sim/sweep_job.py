@@ -71,19 +71,54 @@ def remove_left_folders(pid: int) -> None:
         shutil.rmtree(left, ignore_errors=True)
 
 
-def remove_orphan_folders() -> None:
-    """The temporary job folders of workers that are gone (a Ray task cancelled with its
-    worker cannot remove its own); those of live processes stay."""
-    for left in Path(tempfile.gettempdir()).glob("ta4tp-job-*-*"):
-        pid = left.name.removeprefix("ta4tp-job-").split("-", 1)[0]
-        if not pid.isdigit():
-            continue
-        try:
-            os.kill(int(pid), 0)
-        except ProcessLookupError:
-            shutil.rmtree(left, ignore_errors=True)
-        except PermissionError:  # another user's live process
-            continue
+WORKER_EXIT_GRACE = 15.0
+"""s the folders of Ray workers still exiting after the shutdown are waited for (a loaded
+machine took seconds to end them)."""
+
+
+def _running(pid: int) -> bool:
+    """Whether process ``pid`` runs (a zombie has ended)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's live process
+        return True
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return True  # no /proc: trust the signal
+    return stat.rpartition(")")[2].split()[0] != "Z"
+
+
+def _ray_worker(pid: int) -> bool:
+    """Whether process ``pid`` is a Ray worker (its command line is ``ray::...``)."""
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes().startswith(b"ray::")
+    except OSError:
+        return False
+
+
+def remove_orphan_folders(grace: float = WORKER_EXIT_GRACE) -> None:
+    """The temporary job folders of workers that are gone (a Ray task ended with its worker
+    cannot remove its own), waiting up to ``grace`` s for Ray workers still exiting; those
+    of other live processes stay."""
+    deadline = time.monotonic() + grace
+    pending = list(Path(tempfile.gettempdir()).glob("ta4tp-job-*-*"))
+    while pending:
+        waiting = []
+        for left in pending:
+            pid = left.name.removeprefix("ta4tp-job-").split("-", 1)[0]
+            if not pid.isdigit():
+                continue
+            if not _running(int(pid)):
+                shutil.rmtree(left, ignore_errors=True)
+            elif _ray_worker(int(pid)):
+                waiting.append(left)
+        if not waiting or time.monotonic() >= deadline:
+            return
+        pending = waiting
+        time.sleep(0.1)
 
 
 def run_job(job: Job) -> JobOutcome:

@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from sim.sweep import SweepFolder, main
-from sim.sweep_job import EXIT_CRASHED, JobOutcome, run_job
+from sim.sweep_job import EXIT_CRASHED, JobOutcome, remove_orphan_folders, run_job
 from sim.sweep_spec import load_sweep
 from tests.sim.conftest import MINIMAL, REPO
 
@@ -272,3 +272,25 @@ def test_sigterm_stops_a_ray_sweep_as_documented(tmp_path: Path) -> None:
         assert list(tmp.glob("ta4tp-job-*")) == []
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def test_orphan_job_folders_of_ended_workers_go_and_live_ones_stay(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A Ray worker killed at the shutdown cannot remove its job folder; on a loaded machine
+    one was still exiting (a zombie, or not yet ended) when the driver looked, and its folder
+    stayed behind in the temporary folder."""
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    ended = subprocess.Popen([sys.executable, "-c", "pass"])
+    ended.wait()
+    zombie = subprocess.Popen([sys.executable, "-c", "pass"])
+    deadline = time.monotonic() + 30
+    while Path(f"/proc/{zombie.pid}/stat").read_text().rpartition(")")[2].split()[0] != "Z":
+        assert time.monotonic() < deadline
+        time.sleep(0.05)
+    folders = {name: tmp_path / f"ta4tp-job-{pid}-x" for name, pid in
+               (("ended", ended.pid), ("zombie", zombie.pid), ("live", os.getpid()))}
+    for folder in folders.values():
+        folder.mkdir()
+    remove_orphan_folders(grace=0.0)
+    assert {name for name, folder in folders.items() if folder.exists()} == {"live"}
+    zombie.wait()
