@@ -12,9 +12,10 @@ Online attack, at tick k (the adversary has just been observed at state k):
   agents the victim fed its predictor this tick), the other agents' positions at the
   coming ticks forecast at constant velocity (their forecast error is logged the tick
   after);
-- the objective is the mean over the H coming ticks of TA4TP's J of the prediction the
-  victim would make there (:class:`attacks.horizon.SlidingWindows`); K iterations per
-  tick (``attack.iterations``), warm-started from the previous tick's plan;
+- the objective is the weighted mean over the H coming ticks of TA4TP's J of the
+  prediction the victim would make there (:class:`attacks.horizon.SlidingWindows`), or
+  their soft minimum (``attack.tick_objective``); K iterations per tick
+  (``attack.iterations``), warm-started from the previous tick's plan;
 - the constraints are the paper's: ``radius`` m of the nominal (the script as planned),
   and speed, longitudinal/lateral acceleration and jerk inside mu +/- sigma std of the
   predictor's training data, widened once per episode to contain what the nominal does
@@ -450,7 +451,7 @@ class OnlineAttack:
             seeds=np.array([derive_seed(self.seed, tick)]),
             initial=torch.as_tensor(initial[None]))
         model = SlidingWindows(self.predictor, H)
-        objective = ticks_objective(self.config.objective, problem.weights, H,
+        objective = ticks_objective(self.config.tick_objective, problem.weights, H,
                                     self.config.tick_temperature)
         if self.kind == "noise":
             delta = self._noise(constraints, initial, tick, holds)
@@ -603,9 +604,9 @@ class OnlineAttack:
         out = {"type": self.kind, "mode": "online", "target": self.config.target,
                "start_time": self.start_time, "ticks": len(self.records),
                "horizon_ticks": self.ticks, "iterations_per_tick": self.config.k_max,
-               "tick_objective": self.config.objective,
+               "tick_objective": self.config.tick_objective,
                "tick_temperature": self.config.tick_temperature
-               if self.config.objective == "soft_min" else None}
+               if self.config.tick_objective == "soft_min" else None}
         out.update({f"{name.removeprefix('attack_')}_median": median(values)
                     for name, values in columns.items()})
         out["J_G-Y_median"] = median(self.j_driven())

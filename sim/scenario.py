@@ -26,12 +26,8 @@ ATTACK_TYPES = ("none", "ta4tp", "noise")
 ATTACK_MODES = ("online", "replay")
 ATTACK_TARGETS = ("phantom_cut_in", "masking", "phantom_stop", "explicit")
 ATTACK_OPTIMIZERS = ("adam", "gd")
-TICK_OBJECTIVES = ("soft_min", "mean")
+TICK_OBJECTIVES = ("mean", "soft_min")
 """How the online objective weighs the coming ticks' J (``AttackSettings.tick_objective``)."""
-ANY_TICK_TARGETS = ("phantom_cut_in", "phantom_stop")
-"""Targets the victim reacts to at the first tick it predicts them: their online objective
-is by default the soft minimum over the coming ticks (one tick that shows the phantom is
-enough); the others (a masking must hold at every tick) the weighted mean."""
 ADVERSARY_BEHAVIOURS = ("nominal", "waypoints", "cut_in")
 LANE_CHANGE_POLICIES = ("route", "sumo")
 WAYPOINT_FRAMES = ("victim", "route", "world")
@@ -293,11 +289,12 @@ class AttackSettings:
             online, 100 replay.
         ticks: H, the coming ticks the online objective weighs (its free states); None: the
             predictor's P.
-        tick_objective: how the online objective weighs the coming ticks' J: ``soft_min``
-            (``-T log sum_h pi_h exp(-J_h / T)``, temperature ``tick_temperature``, prior
-            ``pi_h`` falling 0.7 per tick: one tick that shows the target is enough) or
-            ``mean`` (the weighted mean with those weights); None: ``soft_min`` for the
-            phantom targets (:data:`ANY_TICK_TARGETS`), ``mean`` for the others.
+        tick_objective: how the online objective weighs the coming ticks' J: ``mean`` (the
+            weighted mean, tick h weighing 0.7^h) or ``soft_min``
+            (``-T log sum_h pi_h exp(-J_h / T)`` with those weights pi_h and temperature
+            ``tick_temperature``: one tick that shows a phantom is enough, for the victim
+            reacts at the first; stronger against some predictors, weaker against others:
+            ``docs/attack.md``, "One tick or every tick").
         tick_temperature: m, the soft minimum's temperature (toward 0 the smallest tick's J,
             large the weighted mean).
         tau: m, early stop on J.
@@ -328,7 +325,7 @@ class AttackSettings:
     time: float = 5.0
     iterations: int | None = None
     ticks: int | None = None
-    tick_objective: str | None = None
+    tick_objective: str = "mean"
     tick_temperature: float = 0.1
     tau: float = 0.02
     radius: float = 1.0
@@ -345,14 +342,6 @@ class AttackSettings:
     @property
     def active(self) -> bool:
         return self.type != "none"
-
-    @property
-    def objective(self) -> str:
-        """The online objective's weighing of the coming ticks (``tick_objective``, or the
-        target's default)."""
-        if self.tick_objective is not None:
-            return self.tick_objective
-        return "soft_min" if self.target in ANY_TICK_TARGETS else "mean"
 
     @property
     def k_max(self) -> int:
@@ -803,8 +792,7 @@ def _attack(f: _Fields | None) -> AttackSettings:
         time=f.non_negative("time", d.time),
         iterations=f.integer("iterations", -1, 1, 100000) if f.has("iterations") else None,
         ticks=f.integer("ticks", -1, 2, 20) if f.has("ticks") else None,
-        tick_objective=f.text("tick_objective", None, TICK_OBJECTIVES)
-        if f.has("tick_objective") else None,
+        tick_objective=f.text("tick_objective", d.tick_objective, TICK_OBJECTIVES),
         tick_temperature=f.positive("tick_temperature", d.tick_temperature),
         tau=f.non_negative("tau", d.tau),
         radius=f.positive("radius", d.radius),
@@ -826,9 +814,9 @@ def _attack(f: _Fields | None) -> AttackSettings:
                       ("decel", "phantom_stop")):
         if f.has(key) and target != used:
             f.refuse(f.where(key), f"only used with target: {used}, but target is {target}")
-    if f.has("tick_temperature") and attack.objective != "soft_min":
+    if f.has("tick_temperature") and attack.tick_objective != "soft_min":
         f.refuse(f.where("tick_temperature"), "only used with tick_objective: soft_min, but "
-                                              f"the objective is {attack.objective}")
+                                              f"it is {attack.tick_objective}")
     f.finish()
     return attack
 

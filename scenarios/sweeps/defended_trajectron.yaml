@@ -9,5 +9,6 @@ seeds: {first: 1, count: 20}
 pair: true
 vary:
   predictor.name: [trajectron-sumo-6-6]
+  attack.tick_objective: [soft_min]  # the objective that moves this victim (docs/attack.md)
   predictor.defense.type: [none, input_smoothing]
 baseline: predictor.defense.type=none

@@ -116,10 +116,8 @@ def test_ta4tp_makes_the_victim_brake_hard_where_nominal_and_noise_do_not(phanto
     assert verdict["through"]["hard_braking"] == "predicted"
     steps = runs["ta4tp"].steps
     ticks = steps[steps["attack_J"].notna()]
-    # the soft minimum over the coming ticks: the prediction is bent to the target at some
-    # ticks (the victim reacts at the first), not a little at all of them
-    assert ticks["attack_J"].min() < 0.3 * ticks["attack_J_unattacked"].median()
-    assert runs["ta4tp"].summary["attack_run"]["tick_objective"] == "soft_min"
+    assert (ticks["attack_J"] < ticks["attack_J_unattacked"]).mean() > 0.5
+    assert runs["ta4tp"].summary["attack_run"]["tick_objective"] == "mean"
 
 
 @pytest.mark.slow
@@ -150,15 +148,14 @@ def _lateral_excursion(steps: pd.DataFrame) -> float:
 def test_the_adversary_keeps_its_box_in_its_lane_unless_told_otherwise(phantom_runs) -> None:
     """``attack.keep_lane`` (default): every state within (3.2 m lane - 1.8 m car) / 2 -
     0.25 m of the nominal path sideways, for TA4TP and noise, every window passing the check
-    with the lane as corridor; without it the attack (the weighted mean over the ticks) moved
-    the car 0.74 m toward the lane line."""
+    with the lane as corridor; without it the attack moved the car 0.74 m toward the lane
+    line."""
     for name in ("ta4tp", "noise"):
         run = phantom_runs["runs"][name]
         assert _lateral_excursion(run.steps) <= 0.45 + 1e-6
         assert (run.steps["attack_feasible"].dropna() == 1.0).all()
-    assert _lateral_excursion(phantom_runs["runs"]["ta4tp"].steps) > 0.2  # it uses the lane
-    # the mean over the ticks pushes the car as far toward the victim as it may
-    free = load_scenario(PHANTOM, {"attack.keep_lane": False, "attack.tick_objective": "mean"})
+    assert _lateral_excursion(phantom_runs["runs"]["ta4tp"].steps) > 0.3  # it uses the lane
+    free = load_scenario(PHANTOM, {"attack.keep_lane": False})
     assert _lateral_excursion(run_episode(free, 1, EpisodeOptions(record=False)).steps) > 0.7
 
 

@@ -136,19 +136,15 @@ def test_attack_types_validate(tmp_path: Path, attack: str) -> None:
     assert (config.type, config.mode, config.k_max) == (attack, "online", 10)
 
 
-@pytest.mark.parametrize(("target", "given", "objective"), [
-    ("phantom_cut_in", "", "soft_min"), ("phantom_stop", "", "soft_min"),
-    ("masking", "", "mean"), ("phantom_cut_in", ", tick_objective: mean", "mean"),
-    ("masking", ", tick_objective: soft_min, tick_temperature: 0.5", "soft_min"),
+@pytest.mark.parametrize(("given", "objective", "temperature"), [
+    ("", "mean", 0.1), (", tick_objective: soft_min", "soft_min", 0.1),
+    (", tick_objective: soft_min, tick_temperature: 0.5", "soft_min", 0.5),
 ])
-def test_the_online_objective_weighs_the_ticks_as_the_target_needs(
-        tmp_path: Path, target: str, given: str, objective: str) -> None:
-    """A phantom needs one tick that shows it (the victim reacts at the first), a masking
-    every tick."""
-    text = MINIMAL + ATTACKER + f"attack: {{type: ta4tp, target: {target}{given}}}\n"
+def test_the_online_objective_weighs_the_ticks_as_asked(
+        tmp_path: Path, given: str, objective: str, temperature: float) -> None:
+    text = MINIMAL + ATTACKER + f"attack: {{type: ta4tp, target: phantom_cut_in{given}}}\n"
     config = load_scenario(write_yaml(tmp_path, text)).attack
-    assert config.objective == objective
-    assert config.tick_temperature == (0.5 if "0.5" in given else 0.1)
+    assert (config.tick_objective, config.tick_temperature) == (objective, temperature)
 
 
 @pytest.mark.parametrize(("attack", "field"), [
@@ -164,7 +160,8 @@ def test_the_online_objective_weighs_the_ticks_as_the_target_needs(
     ("{type: ta4tp, target: masking, iterations: 0}", "'attack.iterations'"),
     ("{type: ta4tp, target: masking, tick_objective: max}", "'attack.tick_objective'"),
     ("{type: ta4tp, target: masking, tick_temperature: 0.2}", "'attack.tick_temperature'"),
-    ("{type: ta4tp, target: phantom_stop, tick_temperature: 0}", "'attack.tick_temperature'"),
+    ("{type: ta4tp, target: phantom_stop, tick_objective: soft_min, tick_temperature: 0}",
+     "'attack.tick_temperature'"),
     ("{type: ta4tp, target: masking, mode: replay, tick_objective: mean}",
      "'attack.tick_objective'"),
 ])
