@@ -65,6 +65,8 @@ class EpisodeRecord:
         error: why the run stopped early, else None.
         error_kind: ``sumo`` or ``input`` when ``error`` is set.
         versions: package versions (default: those installed).
+        overrides: dotted scenario field -> value set over the file's (``sim.run --set``, a
+            sweep's variant); empty: the file as it is.
     """
 
     scenario: str
@@ -76,13 +78,15 @@ class EpisodeRecord:
     error: str | None = None
     error_kind: str | None = None
     versions: dict[str, str] = field(default_factory=versions)
+    overrides: dict[str, Any] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
         """The file's object (checked with :func:`validate`)."""
         header = {"schema_version": SCHEMA_VERSION, "scenario": self.scenario,
                   "scenario_file": self.scenario_file, "seed": self.seed,
                   "versions": self.versions, "predictor": self.predictor,
-                  "attack": self.attack, "error": self.error, "error_kind": self.error_kind}
+                  "attack": self.attack, "error": self.error, "error_kind": self.error_kind,
+                  "overrides": self.overrides}
         clash = sorted(set(header) & set(self.summary))
         if clash:
             raise ValueError(f"the summary repeats header fields: {', '.join(clash)}")

@@ -1,4 +1,5 @@
-"""``python -m sim.run SCENARIO.yaml [--out DIR] [--seed N] [--duration S] [--no-record] [--pair]``.
+"""``python -m sim.run SCENARIO.yaml [--out DIR] [--seed N] [--duration S] [--no-record] [--pair]
+[--set FIELD=VALUE ...]``.
 
 Runs one closed-loop episode headless and writes into ``DIR/<name>-seed<N>/``:
 ``recording.rrd`` (Rerun, unless ``--no-record``), ``steps.parquet`` (one row
@@ -9,6 +10,9 @@ output ``sumo-ssm.xml`` (cross-checks; these carry SUMO's timestamps).
 With ``--pair`` it runs the scenario as ``nominal``, ``noise`` and ``ta4tp`` (replay mode:
 ``nominal`` and ``ta4tp``) with the same seed into sub-folders of that folder and writes
 ``pair.json`` and ``pair.md`` beside them (:mod:`sim.pair`).
+``--set FIELD=VALUE`` (repeatable) sets a dotted scenario field over the file's (a YAML
+value); the folder is then ``DIR/<name>__<field>=<value>...-seed<N>/`` and ``episode.json``
+records the fields in ``overrides``.
 The run writes into a fresh folder beside ``DIR/<name>-seed<N>/`` and moves it into place
 whole when it ends (:mod:`sim.run_folder`), so every file there belongs to one run; a
 second run writing the same folder at the same time is refused. Ctrl-C or SIGTERM ends
@@ -36,8 +40,10 @@ import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
+import yaml
 from tqdm import tqdm
 
 from predictors.files import write_atomic
@@ -48,14 +54,16 @@ from sim.pair import PAIR_RUNS, run_scenario, write_pair
 from sim.run_folder import FolderBusyError, RunFolder
 from sim.scenario import Scenario, ScenarioError, load_scenario
 from sim.sumo_inputs import BuildError
+from sim.sweep_spec import variant_label
 from sim.world import SumoError
 
 EXIT_SUMO_ERROR, EXIT_BAD_INPUT, EXIT_WRITE_FAILED, EXIT_INTERRUPTED = 1, 2, 3, 130
 
 
 def write_outputs(run_dir: Path, scenario: Scenario, scenario_arg: str, seed: int,
-                  result: EpisodeResult) -> None:
-    """Write ``steps.parquet`` and ``episode.json`` atomically into ``run_dir``."""
+                  result: EpisodeResult, overrides: dict[str, Any] | None = None) -> None:
+    """Write ``steps.parquet`` and ``episode.json`` atomically into ``run_dir``
+    (``overrides``: the fields set over the scenario file's, recorded with it)."""
     steps: pd.DataFrame = result.steps
     write_atomic(run_dir / "steps.parquet", lambda p: steps.to_parquet(p, index=False))
     predictor = scenario.predictor
@@ -63,7 +71,7 @@ def write_outputs(run_dir: Path, scenario: Scenario, scenario_arg: str, seed: in
         scenario=scenario.name, scenario_file=scenario_arg, seed=seed,
         predictor=str(predictor.checkpoint) if predictor.checkpoint else predictor.name,
         attack=scenario.attack.type, summary=result.summary, error=result.error,
-        error_kind=result.error_kind))
+        error_kind=result.error_kind, overrides=dict(overrides or {})))
 
 
 class StopRequest:
@@ -117,14 +125,29 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--pair", action="store_true",
                         help="run nominal, noise and ta4tp with the same seed and compare them "
                              "(pair.json, pair.md)")
-    return parser.parse_args(argv)
+    parser.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                        help="set a scenario field over the file's (a dotted path, a YAML "
+                             "value; repeatable), e.g. --set attack.tick_objective=soft_min; "
+                             "the run folder's name and episode.json say so")
+    args = parser.parse_args(argv)
+    args.overrides = {}
+    for text in args.set:
+        field, equals, value = text.partition("=")
+        if not equals or not field.strip() or " " in field.strip():
+            parser.error(f"--set: expected FIELD=VALUE (a dotted scenario field, e.g. "
+                         f"attack.tick_objective=soft_min), got {text!r}")
+        try:
+            args.overrides[field.strip()] = yaml.safe_load(value)
+        except yaml.YAMLError as err:
+            parser.error(f"--set {field.strip()}: the value {value!r} is not YAML ({err})")
+    return args
 
 
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     _enable_fault_handler()
     try:
-        scenario = load_scenario(args.scenario)
+        scenario = load_scenario(args.scenario, args.overrides)
         if args.duration is not None and not (math.isfinite(args.duration) and args.duration > 0):
             raise ScenarioError(f"--duration: expected a number > 0, got {args.duration}")
         if args.seed is not None and not 0 <= args.seed < 2**31:
@@ -138,7 +161,9 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_BAD_INPUT
     seed = scenario.seed if args.seed is None else args.seed
     duration = scenario.duration if args.duration is None else args.duration
-    run_dir = (args.out or scenario.output.dir) / f"{scenario.name}-seed{seed}"
+    label = variant_label(args.overrides)
+    run_dir = (args.out or scenario.output.dir) / \
+        f"{scenario.name}{'__' + label if label else ''}-seed{seed}"
     try:
         run_dir.parent.mkdir(parents=True, exist_ok=True)
     except OSError as err:
@@ -216,6 +241,7 @@ def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
         return max(statuses), written
     episodes = {name: read_episode(staging / name / EPISODE_FILE) for name in runs}
     header = {"scenario": scenario.name, "scenario_file": args.scenario, "seed": seed,
+              "overrides": args.overrides,
               "predictor": episodes["nominal"]["predictor"], "target": scenario.attack.target,
               "defense": scenario.predictor.defense.type}
     pair = write_pair(staging, header, episodes)
@@ -253,15 +279,17 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
         result = run_episode(scenario, seed, options)
     except (ValueError, BuildError) as err:
         print(f"error: {err}", file=sys.stderr)
-        write_failed_start(run_dir, scenario, args.scenario, seed, str(err), "input")
+        write_failed_start(run_dir, scenario, args.scenario, seed, str(err), "input",
+                           args.overrides)
         return EXIT_BAD_INPUT
     except SumoError as err:
         print(f"error: SUMO failed before the episode started: {err}", file=sys.stderr)
-        write_failed_start(run_dir, scenario, args.scenario, seed, str(err), "sumo")
+        write_failed_start(run_dir, scenario, args.scenario, seed, str(err), "sumo",
+                           args.overrides)
         return EXIT_SUMO_ERROR
     finally:
         bar.close()
-    write_outputs(run_dir, scenario, args.scenario, seed, result)
+    write_outputs(run_dir, scenario, args.scenario, seed, result, args.overrides)
     wall = time.perf_counter() - started
     if result.error:
         what = "SUMO failed mid-run" if result.error_kind == "sumo" else "stopped mid-run"
@@ -276,7 +304,7 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
 
 
 def write_failed_start(run_dir: Path, scenario: Scenario, scenario_file: str, seed: int,
-                       error: str, kind: str) -> None:
+                       error: str, kind: str, overrides: dict[str, Any] | None = None) -> None:
     """``episode.json`` of a run that failed before its episode started (``kind``:
     ``input`` or ``sumo``) but left files (SUMO's log): no steps, the error, so that the
     folder says what it is. Nothing when it left none (the folder is not published)."""
@@ -286,7 +314,7 @@ def write_failed_start(run_dir: Path, scenario: Scenario, scenario_file: str, se
                "fired": [], "failed_before_start": True}
     write_episode(run_dir / EPISODE_FILE, EpisodeRecord(
         scenario.name, scenario_file, seed, scenario.predictor.name, scenario.attack.type,
-        summary, error=error, error_kind=kind))
+        summary, error=error, error_kind=kind, overrides=dict(overrides or {})))
 
 
 LONG_STANDSTILL = 20.0

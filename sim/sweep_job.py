@@ -135,7 +135,8 @@ def run_job(job: Job) -> JobOutcome:
                 scenario = load_scenario(job.scenario_file, job.overrides)
                 duration = scenario.duration if job.duration is None else job.duration
                 args = argparse.Namespace(scenario=job.scenario_arg, pair=job.pair,
-                                          no_record=not job.record, out=None)
+                                          no_record=not job.record, out=None,
+                                          overrides=job.overrides)
                 code, _ = run_folder_contents(scenario, args, job.seed, duration, folder,
                                               Path(job.key), _never)
         except ScenarioError as err:  # the scene changed since the sweep was validated

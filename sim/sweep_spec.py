@@ -208,7 +208,9 @@ def _shown(path: Path) -> str:
     return path.as_posix()
 
 
-def _label(variant: dict[str, Any]) -> str:
+def variant_label(variant: dict[str, Any]) -> str:
+    """``axis=value`` parts joined by ``__``, as run folders and sweep keys name a variant
+    (values made plain for a file name)."""
     return "__".join(f"{axis}={_plain(v)}" for axis, v in variant.items())
 
 
@@ -268,7 +270,7 @@ def load_sweep(path: str | Path) -> Sweep:
     duration = _duration(file, data)
     variants = _variants(file, data.get("vary"))
     baseline = _baseline(file, data)
-    labels = [_label(v) for v in variants]
+    labels = [variant_label(v) for v in variants]
     if len(set(labels)) != len(labels):
         raise _fail(file, "vary", "values that stay distinct as folder names "
                                   f"({', '.join(sorted(labels))})")

@@ -321,3 +321,39 @@ def test_a_run_that_fails_before_its_start_leaves_a_folder_that_says_so(tmp_path
     assert episode["failed_before_start"] is True and episode["steps"] == 0
     assert "'adversary.wait_for_gap': no insertion" in episode["error"]
     assert episode["error_kind"] == "input" and (folder / "sumo.log").is_file()
+
+
+def test_set_runs_the_scene_with_a_field_changed_and_says_so(tmp_path: Path) -> None:
+    """Trying the soft minimum, or another predictor, meant editing the scenario file."""
+    path = write_yaml(tmp_path, MINIMAL)
+    args = [str(path), "--out", str(tmp_path), "--duration", "0.5", "--no-record",
+            "--set", "victim.desired_speed=9", "--set", "predictor.name=cv"]
+    assert main(args) == 0
+    (folder,) = tmp_path.glob("*-seed*")
+    assert folder.name == "minimal__victim.desired_speed=9__predictor.name=cv-seed0"
+    episode = json.loads((folder / "episode.json").read_text())
+    assert episode["overrides"] == {"victim.desired_speed": 9, "predictor.name": "cv"}
+    plain = tmp_path / "plain"
+    assert main([str(path), "--out", str(plain), "--duration", "0.5", "--no-record"]) == 0
+    assert json.loads(next(plain.glob("*/episode.json")).read_text())["overrides"] == {}
+
+
+@pytest.mark.parametrize(("given", "said"), [
+    ("attack", "--set: expected FIELD=VALUE"),
+    ("=3", "--set: expected FIELD=VALUE"),
+    ("victim.desired_speed=[1, 2", "is not YAML"),
+])
+def test_a_malformed_set_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture, given: str,
+                                 said: str) -> None:
+    with pytest.raises(SystemExit) as exit_info:
+        main([str(write_yaml(tmp_path, MINIMAL)), "--set", given])
+    assert exit_info.value.code == 2
+    assert said in capsys.readouterr().err
+
+
+def test_a_set_field_the_scenario_does_not_have_exits_2_naming_it(
+        tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    path = write_yaml(tmp_path, MINIMAL)
+    assert main([str(path), "--out", str(tmp_path), "--set", "victim.top_speed=3"]) == 2
+    err = capsys.readouterr().err
+    assert "'victim.top_speed'" in err and str(path) in err

@@ -218,6 +218,16 @@ def test_an_exception_in_an_episode_is_its_outcome_with_traceback(
     assert "Traceback" in outcome.traceback and "crash" in outcome.traceback
 
 
+def test_a_variants_episode_json_records_what_it_set(tmp_path: Path) -> None:
+    sweep = _write_sweep(tmp_path, "scenes: [good.yaml]\nseeds: [1]\nduration: 0.5\n"
+                                   "vary: {victim.desired_speed: [9]}\n")
+    (job,) = load_sweep(sweep).jobs
+    outcome = run_job(job)
+    assert outcome.exit_code == 0, outcome.error
+    episode = json.loads(outcome.files["episode.json"])
+    assert episode["overrides"] == {"victim.desired_speed": 9}
+
+
 @pytest.mark.parametrize(("args", "message"), [
     (["--address", "x:1"], "--address needs --backend ray"),
     (["--retry-failed"], "--retry-failed needs --resume"),
