@@ -87,7 +87,7 @@ _STYLES: dict[str, tuple[float, tuple[int, int, int], float]] = {
     "attack/history": (_PATH_RADIUS, EXECUTED_COLOR, 4.2),
     "attack/prediction": (_PATH_RADIUS, ATTACKED_COLOR, 4.3),
     "attack/unattacked": (_PATH_RADIUS, UNATTACKED_COLOR, 4.3),
-    "defense/flagged": (4 * _BOX_RADIUS, FLAGGED_COLOR, 4.9),
+    "defense/flagged": (4 * _BOX_RADIUS, FLAGGED_COLOR, 1.9),  # beneath every box
     "victim": (2 * _BOX_RADIUS, VICTIM_COLOR, 5.0),
     "adversary": (2 * _BOX_RADIUS, ADVERSARY_COLOR, 5.0),
 }
