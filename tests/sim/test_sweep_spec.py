@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from sim.scenario import load_scenario
 from sim.sweep_spec import SweepError, load_sweep
 from tests.sim.conftest import MINIMAL, REPO
 
@@ -32,15 +33,17 @@ def test_scenes_variants_and_seeds_multiply_into_keyed_jobs(tmp_path: Path) -> N
     assert len({job.key for job in sweep.jobs}) == 8
 
 
-@pytest.mark.parametrize("name", ["closed_loop_attack", "phantom_cut_in_quick",
-                                  "traffic_density", "defended_closed_loop",
-                                  "defended_scene_library", "defended_trajectron"])
+@pytest.mark.parametrize("name", sorted(path.stem for path in SWEEPS.glob("*.yaml")))
 def test_the_shipped_sweeps_are_valid(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every shipped sweep, each variant's scenario validated with its overrides (a field
+    the scenario does not have fails here, not hours into a study)."""
     monkeypatch.chdir(REPO)
     sweep = load_sweep(SWEEPS / f"{name}.yaml")
     assert sweep.jobs and all(job.pair for job in sweep.jobs)
     assert all(job.scenario_arg.startswith("scenarios/") and ".." not in job.scenario_arg
                for job in sweep.jobs)
+    for job in {(job.scenario_file, job.variant_label): job for job in sweep.jobs}.values():
+        load_scenario(job.scenario_file, job.overrides)
 
 
 def test_the_attack_study_is_seven_scenes_by_twenty_seeds() -> None:
