@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import io
 import json
 import os
@@ -165,13 +166,27 @@ def _start_long_run(out: Path, cache: Path) -> subprocess.Popen:
     return run
 
 
+def _signal_tree(run: subprocess.Popen, signum: int) -> None:
+    """``signum`` to ``run`` and every process below it (the episode runs in a forked child
+    in its own process group, which a signal to the parent alone does not stop)."""
+    pids, queue = [], [run.pid]
+    while queue:
+        pid = queue.pop()
+        pids.append(pid)
+        for task in Path(f"/proc/{pid}/task").glob("*/children"):
+            queue.extend(int(child) for child in task.read_text().split())
+    for pid in pids:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(pid, signum)
+
+
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
 def test_a_signal_ends_the_run_with_its_partial_results(
         tmp_path: Path, sumo_cache: Path, signum: int) -> None:
     run = _start_long_run(tmp_path, sumo_cache)
-    run.send_signal(signal.SIGSTOP)  # the signal arrives mid-run, however fast the machine
+    _signal_tree(run, signal.SIGSTOP)  # the signal arrives mid-run, however fast the machine
     run.send_signal(signum)
-    run.send_signal(signal.SIGCONT)
+    _signal_tree(run, signal.SIGCONT)
     _, err = run.communicate(timeout=120)
     assert run.returncode == 130, err
     assert "Traceback" not in err and "interrupted after" in err
@@ -186,13 +201,13 @@ def test_a_signal_ends_the_run_with_its_partial_results(
 
 def test_a_second_run_into_the_same_folder_is_refused(tmp_path: Path, sumo_cache: Path) -> None:
     first = _start_long_run(tmp_path, sumo_cache)
-    first.send_signal(signal.SIGSTOP)  # it holds the folder while the second one tries
+    _signal_tree(first, signal.SIGSTOP)  # it holds the folder while the second one tries
     try:
         second = run_cli(SCENARIOS / "cut_in.yaml", "--out", tmp_path, "--duration", "1",
                          cache=sumo_cache)
     finally:
-        first.send_signal(signal.SIGCONT)
         first.send_signal(signal.SIGINT)
+        _signal_tree(first, signal.SIGCONT)
         first.communicate(timeout=120)
     assert second.returncode == 2
     assert f"is being written by another run (pid {first.pid})" in second.stderr
