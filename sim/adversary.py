@@ -19,6 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from sim.car_following import Obstacle, acc_accel
+from sim.lane_graph import LaneGraph
+from sim.meeting import may_meet
 from sim.path import PathFrame
 from sim.scenario import WAYPOINT_DT, AdversaryConfig, VictimConfig
 from sim.state import WorldState
@@ -219,6 +221,9 @@ class Adversary:
         self._spline: MonotoneCubic | None = None
         self._nominal_spline: MonotoneCubic | None = None
         self._nominal_start = 0.0
+        self.graph: LaneGraph | None = None
+        """The network's lanes: an agent on a road the adversary's does not meet (a bridge)
+        is no leader (:func:`sim.meeting.may_meet`); None: any may be."""
 
     def plan(self, xy: np.ndarray, start_time: float, heading: float) -> None:
         """Start the script: ``(K, 2)`` world waypoints, 2 Hz from ``start_time`` (s);
@@ -359,6 +364,7 @@ class Adversary:
         near = np.linalg.norm(world.xy - world.xy[me], axis=1) < LEADER_SEARCH_RADIUS
         near[me] = False
         rows = np.flatnonzero(near)
+        rows = rows[may_meet(world, self.graph, me, rows)]
         if not len(rows):
             return None
         path = PathFrame(ahead)

@@ -8,7 +8,9 @@ A contact is a pair whose oriented boxes overlap (``source: boxes``) or that SUM
 lists as a collision (``source: sumo``), recorded on its first step; a contact one
 source saw and the other did not within :data:`AGREEMENT_WINDOW` s is a
 disagreement (SUMO misses lateral contacts across lanes; our boxes miss nothing
-SUMO reports between two steps unless the vehicles passed through each other).
+SUMO reports between two steps unless the vehicles passed through each other). Boxes of
+agents on roads that do not meet (one crossing the other on a bridge:
+:func:`sim.meeting.may_meet`) never touch.
 """
 
 from __future__ import annotations
@@ -17,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sim.lane_graph import LaneGraph
+from sim.meeting import may_meet
 from sim.metrics.boxes import box_corners, boxes_overlap
 from sim.state import WorldState
 
@@ -41,8 +45,9 @@ class Contact:
 class ContactLog:
     """Feed every snapshot to :meth:`update`; read :meth:`summary` at the end."""
 
-    def __init__(self, tracked: tuple[str, ...]) -> None:
-        self.tracked = tracked
+    def __init__(self, tracked: tuple[str, ...], graph: LaneGraph | None = None) -> None:
+        """``graph``: the network's lanes, which say whose roads meet (None: everyone's)."""
+        self.tracked, self.graph = tracked, graph
         self.contacts: list[Contact] = []
         self._touching: dict[str, set[tuple[str, str]]] = {"boxes": set(), "sumo": set()}
 
@@ -72,6 +77,7 @@ class ContactLog:
             near = np.hypot(*(world.xy - world.xy[me]).T) < radius + radius[me]
             near[me] = False
             rows = np.flatnonzero(near)
+            rows = rows[may_meet(world, self.graph, me, rows)]
             if not len(rows):
                 continue
             mine = box_corners(world.xy[me], world.yaw[me], world.length[me], world.width[me])

@@ -189,6 +189,7 @@ class _Loop:
         self.vid, self.aid = insertion.victim_id, insertion.adversary_id
         predictor = models.victim
         self.victim = Victim(self.vid, scenario.victim, predictor, self.step_length)
+        self.victim.graph = world.lane_graph
         self.detector = DetectorTally(self.vid, self.aid if scenario.adversary else None) \
             if isinstance(predictor, FallbackOnDetection) else None
         """What the victim's detector defence flagged (None without one)."""
@@ -196,12 +197,15 @@ class _Loop:
         self.history = AgentHistory(predictor.P, scenario.victim.neighbour_radius)
         config = scenario.adversary
         self.adversary = Adversary(self.aid, config) if config is not None else None
+        if self.adversary is not None:
+            self.adversary.graph = world.lane_graph
         self.policy = make_policy(scenario, models.attack, self.adversary, (self.vid, self.aid),
                                   seed, start + duration, design)
         self.adversary_on = False
         """True from the adversary's start on (it may enter after the victim)."""
         self.metrics = build_metrics(scenario.metrics, START_SETTLE)
-        self.contacts = ContactLog((self.vid,) if config is None else (self.vid, self.aid))
+        self.contacts = ContactLog((self.vid,) if config is None else (self.vid, self.aid),
+                                   world.lane_graph)
         self.widths = {lane.id: lane.width for lane in world.road_map.lanes}
         self.rows: list[dict] = []
         self.events: list[dict] = []

@@ -8,6 +8,7 @@ junctions' internal lanes, built only from lanes its vehicle class may use.
 from __future__ import annotations
 
 import functools
+import heapq
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -47,6 +48,8 @@ class LaneInfo:
         disallowed: vehicle classes forbidden.
         length: m, SUMO's length of the lane, in which lane positions count (NaN: the
             shape's).
+        junctions: ids of the junctions it touches: its edge's from and to junctions (a
+            normal lane), the junction it lies in (an internal lane); empty: unknown.
     """
 
     edge: str
@@ -55,6 +58,7 @@ class LaneInfo:
     allowed: frozenset[str]
     disallowed: frozenset[str]
     length: float = math.nan
+    junctions: frozenset[str] = frozenset()
 
     @functools.cached_property
     def shape_length(self) -> float:
@@ -91,6 +95,8 @@ class LaneGraph:
                 self.edge_lanes.setdefault(info.edge, []).append(lane_id)
         self._ahead: dict[str, PathFrame | None] = {}
         self._sides: dict[str, int] = {}
+        self._reach: dict[str, frozenset[str] | None] = {}
+        self._meet: dict[tuple[str, str], bool] = {}
 
     def ahead(self, lane_id: str) -> PathFrame | None:
         """The centre line from the start of ``lane_id`` on, continued over the straightest
@@ -113,6 +119,49 @@ class LaneGraph:
                     reach += self.lanes[lane].shape_length
                 self._ahead[lane_id] = PathFrame(clean_polyline(np.concatenate(points)))
         return self._ahead[lane_id]
+
+    def reach(self, lane_id: str) -> frozenset[str] | None:
+        """The junctions an agent on ``lane_id`` touches now or soon: the lane's own and
+        those of every lane it may drive onto (any connection, internal lanes included)
+        within :data:`CONTINUATION` m beyond its end; cached. None when unknown (a lane not
+        in the graph, or one whose junctions were not read)."""
+        if lane_id not in self._reach:
+            info = self.lanes.get(lane_id)
+            reach = None
+            if info is not None and info.junctions:
+                found, seen = set(info.junctions), {lane_id}
+                frontier = [(0.0, lane) for lane in self._onward(lane_id)]  # nearest first
+                while frontier:
+                    driven, lane = heapq.heappop(frontier)
+                    if lane in seen or lane not in self.lanes:
+                        continue
+                    seen.add(lane)
+                    found |= self.lanes[lane].junctions
+                    driven += self.lanes[lane].shape_length
+                    if driven < CONTINUATION:
+                        for after in self._onward(lane):
+                            heapq.heappush(frontier, (driven, after))
+                reach = frozenset(found)
+            self._reach[lane_id] = reach
+        return self._reach[lane_id]
+
+    def can_meet(self, lane_a: str, lane_b: str) -> bool:
+        """Whether agents on ``lane_a`` and ``lane_b`` may touch within the next seconds: their
+        :meth:`reach` es share a junction (the same edge, consecutive edges, edges into one
+        junction), or either is unknown (no lane, a lane not in the graph). Roads drawn
+        across each other without a junction (a bridge, a tunnel) never meet: SUMO lets
+        their vehicles pass through each other. Cached per pair."""
+        key = (lane_a, lane_b) if lane_a <= lane_b else (lane_b, lane_a)
+        if key not in self._meet:
+            reach_a, reach_b = self.reach(lane_a), self.reach(lane_b)
+            self._meet[key] = reach_a is None or reach_b is None or bool(reach_a & reach_b)
+        return self._meet[key]
+
+    def _onward(self, lane_id: str) -> list[str]:
+        """Every lane a connection of ``lane_id`` reaches: its internal lanes and the
+        lane after them."""
+        return [lane for connection in self.connections.get(lane_id, [])
+                for lane in (*connection.via, connection.to_lane)]
 
     def index_side(self, edge: str) -> int:
         """+1 when a higher lane index of ``edge`` lies to the left (right-hand traffic), -1

@@ -17,6 +17,8 @@ from attacks.detect import FallbackOnDetection
 from predictors.base import Predictor
 from sim.car_following import Obstacle, acc_accel, needed_decel
 from sim.history import AgentHistory
+from sim.lane_graph import LaneGraph
+from sim.meeting import may_meet
 from sim.path import PathFrame
 from sim.scenario import VictimConfig
 from sim.state import PEDESTRIAN, SUMO_LANE_WIDTH, RoadAhead, WorldState
@@ -162,6 +164,9 @@ class Victim:
         self._cached_section: tuple[PathFrame, PathFrame, float, float] | None = None
         self._conflicts: list[PredictedConflict] = []
         self._predicted_accel: dict[str, float] = {}
+        self.graph: LaneGraph | None = None
+        """The network's lanes: agents on a road the victim's does not meet (a bridge) are
+        neither fed, predicted nor obstacles (:func:`sim.meeting.may_meet`); None: all are."""
 
     def lane_changing(self, time: float) -> bool:
         return time < self.lane_change_until
@@ -207,13 +212,15 @@ class Victim:
         return section, s_me
 
     def relevant(self, world: WorldState, path: PathFrame) -> tuple[str, ...]:
-        """Ids of the agents within ``neighbour_radius`` that could reach the victim's
-        corridor within the prediction horizon (at their speed plus :data:`REACH_ACCEL`),
-        in the snapshot's order; the predictor sees these and the victim only."""
+        """Ids of the agents within ``neighbour_radius`` that may touch the victim
+        (:attr:`graph`) and could reach its corridor within the prediction horizon (at
+        their speed plus :data:`REACH_ACCEL`), in the snapshot's order; the predictor sees
+        these and the victim only."""
         me = world.index(self.id)
         near = np.linalg.norm(world.xy - world.xy[me], axis=1) <= self.config.neighbour_radius
         near[me] = False
         rows = np.flatnonzero(near)
+        rows = rows[may_meet(world, self.graph, me, rows)]
         if not len(rows):
             return ()
         path, _ = self._section(world, path)
@@ -336,6 +343,7 @@ class Victim:
         near = np.linalg.norm(world.xy - world.xy[me], axis=1) < ahead + SECTION_MARGIN
         near[me] = False
         rows = np.flatnonzero(near)
+        rows = rows[may_meet(world, self.graph, me, rows)]
         obstacles = []
         if len(rows):
             sd = path.to_frame(world.xy[rows])
@@ -484,6 +492,7 @@ class Victim:
             self.lookahead(speed), LANE_CHANGE_SEARCH)
         near[me] = False
         rows = np.flatnonzero(near)
+        rows = rows[may_meet(world, self.graph, me, rows)]
         if not len(rows):
             return True
         sd = path.to_frame(world.xy[rows])

@@ -241,13 +241,18 @@ class World:
         lane = libsumo.lane
         lanes: dict[str, LaneInfo] = {}
         successors: dict[str, list[tuple[str, str]]] = {}
+        junctions: dict[str, frozenset[str]] = {}
         for lane_id in lane.getIDList():
+            edge = lane.getEdgeID(lane_id)
+            if edge not in junctions:
+                junctions[edge] = frozenset((libsumo.edge.getFromJunction(edge),
+                                             libsumo.edge.getToJunction(edge)))
             lanes[lane_id] = LaneInfo(
-                edge=lane.getEdgeID(lane_id), index=int(lane_id.rsplit("_", 1)[1]),
+                edge=edge, index=int(lane_id.rsplit("_", 1)[1]),
                 shape=np.array(lane.getShape(lane_id), dtype=float),
                 allowed=frozenset(lane.getAllowed(lane_id)),
                 disallowed=frozenset(lane.getDisallowed(lane_id)),
-                length=lane.getLength(lane_id),
+                length=lane.getLength(lane_id), junctions=junctions[edge],
             )
             successors[lane_id] = [(link[0], link[4]) for link in lane.getLinks(lane_id)]
         connections: dict[str, list[Connection]] = {}

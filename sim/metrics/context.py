@@ -1,7 +1,8 @@
 """Per-step facts shared by all metrics, computed once: victim row, neighbours, boxes.
 
-Only vehicles within :data:`NEIGHBOUR_RADIUS` of the victim are considered,
-which keeps every metric's cost independent of the size of the network.
+Only agents within :data:`NEIGHBOUR_RADIUS` of the victim that may touch it
+(:func:`sim.meeting.may_meet`: not on a road that crosses the victim's on a bridge) are
+considered, which keeps every metric's cost independent of the size of the network.
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sim.meeting import may_meet
 from sim.metrics.boxes import box_corners, first_overlap_time
 from sim.metrics.inputs import MetricInput
 from sim.metrics.motion import FutureMotion
@@ -25,7 +27,7 @@ class StepContext:
     Attributes:
         time: s, simulation time.
         victim: row of the victim in ``world``.
-        near: ``(M,)`` rows of the other vehicles within the radius.
+        near: ``(M,)`` rows of the other agents within the radius that may touch the victim.
         lon: ``(M,)`` m, neighbour centre ahead (+) of the victim's centre along its heading.
         lat: ``(M,)`` m, neighbour centre to the victim's left (+).
         rel_yaw: ``(M,)`` rad in (-pi, pi], neighbour heading minus victim heading.
@@ -60,6 +62,7 @@ def build_context(inp: MetricInput, motion: FutureMotion | None = None) -> StepC
     near_mask = dist2 <= NEIGHBOUR_RADIUS**2
     near_mask[victim] = False
     rows = np.flatnonzero(near_mask)
+    rows = rows[may_meet(world, inp.road_map.graph, victim, rows)]
     checked = np.append(rows, victim)
     state = np.column_stack(
         [world.xy[checked], world.yaw[checked], world.speed[checked],
