@@ -105,13 +105,16 @@ class Insertion:
             self._add_own_route_adversary_if_due()
             self.world.advance()
 
-    def _wait_for(self, ids: tuple[str, ...], what: str, hint: str) -> WorldState:
+    def _wait_for(self, ids: tuple[str, ...], what: str, hint: str, field: str) -> WorldState:
+        """Step until every one of ``ids`` is in the network; a :class:`ScenarioError` naming
+        ``field`` when one is not within :data:`INSERTION_TIMEOUT` s (SUMO held it back: the
+        scene does not fit)."""
         deadline = self.world.time + INSERTION_TIMEOUT
         state = self.world.step()
         while not all(state.has(vid) for vid in ids):
             if self.world.time > deadline:
-                raise SumoError(f"{what} not in the network within {INSERTION_TIMEOUT} s of "
-                                f"its departure ({hint})")
+                raise self._fail(field, f"{what} not in the network within "
+                                        f"{INSERTION_TIMEOUT} s of its departure ({hint})")
             self._add_own_route_adversary_if_due()
             state = self.world.step()
         return state
@@ -127,8 +130,8 @@ class Insertion:
             The snapshot at the episode's start, the victim under the planner's control.
 
         Raises:
-            ScenarioError: the adversary cannot be placed as asked (see the fields).
-            SumoError: a vehicle SUMO was asked to insert never entered.
+            ScenarioError: the adversary cannot be placed as asked, or a vehicle SUMO was
+                asked to insert (or to be taken over) did not enter in time (see the fields).
         """
         v, a = self.scenario.victim, self.scenario.adversary
         requested = max(v.depart, self.departures.victim or 0.0)
@@ -140,12 +143,12 @@ class Insertion:
             self.world.add_vehicle(self.victim_id, v.route, v.lane, v.depart_pos, v.depart_speed,
                                    VEHICLE_TYPE)
             state = self._wait_for((self.victim_id,), f"victim on {v.route[0]!r}",
-                                   "lane or position occupied?")
+                                   "lane or position occupied?", "victim.depart_pos")
         else:
             state = self._wait_for(
                 (self.victim_id,), f"demand vehicle {self.victim_id!r}",
                 "it may have left the network before victim.depart, or its route files list "
-                "vehicles out of departure order, or its place is occupied")
+                "vehicles out of departure order, or its place is occupied", "victim.vehicle")
             self._hold(state)
             if relative:
                 state = self._place_beside_taken_over(state)
@@ -196,9 +199,9 @@ class Insertion:
 
         def wait() -> WorldState:
             self._hold(self._wait_for((self.victim_id,), f"victim on {v.route[0]!r}",
-                                      "lane or position occupied?"))
+                                      "lane or position occupied?", "victim.depart_pos"))
             return self._wait_for((self.victim_id, self.adversary_id), "adversary",
-                                  "lane or position occupied?")
+                                  "lane or position occupied?", "adversary.gap")
 
         return self._insert_at_gap(self.world.snapshot(), try_insert, wait, v.depart,
                                    (self.victim_id, self.adversary_id))
@@ -209,7 +212,7 @@ class Insertion:
 
         def wait() -> WorldState:
             return self._wait_for((self.victim_id, self.adversary_id), "adversary",
-                                  "lane or position occupied?")
+                                  "lane or position occupied?", "adversary.gap")
 
         return self._insert_at_gap(state, lambda now: self._try_beside(now, strict), wait,
                                    state.time, (self.adversary_id,))

@@ -22,7 +22,6 @@ from sim.episode import (
 )
 from sim.run import write_outputs
 from sim.scenario import PredictorConfig, ScenarioError, load_scenario
-from sim.world import SumoError
 from tests.sim.conftest import MINIMAL, SCENARIOS, write_yaml
 
 pytestmark = pytest.mark.slow  # SUMO episodes
@@ -507,8 +506,9 @@ def test_a_truncated_route_file_is_a_scenario_error(tmp_path: Path) -> None:
 
 def test_a_demand_vehicle_that_already_left_is_explained(tmp_path: Path) -> None:
     late = TAKE_OVER.replace("depart: 5.0", "depart: 300.0")  # vehicle 12 left long before
-    with pytest.raises(SumoError, match="demand vehicle '12' not in the network .*may have left "
-                                        "the network before victim.depart"):
+    with pytest.raises(ScenarioError, match="field 'victim.vehicle': demand vehicle '12' not in "
+                                            "the network .*may have left the network before "
+                                            "victim.depart"):
         run_episode(load_scenario(write_yaml(tmp_path, late)), seed=1)
 
 
