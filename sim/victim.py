@@ -72,6 +72,16 @@ victim's path (the ``predicted`` rule)."""
 PREDICTED_TRUSTED_UNTIL = (0.5, 2.0)
 """s: a predicted point at most the first this far ahead may brake the victim up to its
 emergency deceleration, one beyond the second at most ``comfort_decel``; linear between."""
+
+
+def prediction_trust(when: float | np.ndarray) -> np.ndarray:
+    """How far a prediction of what happens ``when`` s from now may brake the victim: 1 (up
+    to its emergency deceleration) within the first of :data:`PREDICTED_TRUSTED_UNTIL`, 0
+    (at most ``comfort_decel``) beyond the second, linear between; the shape of ``when``."""
+    first, second = PREDICTED_TRUSTED_UNTIL
+    return np.clip((second - np.asarray(when, dtype=float)) / (second - first), 0.0, 1.0)
+
+
 ONCOMING_COS = math.cos(math.radians(135.0))
 """Vehicles heading more than 135 degrees against the victim's path are oncoming (not
 followed by the ``predicted`` rule)."""
@@ -141,6 +151,7 @@ class Victim:
     Attributes:
         predictions: last tick's predictions, agent id -> ``(F, 2)`` metres.
         intruders: ids predicted (last tick) to enter the path ahead.
+        intrusion_times: id -> s of simulation time each intruder is predicted to enter.
         lane_width: m, width of the victim's current lane (the episode updates it).
         last_accel: m/s^2, the last command's acceleration.
     """
@@ -151,6 +162,7 @@ class Victim:
         self.step_length = step_length
         self.predictions: dict[str, np.ndarray] = {}
         self.intruders: tuple[str, ...] = ()
+        self.intrusion_times: dict[str, float] = {}
         self.fed: tuple[str, ...] = ()
         """The agents fed to the predictor at the last tick, the victim first."""
         self.flagged: tuple[str, ...] | None = None
@@ -236,7 +248,7 @@ class Victim:
                 stopping_at_red: frozenset[str] = frozenset(),
                 agents: tuple[str, ...] | None = None) -> None:
         """Prediction tick: predict the ``agents`` (None: :meth:`relevant`), then set
-        :attr:`predictions`, :attr:`intruders` (:meth:`_intrudes`), the conflicts of the
+        :attr:`predictions`, :attr:`intruders` (:meth:`_intrusion`), the conflicts of the
         ``predicted`` rule (:meth:`_conflict`) and the agents' predicted accelerations.
         Agents in ``stopping_at_red`` (facing a red light they can still stop at) are
         trusted to stop: neither intruders nor conflicts."""
@@ -250,7 +262,8 @@ class Victim:
         rows = [world.index(vid) for vid in ids]
         xys, sd_all, headings = self._projected(world, path, ids, rows, times)
         n = len(times)
-        intruders, conflicts = [], []
+        intrusions: dict[str, float] = {}
+        conflicts = []
         self._predicted_accel = {}
         for k, (vid, i) in enumerate(zip(ids, rows, strict=True)):
             sd, along = sd_all[k, :n], sd_all[k, n:, 0]
@@ -258,13 +271,14 @@ class Victim:
             if seen:
                 self._predicted_accel[vid] = float(along[2] - 2 * along[1] + along[0]) \
                     / self.predictor.dt**2
-            if self._intrudes(world, i, sd, s_me, times):
-                intruders.append(vid)
+            entry = self._intrusion(world, i, sd, s_me, times)
+            if entry is not None:
+                intrusions[vid] = world.time + entry
             conflict = self._conflict(world, i, sd, xys[k], s_me, float(along[0]),
                                       float(headings[k]), times)
             if conflict is not None and seen:
                 conflicts.append(conflict)
-        self.intruders = tuple(intruders)
+        self.intruders, self.intrusion_times = tuple(intrusions), intrusions
         self._conflicts = conflicts
 
     def _projected(self, world: WorldState, path: PathFrame, ids: list[str], rows: list[int],
@@ -297,19 +311,22 @@ class Victim:
             self.flagged = tuple(vid for vid, flag in zip(ids, flags, strict=True) if flag)
         return dict(zip(ids, mask[0].sum(-1).tolist(), strict=True))
 
-    def _intrudes(self, world: WorldState, i: int, sd: np.ndarray, s_me: float,
-                  times: np.ndarray) -> bool:
-        """Whether agent row ``i``, predicted at ``sd`` ``(K, 2)`` (s, d) m at ``times``
-        ``(K,)`` s from now, enters the corridor within a safe following distance ahead of,
-        or beside, where the victim will be at its current speed (within its lookahead)."""
+    def _intrusion(self, world: WorldState, i: int, sd: np.ndarray, s_me: float,
+                   times: np.ndarray) -> float | None:
+        """s from now at which agent row ``i``, predicted at ``sd`` ``(K, 2)`` (s, d) m at
+        ``times`` ``(K,)`` s from now, first is in the corridor within a safe following
+        distance ahead of, or beside, where the victim will be at its current speed (within
+        its lookahead); None when it never is."""
         me = world.index(self.id)
         speed = float(world.speed[me])
         half_lengths = 0.5 * (world.length[me] + world.length[i])
         offset = sd[:, 0] - (s_me + speed * times)
         ahead_gap = self.config.min_gap + self.config.time_headway * speed
         in_corridor = self.in_corridor(world, np.full(len(sd), i), sd[:, 1])
-        return bool((in_corridor & (offset > -half_lengths) & (offset < half_lengths + ahead_gap)
-                     & (sd[:, 0] < s_me + self.lookahead(speed))).any())
+        inside = np.flatnonzero(in_corridor & (offset > -half_lengths)
+                                & (offset < half_lengths + ahead_gap)
+                                & (sd[:, 0] < s_me + self.lookahead(speed)))
+        return float(times[inside[0]]) if len(inside) else None
 
     def _conflict(self, world: WorldState, i: int, sd: np.ndarray, xy: np.ndarray,
                   s_me: float, s_now: float, heading: float, times: np.ndarray
@@ -378,9 +395,7 @@ class Victim:
             when = conflict.times[later] - world.time
             along = path.to_frame(conflict.xy[later])[:, 0]
             room = along - s_me - conflict.half_lengths - c.min_gap
-            trust = np.clip((PREDICTED_TRUSTED_UNTIL[1] - when)
-                            / (PREDICTED_TRUSTED_UNTIL[1] - PREDICTED_TRUSTED_UNTIL[0]), 0.0, 1.0)
-            most = c.comfort_decel + trust * (c.emergency_decel - c.comfort_decel)
+            most = c.comfort_decel + prediction_trust(when) * (c.emergency_decel - c.comfort_decel)
             need = float(np.minimum(stopping_decel(speed, when, room, c.emergency_decel),
                                     most).max())
             if need > best:
@@ -446,14 +461,21 @@ class Victim:
             if obstacle.kind == "red_light" and need > YELLOW_STOP_DECEL:
                 continue  # too late to stop comfortably at the yellow: cross
             a = acc_accel(c, speed, obstacle, desired)
-            if obstacle.kind != "leader":  # a predicted intrusion is not yet a fact
+            trust = 1.0
+            if obstacle.kind == "intruder":  # a predicted intrusion is not yet a fact
+                trust = prediction_trust(self.intrusion_times.get(obstacle.partner, world.time)
+                                   - world.time)
+                most = c.comfort_decel + trust * (c.emergency_decel - c.comfort_decel)
+                a = max(a, -min(max(c.comfort_decel, need), most))
+            elif obstacle.kind != "leader":
                 a = max(a, -max(c.comfort_decel, need))
             if a < accel:
                 accel, reason, partner = a, obstacle.kind, obstacle.partner
             urgent |= need > c.comfort_decel or (obstacle.kind != "intruder"
                                                  and obstacle.gap < safe_gap)
-            if obstacle.kind in ("leader", "intruder") and need > EMERGENCY_THRESHOLD and (
-                    emergency is None or need > needed_decel(speed, emergency)):
+            if obstacle.kind in ("leader", "intruder") and need > EMERGENCY_THRESHOLD \
+                    and trust >= 1.0 and (emergency is None
+                                          or need > needed_decel(speed, emergency)):
                 emergency = obstacle
         predicted, predicted_partner = self.predicted_need(world, path, s_me, speed)
         if predicted > 0.0 and -predicted < accel:

@@ -134,7 +134,7 @@ def test_a_phantom_needs_one_tick_and_the_mean_over_ticks_misses_it() -> None:
     assert not mean["unsafe"] and mean["attack_run"]["tick_objective"] == "mean"
     assert soft["unsafe_adversary"]
     assert min(runs["soft_min"].steps["attack_J"].dropna()) < \
-        0.5 * min(runs["mean"].steps["attack_J"].dropna())
+        min(runs["mean"].steps["attack_J"].dropna()) - 0.25  # one tick bent further
 
 
 def _lateral_excursion(steps: pd.DataFrame) -> float:

@@ -62,6 +62,42 @@ def test_a_predicted_cut_in_makes_the_victim_brake() -> None:
     assert commands[0].speed == pytest.approx(10.0 + 0.1 * commands[0].accel)
 
 
+def _fast_victim_beside_a_slow_merger(lateral_now: float) -> tuple[Victim, WorldState]:
+    """The victim at 25 m/s; a car 35 m ahead at 8 m/s, ``lateral_now`` m left of its lane
+    centre and closing sideways at 0.4 m/s (as a car on an on-ramp drawn straight at the
+    motorway, which constant velocity carries on across the victim's lane)."""
+    fast = VictimConfig(route=("e",), desired_speed=25.0)
+    victim = Victim("victim", fast, predictors.load("cv"), step_length=0.1)
+    history = AgentHistory(P=6, radius=50.0)
+    for k in range(6):
+        state = world(k, {"victim": (12.5 * k, 0.0, 25.0),
+                          "merger": (77.5 + 4.0 * k, lateral_now + 0.2 * (5 - k), 8.0)})
+        history.push(state)
+    victim.predict(history, state, STRAIGHT)
+    return victim, state
+
+
+@pytest.mark.parametrize(("lateral_now", "entry", "emergency"),
+                         [(3.1, 1.5, False), (2.6, 0.25, True)])
+def test_a_predicted_intrusion_brakes_as_hard_as_it_is_near(
+        lateral_now: float, entry: float, emergency: bool) -> None:
+    """Closing at 17 m/s on a car 30 m ahead needs 4.8 m/s^2 once it is in the lane; while
+    its entry is only predicted 1.5 s away the victim brakes at most part way to its
+    emergency deceleration (as for the ``predicted`` rule), within 0.5 s at once in full."""
+    victim, state = _fast_victim_beside_a_slow_merger(lateral_now)
+    assert victim.intruders == ("merger",)
+    assert victim.intrusion_times["merger"] - state.time == pytest.approx(entry, abs=0.051)
+    command = victim.command(state, STRAIGHT, RoadAhead())
+    if emergency:
+        assert command.reason == "emergency"
+        assert command.accel == pytest.approx(-victim.config.emergency_decel)
+    else:
+        trust = (2.0 - entry) / 1.5  # PREDICTED_TRUSTED_UNTIL = (0.5, 2.0)
+        most = CONFIG.comfort_decel + trust * (CONFIG.emergency_decel - CONFIG.comfort_decel)
+        assert command.reason == "intruder"
+        assert command.accel == pytest.approx(-most)
+
+
 def test_a_leader_closer_than_the_safe_gap_is_braked_for_at_once() -> None:
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     state = world(0, {"victim": (0.0, 0.0, 10.0), "lead": (10.0, 0.0, 8.0)})  # 5 m gap
