@@ -12,7 +12,7 @@ from predictors.data import DATASETS
 
 REPO = Path(__file__).resolve().parents[2]
 SCRIPTS = ("bench_attack", "bench_models", "bench_episode", "bench_sweep", "bench_defenses",
-           "bench_detect", "bench_replay_reach")
+           "bench_detect", "bench_replay_reach", "bench_foreign_scenes")
 HEAVY = {"torch", "libsumo", "pandas"}
 
 
