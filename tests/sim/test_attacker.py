@@ -252,7 +252,7 @@ def test_explicit_targets_must_have_the_predictors_length(tmp_path: Path) -> Non
 
 
 ATTACK_SCENES = ("phantom_cut_in", "phantom_cut_in_dense", "masking_cut_in", "phantom_stop",
-                 "intersection_crossing", "bologna_phantom_stop")
+                 "intersection_crossing", "bologna_phantom_stop", "a10_phantom_cut_in")
 
 
 @pytest.mark.slow
@@ -270,6 +270,26 @@ def test_in_every_attack_scene_the_victim_drives_by_its_predictor(scene: str) ->
     cv, learned = speeds.values()
     assert len(cv) == len(learned)
     assert np.abs(cv - learned).max() > 0.01
+
+
+@pytest.mark.slow
+def test_on_a_real_motorway_ta4tp_brakes_the_victim_where_nominal_and_noise_do_not() -> None:
+    """SUMO's A10 interchange with its own demand, at 22-25 m/s (the model learnt urban
+    traffic): the car the victim overtakes, kept in its lane, is predicted into the
+    victim's lane beside it; the noise of the same budget is not."""
+    scenario = load_scenario(SCENARIOS / "a10_phantom_cut_in.yaml")
+    runs = {name: run_episode(run_scenario(scenario, name), 1, EpisodeOptions(record=False))
+            for name in ("nominal", "noise", "ta4tp")}
+    nominal = runs["nominal"].summary
+    assert not nominal["unsafe"] and runs["nominal"].error is None
+    assert not paired_verdict(runs["noise"].summary, nominal)["unsafe"]
+    verdict = paired_verdict(runs["ta4tp"].summary, nominal)
+    assert verdict["unsafe"] and verdict["through"]["hard_braking"] == "intruder"
+    assert runs["ta4tp"].summary["attack_run"]["feasible_share"] == 1.0
+    columns = ["adversary_x", "adversary_y"]
+    shift = np.hypot(*(runs["ta4tp"].steps[columns].to_numpy()
+                       - runs["nominal"].steps[columns].to_numpy()).T)
+    assert np.nanmax(shift) <= 1.0 + 1e-6  # within the radius of its lane-keeping path
 
 
 @pytest.mark.slow
