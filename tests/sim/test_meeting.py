@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import sumo
 
 from sim.episode import EpisodeOptions, run_episode
 from sim.lane_graph import CONTINUATION, Connection, LaneGraph, LaneInfo
@@ -15,7 +14,7 @@ from sim.meeting import may_meet
 from sim.scenario import load_scenario
 from sim.state import WorldState
 from sim.sumo_inputs import sumo_binary
-from tests.sim.conftest import write_yaml
+from tests.sim.conftest import SCENARIOS, write_yaml
 
 
 def _lane(edge: str, shape, junctions=()) -> LaneInfo:
@@ -120,7 +119,7 @@ def test_a_car_crossing_below_a_bridge_is_neither_obstacle_nor_collision(
     assert result.summary["collision_disagreements"] == []  # our boxes agree with SUMO
 
 
-A10 = Path(sumo.SUMO_HOME) / "tools" / "game" / "A10KW"
+A10 = SCENARIOS / "a10kw"
 A10_SCENE = """\
 name: a10
 duration: 30.0
@@ -135,15 +134,14 @@ victim:
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not A10.is_dir(), reason="SUMO's game scenes are not installed")
 def test_on_a_real_motorway_interchange_the_streets_below_are_no_conflict(
         tmp_path: Path) -> None:
-    """SUMO's own A10 interchange (its ``tools/game/A10KW`` scene, 2-D and without heights),
+    """SUMO's own A10 interchange (``scenarios/a10kw``, 2-D and without heights),
     with its demand: a motorway car taken over passes over streets whose cars cross its
     drawn lane (a truck at 24.5 m/s counted as a collision before); now nothing fires."""
-    routes = ", ".join(str(A10 / f"osm.{kind}.rou.xml") for kind in (
+    routes = ", ".join(str(A10 / f"osm.{kind}.rou.xml.gz") for kind in (
         "passenger", "truck", "passenger_mw", "truck_mw", "passenger_mwb", "truck_mwb"))
-    scene = write_yaml(tmp_path, A10_SCENE.format(net=A10 / "osm.net.xml", routes=routes))
+    scene = write_yaml(tmp_path, A10_SCENE.format(net=A10 / "osm.net.xml.gz", routes=routes))
     result = run_episode(load_scenario(scene), seed=1, options=EpisodeOptions(record=False))
     assert result.error is None and len(result.steps) == 301
     assert not result.summary["unsafe"], result.summary["causes"]
