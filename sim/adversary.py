@@ -207,8 +207,11 @@ class Adversary:
         leader: id of the leader it followed at the last step, "" when none.
     """
 
-    def __init__(self, vehicle_id: str, config: AdversaryConfig) -> None:
-        self.id, self.config = vehicle_id, config
+    def __init__(self, vehicle_id: str, config: AdversaryConfig,
+                 graph: LaneGraph | None = None) -> None:
+        """``graph``: the network's lanes: an agent on a road the adversary's does not meet
+        (a bridge) is no leader (:func:`sim.meeting.may_meet`); None: any may be."""
+        self.id, self.config, self.graph = vehicle_id, config, graph
         self.scripted = config.scripted
         self.waypoints: np.ndarray | None = None
         self.nominal: list[np.ndarray] = []
@@ -221,9 +224,6 @@ class Adversary:
         self._spline: MonotoneCubic | None = None
         self._nominal_spline: MonotoneCubic | None = None
         self._nominal_start = 0.0
-        self.graph: LaneGraph | None = None
-        """The network's lanes: an agent on a road the adversary's does not meet (a bridge)
-        is no leader (:func:`sim.meeting.may_meet`); None: any may be."""
 
     def plan(self, xy: np.ndarray, start_time: float, heading: float) -> None:
         """Start the script: ``(K, 2)`` world waypoints, 2 Hz from ``start_time`` (s);

@@ -188,17 +188,16 @@ class _Loop:
         """s of simulation time of the episode's first step."""
         self.vid, self.aid = insertion.victim_id, insertion.adversary_id
         predictor = models.victim
-        self.victim = Victim(self.vid, scenario.victim, predictor, self.step_length)
-        self.victim.graph = world.lane_graph
+        self.victim = Victim(self.vid, scenario.victim, predictor, self.step_length,
+                             world.lane_graph)
         self.detector = DetectorTally(self.vid, self.aid if scenario.adversary else None) \
             if isinstance(predictor, FallbackOnDetection) else None
         """What the victim's detector defence flagged (None without one)."""
         self._adversary_flagged = False
         self.history = AgentHistory(predictor.P, scenario.victim.neighbour_radius)
         config = scenario.adversary
-        self.adversary = Adversary(self.aid, config) if config is not None else None
-        if self.adversary is not None:
-            self.adversary.graph = world.lane_graph
+        self.adversary = Adversary(self.aid, config, world.lane_graph) \
+            if config is not None else None
         self.policy = make_policy(scenario, models.attack, self.adversary, (self.vid, self.aid),
                                   seed, start + duration, design)
         self.adversary_on = False

@@ -157,8 +157,12 @@ class Victim:
     """
 
     def __init__(self, vehicle_id: str, config: VictimConfig, predictor: Predictor,
-                 step_length: float) -> None:
+                 step_length: float, graph: LaneGraph | None = None) -> None:
+        """``graph``: the network's lanes: agents on a road the victim's does not meet (a
+        bridge) are neither fed, predicted nor obstacles (:func:`sim.meeting.may_meet`);
+        None: all may be."""
         self.id, self.config, self.predictor = vehicle_id, config, predictor
+        self.graph = graph
         self.step_length = step_length
         self.predictions: dict[str, np.ndarray] = {}
         self.intruders: tuple[str, ...] = ()
@@ -176,9 +180,6 @@ class Victim:
         self._cached_section: tuple[PathFrame, PathFrame, float, float] | None = None
         self._conflicts: list[PredictedConflict] = []
         self._predicted_accel: dict[str, float] = {}
-        self.graph: LaneGraph | None = None
-        """The network's lanes: agents on a road the victim's does not meet (a bridge) are
-        neither fed, predicted nor obstacles (:func:`sim.meeting.may_meet`); None: all are."""
 
     def lane_changing(self, time: float) -> bool:
         return time < self.lane_change_until
@@ -225,7 +226,7 @@ class Victim:
 
     def relevant(self, world: WorldState, path: PathFrame) -> tuple[str, ...]:
         """Ids of the agents within ``neighbour_radius`` that may touch the victim
-        (:attr:`graph`) and could reach its corridor within the prediction horizon (at
+        (the ``graph``) and could reach its corridor within the prediction horizon (at
         their speed plus :data:`REACH_ACCEL`), in the snapshot's order; the predictor sees
         these and the victim only."""
         me = world.index(self.id)
