@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import math
-import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,7 +18,7 @@ from sim.box_heading import (
 )
 from sim.path import PathFrame
 from sim.state import WorldState
-from sim.sumo_inputs import SumoInputs, sumo_binary
+from sim.sumo_inputs import SumoInputs
 from sim.world import World, WorldOptions
 
 LANE = PathFrame(np.array([[0.0, 0.0], [100.0, 0.0]]))
@@ -160,25 +158,6 @@ def test_skipped_vehicles_keep_sumos_angle() -> None:
     state = _traffic(math.radians(-25.0), 0.0, 0.3)
     assert boxes.apply(state, skip=frozenset({"car"})) == (state, [])
     assert not boxes.spells
-
-
-@pytest.fixture(scope="module")
-def lane_drop(tmp_path_factory: pytest.TempPathFactory) -> SumoInputs:
-    """A 2-lane edge ``a`` of 1000 m whose left lane ends where it joins the 1-lane ``b``."""
-    folder = tmp_path_factory.mktemp("lane_drop")
-    (folder / "n.nod.xml").write_text(
-        '<nodes><node id="0" x="0" y="0"/><node id="1" x="1000" y="0"/>'
-        '<node id="2" x="1200" y="0"/></nodes>')
-    (folder / "n.edg.xml").write_text(
-        '<edges><edge id="a" from="0" to="1" numLanes="2" speed="20"/>'
-        '<edge id="b" from="1" to="2" numLanes="1" speed="20"/></edges>')
-    (folder / "n.con.xml").write_text(
-        '<connections><connection from="a" to="b" fromLane="0" toLane="0"/></connections>')
-    net = folder / "n.net.xml"
-    subprocess.run([str(sumo_binary("netconvert")), "-n", str(folder / "n.nod.xml"),
-                    "-e", str(folder / "n.edg.xml"), "-x", str(folder / "n.con.xml"),
-                    "-o", str(net)], check=True, capture_output=True)
-    return SumoInputs(Path(net), (), ())
 
 
 @pytest.mark.slow

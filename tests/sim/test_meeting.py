@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -13,8 +12,7 @@ from sim.lane_graph import CONTINUATION, Connection, LaneGraph, LaneInfo
 from sim.meeting import may_meet
 from sim.scenario import load_scenario
 from sim.state import WorldState
-from sim.sumo_inputs import sumo_binary
-from tests.sim.conftest import SCENARIOS, write_yaml
+from tests.sim.conftest import SCENARIOS, netconvert, write_yaml
 
 
 def _lane(edge: str, shape, junctions=()) -> LaneInfo:
@@ -88,18 +86,13 @@ victim:
 
 @pytest.fixture(scope="module")
 def bridge_net(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    folder = tmp_path_factory.mktemp("bridge")
-    (folder / "n.nod.xml").write_text(
+    return netconvert(
+        tmp_path_factory.mktemp("bridge"),
         '<nodes><node id="W" x="-200" y="0"/><node id="E" x="200" y="0"/>'
-        '<node id="S" x="0" y="-200"/><node id="N" x="0" y="200"/></nodes>')
-    (folder / "n.edg.xml").write_text(
+        '<node id="S" x="0" y="-200"/><node id="N" x="0" y="200"/></nodes>',
         '<edges><edge id="we" from="W" to="E" numLanes="1" speed="13.89"/>'
-        '<edge id="sn" from="S" to="N" numLanes="1" speed="13.89"/></edges>')
-    net = folder / "bridge.net.xml"
-    subprocess.run([str(sumo_binary("netconvert")), "-n", str(folder / "n.nod.xml"),
-                    "-e", str(folder / "n.edg.xml"), "-o", str(net)],
-                   check=True, capture_output=True)
-    return net
+        '<edge id="sn" from="S" to="N" numLanes="1" speed="13.89"/></edges>',
+        name="bridge.net.xml")
 
 
 @pytest.mark.slow

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -11,7 +10,7 @@ import pytest
 
 from sim.metrics import MetricInput, build_metrics
 from sim.scenario import GridNetwork
-from sim.sumo_inputs import SumoInputs, grid_network, sumo_binary
+from sim.sumo_inputs import SumoInputs, grid_network
 from sim.world import (
     SumoError,
     World,
@@ -295,33 +294,13 @@ def test_a_person_named_like_a_vehicle_hides_neither(grid_inputs: SumoInputs) ->
             assert state_now.kind[state_now.index("person:x")] == "pedestrian"
 
 
-@pytest.fixture(scope="module")
-def narrowing_inputs(tmp_path_factory: pytest.TempPathFactory) -> SumoInputs:
-    """A 2-lane edge ``a`` of 1000 m whose left lane ends where it joins the 1-lane ``b``."""
-    folder = tmp_path_factory.mktemp("narrowing")
-    (folder / "n.nod.xml").write_text(
-        '<nodes><node id="0" x="0" y="0"/><node id="1" x="1000" y="0"/>'
-        '<node id="2" x="1200" y="0"/></nodes>')
-    (folder / "n.edg.xml").write_text(
-        '<edges><edge id="a" from="0" to="1" numLanes="2" speed="20"/>'
-        '<edge id="b" from="1" to="2" numLanes="1" speed="20"/></edges>')
-    (folder / "n.con.xml").write_text(
-        '<connections><connection from="a" to="b" fromLane="0" toLane="0"/></connections>')
-    net = folder / "n.net.xml"
-    subprocess.run([str(sumo_binary("netconvert")), "-n", str(folder / "n.nod.xml"),
-                    "-e", str(folder / "n.edg.xml"), "-x", str(folder / "n.con.xml"),
-                    "-o", str(net)],
-                   check=True, capture_output=True)
-    return SumoInputs(net, (), ())
-
-
 @pytest.mark.parametrize(("pos", "needed"), [(50.0, 0), (900.0, -1)])
 def test_a_lane_change_is_asked_for_only_near_where_the_lane_stops_following_the_route(
-        narrowing_inputs: SumoInputs, pos: float, needed: int) -> None:
+        lane_drop: SumoInputs, pos: float, needed: int) -> None:
     """SUMO's best lane points to the lane that goes on from the first metre; the victim
     was told to change (a tram track lane shared with oncoming trams on a real street sent
     it out of a lane that went on along its whole route)."""
-    with World(narrowing_inputs, WorldOptions(seed=1)) as world:
+    with World(lane_drop, WorldOptions(seed=1)) as world:
         world.add_vehicle("car", ["a", "b"], lane=1, pos=pos, speed=10.0)
         state = world.step()
         road = world.road_ahead("car", state)
