@@ -36,6 +36,7 @@ from sim.metrics.context import NEIGHBOUR_RADIUS
 from sim.metrics.metric_set import START_SETTLE
 from sim.path import PathFrame
 from sim.preflight import check_inputs
+from sim.recorded import RecordedPath, design_scenario, recorded_path
 from sim.replay import Design, ReplayAttack, ReplayDesign, design_window
 from sim.scenario import WAYPOINT_DT, Scenario, ScenarioError
 from sim.standstill import StandstillLog
@@ -178,7 +179,8 @@ class _Loop:
 
     def __init__(self, scenario: Scenario, world: World, models: Models,
                  options: EpisodeOptions, duration: float, insertion: Insertion,
-                 seed: int, start: float, design: Design | None | bool = None) -> None:
+                 seed: int, start: float, design: Design | None | bool = None,
+                 path_end: float | None = None) -> None:
         self.scenario, self.world, self.options = scenario, world, options
         self.insertion = insertion
         self.step_length = scenario.step_length
@@ -220,8 +222,9 @@ class _Loop:
         self.standstill = StandstillLog()
         self.road: AdversaryRoad | None = None
         """Where the scripted adversary drives (None: not scripted, or not yet on)."""
-        self._path_end: float | None = None
-        """s of script time at which a script along a path reaches its end (None: never)."""
+        self._path_end: float | None = path_end
+        """s of script time at which a script along a path reaches its end (None: never; a
+        recorded adversary's: where SUMO took it off the network in the design run)."""
         self._path: PathFrame | None = None
         self.end_reason = "duration"
         self.focus_centres: tuple[str, ...] = (self.vid,)
@@ -643,12 +646,42 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
     models = victim_models(scenario)
     inputs = build_inputs(scenario, seed)
     departures = check_inputs(scenario, inputs)
+    recorded = None
+    if scenario.adversary is not None and scenario.adversary.behaviour == "recorded":
+        recorded = _record(scenario, seed, options, models, inputs, departures)
+        if isinstance(recorded, EpisodeResult):  # interrupted while recording
+            return recorded
+        scenario = recorded.scripted(scenario)
     design = None
     if scenario.attack.active and scenario.attack.mode == "replay":
         design = _design(scenario, seed, options, models, inputs, departures)
         if isinstance(design, EpisodeResult):  # interrupted while designing
             return design
-    return _episode(scenario, seed, options, models, inputs, departures, design)[0]
+    path_end = recorded.end if recorded is not None and recorded.left else None
+    result = _episode(scenario, seed, options, models, inputs, departures, design,
+                      path_end)[0]
+    if recorded is not None and isinstance(result.summary.get("adversary"), dict):
+        result.summary["adversary"].update(behaviour="recorded", recorded=recorded.summary())
+    return result
+
+
+def _record(scenario: Scenario, seed: int, options: EpisodeOptions, models: Models,
+            inputs, departures) -> RecordedPath | EpisodeResult:
+    """The recorded adversary's design run (:mod:`sim.recorded`): its path, or the run's
+    result when it was interrupted (``options.should_stop``).
+
+    Raises:
+        ScenarioError: the design run failed, or the adversary was not in it long enough.
+    """
+    quiet = EpisodeOptions(duration=options.duration, torch_threads=options.torch_threads,
+                           record=False, should_stop=options.should_stop)
+    run, _ = _episode(design_scenario(scenario), seed, quiet, models, inputs, departures, None)
+    if run.summary["end_reason"] == INTERRUPTED:
+        return run
+    if run.error:
+        raise ScenarioError(f"{scenario.file}: the recorded adversary's design run (SUMO "
+                            f"driving it) stopped: {run.error}")
+    return recorded_path(scenario, run.steps, scenario.step_length)
 
 
 def _design(scenario: Scenario, seed: int, options: EpisodeOptions, models: Models,
@@ -714,9 +747,11 @@ def _capture(scenario: Scenario, seed: int, options: EpisodeOptions, models: Mod
 
 
 def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, models: Models,
-             inputs, departures, design: Design | None | bool
+             inputs, departures, design: Design | None | bool, path_end: float | None = None
              ) -> tuple[EpisodeResult, Policy]:
-    """One episode in SUMO with the given policy inputs; also returns the policy."""
+    """One episode in SUMO with the given policy inputs; also returns the policy.
+    ``path_end``: s of simulation time at which the scripted adversary's path ends (it then
+    leaves the network), None: it goes on past its last waypoint."""
     duration = options.duration if options.duration is not None else scenario.duration
     out = options.out_dir
     world_options = WorldOptions(seed=seed, step_length=scenario.step_length,
@@ -729,7 +764,7 @@ def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, models: Mod
                               departures)
         state = insertion.start()
         loop = _Loop(scenario, world, models, options, duration, insertion, seed, state.time,
-                     design)
+                     design, path_end)
         error = kind = None
         try:
             if options.record and options.out_dir is not None:

@@ -28,7 +28,7 @@ ATTACK_TARGETS = ("phantom_cut_in", "masking", "phantom_stop", "explicit")
 ATTACK_OPTIMIZERS = ("adam", "gd")
 TICK_OBJECTIVES = ("mean", "soft_min")
 """How the online objective weighs the coming ticks' J (``AttackSettings.tick_objective``)."""
-ADVERSARY_BEHAVIOURS = ("nominal", "waypoints", "cut_in")
+ADVERSARY_BEHAVIOURS = ("nominal", "waypoints", "cut_in", "recorded")
 LANE_CHANGE_POLICIES = ("route", "sumo")
 WAYPOINT_FRAMES = ("victim", "route", "world")
 WAYPOINT_DT = 0.5
@@ -177,9 +177,11 @@ class AdversaryConfig:
         depart: s of simulation time it departs (route) or is taken over at the earliest
             (vehicle); None: with the victim.
         speed: m/s at insertion; a scripted behaviour then drives at its own speed.
-        behaviour: ``nominal`` (SUMO drives it), ``waypoints`` or ``cut_in`` (we drive it).
-        lane_changes: nominal only: ``route`` (SUMO changes lanes only where the route
-            needs it) or ``sumo`` (SUMO's own lane changing, overtaking included).
+        behaviour: ``nominal`` (SUMO drives it), ``waypoints`` or ``cut_in`` (we drive it),
+            ``recorded`` (we drive it along the path SUMO drove it in a design run of the same
+            seed: :mod:`sim.recorded`; an attack can then perturb any vehicle).
+        lane_changes: nominal and recorded only: ``route`` (SUMO changes lanes only where
+            the route needs it) or ``sumo`` (SUMO's own lane changing, overtaking included).
         waypoint_frame: the frame of ``waypoints``: ``victim`` (s along the victim's
             lane from the victim's start, d left of its centre), ``route`` (s along the
             adversary's own route from its start, d left of its lane centre) or
@@ -188,6 +190,8 @@ class AdversaryConfig:
         cut_in: parameters when ``behaviour == "cut_in"`` (relative placement only).
         follow_leader: scripted only: slow down behind a leader on its scripted path
             (the path is kept, the timing stretches); False: the script's timing exactly.
+            Default true, but false with ``recorded`` (its timing is SUMO's own car
+            following already; ours would stretch it behind the leader SUMO kept to).
         wait_for_gap: relative only: s to wait, from the victim's depart, until both
             places are free and SUMO inserts both at the requested gap; None: insert
             once, wherever SUMO can.
@@ -639,9 +643,10 @@ def _refuse_unused(f: _Fields, placement: str, behaviour: str) -> None:
         "own": (placement != "relative", "with 'route' or 'vehicle'"),
         "inserted": (placement != "vehicle", "when we insert it (a taken-over vehicle keeps "
                                              "its own speed)"),
-        "scripted": (behaviour != "nominal", "with behaviour waypoints or cut_in"),
+        "scripted": (behaviour != "nominal", "with behaviour waypoints, cut_in or recorded"),
         "waypoints": (behaviour == "waypoints", "with behaviour waypoints"),
-        "nominal": (behaviour == "nominal", "with behaviour nominal"),
+        "nominal": (behaviour in ("nominal", "recorded"), "with behaviour nominal or recorded "
+                                                          "(SUMO drives it, or its design run)"),
     }
     for group, keys in _ONLY_WITH.items():
         used, where = groups[group]
@@ -683,7 +688,7 @@ def _adversary(f: _Fields | None) -> AdversaryConfig | None:
         waypoint_frame=f.text("waypoint_frame", d.waypoint_frame, WAYPOINT_FRAMES),
         waypoints=_waypoints(f),
         cut_in=_cut_in(f.sub("cut_in")),
-        follow_leader=f.boolean("follow_leader", d.follow_leader),
+        follow_leader=f.boolean("follow_leader", behaviour != "recorded"),
         wait_for_gap=wait if wait > 0 else None,
     )
     if behaviour == "cut_in" and placement != "relative":
@@ -959,7 +964,8 @@ def _resolve_departs(scenario: Scenario, top: _Fields) -> Scenario:
                                   "(the vehicle that drives the perturbed path)")
         if not adversary.scripted:
             top.refuse("adversary.behaviour", f"nominal, but attack.type {scenario.attack.type} "
-                                              "needs a path we drive: waypoints or cut_in (the "
+                                              "needs a path we drive: waypoints, cut_in or "
+                                              "recorded (SUMO's drive of it, scripted; the "
                                               "attack perturbs it)")
         if adversary.follow_leader:
             top.refuse("adversary.follow_leader", "true, but an attack needs the script's own "

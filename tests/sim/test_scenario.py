@@ -252,9 +252,15 @@ def test_missing_scenario_file(tmp_path: Path) -> None:
      "only used with the relative placement"),
     ("{route: [A1B1], vehicle: x}", "adversary", "at most one of 'route' or 'vehicle'"),
     ("{behaviour: nominal, follow_leader: false}", "adversary.follow_leader",
-     "only used with behaviour waypoints or cut_in"),
+     "only used with behaviour waypoints, cut_in or recorded"),
     ("{behaviour: cut_in, lane_changes: sumo}", "adversary.lane_changes",
-     "only used with behaviour nominal"),
+     "only used with behaviour nominal or recorded"),
+    ("{behaviour: recorded, waypoints: [[0, 0], [5, 0]]}", "adversary.waypoints",
+     "only used with behaviour: waypoints, but behaviour is recorded"),
+    ("{behaviour: recorded, waypoint_frame: world}", "adversary.waypoint_frame",
+     "only used with behaviour waypoints"),
+    ("{behaviour: recorded, cut_in: {speed: 7.0}}", "adversary.cut_in",
+     "only used with behaviour: cut_in, but behaviour is recorded"),
     ("{route: [A1B1], behaviour: cut_in}", "adversary.behaviour", "only with the relative"),
     ("{wait_for_gap: 0}", "adversary.wait_for_gap", "a number of seconds > 0"),
 ])
@@ -273,6 +279,20 @@ def test_an_adversary_of_its_own_gets_its_fields(tmp_path: Path) -> None:
     assert adversary.waypoint_frame == "route" and not adversary.follow_leader
     begin = MINIMAL + "begin: 100.0\n"
     assert load_scenario(write_yaml(tmp_path, begin, "b.yaml")).victim.depart == 100.0
+
+
+def test_a_recorded_adversary_keeps_sumo_s_timing_and_may_be_attacked(tmp_path: Path) -> None:
+    """``recorded``: SUMO's lane changing for its design run, no leader following of ours by
+    default (SUMO's car following is in its timing), and an attack may perturb it."""
+    text = MINIMAL + ('adversary: {vehicle: "7", behaviour: recorded, lane_changes: sumo}\n'
+                      "attack: {type: ta4tp, target: phantom_cut_in}\n")
+    adversary = load_scenario(write_yaml(tmp_path, text)).adversary
+    assert adversary.scripted and adversary.behaviour == "recorded"
+    assert adversary.lane_changes == "sumo" and not adversary.follow_leader
+    waypoints = MINIMAL + "adversary: {behaviour: waypoints, waypoints: [[0, 0], [5, 0]]}\n"
+    assert load_scenario(write_yaml(tmp_path, waypoints, "w.yaml")).adversary.follow_leader
+    following = text.replace("lane_changes: sumo", "follow_leader: true")
+    assert "'adversary.follow_leader'" in _error(tmp_path, following)
 
 
 def test_a_file_too_large_for_a_scenario_is_refused_before_it_is_parsed(tmp_path: Path) -> None:
