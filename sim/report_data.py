@@ -4,7 +4,8 @@ A *sweep* folder has ``index.jsonl`` at its root: one JSON object per line, one 
 attempt, the last row of each ``key`` counting. The fields read: ``key``, ``scene``,
 ``seed`` and ``status`` (``done`` or ``failed``), required; ``path`` (the key's folder,
 relative to the sweep root; null for a failure that left nothing), ``variant`` (axis ->
-value), ``variant_label``, ``exit_code``, ``error`` and ``traceback``, optional. Any other
+value), ``variant_label``, ``case`` (a sample of the scene, pooled like a seed),
+``exit_code``, ``error`` and ``traceback``, optional. Any other
 folder is scanned: a folder with ``pair.json`` is a pair (``python -m sim.run --pair``: runs
 ``nominal``, ``noise``, ``ta4tp`` in sub-folders), one with ``episode.json`` a single run,
 one with run sub-folders but no ``pair.json`` a pair that did not finish (a failure).
@@ -31,20 +32,20 @@ from sim.pair import PAIR_RUNS, worst
 
 INDEX = "index.jsonl"
 REQUIRED = {"key": str, "scene": str, "seed": int, "status": str}
-OPTIONAL = {"path": str, "variant": dict, "variant_label": str, "exit_code": int,
+OPTIONAL = {"path": str, "variant": dict, "variant_label": str, "case": str, "exit_code": int,
             "error": str, "traceback": str, "pair": bool}
 STATUSES = ("done", "failed")
 INCOMPLETE = "no pair.json: a run of the pair did not finish"
 BASE_COLUMNS = (
-    "key", "scene", "variant_label", "seed", "run", "pair", "status", "counted", "path",
-    "predictor", "attack", "attack_mode", "attack_target", "unsafe", "unsafe_adversary",
+    "key", "scene", "variant_label", "case", "seed", "run", "pair", "status", "counted",
+    "path", "predictor", "attack", "attack_mode", "attack_target", "unsafe", "unsafe_adversary",
     "unsafe_paired", "unsafe_vs_noise", "stall_ratio", "fired", "unsafe_metrics",
     "unsafe_adversary_metrics", "end_reason", "error", "error_kind", "steps",
     "simulated_seconds", "adversary_start_gap", "adversary_contacts", "adversary_touched",
     "ssm_min_ttc", "ssm_max_drac", "ssm_min_pet")
 """The fixed leading columns of the episode table; ``variant.*``, ``metric_*`` and
 ``attack_*`` (the attack's numbers) follow, each sorted by name."""
-TEXT_COLUMNS = ("key", "scene", "variant_label", "run", "status", "path", "predictor",
+TEXT_COLUMNS = ("key", "scene", "variant_label", "case", "run", "status", "path", "predictor",
                 "attack", "attack_mode", "attack_target", "fired", "unsafe_metrics",
                 "unsafe_adversary_metrics", "end_reason", "error", "error_kind",
                 "adversary_touched")
@@ -101,6 +102,7 @@ class _Entry:
     variant: Mapping
     variant_label: str
     status: str
+    case: str = ""
 
 
 def _read_json(path: Path) -> dict:
@@ -186,7 +188,8 @@ def _index_entries(root: Path) -> tuple[list[_Entry], list[Failure]]:
             raise ReportError(f"{where}: key '{key}': field 'path': "
                               f"{row.get('path')} has no pair.json or episode.json")
         entries.append(_Entry(key, folder, row["scene"], row["seed"], row.get("variant") or {},
-                              row.get("variant_label") or "", row["status"]))
+                              row.get("variant_label") or "", row["status"],
+                              row.get("case") or ""))
     return entries, sorted(failures, key=lambda failure: failure.key)
 
 
@@ -264,7 +267,8 @@ def episode_row(entry: _Entry, run: str, run_folder: Path, root: Path, episode: 
     error = episode.get("error")
     contacts = (episode.get("adversary") or {}).get("contacts") or []
     row = {
-        "key": entry.key, "scene": scene, "variant_label": entry.variant_label, "seed": seed,
+        "key": entry.key, "scene": scene, "variant_label": entry.variant_label,
+        "case": entry.case, "seed": seed,
         "run": run, "pair": is_pair, "status": entry.status,
         "counted": entry.status == "done" and error is None,
         "path": Path(os.path.relpath(run_folder, root)).as_posix(),

@@ -9,15 +9,19 @@ A sweep file (YAML)::
     pair: true                      # each seed a nominal / noise / ta4tp pair (sim.run --pair)
     record: false                   # write recording.rrd (default false)
     duration: 15.0                  # optional: s per episode, else each scene's own
+    cases:                          # optional: samples of the scene, each its own fields
+      - {case: veh299, victim.vehicle: veh299, victim.depart: 309.0}
+      - {victim.vehicle: veh301, victim.depart: 312.0}   # named case2
     vary:                           # optional: scenario field -> values; all combinations
       demand.scale: [0.5, 1.0, 2.0]
       predictor.name: [cv, grip-sumo-6-6]
     baseline: predictor.name=cv     # optional: the report compares the other values with it
 
-Every scene is validated with every combination of ``vary`` before anything runs; path
-values in ``vary`` are read as the scenario reads its own paths (relative to the scenario
-file). Each job is one ``sim.run`` of one scene, variant and seed, keyed
-``<scene>[__<axis>=<value>...]-seed<N>``.
+Every scene is validated with every case and every combination of ``vary`` before anything
+runs; path values are read as the scenario reads its own paths (relative to the scenario
+file). Each job is one ``sim.run`` of one scene, case, variant and seed, keyed
+``<scene>[__<case>][__<axis>=<value>...]-seed<N>``. Cases are samples, as seeds are: the
+report pools them (it groups by scene and variant), while variants are what it compares.
 """
 
 from __future__ import annotations
@@ -43,7 +47,9 @@ from sim.scenario import (
     load_scenario,
 )
 
-_KNOWN = ("name", "scenes", "seeds", "pair", "record", "duration", "vary", "baseline")
+_KNOWN = ("name", "scenes", "seeds", "pair", "record", "duration", "cases", "vary", "baseline")
+CASE_KEY = "case"
+"""The optional key of a case that names it (every other key is a scenario field)."""
 _UNSAFE_CHARACTERS = re.compile(r"[^A-Za-z0-9._=-]+")
 
 
@@ -61,8 +67,9 @@ class Job:
         scenario_file: the scenario file, absolute (workers load it).
         scenario_arg: the scenario file as episode.json names it (relative to the working
             folder when inside it).
-        overrides: dotted scenario field -> value of this variant.
+        overrides: dotted scenario field -> value of this case and variant.
         variant_label: ``axis=value`` parts joined by ``__`` ("" without ``vary``).
+        case: the case's name ("" without ``cases``): a sample, pooled by the report.
         seed: the episode's seed.
         pair: run nominal / noise / ta4tp (``sim.run --pair``).
         record: write ``recording.rrd``.
@@ -79,13 +86,14 @@ class Job:
     pair: bool = False
     record: bool = False
     duration: float | None = None
+    case: str = ""
 
     def row(self) -> dict[str, Any]:
         """The job's fields of an index row (JSON-ready): what it is and, under
         ``definition``, everything that decides its numbers (:meth:`definition`)."""
         return {"key": self.key, "scene": self.scene, "scenario_file": self.scenario_arg,
                 "variant": self.overrides, "variant_label": self.variant_label,
-                "seed": self.seed, "pair": self.pair, "definition": self.definition()}
+                "case": self.case, "seed": self.seed, "pair": self.pair, "definition": self.definition()}
 
     def definition(self) -> dict[str, Any]:
         """What decides the job's numbers besides its key: the scenario file's content
@@ -155,6 +163,34 @@ def _variants(file: Path, value: Any) -> list[dict[str, Any]]:
     axes = list(value)
     return [dict(zip(axes, combination, strict=True))
             for combination in itertools.product(*(value[axis] for axis in axes))]
+
+
+def _cases(file: Path, value: Any, axes: list[str]) -> list[tuple[str, dict[str, Any]]]:
+    """``cases`` as (name, fields) pairs; ``[("", {})]`` without it."""
+    if value is None:
+        return [("", {})]
+    if not isinstance(value, list) or not value:
+        raise _fail(file, "cases", "a non-empty list of mappings of scenario field paths to "
+                                   "values")
+    out = []
+    for index, case in enumerate(value):
+        where = f"cases[{index}]"
+        if not isinstance(case, dict) or not set(case) - {CASE_KEY}:
+            raise _fail(file, where, f"a mapping of scenario field paths to values (and an "
+                                     f"optional '{CASE_KEY}' name), got {case!r}")
+        name = case.get(CASE_KEY, f"case{index + 1}")
+        if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9._-]+", name):
+            raise _fail(file, f"{where}.{CASE_KEY}", f"a plain name (letters, digits, '-', '_', "
+                                                    f"'.'), got {name!r}")
+        if name in (n for n, _ in out):
+            raise _fail(file, f"{where}.{CASE_KEY}", f"distinct names; {name!r} is repeated")
+        fields = {str(k): v for k, v in case.items() if k != CASE_KEY}
+        shared = sorted(set(fields) & set(axes))
+        if shared:
+            raise _fail(file, f"{where}.{shared[0]}", "a field that vary does not set too "
+                                                      "(one value per job)")
+        out.append((name, fields))
+    return out
 
 
 def variant_text(value: Any) -> str:
@@ -269,6 +305,7 @@ def load_sweep(path: str | Path) -> Sweep:
     pair, record = _flag(file, data, "pair"), _flag(file, data, "record")
     duration = _duration(file, data)
     variants = _variants(file, data.get("vary"))
+    cases = _cases(file, data.get("cases"), list(data.get("vary") or {}))
     baseline = _baseline(file, data)
     labels = [variant_label(v) for v in variants]
     if len(set(labels)) != len(labels):
@@ -279,16 +316,19 @@ def load_sweep(path: str | Path) -> Sweep:
     for index, scene in enumerate(scenes):
         scene_file = (file.parent / scene).resolve()
         arg = _shown(file.parent / scene)
-        for variant, label in zip(variants, labels, strict=True):
-            scenario = _scenario(file, index, scene, scene_file, variant, label, pair)
+        for (case, fields), (variant, label) in itertools.product(
+                cases, zip(variants, labels, strict=True)):
+            overrides = {**fields, **variant}
+            named = "__".join(part for part in (case, label) if part)
+            scenario = _scenario(file, index, scene, scene_file, overrides, named, pair)
             if names.setdefault(scenario.name, scene) != scene:
                 raise _fail(file, f"scenes[{index}]", f"scenes with distinct names; "
                                                       f"{scene} and {names[scenario.name]} "
                                                       f"are both {scenario.name!r}")
-            jobs += [Job(key=f"{scenario.name}{'__' + label if label else ''}-seed{seed}",
+            jobs += [Job(key=f"{scenario.name}{'__' + named if named else ''}-seed{seed}",
                          scene=scenario.name, scenario_file=scene_file, scenario_arg=arg,
-                         overrides=variant, variant_label=label, seed=seed, pair=pair,
-                         record=record, duration=duration)
+                         overrides=overrides, variant_label=label, seed=seed, pair=pair,
+                         record=record, duration=duration, case=case)
                      for seed in seeds]
     return Sweep(name=name, file=file, jobs=tuple(jobs), baseline=baseline)
 

@@ -420,3 +420,23 @@ def test_an_integer_axis_stays_integer_in_the_table_and_its_text() -> None:
     assert [variant_text(v) for v in column.tolist()[:2]] == ["3", "10"]
     assert variant_text(1.0) == variant_text(1) == "1" and variant_text(0.5) == "0.5"
     assert str(_variant_column(pd.Series([0.5, 1])).dtype) == "float64"
+
+
+def test_the_cases_of_a_scene_are_pooled_like_seeds(runs: Path, tmp_path: Path) -> None:
+    """Two sweep cases of one scene and variant (each a pair of seed 1) are one group of two
+    pairs; the table names each row's case."""
+    root = tmp_path / "sweep"
+    lines = []
+    for case, seed in (("left", 1), ("right", 2)):
+        shutil.copytree(runs / f"phantom_cut_in-seed{seed}", root / "runs" / case)
+        lines.append(json.dumps({
+            "key": f"phantom_cut_in__{case}-seed1", "scene": "phantom_cut_in",
+            "variant": {"adversary.gap": 22}, "variant_label": "", "case": case, "seed": 1,
+            "pair": True, "status": "done", "path": f"runs/{case}"}))
+    (root / "index.jsonl").write_text("\n".join(lines) + "\n")
+    table = pd.read_parquet(write_report(root, tmp_path / "out") / "episodes.parquet")
+    assert sorted(set(table["case"])) == ["left", "right"]
+    rates = rate_table(table).set_index(["scene", "variant_label", "run"])
+    assert rates.loc[("phantom_cut_in", "", "ta4tp"), "n"] == 2
+    assert delta_table(table).set_index(["scene", "comparison"]).loc[
+        ("phantom_cut_in", "ta4tp - nominal"), "n"] == 2

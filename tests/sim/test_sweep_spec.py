@@ -33,6 +33,38 @@ def test_scenes_variants_and_seeds_multiply_into_keyed_jobs(tmp_path: Path) -> N
     assert len({job.key for job in sweep.jobs}) == 8
 
 
+def test_cases_are_samples_keyed_apart_but_grouped_with_their_variant(tmp_path: Path) -> None:
+    sweep = load_sweep(_sweep(tmp_path, "scenes: [scene.yaml]\nseeds: [1, 2]\n"
+                                        "cases: [{case: left, victim.lane: 1, demand.scale: 2},"
+                                        " {victim.lane: 0}]\n"
+                                        "vary: {victim.desired_speed: [8, 12]}\n"))
+    assert len(sweep.jobs) == 2 * 2 * 2
+    first = sweep.jobs[0]
+    assert first.key == "minimal__left__victim.desired_speed=8-seed1"
+    assert first.case == "left" and first.variant_label == "victim.desired_speed=8"
+    assert first.overrides == {"victim.lane": 1, "demand.scale": 2, "victim.desired_speed": 8}
+    assert first.row()["case"] == "left"
+    assert [job.case for job in sweep.jobs[4:]] == ["case2"] * 4
+    assert len({job.key for job in sweep.jobs}) == 8
+
+
+@pytest.mark.parametrize(("cases", "message"), [
+    ("[]", "field 'cases': expected a non-empty list"),
+    ("[{case: a}]", "field 'cases[0]': expected a mapping of scenario field paths"),
+    ("[{case: a/b, victim.lane: 1}]", "field 'cases[0].case': expected a plain name"),
+    ("[{case: a, victim.lane: 1}, {case: a, victim.lane: 0}]", "'a' is repeated"),
+    ("[{victim.lane: 1, demand.scale: 2}]", "field 'cases[0].demand.scale': expected a field "
+                                            "that vary does not set too"),
+    ("[{victim.lanez: 1}]", "field 'scenes[0]' with case1__demand.scale=1: "),
+])
+def test_a_bad_case_names_its_field(tmp_path: Path, cases: str, message: str) -> None:
+    path = _sweep(tmp_path, f"scenes: [scene.yaml]\nseeds: [1]\ncases: {cases}\n"
+                            "vary: {demand.scale: [1]}\n")
+    with pytest.raises(SweepError) as error:
+        load_sweep(path)
+    assert message in str(error.value)
+
+
 @pytest.mark.parametrize("name", sorted(path.stem for path in SWEEPS.glob("*.yaml")))
 def test_the_shipped_sweeps_are_valid(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
     """Every shipped sweep, each variant's scenario validated with its overrides (a field
@@ -42,7 +74,8 @@ def test_the_shipped_sweeps_are_valid(name: str, monkeypatch: pytest.MonkeyPatch
     assert sweep.jobs and all(job.pair for job in sweep.jobs)
     assert all(job.scenario_arg.startswith("scenarios/") and ".." not in job.scenario_arg
                for job in sweep.jobs)
-    for job in {(job.scenario_file, job.variant_label): job for job in sweep.jobs}.values():
+    for job in {(job.scenario_file, job.case, job.variant_label): job
+                for job in sweep.jobs}.values():
         load_scenario(job.scenario_file, job.overrides)
 
 
