@@ -93,7 +93,8 @@ class Job:
         ``definition``, everything that decides its numbers (:meth:`definition`)."""
         return {"key": self.key, "scene": self.scene, "scenario_file": self.scenario_arg,
                 "variant": self.overrides, "variant_label": self.variant_label,
-                "case": self.case, "seed": self.seed, "pair": self.pair, "definition": self.definition()}
+                "case": self.case, "seed": self.seed, "pair": self.pair,
+                "definition": self.definition()}
 
     def definition(self) -> dict[str, Any]:
         """What decides the job's numbers besides its key: the scenario file's content
