@@ -8,7 +8,11 @@ demand scale; no victim, no adversary), and every 0.5 s each pair of demand vehi
 ``--classes`` on one edge is checked: the adversary on the lane to the victim's ``left``
 or ``right`` or in its lane (``ahead``), its front ``--gap`` m ahead of the victim's, the
 victim at least ``--faster`` m/s faster and at ``--min-speed`` or more, the adversary
-moving at ``--adversary-min-speed`` or more (not a queue the victim passes). A pair whose
+moving at ``--adversary-min-speed`` or more (not a queue the victim passes), and, at their
+speeds then, the victim within ``--ahead`` m of it (default the scenario's
+``attack.ahead``: where the phantom cut-in's target completes) within ``--meet-within`` s
+(default 3, the horizon of the SUMO-trained predictors; 0: no such condition): a target
+that would cut in only after the prediction's horizon is the nominal itself. A pair whose
 relation holds for ``--hold`` s on end is found at its first such time: the victim can be
 taken over then (``victim.vehicle``, ``victim.depart``), and the adversary with it
 (``adversary.vehicle``; ``behaviour: recorded`` makes it attackable: ``sim/recorded.py``).
@@ -75,12 +79,21 @@ class Criteria:
     """What makes a pair (the module docstring)."""
 
     relation: str = "left"
-    gap: tuple[float, float] = (15.0, 40.0)
+    gap: tuple[float, float] = (5.0, 40.0)
     faster: float = 1.0
     min_speed: float = 5.0
     adversary_min_speed: float = 3.0
     hold: float = 2.0
     classes: tuple[str, ...] = ("passenger",)
+    meet_within: float | None = 3.0
+    ahead: float = 10.0
+
+    def meets(self, gap: float, closing: float) -> bool:
+        """Whether a victim ``gap`` m behind, closing at ``closing`` m/s, is within
+        :attr:`ahead` m of the adversary within :attr:`meet_within` s (always without it)."""
+        if self.meet_within is None:
+            return True
+        return gap - self.ahead <= closing * self.meet_within
 
 
 def pairs_now(state: WorldState, criteria: Criteria) -> dict[tuple[str, str], Pair]:
@@ -102,7 +115,8 @@ def pairs_now(state: WorldState, criteria: Criteria) -> dict[tuple[str, str], Pa
                 if a == v or state.lane_index[a] - state.lane_index[v] != offset \
                         or not low <= gap <= high \
                         or float(state.speed[a]) < criteria.adversary_min_speed \
-                        or speed - float(state.speed[a]) < criteria.faster:
+                        or speed - float(state.speed[a]) < criteria.faster \
+                        or not criteria.meets(gap, speed - float(state.speed[a])):
                     continue
                 found[(state.ids[v], state.ids[a])] = Pair(
                     state.ids[v], state.ids[a], state.time, edge, gap, speed,
@@ -181,8 +195,8 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--relation", choices=tuple(RELATIONS), default="left",
                         help="where the adversary is: the lane to the victim's left or right, "
                              "or its own lane (default left)")
-    parser.add_argument("--gap", type=float, nargs=2, default=(15.0, 40.0),
-                        metavar=("MIN", "MAX"), help="m of the adversary ahead (15 40)")
+    parser.add_argument("--gap", type=float, nargs=2, default=(5.0, 40.0),
+                        metavar=("MIN", "MAX"), help="m of the adversary ahead (5 40)")
     parser.add_argument("--faster", type=float, default=1.0,
                         help="m/s the victim is faster at least (1)")
     parser.add_argument("--min-speed", type=float, default=5.0,
@@ -193,6 +207,11 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                         help="s the relation holds on end (2)")
     parser.add_argument("--classes", nargs="+", default=["passenger"],
                         help="SUMO vehicle classes of both (passenger)")
+    parser.add_argument("--meet-within", type=float, default=3.0,
+                        help="s within which the victim is within --ahead m of the adversary "
+                             "at their speeds (3; 0: no such condition)")
+    parser.add_argument("--ahead", type=float, default=None,
+                        help="m (default: the scenario's attack.ahead)")
     parser.add_argument("--count", type=int, default=20, help="pairs to find (20)")
     parser.add_argument("--sweep", type=Path, default=None,
                         help="write a paired sweep file with one case per pair")
@@ -210,7 +229,9 @@ def main(argv: list[str] | None = None) -> int:
             _check_takes_over(scenario)
         until = args.until if args.until is not None else scenario.begin + 600.0
         criteria = Criteria(args.relation, tuple(args.gap), args.faster, args.min_speed,
-                            args.adversary_min_speed, args.hold, tuple(args.classes))
+                            args.adversary_min_speed, args.hold, tuple(args.classes),
+                            args.meet_within if args.meet_within > 0 else None,
+                            scenario.attack.ahead if args.ahead is None else args.ahead)
         pairs = find_pairs(scenario, until, criteria, args.count, sys.stderr.isatty())
     except (ScenarioError, SumoError) as err:
         print(f"error: {err}", file=sys.stderr)
@@ -221,7 +242,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"| {p.victim} | {p.adversary} | {p.time:g} | {p.edge} | {p.gap:.1f} | "
               f"{p.victim_speed:.1f} | {p.adversary_speed:.1f} |")
     print(f"{len(pairs)} pair(s) by {until:g} s ({args.relation}, gap {args.gap[0]:g}-"
-          f"{args.gap[1]:g} m, victim faster by {args.faster:g} m/s, held {args.hold:g} s)")
+          f"{args.gap[1]:g} m, victim faster by {args.faster:g} m/s, within "
+          f"{criteria.ahead:g} m in {args.meet_within:g} s, held {args.hold:g} s)")
     if args.sweep is not None and pairs:
         command = shlex.join(["python", "-m", "sim.find_pairs",
                               *(sys.argv[1:] if argv is None else argv)])

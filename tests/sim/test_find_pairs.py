@@ -30,21 +30,24 @@ def _state(rows: list[tuple[str, str, float, float, str]]) -> WorldState:
 def test_a_pair_is_a_slower_car_ahead_in_the_lane_beside() -> None:
     state = _state([
         ("v", "e_0", 100.0, 12.0, "passenger"),
-        ("left", "e_1", 125.0, 8.0, "passenger"),      # 25 m ahead, 4 m/s slower: a pair
+        ("left", "e_1", 118.0, 8.0, "passenger"),      # 18 m ahead, 4 m/s slower: a pair
+        ("not_yet", "e_1", 125.0, 8.0, "passenger"),   # 25 m: not within 10 m in 3 s
         ("too_far", "e_1", 150.0, 8.0, "passenger"),   # 50 m ahead
         ("as_fast", "e_1", 120.0, 11.5, "passenger"),  # only 0.5 m/s slower
         ("standing", "e_1", 130.0, 0.0, "passenger"),  # a queue the victim passes
-        ("bus", "e_1", 118.0, 6.0, "bus"),
+        ("bus", "e_1", 115.0, 6.0, "bus"),
         ("same_lane", "e_0", 125.0, 6.0, "passenger"),
         ("internal", ":j_1", 125.0, 6.0, "passenger"),
     ])
     assert set(pairs_now(state, Criteria())) == {("v", "left")}
     pair = pairs_now(state, Criteria())[("v", "left")]
-    assert (pair.time, pair.edge, pair.gap, pair.victim_speed) == (7.0, "e", 25.0, 12.0)
+    assert (pair.time, pair.edge, pair.gap, pair.victim_speed) == (7.0, "e", 18.0, 12.0)
     assert set(pairs_now(state, Criteria(relation="ahead"))) == {
-        ("v", "same_lane"), ("as_fast", "too_far")}  # 30 m ahead in its lane, 3.5 m/s slower
+        ("v", "same_lane"), ("as_fast", "not_yet")}  # 5 m ahead in its lane, 3.5 m/s slower
+    anywhen = set(pairs_now(state, Criteria(meet_within=None)))
+    assert anywhen == {("v", "left"), ("v", "not_yet")}  # too_far: beyond the 40 m
     assert ("v", "bus") in pairs_now(state, Criteria(classes=("passenger", "bus")))
-    assert ("left", "v") in pairs_now(_state([("v", "e_0", 125.0, 8.0, "passenger"),
+    assert ("left", "v") in pairs_now(_state([("v", "e_0", 118.0, 8.0, "passenger"),
                                               ("left", "e_1", 100.0, 12.0, "passenger")]),
                                       Criteria(relation="right"))
     assert pair.case == {"case": "v__left", "victim.vehicle": "v", "victim.depart": 7.0,
@@ -74,13 +77,14 @@ attack: {type: ta4tp, target: phantom_cut_in}
 @pytest.mark.slow
 def test_the_pair_found_in_sumo_and_its_sweep(tmp_path: Path) -> None:
     """SUMO drives a car at 13-14.5 m/s up to one at 8 m/s that departed 60 m ahead in the
-    lane to its left: the gap falls below 40 m after about 3.5 s (the pair's time: the
-    relation held from then on for 2 s); the sweep written takes both over then."""
+    lane to its left: after about 5 s the gap is under 10 m + 3 s of their closing speed
+    (the pair's time: the relation held from then on for 2 s); the sweep written takes both
+    over then."""
     (tmp_path / "cars.rou.xml").write_text(ROUTES)
     path = write_yaml(tmp_path, SCENE)
     [pair] = find_pairs(load_scenario(path), 30.0, Criteria(), 5)
     assert (pair.victim, pair.adversary) == ("fast", "slow")
-    assert 3.0 <= pair.time <= 4.5 and 35.0 <= pair.gap <= 40.0
+    assert 4.0 <= pair.time <= 6.0 and 24.0 <= pair.gap <= 30.0
     sweep_file = tmp_path / "sweeps" / "pairs.yaml"
     sweep_file.parent.mkdir()
     assert main([str(path), "--until", "30", "--sweep", str(sweep_file)]) == 0
