@@ -36,6 +36,7 @@ from pathlib import Path
 import yaml
 from tqdm import tqdm
 
+from sim.episode import demand_args
 from sim.scenario import WAYPOINT_DT, Scenario, ScenarioError, load_scenario
 from sim.state import WorldState
 from sim.sumo_inputs import build_inputs
@@ -133,9 +134,7 @@ def find_pairs(scenario: Scenario, until: float, criteria: Criteria, count: int,
         SumoError: SUMO fails.
     """
     options = WorldOptions(seed=scenario.seed, step_length=scenario.step_length,
-                           begin=scenario.begin,
-                           extra_args=() if scenario.demand.scale == 1.0
-                           else ("--scale", f"{scenario.demand.scale:g}"))
+                           begin=scenario.begin, extra_args=demand_args(scenario))
     per_check = max(1, round(WAYPOINT_DT / scenario.step_length))
     need = max(1, round(criteria.hold / WAYPOINT_DT))
     streak: dict[tuple[str, str], tuple[Pair, int]] = {}
