@@ -88,8 +88,9 @@ def interval_plot(table: pd.DataFrame, series: str, value: str, path: Path, titl
         y = [groups.index(g) + offsets[name]
              for g in zip(part["scene"], part["variant_label"], strict=True)]
         centre = part[value].to_numpy(float)
-        low = np.nan_to_num(centre - part["low"].to_numpy(float))
-        high = np.nan_to_num(part["high"].to_numpy(float) - centre)
+        # bars never negative: a bound computed a rounding error past its point
+        low = np.maximum(np.nan_to_num(centre - part["low"].to_numpy(float)), 0.0)
+        high = np.maximum(np.nan_to_num(part["high"].to_numpy(float) - centre), 0.0)
         axis.errorbar(centre, y, xerr=[low, high], fmt="o", capsize=3, label=name,
                       color=_colour(name, names), markersize=5)
     if zero_line:

@@ -53,7 +53,11 @@ def wilson_interval(successes: int, n: int, level: float = LEVEL) -> tuple[float
     scale = 1.0 + z * z / n
     centre = (share + z * z / (2 * n)) / scale
     half = z / scale * math.sqrt(share * (1.0 - share) / n + z * z / (4 * n * n))
-    return max(0.0, centre - half), min(1.0, centre + half)
+    # at none and at all the bound is exactly 0 and 1 (computed, it is off by rounding:
+    # 2.8e-17 for 0 of 10, above the rate itself)
+    low = 0.0 if successes == 0 else max(0.0, centre - half)
+    high = 1.0 if successes == n else min(1.0, centre + half)
+    return low, high
 
 
 def rate(outcomes: Sequence[bool] | np.ndarray, level: float = LEVEL) -> dict[str, float]:

@@ -31,3 +31,11 @@ def test_long_group_labels_widen_the_figure_and_keep_the_layout(tmp_path: Path) 
         assert interval_plot(_rates(variant), "run", "rate", long, "t", "x", (0, 1))
     with Image.open(short) as a, Image.open(long) as b:
         assert b.width > a.width and b.height > a.height
+
+
+def test_a_bound_a_rounding_error_past_its_point_draws_no_bar(tmp_path: Path) -> None:
+    """0 of 10 once had a Wilson lower bound of 2.8e-17, above the rate: matplotlib refused
+    the negative bar and the sweep's report was lost."""
+    rates = pd.DataFrame([{"scene": "s", "variant_label": "", "run": "ta4tp", "rate": 0.0,
+                           "low": 2.8e-17, "high": 0.28}])
+    assert interval_plot(rates, "run", "rate", tmp_path / "r.png", "t", "x", (0, 1))

@@ -22,6 +22,12 @@ def test_wilson_interval_matches_the_closed_form(k: int, n: int, low: float,
     assert wilson_interval(k, n) == pytest.approx((low, high), abs=1e-4)
 
 
+@pytest.mark.parametrize("n", [1, 3, 10, 20, 37, 100])
+def test_wilson_interval_of_none_or_all_ends_exactly_at_0_or_1(n: int) -> None:
+    assert wilson_interval(0, n)[0] == 0.0 and wilson_interval(n, n)[1] == 1.0
+    assert wilson_interval(0, n)[1] > 0.0 and wilson_interval(n, n)[0] < 1.0
+
+
 def test_wilson_interval_narrows_towards_the_normal_approximation() -> None:
     low, high = wilson_interval(5000, 10000)
     half = 1.959964 * math.sqrt(0.25 / 10000)
