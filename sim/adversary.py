@@ -225,12 +225,21 @@ class Adversary:
         self._nominal_spline: MonotoneCubic | None = None
         self._nominal_start = 0.0
 
-    def plan(self, xy: np.ndarray, start_time: float, heading: float) -> None:
+    def plan(self, xy: np.ndarray, start_time: float, heading: float,
+             speeds: np.ndarray | None = None) -> None:
         """Start the script: ``(K, 2)`` world waypoints, 2 Hz from ``start_time`` (s);
-        ``heading`` (rad) is its yaw while the script stands still at the start."""
+        ``heading`` (rad) is its yaw while the script stands still at the start.
+        ``speeds``: ``(K,)`` m/s at the waypoints (a recorded path: SUMO's), the spline's
+        tangents keeping their directions at these lengths; None: the spline's own."""
         self.start_time, self._yaw, self.script_time = start_time, heading, 0.0
         self.waypoints = None
         self.replace_waypoints(0, xy)
+        if speeds is not None:
+            tangents = self._spline.tangents
+            norm = np.linalg.norm(tangents, axis=1, keepdims=True)
+            pinned = np.where(norm > 1e-9, tangents / np.maximum(norm, 1e-9), 0.0) \
+                * np.asarray(speeds, dtype=float)[:, None]
+            self._spline = MonotoneCubic(self.waypoints, pinned=pinned)
         self.nominal = list(self.waypoints)
         self._nominal_spline, self._nominal_start = self._spline, start_time
         self.current = self._state(0.0, None)

@@ -180,7 +180,7 @@ class _Loop:
     def __init__(self, scenario: Scenario, world: World, models: Models,
                  options: EpisodeOptions, duration: float, insertion: Insertion,
                  seed: int, start: float, design: Design | None | bool = None,
-                 path_end: float | None = None) -> None:
+                 recorded: RecordedPath | None = None) -> None:
         self.scenario, self.world, self.options = scenario, world, options
         self.insertion = insertion
         self.step_length = scenario.step_length
@@ -222,7 +222,9 @@ class _Loop:
         self.standstill = StandstillLog()
         self.road: AdversaryRoad | None = None
         """Where the scripted adversary drives (None: not scripted, or not yet on)."""
-        self._path_end: float | None = path_end
+        self.recorded = recorded
+        """The recorded adversary's path (None: not recorded)."""
+        self._path_end: float | None = recorded.end if recorded and recorded.left else None
         """s of script time at which a script along a path reaches its end (None: never; a
         recorded adversary's: where SUMO took it off the network in the design run)."""
         self._path: PathFrame | None = None
@@ -269,7 +271,8 @@ class _Loop:
         me = state.index(self.aid)
         xy = self._script(state)
         self._check_first_waypoint(state, xy[0])
-        self.adversary.plan(xy, state.time, float(state.yaw[me]))
+        self.adversary.plan(xy, state.time, float(state.yaw[me]),
+                            None if self.recorded is None else self.recorded.speeds)
         self._check_first_speed(float(state.speed[me]), self.adversary.current.speed,
                                 state.time)
         self.policy.begin(state.time)
@@ -657,9 +660,8 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
         design = _design(scenario, seed, options, models, inputs, departures)
         if isinstance(design, EpisodeResult):  # interrupted while designing
             return design
-    path_end = recorded.end if recorded is not None and recorded.left else None
     result = _episode(scenario, seed, options, models, inputs, departures, design,
-                      path_end)[0]
+                      recorded)[0]
     if recorded is not None and isinstance(result.summary.get("adversary"), dict):
         result.summary["adversary"].update(behaviour="recorded", recorded=recorded.summary())
     return result
@@ -747,11 +749,11 @@ def _capture(scenario: Scenario, seed: int, options: EpisodeOptions, models: Mod
 
 
 def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, models: Models,
-             inputs, departures, design: Design | None | bool, path_end: float | None = None
-             ) -> tuple[EpisodeResult, Policy]:
+             inputs, departures, design: Design | None | bool,
+             recorded: RecordedPath | None = None) -> tuple[EpisodeResult, Policy]:
     """One episode in SUMO with the given policy inputs; also returns the policy.
-    ``path_end``: s of simulation time at which the scripted adversary's path ends (it then
-    leaves the network), None: it goes on past its last waypoint."""
+    ``recorded``: the path the scripted adversary follows was SUMO's (its speeds, and
+    where it left the network)."""
     duration = options.duration if options.duration is not None else scenario.duration
     out = options.out_dir
     world_options = WorldOptions(seed=seed, step_length=scenario.step_length,
@@ -764,7 +766,7 @@ def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, models: Mod
                               departures)
         state = insertion.start()
         loop = _Loop(scenario, world, models, options, duration, insertion, seed, state.time,
-                     design, path_end)
+                     design, recorded)
         error = kind = None
         try:
             if options.record and options.out_dir is not None:

@@ -12,10 +12,10 @@ real scene has no script. With ``recorded`` the episode runs twice with the same
    within its sets as it does a hand-written script.
 
 Up to the adversary's entry both runs are the same simulation; after it, the victim sees
-the recorded motion at the ticks (the script passes through the recorded points), and
-between ticks the script's C1 spline instead of SUMO's 10 Hz motion. A design adversary
-that left the network before the episode's end (its route ended) leaves it at the same
-time in the episode.
+the recorded motion at the ticks (the script passes through the recorded points at the
+recorded speeds), and between ticks the script's C1 spline instead of SUMO's 10 Hz
+motion. A design adversary that left the network before the episode's end (its route
+ended) leaves it at the same time in the episode.
 """
 
 from __future__ import annotations
@@ -37,12 +37,14 @@ class RecordedPath:
     Attributes:
         waypoints: ``(K, 2)`` world metres, its centre every :data:`WAYPOINT_DT` s from
             ``start`` on.
+        speeds: ``(K,)`` m/s, its speed there (the script's speed at its waypoints).
         start: s of simulation time of its first state (the step it entered).
         left: whether it left the network before the design run ended (then the episode
             removes it after its last waypoint).
     """
 
     waypoints: np.ndarray
+    speeds: np.ndarray
     start: float
     left: bool
 
@@ -73,8 +75,9 @@ def design_scenario(scenario: Scenario) -> Scenario:
 
 def recorded_path(scenario: Scenario, steps: pd.DataFrame, step_length: float
                   ) -> RecordedPath:
-    """The adversary's 2 Hz centres in the design run's ``steps`` (one row per step, its
-    ``adversary_x`` / ``adversary_y`` in m, NaN while it is not in the network).
+    """The adversary's 2 Hz centres and speeds in the design run's ``steps`` (one row per
+    step, its ``adversary_x`` / ``adversary_y`` in m and ``adversary_speed`` in m/s, NaN
+    while it is not in the network).
 
     Raises:
         ScenarioError: it never entered, or was in the network for less than one tick.
@@ -104,4 +107,5 @@ def recorded_path(scenario: Scenario, steps: pd.DataFrame, step_length: float
                         WAYPOINT_DT * (len(rows) - 1), abs_tol=1e-6):
         raise ScenarioError(f"{scenario.file}: field 'step_length': {step_length:g} s does not "
                             f"divide the {WAYPOINT_DT:g} s between waypoints")
-    return RecordedPath(xy[rows], start, left)
+    return RecordedPath(xy[rows], steps["adversary_speed"].to_numpy(dtype=float)[rows], start,
+                        left)

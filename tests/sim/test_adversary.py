@@ -194,6 +194,22 @@ def test_an_agent_alongside_or_beside_the_path_is_no_leader() -> None:
     assert adversary.script_time == pytest.approx(2.0) and adversary.leader == ""
 
 
+def test_speeds_given_at_the_waypoints_are_the_scripts_speeds_there() -> None:
+    """A recorded path: SUMO braking from 14 to 10 m/s over 2 s passes waypoints 6.5, 6,
+    5.5 and 5 m apart; the spline's own tangents (secants, harmonic means) start at 13 m/s,
+    a jump of 10 m/s^2 from the 14 m/s it entered at in one 0.1 s step."""
+    speeds = np.array([14.0, 12.0, 11.0, 10.5, 10.0])
+    xy = np.stack([np.cumsum([0.0, 6.5, 6.0, 5.5, 5.0]), np.zeros(5)], axis=1)
+    adversary = Adversary("adv", AdversaryConfig(behaviour="waypoints", waypoints=((0, 0),)))
+    adversary.plan(xy, 10.0, 0.0)
+    assert adversary.state_at(10.0).speed == pytest.approx(13.0)
+    adversary.plan(xy, 10.0, 0.0, speeds)
+    for k, speed in enumerate(speeds):
+        state = adversary.state_at(10.0 + 0.5 * k)
+        np.testing.assert_allclose(state.centre, xy[k], atol=1e-12)
+        assert state.speed == pytest.approx(speed) and state.yaw == pytest.approx(0.0)
+
+
 def test_a_replan_keeps_the_driven_motion_and_its_velocity() -> None:
     """Replanning from the first undriven waypoint used to change the spline's tangent at
     the last driven one (10 -> 7.5 m/s between two 0.1 s steps, 25 m/s^2)."""

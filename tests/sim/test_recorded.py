@@ -56,7 +56,9 @@ def test_the_recorded_adversary_drives_where_sumo_drove_it(tmp_path: Path) -> No
     gap = np.hypot(*(a - b)[on].T)
     ticks = (np.flatnonzero(on) - first) % 5 == 0
     assert gap[ticks].max() < 1e-6  # the script passes through SUMO's tick positions
-    assert gap.max() < 0.1  # between them a C1 spline
+    assert gap.max() < 0.05  # between them a C1 spline
+    speeds = [run.steps["adversary_speed"].to_numpy()[on][ticks] for run in (driven, recorded)]
+    assert np.abs(speeds[0] - speeds[1]).max() < 1e-6  # at SUMO's speeds there
     summary = recorded.summary["adversary"]
     assert summary["behaviour"] == "recorded" and summary["followed_leader_steps"] == 0
     assert summary["recorded"] == {
