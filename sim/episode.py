@@ -80,6 +80,9 @@ class EpisodeOptions:
     progress: Callable[[float], None] | None = None
     should_stop: Callable[[], bool] | None = None
     torch_threads: int = 1
+    recorded: RecordedPath | None = None
+    """A recorded adversary's path from a design run of the same scenario and seed (a
+    pair's runs share their nominal run's); None: the episode records it itself."""
 
 
 @dataclass
@@ -95,6 +98,7 @@ class EpisodeResult:
         predictions: the victim's last predictions, neighbour id -> ``(F, 2)`` metres.
         attack_seconds: wall seconds the adversary's policy spent planning (not in the
             files: those are deterministic).
+        recorded: the recorded adversary's path the episode drove (None: not recorded).
     """
 
     steps: pd.DataFrame
@@ -103,6 +107,7 @@ class EpisodeResult:
     predictions: dict[str, np.ndarray] = field(default_factory=dict)
     error_kind: str | None = None
     attack_seconds: float = 0.0
+    recorded: RecordedPath | None = None
 
 
 Policy = OnlineAttack | Unperturbed | ReplayDesign | ReplayAttack
@@ -651,7 +656,8 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
     departures = check_inputs(scenario, inputs)
     recorded = None
     if scenario.adversary is not None and scenario.adversary.behaviour == "recorded":
-        recorded = _record(scenario, seed, options, models, inputs, departures)
+        recorded = options.recorded or _record(scenario, seed, options, models, inputs,
+                                               departures)
         if isinstance(recorded, EpisodeResult):  # interrupted while recording
             return recorded
         scenario = recorded.scripted(scenario)
@@ -662,8 +668,11 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
             return design
     result = _episode(scenario, seed, options, models, inputs, departures, design,
                       recorded)[0]
-    if recorded is not None and isinstance(result.summary.get("adversary"), dict):
-        result.summary["adversary"].update(behaviour="recorded", recorded=recorded.summary())
+    if recorded is not None:
+        result.recorded = recorded
+        if isinstance(result.summary.get("adversary"), dict):
+            result.summary["adversary"].update(behaviour="recorded",
+                                               recorded=recorded.summary())
     return result
 
 

@@ -21,13 +21,18 @@ ended) leaves it at the same time in the episode.
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from sim.scenario import WAYPOINT_DT, Scenario, ScenarioError
+
+ADVERSARY_PATH_FILE = "adversary_path.json"
+"""A run's recorded adversary path (:meth:`RecordedPath.write`): the nominal it drove."""
 
 
 @dataclass(frozen=True)
@@ -64,6 +69,32 @@ class RecordedPath:
         """JSON-ready facts for ``episode.json`` (``adversary.recorded``)."""
         return {"waypoints": len(self.waypoints), "start_time": self.start,
                 "end_time": self.end, "left_network": self.left}
+
+    def write(self, path: Path) -> None:
+        """Write it as JSON (``adversary_path.json`` of a run: floats exact, so a pair's
+        later runs read back the very path its nominal run drove)."""
+        path.write_text(json.dumps({
+            "start_time": self.start, "left_network": self.left,
+            "waypoints": self.waypoints.tolist(), "speeds": self.speeds.tolist()}, indent=1))
+
+    @classmethod
+    def read(cls, path: Path) -> RecordedPath:
+        """The path :meth:`write` wrote.
+
+        Raises:
+            ValueError: not such a file.
+        """
+        try:
+            data = json.loads(path.read_text())
+            waypoints = np.array(data["waypoints"], dtype=float).reshape(-1, 2)
+            speeds = np.array(data["speeds"], dtype=float).reshape(-1)
+            start, left = float(data["start_time"]), bool(data["left_network"])
+        except (OSError, ValueError, KeyError, TypeError) as err:
+            raise ValueError(f"{path}: not a recorded adversary path ({err})") from None
+        if len(waypoints) != len(speeds) or len(waypoints) < 2:
+            raise ValueError(f"{path}: not a recorded adversary path ({len(waypoints)} "
+                             f"waypoints, {len(speeds)} speeds)")
+        return cls(waypoints, speeds, start, left)
 
 
 def design_scenario(scenario: Scenario) -> Scenario:

@@ -6,10 +6,12 @@ Runs one closed-loop episode headless and writes into ``DIR/<name>-seed<N>/``:
 per simulation step of the victim) and ``episode.json`` (scenario, seed,
 versions, every episode metric, the ``unsafe`` verdict; no wall-clock fields,
 so the same seed gives identical files), plus SUMO's own ``sumo.log`` and SSM
-output ``sumo-ssm.xml`` (cross-checks; these carry SUMO's timestamps).
+output ``sumo-ssm.xml`` (cross-checks; these carry SUMO's timestamps), and with a recorded
+adversary ``adversary_path.json`` (the path SUMO drove it in the design run: its nominal).
 With ``--pair`` it runs the scenario as ``nominal``, ``noise`` and ``ta4tp`` (replay mode:
 ``nominal`` and ``ta4tp``) with the same seed into sub-folders of that folder and writes
-``pair.json`` and ``pair.md`` beside them (:mod:`sim.pair`).
+``pair.json`` and ``pair.md`` beside them (:mod:`sim.pair`); the later runs of a pair
+drive the recorded path of its nominal run (no design run of their own).
 ``--set FIELD=VALUE`` (repeatable) sets a dotted scenario field over the file's (a YAML
 value); the folder is then ``DIR/<name>__<field>=<value>...-seed<N>/`` and ``episode.json``
 records the fields in ``overrides``.
@@ -51,6 +53,7 @@ from sim.episode import INTERRUPTED, EpisodeOptions, EpisodeResult, run_episode
 from sim.episode_file import EPISODE_FILE, EpisodeRecord, read_episode, write_episode
 from sim.isolated import run_in_child
 from sim.pair import PAIR_RUNS, run_scenario, write_pair
+from sim.recorded import ADVERSARY_PATH_FILE, RecordedPath
 from sim.run_folder import FolderBusyError, RunFolder
 from sim.scenario import Scenario, ScenarioError, load_scenario
 from sim.sumo_inputs import BuildError
@@ -66,6 +69,8 @@ def write_outputs(run_dir: Path, scenario: Scenario, scenario_arg: str, seed: in
     (``overrides``: the fields set over the scenario file's, recorded with it)."""
     steps: pd.DataFrame = result.steps
     write_atomic(run_dir / "steps.parquet", lambda p: steps.to_parquet(p, index=False))
+    if result.recorded is not None:
+        write_atomic(run_dir / ADVERSARY_PATH_FILE, result.recorded.write)
     predictor = scenario.predictor
     write_episode(run_dir / EPISODE_FILE, EpisodeRecord(
         scenario=scenario.name, scenario_file=scenario_arg, seed=seed,
@@ -215,11 +220,17 @@ def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
     Raises:
         OSError: the results could not be written.
     """
+    recorded: list[RecordedPath] = []  # the pair's nominal run's, shared by the others
+
     def one(run: Scenario, name: str, folder: Path, named: Path) -> int:
         def work() -> int:
-            return run_one(run, args, seed, duration, folder, named, stop)
+            return run_one(run, args, seed, duration, folder, named, stop,
+                           recorded[0] if recorded else None)
 
-        return run_in_child(work, stop, name, named) if isolate else work()
+        status = run_in_child(work, stop, name, named) if isolate else work()
+        if not recorded and (folder / ADVERSARY_PATH_FILE).is_file():
+            recorded.append(RecordedPath.read(folder / ADVERSARY_PATH_FILE))
+        return status
 
     if not args.pair:
         status = one(scenario, "the run", staging, shown)
@@ -258,8 +269,11 @@ def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
 
 
 def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: float,
-            run_dir: Path, shown: Path, stop: StopRequest) -> int:
+            run_dir: Path, shown: Path, stop: StopRequest,
+            recorded: RecordedPath | None = None) -> int:
     """One episode into ``run_dir`` (named ``shown`` in messages); returns the exit code.
+    ``recorded``: the recorded adversary's path of an earlier run of the pair (None: the
+    episode records it).
 
     Raises:
         OSError: the results could not be written.
@@ -273,7 +287,7 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
 
     record = scenario.output.record and not args.no_record
     options = EpisodeOptions(duration=duration, out_dir=run_dir, record=record,
-                             progress=progress, should_stop=stop)
+                             progress=progress, should_stop=stop, recorded=recorded)
     started = time.perf_counter()
     try:
         result = run_episode(scenario, seed, options)

@@ -139,3 +139,34 @@ def test_two_demand_vehicles_of_a_real_motorway_as_victim_and_attacked_adversary
     assert ta4tp["J_median"] < min(ta4tp["J_unattacked_median"], noise["J_median"]) - 0.5
     adversary = runs["ta4tp"].summary["adversary"]
     assert adversary["id"] == "veh_mw427" and adversary["recorded"]["start_time"] == 309.0
+
+
+def test_a_pairs_later_runs_drive_the_nominal_runs_recorded_path(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """One design run per pair (the nominal run's, written as adversary_path.json); the
+    noise and TA4TP runs read it back and come out as they do recording it themselves."""
+    import sim.episode
+    from sim import run
+
+    designs = tmp_path / "designs.txt"
+    original = sim.episode._record
+
+    def counted(*args, **kwargs):
+        with designs.open("a") as out:  # the runs are forked children: count in a file
+            out.write("design\n")
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(sim.episode, "_record", counted)
+    scene = write_yaml(tmp_path, STREET % "recorded" + "attack: {type: ta4tp, target: "
+                       "phantom_cut_in, start: 3.0}\npredictor: {name: grip-sumo-6-6}\n")
+    common = ["--no-record", "--duration", "6", "--seed", "3"]
+    assert run.main([str(scene), "--pair", *common, "--out", str(tmp_path / "pair")]) == 0
+    assert designs.read_text().count("design") == 1
+    pair = tmp_path / "pair" / "street-seed3"
+    paths = {name: (pair / name / "adversary_path.json").read_bytes()
+             for name in ("nominal", "noise", "ta4tp")}
+    assert len(set(paths.values())) == 1
+    assert run.main([str(scene), *common, "--out", str(tmp_path / "alone")]) == 0
+    alone = tmp_path / "alone" / "street-seed3"
+    assert (alone / "adversary_path.json").read_bytes() == paths["ta4tp"]
+    assert (alone / "steps.parquet").read_bytes() == (pair / "ta4tp" / "steps.parquet").read_bytes()
