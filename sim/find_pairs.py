@@ -20,7 +20,9 @@ The earliest pairs are kept, each vehicle in one pair only.
 
 ``--sweep`` writes a sweep file with one case per pair over the scenario (a paired study:
 ``python -m sim.sweep OUT.yaml``); the scenario must already take over a demand victim
-and adversary, whose ids and times the cases replace.
+and adversary, whose ids and times the cases replace. Exit codes: 0 pairs found, 1 none,
+2 bad input (the message names the file and field), SUMO failed, or the sweep file could
+not be written.
 """
 
 from __future__ import annotations
@@ -246,7 +248,12 @@ def main(argv: list[str] | None = None) -> int:
     if args.sweep is not None and pairs:
         command = shlex.join(["python", "-m", "sim.find_pairs",
                               *(sys.argv[1:] if argv is None else argv)])
-        args.sweep.write_text(sweep_text(args.scenario, args.sweep, scenario, pairs, command))
+        try:
+            args.sweep.write_text(sweep_text(args.scenario, args.sweep, scenario, pairs,
+                                             command))
+        except OSError as err:
+            print(f"error: cannot write {args.sweep}: {err.strerror or err}", file=sys.stderr)
+            return 2
         print(f"wrote {args.sweep} (python -m sim.sweep {args.sweep})")
     return 0 if pairs else 1
 

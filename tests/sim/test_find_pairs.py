@@ -94,6 +94,7 @@ def test_the_pair_found_in_sumo_and_its_sweep(tmp_path: Path) -> None:
     assert job.overrides == {"victim.vehicle": "fast", "victim.depart": pair.time,
                              "adversary.vehicle": "slow"}
     assert "--until 30" in sweep_file.read_text().splitlines()[1]
+    assert main([str(path), "--until", "30", "--sweep", str(tmp_path / "no" / "s.yaml")]) == 2
 
 
 def test_a_sweep_needs_a_scene_that_takes_over_both(tmp_path: Path,
