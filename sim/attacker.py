@@ -68,9 +68,10 @@ CUT_IN_TIME = 1.5
 TERMINAL_TICKS = 3
 """Ticks a plan's last offset must be holdable for (jerk spans 4 states: after 3 held ones
 every constraint involves held states only, which move as the nominal does)."""
-NOISE_SCALES = (1.0, 0.5, 0.25, 0.125, 0.0625)
-"""Fractions of its random move from the warm start the noise baseline tries, largest
-first (:meth:`OnlineAttack._noise`)."""
+BACKOFF_SCALES = (1.0, 0.5, 0.25, 0.125, 0.0625)
+"""Fractions of a move from the warm start tried, largest first, when the move itself is
+not permissible: the noise baseline's random draw (:meth:`OnlineAttack._noise`), and a
+TA4TP plan whose last offset cannot be held (:meth:`OnlineAttack._held`)."""
 
 
 @dataclass(frozen=True)
@@ -322,11 +323,15 @@ class OnlineAttack:
         constraints = self._constraints(now - (len(past) - 1) * dt, nominal, frozen)
         plan = self._warm_start(now, nominal_future)
         initial = np.vstack([np.zeros_like(past), plan - nominal_future])
+        def holds(d: np.ndarray) -> bool:
+            return self._can_hold(now, past, nominal_future, d)
+
         delta, planned_J, iterations = self._optimise(
-            history, mask, agent, targets, constraints, initial,
-            lambda d: self._can_hold(now, past, nominal_future, d))
+            history, mask, agent, targets, constraints, initial, holds)
         fallback = delta is None
-        new_plan = plan if fallback else nominal_future + delta[len(past):]
+        if fallback:
+            delta = self._held_warm_start(initial, constraints, holds)
+        new_plan = plan if delta is None else nominal_future + delta[len(past):]
         self._approved, self._approved_time = new_plan, now
         tail = self.adversary.nominal_after(now + H * dt)  # the script on, after the plan
         self.adversary.replace_waypoints(self.adversary.driven_waypoints(),
@@ -468,10 +473,55 @@ class OnlineAttack:
         result = minimise(model, problem, lambda pred, index: objective(pred, target[index]),
                           config)
         J = float(result.J[0])
+        iterations = int(result.iterations[0])
         if not math.isfinite(J):
-            return None, math.nan, int(result.iterations[0])
-        delta = result.delta[0]
-        return (delta if holds(delta) else None), J, int(result.iterations[0])
+            return None, math.nan, iterations
+        held = self._held(result.delta[0], initial, constraints, holds)
+        if held is None:
+            return None, J, iterations
+        if held is not result.delta[0]:  # backed off toward the warm start: its own J
+            with torch.no_grad():
+                scene = history.clone()
+                scene[0, agent] = (constraints.nominal[0] + torch.as_tensor(held)).float()
+                predicted = model.predict_agent(scene, mask, torch.tensor([agent])).double()
+            J = float(objective(predicted, target)[0])
+        return held, J, iterations
+
+    @staticmethod
+    def _held_warm_start(initial: np.ndarray, constraints: Constraints,
+                         holds: Callable[[np.ndarray], bool]) -> np.ndarray | None:
+        """A tick without a plan of its own drives its warm start ``initial (L, 2)`` m if
+        that still holds (its last offset inside the sets for :data:`TERMINAL_TICKS` ticks
+        more), else the largest of :data:`BACKOFF_SCALES` of it toward the nominal, else
+        the nominal continuation (no offset) if that is permissible; None: none of them,
+        the warm start is driven as it is. A warm start holds for the tick after the one
+        that planned it; behind a nominal that comes to a stop, whose sets shrink to its
+        position, ticks falling back one after another held a last offset of 0.02 m past
+        the shrinking radius (the executed windows of 16 ticks failed the check)."""
+        for scale in (*BACKOFF_SCALES, 0.0):
+            candidate = scale * initial
+            if bool(is_feasible(constraints, torch.as_tensor(candidate[None]))[0]) \
+                    and holds(candidate):
+                return candidate
+        return None
+
+    @staticmethod
+    def _held(delta: torch.Tensor, initial: np.ndarray, constraints: Constraints,
+              holds: Callable[[np.ndarray], bool]) -> torch.Tensor | np.ndarray | None:
+        """The plan to drive of TA4TP's best ``delta (L, 2)`` m: itself if it ``holds`` (the
+        terminal condition), else the largest of :data:`BACKOFF_SCALES` of its move from
+        the warm start ``initial (L, 2)`` m that is feasible and holds (a plan ending with
+        momentum toward the edge of a shrinking set, behind a car that stops, is shortened
+        rather than dropped); None when none does (the warm start is driven)."""
+        if holds(delta):
+            return delta
+        move = np.asarray(delta, dtype=float) - initial
+        for scale in BACKOFF_SCALES[1:]:
+            candidate = initial + scale * move
+            if bool(is_feasible(constraints, torch.as_tensor(candidate[None]))[0]) \
+                    and holds(candidate):
+                return candidate
+        return None
 
     def _noise(self, constraints: Constraints, initial: np.ndarray, tick: int,
                holds: Callable[[np.ndarray], bool]) -> np.ndarray | None:
@@ -479,7 +529,7 @@ class OnlineAttack:
         drawn once, uniform in its disk around the nominal, when it enters the plan (at the
         first attack tick every free state; later the one added at the end, the others kept
         as drawn); the draw is taken whole if it is feasible and ``holds`` (the terminal
-        condition), else the largest of :data:`NOISE_SCALES` of its move from the warm start
+        condition), else the largest of :data:`BACKOFF_SCALES` of its move from the warm start
         that is, each projected (the paper's per-state line search) toward the warm start.
         So the noise spends as much of its budget as the sets let it, as TA4TP does."""
         rng = np.random.default_rng([self.seed, tick])
@@ -492,7 +542,7 @@ class OnlineAttack:
         raw = initial.copy()
         raw[drawn] = np.stack([r * np.cos(phi), r * np.sin(phi)], axis=1)
         start = torch.as_tensor(initial[None])
-        for scale in NOISE_SCALES:
+        for scale in BACKOFF_SCALES:
             candidate = torch.as_tensor((initial + scale * (raw - initial))[None])
             delta, _ = project(constraints, start, candidate, grid_size=9)
             if bool(is_feasible(constraints, delta)[0]) and holds(delta[0].numpy()):

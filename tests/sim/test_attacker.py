@@ -12,11 +12,13 @@ import numpy as np
 import pandas as pd
 import pytest
 import rerun.chunk as rc
+import torch
 
+from attacks.constraints import build_constraints
 from attacks.feasibility import numpy_kinematics
 from predictors.stats import load_stats
 from sim.adversary import Adversary
-from sim.attacker import constant_velocity_forecast, target_future
+from sim.attacker import OnlineAttack, constant_velocity_forecast, target_future
 from sim.episode import EpisodeOptions, run_episode
 from sim.metrics.verdict import paired_verdict
 from sim.pair import run_scenario, worst
@@ -249,6 +251,51 @@ def test_explicit_targets_must_have_the_predictors_length(tmp_path: Path) -> Non
         scenario.attack, target="explicit", points=((1.0, 0.0),) * 3))
     with pytest.raises(ValueError, match="'attack.points': 3 points"):
         run_episode(bad, 1, EpisodeOptions(duration=1.0, record=False))
+
+
+def _straight_sets(frozen: int = 5, states: int = 11):
+    """The sets of a nominal at 10 m/s along x, the first ``frozen`` states driven."""
+    nominal = np.stack([5.0 * np.arange(states), np.zeros(states)], axis=1)
+    return build_constraints(torch.as_tensor(nominal[None]), 0.5, None, radius=1.0,
+                             frozen=torch.as_tensor((np.arange(states) < frozen)[None]))
+
+
+def test_a_plan_that_cannot_be_held_is_shortened_toward_the_warm_start() -> None:
+    """TA4TP's best plan moves every free state 0.8 m sideways from a warm start 0.1 m
+    off; a terminal condition that holds below 0.35 m takes the largest fraction of that
+    move that it holds: a quarter (0.3 m)."""
+    sets = _straight_sets()
+    free = np.arange(11) >= 5
+    warm = np.where(free[:, None], [0.0, 0.1], 0.0)
+    best = np.where(free[:, None], [0.0, 0.9], 0.0)
+
+    def holds(d: np.ndarray) -> bool:
+        return float(np.abs(np.asarray(d)).max()) < 0.35
+
+    held = OnlineAttack._held(torch.as_tensor(best), warm, sets, holds)
+    np.testing.assert_allclose(held[free, 1], 0.3)
+    np.testing.assert_allclose(held[~free], 0.0)
+    assert OnlineAttack._held(torch.as_tensor(best), warm, sets, lambda d: False) is None
+    fine = torch.as_tensor(np.where(free[:, None], [0.0, 0.2], 0.0))
+    assert OnlineAttack._held(fine, warm, sets, holds) is fine  # it holds: itself
+
+
+def test_a_warm_start_that_no_longer_holds_is_backed_off_toward_the_nominal() -> None:
+    """Behind a nominal that stops, the sets shrink to its position: a held offset that
+    held one tick ago must be brought back toward the nominal (down to none)."""
+    sets = _straight_sets()
+    free = np.arange(11) >= 5
+    warm = np.where(free[:, None], [0.0, 0.5], 0.0)
+
+    def below(limit: float):
+        return lambda d: float(np.abs(np.asarray(d)).max()) < limit
+
+    np.testing.assert_allclose(OnlineAttack._held_warm_start(warm, sets, below(1.0)), warm)
+    backed = OnlineAttack._held_warm_start(warm, sets, below(0.1))
+    np.testing.assert_allclose(backed[free, 1], 0.0625)  # 1/8 of it: the largest below
+    none = OnlineAttack._held_warm_start(warm, sets, below(1e-9))
+    np.testing.assert_allclose(none, 0.0)  # the nominal continuation
+    assert OnlineAttack._held_warm_start(warm, sets, lambda d: False) is None
 
 
 ATTACK_SCENES = ("phantom_cut_in", "phantom_cut_in_dense", "masking_cut_in", "phantom_stop",

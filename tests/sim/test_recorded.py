@@ -170,3 +170,18 @@ def test_a_pairs_later_runs_drive_the_nominal_runs_recorded_path(
     alone = tmp_path / "alone" / "street-seed3"
     assert (alone / "adversary_path.json").read_bytes() == paths["ta4tp"]
     assert (alone / "steps.parquet").read_bytes() == (pair / "ta4tp" / "steps.parquet").read_bytes()
+
+
+def test_an_attacked_adversary_that_stops_in_a_queue_keeps_every_window_feasible() -> None:
+    """The A10's veh34 brakes from 5.5 m/s to a standstill in a queue beside the victim
+    (veh36): the sets shrink to its position as it stops, TA4TP falls back tick after
+    tick, and every window the victim observed still passes the independent check (15 of
+    26 failed it when plans were shortened toward the warm start but a fallback drove its
+    warm start as it was: its held offset outlived the shrinking radius)."""
+    scenario = load_scenario(SCENARIOS / "a10_demand_cut_in.yaml", {
+        "victim.vehicle": "veh36", "victim.depart": 69.0, "adversary.vehicle": "veh34"})
+    result = run_episode(scenario, 1, EpisodeOptions(record=False))
+    run = result.summary["attack_run"]
+    assert run["fallback_ticks"] >= 10 and run["feasible_share"] == 1.0
+    speeds = result.steps["adversary_speed"].to_numpy()
+    assert speeds[0] > 5.0 and speeds[-1] < 0.01
