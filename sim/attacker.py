@@ -22,8 +22,9 @@ Online attack, at tick k (the adversary has just been observed at state k):
   over the attack; every window of P states that the victim will observe must satisfy
   them (the optimisation spans all of them). A plan is driven only if its last offset can
   then be held inside the sets (:data:`TERMINAL_TICKS`): the receding horizon's terminal
-  condition, so that a tick without a feasible result can always drive its warm start (the
-  last plan, its last offset held).
+  condition; a plan that cannot be held is shortened toward the warm start (the last plan,
+  its last offset held), and a tick without one drives the warm start, backed off toward
+  the nominal where it no longer holds (:data:`BACKOFF_SCALES`).
 
 The perturbed states become the adversary's waypoints (:meth:`Adversary.replace_waypoints`,
 C1 across the replan), so the victim observes exactly the states the check approved.
@@ -323,6 +324,7 @@ class OnlineAttack:
         constraints = self._constraints(now - (len(past) - 1) * dt, nominal, frozen)
         plan = self._warm_start(now, nominal_future)
         initial = np.vstack([np.zeros_like(past), plan - nominal_future])
+
         def holds(d: np.ndarray) -> bool:
             return self._can_hold(now, past, nominal_future, d)
 
@@ -497,7 +499,7 @@ class OnlineAttack:
         the warm start is driven as it is. A warm start holds for the tick after the one
         that planned it; behind a nominal that comes to a stop, whose sets shrink to its
         position, ticks falling back one after another held a last offset of 0.02 m past
-        the shrinking radius (the executed windows of 16 ticks failed the check)."""
+        the shrinking radius (the executed windows of 15 of 26 ticks failed the check)."""
         for scale in (*BACKOFF_SCALES, 0.0):
             candidate = scale * initial
             if bool(is_feasible(constraints, torch.as_tensor(candidate[None]))[0]) \
