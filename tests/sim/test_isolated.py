@@ -61,10 +61,10 @@ def test_a_pair_whose_run_crashes_keeps_its_other_runs(
     runs are published, no pair.json, exit 1 and a message naming the run."""
     original = run_module.run_one
 
-    def crashing(scenario, args, seed, duration, run_dir, shown, stop):
+    def crashing(scenario, args, seed, duration, run_dir, shown, stop, recorded=None):
         if run_dir.name == "ta4tp":
             os.kill(os.getpid(), signal.SIGSEGV)
-        return original(scenario, args, seed, duration, run_dir, shown, stop)
+        return original(scenario, args, seed, duration, run_dir, shown, stop, recorded)
 
     monkeypatch.setattr(run_module, "run_one", crashing)
     status = run_module.main([str(SCENARIOS / "phantom_cut_in.yaml"), "--out", str(tmp_path),
