@@ -196,9 +196,13 @@ def test_a_corrupt_recording_exits_2(episode: Path, tmp_path: Path,
     garbage = tmp_path / "garbage.rrd"
     garbage.write_bytes(b"not a recording" * 100)
     expect_exit_2(capsys, garbage, "--time", "1", says="cannot read recording")
-    cut = tmp_path / "cut.rrd"  # a file cut short, as by a crash while writing
-    data = (episode / "recording.rrd").read_bytes()
-    cut.write_bytes(data[: len(data) // 2])
+    # a file cut short inside a message, as by a crash while writing: 60 bytes end inside
+    # the first one (12 bytes of file header, 16 of message header, then its payload of
+    # about 100). A cut at half the file once fell where the reader took what came before
+    # as a whole recording, and the strip of it was drawn (exit 0): cuts between messages
+    # are valid shorter recordings
+    cut = tmp_path / "cut.rrd"
+    cut.write_bytes((episode / "recording.rrd").read_bytes()[:60])
     expect_exit_2(capsys, cut, "--strip", says="cannot read recording")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["cut.rrd", "garbage.rrd"]
 
