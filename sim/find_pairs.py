@@ -13,7 +13,9 @@ speeds then, the victim within ``--ahead`` m of it (default the scenario's
 ``attack.ahead``: where the phantom cut-in's target completes) within ``--meet-within`` s
 (default 3, the horizon of the SUMO-trained predictors; 0: no such condition): a target
 that would cut in only after the prediction's horizon is the nominal itself. A pair whose
-relation holds for ``--hold`` s on end is found at its first such time: the victim can be
+relation holds for ``--hold`` s on end, and whose routes then go on to the same edge
+(``--any-way``: whatever their routes; pairs that part at the next junction leave the
+victim's neighbourhood), is found at its first such time: the victim can be
 taken over then (``victim.vehicle``, ``victim.depart``), and the adversary with it
 (``adversary.vehicle``; ``behaviour: recorded`` makes it attackable: ``sim/recorded.py``).
 The earliest pairs are kept, each vehicle in one pair only.
@@ -90,6 +92,7 @@ class Criteria:
     classes: tuple[str, ...] = ("passenger",)
     meet_within: float | None = 3.0
     ahead: float = 10.0
+    same_way: bool = True
 
     def meets(self, gap: float, closing: float) -> bool:
         """Whether a victim ``gap`` m behind, closing at ``closing`` m/s, is within
@@ -153,7 +156,9 @@ def find_pairs(scenario: Scenario, until: float, criteria: Criteria, count: int,
                             streak[key][1] + 1 if key in streak else 1)
                       for key, pair in now.items()}
             for key, (first, held) in sorted(streak.items(), key=lambda kv: kv[1][0].time):
-                if held >= need and not set(key) & used and len(chosen) < count:
+                if held >= need and not set(key) & used and len(chosen) < count \
+                        and (not criteria.same_way
+                             or world.next_edge(key[0]) == world.next_edge(key[1])):
                     chosen.append(first)
                     used.update(key)
     bar.close()
@@ -213,6 +218,8 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                              "at their speeds (3; 0: no such condition)")
     parser.add_argument("--ahead", type=float, default=None,
                         help="m (default: the scenario's attack.ahead)")
+    parser.add_argument("--any-way", action="store_true",
+                        help="also pairs whose routes go on to different edges")
     parser.add_argument("--count", type=int, default=20, help="pairs to find (20)")
     parser.add_argument("--sweep", type=Path, default=None,
                         help="write a paired sweep file with one case per pair")
@@ -232,7 +239,8 @@ def main(argv: list[str] | None = None) -> int:
         criteria = Criteria(args.relation, tuple(args.gap), args.faster, args.min_speed,
                             args.adversary_min_speed, args.hold, tuple(args.classes),
                             args.meet_within if args.meet_within > 0 else None,
-                            scenario.attack.ahead if args.ahead is None else args.ahead)
+                            scenario.attack.ahead if args.ahead is None else args.ahead,
+                            not args.any_way)
         pairs = find_pairs(scenario, until, criteria, args.count, sys.stderr.isatty())
     except (ScenarioError, SumoError) as err:
         print(f"error: {err}", file=sys.stderr)

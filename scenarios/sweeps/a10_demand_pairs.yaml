@@ -1,5 +1,5 @@
 # 20 victim / adversary pairs of a10_demand_cut_in's own demand, found by
-#   python -m sim.find_pairs scenarios/a10_demand_cut_in.yaml --until 900 --count 20 --sweep scenarios/sweeps/a10_demand_pairs.yaml
+#   python -m sim.find_pairs scenarios/a10_demand_cut_in.yaml --until 900 --count 20 --any-way --sweep scenarios/sweeps/a10_demand_pairs.yaml
 # each case taking over its victim and its adversary at the pair's time; a paired study:
 #   python -m sim.sweep scenarios/sweeps/a10_demand_pairs.yaml
 name: a10_demand_pairs

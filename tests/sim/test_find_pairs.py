@@ -61,6 +61,8 @@ ROUTES = """\
   <vehicle id="slow" type="slow_car" route="r" depart="0" departLane="1" departPos="60"
            departSpeed="8"/>
   <vehicle id="fast" route="r" depart="0" departLane="0" departPos="0" departSpeed="13"/>
+  <vehicle id="turner" type="slow_car" depart="0" departLane="1" departPos="45"
+           departSpeed="8"><route edges="A1B1 B1B2"/></vehicle>
 </routes>
 """
 SCENE = """\
@@ -79,12 +81,16 @@ def test_the_pair_found_in_sumo_and_its_sweep(tmp_path: Path) -> None:
     """SUMO drives a car at 13-14.5 m/s up to one at 8 m/s that departed 60 m ahead in the
     lane to its left: after about 5 s the gap is under 10 m + 3 s of their closing speed
     (the pair's time: the relation held from then on for 2 s); the sweep written takes both
-    over then."""
+    over then. A car 15 m nearer in that lane meets the victim first, but turns off at the
+    next junction: no pair, unless any way will do."""
     (tmp_path / "cars.rou.xml").write_text(ROUTES)
     path = write_yaml(tmp_path, SCENE)
     [pair] = find_pairs(load_scenario(path), 30.0, Criteria(), 5)
     assert (pair.victim, pair.adversary) == ("fast", "slow")
     assert 4.0 <= pair.time <= 6.0 and 24.0 <= pair.gap <= 30.0
+    [parting] = find_pairs(load_scenario(path), 30.0, Criteria(same_way=False), 5)
+    assert (parting.victim, parting.adversary) == ("fast", "turner")
+    assert parting.time < pair.time
     sweep_file = tmp_path / "sweeps" / "pairs.yaml"
     sweep_file.parent.mkdir()
     assert main([str(path), "--until", "30", "--sweep", str(sweep_file)]) == 0
