@@ -200,6 +200,19 @@ def tick_target(config: AttackSettings, view: TickView, adversary: Adversary, vi
                          lane_offset, (s_victim, speed))
 
 
+def _backed_off(start: np.ndarray, end: np.ndarray, scales: tuple[float, ...],
+                constraints: Constraints, holds: Callable[[np.ndarray], bool]
+                ) -> np.ndarray | None:
+    """``start + scale (end - start)`` ``(L, 2)`` m for the first of ``scales`` at which it is
+    feasible and ``holds`` (the terminal condition); None when at none."""
+    for scale in scales:
+        candidate = start + scale * (end - start)
+        if bool(is_feasible(constraints, torch.as_tensor(candidate[None]))[0]) \
+                and holds(candidate):
+            return candidate
+    return None
+
+
 def constant_velocity_forecast(frames: np.ndarray, mask: np.ndarray, ticks: int) -> np.ndarray:
     """``(A, ticks, 2)`` m: each agent's next positions at its last observed velocity.
 
@@ -500,12 +513,8 @@ class OnlineAttack:
         that planned it; behind a nominal that comes to a stop, whose sets shrink to its
         position, ticks falling back one after another held a last offset of 0.02 m past
         the shrinking radius (the executed windows of 15 of 26 ticks failed the check)."""
-        for scale in (*BACKOFF_SCALES, 0.0):
-            candidate = scale * initial
-            if bool(is_feasible(constraints, torch.as_tensor(candidate[None]))[0]) \
-                    and holds(candidate):
-                return candidate
-        return None
+        return _backed_off(np.zeros_like(initial), initial, (*BACKOFF_SCALES, 0.0),
+                           constraints, holds)
 
     @staticmethod
     def _held(delta: torch.Tensor, initial: np.ndarray, constraints: Constraints,
@@ -517,13 +526,8 @@ class OnlineAttack:
         rather than dropped); None when none does (the warm start is driven)."""
         if holds(delta):
             return delta
-        move = np.asarray(delta, dtype=float) - initial
-        for scale in BACKOFF_SCALES[1:]:
-            candidate = initial + scale * move
-            if bool(is_feasible(constraints, torch.as_tensor(candidate[None]))[0]) \
-                    and holds(candidate):
-                return candidate
-        return None
+        return _backed_off(initial, np.asarray(delta, dtype=float), BACKOFF_SCALES[1:],
+                           constraints, holds)
 
     def _noise(self, constraints: Constraints, initial: np.ndarray, tick: int,
                holds: Callable[[np.ndarray], bool]) -> np.ndarray | None:

@@ -600,6 +600,8 @@ class _Loop:
                 "road": self.road.summary() if self.road is not None else None,
                 "followed_leader_steps": sum(bool(row["adversary_leader"]) for row in self.rows),
             }
+            if self.recorded is not None:  # scripted along SUMO's drive of it
+                adversary.update(behaviour="recorded", recorded=self.recorded.summary())
         attack_run = self.policy.summary()
         if isinstance(self.policy, OnlineAttack):
             times = [aggregates["metrics"][name]["first_fire_time"]
@@ -666,14 +668,14 @@ def _run(scenario: Scenario, seed: int, options: EpisodeOptions) -> EpisodeResul
         design = _design(scenario, seed, options, models, inputs, departures)
         if isinstance(design, EpisodeResult):  # interrupted while designing
             return design
-    result = _episode(scenario, seed, options, models, inputs, departures, design,
-                      recorded)[0]
-    if recorded is not None:
-        result.recorded = recorded
-        if isinstance(result.summary.get("adversary"), dict):
-            result.summary["adversary"].update(behaviour="recorded",
-                                               recorded=recorded.summary())
-    return result
+    return _episode(scenario, seed, options, models, inputs, departures, design, recorded)[0]
+
+
+def _quiet(options: EpisodeOptions) -> EpisodeOptions:
+    """A design run's options: ``options``' duration, threads and stop request, nothing
+    written, no progress."""
+    return EpisodeOptions(duration=options.duration, torch_threads=options.torch_threads,
+                          record=False, should_stop=options.should_stop)
 
 
 def _record(scenario: Scenario, seed: int, options: EpisodeOptions, models: Models,
@@ -684,9 +686,8 @@ def _record(scenario: Scenario, seed: int, options: EpisodeOptions, models: Mode
     Raises:
         ScenarioError: the design run failed, or the adversary was not in it long enough.
     """
-    quiet = EpisodeOptions(duration=options.duration, torch_threads=options.torch_threads,
-                           record=False, should_stop=options.should_stop)
-    run, _ = _episode(design_scenario(scenario), seed, quiet, models, inputs, departures, None)
+    run, _ = _episode(design_scenario(scenario), seed, _quiet(options), models, inputs,
+                      departures, None)
     if run.summary["end_reason"] == INTERRUPTED:
         return run
     if run.error:
@@ -734,9 +735,7 @@ def replay_capture(scenario: Scenario, seed: int, options: EpisodeOptions | None
 def _capture(scenario: Scenario, seed: int, options: EpisodeOptions, models: Models,
              inputs, departures) -> ReplayDesign | EpisodeResult:
     """The design run's policy with its capture, or the run's result when interrupted."""
-    quiet = EpisodeOptions(duration=options.duration, torch_threads=options.torch_threads,
-                           record=False, should_stop=options.should_stop)
-    run, policy = _episode(scenario, seed, quiet, models, inputs, departures, True)
+    run, policy = _episode(scenario, seed, _quiet(options), models, inputs, departures, True)
     predictor = models.attack
     if run.summary["end_reason"] == INTERRUPTED:
         return run
@@ -797,5 +796,6 @@ def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, models: Mod
             if loop.recorder is not None:
                 loop.recorder.close()
         result = EpisodeResult(pd.DataFrame(loop.rows), loop.summary(error, disagreements),
-                               error, dict(loop.victim.predictions), kind, loop.policy.seconds)
+                               error, dict(loop.victim.predictions), kind, loop.policy.seconds,
+                               recorded)
         return result, loop.policy

@@ -31,7 +31,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import re
 import shlex
 import sys
 from dataclasses import dataclass
@@ -44,11 +43,11 @@ from sim.episode import demand_args
 from sim.scenario import WAYPOINT_DT, Scenario, ScenarioError, load_scenario
 from sim.state import WorldState
 from sim.sumo_inputs import build_inputs
+from sim.sweep_spec import plain_name
 from sim.world import SumoError, World, WorldOptions
 
 RELATIONS = {"left": 1, "right": -1, "ahead": 0}
 """Lane index of the adversary minus the victim's, per relation."""
-_PLAIN = re.compile(r"[^A-Za-z0-9._-]+")
 
 
 @dataclass(frozen=True)
@@ -74,7 +73,7 @@ class Pair:
     @property
     def case(self) -> dict:
         """The sweep case of this pair."""
-        return {"case": _PLAIN.sub("-", f"{self.victim}__{self.adversary}"),
+        return {"case": plain_name(f"{self.victim}__{self.adversary}"),
                 "victim.vehicle": self.victim, "victim.depart": round(self.time, 3),
                 "adversary.vehicle": self.adversary}
 
@@ -170,7 +169,7 @@ def sweep_text(scenario_file: Path, sweep_file: Path, scenario: Scenario,
     """A paired sweep of ``scenario_file``, one case per pair, as ``sweep_file`` reads it;
     its header names the ``command`` that found them."""
     scene = Path(os.path.relpath(scenario_file.resolve(), sweep_file.resolve().parent))
-    body = {"name": _PLAIN.sub("-", sweep_file.stem), "scenes": [scene.as_posix()],
+    body = {"name": plain_name(sweep_file.stem), "scenes": [scene.as_posix()],
             "seeds": [scenario.seed], "pair": True, "cases": [p.case for p in pairs]}
     header = (f"# {len(pairs)} victim / adversary pairs of {scenario.name}'s own demand, found by\n"
               f"#   {command}\n"
@@ -236,11 +235,13 @@ def main(argv: list[str] | None = None) -> int:
         if args.sweep is not None:
             _check_takes_over(scenario)
         until = args.until if args.until is not None else scenario.begin + 600.0
-        criteria = Criteria(args.relation, tuple(args.gap), args.faster, args.min_speed,
-                            args.adversary_min_speed, args.hold, tuple(args.classes),
-                            args.meet_within if args.meet_within > 0 else None,
-                            scenario.attack.ahead if args.ahead is None else args.ahead,
-                            not args.any_way)
+        criteria = Criteria(
+            relation=args.relation, gap=tuple(args.gap), faster=args.faster,
+            min_speed=args.min_speed, adversary_min_speed=args.adversary_min_speed,
+            hold=args.hold, classes=tuple(args.classes),
+            meet_within=args.meet_within if args.meet_within > 0 else None,
+            ahead=scenario.attack.ahead if args.ahead is None else args.ahead,
+            same_way=not args.any_way)
         pairs = find_pairs(scenario, until, criteria, args.count, sys.stderr.isatty())
     except (ScenarioError, SumoError) as err:
         print(f"error: {err}", file=sys.stderr)

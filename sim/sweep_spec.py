@@ -51,6 +51,13 @@ _KNOWN = ("name", "scenes", "seeds", "pair", "record", "duration", "cases", "var
 CASE_KEY = "case"
 """The optional key of a case that names it (every other key is a scenario field)."""
 _UNSAFE_CHARACTERS = re.compile(r"[^A-Za-z0-9._=-]+")
+_PLAIN_NAME = re.compile(r"[A-Za-z0-9._-]+")
+"""A sweep's or a case's name: letters, digits, '-', '_', '.'."""
+
+
+def plain_name(text: str) -> str:
+    """``text`` as a sweep or case name: each run of other characters one '-'."""
+    return re.sub(r"[^A-Za-z0-9._-]+", "-", text)
 
 
 class SweepError(ValueError):
@@ -180,7 +187,7 @@ def _cases(file: Path, value: Any, axes: list[str]) -> list[tuple[str, dict[str,
             raise _fail(file, where, f"a mapping of scenario field paths to values (and an "
                                      f"optional '{CASE_KEY}' name), got {case!r}")
         name = case.get(CASE_KEY, f"case{index + 1}")
-        if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9._-]+", name):
+        if not isinstance(name, str) or not _PLAIN_NAME.fullmatch(name):
             raise _fail(file, f"{where}.{CASE_KEY}", f"a plain name (letters, digits, '-', '_', "
                                                     f"'.'), got {name!r}")
         if name in (n for n, _ in out):
@@ -273,7 +280,7 @@ def _read(file: Path) -> dict:
 
 def _name(file: Path, data: dict) -> str:
     name = data.get("name", file.stem)
-    if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9._-]+", name) \
+    if not isinstance(name, str) or not _PLAIN_NAME.fullmatch(name) \
             or name in (".", ".."):
         raise _fail(file, "name", f"a plain name (letters, digits, '-', '_', '.'), got {name!r}")
     return name

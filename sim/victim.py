@@ -197,6 +197,12 @@ class Victim:
                         self.corridor_half_width(world.width[rows]))
         return np.abs(d) < half
 
+    def _trusted_decel(self, trust: float | np.ndarray) -> float | np.ndarray:
+        """m/s^2 a prediction of that :func:`prediction_trust` may brake the victim at:
+        ``comfort_decel`` at 0, ``emergency_decel`` at 1, linear between."""
+        c = self.config
+        return c.comfort_decel + trust * (c.emergency_decel - c.comfort_decel)
+
     def lookahead(self, speed: float) -> float:
         """m of path checked at ``speed`` m/s: ``lookahead``, or a comfortable stop plus the
         safe gap when that is longer."""
@@ -396,7 +402,7 @@ class Victim:
             when = conflict.times[later] - world.time
             along = path.to_frame(conflict.xy[later])[:, 0]
             room = along - s_me - conflict.half_lengths - c.min_gap
-            most = c.comfort_decel + prediction_trust(when) * (c.emergency_decel - c.comfort_decel)
+            most = self._trusted_decel(prediction_trust(when))
             need = float(np.minimum(stopping_decel(speed, when, room, c.emergency_decel),
                                     most).max())
             if need > best:
@@ -465,9 +471,8 @@ class Victim:
             trust = 1.0
             if obstacle.kind == "intruder":  # a predicted intrusion is not yet a fact
                 trust = prediction_trust(self.intrusion_times.get(obstacle.partner, world.time)
-                                   - world.time)
-                most = c.comfort_decel + trust * (c.emergency_decel - c.comfort_decel)
-                a = max(a, -min(max(c.comfort_decel, need), most))
+                                         - world.time)
+                a = max(a, -min(max(c.comfort_decel, need), self._trusted_decel(trust)))
             elif obstacle.kind != "leader":
                 a = max(a, -max(c.comfort_decel, need))
             if a < accel:

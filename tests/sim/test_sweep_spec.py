@@ -48,23 +48,6 @@ def test_cases_are_samples_keyed_apart_but_grouped_with_their_variant(tmp_path: 
     assert len({job.key for job in sweep.jobs}) == 8
 
 
-@pytest.mark.parametrize(("cases", "message"), [
-    ("[]", "field 'cases': expected a non-empty list"),
-    ("[{case: a}]", "field 'cases[0]': expected a mapping of scenario field paths"),
-    ("[{case: a/b, victim.lane: 1}]", "field 'cases[0].case': expected a plain name"),
-    ("[{case: a, victim.lane: 1}, {case: a, victim.lane: 0}]", "'a' is repeated"),
-    ("[{victim.lane: 1, demand.scale: 2}]", "field 'cases[0].demand.scale': expected a field "
-                                            "that vary does not set too"),
-    ("[{victim.lanez: 1}]", "field 'scenes[0]' with case1__demand.scale=1: "),
-])
-def test_a_bad_case_names_its_field(tmp_path: Path, cases: str, message: str) -> None:
-    path = _sweep(tmp_path, f"scenes: [scene.yaml]\nseeds: [1]\ncases: {cases}\n"
-                            "vary: {demand.scale: [1]}\n")
-    with pytest.raises(SweepError) as error:
-        load_sweep(path)
-    assert message in str(error.value)
-
-
 @pytest.mark.parametrize("name", sorted(path.stem for path in SWEEPS.glob("*.yaml")))
 def test_the_shipped_sweeps_are_valid(name: str, monkeypatch: pytest.MonkeyPatch) -> None:
     """Every shipped sweep, each variant's scenario validated with its overrides (a field
@@ -85,7 +68,17 @@ def test_the_attack_study_is_seven_scenes_by_twenty_seeds() -> None:
     assert len({job.scene for job in sweep.jobs}) == 7
 
 
+CASES = "scenes: [scene.yaml]\nseeds: [1]\nvary: {demand.scale: [1]}\ncases: "
+
+
 @pytest.mark.parametrize(("text", "message"), [
+    (CASES + "[]\n", "field 'cases': expected a non-empty list"),
+    (CASES + "[{case: a}]\n", "field 'cases[0]': expected a mapping of scenario field paths"),
+    (CASES + "[{case: a/b, victim.lane: 1}]\n", "field 'cases[0].case': expected a plain name"),
+    (CASES + "[{case: a, victim.lane: 1}, {case: a, victim.lane: 0}]\n", "'a' is repeated"),
+    (CASES + "[{victim.lane: 1, demand.scale: 2}]\n",
+     "field 'cases[0].demand.scale': expected a field that vary does not set too"),
+    (CASES + "[{victim.lanez: 1}]\n", "field 'scenes[0]' with case1__demand.scale=1: "),
     ("scenes: [scene.yaml]\n", "field 'seeds': expected a list of seeds"),
     ("scenes: [scene.yaml]\nseeds: [1, 1]\n", "distinct seeds"),
     ("scenes: [scene.yaml]\nseeds: {first: 0}\n", "field 'seeds'"),
