@@ -2,7 +2,8 @@
 
 Entities (2-D, metres, world frame):
 
-- ``world/map/lanes``, ``world/map/junctions``: static line strips.
+- ``world/map/lanes``, ``world/map/internal_lanes`` (the lanes through junctions, darker,
+  under the others), ``world/map/junctions``: static line strips.
 - ``world/traffic``: every vehicle but the victim and the adversary, one batched
   entity of closed rotated boxes; ``world/victim``, ``world/adversary``: their boxes.
 - ``world/labels/victim``, ``world/labels/adversary``: the only labels, each on an invisible
@@ -58,6 +59,7 @@ APPLICATION_ID = "ta4tp-closedloop"
 FLUSH_STEPS = 200
 VIEW_MARGIN = 40.0  # m around the victim's driven path in the final map view
 LANE_COLOR = (64, 120, 184)
+INTERNAL_LANE_COLOR = (46, 88, 136)
 JUNCTION_COLOR = (48, 84, 124)
 TRAFFIC_COLOR = (200, 200, 200)
 VICTIM_COLOR = (40, 210, 90)
@@ -206,14 +208,20 @@ class EpisodeRecorder:
     def _log_map(self, road_map: RoadMap) -> None:
         # 2-D views draw y downwards; mirror the world so north is up.
         self._rec.log(WORLD_ROOT, rr.Transform3D(scale=(1.0, -1.0, 1.0)), static=True)
-        lanes = [lane.shape for lane in road_map.lanes if len(lane.shape) >= 2]
-        # A thin dark gap between neighbouring lanes shows the lane boundaries.
-        widths = [0.5 * lane.width - _LANE_GAP for lane in road_map.lanes if len(lane.shape) >= 2]
-        self._rec.log(
-            f"{WORLD_ROOT}/map/lanes",
-            rr.LineStrips2D(lanes, radii=widths, colors=LANE_COLOR, draw_order=0.0),
-            static=True,
-        )
+        for entity, lanes, color, order in (
+                ("lanes", road_map.lanes, LANE_COLOR, 0.0),
+                ("internal_lanes", road_map.internal_lanes, INTERNAL_LANE_COLOR, -0.1)):
+            drawn = [lane for lane in lanes if len(lane.shape) >= 2]
+            if not drawn:
+                continue
+            # A thin dark gap between neighbouring lanes shows the lane boundaries.
+            self._rec.log(
+                f"{WORLD_ROOT}/map/{entity}",
+                rr.LineStrips2D([lane.shape for lane in drawn],
+                                radii=[0.5 * lane.width - _LANE_GAP for lane in drawn],
+                                colors=color, draw_order=order),
+                static=True,
+            )
         junctions = [np.vstack([shape, shape[:1]]) for shape in road_map.junctions if len(shape)]
         if junctions:
             self._rec.log(

@@ -125,12 +125,15 @@ class RoadMap:
         junctions: ``(K, 2)`` polygons of the junction areas, metres.
         bounds: ``(xmin, ymin, xmax, ymax)`` metres.
         graph: every lane (internal ones too) with its connections, when known.
+        internal_lanes: the lanes inside junctions (drivable; SUMO's junction polygon need
+            not hold them: on a Berlin network a turn's internal lane ran 1.3 m outside it).
     """
 
     lanes: tuple[Lane, ...]
     junctions: tuple[np.ndarray, ...]
     bounds: tuple[float, float, float, float]
     graph: LaneGraph | None = None
+    internal_lanes: tuple[Lane, ...] = ()
 
     def lane(self, lane_id: str) -> Lane:
         for lane in self.lanes:

@@ -270,11 +270,9 @@ class World:
 
     @_translated
     def _read_road_map(self) -> RoadMap:
-        lanes = []
+        lanes, internal = [], []
         for lane_id, info in self.lane_graph.lanes.items():
-            if lane_id.startswith(":"):
-                continue
-            lanes.append(Lane(
+            (internal if lane_id.startswith(":") else lanes).append(Lane(
                 id=lane_id, edge_id=info.edge, index=info.index, shape=info.shape,
                 width=libsumo.lane.getWidth(lane_id), allows_passenger=info.allows("passenger"),
             ))
@@ -284,7 +282,8 @@ class World:
             if not j.startswith(":") and len(libsumo.junction.getShape(j)) >= 3
         )
         (xmin, ymin), (xmax, ymax) = libsumo.simulation.getNetBoundary()
-        return RoadMap(tuple(lanes), junctions, (xmin, ymin, xmax, ymax), self.lane_graph)
+        return RoadMap(tuple(lanes), junctions, (xmin, ymin, xmax, ymax), self.lane_graph,
+                       tuple(internal))
 
     def _subscribe(self, vehicles: Sequence[str], persons: Sequence[str]) -> None:
         """Subscribe agents and note their size and kind (nothing before the first snapshot:

@@ -1,7 +1,8 @@
 """Off-road / lane departure: how far the victim's box leaves the drivable area.
 
 The drivable area is the union of every lane polygon (centre line buffered by
-half the lane width, flat ends) and every junction polygon. The per-step
+half the lane width, flat ends), internal (junction) lanes included, and every
+junction polygon (SUMO's junction polygon need not hold the lanes through it). The per-step
 value is the largest distance (m) of a victim box corner from that area (0
 when all corners are inside). Fires above 0.3 m (nuPlan
 drivable_area_compliance max violation).
@@ -16,19 +17,18 @@ from shapely.geometry import LineString, Polygon
 from sim.metrics.base import Metric, Threshold
 from sim.metrics.context import StepContext
 from sim.metrics.inputs import MetricInput
-from sim.state import RoadMap
+from sim.state import Lane, RoadMap
 
 
 class DrivableArea:
-    """Spatial index over lane and junction polygons of a road map."""
+    """Spatial index over the lane, internal lane and junction polygons of a road map."""
 
     def __init__(self, road_map: RoadMap) -> None:
-        lanes = [(lane.id, LineString(lane.shape).buffer(0.5 * lane.width, cap_style="flat"))
-                 for lane in road_map.lanes if len(lane.shape) >= 2]
-        lanes = [(lane_id, polygon) for lane_id, polygon in lanes if not polygon.is_empty]
+        lanes = _lane_polygons(road_map.lanes)
         polygons = [polygon for _, polygon in lanes]
         polygons += [p for p in (Polygon(shape) for shape in road_map.junctions
                                  if len(shape) >= 3) if not p.is_empty]
+        polygons += [polygon for _, polygon in _lane_polygons(road_map.internal_lanes)]
         if not polygons:
             raise ValueError("road map has no lane or junction polygons to drive on")
         shapely.prepare(polygons)
@@ -52,6 +52,14 @@ class DrivableArea:
         )
         self._last_hit = int(hit[1][0])
         return distance
+
+
+def _lane_polygons(lanes: tuple[Lane, ...]) -> list[tuple[str, Polygon]]:
+    """``(lane id, polygon)`` of each lane with a shape: its centre line buffered by half its
+    width, flat ends."""
+    polygons = [(lane.id, LineString(lane.shape).buffer(0.5 * lane.width, cap_style="flat"))
+                for lane in lanes if len(lane.shape) >= 2]
+    return [(lane_id, polygon) for lane_id, polygon in polygons if not polygon.is_empty]
 
 
 class OffRoad(Metric):

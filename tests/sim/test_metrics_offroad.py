@@ -1,8 +1,10 @@
+import math
+
 import numpy as np
 import pytest
 
 from sim.metrics import build_metrics
-from sim.state import RoadMap
+from sim.state import Lane, RoadMap
 from tests.sim.test_metrics_worlds import LANE_WIDTH, make_input, make_world, straight_road
 
 
@@ -39,6 +41,23 @@ def test_junction_polygon_counts_as_drivable() -> None:
     with_junction = RoadMap(road.lanes, (junction,), (0.0, -10.0, 60.0, 10.0))
     assert _offroad(5.0, with_junction, x=50.0, yaw=1.0)[0]["offroad"] == (0.0, True)
     assert _offroad(5.0, road, x=50.0, yaw=1.0)[0]["offroad"][0] > 5.0
+
+
+def test_an_internal_lane_outside_its_junction_polygon_counts_as_drivable() -> None:
+    # A turn's internal lane running 1.3 m outside SUMO's junction polygon (as on a real
+    # Berlin network): a victim on it was off-road by 0.32 m while driving SUMO's lane.
+    road = straight_road(lanes=1, length=40.0)
+    junction = np.array([[40.0, -1.6], [44.0, -1.6], [44.0, 1.6], [40.0, 1.6]])
+    turn = Lane(":j_0_0", ":j_0", 0, np.array([[40.0, 0.0], [46.0, 2.0], [48.0, 8.0]]),
+                LANE_WIDTH, True)
+    without = RoadMap(road.lanes, (junction,), (0.0, -10.0, 60.0, 10.0))
+    with_turn = RoadMap(road.lanes, (junction,), (0.0, -10.0, 60.0, 10.0),
+                        internal_lanes=(turn,))
+    on_turn = {"x": 43.0, "y": 1.0, "yaw": math.atan2(2.0, 6.0)}  # its first straight
+    assert _offroad(on_turn["y"], without, x=on_turn["x"], yaw=on_turn["yaw"])[0][
+        "offroad"][0] > 0.3
+    assert _offroad(on_turn["y"], with_turn, x=on_turn["x"], yaw=on_turn["yaw"])[0][
+        "offroad"] == (0.0, True)
 
 
 def test_empty_road_map_is_a_clear_error() -> None:

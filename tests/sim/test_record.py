@@ -22,7 +22,7 @@ from sim.record import (
     label_anchors,
 )
 from sim.scenario import load_scenario
-from sim.state import WorldState
+from sim.state import Lane, RoadMap, WorldState
 from tests.sim.conftest import SCENARIOS
 from tests.sim.test_metrics_worlds import make_input, make_world, straight_road
 
@@ -92,6 +92,23 @@ def test_map_is_static_and_holds_every_lane(recording) -> None:
     strips = batches["static:/world/map/lanes"].column("LineStrips2D:strips")[0].as_py()
     assert len(strips) == 3
     np.testing.assert_allclose(strips[2], [[0.0, 6.4], [200.0, 6.4]], rtol=1e-6)  # float32
+
+
+def test_internal_lanes_are_drawn_under_the_lanes_only_when_the_map_has_them(
+        recording, tmp_path: Path) -> None:
+    _, static, _ = read_rows(recording[0])
+    assert "/world/map/internal_lanes" not in static  # the straight road has none
+    road = straight_road(lanes=1, length=40.0)
+    turn = Lane(":j_0_0", ":j_0", 0, np.array([[40.0, 0.0], [46.0, 2.0], [48.0, 8.0]]),
+                3.2, True)
+    road = RoadMap(road.lanes, (), road.bounds, internal_lanes=(turn,))
+    path = tmp_path / "junction.rrd"
+    recorder = EpisodeRecorder(path, road, "junction", ())
+    recorder.close()
+    _, static, batches = read_rows(path)
+    assert static["/world/map/internal_lanes"] == 1 and static["/world/map/lanes"] == 1
+    strips = batches["static:/world/map/internal_lanes"].column("LineStrips2D:strips")[0]
+    np.testing.assert_allclose(strips.as_py()[0], turn.shape, rtol=1e-6)
 
 
 def test_one_vehicle_row_per_step_on_both_timelines(recording) -> None:

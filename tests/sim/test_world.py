@@ -80,6 +80,10 @@ def test_road_map_has_lanes_and_junctions(grid_inputs: SumoInputs) -> None:
     assert lane.index == 0 and lane.edge_id == "A1B1" and lane.allows_passenger
     assert lane.width == pytest.approx(3.2)
     assert not any(lane.id.startswith(":") for lane in road.lanes)
+    internal = {lane.id for lane in road.internal_lanes}
+    assert internal and all(lane_id.startswith(":") for lane_id in internal)
+    assert internal == {lane_id for lane_id in road.graph.lanes if lane_id.startswith(":")}
+    assert all(lane.width > 0 and len(lane.shape) >= 2 for lane in road.internal_lanes)
     assert len(road.junctions) >= 4
     assert road.bounds[2] > road.bounds[0]
 
