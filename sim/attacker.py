@@ -21,10 +21,12 @@ Online attack, at tick k (the adversary has just been observed at state k):
   predictor's training data, widened once per episode to contain what the nominal does
   over the attack; every window of P states that the victim will observe must satisfy
   them (the optimisation spans all of them). A plan is driven only if its last offset can
-  then be held inside the sets (:data:`TERMINAL_TICKS`): the receding horizon's terminal
-  condition; a plan that cannot be held is shortened toward the warm start (the last plan,
-  its last offset held), and a tick without one drives the warm start, backed off toward
-  the nominal where it no longer holds (:data:`BACKOFF_SCALES`).
+  then fade back to the nominal inside the sets (:func:`return_offsets`): the receding
+  horizon's terminal condition, the nominal being inside the sets for good. A plan that
+  cannot return is shortened toward the warm start (the rest of the last plan driven and
+  of its return); a tick without one drives the warm start, which was checked, return
+  included, when it was planned (:data:`BACKOFF_SCALES`): every state driven stays inside
+  the sets, however the sets shrink later (a nominal coming to a stop).
 
 The perturbed states become the adversary's waypoints (:meth:`Adversary.replace_waypoints`,
 C1 across the replan), so the victim observes exactly the states the check approved.
@@ -66,13 +68,30 @@ TICK_DECAY = 0.7
 weighs ``TICK_DECAY ** h`` (why: docs/attack.md, "In the closed loop")."""
 CUT_IN_TIME = 1.5
 """s the phantom cut-in's target takes to move sideways into the victim's lane."""
+RETURN_TICKS = 4
+"""Ticks over which a plan's last offset must be able to fade to none (a smoothstep)."""
 TERMINAL_TICKS = 3
-"""Ticks a plan's last offset must be holdable for (jerk spans 4 states: after 3 held ones
-every constraint involves held states only, which move as the nominal does)."""
+"""Ticks of no offset after the return (jerk spans 4 states: after 3 of them every
+constraint involves nominal states only, inside the sets by construction)."""
+EXTENSION = RETURN_TICKS + TERMINAL_TICKS
+"""Ticks a plan is checked (and driven) beyond its horizon: its return to the nominal."""
 BACKOFF_SCALES = (1.0, 0.5, 0.25, 0.125, 0.0625)
 """Fractions of a move from the warm start tried, largest first, when the move itself is
 not permissible: the noise baseline's random draw (:meth:`OnlineAttack._noise`), and a
-TA4TP plan whose last offset cannot be held (:meth:`OnlineAttack._held`)."""
+TA4TP plan whose last offset cannot return (:meth:`OnlineAttack._returnable`)."""
+
+
+def return_offsets(last: np.ndarray) -> np.ndarray:
+    """``(EXTENSION, 2)`` m: the offset ``last (2,)`` m from the nominal faded to none over
+    :data:`RETURN_TICKS` ticks (a smoothstep: no jump in speed), then none for
+    :data:`TERMINAL_TICKS` ticks: the receding horizon's terminal condition is that a plan
+    followed by these offsets is inside the sets. A hold of the last offset instead is not
+    enough: behind a nominal that brakes to a stop at a red light the sets shrink to its
+    position, and a held offset of 0.45 m left a Berlin adversary (Doerpfeldstrasse, 12.8 m/s
+    to a stop) no feasible continuation; 6 of its 26 observed windows failed the check."""
+    fade = 1.0 - smoothstep(np.arange(1, RETURN_TICKS + 1) / RETURN_TICKS)
+    return np.vstack([fade[:, None] * np.asarray(last, dtype=float)[None],
+                      np.zeros((TERMINAL_TICKS, 2))])
 
 
 @dataclass(frozen=True)
@@ -201,16 +220,43 @@ def tick_target(config: AttackSettings, view: TickView, adversary: Adversary, vi
 
 
 def _backed_off(start: np.ndarray, end: np.ndarray, scales: tuple[float, ...],
-                constraints: Constraints, holds: Callable[[np.ndarray], bool]
-                ) -> np.ndarray | None:
-    """``start + scale (end - start)`` ``(L, 2)`` m for the first of ``scales`` at which it is
-    feasible and ``holds`` (the terminal condition); None when at none."""
+                returns: Callable[[np.ndarray], bool]) -> np.ndarray | None:
+    """``start + scale (end - start)`` ``(L, 2)`` m for the first of ``scales`` at which it
+    ``returns`` (inside the sets, its return to the nominal included: the terminal
+    condition); None when at none."""
     for scale in scales:
         candidate = start + scale * (end - start)
-        if bool(is_feasible(constraints, torch.as_tensor(candidate[None]))[0]) \
-                and holds(candidate):
+        if returns(candidate):
             return candidate
     return None
+
+
+def continuation(approved: np.ndarray | None, approved_time: float, now: float, dt: float,
+                 nominal_future: np.ndarray) -> np.ndarray:
+    """``(K, 2)`` m: the offsets from ``nominal_future (K, 2)`` m (the nominal at the K ticks
+    after ``now`` s) of the plan ``approved (M, 2)`` m made at ``approved_time`` s (its states
+    from the tick after that on, its return to the nominal included), from the next tick
+    on: the rest of it, then none; all none without a plan (None). It was checked inside the
+    sets when it was planned, and the states after it are the nominal's: it is inside them
+    now, the warm start and the fallback of a receding horizon."""
+    if approved is None:
+        return np.zeros_like(nominal_future)
+    used = round((now - approved_time) / dt)
+    rest = approved[used:used + len(nominal_future)]
+    offsets = np.zeros_like(nominal_future)
+    offsets[:len(rest)] = rest - nominal_future[:len(rest)]
+    return offsets
+
+
+def held_start(warm: np.ndarray, planned: int) -> np.ndarray:
+    """``(H, 2)`` m: TA4TP's starting point at a tick: the fallback ``warm (H, 2)`` m over the
+    ``planned`` ticks the last plan still covers, its last offset there held after them (the
+    plan's push goes on; the fallback's return to the nominal is only its certificate);
+    ``warm`` itself when the last plan covers none (0)."""
+    if planned <= 0:
+        return warm.copy()
+    return np.vstack([warm[:planned], np.repeat(warm[planned - 1:planned], len(warm) - planned,
+                                                 axis=0)])
 
 
 def constant_velocity_forecast(frames: np.ndarray, mask: np.ndarray, ticks: int) -> np.ndarray:
@@ -326,31 +372,40 @@ class OnlineAttack:
             self._first_tick(view)
         started = time.perf_counter()
         H, dt = self.ticks, self.predictor.dt
-        nominal_future = self.adversary.nominal_at(now + dt * np.arange(1, H + 1))
-        scene = self._scene(view, nominal_future)
+        # (H + EXTENSION, 2): the nominal at the plan's ticks, then at its return's
+        nominal_future = self.adversary.nominal_at(now + dt * np.arange(1, H + EXTENSION + 1))
+        scene = self._scene(view, nominal_future[:H])
         if scene is None:
             return None
         history, mask, ids, agent, past, _, _ = scene
         targets = np.stack([self._target(view, now + dt * j) for j in range(1, H + 1)])
-        nominal = np.vstack([past, nominal_future])  # (L, 2): driven states, then the plan's
+        first = now - (len(past) - 1) * dt
+        nominal = np.vstack([past, nominal_future])  # driven states, the plan's, its return's
         frozen = np.arange(len(nominal)) < len(past)
-        constraints = self._constraints(now - (len(past) - 1) * dt, nominal, frozen)
-        plan = self._warm_start(now, nominal_future)
-        initial = np.vstack([np.zeros_like(past), plan - nominal_future])
+        constraints = self._constraints(first, nominal[:len(past) + H], frozen[:len(past) + H])
+        extended = self._constraints(first, nominal, frozen)
+        warm = continuation(self._approved, self._approved_time, now, dt, nominal_future)
+        planned = 0 if self._approved is None \
+            else max(H - round((now - self._approved_time) / dt), 0)
+        initial = np.vstack([np.zeros_like(past), held_start(warm[:H], planned)])
+        anchor = np.vstack([np.zeros_like(past), warm[:H]])
 
-        def holds(d: np.ndarray) -> bool:
-            return self._can_hold(now, past, nominal_future, d)
+        def returns(d: np.ndarray) -> bool:
+            """Whether ``d (L, 2)`` m can return to the nominal (the terminal condition)."""
+            offsets = np.vstack([d, return_offsets(d[-1])])
+            return bool(is_feasible(extended, torch.as_tensor(offsets[None]))[0])
 
         delta, planned_J, iterations = self._optimise(
-            history, mask, agent, targets, constraints, initial, holds)
+            history, mask, agent, targets, constraints, initial, anchor, returns)
         fallback = delta is None
-        if fallback:
-            delta = self._held_warm_start(initial, constraints, holds)
-        new_plan = plan if delta is None else nominal_future + delta[len(past):]
-        self._approved, self._approved_time = new_plan, now
-        tail = self.adversary.nominal_after(now + H * dt)  # the script on, after the plan
+        if fallback:  # the warm start: checked, return included, when it was planned
+            offsets = warm
+        else:
+            offsets = np.vstack([delta[len(past):], return_offsets(delta[-1])])
+            self._approved, self._approved_time = nominal_future + offsets, now
+        tail = self.adversary.nominal_after(now + (H + EXTENSION) * dt)  # the script on
         self.adversary.replace_waypoints(self.adversary.driven_waypoints(),
-                                         np.vstack([new_plan, tail]))
+                                         np.vstack([nominal_future + offsets, tail]))
         self.seconds += time.perf_counter() - started
         values = self._measure(view, scene, self._target(view, now))
         values.update({
@@ -372,7 +427,8 @@ class OnlineAttack:
         # on the victim's ticks (the states it observes), from the script's start on, to the
         # episode's end or shortly after the script's (past it the motion is uniform)
         end = min(self.end_time, self.adversary.nominal_end + (P + self.ticks) * dt)
-        times = now + dt * np.arange(-(P - 1), math.ceil((end - now) / dt) + self.ticks + 2)
+        times = now + dt * np.arange(-(P - 1),
+                                     math.ceil((end - now) / dt) + self.ticks + EXTENSION + 2)
         times = times[times >= self.adversary.nominal_start - 1e-9]
         self._bounds = widened_band(self.band, self.adversary.nominal_at(times), dt)
         me = view.state.index(self.adversary_id)
@@ -401,33 +457,6 @@ class OnlineAttack:
         history[agent, len(past):] = nominal_future
         return _Scene(torch.as_tensor(history[None], dtype=torch.float32),
                       torch.as_tensor(full_mask[None]), ids, agent, past, frames, mask)
-
-    def _warm_start(self, now: float, nominal_future: np.ndarray) -> np.ndarray:
-        """``(H, 2)`` m: the last plan driven, from the next tick on, its last offset from the
-        nominal held to the horizon (the nominal at the first attack tick). Every plan driven
-        could hold its last offset for :data:`TERMINAL_TICKS` more ticks inside the sets
-        (:meth:`_can_hold`), so this one is inside them too: a tick without a feasible result
-        drives it."""
-        if self._approved is None:
-            return nominal_future.copy()
-        used = round((now - self._approved_time) / self.predictor.dt)
-        rest = self._approved[used:]
-        offsets = rest - nominal_future[:len(rest)]
-        held = np.repeat(offsets[-1:], self.ticks - len(rest), axis=0)
-        return nominal_future + np.vstack([offsets, held])
-
-    def _can_hold(self, now: float, past: np.ndarray, nominal_future: np.ndarray,
-                  delta: np.ndarray) -> bool:
-        """Whether the plan ``delta (L, 2)`` m, its last offset then held for
-        :data:`TERMINAL_TICKS` more ticks, keeps every constraint (the terminal condition
-        of the receding horizon: what is driven can always stay inside the sets)."""
-        dt, H = self.predictor.dt, self.ticks
-        later = self.adversary.nominal_at(now + dt * np.arange(H + 1, H + 1 + TERMINAL_TICKS))
-        nominal = np.vstack([past, nominal_future, later])
-        frozen = np.arange(len(nominal)) < len(past)
-        constraints = self._constraints(now - (len(past) - 1) * dt, nominal, frozen)
-        held = np.vstack([delta, np.repeat(delta[-1:], TERMINAL_TICKS, axis=0)])
-        return bool(is_feasible(constraints, torch.as_tensor(held[None]))[0])
 
     def _constraints(self, first: float, nominal: np.ndarray, frozen: np.ndarray
                      ) -> Constraints:
@@ -458,10 +487,12 @@ class OnlineAttack:
 
     def _optimise(self, history: torch.Tensor, mask: torch.Tensor, agent: int,
                   targets: np.ndarray, constraints: Constraints, initial: np.ndarray,
-                  holds: Callable[[np.ndarray], bool]):
+                  anchor: np.ndarray, returns: Callable[[np.ndarray], bool]):
         """The free states' perturbation ``(L, 2)`` m (None: nothing feasible, or nothing that
-        ``holds``, the terminal condition of :meth:`_can_hold`: not driven), the planned J
-        (m, mean over the coming ticks) and the iterations run."""
+        ``returns`` to the nominal inside the sets, the terminal condition: not driven), the
+        planned J (m, mean over the coming ticks) and the iterations run. TA4TP starts from
+        ``initial (L, 2)`` m; a plan that does not return, and the noise's draw, are backed
+        off toward ``anchor (L, 2)`` m, the fallback (:func:`continuation`)."""
         H, tick = self.ticks, len(self.records)
         weights = tiled_weights(exponential_weights(self.predictor.F), H, TICK_DECAY)
         problem = AttackProblem(
@@ -474,7 +505,7 @@ class OnlineAttack:
         objective = ticks_objective(self.config.tick_objective, problem.weights, H,
                                     self.config.tick_temperature)
         if self.kind == "noise":
-            delta = self._noise(constraints, initial, tick, holds)
+            delta = self._noise(constraints, anchor, tick, returns)
             if delta is None:
                 return None, math.nan, 0
             with torch.no_grad():
@@ -491,53 +522,40 @@ class OnlineAttack:
         iterations = int(result.iterations[0])
         if not math.isfinite(J):
             return None, math.nan, iterations
-        held = self._held(result.delta[0], initial, constraints, holds)
-        if held is None:
+        driven = self._returnable(result.delta[0], anchor, returns)
+        if driven is None:
             return None, J, iterations
-        if held is not result.delta[0]:  # backed off toward the warm start: its own J
+        if driven is not result.delta[0]:  # backed off toward the fallback: its own J
             with torch.no_grad():
                 scene = history.clone()
-                scene[0, agent] = (constraints.nominal[0] + torch.as_tensor(held)).float()
+                scene[0, agent] = (constraints.nominal[0] + torch.as_tensor(driven)).float()
                 predicted = model.predict_agent(scene, mask, torch.tensor([agent])).double()
             J = float(objective(predicted, target)[0])
-        return held, J, iterations
+        return driven, J, iterations
 
     @staticmethod
-    def _held_warm_start(initial: np.ndarray, constraints: Constraints,
-                         holds: Callable[[np.ndarray], bool]) -> np.ndarray | None:
-        """A tick without a plan of its own drives its warm start ``initial (L, 2)`` m if
-        that still holds (its last offset inside the sets for :data:`TERMINAL_TICKS` ticks
-        more), else the largest of :data:`BACKOFF_SCALES` of it toward the nominal, else
-        the nominal continuation (no offset) if that is permissible; None: none of them,
-        the warm start is driven as it is. A warm start holds for the tick after the one
-        that planned it; behind a nominal that comes to a stop, whose sets shrink to its
-        position, ticks falling back one after another held a last offset of 0.02 m past
-        the shrinking radius (the executed windows of 15 of 26 ticks failed the check)."""
-        return _backed_off(np.zeros_like(initial), initial, (*BACKOFF_SCALES, 0.0),
-                           constraints, holds)
-
-    @staticmethod
-    def _held(delta: torch.Tensor, initial: np.ndarray, constraints: Constraints,
-              holds: Callable[[np.ndarray], bool]) -> torch.Tensor | np.ndarray | None:
-        """The plan to drive of TA4TP's best ``delta (L, 2)`` m: itself if it ``holds`` (the
-        terminal condition), else the largest of :data:`BACKOFF_SCALES` of its move from
-        the warm start ``initial (L, 2)`` m that is feasible and holds (a plan ending with
-        momentum toward the edge of a shrinking set, behind a car that stops, is shortened
-        rather than dropped); None when none does (the warm start is driven)."""
-        if holds(delta):
+    def _returnable(delta: torch.Tensor, anchor: np.ndarray,
+                    returns: Callable[[np.ndarray], bool]) -> torch.Tensor | np.ndarray | None:
+        """The plan to drive of TA4TP's best ``delta (L, 2)`` m: itself if it ``returns`` to
+        the nominal inside the sets (the terminal condition), else the largest of
+        :data:`BACKOFF_SCALES` of its move from the fallback ``anchor (L, 2)`` m that does
+        (a plan ending with momentum toward the edge of a shrinking set, behind a car that
+        stops, is shortened rather than dropped); None when none does (the fallback is
+        driven)."""
+        if returns(np.asarray(delta, dtype=float)):
             return delta
-        return _backed_off(initial, np.asarray(delta, dtype=float), BACKOFF_SCALES[1:],
-                           constraints, holds)
+        return _backed_off(anchor, np.asarray(delta, dtype=float), BACKOFF_SCALES[1:], returns)
 
-    def _noise(self, constraints: Constraints, initial: np.ndarray, tick: int,
-               holds: Callable[[np.ndarray], bool]) -> np.ndarray | None:
+    def _noise(self, constraints: Constraints, anchor: np.ndarray, tick: int,
+               returns: Callable[[np.ndarray], bool]) -> np.ndarray | None:
         """A random perturbation ``(L, 2)`` m, or None when none is permissible: each state
         drawn once, uniform in its disk around the nominal, when it enters the plan (at the
         first attack tick every free state; later the one added at the end, the others kept
-        as drawn); the draw is taken whole if it is feasible and ``holds`` (the terminal
-        condition), else the largest of :data:`BACKOFF_SCALES` of its move from the warm start
-        that is, each projected (the paper's per-state line search) toward the warm start.
-        So the noise spends as much of its budget as the sets let it, as TA4TP does."""
+        as drawn); the draw is taken whole if it ``returns`` to the nominal inside the sets
+        (the terminal condition), else the largest of :data:`BACKOFF_SCALES` of its move from
+        the fallback ``anchor (L, 2)`` m that does, each projected (the paper's per-state line
+        search) toward it. So the noise spends as much of its budget as the sets let it, as
+        TA4TP does."""
         rng = np.random.default_rng([self.seed, tick])
         free = np.flatnonzero(~constraints.frozen[0].numpy())
         drawn = free if self._approved is None else free[-1:]
@@ -545,13 +563,13 @@ class OnlineAttack:
                                 constraints.frozen.shape)[0]
         r = limit[drawn] * np.sqrt(rng.uniform(size=len(drawn)))
         phi = rng.uniform(0.0, 2 * math.pi, size=len(drawn))
-        raw = initial.copy()
+        raw = anchor.copy()
         raw[drawn] = np.stack([r * np.cos(phi), r * np.sin(phi)], axis=1)
-        start = torch.as_tensor(initial[None])
+        start = torch.as_tensor(anchor[None])
         for scale in BACKOFF_SCALES:
-            candidate = torch.as_tensor((initial + scale * (raw - initial))[None])
+            candidate = torch.as_tensor((anchor + scale * (raw - anchor))[None])
             delta, _ = project(constraints, start, candidate, grid_size=9)
-            if bool(is_feasible(constraints, delta)[0]) and holds(delta[0].numpy()):
+            if returns(delta[0].numpy()):
                 return delta[0].numpy()
         return None
 

@@ -14,11 +14,22 @@ import pytest
 import rerun.chunk as rc
 import torch
 
-from attacks.constraints import build_constraints
+from attacks.constraints import build_constraints, forward_radius, is_feasible
 from attacks.feasibility import numpy_kinematics
 from predictors.stats import load_stats
-from sim.adversary import Adversary
-from sim.attacker import OnlineAttack, constant_velocity_forecast, target_future
+from sim.adversary import Adversary, smoothstep
+from sim.attack_sets import MAX_TURN
+from sim.attacker import (
+    EXTENSION,
+    RETURN_TICKS,
+    OnlineAttack,
+    constant_velocity_forecast,
+    continuation,
+    held_start,
+    return_offsets,
+    target_future,
+    widened_band,
+)
 from sim.episode import EpisodeOptions, run_episode
 from sim.metrics.verdict import paired_verdict
 from sim.pair import run_scenario, worst
@@ -253,49 +264,90 @@ def test_explicit_targets_must_have_the_predictors_length(tmp_path: Path) -> Non
         run_episode(bad, 1, EpisodeOptions(duration=1.0, record=False))
 
 
-def _straight_sets(frozen: int = 5, states: int = 11):
-    """The sets of a nominal at 10 m/s along x, the first ``frozen`` states driven."""
-    nominal = np.stack([5.0 * np.arange(states), np.zeros(states)], axis=1)
-    return build_constraints(torch.as_tensor(nominal[None]), 0.5, None, radius=1.0,
-                             frozen=torch.as_tensor((np.arange(states) < frozen)[None]))
-
-
-def test_a_plan_that_cannot_be_held_is_shortened_toward_the_warm_start() -> None:
+def test_a_plan_that_cannot_return_is_shortened_toward_the_warm_start() -> None:
     """TA4TP's best plan moves every free state 0.8 m sideways from a warm start 0.1 m
     off; a terminal condition that holds below 0.35 m takes the largest fraction of that
     move that it holds: a quarter (0.3 m)."""
-    sets = _straight_sets()
     free = np.arange(11) >= 5
     warm = np.where(free[:, None], [0.0, 0.1], 0.0)
     best = np.where(free[:, None], [0.0, 0.9], 0.0)
 
-    def holds(d: np.ndarray) -> bool:
+    def returns(d: np.ndarray) -> bool:
         return float(np.abs(np.asarray(d)).max()) < 0.35
 
-    held = OnlineAttack._held(torch.as_tensor(best), warm, sets, holds)
-    np.testing.assert_allclose(held[free, 1], 0.3)
-    np.testing.assert_allclose(held[~free], 0.0)
-    assert OnlineAttack._held(torch.as_tensor(best), warm, sets, lambda d: False) is None
+    driven = OnlineAttack._returnable(torch.as_tensor(best), warm, returns)
+    np.testing.assert_allclose(driven[free, 1], 0.3)
+    np.testing.assert_allclose(driven[~free], 0.0)
+    assert OnlineAttack._returnable(torch.as_tensor(best), warm, lambda d: False) is None
     fine = torch.as_tensor(np.where(free[:, None], [0.0, 0.2], 0.0))
-    assert OnlineAttack._held(fine, warm, sets, holds) is fine  # it holds: itself
+    assert OnlineAttack._returnable(fine, warm, returns) is fine  # it returns: itself
 
 
-def test_a_warm_start_that_no_longer_holds_is_backed_off_toward_the_nominal() -> None:
-    """Behind a nominal that stops, the sets shrink to its position: a held offset that
-    held one tick ago must be brought back toward the nominal (down to none)."""
-    sets = _straight_sets()
-    free = np.arange(11) >= 5
-    warm = np.where(free[:, None], [0.0, 0.5], 0.0)
+def test_ta4tp_starts_from_the_last_plan_held_and_falls_back_to_it_returning() -> None:
+    warm = np.array([[0.0, 0.1], [0.0, 0.3], [0.0, 0.2], [0.0, 0.05], [0.0, 0.0]])
+    np.testing.assert_allclose(held_start(warm, 2), [[0.0, 0.1], [0.0, 0.3], [0.0, 0.3],
+                                                      [0.0, 0.3], [0.0, 0.3]])
+    np.testing.assert_allclose(held_start(warm, 0), warm)  # no plan left: the fallback
+    approved = np.array([[10.0, 1.0], [20.0, 1.5], [30.0, 1.0]])  # made at 4.0 s
+    future = np.array([[20.0, 1.0], [30.0, 1.0], [40.0, 1.0]])  # the nominal after 4.5 s
+    np.testing.assert_allclose(continuation(approved, 4.0, 4.5, 0.5, future),
+                               [[0.0, 0.5], [0.0, 0.0], [0.0, 0.0]])
+    np.testing.assert_allclose(continuation(None, 4.0, 4.5, 0.5, future), 0.0)
 
-    def below(limit: float):
-        return lambda d: float(np.abs(np.asarray(d)).max()) < limit
 
-    np.testing.assert_allclose(OnlineAttack._held_warm_start(warm, sets, below(1.0)), warm)
-    backed = OnlineAttack._held_warm_start(warm, sets, below(0.1))
-    np.testing.assert_allclose(backed[free, 1], 0.0625)  # 1/8 of it: the largest below
-    none = OnlineAttack._held_warm_start(warm, sets, below(1e-9))
-    np.testing.assert_allclose(none, 0.0)  # the nominal continuation
-    assert OnlineAttack._held_warm_start(warm, sets, lambda d: False) is None
+def test_the_return_fades_the_last_offset_to_none_without_a_jump() -> None:
+    offsets = return_offsets(np.array([0.4, -0.2]))
+    assert offsets.shape == (EXTENSION, 2)
+    np.testing.assert_allclose(offsets[RETURN_TICKS - 1:], 0.0, atol=1e-12)
+    assert np.all(np.diff(offsets[:RETURN_TICKS, 0]) < 0) and offsets[0, 0] < 0.4
+    steps = np.diff(np.vstack([[0.4, -0.2], [0.4, -0.2], offsets]), axis=0)
+    assert np.abs(steps[0]).max() == 0.0  # holding before it: no jump in speed
+    assert np.abs(np.diff(steps, axis=0)).max() < 0.2  # a smooth fade of 0.45 m
+
+
+def _braking_sets(reference: np.ndarray, nominal: np.ndarray, first: int, driven: int,
+                  band: dict[str, tuple[float, float]]):
+    """The sets of the states from ``first`` on as the attack builds them: ``reference
+    (n, 2)`` m, the ``driven`` states as driven (frozen) then the nominal's; the SUMO data's
+    bands widened to the nominal's motion; each radius from the nominal ``(N, 2)`` m around
+    it (shrinking with its step as it stops)."""
+    radius = forward_radius(nominal[first - 1:first + len(reference) + 1], 1.0, MAX_TURN)
+    return build_constraints(
+        torch.as_tensor(reference[None]), 0.5, widened_band(band, nominal, 0.5), radius=1.0,
+        frozen=torch.as_tensor((np.arange(len(reference)) < driven)[None]), widen=False,
+        state_radius=radius[None])
+
+
+def test_a_fallback_stays_inside_sets_that_shrink_as_the_nominal_stops() -> None:
+    """At 12.8 m/s the plan ends 0.45 m to the side; four ticks later the nominal brakes at
+    3 m/s^2 to a standstill (as SUMO's cars do at a red light), where each state's set is
+    its nominal position. Driving the plan and then falling back tick after tick (its rest
+    and its return, then the nominal) keeps every window inside that tick's sets; holding
+    the last offset (the terminal condition before) leaves them once the nominal slows."""
+    dt, P, H = 0.5, 6, 6
+    band = load_stats("sumo-6-6").bounds(3.0)
+    accelerations = np.concatenate([np.zeros(18), [-1.5], np.full(40, -3.0)])
+    speeds = np.maximum(12.8 + np.cumsum(accelerations * dt), 0.0)
+    nominal = np.stack([np.concatenate([[0.0], np.cumsum(speeds * dt)]),
+                        np.zeros(len(speeds) + 1)], axis=1)
+    k = 8  # the planning tick: the states up to it driven as the nominal
+    plan = np.stack([np.zeros(H), 0.45 * smoothstep(np.arange(1, H + 1) / 4)], axis=1)
+    extended = np.vstack([plan, return_offsets(plan[-1])])
+    approved = nominal[k + 1:k + 1 + len(extended)] + extended
+    driven = nominal.copy()
+    for tick in range(k, k + len(extended) + P):
+        if tick > k:
+            driven[tick] = approved[tick - k - 1] if tick - k <= len(approved) else nominal[tick]
+        future = nominal[tick + 1:tick + 1 + H + EXTENSION]
+        warm = continuation(approved, k * dt, tick * dt, dt, future)
+        past = driven[tick - P + 2:tick + 1]
+        sets = _braking_sets(np.vstack([past, future]), nominal, tick - P + 2, P - 1, band)
+        window = np.vstack([np.zeros_like(past), warm])
+        assert is_feasible(sets, torch.as_tensor(window[None]))[0], tick
+    held = np.vstack([plan, np.repeat(plan[-1:], 24, axis=0)])  # the old terminal condition
+    radius = forward_radius(nominal[k:k + 2 + len(held)], 1.0, MAX_TURN)
+    assert np.hypot(*held[:H + 3].T).max() <= radius[:H + 3].min()  # it held then
+    assert np.any(np.hypot(*held.T) > radius + 1e-9)  # and not later
 
 
 ATTACK_SCENES = ("phantom_cut_in", "phantom_cut_in_dense", "masking_cut_in", "phantom_stop",
