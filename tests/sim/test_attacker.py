@@ -351,7 +351,8 @@ def test_a_fallback_stays_inside_sets_that_shrink_as_the_nominal_stops() -> None
 
 
 ATTACK_SCENES = ("phantom_cut_in", "phantom_cut_in_dense", "masking_cut_in", "phantom_stop",
-                 "intersection_crossing", "bologna_phantom_stop", "a10_phantom_cut_in")
+                 "intersection_crossing", "bologna_phantom_stop", "a10_phantom_cut_in",
+                 "doerpfeldstr_phantom_cut_in")
 
 
 @pytest.mark.slow
