@@ -22,11 +22,13 @@ Online attack, at tick k (the adversary has just been observed at state k):
   over the attack; every window of P states that the victim will observe must satisfy
   them (the optimisation spans all of them). A plan is driven only if its last offset can
   then fade back to the nominal inside the sets (:func:`return_offsets`): the receding
-  horizon's terminal condition, the nominal being inside the sets for good. A plan that
-  cannot return is shortened toward the warm start (the rest of the last plan driven and
-  of its return); a tick without one drives the warm start, which was checked, return
-  included, when it was planned (:data:`BACKOFF_SCALES`): every state driven stays inside
-  the sets, however the sets shrink later (a nominal coming to a stop).
+  horizon's terminal condition, the nominal being inside the sets for good. TA4TP starts
+  from the last plan, its last offset held (:func:`held_start`); a plan that cannot return
+  is shortened toward the fallback (:data:`BACKOFF_SCALES`), the rest of the last plan
+  driven and of its return, then the nominal (:func:`continuation`); a tick without one
+  drives the fallback, which was checked, return included, when it was planned: every
+  state driven stays inside the sets, however the sets shrink later (a nominal coming to a
+  stop).
 
 The perturbed states become the adversary's waypoints (:meth:`Adversary.replace_waypoints`,
 C1 across the replan), so the victim observes exactly the states the check approved.
@@ -76,7 +78,7 @@ constraint involves nominal states only, inside the sets by construction)."""
 EXTENSION = RETURN_TICKS + TERMINAL_TICKS
 """Ticks a plan is checked (and driven) beyond its horizon: its return to the nominal."""
 BACKOFF_SCALES = (1.0, 0.5, 0.25, 0.125, 0.0625)
-"""Fractions of a move from the warm start tried, largest first, when the move itself is
+"""Fractions of a move from the fallback tried, largest first, when the move itself is
 not permissible: the noise baseline's random draw (:meth:`OnlineAttack._noise`), and a
 TA4TP plan whose last offset cannot return (:meth:`OnlineAttack._returnable`)."""
 

@@ -4,7 +4,8 @@ exposure, unsafe lane change).
 A vehicle on a lane keeps to it: it moves at its speed along the lane's centre line,
 continued over the straightest connections (:meth:`sim.lane_graph.LaneGraph.ahead`), at
 its lateral offset, which changes at its present sideways rate (a lane change goes on),
-its box lying from its rear to its front on that line, starting where it is (SUMO's
+its box lying from its rear to its front on that line (turning onto it from the box's own
+heading within :data:`ALIGN_TIME`), starting where it is (SUMO's
 centre of a long vehicle on a curved lane is a chord behind its front, off the line:
 that offset is kept; placed on the line instead, a standing 12.5 m bus in the next lane
 touched the victim's box).
@@ -32,6 +33,8 @@ MOTION_WINDOW = 0.5
 """s of past positions whose displacement gives the direction of straight-line motion."""
 MIN_DISPLACEMENT = 0.5
 """m: shorter displacements (standing, creeping) keep SUMO's angle."""
+ALIGN_TIME = 1.0
+"""s over which a vehicle's projected box turns from its own heading onto its lane's."""
 
 
 def sideways(lateral: float, rate: float, times: np.ndarray) -> np.ndarray:
@@ -153,4 +156,10 @@ class FutureMotion:
         # on a curved lane the centre is a chord, not half the length of arc, behind the
         # front: the projection starts where the vehicle is and keeps that offset
         offset = 0.0 if projected else world.xy[row] - xy[-1]
-        return points[0] + offset, heading + math.atan2(rate, max(speed, 0.1))
+        heading = heading + math.atan2(rate, max(speed, 0.1))
+        # the box turns from its own heading now onto the lane's within ALIGN_TIME: where
+        # the line's direction at the vehicle is not its own (a car turning onto a junction
+        # lane whose start the centre has not reached), the box projected at the line's
+        # direction was 40 degrees off at once and "touched" the victim beside it (TTC 0)
+        turn = math.remainder(float(world.yaw[row]) - heading[0], math.tau)
+        return points[0] + offset, heading + turn * np.clip(1.0 - times / ALIGN_TIME, 0.0, 1.0)

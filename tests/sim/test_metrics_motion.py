@@ -11,7 +11,7 @@ import pytest
 from sim.lane_graph import Connection, LaneGraph, LaneInfo
 from sim.metrics import build_metrics
 from sim.metrics.boxes import projected_time_to_collision
-from sim.metrics.motion import FutureMotion, sideways
+from sim.metrics.motion import ALIGN_TIME, FutureMotion, sideways
 from sim.path import PathFrame
 from tests.sim.test_metrics_worlds import make_input, make_world, straight_road
 
@@ -146,3 +146,29 @@ def test_a_long_vehicle_on_a_curved_lane_starts_where_it_is() -> None:
     world = dataclasses.replace(world, lane_position=np.array([18.0]))
     xy, _ = _motion(world, graph).poses(np.array([0]), np.array([0.0, 1.0]))
     np.testing.assert_allclose(xy[:, 0], [centre, centre], atol=1e-9)  # standing, where it is
+
+
+def test_a_box_turns_onto_its_lane_from_its_own_heading() -> None:
+    """A car still driving east on a_1 has its front 0.5 m into a left-turn junction lane
+    whose first metres point 40 degrees north (its lane 3.0 m from the victim's): SUMO names
+    that lane, and the line there points 40 degrees off the car. Its box starts at its own heading and turns onto the
+    lane's within ALIGN_TIME; projected at the line's direction at once, its rear corner
+    swung into the victim's lane beside it (TTC 0 on Berlin's Dörpfeldstraße)."""
+    turn = np.array([[50.0, 3.0], [53.0, 3.0 + 3.0 * math.tan(0.7)], [55.0, 12.0]])
+    graph = LaneGraph(
+        {"a_0": _lane("a", 0, [[0.0, 0.0], [60.0, 0.0]]),
+         "a_1": _lane("a", 1, [[0.0, 3.0], [50.0, 3.0]]), ":t_0_0": _lane(":t_0", 0, turn)},
+        {"a_1": [Connection("x_0", (":t_0_0",))], ":t_0_0": []})
+    road = dataclasses.replace(straight_road(lanes=2, length=60.0), graph=graph)
+    world = make_world([
+        {"id": "ego", "x": 45.3, "y": 0.0, "speed": 8.0, "lane": "a_0"},
+        {"id": "car", "x": 48.0, "y": 3.0, "speed": 3.3, "lane": ":t_0_0"}])
+    world = dataclasses.replace(world, lane_position=np.array([47.8, 0.5]))
+    times = np.array([0.0, 0.5, ALIGN_TIME, 2.0])
+    _, yaw = _motion(world, graph).poses(np.array([1]), times)
+    assert yaw[0, 0] == pytest.approx(0.0)
+    assert 0.3 < yaw[2, 0] < 1.3 and yaw[1, 0] < yaw[2, 0]  # onto the turn
+    metrics = build_metrics(["min_ttc"])
+    values, _ = metrics.step(make_input(world, road_map=road))
+    value, valid = values["min_ttc"]
+    assert not valid or value > 0.95
