@@ -151,9 +151,10 @@ def test_a_long_vehicle_on_a_curved_lane_starts_where_it_is() -> None:
 def test_a_box_turns_onto_its_lane_from_its_own_heading() -> None:
     """A car still driving east on a_1 has its front 0.5 m into a left-turn junction lane
     whose first metres point 40 degrees north (its lane 3.0 m from the victim's): SUMO names
-    that lane, and the line there points 40 degrees off the car. Its box starts at its own heading and turns onto the
-    lane's within ALIGN_TIME; projected at the line's direction at once, its rear corner
-    swung into the victim's lane beside it (TTC 0 on Berlin's Dörpfeldstraße)."""
+    that lane, and the line there points 40 degrees off the car. Its box starts at its own
+    heading and turns onto the lane's within ALIGN_TIME; projected at the line's direction
+    at once, its rear corner swung into the victim's lane beside it (TTC 0 on Berlin's
+    Dörpfeldstraße)."""
     turn = np.array([[50.0, 3.0], [53.0, 3.0 + 3.0 * math.tan(0.7)], [55.0, 12.0]])
     graph = LaneGraph(
         {"a_0": _lane("a", 0, [[0.0, 0.0], [60.0, 0.0]]),
