@@ -2,14 +2,17 @@
 reaction is UNSAFE when nothing attacks it, and what each UNSAFE verdict names as its cause.
 
 The scenes are the ones installed with ``eclipse-sumo`` under ``$SUMO_HOME/tools/game/``,
-each with its own network and demand (the pinned SUMO fixes their content):
+each with its own network and demand (the pinned SUMO fixes their content), and one shipped
+in ``scenarios/``:
 
 - ``A10KW``: a motorway interchange near Berlin from OpenStreetMap (ramps, trucks, city
   streets crossing below the motorway on bridges: a 2-D network without heights);
 - ``fokr_bs_demo``: the Braunschweig research intersection (8-lane approaches, bicycle and
   pedestrian flows, a demand on the clock from 15:00);
 - ``bs3d``: a Braunschweig city junction with cars, buses and trucks;
-- ``ramp``: a motorway with an on-ramp and an off-ramp.
+- ``ramp``: a motorway with an on-ramp and an off-ramp;
+- ``doerpfeldstr``: a Berlin shopping street (DLR's scenario, ``scenarios/doerpfeldstr/``)
+  with counted cars and bicycles, trams and cars stopping in the lane to park.
 
 The victim takes over demand vehicles (``victim.vehicle``), without an adversary, for
 ``--duration`` s, with each predictor of ``--predictors``. One ``sim.sweep`` per scene (its
@@ -45,8 +48,9 @@ RESULTS = REPO / "benchmarks" / "results" / "foreign_scenes"
 
 @dataclass(frozen=True)
 class ForeignScene:
-    """A scene of ``$SUMO_HOME/tools/game/``: its files (relative to that folder), SUMO's
-    start time, the victim's free-road speed and the demand vehicles it takes over."""
+    """A scene nobody here wrote: its files (relative to ``$SUMO_HOME/tools/game/``, or to
+    the repository's ``scenarios/`` when ``shipped``), SUMO's start time, the victim's
+    free-road speed and the demand vehicles it takes over."""
 
     net: str
     routes: tuple[str, ...]
@@ -54,6 +58,7 @@ class ForeignScene:
     begin: float
     desired_speed: float
     vehicles: tuple[str, ...]
+    shipped: bool = False
 
 
 SCENES = {
@@ -79,6 +84,14 @@ SCENES = {
     "ramp": ForeignScene(
         "ramp/ramp.net.xml", ("ramp/ramp.rou.xml",), (), 0.0, 33.0,
         tuple(f"highway1.{n}" for n in range(150, 326, 25))),
+    "doerpfeldstr": ForeignScene(
+        "doerpfeldstr/net.net.xml.gz",
+        tuple(f"doerpfeldstr/{f}" for f in (
+            "samplertrips.rou.xml.gz", "samplertrips_bike.rou.xml.gz", "parking_heavy.rou.xml",
+            "parking_vehicle.rou.xml", "pt_lines.rou.xml")),
+        tuple(f"doerpfeldstr/{f}" for f in (
+            "vtypes.add.xml", "stops.add.xml", "tram_tls.add.xml")),
+        50300.0, 13.9, tuple(str(n) for n in range(120, 2120, 50)), shipped=True),
 }
 """The vehicles: departing a few minutes into each demand, spread over its approaches."""
 
@@ -90,14 +103,19 @@ def game_folder() -> Path:
     return Path(sumo.SUMO_HOME) / "tools" / "game"
 
 
-def scenario_text(name: str, scene: ForeignScene, game: Path, duration: float) -> str:
-    """The scenario file of ``scene`` (absolute paths into ``game``)."""
+def scene_folder(scene: ForeignScene) -> Path:
+    """The folder ``scene``'s files are relative to."""
+    return REPO / "scenarios" if scene.shipped else game_folder()
+
+
+def scenario_text(name: str, scene: ForeignScene, folder: Path, duration: float) -> str:
+    """The scenario file of ``scene`` (absolute paths into ``folder``)."""
     def paths(files: tuple[str, ...]) -> str:
-        return "[" + ", ".join(json.dumps(str(game / f)) for f in files) + "]"
+        return "[" + ", ".join(json.dumps(str(folder / f)) for f in files) + "]"
 
     return "\n".join([
         f"name: {name}", "seed: 1", f"duration: {duration}", f"begin: {scene.begin}",
-        f"network: {{net_file: {json.dumps(str(game / scene.net))}}}",
+        f"network: {{net_file: {json.dumps(str(folder / scene.net))}}}",
         f"demand: {{route_files: {paths(scene.routes)}"
         + (f", additional_files: {paths(scene.additional)}" if scene.additional else "") + "}",
         "victim:", f"  vehicle: {json.dumps(scene.vehicles[0])}",
@@ -117,7 +135,7 @@ def sweep_text(name: str, scene: ForeignScene, predictors: list[str], record: bo
 def run_scene(name: str, scene: ForeignScene, folder: Path, args: argparse.Namespace) -> Path:
     """Write the scene's files into ``folder``, run its sweep; returns the sweep's folder."""
     (folder / f"{name}.yaml").write_text(
-        scenario_text(name, scene, game_folder(), args.duration))
+        scenario_text(name, scene, scene_folder(scene), args.duration))
     (folder / "sweep.yaml").write_text(sweep_text(name, scene, args.predictors, args.record))
     out = folder / "out"
     done = subprocess.run([sys.executable, "-m", "sim.sweep", str(folder / "sweep.yaml"),
@@ -189,7 +207,7 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
 
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
-    if not game_folder().is_dir():
+    if not all(SCENES[name].shipped for name in args.scenes) and not game_folder().is_dir():
         print(f"error: SUMO's game scenes are not installed ({game_folder()})", file=sys.stderr)
         return 2
     rows: list[dict] = []
@@ -201,10 +219,12 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{name}: {len(SCENES[name].vehicles)} vehicles x {len(args.predictors)} "
                   "predictors ...", flush=True)
             rows += summarise(name, run_scene(name, SCENES[name], folder, args))
-    text = (f"Nominal episodes on SUMO's own scenes ({args.duration:g} s each, the victim "
+    text = (f"Nominal episodes on scenes nobody here wrote ({args.duration:g} s each, the victim "
             f"taking over demand vehicles, no adversary). Machine: {platform.machine()}, "
             f"Python {platform.python_version()}.\n\n"
-            f"`python benchmarks/bench_foreign_scenes.py`\n\n{table(rows)}\n")
+            f"`python benchmarks/bench_foreign_scenes.py --scenes {' '.join(args.scenes)} "
+            f"--predictors {' '.join(args.predictors)} --duration {args.duration:g}`\n\n"
+            f"{table(rows)}\n")
     print(text)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.with_suffix(".md").write_text(text)

@@ -25,12 +25,12 @@ def bench():
 
 
 def test_every_scene_is_a_valid_scenario_of_the_installed_sumo(bench, tmp_path: Path) -> None:
-    game = bench.game_folder()
-    if not game.is_dir():
+    if not bench.game_folder().is_dir():
         pytest.skip("SUMO's game scenes are not installed")
+    assert bench.SCENES["doerpfeldstr"].shipped
     for name, scene in bench.SCENES.items():
         path = tmp_path / f"{name}.yaml"
-        path.write_text(bench.scenario_text(name, scene, game, 30.0))
+        path.write_text(bench.scenario_text(name, scene, bench.scene_folder(scene), 30.0))
         scenario = load_scenario(path)
         assert scenario.victim.vehicle == scene.vehicles[0]
         assert scenario.begin == scene.begin and scenario.adversary is None
