@@ -53,11 +53,12 @@ CASE_KEY = "case"
 _UNSAFE_CHARACTERS = re.compile(r"[^A-Za-z0-9._=-]+")
 _PLAIN_NAME = re.compile(r"[A-Za-z0-9._-]+")
 """A sweep's or a case's name: letters, digits, '-', '_', '.'."""
+_NOT_PLAIN = re.compile(r"[^A-Za-z0-9._-]+")
 
 
 def plain_name(text: str) -> str:
     """``text`` as a sweep or case name: each run of other characters one '-'."""
-    return re.sub(r"[^A-Za-z0-9._-]+", "-", text)
+    return _NOT_PLAIN.sub("-", text)
 
 
 class SweepError(ValueError):

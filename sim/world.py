@@ -584,13 +584,13 @@ class World:
         return self._paths[key]
 
     @_translated
-    @_translated
     def next_edge(self, vehicle_id: str) -> str | None:
         """The edge of the vehicle's route after the one it is on (None on its last)."""
         v = libsumo.vehicle
         route, index = v.getRoute(vehicle_id), v.getRouteIndex(vehicle_id)
         return route[index + 1] if 0 <= index < len(route) - 1 else None
 
+    @_translated
     def route_path_from(self, vehicle_id: str) -> np.ndarray:
         """``(K, 2)`` metres: the centre line of the vehicle's route from where it is now
         (its current lane on, no way in); the frame of waypoints along its own route."""

@@ -235,6 +235,14 @@ def test_bad_network_fails_clearly(tmp_path: Path) -> None:
         assert world.time == 0.0
 
 
+@pytest.mark.parametrize("method", ["next_edge", "route_path_from"])
+def test_route_queries_on_an_unknown_vehicle_fail_clearly(grid_inputs: SumoInputs,
+                                                           method: str) -> None:
+    with World(grid_inputs, WorldOptions()) as world, \
+            pytest.raises(SumoError, match=f"SUMO failed in {method}"):
+        getattr(world, method)("nobody")
+
+
 def test_one_simulation_per_process(grid_inputs: SumoInputs) -> None:
     with World(grid_inputs, WorldOptions()), pytest.raises(SumoError, match="already running"):
         World(grid_inputs, WorldOptions())
