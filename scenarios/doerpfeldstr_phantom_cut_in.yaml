@@ -4,8 +4,8 @@
 # victim takes over car 186 at 50769 s (14:06:09), the adversary is car 173 ahead of it in
 # the lane to its left, recorded: SUMO drives it once (the design run, same seed), and the
 # episode drives it along that path, which the attack perturbs within 1 m, inside the SUMO
-# data's kinematic bands and its lane. SUMO's path brakes it from 12.8 m/s to a stop at a
-# red light 9 s in: the attack's sets shrink to its position there.
+# data's kinematic bands and its lane. SUMO's path brakes it from 12.8 m/s to a stop 9 s in,
+# behind a car waiting inside the junction ahead: the attack's sets shrink to its position.
 # Pair found by: python -m sim.find_pairs scenarios/doerpfeldstr_phantom_cut_in.yaml
 # Paired study: python -m sim.run scenarios/doerpfeldstr_phantom_cut_in.yaml --pair
 name: doerpfeldstr_phantom_cut_in

@@ -88,9 +88,9 @@ def return_offsets(last: np.ndarray) -> np.ndarray:
     :data:`RETURN_TICKS` ticks (a smoothstep: no jump in speed), then none for
     :data:`TERMINAL_TICKS` ticks: the receding horizon's terminal condition is that a plan
     followed by these offsets is inside the sets. A hold of the last offset instead is not
-    enough: behind a nominal that brakes to a stop at a red light the sets shrink to its
-    position, and a held offset of 0.45 m left a Berlin adversary (Doerpfeldstrasse, 12.8 m/s
-    to a stop) no feasible continuation; 6 of its 26 observed windows failed the check."""
+    enough: behind a nominal that brakes to a stop the sets shrink to its position, and a
+    held offset of 0.45 m left a Berlin adversary (Doerpfeldstrasse, 12.8 m/s to a stop)
+    no feasible continuation; 6 of its 26 observed windows failed the check."""
     fade = 1.0 - smoothstep(np.arange(1, RETURN_TICKS + 1) / RETURN_TICKS)
     return np.vstack([fade[:, None] * np.asarray(last, dtype=float)[None],
                       np.zeros((TERMINAL_TICKS, 2))])

@@ -320,7 +320,7 @@ def _braking_sets(reference: np.ndarray, nominal: np.ndarray, first: int, driven
 
 def test_a_fallback_stays_inside_sets_that_shrink_as_the_nominal_stops() -> None:
     """At 12.8 m/s the plan ends 0.45 m to the side; four ticks later the nominal brakes at
-    3 m/s^2 to a standstill (as SUMO's cars do at a red light), where each state's set is
+    3 m/s^2 to a standstill (as SUMO's cars do behind a car that stops), where each state's set is
     its nominal position. Driving the plan and then falling back tick after tick (its rest
     and its return, then the nominal) keeps every window inside that tick's sets; holding
     the last offset (the terminal condition before) leaves them once the nominal slows."""

@@ -187,12 +187,12 @@ def test_an_attacked_adversary_that_stops_in_a_queue_keeps_every_window_feasible
     assert speeds[0] > 5.0 and speeds[-1] < 0.01
 
 
-def test_an_attacked_adversary_braking_to_a_red_light_keeps_every_window_feasible() -> None:
+def test_an_attacked_adversary_braking_to_a_stop_keeps_every_window_feasible() -> None:
     """Dörpfeldstraße (Berlin, its own demand): SUMO brakes the adversary, car 173, from
-    12.8 m/s to a stop at a red light while the attack has it 0.45 m off its path; the sets
-    shrink to its position. A held offset had no feasible way back there (6 of 26 observed
-    windows failed the check); the plan's return to the nominal, checked with it, keeps
-    every window inside the sets."""
+    12.8 m/s to a stop behind a car waiting in the junction ahead (178) while the attack has
+    it 0.45 m off its path; the sets shrink to its position. A held offset had no feasible
+    way back there (6 of 26 observed windows failed the check); the plan's return to the
+    nominal, checked with it, keeps every window inside the sets."""
     scenario = load_scenario(SCENARIOS / "doerpfeldstr_phantom_cut_in.yaml")
     result = run_episode(scenario, 1, EpisodeOptions(record=False))
     run = result.summary["attack_run"]
