@@ -11,6 +11,11 @@ in ``scenarios/``:
   pedestrian flows, a demand on the clock from 15:00);
 - ``bs3d``: a Braunschweig city junction with cars, buses and trucks;
 - ``ramp``: a motorway with an on-ramp and an off-ramp;
+- ``square``: a 2 x 2 signalised grid whose light programs hold one direction for minutes
+  (SUMO's traffic-light game), with emergency vehicles;
+- ``corridor``: an arterial with coordinated signals and side streets, random (Poisson)
+  flows;
+- ``grid6``: a signalised grid with random flows that grow over time;
 - ``doerpfeldstr``: a Berlin shopping street (DLR's scenario, ``scenarios/doerpfeldstr/``)
   with counted cars and bicycles, trams and cars stopping in the lane to park.
 
@@ -84,6 +89,18 @@ SCENES = {
     "ramp": ForeignScene(
         "ramp/ramp.net.xml", ("ramp/ramp.rou.xml",), (), 0.0, 33.0,
         tuple(f"highway1.{n}" for n in range(150, 326, 25))),
+    "square": ForeignScene(
+        "square/square.net.xml", ("square/square.rou.xml",), ("square/square.tll.xml",),
+        0.0, 13.9,
+        ("vertic.14", "vertic.18", "horiz.44", "horiz.60", "emergency1.2", "vertic.54",
+         "vertic.66", "vertic.77")),
+    "corridor": ForeignScene(
+        "corridor/corridor.net.xml", ("corridor/corridor.rou.xml",), (), 0.0, 13.9,
+        ("N20_0.0", "W30.4", "O10.8", "O10.12", "W30.10", "W30.15", "O10.22", "W30.20")),
+    "grid6": ForeignScene(
+        "grid6/grid6.net.xml", ("grid6/grid6.rou.xml",), ("grid6/grid6.tll.xml",), 0.0, 13.9,
+        ("topBottom.6", "bottomTop2.6", "topBottom.18", "bottomTop2.15", "topBottom3.2",
+         "bottomTop3.14", "topBottom2.34", "bottomTop3.27")),
     "doerpfeldstr": ForeignScene(
         "doerpfeldstr/net.net.xml.gz",
         tuple(f"doerpfeldstr/{f}" for f in (

@@ -19,7 +19,7 @@ from sim.path import PathFrame
 from sim.preflight import DemandDepartures, check_depart_speed
 from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
-from sim.sumo_inputs import VEHICLE_TYPE
+from sim.sumo_inputs import VEHICLE_TYPE, RandomDeparture
 from sim.world import LANE_CHANGE_MODE_ROUTE_ONLY, SumoError, World
 
 INSERTION_TIMEOUT = 30.0
@@ -105,6 +105,27 @@ class Insertion:
             self._add_own_route_adversary_if_due()
             self.world.advance()
 
+    def _await_departure(self, vehicle: str, departure: RandomDeparture, field: str) -> float:
+        """Advance until ``vehicle`` of a flow with random departures is in the network; the
+        time it was found (s). A :class:`ScenarioError` naming ``field`` when a later vehicle
+        of its flow departs first while it is not in the network (it left before, or SUMO
+        drew no such vehicle) or when the flow's end passes."""
+        index = _flow_index(vehicle)
+        while not self.world.present(vehicle):
+            later = [i for i in map(_flow_index, self.world.departed)
+                     if i is not None and i[0] == departure.flow and i[1] > index[1]]
+            if later or self.world.time >= departure.end - 1e-9:
+                seen = f"{departure.flow}.{max(later)[1]} departed" if later else \
+                    f"the flow ended at {departure.end:g} s"
+                raise self._fail(field, f"{vehicle!r}, of flow {departure.flow!r} whose "
+                                        f"departures are random, is not in the network at "
+                                        f"{self.world.time:.1f} s and {seen}: it left before "
+                                        "victim.depart, or this seed's draw has no such "
+                                        "vehicle; choose another number or depart")
+            self._add_own_route_adversary_if_due()
+            self.world.advance()
+        return self.world.time
+
     def _wait_for(self, ids: tuple[str, ...], what: str, hint: str, field: str) -> WorldState:
         """Step until every one of ``ids`` is in the network; a :class:`ScenarioError` naming
         ``field`` when one is not within :data:`INSERTION_TIMEOUT` s (SUMO held it back: the
@@ -134,8 +155,11 @@ class Insertion:
                 asked to insert (or to be taken over) did not enter in time (see the fields).
         """
         v, a = self.scenario.victim, self.scenario.adversary
-        requested = max(v.depart, self.departures.victim or 0.0)
+        requested = max(v.depart, _earliest(self.departures.victim))
         self._warm_up(requested)
+        if isinstance(self.departures.victim, RandomDeparture):
+            requested = self._await_departure(self.victim_id, self.departures.victim,
+                                              "victim.vehicle")
         relative = a is not None and a.placement == "relative"
         if v.vehicle is None and relative:
             state = self._insert_pair()
@@ -338,7 +362,7 @@ class Insertion:
         a = self.scenario.adversary
         depart = self.scenario.victim.depart if a.depart is None else a.depart
         if a.placement == "vehicle":
-            depart = max(depart, self.departures.adversary or 0.0)
+            depart = max(depart, _earliest(self.departures.adversary))
         return depart
 
     def _add_own_route_adversary_if_due(self) -> None:
@@ -370,17 +394,28 @@ class Insertion:
             if not state.has(self.adversary_id):  # beyond the focus of the victim
                 self.world.add_focus(self.adversary_id)
                 state = self.world.snapshot()
-            self._record_start(state, due, 1)
+            random = isinstance(self.departures.adversary, RandomDeparture)
+            self._record_start(state, state.time if random else due, 1)
             if not a.scripted and a.lane_changes == "route":
                 self.world.set_lane_change_mode(self.adversary_id, LANE_CHANGE_MODE_ROUTE_ONLY)
             return state
-        if state.time > due + INSERTION_TIMEOUT:
+        if state.time > self._adversary_deadline(due):
             self._adversary_given_up = True
             what = "was not inserted" if a.placement == "route" else "was not in the network"
-            self._event(state.time, f"adversary {self.adversary_id!r} {what} within "
-                                    f"{INSERTION_TIMEOUT:g} s of {due:.1f} s; the episode runs "
-                                    "without it")
+            self._event(state.time, f"adversary {self.adversary_id!r} {what} by "
+                                    f"{self._adversary_deadline(due):.1f} s (due at {due:.1f} "
+                                    "s); the episode runs without it")
         return None
+
+    def _adversary_deadline(self, due: float) -> float:
+        """s after which an adversary of its own that is not in is given up: the end of its
+        flow for a demand vehicle whose departure is random, else :data:`INSERTION_TIMEOUT`
+        after ``due``."""
+        departure = self.departures.adversary
+        if self.scenario.adversary.placement == "vehicle" \
+                and isinstance(departure, RandomDeparture):
+            return departure.end
+        return due + INSERTION_TIMEOUT
 
     def _started_beside(self) -> bool:
         """The adversary inserted beside the victim starts with the episode."""
@@ -411,3 +446,16 @@ class Insertion:
         else:
             self.adversary_start = start
         return start
+
+
+def _earliest(departure: float | RandomDeparture | None) -> float:
+    """s: the earliest a demand vehicle can depart (0 when the scenario takes over none)."""
+    if isinstance(departure, RandomDeparture):
+        return departure.begin
+    return departure or 0.0
+
+
+def _flow_index(vehicle: str) -> tuple[str, int] | None:
+    """``(flow id, n)`` of a flow's vehicle ``<flow id>.<n>``; None for any other id."""
+    flow, _, index = vehicle.rpartition(".")
+    return (flow, int(index)) if flow and index.isdigit() else None

@@ -12,15 +12,24 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from sim.scenario import Scenario, ScenarioError
-from sim.sumo_inputs import NetworkFacts, SumoInputs, network_facts, vehicle_depart, xml_error
+from sim.sumo_inputs import (
+    NetworkFacts,
+    RandomDeparture,
+    SumoInputs,
+    network_facts,
+    vehicle_depart,
+    xml_error,
+)
 
 
 @dataclass(frozen=True)
 class DemandDepartures:
-    """Departure times (s) of the demand vehicles the scenario takes over (None: not one)."""
+    """Departure times (s) of the demand vehicles the scenario takes over (None: not one;
+    a :class:`~sim.sumo_inputs.RandomDeparture` for a vehicle of a flow whose departures are
+    random: known once it departs)."""
 
-    victim: float | None = None
-    adversary: float | None = None
+    victim: float | RandomDeparture | None = None
+    adversary: float | RandomDeparture | None = None
 
 
 def check_inputs(scenario: Scenario, inputs: SumoInputs) -> DemandDepartures:
@@ -70,13 +79,14 @@ def check_inputs(scenario: Scenario, inputs: SumoInputs) -> DemandDepartures:
     return DemandDepartures(victim_depart, adversary_depart)
 
 
-def _demand_depart(scenario: Scenario, files: Sequence, where: str, vehicle: str) -> float:
+def _demand_depart(scenario: Scenario, files: Sequence, where: str, vehicle: str
+                   ) -> float | RandomDeparture:
     depart = vehicle_depart(tuple(files), vehicle)
     if depart is None:
         raise ScenarioError(f"{scenario.file}: field '{where}': expected the id of a "
                             f"vehicle or trip of the demand with a depart time (seconds or "
                             f"HH:MM:SS), or "
-                            f"<flow id>.<n> of a flow with period, vehsPerHour or number, got "
+                            f"<flow id>.<n> of a flow (n below its number of vehicles), got "
                             f"{vehicle!r}")
     return depart
 

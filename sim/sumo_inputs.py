@@ -244,35 +244,66 @@ def sumo_time(text: str) -> float:
         + float(seconds)
 
 
-def _flow_depart(flow: ET.Element, index: int) -> float | None:
+FLOW_END_DEFAULT = 86400.0
+"""s after its begin at which a ``<flow>`` without ``end`` stops (SUMO: 24 hours)."""
+
+
+@dataclass(frozen=True)
+class RandomDeparture:
+    """Vehicle ``<flow id>.<n>`` of a flow whose departures SUMO draws at random
+    (``probability``, or a ``period`` drawn from a distribution such as ``exp(rate)``): it
+    departs at a time known only once it does, at or after ``begin`` s, before ``end`` s."""
+
+    flow: str
+    begin: float
+    end: float
+
+
+def _flow_depart(flow: ET.Element, index: int) -> float | RandomDeparture | None:
     """Departure (s) of vehicle ``index`` of a ``<flow>`` with evenly spaced departures
-    (``period``, ``vehsPerHour`` or ``number`` over ``begin..end``); None otherwise
-    (``probability`` flows depart at random) and for an index the flow never reaches
-    (``number`` vehicles, or a departure after ``end``)."""
+    (``period``, ``vehsPerHour`` or ``number`` over ``begin..end``); a
+    :class:`RandomDeparture` for one whose departures are random; None for an index the
+    flow never reaches (``number`` vehicles, or a departure after ``end``) and for a flow
+    whose timing is not readable."""
     try:
         begin = sumo_time(flow.get("begin", "0"))
+        end = sumo_time(flow.get("end")) if flow.get("end") is not None else None
         if flow.get("number") is not None and index >= int(flow.get("number")):
             return None
-        if flow.get("period") is not None and not flow.get("period").startswith("exp("):
-            period = float(flow.get("period"))
+        period_text = flow.get("period")
+        if flow.get("probability") is not None or (
+                period_text is not None and not _is_number(period_text)):
+            return RandomDeparture(flow.get("id"), begin,
+                                   begin + FLOW_END_DEFAULT if end is None else end)
+        if period_text is not None:
+            period = float(period_text)
         elif flow.get("vehsPerHour") is not None:
             period = 3600.0 / float(flow.get("vehsPerHour"))
-        elif flow.get("number") is not None and flow.get("end") is not None:
-            period = (sumo_time(flow.get("end")) - begin) / float(flow.get("number"))
+        elif flow.get("number") is not None and end is not None:
+            period = (end - begin) / float(flow.get("number"))
         else:
             return None
         depart = begin + index * period
-        if flow.get("end") is not None and depart >= sumo_time(flow.get("end")) - 1e-9:
+        if end is not None and depart >= end - 1e-9:
             return None  # SUMO's end is exclusive
     except (ValueError, ZeroDivisionError):
         return None
     return depart
 
 
-def vehicle_depart(files: tuple[Path, ...], vehicle_id: str) -> float | None:
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def vehicle_depart(files: tuple[Path, ...], vehicle_id: str) -> float | RandomDeparture | None:
     """Departure time (s) of ``vehicle_id``: a ``<vehicle>`` or ``<trip>`` of ``files``
     (route and additional files), or vehicle ``<flow id>.<n>`` of an evenly spaced
-    ``<flow>``; None when absent or when its departure is not a number."""
+    ``<flow>``; a :class:`RandomDeparture` for a vehicle of a flow with random departures;
+    None when absent or when its departure is not a number."""
     flow_id, _, index = vehicle_id.rpartition(".")
     for path in files:
         with open_xml(path) as source:

@@ -191,6 +191,8 @@ class World:
     def __init__(self, inputs: SumoInputs, options: WorldOptions) -> None:
         self.inputs, self.options = inputs, options
         self.step_index = 0
+        self.departed: tuple[str, ...] = ()
+        """Vehicles that entered the network at the last step."""
         self._open = False
         self._paths: dict[tuple, np.ndarray] = {}
         self._routes_added = 0
@@ -373,8 +375,8 @@ class World:
         except libsumo.TraCIException as err:
             raise SumoError(f"SUMO step {self.step_index + 1} failed: {err}") from None
         self.step_index += 1
-        self._subscribe(libsumo.simulation.getDepartedIDList(),
-                        libsumo.simulation.getDepartedPersonIDList())
+        self.departed = tuple(libsumo.simulation.getDepartedIDList())
+        self._subscribe(self.departed, libsumo.simulation.getDepartedPersonIDList())
 
     @_translated
     def step(self) -> WorldState:

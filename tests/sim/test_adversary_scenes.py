@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from sim.episode import EpisodeOptions, run_episode
-from sim.insertion import GAP_MATCH
+from sim.insertion import GAP_MATCH, INSERTION_TIMEOUT
 from sim.scenario import ScenarioError, load_scenario
 from tests.sim.conftest import write_yaml
 
@@ -155,6 +155,20 @@ def test_a_demand_vehicle_is_taken_over_as_the_adversary(tmp_path: Path) -> None
     absent = TWO_WAY + "demand: {route_files: [flow.rou.xml]}\nadversary:\n  vehicle: w.9\n"
     with pytest.raises(ScenarioError, match="'adversary.vehicle'"):
         _run(load_scenario(write_yaml(tmp_path, absent, "absent.yaml")))
+
+
+def test_an_adversary_of_a_flow_with_random_departures_starts_when_it_departs(
+        tmp_path: Path) -> None:
+    """Its departure is known only once SUMO draws it: waited 0 then, not an adversary given
+    up 30 s after the flow's begin."""
+    (tmp_path / "flow.rou.xml").write_text(FLOW.replace('period="3" number="4"',
+                                                        'probability="0.1"'))
+    text = TWO_WAY + "demand: {route_files: [flow.rou.xml]}\nadversary:\n  vehicle: w.3\n"
+    result = _run(load_scenario(write_yaml(tmp_path, text)), duration=60.0)
+    start = result.summary["adversary"]["start"]
+    assert start is not None and start["waited"] == 0.0
+    assert start["time"] > INSERTION_TIMEOUT  # its 4th vehicle, at 1 in 10 s on average
+    assert not any("episode runs without it" in e["text"] for e in result.summary["events"])
 
 
 DENSE = """\

@@ -172,9 +172,11 @@ FLOW_ROUTES = """<routes>
 </routes>"""
 
 
-def _flow_scene(tmp_path: Path, block_length: float, victim: str, extra: str = ""):
-    """A 2x2 grid whose only traffic is flow ``f`` (one car every 2 s from 0 s)."""
-    (tmp_path / "flow.rou.xml").write_text(FLOW_ROUTES)
+def _flow_scene(tmp_path: Path, block_length: float, victim: str, extra: str = "",
+                routes: str = FLOW_ROUTES):
+    """A 2x2 grid whose only traffic is a flow: ``routes``, by default flow ``f`` (one car
+    every 2 s from 0 s)."""
+    (tmp_path / "flow.rou.xml").write_text(routes)
     return load_scenario(write_yaml(tmp_path, f"""\
 name: flow_take_over
 duration: 1.0
@@ -191,6 +193,31 @@ def test_a_vehicle_of_a_flow_can_be_taken_over(tmp_path: Path) -> None:
     result = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
     assert result.summary["victim_id"] == "f.3"
     assert result.steps["time"].iloc[0] == pytest.approx(6.0, abs=0.15)
+
+
+RANDOM_FLOW_ROUTES = """<routes>
+  <route id="r" edges="A0B0 B0C0"/>
+  <flow id="p" route="r" begin="0" end="600" probability="0.2" departSpeed="8"/>
+</routes>"""
+
+
+def test_a_vehicle_of_a_flow_with_random_departures_is_taken_over_when_it_departs(
+        tmp_path: Path) -> None:
+    """SUMO's own scenes (its game folder's corridor and grid6) draw departures at random
+    (``probability``, ``period="exp(...)"``): such a vehicle was refused (exit 2)."""
+    scenario = _flow_scene(tmp_path, 300.0, "{vehicle: p.4}", routes=RANDOM_FLOW_ROUTES)
+    first = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
+    start = first.summary["victim_start"]
+    assert first.summary["victim_id"] == "p.4" and first.error is None
+    assert start["waited"] < 0.15 < start["entered"]  # found at its (random) departure
+    again = run_episode(scenario, seed=1, options=EpisodeOptions(record=False))
+    assert again.summary["victim_start"] == start  # the same seed, the same draw
+    late = _flow_scene(tmp_path, 300.0, "{vehicle: p.0, depart: 200.0}",
+                       routes=RANDOM_FLOW_ROUTES)
+    with pytest.raises(ScenarioError, match=r"'victim.vehicle': 'p.0', of flow 'p' whose "
+                                            r"departures are random, is not in the network "
+                                            r"at .* and p\.\d+ departed"):
+        run_episode(late, seed=1, options=EpisodeOptions(record=False))
 
 
 def test_a_vehicle_taken_over_inside_a_junction_gets_no_adversary(tmp_path: Path) -> None:

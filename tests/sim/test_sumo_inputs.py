@@ -15,6 +15,7 @@ from sim.sumo_inputs import (
     network_facts,
     random_trips,
     sumo_time,
+    RandomDeparture,
     vehicle_depart,
     xml_error,
 )
@@ -123,6 +124,8 @@ def test_departures_of_flow_vehicles_and_of_vehicles_in_additional_files(tmp_pat
   <flow id="hourly" begin="0" end="100" vehsPerHour="720" route="r"/>
   <flow id="counted" begin="10" end="50" number="4" route="r"/>
   <flow id="random" begin="0" end="100" probability="0.1" route="r"/>
+  <flow id="poisson" begin="5" period="exp(0.2)" route="r"/>
+  <flow id="few" begin="0" probability="0.5" number="3" route="r"/>
 </routes>""")
     extra = tmp_path / "extra.add.xml"
     extra.write_text('<additional><vehicle id="parked" depart="12.5" route="r"/></additional>')
@@ -130,7 +133,11 @@ def test_departures_of_flow_vehicles_and_of_vehicles_in_additional_files(tmp_pat
     assert vehicle_depart(files, "even.3") == 10.0
     assert vehicle_depart(files, "hourly.2") == 10.0  # every 5 s
     assert vehicle_depart(files, "counted.1") == 20.0
-    assert vehicle_depart(files, "random.1") is None  # no fixed departure
+    # random departures: known once the vehicle departs, within the flow's interval
+    assert vehicle_depart(files, "random.1") == RandomDeparture("random", 0.0, 100.0)
+    assert vehicle_depart(files, "poisson.7") == RandomDeparture("poisson", 5.0, 5.0 + 86400.0)
+    assert vehicle_depart(files, "few.2") == RandomDeparture("few", 0.0, 86400.0)
+    assert vehicle_depart(files, "few.3") is None  # a flow of 3
     assert vehicle_depart(files, "parked") == 12.5
     assert vehicle_depart(files, "even") is None and vehicle_depart(files, "even.x") is None
     assert vehicle_depart(files, "even.10") is None  # a flow of 10 has vehicles .0 to .9
