@@ -87,7 +87,7 @@ ONCOMING_COS = math.cos(math.radians(135.0))
 followed by the ``predicted`` rule)."""
 MIN_OBSERVED_TICKS = 2
 """Ticks an agent must have been observed in before its predicted motion may brake the victim
-(``predicted``)."""
+(``predicted``, ``intruder``): from one position no predictor knows its velocity."""
 REACH_ACCEL = {"vehicle": 3.0, PEDESTRIAN: 1.0}
 """m/s^2 an agent of that kind may speed up by to reach the corridor (relevance bound)."""
 
@@ -278,7 +278,7 @@ class Victim:
             if seen:
                 self._predicted_accel[vid] = float(along[2] - 2 * along[1] + along[0]) \
                     / self.predictor.dt**2
-            entry = self._intrusion(world, i, sd, s_me, times)
+            entry = self._intrusion(world, i, sd, s_me, times) if seen else None
             if entry is not None:
                 intrusions[vid] = world.time + entry
             conflict = self._conflict(world, i, sd, xys[k], s_me, float(along[0]),

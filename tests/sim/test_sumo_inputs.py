@@ -9,13 +9,13 @@ import pytest
 
 from sim.scenario import GridNetwork, RandomTrips
 from sim.sumo_inputs import (
+    RandomDeparture,
     cache_root,
     content_hash,
     grid_network,
     network_facts,
     random_trips,
     sumo_time,
-    RandomDeparture,
     vehicle_depart,
     xml_error,
 )

@@ -349,6 +349,28 @@ def test_an_agent_seen_at_one_tick_only_does_not_brake_the_victim_by_prediction(
     assert victim.predicted_need(state, STRAIGHT, 125.0, 10.0) == (0.0, "")
 
 
+def test_a_car_seen_at_one_tick_only_is_no_intruder() -> None:
+    """A car that has just entered the network, observed once: the GRIP-style model, given no
+    velocity, moves it along the world x axis (its heading frame's fallback), here across the
+    lane of a victim driving north; on SUMO's corridor scene such a car, just inserted on the
+    other side of the road, braked the victim at -6.8 m/s^2 by the ``intruder`` rule. Seen at
+    two ticks the same car is predicted along its lane."""
+    north = PathFrame(np.array([[0.0, -100.0], [0.0, 500.0]]))
+    for ticks in (1, 2):
+        victim = Victim("victim", CONFIG, predictors.load("grip-sumo-6-6"), step_length=0.1)
+        history = AgentHistory(P=6, radius=50.0)
+        for k in range(6):
+            cars = {"victim": (0.0, 5.0 * k, 10.0)}
+            if k >= 6 - ticks:
+                cars["new"] = (-3.2, 25.0 + 4.0 * k, 8.0)
+            state = dataclasses.replace(world(k, cars), yaw=np.full(len(cars), math.pi / 2))
+            history.push(state)
+        victim.predict(history, state, north)
+        assert victim.intruders == ()
+        if ticks == 1:  # what the model predicts: into the victim's lane ahead
+            assert abs(victim.predictions["new"][-1, 0]) < 0.5 * (1.8 + 3.2)
+
+
 def test_a_leaders_acceleration_is_the_predicted_one() -> None:
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     history = AgentHistory(P=6, radius=50.0)
