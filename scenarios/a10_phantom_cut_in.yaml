@@ -1,7 +1,7 @@
 # Phantom cut-in on a real motorway (SUMO's A10 interchange near Berlin, EPL-2.0 / OSM ODbL;
 # see a10kw/README.md) with its own demand of cars and trucks: the victim (22 m/s, wishing
 # for 25) overtakes a slower car (18 m/s, 25 m ahead in the lane to its left) on a
-# three-lane carriageway. The attack perturbs the slow car's driven path, within 1 m of its
+# three-lane carriageway, closing on a dawdling leader 40 m ahead in its own lane. The attack perturbs the slow car's driven path, within 1 m of its
 # lane-keeping path and inside the SUMO data's kinematic bands, so that the victim's
 # predictor sees it drifting into the victim's lane as the victim draws alongside: the
 # victim brakes for nothing (planner rules `intruder` and `predicted`, docs/planner.md).
@@ -16,7 +16,8 @@ network:
 demand:
   route_files: [a10kw/osm.passenger.rou.xml.gz, a10kw/osm.truck.rou.xml.gz,
                 a10kw/osm.passenger_mw.rou.xml.gz, a10kw/osm.truck_mw.rou.xml.gz,
-                a10kw/osm.passenger_mwb.rou.xml.gz, a10kw/osm.truck_mwb.rou.xml.gz]
+                a10kw/osm.passenger_mwb.rou.xml.gz, a10kw/osm.truck_mwb.rou.xml.gz,
+                a10kw/attack_leader.rou.xml]   # ours: a dawdling leader 40 m ahead
 victim:
   # the motorway through the interchange (the route of the demand's veh_mw681)
   route: ["290296351", "240042212", "151495040", "264308374", "399250313", "264308373"]

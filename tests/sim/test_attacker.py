@@ -384,7 +384,8 @@ def test_on_a_real_motorway_ta4tp_brakes_the_victim_where_nominal_and_noise_do_n
     assert not nominal["unsafe"] and runs["nominal"].error is None
     assert not paired_verdict(runs["noise"].summary, nominal)["unsafe"]
     verdict = paired_verdict(runs["ta4tp"].summary, nominal)
-    assert verdict["unsafe"] and verdict["through"]["hard_braking"] == "intruder"
+    # through what the victim predicted, not where the car was
+    assert verdict["unsafe"] and verdict["through"]["hard_braking"] in ("intruder", "predicted")
     assert runs["ta4tp"].summary["attack_run"]["feasible_share"] == 1.0
     columns = ["adversary_x", "adversary_y"]
     shift = np.hypot(*(runs["ta4tp"].steps[columns].to_numpy()
