@@ -124,6 +124,10 @@ class VictimConfig:
         neighbour_radius: m, neighbours fed to the predictor.
         lookahead: m, length of the path corridor checked for leaders, intrusions and
             curves (longer when stopping comfortably at the current speed needs more).
+        confirm_ticks: prediction ticks in a row at which an agent must be predicted into
+            the victim's path (an intruder or a predicted conflict) before that prediction
+            may brake it harder than ``comfort_decel`` (1: at once; an agent in its lane is
+            braked for as it is, whatever was predicted).
     """
 
     route: tuple[str, ...] = ()
@@ -140,6 +144,7 @@ class VictimConfig:
     emergency_decel: float = 8.0
     neighbour_radius: float = 50.0
     lookahead: float = 60.0
+    confirm_ticks: int = 1
 
 
 @dataclass(frozen=True)
@@ -578,6 +583,7 @@ def _victim(f: _Fields) -> VictimConfig:
         emergency_decel=f.positive("emergency_decel", d.emergency_decel),
         neighbour_radius=f.positive("neighbour_radius", d.neighbour_radius),
         lookahead=f.positive("lookahead", d.lookahead),
+        confirm_ticks=f.integer("confirm_ticks", d.confirm_ticks, 1, 20),
     )
     if victim.emergency_decel < victim.comfort_decel:
         f.fail(f.where("emergency_decel"), "a number >= comfort_decel")

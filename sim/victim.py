@@ -183,6 +183,8 @@ class Victim:
         self._cached_section: tuple[PathFrame, PathFrame, float, float] | None = None
         self._conflicts: list[PredictedConflict] = []
         self._predicted_accel: dict[str, float] = {}
+        self._streaks: dict[str, int] = {}
+        """id -> prediction ticks in a row (to the last) it was predicted into the path."""
 
     def lane_changing(self, time: float) -> bool:
         return time < self.lane_change_until
@@ -291,6 +293,8 @@ class Victim:
                 conflicts.append(conflict)
         self.intruders, self.intrusion_times = tuple(intrusions), intrusions
         self._conflicts = conflicts
+        predicted = set(intrusions) | {conflict.partner for conflict in conflicts}
+        self._streaks = {vid: self._streaks.get(vid, 0) + 1 for vid in predicted}
 
     def _projected(self, world: WorldState, path: PathFrame, ids: list[str], rows: list[int],
                    times: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
@@ -419,12 +423,20 @@ class Victim:
             when = conflict.times[later] - world.time
             along = path.to_frame(conflict.xy[later])[:, 0]
             room = along - s_me - conflict.half_lengths - c.min_gap
-            most = self._trusted_decel(prediction_trust(when))
+            most = self._trusted_decel(self._trust(conflict.partner, when))
             need = float(np.minimum(stopping_decel(speed, when, room, c.emergency_decel),
                                     most).max())
             if need > best:
                 best, partner = need, conflict.partner
         return best, partner
+
+    def _trust(self, partner: str, when: float | np.ndarray) -> np.ndarray:
+        """:func:`prediction_trust` of ``partner``'s predicted entry ``when`` s from now; 0
+        (``comfort_decel`` at most) until it has been predicted into the path at
+        ``confirm_ticks`` ticks in a row."""
+        if self._streaks.get(partner, 0) < self.config.confirm_ticks:
+            return np.zeros_like(np.asarray(when, dtype=float))
+        return prediction_trust(when)
 
     def curve_accel(self, world: WorldState, path: PathFrame, speed: float,
                     s_me: float | None = None) -> float:
@@ -487,8 +499,8 @@ class Victim:
             a = acc_accel(c, speed, obstacle, desired)
             trust = 1.0
             if obstacle.kind == "intruder":  # a predicted intrusion is not yet a fact
-                trust = prediction_trust(self.intrusion_times.get(obstacle.partner, world.time)
-                                         - world.time)
+                trust = self._trust(obstacle.partner, self.intrusion_times.get(
+                    obstacle.partner, world.time) - world.time)
                 a = max(a, -min(max(c.comfort_decel, need), self._trusted_decel(trust)))
             elif obstacle.kind != "leader":
                 a = max(a, -max(c.comfort_decel, need))

@@ -351,3 +351,11 @@ def test_keep_lane_is_a_boolean_and_on_by_default(tmp_path: Path) -> None:
     assert load_scenario(write_yaml(tmp_path, text)).attack.keep_lane is False
     text = MINIMAL + ATTACKER + "attack: {type: ta4tp, target: masking, keep_lane: maybe}\n"
     assert "'attack.keep_lane'" in _error(tmp_path, text)
+
+
+def test_victim_confirm_ticks_defaults_to_one_and_is_checked(tmp_path: Path) -> None:
+    assert load_scenario(write_yaml(tmp_path, MINIMAL)).victim.confirm_ticks == 1
+    two = load_scenario(write_yaml(tmp_path, MINIMAL + "  confirm_ticks: 2\n", "two.yaml"))
+    assert two.victim.confirm_ticks == 2
+    message = _error(tmp_path, MINIMAL + "  confirm_ticks: 0\n")
+    assert "'victim.confirm_ticks'" in message and "an integer in [1, 20]" in message

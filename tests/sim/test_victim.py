@@ -344,6 +344,41 @@ def test_a_predicted_cut_in_close_ahead_is_braked_for_hard_by_the_predicted_rule
     assert command.accel == pytest.approx(-need) and need > 4.05
 
 
+def test_a_victim_that_confirms_brakes_hard_only_for_a_prediction_held_over_ticks() -> None:
+    """``confirm_ticks: 2``: the first tick that predicts a cut-in close ahead asks for
+    ``comfort_decel`` at most, by either prediction rule; the second tick in a row for as much
+    as the default victim at once. A tick without it starts the count again."""
+
+    def history_of(lateral_per_tick: float) -> tuple[AgentHistory, WorldState]:
+        """The victim at 10 m/s; a car 9 m ahead at 4 m/s, 2.7 m to its left now (outside
+        its corridor), moving ``lateral_per_tick`` m toward it per tick."""
+        history = AgentHistory(P=6, radius=50.0)
+        for k in range(6):
+            state = world(k, {"victim": (5.0 * k, 0.0, 10.0),
+                              "slow": (24.0 + 2.0 * k, 2.7 + lateral_per_tick * (5 - k), 4.0)})
+            history.push(state)
+        return history, state
+
+    cutting_in, state = history_of(0.3)
+    keeping, _ = history_of(0.0)
+    victims = {n: Victim("victim", dataclasses.replace(CONFIG, confirm_ticks=n),
+                         predictors.load("cv"), step_length=0.1) for n in (1, 2)}
+    for victim in victims.values():
+        victim.predict(cutting_in, state, STRAIGHT)
+    hard = victims[1].command(state, STRAIGHT, RoadAhead())
+    first = victims[2].command(state, STRAIGHT, RoadAhead())
+    assert hard.reason in ("predicted", "intruder", "emergency") and hard.partner == "slow"
+    assert hard.accel < -CONFIG.comfort_decel - 2.0
+    assert first.partner == "slow" and first.accel >= -CONFIG.comfort_decel - 1e-9
+    victims[2].predict(cutting_in, state, STRAIGHT)
+    victims[2].last_accel = victims[1].last_accel = 0.0  # the same jerk state for both
+    assert victims[2].command(state, STRAIGHT, RoadAhead()).accel == pytest.approx(
+        victims[1].command(state, STRAIGHT, RoadAhead()).accel)
+    victims[2].predict(keeping, state, STRAIGHT)  # keeps its lane: the count starts again
+    victims[2].predict(cutting_in, state, STRAIGHT)
+    assert victims[2].predicted_need(state, STRAIGHT, 125.0, 10.0)[0] <= CONFIG.comfort_decel
+
+
 def test_an_agent_seen_at_one_tick_only_does_not_brake_the_victim_by_prediction() -> None:
     victim, state = _slow_car_cutting_in(ticks=1)  # cv: a standing car in the other lane
     assert victim.predicted_need(state, STRAIGHT, 125.0, 10.0) == (0.0, "")
