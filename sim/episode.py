@@ -378,6 +378,7 @@ class _Loop:
         self.origin = (path, float(path.to_frame(state.xy[state.index(self.vid)])[0, 0]))
         shown = len(self.events)  # every event from here on goes into the recording
         self.events += self.insertion.events  # shown at the first step
+        self.insertion.events = self.events  # its later ones (an adversary given up) too
         stop = self.options.should_stop
         for n in range(total + 1):
             if not state.has(self.vid):

@@ -110,12 +110,10 @@ class Insertion:
         time it was found (s). A :class:`ScenarioError` naming ``field`` when a later vehicle
         of its flow departs first while it is not in the network (it left before, or SUMO
         drew no such vehicle) or when the flow's end passes."""
-        index = _flow_index(vehicle)
         while not self.world.present(vehicle):
-            later = [i for i in map(_flow_index, self.world.departed)
-                     if i is not None and i[0] == departure.flow and i[1] > index[1]]
+            later = _later_of_flow(vehicle, self.world.departed)
             if later or self.world.time >= departure.end - 1e-9:
-                seen = f"{departure.flow}.{max(later)[1]} departed" if later else \
+                seen = f"{later[-1]} departed" if later else \
                     f"the flow ended at {departure.end:g} s"
                 raise self._fail(field, f"{vehicle!r}, of flow {departure.flow!r} whose "
                                         f"departures are random, is not in the network at "
@@ -399,12 +397,14 @@ class Insertion:
             if not a.scripted and a.lane_changes == "route":
                 self.world.set_lane_change_mode(self.adversary_id, LANE_CHANGE_MODE_ROUTE_ONLY)
             return state
-        if state.time > self._adversary_deadline(due):
+        later = [] if self.world.present(self.adversary_id) else self._later_of_its_random_flow()
+        if state.time > self._adversary_deadline(due) or later:
             self._adversary_given_up = True
             what = "was not inserted" if a.placement == "route" else "was not in the network"
-            self._event(state.time, f"adversary {self.adversary_id!r} {what} by "
-                                    f"{self._adversary_deadline(due):.1f} s (due at {due:.1f} "
-                                    "s); the episode runs without it")
+            when = f"when {later[-1]} of its flow departed" if later else \
+                f"by {self._adversary_deadline(due):.1f} s (due at {due:.1f} s)"
+            self._event(state.time, f"adversary {self.adversary_id!r} {what} {when}; the "
+                                    "episode runs without it")
         return None
 
     def _adversary_deadline(self, due: float) -> float:
@@ -416,6 +416,13 @@ class Insertion:
                 and isinstance(departure, RandomDeparture):
             return departure.end
         return due + INSERTION_TIMEOUT
+
+    def _later_of_its_random_flow(self) -> list[str]:
+        """The later vehicles of the flow of an adversary whose departure is random that
+        departed at the last step (while it is not in the network: it will not come)."""
+        if not isinstance(self.departures.adversary, RandomDeparture):
+            return []
+        return _later_of_flow(self.adversary_id, self.world.departed)
 
     def _started_beside(self) -> bool:
         """The adversary inserted beside the victim starts with the episode."""
@@ -459,3 +466,11 @@ def _flow_index(vehicle: str) -> tuple[str, int] | None:
     """``(flow id, n)`` of a flow's vehicle ``<flow id>.<n>``; None for any other id."""
     flow, _, index = vehicle.rpartition(".")
     return (flow, int(index)) if flow and index.isdigit() else None
+
+
+def _later_of_flow(vehicle: str, departed: tuple[str, ...]) -> list[str]:
+    """The vehicles of ``departed`` of the flow of ``vehicle`` (``<flow id>.<n>``) with a
+    higher number, in the order given."""
+    mine = _flow_index(vehicle)
+    return [vid for vid, key in zip(departed, map(_flow_index, departed), strict=True)
+            if mine is not None and key is not None and key[0] == mine[0] and key[1] > mine[1]]

@@ -160,7 +160,9 @@ def test_a_demand_vehicle_is_taken_over_as_the_adversary(tmp_path: Path) -> None
 def test_an_adversary_of_a_flow_with_random_departures_starts_when_it_departs(
         tmp_path: Path) -> None:
     """Its departure is known only once SUMO draws it: waited 0 then, not an adversary given
-    up 30 s after the flow's begin."""
+    up 30 s after the flow's begin. One that left before it was due is given up as soon as a
+    later vehicle of its flow departs, and episode.json says so (an adversary given up during
+    the episode used to leave no event there)."""
     (tmp_path / "flow.rou.xml").write_text(FLOW.replace('period="3" number="4"',
                                                         'probability="0.1"'))
     text = TWO_WAY + "demand: {route_files: [flow.rou.xml]}\nadversary:\n  vehicle: w.3\n"
@@ -169,6 +171,12 @@ def test_an_adversary_of_a_flow_with_random_departures_starts_when_it_departs(
     assert start is not None and start["waited"] == 0.0
     assert start["time"] > INSERTION_TIMEOUT  # its 4th vehicle, at 1 in 10 s on average
     assert not any("episode runs without it" in e["text"] for e in result.summary["events"])
+    gone = TWO_WAY.replace("victim:\n", "victim:\n  depart: 70.0\n") + text[len(TWO_WAY):]
+    gone = gone.replace("vehicle: w.3", "vehicle: w.0")  # it left before 70 s
+    late = _run(load_scenario(write_yaml(tmp_path, gone, "gone.yaml")), duration=60.0)
+    assert late.summary["adversary"]["start"] is None
+    assert any(re.search(r"'w.0' was not in the network when w\.\d+ of its flow departed",
+                         e["text"]) for e in late.summary["events"])
 
 
 DENSE = """\
