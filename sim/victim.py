@@ -83,11 +83,8 @@ def prediction_trust(when: float | np.ndarray) -> np.ndarray:
 
 
 ONCOMING_COS = math.cos(math.radians(135.0))
-"""A predicted point at which an agent moves more than 135 degrees against the victim's path
-there is head-on: braking does not avoid it (neither ``predicted`` nor ``intruder``)."""
-STANDING_STEP = 0.05
-"""m per :data:`CONFLICT_DT`: a predicted displacement below this (0.5 m/s) gives no direction
-of motion; the agent's heading now stands for it."""
+"""Vehicles heading more than 135 degrees against the victim's path are oncoming (not
+followed by the ``predicted`` rule)."""
 MIN_OBSERVED_TICKS = 2
 """Ticks an agent must have been observed in before its predicted motion may brake the victim
 (``predicted``, ``intruder``): from one position no predictor knows its velocity."""
@@ -272,7 +269,7 @@ class Victim:
         times = np.arange(1, round(horizon / CONFLICT_DT) + 1) * CONFLICT_DT
         ids = [vid for vid in self.predictions if vid not in stopping_at_red]
         rows = [world.index(vid) for vid in ids]
-        xys, sd_all = self._projected(world, path, ids, rows, times)
+        xys, sd_all, headings = self._projected(world, path, ids, rows, times)
         n = len(times)
         intrusions: dict[str, float] = {}
         conflicts = []
@@ -283,12 +280,11 @@ class Victim:
             if seen:
                 self._predicted_accel[vid] = float(along[2] - 2 * along[1] + along[0]) \
                     / self.predictor.dt**2
-            head_on = self._head_on(world, i, xys[k], sd, path)
-            entry = self._intrusion(world, i, sd, s_me, times, head_on) if seen else None
+            entry = self._intrusion(world, i, sd, s_me, times) if seen else None
             if entry is not None:
                 intrusions[vid] = world.time + entry
-            conflict = self._conflict(world, i, sd, xys[k], s_me, float(along[0]), times,
-                                      head_on)
+            conflict = self._conflict(world, i, sd, xys[k], s_me, float(along[0]),
+                                      float(headings[k]), times)
             if conflict is not None and seen:
                 conflicts.append(conflict)
         self.intruders, self.intrusion_times = tuple(intrusions), intrusions
@@ -297,20 +293,21 @@ class Victim:
         self._streaks = {vid: self._streaks.get(vid, 0) + 1 for vid in predicted}
 
     def _projected(self, world: WorldState, path: PathFrame, ids: list[str], rows: list[int],
-                   times: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
+                   times: np.ndarray) -> tuple[list[np.ndarray], np.ndarray, np.ndarray]:
         """The predictions of agents ``ids`` (world ``rows``) interpolated to ``times`` ``(K,)``
         s from now: ``(K, 2)`` world m each; ``(A, K + 3, 2)`` (s, d) m on ``path`` of those
-        points and of the agents now, in 0.5 s and in 1 s (one projection for all)."""
+        points and of the agents now, in 0.5 s and in 1 s (one projection for all); ``(A,)``
+        rad, the path's direction where each agent is now."""
         tracks = [np.concatenate([world.xy[i][None], self.predictions[vid]])
                   for vid, i in zip(ids, rows, strict=True)]
         xys = [np.stack([np.interp(times, np.arange(len(track)) * self.predictor.dt,
                                    track[:, c]) for c in (0, 1)], axis=1) for track in tracks]
         if not ids:
-            return xys, np.empty((0, len(times) + 3, 2))
+            return xys, np.empty((0, len(times) + 3, 2)), np.empty(0)
         sd = path.to_frame(np.concatenate(
             [np.concatenate([xy, track[:3]]) for xy, track in zip(xys, tracks, strict=True)]
         )).reshape(len(ids), len(times) + 3, 2)
-        return xys, sd
+        return xys, sd, path.heading_at(sd[:, len(times), 0])
 
     def _run_predictor(self, history: AgentHistory, agents: tuple[str, ...]) -> dict[str, int]:
         """Predict the victim and ``agents`` into :attr:`predictions` (``(F, 2)`` m each,
@@ -326,54 +323,40 @@ class Victim:
         return dict(zip(ids, mask[0].sum(-1).tolist(), strict=True))
 
     def _intrusion(self, world: WorldState, i: int, sd: np.ndarray, s_me: float,
-                   times: np.ndarray, head_on: np.ndarray) -> float | None:
+                   times: np.ndarray) -> float | None:
         """s from now at which agent row ``i``, predicted at ``sd`` ``(K, 2)`` (s, d) m at
         ``times`` ``(K,)`` s from now, first is in the corridor within a safe following
         distance ahead of, or beside, where the victim will be at its current speed (within
-        its lookahead), not moving ``head_on`` ``(K,)`` there; None when it never is."""
+        its lookahead); None when it never is."""
         me = world.index(self.id)
         speed = float(world.speed[me])
         half_lengths = 0.5 * (world.length[me] + world.length[i])
         offset = sd[:, 0] - (s_me + speed * times)
         ahead_gap = self.config.min_gap + self.config.time_headway * speed
         in_corridor = self.in_corridor(world, np.full(len(sd), i), sd[:, 1])
-        inside = np.flatnonzero(in_corridor & ~head_on & (offset > -half_lengths)
+        inside = np.flatnonzero(in_corridor & (offset > -half_lengths)
                                 & (offset < half_lengths + ahead_gap)
                                 & (sd[:, 0] < s_me + self.lookahead(speed)))
         return float(times[inside[0]]) if len(inside) else None
 
     def _conflict(self, world: WorldState, i: int, sd: np.ndarray, xy: np.ndarray,
-                  s_me: float, s_now: float, times: np.ndarray, head_on: np.ndarray
+                  s_me: float, s_now: float, heading: float, times: np.ndarray
                   ) -> PredictedConflict | None:
         """The ``predicted`` rule's conflict of agent row ``i`` (predicted at ``sd`` ``(K, 2)``
-        (s, d) m, ``xy`` ``(K, 2)`` world m, at ``times`` ``(K,)`` s from now, moving
-        ``head_on`` ``(K,)`` at them; now ``s_now`` m along the path), or None: a vehicle (no
-        person) now ahead of the victim's front, predicted with its box across the victim's
-        (not merely in its lane), not head-on, ahead of where the victim is now."""
+        (s, d) m, ``xy`` ``(K, 2)`` world m, at ``times`` ``(K,)`` s from now; now ``s_now`` m
+        along the path, whose direction there is ``heading`` rad), or None: a vehicle (no
+        person, not oncoming) now ahead of the victim's front, predicted with its box across
+        the victim's (not merely in its lane) ahead of where the victim is now."""
         me = world.index(self.id)
         half_lengths = 0.5 * (world.length[me] + world.length[i])
         on_path = np.abs(sd[:, 1]) < 0.5 * (world.width[me] + world.width[i]) + PREDICTED_MARGIN
-        ahead = on_path & ~head_on & (sd[:, 0] - s_me > half_lengths)
-        if not (ahead.any() and s_now - s_me > half_lengths) or world.kind[i] == PEDESTRIAN:
+        ahead = on_path & (sd[:, 0] - s_me > half_lengths)
+        oncoming = math.cos(float(world.yaw[i] - heading)) < ONCOMING_COS
+        if not (ahead.any() and s_now - s_me > half_lengths) or oncoming \
+                or world.kind[i] == PEDESTRIAN:
             return None
         return PredictedConflict(world.ids[i], world.time + times[ahead], xy[ahead],
                                  float(half_lengths))
-
-    @staticmethod
-    def _head_on(world: WorldState, i: int, xy: np.ndarray, sd: np.ndarray,
-                 path: PathFrame) -> np.ndarray:
-        """``(K,)`` bool: the predicted points ``xy`` ``(K, 2)`` world m (``sd`` ``(K, 2)`` on
-        ``path``, :data:`CONFLICT_DT` apart) at which vehicle row ``i`` moves more than 135
-        degrees against the path's direction there (:data:`ONCOMING_COS`); its direction of
-        motion is that of its predicted displacement, its heading now where that is below
-        :data:`STANDING_STEP`. Never for a person (braking avoids one walking at the victim).
-        An oncoming car turning across the path is not head-on where it crosses."""
-        if world.kind[i] == PEDESTRIAN or not len(xy):
-            return np.zeros(len(xy), dtype=bool)
-        step = np.diff(np.vstack([world.xy[i][None], xy]), axis=0)
-        moving = np.hypot(step[:, 0], step[:, 1]) >= STANDING_STEP
-        direction = np.where(moving, np.arctan2(step[:, 1], step[:, 0]), world.yaw[i])
-        return np.cos(direction - path.heading_at(sd[:, 0])) < ONCOMING_COS
 
     def obstacles(self, world: WorldState, path: PathFrame, s_me: float,
                   red_light: float | None) -> list[Obstacle]:

@@ -421,37 +421,33 @@ def test_a_leaders_acceleration_is_the_predicted_one() -> None:
     assert [o.accel for o in after] == [pytest.approx(0.0, abs=1e-9)]
 
 
-def _oncoming(heading_deg: float) -> tuple[Victim, WorldState]:
-    """The victim east at 10 m/s at x = 25; a car 25 m ahead in the oncoming lane (y = 3.2)
-    at 8 m/s, heading ``heading_deg`` (180: west, against the victim) and moving so for the
-    last 2.5 s, its line of motion crossing the victim's lane about 10 m ahead of it."""
+def test_an_oncoming_car_does_not_brake_the_victim_by_prediction() -> None:
+    victim, state = _slow_car_cutting_in(ticks=6, yaw=math.pi)  # heading against the path
+    assert victim.predicted_need(state, STRAIGHT, 125.0, 10.0) == (0.0, "")
+
+
+def test_an_oncoming_car_predicted_across_the_lane_is_an_intruder() -> None:
+    """The victim at 10 m/s; a car 11 m ahead in the oncoming lane at 8 m/s, 10 degrees off
+    head-on and crossing into the victim's lane: an intruder, braked for early and gently.
+    Ignoring such points (braking does not avoid a head-on car) was tried: on SUMO's grid6 it
+    spared a constant-velocity prediction carried straight on at a bend, but on the Berlin
+    street (car 920) it dropped the anticipation of a car crossing the victim's path inside
+    the junction plaza, whose entry into the lane then braked the victim at -7 m/s^2."""
     victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
     history = AgentHistory(P=6, radius=50.0)
-    heading = math.radians(heading_deg)
-    crossing = np.array([36.0, 0.0])  # where its line of motion meets the victim's lane centre
-    now = crossing + 3.2 / math.sin(heading) * np.array([math.cos(heading), math.sin(heading)])
+    heading = math.radians(-170.0)
+    unit = np.array([math.cos(heading), math.sin(heading)])
+    now = np.array([36.0, 0.0]) + 3.2 / math.sin(heading) * unit  # 3.2 m left, crossing at x 36
     for k in range(6):
-        back = 4.0 * (5 - k) * np.array([math.cos(heading), math.sin(heading)])
-        state = world(k, {"victim": (5.0 * k, 0.0, 10.0),
-                          "other": (*(now - back), 8.0)})
+        state = world(k, {"victim": (5.0 * k, 0.0, 10.0), "other": (*(now - 4.0 * (5 - k) * unit),
+                                                                     8.0)})
         history.push(state)
     state = dataclasses.replace(state, yaw=np.array([0.0, heading]))
     victim.predict(history, state, STRAIGHT)
-    return victim, state
-
-
-def test_an_oncoming_car_predicted_head_on_into_the_lane_does_not_brake_the_victim() -> None:
-    """Braking does not avoid a head-on car: on SUMO's grid6 scene constant velocity carried an
-    oncoming car straight on where the road bends, across the victim's lane, and the victim
-    braked hard for it by the ``intruder`` rule (the ``predicted`` rule already ignored it).
-    A car turning across the victim's lane is not head-on where it crosses: braked for."""
-    head_on, state = _oncoming(-170.0)  # 10 degrees off head-on, drifting into the lane
-    assert head_on.intruders == ()
-    assert head_on.predicted_need(state, STRAIGHT, 125.0, 10.0) == (0.0, "")
-    turning, state = _oncoming(-110.0)  # turning left across the victim's lane
-    assert turning.intruders == ("other",)
-    need, partner = turning.predicted_need(state, STRAIGHT, 125.0, 10.0)
-    assert partner == "other" and need > 0.0
+    assert victim.intruders == ("other",)
+    command = victim.command(state, STRAIGHT, RoadAhead())
+    assert (command.reason, command.partner) == ("intruder", "other")
+    assert -4.0 < command.accel < 0.0  # braking, not hard braking (the metric's -4 m/s^2)
 
 
 def test_far_predicted_points_ask_for_comfortable_braking_only() -> None:
