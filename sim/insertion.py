@@ -397,7 +397,9 @@ class Insertion:
             if not a.scripted and a.lane_changes == "route":
                 self.world.set_lane_change_mode(self.adversary_id, LANE_CHANGE_MODE_ROUTE_ONLY)
             return state
-        later = [] if self.world.present(self.adversary_id) else self._later_of_its_random_flow()
+        later = self._later_of_its_random_flow()
+        if later and self.world.present(self.adversary_id):
+            later = []
         if state.time > self._adversary_deadline(due) or later:
             self._adversary_given_up = True
             what = "was not inserted" if a.placement == "route" else "was not in the network"
