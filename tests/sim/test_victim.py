@@ -427,8 +427,9 @@ def test_an_oncoming_car_does_not_brake_the_victim_by_prediction() -> None:
 
 
 def test_an_oncoming_car_predicted_across_the_lane_is_an_intruder() -> None:
-    """The victim at 10 m/s; a car 11 m ahead in the oncoming lane at 8 m/s, 10 degrees off
-    head-on and crossing into the victim's lane: an intruder, braked for early and gently.
+    """The victim at 10 m/s at x = 25; a car in the oncoming lane (3.2 m to its left) 29 m
+    ahead at 8 m/s, 10 degrees off head-on, its line of motion crossing the victim's lane
+    centre at x = 36: an intruder, braked for early and gently.
     Ignoring such points (braking does not avoid a head-on car) was tried: on SUMO's grid6 it
     spared a constant-velocity prediction carried straight on at a bend, but on the Berlin
     street (car 920) it dropped the anticipation of a car crossing the victim's path inside
