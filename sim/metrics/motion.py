@@ -136,6 +136,7 @@ class FutureMotion:
             centre = float(world.lane_position[row]) * self.graph.lanes[lane].scale \
                 - 0.5 * float(world.length[row])
         projected = not (centre >= 0.0 and math.isfinite(lateral))
+        behind_start = -centre if centre < 0.0 else 0.0  # m its centre is before its lane
         if projected:
             # the centre is still on the lane before (or the path is the victim's route):
             # project it
@@ -145,7 +146,16 @@ class FutureMotion:
         n = len(times)
         sd = np.zeros((3 * n + 1, 2))
         sd[:-1, 0] = (along + np.array([[0.0], [-half], [half]])).ravel()  # centre, rear, front
-        sd[:n, 1] = sideways(lateral, rate, times) if rate else lateral
+        if rate:
+            sd[:n, 1] = sideways(lateral, rate, times)
+        elif behind_start > 0.0:
+            # spanning the joint of two lanes, its centre lies on the chord from its rear on
+            # the lane before to its front on this one, off this lane's line; it comes onto
+            # the line as it drives on (kept off it, an oncoming car's box at a kinked bend
+            # stayed 1 m toward the victim's lane: a TTC of 0.4 s on SUMO's grid6)
+            sd[:n, 1] = lateral * np.clip(1.0 - speed * times / behind_start, 0.0, 1.0)
+        else:
+            sd[:n, 1] = lateral
         sd[-1] = centre, lateral  # where the line puts the centre now
         xy = frame.to_xy(sd)[0]
         points = xy[:-1].reshape(3, n, 2)

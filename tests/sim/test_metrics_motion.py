@@ -173,3 +173,34 @@ def test_a_box_turns_onto_its_lane_from_its_own_heading() -> None:
     values, _ = metrics.step(make_input(world, road_map=road))
     value, valid = values["min_ttc"]
     assert not valid or value > 0.95
+
+
+def test_a_car_spanning_a_kinked_lane_joint_comes_onto_its_lane() -> None:
+    """An oncoming car (8 m/s west on o_0, 3.2 m left of the victim's lane) has its front
+    0.2 m past a joint where its road bends by 23 degrees: its rear is still on the lane
+    before, so SUMO's centre lies on the chord, 0.94 m off o_0's line toward the victim, its
+    box 22 degrees off the lane. Kept off the line (as a lane change would be), its box swept
+    the victim's lane edge: a min TTC of 0.4 s on SUMO's grid6, where both cars kept their
+    lanes. It comes onto the line as its rear follows its front over the joint."""
+    graph = LaneGraph(
+        {"e_0": _lane("e", 0, [[0.0, 0.0], [120.0, 0.0]]),
+         "o_0": _lane("o", 0, [[60.0, 3.2], [0.0, 3.2]])},
+        {"e_0": [], "o_0": []})
+    road = dataclasses.replace(straight_road(lanes=1, length=120.0), graph=graph)
+    rear = np.array([60.0, 3.2]) + 4.8 * np.array([math.cos(math.radians(23.0)),
+                                                   -math.sin(math.radians(23.0))])
+    front = np.array([59.8, 3.2])
+    centre, chord = 0.5 * (rear + front), front - rear
+    world = make_world([
+        {"id": "ego", "x": centre[0] - 5.2, "y": 0.0, "speed": 4.4, "lane": "e_0"},
+        {"id": "car", "x": centre[0], "y": centre[1], "yaw": math.atan2(chord[1], chord[0]),
+         "speed": 7.75, "lane": "o_0"}])
+    world = dataclasses.replace(world, lane_position=np.array([centre[0] - 5.2 + 2.5, 0.2]))
+    times = np.array([0.0, 0.2, 0.4, 1.0])
+    xy, _ = _motion(world, graph).poses(np.array([1]), times)
+    assert xy[0, 0, 1] == pytest.approx(centre[1])  # where SUMO has it now
+    assert xy[2, 0, 1] == pytest.approx(3.2) and xy[3, 0, 1] == pytest.approx(3.2)  # on o_0
+    metrics = build_metrics(["min_ttc"])
+    values, _ = metrics.step(make_input(world, road_map=road))
+    value, valid = values["min_ttc"]
+    assert not valid or value > 0.95
