@@ -19,7 +19,7 @@ from sim.path import PathFrame
 from sim.preflight import DemandDepartures, check_depart_speed
 from sim.scenario import Scenario, ScenarioError
 from sim.state import WorldState
-from sim.sumo_inputs import VEHICLE_TYPE, RandomDeparture
+from sim.sumo_inputs import VEHICLE_TYPE, RandomDeparture, flow_vehicle
 from sim.world import LANE_CHANGE_MODE_ROUTE_ONLY, SumoError, World
 
 INSERTION_TIMEOUT = 30.0
@@ -413,11 +413,9 @@ class Insertion:
         """s after which an adversary of its own that is not in is given up: the end of its
         flow for a demand vehicle whose departure is random, else :data:`INSERTION_TIMEOUT`
         after ``due``."""
-        departure = self.departures.adversary
-        if self.scenario.adversary.placement == "vehicle" \
-                and isinstance(departure, RandomDeparture):
-            return departure.end
-        return due + INSERTION_TIMEOUT
+        departure = self.departures.adversary  # set for a taken-over adversary only
+        return departure.end if isinstance(departure, RandomDeparture) \
+            else due + INSERTION_TIMEOUT
 
     def _later_of_its_random_flow(self) -> list[str]:
         """The later vehicles of the flow of an adversary whose departure is random that
@@ -464,15 +462,11 @@ def _earliest(departure: float | RandomDeparture | None) -> float:
     return departure or 0.0
 
 
-def _flow_index(vehicle: str) -> tuple[str, int] | None:
-    """``(flow id, n)`` of a flow's vehicle ``<flow id>.<n>``; None for any other id."""
-    flow, _, index = vehicle.rpartition(".")
-    return (flow, int(index)) if flow and index.isdigit() else None
-
-
 def _later_of_flow(vehicle: str, departed: tuple[str, ...]) -> list[str]:
     """The vehicles of ``departed`` of the flow of ``vehicle`` (``<flow id>.<n>``) with a
     higher number, in the order given."""
-    mine = _flow_index(vehicle)
-    return [vid for vid, key in zip(departed, map(_flow_index, departed), strict=True)
-            if mine is not None and key is not None and key[0] == mine[0] and key[1] > mine[1]]
+    mine = flow_vehicle(vehicle)
+    if mine is None:
+        return []
+    return [vid for vid, key in zip(departed, map(flow_vehicle, departed), strict=True)
+            if key is not None and key[0] == mine[0] and key[1] > mine[1]]

@@ -291,6 +291,13 @@ def _flow_depart(flow: ET.Element, index: int) -> float | RandomDeparture | None
     return depart
 
 
+def flow_vehicle(vehicle_id: str) -> tuple[str, int] | None:
+    """``(flow id, n)`` of a flow's vehicle ``<flow id>.<n>`` (SUMO's naming); None for any
+    other id."""
+    flow, _, index = vehicle_id.rpartition(".")
+    return (flow, int(index)) if flow and index.isdigit() else None
+
+
 def _is_number(text: str) -> bool:
     try:
         float(text)
@@ -304,7 +311,7 @@ def vehicle_depart(files: tuple[Path, ...], vehicle_id: str) -> float | RandomDe
     (route and additional files), or vehicle ``<flow id>.<n>`` of an evenly spaced
     ``<flow>``; a :class:`RandomDeparture` for a vehicle of a flow with random departures;
     None when absent or when its departure is not a number."""
-    flow_id, _, index = vehicle_id.rpartition(".")
+    of_flow = flow_vehicle(vehicle_id)
     for path in files:
         with open_xml(path) as source:
             for _, element in ET.iterparse(source):
@@ -313,8 +320,8 @@ def vehicle_depart(files: tuple[Path, ...], vehicle_id: str) -> float | RandomDe
                         return sumo_time(element.get("depart", "0"))
                     except ValueError:
                         return None  # "triggered", "containerTriggered", "now", ...
-                if element.tag == "flow" and element.get("id") == flow_id and index.isdigit():
-                    return _flow_depart(element, int(index))
+                if element.tag == "flow" and of_flow and element.get("id") == of_flow[0]:
+                    return _flow_depart(element, of_flow[1])
                 if element.tag in ("vehicle", "trip", "flow", "route"):
                     element.clear()
     return None
