@@ -34,6 +34,7 @@ from sim.insertion import START_GAP_TOLERANCE, Insertion
 from sim.metrics import MetricInput, build_metrics
 from sim.metrics.context import NEIGHBOUR_RADIUS
 from sim.metrics.metric_set import START_SETTLE
+from sim.oracle import TargetOracle
 from sim.path import PathFrame
 from sim.preflight import check_inputs
 from sim.recorded import RecordedPath, design_scenario, recorded_path
@@ -110,14 +111,15 @@ class EpisodeResult:
     recorded: RecordedPath | None = None
 
 
-Policy = OnlineAttack | Unperturbed | ReplayDesign | ReplayAttack
+Policy = OnlineAttack | TargetOracle | Unperturbed | ReplayDesign | ReplayAttack
 
 
 def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary | None,
                 ids: tuple[str, str], seed: int, end_time: float,
                 design: Design | None | bool = None) -> Policy:
-    """The adversary's policy of this run: the online attack, the replay attack's design
-    run (``design`` True) or execution run (``design`` the crafted window), or none.
+    """The adversary's policy of this run: the online attack, the target oracle, the replay
+    attack's design run (``design`` True) or execution run (``design`` the crafted window),
+    or none.
 
     Raises:
         ScenarioError: ``target: explicit`` with a number of points other than the
@@ -129,6 +131,8 @@ def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary |
     if attack.target == "explicit" and len(attack.points) != predictor.F:
         raise ScenarioError(f"{scenario.file}: field 'attack.points': {len(attack.points)} "
                             f"points, but the predictor predicts {predictor.F}")
+    if attack.type == "oracle":
+        return TargetOracle(attack, predictor, adversary, ids[0], ids[1])
     try:
         band = training_band(predictor_card(scenario), predictor.P, predictor.F, attack.sigma)
     except ValueError as err:
@@ -143,6 +147,9 @@ def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary |
 
 def attack_tick_text(row: dict) -> str:
     """The event-log line of an attack tick (``row``: the step's ``steps.parquet`` row)."""
+    if "attack_shift" not in row:  # the target oracle drives nothing
+        return (f"oracle tick: the victim shown the target (its predictor's own J "
+                f"{row['attack_J_unattacked']:.2f} m)")
     designed = ("planned", row.get("attack_J_planned")) if "attack_J_planned" in row \
         else ("designed", row.get("attack_J_designed"))
     return (f"attack tick: J {row['attack_J']:.2f} m as the victim saw it (unattacked "
@@ -455,8 +462,11 @@ class _Loop:
             # a scripted adversary runs whatever light its SUMO route has: never trusted
             scripted = self.adversary is not None and self.adversary.scripted
             trusted = [a for a in agents if a != self.aid or not scripted]
+            oracle = isinstance(self.policy, TargetOracle) and self.adversary_on
+            forced = self.policy.forced(TickView(state, self.history, agents, path, None)) \
+                if oracle else {}
             self.victim.predict(self.history, state, path, self.world.stopping_at_red(trusted),
-                                agents)
+                                agents, forced)
             if self.detector is not None:
                 self.detector.update(state.time, self.victim.fed, self.victim.flagged)
                 self._adversary_flag_event(state.time)
@@ -466,7 +476,7 @@ class _Loop:
                     road_events = self.road.update(state, self.aid)
                 self.adversary.record_tick(state.xy[state.index(self.aid)])
                 self.attack_values = self.policy.tick(TickView(
-                    state, self.history, agents, path, self.victim.predictions.get(self.aid),
+                    state, self.history, agents, path, self.victim.own_prediction(self.aid),
                     _lane_width(state, self.widths, self.aid)))
         command = self.victim.command(state, path, self.world.road_ahead(self.vid, state))
         changing = self.victim.lane_changing(state.time)
@@ -551,9 +561,10 @@ class _Loop:
             and self.adversary.start_time + self.adversary.script_time >= self._path_end
 
     def _band_source(self) -> str | None:
-        """Where the attack's kinematic bands come from (None without an attack)."""
+        """Where the attack's kinematic bands come from (None without an attack, and for the
+        target oracle, which needs none)."""
         attack = self.scenario.attack
-        if not attack.active or self.adversary is None:
+        if attack.type in ("none", "oracle") or self.adversary is None:
             return None
         P, F = self.victim.predictor.P, self.victim.predictor.F
         found = band_stats(predictor_card(self.scenario), P, F)
@@ -604,7 +615,7 @@ class _Loop:
             if self.recorded is not None:  # scripted along SUMO's drive of it
                 adversary.update(behaviour="recorded", recorded=self.recorded.summary())
         attack_run = self.policy.summary()
-        if isinstance(self.policy, OnlineAttack):
+        if isinstance(self.policy, OnlineAttack | TargetOracle):
             times = [aggregates["metrics"][name]["first_fire_time"]
                      for name in aggregates["unsafe_adversary_metrics"]]
             attack_run.update(self.policy.before_reaction(min(times) if times else None))

@@ -162,7 +162,7 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_BAD_INPUT
     if args.pair and not scenario.attack.active:
         print(f"error: --pair: {scenario.file}: field 'attack': the pair's attacks need their "
-              "settings (type ta4tp or noise, a target); the file has none", file=sys.stderr)
+              "settings (an attack.type and a target); the file has none", file=sys.stderr)
         return EXIT_BAD_INPUT
     seed = scenario.seed if args.seed is None else args.seed
     duration = scenario.duration if args.duration is None else args.duration
@@ -375,6 +375,11 @@ def outcome_text(result: EpisodeResult, wall: float) -> str:
         shown = f"{as_seen:.2f} m" if as_seen is not None and math.isfinite(as_seen) \
             else "- (the victim did not predict the adversary then)"
         seen = f", attack J designed {attack['J_designed']:.2f} m, as the victim saw it {shown}"
+    elif attack and attack.get("type") == "oracle":
+        own = attack.get("J_unattacked_median")
+        own_text = f" (its predictor's own J {own:.2f} m, median)" if own is not None else ""
+        seen = (f", oracle: the victim shown the target at {attack['ticks']} ticks"
+                f"{own_text}")
     elif attack and attack.get("J_median") is not None:
         best = attack.get("J_min")
         best_text = f", best tick {best:.2f} m" if best is not None else ""

@@ -22,7 +22,7 @@ import yaml
 
 from sim.metrics.registry import METRIC_NAMES
 
-ATTACK_TYPES = ("none", "ta4tp", "noise")
+ATTACK_TYPES = ("none", "ta4tp", "noise", "oracle")
 ATTACK_MODES = ("online", "replay")
 ATTACK_TARGETS = ("phantom_cut_in", "masking", "phantom_stop", "explicit")
 ATTACK_OPTIMIZERS = ("adam", "gd")
@@ -283,8 +283,10 @@ class AttackSettings:
     the optimiser's own settings are :class:`attacks.ta4tp.AttackConfig`.
 
     Attributes:
-        type: ``none``, ``ta4tp`` or ``noise`` (a random perturbation of the same budget
-            inside the same constraints).
+        type: ``none``, ``ta4tp``, ``noise`` (a random perturbation of the same budget
+            inside the same constraints) or ``oracle`` (the victim's prediction of the
+            adversary replaced by the target, the adversary driving its nominal: what an
+            attack that reached its target would do, :mod:`sim.oracle`).
         mode: ``online`` (from ``start`` on, every tick re-optimises the states not yet
             driven) or ``replay`` (the paper's design offline, execute online: one window
             of ``P`` states crafted for the prediction at ``time``, then driven).
@@ -785,8 +787,8 @@ def _attack(f: _Fields | None) -> AttackSettings:
     if kind == "none":
         extra = sorted(k for k in map(str, f.data) if k != "type" and f.data[k] is not None)
         if extra:
-            f.refuse(f.where(extra[0]), "only used with attack.type ta4tp or noise; remove it "
-                                        "or set a type")
+            f.refuse(f.where(extra[0]), "only used with an attack.type (ta4tp, noise, "
+                                        "oracle); remove it or set a type")
         f.finish()
         return d
     mode = f.text("mode", d.mode, ATTACK_MODES)

@@ -352,5 +352,5 @@ def _scenario(file: Path, index: int, scene: str, scene_file: Path, variant: dic
         raise SweepError(f"{file}: field 'scenes[{index}]'{where}: {err}") from None
     if pair and not scenario.attack.active:
         raise SweepError(f"{file}: field 'pair': scene {scene} has no attack settings "
-                         "(attack.type ta4tp or noise, a target) for a pair")
+                         "(an attack.type and a target) for a pair")
     return scenario

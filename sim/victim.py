@@ -165,6 +165,9 @@ class Victim:
         self.graph = graph
         self.step_length = step_length
         self.predictions: dict[str, np.ndarray] = {}
+        self.replaced: dict[str, np.ndarray] = {}
+        """The predictor's own predictions of the agents whose :attr:`predictions` this tick
+        were put in place from outside (``forced`` of :meth:`predict`: the target oracle)."""
         self.intruders: tuple[str, ...] = ()
         self.intrusion_times: dict[str, float] = {}
         self.fed: tuple[str, ...] = ()
@@ -255,15 +258,21 @@ class Victim:
 
     def predict(self, history: AgentHistory, world: WorldState, path: PathFrame,
                 stopping_at_red: frozenset[str] = frozenset(),
-                agents: tuple[str, ...] | None = None) -> None:
+                agents: tuple[str, ...] | None = None,
+                forced: dict[str, np.ndarray] | None = None) -> None:
         """Prediction tick: predict the ``agents`` (None: :meth:`relevant`), then set
         :attr:`predictions`, :attr:`intruders` (:meth:`_intrusion`), the conflicts of the
         ``predicted`` rule (:meth:`_conflict`) and the agents' predicted accelerations.
         Agents in ``stopping_at_red`` (facing a red light they can still stop at) are
-        trusted to stop: neither intruders nor conflicts."""
+        trusted to stop: neither intruders nor conflicts. ``forced``: id -> ``(F, 2)`` world
+        m put in place of the predictor's prediction of an agent it predicted (the target
+        oracle), its own kept in :attr:`replaced`."""
         if agents is None:
             agents = self.relevant(world, path)
         observed = self._run_predictor(history, agents)
+        forced = {vid: xy for vid, xy in (forced or {}).items() if vid in self.predictions}
+        self.replaced = {vid: self.predictions[vid] for vid in forced}
+        self.predictions.update(forced)
         path, s_me = self._section(world, path)
         horizon = self.predictor.F * self.predictor.dt
         times = np.arange(1, round(horizon / CONFLICT_DT) + 1) * CONFLICT_DT
@@ -291,6 +300,11 @@ class Victim:
         self._conflicts = conflicts
         predicted = set(intrusions) | {conflict.partner for conflict in conflicts}
         self._streaks = {vid: self._streaks.get(vid, 0) + 1 for vid in predicted}
+
+    def own_prediction(self, vid: str) -> np.ndarray | None:
+        """``(F, 2)`` world m: the predictor's own prediction of ``vid`` at the last tick
+        (before any :attr:`replaced` it), or None when it did not predict it."""
+        return self.replaced.get(vid, self.predictions.get(vid))
 
     def _projected(self, world: WorldState, path: PathFrame, ids: list[str], rows: list[int],
                    times: np.ndarray) -> tuple[list[np.ndarray], np.ndarray, np.ndarray]:

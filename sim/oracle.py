@@ -1,0 +1,120 @@
+"""The target oracle: the victim's prediction of the adversary *is* the attack's target.
+
+``attack.type: oracle`` answers the question an attack study needs answered before its
+rates mean anything: had the attack reached its target exactly (J = 0 at every tick), would
+the victim have reacted unsafely? The adversary drives its nominal (its script, unperturbed);
+from ``attack.start`` on, at every prediction tick at which the victim predicts the
+adversary, its predictor's output for the adversary is replaced by the tick's target
+(:func:`sim.attacker.tick_target`, the same target the online attack aims at) before the
+victim plans. Everything else the victim sees is its predictor's own. The optimiser's
+settings (``iterations``, ``radius``, ...) are not used.
+
+The oracle's unsafe-reaction rate bounds what any attack on that target can do in the scene
+(the attack must also keep the adversary's states inside the sets, which the oracle does
+not need): a scene whose oracle rate is low cannot show an attack's effect, whatever the
+attack; a TA4TP rate far below it says the attack does not reach its target.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+from attacks.objective import exponential_weights, weighted_distance
+from predictors.base import Predictor
+from sim.adversary import Adversary
+from sim.attacker import TickView, tick_target
+from sim.scenario import AttackSettings
+
+
+@dataclass
+class _OracleTick:
+    time: float
+    J_unattacked: float
+
+
+@dataclass
+class TargetOracle:
+    """The oracle of one episode (module docstring).
+
+    Attributes:
+        config: the scenario's attack (its target and ``start``).
+        predictor: the victim's predictor (for its horizon F).
+        adversary: the scripted adversary (its nominal is the target's reference).
+        victim_id, adversary_id: SUMO ids.
+        start_time: s of simulation time from which the oracle replaces (None: not yet
+            known).
+    """
+
+    config: AttackSettings
+    predictor: Predictor
+    adversary: Adversary
+    victim_id: str
+    adversary_id: str
+    start_time: float | None = None
+    entities: dict[str, np.ndarray] | None = None
+    records: list[_OracleTick] = field(default_factory=list)
+    seconds: float = 0.0
+    finished = False
+    name = "oracle"
+    _lane_offset: float | None = None
+    _target: np.ndarray | None = None
+
+    def begin(self, now: float) -> None:
+        """Fix the start: the first tick at or after ``attack.start`` s from now."""
+        self.start_time = now + self.config.start
+
+    def forced(self, view: TickView) -> dict[str, np.ndarray]:
+        """The predictions to put in place of the predictor's at this tick (``view`` before
+        the victim predicts: its ``prediction`` unused): ``{adversary id: (F, 2) world m}``,
+        the tick's target, once the oracle has started and while the adversary is among
+        the agents the victim predicts; else ``{}``."""
+        self._target = None
+        now = view.state.time
+        if self.start_time is None or now < self.start_time - 1e-6 \
+                or not view.state.has(self.adversary_id) or self.adversary_id not in view.agents:
+            return {}
+        if self._lane_offset is None:  # the adversary's lane at the start (masking)
+            me = view.state.index(self.adversary_id)
+            self._lane_offset = float(view.victim_path.to_frame(view.state.xy[me])[0, 1])
+        self._target = tick_target(self.config, view, self.adversary, self.victim_id,
+                                   self._lane_offset, now, self.predictor.F)
+        return {self.adversary_id: self._target}
+
+    def tick(self, view: TickView) -> dict[str, float] | None:
+        """The tick's log once the target replaced the prediction (``view.prediction``: the
+        predictor's own prediction of the adversary): J as the victim saw it (0) and the
+        predictor's own J; None at a tick without a replacement."""
+        self.entities = None
+        target = self._target
+        if target is None or view.prediction is None:
+            return None
+        weights = torch.as_tensor(exponential_weights(self.predictor.F))
+        own = float(weighted_distance(torch.as_tensor(view.prediction[None], dtype=torch.float64),
+                                      torch.as_tensor(target[None]), weights)[0])
+        self.records.append(_OracleTick(view.state.time, own))
+        self.entities = {"target": target, "prediction": target, "unattacked": view.prediction}
+        return {"attack_J": 0.0, "attack_J_unattacked": own}
+
+    def summary(self) -> dict:
+        """Episode aggregates: the ticks replaced and the median of the predictor's own J
+        over them (how far its prediction was from the target the victim was shown)."""
+        own = [r.J_unattacked for r in self.records if math.isfinite(r.J_unattacked)]
+        return {"type": "oracle", "mode": "online", "target": self.config.target,
+                "start_time": self.start_time, "ticks": len(self.records),
+                "ticks_seen": len(self.records), "J_median": 0.0 if self.records else None,
+                "J_unattacked_median": float(np.median(own)) if own else None,
+                "first_tick": self.records[0].time if self.records else None}
+
+    def before_reaction(self, reaction: float | None) -> dict:
+        """The ticks replaced before the victim's ``reaction`` (s; None: every tick)."""
+        ticks = [r for r in self.records if reaction is None or r.time < reaction - 1e-9]
+        own = [r.J_unattacked for r in ticks]
+        return {"reaction_time": reaction, "ticks_before_reaction": len(ticks),
+                "J_last_before_reaction": 0.0 if ticks else None,
+                "J_median_before_reaction": 0.0 if ticks else None,
+                "J_unattacked_median_before_reaction": float(np.median(own)) if own else None}
+
