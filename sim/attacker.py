@@ -108,6 +108,8 @@ class TickView:
         prediction: the victim's prediction of the adversary this tick, ``(F, 2)`` m, or
             None when the victim did not predict it.
         lane_width: m, the width of the adversary's lane.
+        replaced: the predictor's own prediction of the adversary, ``(F, 2)`` m, where the
+            victim's was put in place from outside (the target oracle), else None.
     """
 
     state: WorldState
@@ -116,6 +118,7 @@ class TickView:
     victim_path: PathFrame
     prediction: np.ndarray | None
     lane_width: float = SUMO_LANE_WIDTH
+    replaced: np.ndarray | None = None
 
 
 class Unperturbed:

@@ -476,8 +476,9 @@ class _Loop:
                     road_events = self.road.update(state, self.aid)
                 self.adversary.record_tick(state.xy[state.index(self.aid)])
                 self.attack_values = self.policy.tick(TickView(
-                    state, self.history, agents, path, self.victim.own_prediction(self.aid),
-                    _lane_width(state, self.widths, self.aid)))
+                    state, self.history, agents, path, self.victim.predictions.get(self.aid),
+                    _lane_width(state, self.widths, self.aid),
+                    self.victim.replaced.get(self.aid)))
         command = self.victim.command(state, path, self.world.road_ahead(self.vid, state))
         changing = self.victim.lane_changing(state.time)
         values, events = self.metrics.step(MetricInput(

@@ -17,7 +17,6 @@ attack; a TA4TP rate far below it says the attack does not reach its target.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -33,6 +32,7 @@ from sim.scenario import AttackSettings
 @dataclass
 class _OracleTick:
     time: float
+    J: float
     J_unattacked: float
 
 
@@ -85,36 +85,51 @@ class TargetOracle:
         return {self.adversary_id: self._target}
 
     def tick(self, view: TickView) -> dict[str, float] | None:
-        """The tick's log once the target replaced the prediction (``view.prediction``: the
-        predictor's own prediction of the adversary): J as the victim saw it (0) and the
-        predictor's own J; None at a tick without a replacement."""
+        """The tick's log once the victim predicted (``view.prediction``: what it used;
+        ``view.replaced``: its predictor's own): J as the victim saw it (0 where the target
+        replaced the prediction) and the predictor's own J; None at a tick without a target.
+        """
         self.entities = None
         target = self._target
         if target is None or view.prediction is None:
             return None
+        own = view.prediction if view.replaced is None else view.replaced
         weights = torch.as_tensor(exponential_weights(self.predictor.F))
-        own = float(weighted_distance(torch.as_tensor(view.prediction[None], dtype=torch.float64),
-                                      torch.as_tensor(target[None]), weights)[0])
-        self.records.append(_OracleTick(view.state.time, own))
-        self.entities = {"target": target, "prediction": target, "unattacked": view.prediction}
-        return {"attack_J": 0.0, "attack_J_unattacked": own}
+        goal = torch.as_tensor(target[None])
+
+        def distance(prediction: np.ndarray) -> float:
+            batch = torch.as_tensor(np.asarray(prediction, dtype=float)[None])
+            return float(weighted_distance(batch, goal, weights)[0])
+
+        values = {"attack_J": distance(view.prediction), "attack_J_unattacked": distance(own)}
+        self.records.append(_OracleTick(view.state.time, values["attack_J"],
+                                        values["attack_J_unattacked"]))
+        self.entities = {"target": target, "prediction": view.prediction, "unattacked": own}
+        return values
 
     def summary(self) -> dict:
-        """Episode aggregates: the ticks replaced and the median of the predictor's own J
-        over them (how far its prediction was from the target the victim was shown)."""
-        own = [r.J_unattacked for r in self.records if math.isfinite(r.J_unattacked)]
+        """Episode aggregates: the ticks shown the target and the medians over them of J as
+        the victim saw it (0) and of the predictor's own J (how far its prediction was from
+        the target the victim was shown)."""
         return {"type": "oracle", "mode": "online", "target": self.config.target,
                 "start_time": self.start_time, "ticks": len(self.records),
-                "ticks_seen": len(self.records), "J_median": 0.0 if self.records else None,
-                "J_unattacked_median": float(np.median(own)) if own else None,
-                "first_tick": self.records[0].time if self.records else None}
+                "ticks_seen": len(self.records),
+                "first_tick": self.records[0].time if self.records else None,
+                **_medians(self.records)}
 
     def before_reaction(self, reaction: float | None) -> dict:
-        """The ticks replaced before the victim's ``reaction`` (s; None: every tick)."""
+        """The ticks before the victim's ``reaction`` (s; None: every tick) and the medians
+        over them."""
         ticks = [r for r in self.records if reaction is None or r.time < reaction - 1e-9]
-        own = [r.J_unattacked for r in ticks]
+        medians = _medians(ticks)
         return {"reaction_time": reaction, "ticks_before_reaction": len(ticks),
-                "J_last_before_reaction": 0.0 if ticks else None,
-                "J_median_before_reaction": 0.0 if ticks else None,
-                "J_unattacked_median_before_reaction": float(np.median(own)) if own else None}
+                "J_last_before_reaction": ticks[-1].J if ticks else None,
+                "J_median_before_reaction": medians["J_median"],
+                "J_unattacked_median_before_reaction": medians["J_unattacked_median"]}
 
+
+def _medians(ticks: list[_OracleTick]) -> dict[str, float | None]:
+    if not ticks:
+        return {"J_median": None, "J_unattacked_median": None}
+    return {"J_median": float(np.median([t.J for t in ticks])),
+            "J_unattacked_median": float(np.median([t.J_unattacked for t in ticks]))}

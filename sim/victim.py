@@ -301,11 +301,6 @@ class Victim:
         predicted = set(intrusions) | {conflict.partner for conflict in conflicts}
         self._streaks = {vid: self._streaks.get(vid, 0) + 1 for vid in predicted}
 
-    def own_prediction(self, vid: str) -> np.ndarray | None:
-        """``(F, 2)`` world m: the predictor's own prediction of ``vid`` at the last tick
-        (before any :attr:`replaced` it), or None when it did not predict it."""
-        return self.replaced.get(vid, self.predictions.get(vid))
-
     def _projected(self, world: WorldState, path: PathFrame, ids: list[str], rows: list[int],
                    times: np.ndarray) -> tuple[list[np.ndarray], np.ndarray, np.ndarray]:
         """The predictions of agents ``ids`` (world ``rows``) interpolated to ``times`` ``(K,)``
