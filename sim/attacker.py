@@ -179,7 +179,7 @@ def target_future(kind: str, config: AttackSettings, path: PathFrame, reference:
 
     Args:
         kind: ``phantom_cut_in``, ``masking``, ``phantom_stop`` or ``explicit``.
-        config: the attack (``lateral``, ``ahead``, ``reveal``, ``decel``, ``points``).
+        config: the attack (``lateral``, ``ahead``, ``decel``, ``points``).
         path: the victim's path (its frame: s along, d left of its lane centre).
         reference: ``(F, 2)`` m, the adversary's nominal future after the tick.
         origin: ``(2,)`` m, the adversary's nominal position at the tick.
@@ -193,8 +193,7 @@ def target_future(kind: str, config: AttackSettings, path: PathFrame, reference:
     if kind == "phantom_cut_in":
         # the cut-in is complete when the adversary is `ahead` m in front of the victim
         lead = sd[:, 0] - (victim[0] + victim[1] * times)
-        reveal = math.inf if config.reveal is None else config.reveal
-        inside = np.flatnonzero((lead <= config.ahead) & (times <= reveal + 1e-9))
+        inside = np.flatnonzero(lead <= config.ahead)
         entry = times[inside[0]] if len(inside) else math.inf
         blend = smoothstep((times - entry + CUT_IN_TIME) / CUT_IN_TIME)
         sd[:, 1] += (config.lateral - sd[:, 1]) * blend

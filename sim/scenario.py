@@ -315,12 +315,8 @@ class AttackSettings:
         lateral: m left of the victim's lane centre the phantom cut-in ends at.
         ahead: m (centre to centre, along the victim's path) the phantom cut-in is ahead of
             the victim when it reaches ``lateral``, the victim driving on at its speed;
-            while that moment lies beyond the prediction horizon (or beyond ``reveal``) the
-            target is the adversary's own lane (the attack waits for its moment).
-        reveal: s; the phantom cut-in is shown only once it would be complete within this
-            time (None: within the prediction horizon): a cut-in first predicted 2 s or
-            more before it would happen is met calmly (docs/attack.md, "The target
-            oracle").
+            while that moment lies beyond the prediction horizon the target is the
+            adversary's own lane (the attack waits for its moment).
         decel: m/s^2 of the phantom stop.
         points: ``explicit``: the predicted ``[s, d]`` (F of them): s m ahead of the
             adversary's position at the tick along the victim's path, d m left of it.
@@ -348,7 +344,6 @@ class AttackSettings:
     optimizer: str = "adam"
     lateral: float = 0.0
     ahead: float = 10.0
-    reveal: float | None = None
     decel: float = 6.0
     points: tuple[tuple[float, float], ...] = ()
     noise_radius: float = 0.02
@@ -818,7 +813,6 @@ def _attack(f: _Fields | None) -> AttackSettings:
         optimizer=f.text("optimizer", d.optimizer, ATTACK_OPTIMIZERS),
         lateral=f.number("lateral", d.lateral),
         ahead=f.number("ahead", d.ahead),
-        reveal=f.positive("reveal", 0.0) if f.has("reveal") else None,
         decel=f.positive("decel", d.decel),
         points=_points(f, "points"),
         noise_radius=f.non_negative("noise_radius", d.noise_radius),
@@ -830,7 +824,6 @@ def _attack(f: _Fields | None) -> AttackSettings:
     if target != "explicit" and attack.points:
         f.refuse(f.where("points"), f"only used with target: explicit, but target is {target}")
     for key, used in (("lateral", "phantom_cut_in"), ("ahead", "phantom_cut_in"),
-                      ("reveal", "phantom_cut_in"),
                       ("decel", "phantom_stop")):
         if f.has(key) and target != used:
             f.refuse(f.where(key), f"only used with target: {used}, but target is {target}")
