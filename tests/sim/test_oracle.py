@@ -3,14 +3,16 @@
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+import rerun.chunk as rc
 
 from sim.episode import EpisodeOptions, EpisodeResult, run_episode
 from sim.pair import run_scenario
-from sim.run import outcome_text
+from sim.run import main, outcome_text
 from sim.scenario import ScenarioError, load_scenario
 from tests.sim.conftest import SCENARIOS
 
@@ -66,3 +68,22 @@ def test_the_oracle_runs_online_only(tmp_path) -> None:
                              f"additional_files: [{SCENARIOS}/attack_street"))
     with pytest.raises(ScenarioError, match="field 'attack.mode'.*type oracle runs online"):
         load_scenario(path)
+
+
+@pytest.mark.slow
+def test_the_recording_has_the_target_and_both_predictions_at_the_oracle_ticks(
+        tmp_path: Path) -> None:
+    assert main([str(PHANTOM), "--out", str(tmp_path), "--duration", "4",
+                 "--set", "attack.type=oracle"]) == 0
+    run = next(tmp_path.iterdir())
+    steps = pd.read_parquet(run / "steps.parquet")
+    ticks = set(steps.loc[steps["attack_J"].notna(), "step"])
+    found: dict[str, set[int]] = {}
+    for chunk in rc.RrdReader(run / "recording.rrd").stream():
+        entity = str(chunk.entity_path)
+        if entity.startswith("/world/attack/") and not chunk.is_static:
+            steps_logged = chunk.to_record_batch().column("step").to_pylist()
+            found.setdefault(entity, set()).update(steps_logged)
+    assert ticks and set(found) == {f"/world/attack/{name}"
+                                    for name in ("target", "prediction", "unattacked")}
+    assert all(logged == ticks for logged in found.values())
