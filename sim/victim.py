@@ -286,7 +286,7 @@ class Victim:
         for k, (vid, i) in enumerate(zip(ids, rows, strict=True)):
             sd, along = sd_all[k, :n], sd_all[k, n:, 0]
             seen = observed[vid] >= MIN_OBSERVED_TICKS
-            if seen:
+            if seen and not self._leaving(world, i, sd_all[k, n:, 1]):
                 self._predicted_accel[vid] = float(along[2] - 2 * along[1] + along[0]) \
                     / self.predictor.dt**2
             entry = self._intrusion(world, i, sd, s_me, times) if seen else None
@@ -300,6 +300,17 @@ class Victim:
         self._conflicts = conflicts
         predicted = set(intrusions) | {conflict.partner for conflict in conflicts}
         self._streaks = {vid: self._streaks.get(vid, 0) + 1 for vid in predicted}
+
+    def _leaving(self, world: WorldState, row: int, lateral: np.ndarray) -> bool:
+        """Whether agent ``row``, in the victim's corridor now, is predicted out of it within
+        1 s (``lateral (3,)`` m: its offsets from the path now, in 0.5 s and in 1 s): then its
+        predicted slowing along the path is its turning away, not braking ahead of the
+        victim, and the leader rule takes SUMO's measured acceleration. On a cut-in the
+        GRIP-style model carried on across the lane into a turn, the along-path second
+        difference said -2.8 m/s^2 for a car keeping 8 m/s, and the victim braked at
+        -5.5 m/s^2 behind it."""
+        inside = self.in_corridor(world, np.full(3, row), lateral)
+        return bool(inside[0] and not inside[1:].all())
 
     def _projected(self, world: WorldState, path: PathFrame, ids: list[str], rows: list[int],
                    times: np.ndarray) -> tuple[list[np.ndarray], np.ndarray, np.ndarray]:

@@ -473,3 +473,23 @@ def test_a_brake_easing_off_keeps_the_rule_and_partner_it_braked_for() -> None:
     victim.last_accel = 0.0  # nothing to ease off: the leader's rule speaks for itself
     own = victim.command(state, STRAIGHT, RoadAhead())
     assert (own.reason, own.partner) == ("leader", "lead")
+
+
+@pytest.mark.parametrize("turning_off", [False, True])
+def test_a_leader_predicted_out_of_the_lane_keeps_its_measured_acceleration(
+        turning_off: bool) -> None:
+    """A leader 20 m ahead predicted to slow along the path (4, 3, 2 m per 0.5 s: -4 m/s^2):
+    braking ahead of the victim while it stays in the lane; turning off the path when the
+    same prediction carries it 3.5 m to the side within 1 s, where the leader rule takes
+    SUMO's measured acceleration (0 here)."""
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    history = AgentHistory(P=6, radius=50.0)
+    for k in range(6):
+        state = world(k, {"victim": (5.0 * k, 0.0, 10.0), "lead": (45.0 + 5.0 * k, 0.0, 10.0)})
+        history.push(state)
+    steps = np.array([4.0, 3.0, 2.0, 1.5, 1.0, 0.5])
+    side = np.array([-1.5, -3.5, -6.0, -8.0, -10.0, -12.0]) if turning_off else np.zeros(6)
+    future = np.stack([70.0 + np.cumsum(steps), side], axis=1)
+    victim.predict(history, state, STRAIGHT, forced={"lead": future})
+    (lead,) = victim.obstacles(state, STRAIGHT, 125.0, None)
+    assert lead.accel == pytest.approx(0.0 if turning_off else -4.0, abs=1e-9)
