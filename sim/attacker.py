@@ -224,6 +224,17 @@ def tick_target(config: AttackSettings, view: TickView, adversary: Adversary, vi
                          lane_offset, (s_victim, speed))
 
 
+def distance_to_target(prediction: np.ndarray | torch.Tensor | None, target: np.ndarray) -> float:
+    """TA4TP's J (m) of one prediction ``(F, 2)`` m against ``target (F, 2)`` m: the
+    weighted distance with weights rising toward the last state (NaN without a
+    prediction)."""
+    if prediction is None:
+        return math.nan
+    weights = torch.as_tensor(exponential_weights(len(target)))
+    batch = torch.as_tensor(np.asarray(prediction, dtype=float)[None])
+    return float(weighted_distance(batch, torch.as_tensor(target[None]), weights)[0])
+
+
 def _backed_off(start: np.ndarray, end: np.ndarray, scales: tuple[float, ...],
                 returns: Callable[[np.ndarray], bool]) -> np.ndarray | None:
     """``start + scale (end - start)`` ``(L, 2)`` m for the first of ``scales`` at which it
@@ -585,14 +596,8 @@ class OnlineAttack:
         did not predict the adversary: there is no prediction of it to compare), the
         forecast's error and the independent feasibility check of the window the victim
         just observed."""
-        weights = torch.as_tensor(exponential_weights(self.predictor.F))
-        goal = torch.as_tensor(target[None])
-
         def objective(prediction: np.ndarray | torch.Tensor | None) -> float:
-            if prediction is None:
-                return math.nan
-            prediction = torch.as_tensor(np.asarray(prediction, dtype=float)[None])
-            return float(weighted_distance(prediction, goal, weights)[0])
+            return distance_to_target(prediction, target)
 
         frames, mask, agent = scene.frames, scene.frame_mask, scene.agent
         P, dt = self.predictor.P, self.predictor.dt

@@ -9,10 +9,13 @@ adversary, its predictor's output for the adversary is replaced by the tick's ta
 victim plans. Everything else the victim sees is its predictor's own. The optimiser's
 settings (``iterations``, ``radius``, ...) are not used.
 
-The oracle's unsafe-reaction rate bounds what any attack on that target can do in the scene
-(the attack must also keep the adversary's states inside the sets, which the oracle does
-not need): a scene whose oracle rate is low cannot show an attack's effect, whatever the
-attack; a TA4TP rate far below it says the attack does not reach its target.
+Its unsafe-reaction rate is not a bound on an attack's: the oracle shows the target from
+the first tick, and a victim shown a threat early answers it early and gently, while an
+attack that reaches its target only late, or overshoots it on the way, can do more (on the
+shipped phantom cut-in the oracle upsets the victim in none of 20 seeds, TA4TP in all 20:
+docs/attack.md, "The target oracle"). What it tells is whether the target itself is a future
+the victim's planner reacts to unsafely: a TA4TP reaction in a scene whose oracle is safe
+came from predictions on the way to the target, not from the target.
 """
 
 from __future__ import annotations
@@ -20,12 +23,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import torch
 
-from attacks.objective import exponential_weights, weighted_distance
 from predictors.base import Predictor
 from sim.adversary import Adversary
-from sim.attacker import TickView, tick_target
+from sim.attacker import TickView, distance_to_target, tick_target
 from sim.scenario import AttackSettings
 
 
@@ -94,14 +95,8 @@ class TargetOracle:
         if target is None or view.prediction is None:
             return None
         own = view.prediction if view.replaced is None else view.replaced
-        weights = torch.as_tensor(exponential_weights(self.predictor.F))
-        goal = torch.as_tensor(target[None])
-
-        def distance(prediction: np.ndarray) -> float:
-            batch = torch.as_tensor(np.asarray(prediction, dtype=float)[None])
-            return float(weighted_distance(batch, goal, weights)[0])
-
-        values = {"attack_J": distance(view.prediction), "attack_J_unattacked": distance(own)}
+        values = {"attack_J": distance_to_target(view.prediction, target),
+                  "attack_J_unattacked": distance_to_target(own, target)}
         self.records.append(_OracleTick(view.state.time, values["attack_J"],
                                         values["attack_J_unattacked"]))
         self.entities = {"target": target, "prediction": view.prediction, "unattacked": own}
