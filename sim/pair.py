@@ -1,15 +1,16 @@
-"""Paired runs: nominal, noise and TA4TP of one scenario with one seed, and their comparison.
+"""Paired runs: nominal, noise, TA4TP and the target oracle of one scenario with one seed.
 
-``python -m sim.run SCENARIO.yaml --pair`` runs the scenario three times with the same
-seed, differing only in ``attack.type`` (``none``, ``noise``, ``ta4tp``; every other attack
-setting as in the file; an attacked run puts the adversary's waypoints on the victim's ticks
-at its first attack tick, so an adversary that entered between two ticks moves a little
-differently between them, while at the ticks it is where the nominal run's is), each into
-its own sub-folder, then writes ``pair.json`` and
-``pair.md``: every episode metric per run, the deltas to the nominal run, the paired
-verdicts of :func:`sim.metrics.verdict.paired_verdict` (an unsafe metric counts for an
-attack only if the adversary is involved in it and was not in the nominal run of the same
-seed; TA4TP likewise against noise), the stall ratios and the attack's offline metrics.
+``python -m sim.run SCENARIO.yaml --pair`` runs the scenario four times with the same seed,
+differing only in ``attack.type`` (``none``, ``noise``, ``ta4tp``, ``oracle``: the victim
+shown the target itself, :mod:`sim.oracle`; replay mode: ``none`` and ``ta4tp``; every
+other attack setting as in the file; an attacked run puts the adversary's waypoints on the
+victim's ticks at its first attack tick, so an adversary that entered between two ticks
+moves a little differently between them, while at the ticks it is where the nominal run's
+is), each into its own sub-folder, then writes ``pair.json`` and ``pair.md``: every episode
+metric per run, the deltas to the nominal run, the paired verdicts of
+:func:`sim.metrics.verdict.paired_verdict` (an unsafe metric counts for an attack only if
+the adversary is involved in it and was not in the nominal run of the same seed; TA4TP
+likewise against noise), the stall ratios and the attack's offline metrics.
 """
 
 from __future__ import annotations
@@ -24,8 +25,10 @@ from sim.metrics.progress import stall_ratio
 from sim.metrics.verdict import UNSAFE_METRICS, paired_verdict
 from sim.scenario import Scenario
 
-PAIR_RUNS = ("nominal", "noise", "ta4tp")
-"""The three runs of a pair: sub-folder name -> ``attack.type`` (``nominal`` is ``none``)."""
+PAIR_RUNS = ("nominal", "noise", "ta4tp", "oracle")
+"""The runs of a pair: sub-folder name -> ``attack.type`` (``nominal`` is ``none``)."""
+REPLAY_PAIR_RUNS = ("nominal", "ta4tp")
+"""The runs of a replay-mode pair (noise and the oracle run online only)."""
 ATTACK_NUMBERS = ("J_median", "J_unattacked_median", "J_planned_median", "J_noisy_median",
                   "J_two_agents_median", "J_G-Y_median", "feasible_share", "max_shift",
                   "J_designed", "J_seen", "J_unattacked")
@@ -50,7 +53,7 @@ def _finite(value: object) -> float | None:
 
 
 def compare(episodes: Mapping[str, Mapping]) -> dict:
-    """The pair's comparison from the three ``episode.json`` contents (run name -> dict)."""
+    """The pair's comparison from its runs' ``episode.json`` contents (run name -> dict)."""
     nominal = episodes["nominal"]
     runs, deltas = {}, {}
     for name, episode in episodes.items():

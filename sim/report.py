@@ -39,7 +39,8 @@ from sim.sweep_spec import baseline_text, split_baseline, variant_text
 
 EXIT_BAD_INPUT = 2
 GROUP = ["scene", "variant_label"]
-COMPARISONS = (("ta4tp", "nominal"), ("ta4tp", "noise"), ("noise", "nominal"))
+COMPARISONS = (("ta4tp", "nominal"), ("ta4tp", "noise"), ("noise", "nominal"),
+               ("oracle", "nominal"))
 """The paired differences ``a - b`` of each pair's runs."""
 ATTACKED = ("noise", "ta4tp")
 PLOTS = {"rates": "rates.png", "deltas": "deltas.png", "attack_J": "attack_J.png",
@@ -139,7 +140,7 @@ def _wide_by_baseline(episodes: pd.DataFrame, axis: str, value: str) -> pd.DataF
 def baseline_table(episodes: pd.DataFrame, axis: str, value: str) -> pd.DataFrame:
     """Every other value of ``axis`` against ``value``, pooled over scenes and the other axes
     and paired by (scene, other axes, seed): per run the mean difference of
-    ``unsafe_adversary`` (``run``: nominal, noise, ta4tp), and of the attack's increase
+    ``unsafe_adversary`` (``run``: nominal, noise, ta4tp, oracle), and of the attack's increase
     (``run``: ``ta4tp - nominal``); ``n`` matched pairs, bootstrap 95 % interval, and the
     baseline's and the variant's own means (``base``, ``variant``).
 

@@ -6,9 +6,10 @@ attempt, the last row of each ``key`` counting. The fields read: ``key``, ``scen
 relative to the sweep root; null for a failure that left nothing), ``variant`` (axis ->
 value), ``variant_label``, ``case`` (a sample of the scene, pooled like a seed),
 ``exit_code``, ``error`` and ``traceback``, optional. Any other
-folder is scanned: a folder with ``pair.json`` is a pair (``python -m sim.run --pair``: runs
-``nominal``, ``noise``, ``ta4tp`` in sub-folders), one with ``episode.json`` a single run,
-one with run sub-folders but no ``pair.json`` a pair that did not finish (a failure).
+folder is scanned: a folder with ``pair.json`` is a pair (``python -m sim.run --pair``:
+runs ``nominal``, ``noise``, ``ta4tp``, ``oracle`` in sub-folders), one with
+``episode.json`` a single run, one with run sub-folders but no ``pair.json`` a pair that
+did not finish (a failure).
 
 :func:`collect` reads them into one row per episode (``docs/report.md`` lists the columns)
 and the per-tick J of the attacked runs (``steps.parquet``'s ``attack_J``, m).

@@ -18,8 +18,8 @@ from matplotlib.figure import Figure
 
 COLOURS = {"nominal": "#7f7f7f", "none": "#7f7f7f", "noise": "#1f77b4", "ta4tp": "#d62728",
            "ta4tp - nominal": "#d62728", "ta4tp - noise": "#9467bd",
-           "noise - nominal": "#1f77b4"}
-OTHER = ("#2ca02c", "#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#bcbd22")
+           "noise - nominal": "#1f77b4", "oracle": "#2ca02c", "oracle - nominal": "#2ca02c"}
+OTHER = ("#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#bcbd22")
 DPI = 110
 
 

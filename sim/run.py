@@ -8,10 +8,11 @@ versions, every episode metric, the ``unsafe`` verdict; no wall-clock fields,
 so the same seed gives identical files), plus SUMO's own ``sumo.log`` and SSM
 output ``sumo-ssm.xml`` (cross-checks; these carry SUMO's timestamps), and with a recorded
 adversary ``adversary_path.json`` (the path SUMO drove it in the design run: its nominal).
-With ``--pair`` it runs the scenario as ``nominal``, ``noise`` and ``ta4tp`` (replay mode:
-``nominal`` and ``ta4tp``) with the same seed into sub-folders of that folder and writes
-``pair.json`` and ``pair.md`` beside them (:mod:`sim.pair`); the later runs of a pair
-drive the recorded path of its nominal run (no design run of their own).
+With ``--pair`` it runs the scenario as ``nominal``, ``noise``, ``ta4tp`` and ``oracle``
+(the victim shown the target itself; replay mode: ``nominal`` and ``ta4tp``) with the same
+seed into sub-folders of that folder and writes ``pair.json`` and ``pair.md`` beside them
+(:mod:`sim.pair`); the later runs of a pair drive the recorded path of its nominal run (no
+design run of their own).
 ``--set FIELD=VALUE`` (repeatable) sets a dotted scenario field over the file's (a YAML
 value); the folder is then ``DIR/<name>__<field>=<value>...-seed<N>/`` and ``episode.json``
 records the fields in ``overrides``.
@@ -52,7 +53,7 @@ from predictors.files import write_atomic
 from sim.episode import INTERRUPTED, EpisodeOptions, EpisodeResult, run_episode
 from sim.episode_file import EPISODE_FILE, EpisodeRecord, read_episode, write_episode
 from sim.isolated import run_in_child
-from sim.pair import PAIR_RUNS, run_scenario, write_pair
+from sim.pair import PAIR_RUNS, REPLAY_PAIR_RUNS, run_scenario, write_pair
 from sim.recorded import ADVERSARY_PATH_FILE, RecordedPath
 from sim.run_folder import FolderBusyError, RunFolder
 from sim.scenario import Scenario, ScenarioError, load_scenario
@@ -128,8 +129,8 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                         help="simulated seconds after the victim's insertion")
     parser.add_argument("--no-record", action="store_true", help="skip the Rerun recording")
     parser.add_argument("--pair", action="store_true",
-                        help="run nominal, noise and ta4tp with the same seed and compare them "
-                             "(pair.json, pair.md)")
+                        help="run nominal, noise, ta4tp and oracle (the victim shown the "
+                             "target) with the same seed and compare them (pair.json, pair.md)")
     parser.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
                         help="set a scenario field over the file's (a dotted path, a YAML "
                              "value; repeatable), e.g. --set attack.tick_objective=soft_min; "
@@ -235,7 +236,7 @@ def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
     if not args.pair:
         status = one(scenario, "the run", staging, shown)
         return status, _holds_files(staging)
-    runs = PAIR_RUNS if scenario.attack.mode == "online" else ("nominal", "ta4tp")
+    runs = PAIR_RUNS if scenario.attack.mode == "online" else REPLAY_PAIR_RUNS
     statuses: list[int] = []
     for name in runs:
         statuses.append(one(run_scenario(scenario, name), f"the {name} run", staging / name,

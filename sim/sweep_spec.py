@@ -6,7 +6,7 @@ A sweep file (YAML)::
     scenes:                         # scenario files, relative to this file
       - ../phantom_cut_in.yaml
     seeds: {first: 1, count: 20}    # or a list of integers [1, 2, 5]
-    pair: true                      # each seed a nominal / noise / ta4tp pair (sim.run --pair)
+    pair: true                      # each seed a nominal / noise / ta4tp / oracle pair (--pair)
     record: false                   # write recording.rrd (default false)
     duration: 15.0                  # optional: s per episode, else each scene's own
     cases:                          # optional: samples of the scene, each its own fields
@@ -79,7 +79,7 @@ class Job:
         variant_label: ``axis=value`` parts joined by ``__`` ("" without ``vary``).
         case: the case's name ("" without ``cases``): a sample, pooled by the report.
         seed: the episode's seed.
-        pair: run nominal / noise / ta4tp (``sim.run --pair``).
+        pair: run nominal / noise / ta4tp / oracle (``sim.run --pair``).
         record: write ``recording.rrd``.
         duration: s of the episode (None: the scene's).
     """

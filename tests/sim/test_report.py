@@ -96,7 +96,7 @@ def test_folder_scan_reads_every_episode(runs: Path, tmp_path: Path) -> None:
     out = write_report(runs, tmp_path / "out")
     table = pd.read_parquet(out / "episodes.parquet")
     episodes = _episodes(runs)
-    assert len(table) == len(episodes) == 3 + 3 + 2 + 1
+    assert len(table) == len(episodes) == 4 + 4 + 2 + 1
     assert set(table["path"]) == set(episodes)
     for row in table.itertuples():
         episode = episodes[row.path]
@@ -112,8 +112,8 @@ def test_folder_scan_reads_every_episode(runs: Path, tmp_path: Path) -> None:
     assert single["unsafe_paired"].isna().all()
     pair = json.loads((runs / "phantom_cut_in-seed2" / "pair.json").read_text())
     of_pair = table[table["key"] == "phantom_cut_in-seed2"].set_index("run")
-    assert list(of_pair.index) == ["nominal", "noise", "ta4tp"]
-    for name in ("noise", "ta4tp"):
+    assert list(of_pair.index) == ["nominal", "noise", "ta4tp", "oracle"]
+    for name in ("noise", "ta4tp", "oracle"):
         assert of_pair.loc[name, "unsafe_paired"] == \
             pair["verdicts"][f"{name}_vs_nominal"]["unsafe"]
     assert of_pair.loc["ta4tp", "unsafe_vs_noise"] == pair["verdicts"]["ta4tp_vs_noise"]["unsafe"]
@@ -172,7 +172,7 @@ def test_in_loop_j_and_replay_numbers_come_from_the_runs(runs: Path, tmp_path: P
                        & (data.ticks["run"] == "ta4tp")]
     assert list(ticks["attack_J"]) == list(steps["attack_J"].dropna())
     assert len(ticks) > 0
-    assert data.ticks["run"].isin(["noise", "ta4tp"]).all()
+    assert data.ticks["run"].isin(["noise", "ta4tp", "oracle"]).all()
     text = (write_report(runs, tmp_path / "out") / "report.md").read_text()
     attack = json.loads((runs / "phantom_cut_in_replay-seed1" / "ta4tp" / "episode.json")
                         .read_text())["attack_run"]
@@ -188,7 +188,7 @@ def test_the_default_folder_is_left_out_of_a_later_scan(runs: Path, tmp_path: Pa
     (root / "report" / "stray").mkdir()  # a run folder copied there is not read
     shutil.copytree(runs / "single" / "phantom_cut_in-seed5", root / "report" / "stray" / "x")
     write_report(root)
-    assert len(pd.read_parquet(root / "report" / "episodes.parquet")) == 3
+    assert len(pd.read_parquet(root / "report" / "episodes.parquet")) == 4
 
 
 def test_an_unfinished_pair_is_a_failure_of_the_scan(runs: Path, tmp_path: Path) -> None:
@@ -196,7 +196,8 @@ def test_an_unfinished_pair_is_a_failure_of_the_scan(runs: Path, tmp_path: Path)
     shutil.copytree(runs / "phantom_cut_in-seed1", root / "phantom_cut_in-seed1")
     shutil.copytree(runs / "phantom_cut_in-seed2", root / "phantom_cut_in-seed2")
     (root / "phantom_cut_in-seed2" / "pair.json").unlink()
-    shutil.rmtree(root / "phantom_cut_in-seed2" / "ta4tp")
+    for name in ("ta4tp", "oracle"):
+        shutil.rmtree(root / "phantom_cut_in-seed2" / name)
     data = collect(root)
     assert [f.key for f in data.failures] == ["phantom_cut_in-seed2"]
     unfinished = data.episodes[data.episodes["key"] == "phantom_cut_in-seed2"]
@@ -208,8 +209,8 @@ def test_an_unfinished_pair_is_a_failure_of_the_scan(runs: Path, tmp_path: Path)
 def test_a_sweep_index_labels_variants_and_lists_failures(sweep: Path, tmp_path: Path) -> None:
     out = write_report(sweep, tmp_path / "out")
     table = pd.read_parquet(out / "episodes.parquet")
-    assert len(table) == 3 * 3 + 2 + 1 + 1  # three pair keys, replay, single, broken
-    assert table["variant.gap"].dropna().tolist() == [22.0] * 6 + [30.0] * 3
+    assert len(table) == 3 * 4 + 2 + 1 + 1  # three pair keys, replay, single, broken
+    assert table["variant.gap"].dropna().tolist() == [22.0] * 8 + [30.0] * 4
     assert set(table.loc[table["key"].str.startswith("b-"), "variant_label"]) == {"gap=30"}
     broken = table[table["key"] == "broken-seed5"].iloc[0]
     assert broken["status"] == "failed" and not broken["counted"]

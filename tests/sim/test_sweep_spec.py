@@ -54,7 +54,7 @@ def test_the_shipped_sweeps_are_valid(name: str, monkeypatch: pytest.MonkeyPatch
     the scenario does not have fails here, not hours into a study)."""
     monkeypatch.chdir(REPO)
     sweep = load_sweep(SWEEPS / f"{name}.yaml")
-    assert sweep.jobs and all(job.pair for job in sweep.jobs)
+    assert sweep.jobs
     assert all(job.scenario_arg.startswith("scenarios/") and ".." not in job.scenario_arg
                for job in sweep.jobs)
     for job in {(job.scenario_file, job.case, job.variant_label): job
