@@ -219,7 +219,8 @@ def test_pair_files_agree_with_the_episode_files_and_repeat_exactly(tmp_path: Pa
     run_dir = tmp_path / "a" / "phantom_cut_in-seed1"
     pair = json.loads((run_dir / "pair.json").read_text())
     episodes = {name: json.loads((run_dir / name / "episode.json").read_text())
-                for name in ("nominal", "noise", "ta4tp")}
+                for name in ("nominal", "noise", "ta4tp", "oracle")}
+    assert set(pair["runs"]) == set(episodes)
     for name, episode in episodes.items():
         assert episode["attack"] == ("none" if name == "nominal" else name)
         for metric, entry in episode["metrics"].items():
@@ -229,11 +230,14 @@ def test_pair_files_agree_with_the_episode_files_and_repeat_exactly(tmp_path: Pa
                                                                   episodes["nominal"])
     assert pair["verdicts"]["ta4tp_vs_noise"] == paired_verdict(episodes["ta4tp"],
                                                                 episodes["noise"])
+    assert pair["verdicts"]["oracle_vs_nominal"] == paired_verdict(episodes["oracle"],
+                                                                   episodes["nominal"])
+    assert "| oracle vs nominal |" in (run_dir / "pair.md").read_text()
     assert "| **hard_braking** |" in (run_dir / "pair.md").read_text()
     assert main(args[:2] + [str(tmp_path / "b")] + args[3:]) == 0
     again = tmp_path / "b" / "phantom_cut_in-seed1"
     for name in ("pair.json", "ta4tp/steps.parquet", "ta4tp/episode.json",
-                 "noise/steps.parquet"):
+                 "noise/steps.parquet", "oracle/steps.parquet"):
         assert (again / name).read_bytes() == (run_dir / name).read_bytes(), name
     # the recording has the attack's entities at the attack ticks
     steps = pd.read_parquet(run_dir / "ta4tp" / "steps.parquet")
