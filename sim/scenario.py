@@ -35,7 +35,9 @@ WAYPOINT_DT = 0.5
 """s between scripted waypoints (2 Hz, the predictors' rate)."""
 MAX_WAYPOINT_SPEED = 70.0
 """m/s, the most two consecutive ``adversary.waypoints`` may imply (the grid's speed bound)."""
-_PLAIN_NAME = re.compile(r"[A-Za-z0-9_.-]+")
+PLAIN_CHARACTERS = "A-Za-z0-9_.-"
+"""The characters of a plain name (a regular expression's character class, ``-`` last)."""
+PLAIN_NAME = re.compile(f"[{PLAIN_CHARACTERS}]+")
 """What ``name`` may be: it names the output folder ``<out>/<name>-seed<seed>``."""
 _TAKEN_OVER_KEEPS = {"route": "route", "lane": "lane", "depart_pos": "departure position",
                      "depart_speed": "departure speed"}
@@ -911,7 +913,7 @@ def load_scenario(path: str | Path, overrides: Mapping[str, Any] | None = None) 
     if victim is None:
         top.fail("victim", "a mapping with 'route' or 'vehicle' (required)")
     name = top.text("name", path.stem)
-    if top.has("name") and (not _PLAIN_NAME.fullmatch(name) or name in (".", "..")):
+    if top.has("name") and (not PLAIN_NAME.fullmatch(name) or name in (".", "..")):
         top.fail("name", f"a plain file name (letters, digits, '-', '_', '.'; not '.' or '..'; "
                          f"it names the output folder <out>/<name>-seed<seed>), got {name!r}")
     begin = top.non_negative("begin", 0.0)

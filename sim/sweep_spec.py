@@ -41,6 +41,8 @@ import yaml
 
 from sim.scenario import (
     MAX_FILE_BYTES,
+    PLAIN_CHARACTERS,
+    PLAIN_NAME,
     YAML_LOADER,
     Scenario,
     ScenarioError,
@@ -50,10 +52,9 @@ from sim.scenario import (
 _KNOWN = ("name", "scenes", "seeds", "pair", "record", "duration", "cases", "vary", "baseline")
 CASE_KEY = "case"
 """The optional key of a case that names it (every other key is a scenario field)."""
-_UNSAFE_CHARACTERS = re.compile(r"[^A-Za-z0-9._=-]+")
-_PLAIN_NAME = re.compile(r"[A-Za-z0-9._-]+")
-"""A sweep's or a case's name: letters, digits, '-', '_', '.'."""
-_NOT_PLAIN = re.compile(r"[^A-Za-z0-9._-]+")
+_UNSAFE_CHARACTERS = re.compile(f"[^={PLAIN_CHARACTERS}]+")
+"""Runs of what a job key may not hold: anything but a plain name's characters and '='."""
+_NOT_PLAIN = re.compile(f"[^{PLAIN_CHARACTERS}]+")
 
 
 def plain_name(text: str) -> str:
@@ -188,7 +189,7 @@ def _cases(file: Path, value: Any, axes: list[str]) -> list[tuple[str, dict[str,
             raise _fail(file, where, f"a mapping of scenario field paths to values (and an "
                                      f"optional '{CASE_KEY}' name), got {case!r}")
         name = case.get(CASE_KEY, f"case{index + 1}")
-        if not isinstance(name, str) or not _PLAIN_NAME.fullmatch(name):
+        if not isinstance(name, str) or not PLAIN_NAME.fullmatch(name):
             raise _fail(file, f"{where}.{CASE_KEY}", f"a plain name (letters, digits, '-', '_', "
                                                     f"'.'), got {name!r}")
         if name in (n for n, _ in out):
@@ -281,7 +282,7 @@ def _read(file: Path) -> dict:
 
 def _name(file: Path, data: dict) -> str:
     name = data.get("name", file.stem)
-    if not isinstance(name, str) or not _PLAIN_NAME.fullmatch(name) \
+    if not isinstance(name, str) or not PLAIN_NAME.fullmatch(name) \
             or name in (".", ".."):
         raise _fail(file, "name", f"a plain name (letters, digits, '-', '_', '.'), got {name!r}")
     return name
