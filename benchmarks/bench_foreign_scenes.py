@@ -164,13 +164,14 @@ def run_scene(name: str, scene: ForeignScene, folder: Path, args: argparse.Names
 
 
 def summarise(name: str, out: Path) -> list[dict]:
-    """One row per predictor: episodes, UNSAFE ones and their first causes, refusals."""
+    """One row per predictor, by name (not in the order the jobs finished): episodes,
+    UNSAFE ones and their first causes (by job key: vehicle, then predictor), refusals."""
     rows: dict[str, dict] = {}
     jobs = {}  # a job may have several rows (reruns): the last one counts
     for line in (out / "index.jsonl").read_text().splitlines():
         job = json.loads(line)
         jobs[job["key"]] = job
-    for job in jobs.values():
+    for job in (jobs[key] for key in sorted(jobs)):
         predictor = job["variant"]["predictor.name"]
         vehicle = job["variant"]["victim.vehicle"]
         row = rows.setdefault(predictor, {

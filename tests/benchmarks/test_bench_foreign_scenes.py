@@ -67,3 +67,16 @@ def test_the_summary_counts_unsafe_episodes_their_causes_and_refusals(bench,
                              "rule intruder"]
     text = bench.table([row])
     assert "| ramp | cv | 2 | 1 | 1 | hard_braking 1, lon_jerk 2 |" in text
+
+
+def test_the_rows_do_not_depend_on_the_order_the_jobs_finished(bench, tmp_path: Path) -> None:
+    episode = {"fired": [], "unsafe": False, "unsafe_metrics": [], "causes": [], "error": None}
+    keys = ["s__victim.vehicle=v2__predictor.name=grip", "s__victim.vehicle=v1__predictor.name=cv",
+            "s__victim.vehicle=v1__predictor.name=grip"]
+    jobs = [_job(tmp_path, key, key.split("=")[1].split("__")[0], dict(episode)) for key in keys]
+    for job in jobs:
+        job["variant"]["predictor.name"] = job["key"].rsplit("=", 1)[1]
+    for order in (jobs, jobs[::-1]):
+        (tmp_path / "index.jsonl").write_text("\n".join(json.dumps(job) for job in order))
+        rows = bench.summarise("s", tmp_path)
+        assert [(row["predictor"], row["episodes"]) for row in rows] == [("cv", 1), ("grip", 2)]
