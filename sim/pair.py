@@ -77,7 +77,29 @@ def compare(episodes: Mapping[str, Mapping]) -> dict:
         verdicts["ta4tp_vs_noise"] = paired_verdict(episodes["ta4tp"], episodes["noise"])
     stall = {name: stall_ratio(episodes[name], nominal)["ratio"]
              for name in episodes if name != "nominal"}
-    return {"runs": runs, "deltas": deltas, "verdicts": verdicts, "stall_ratio": stall}
+    return {"runs": runs, "deltas": deltas, "verdicts": verdicts, "stall_ratio": stall,
+            "oracle_reading": oracle_reading(verdicts)}
+
+
+def oracle_reading(verdicts: Mapping[str, Mapping]) -> str | None:
+    """What TA4TP's and the oracle's paired verdicts against the nominal run say together
+    (None without both): whether the target itself upsets the victim, and whether TA4TP's
+    reaction came from reaching it (``docs/attack.md``, "The target oracle")."""
+    if "ta4tp_vs_nominal" not in verdicts or "oracle_vs_nominal" not in verdicts:
+        return None
+    attack = bool(verdicts["ta4tp_vs_nominal"]["unsafe"])
+    target = bool(verdicts["oracle_vs_nominal"]["unsafe"])
+    if attack and not target:
+        return ("the target itself, shown to the victim (oracle), did not upset it: TA4TP's "
+                "unsafe reaction came from predictions on the way to the target, not from "
+                "reaching it")
+    if attack:
+        return "the target itself upsets the victim (oracle), and TA4TP brought it about too"
+    if target:
+        return ("the target would upset the victim (oracle), but TA4TP did not bring its "
+                "prediction there")
+    return ("the target itself does not upset the victim (oracle): with this target the scene "
+            "cannot show an attack's effect on it")
 
 
 def _cell(value: float | None) -> str:
@@ -101,6 +123,8 @@ def pair_markdown(pair: Mapping) -> str:
                      f"| {', '.join(verdict['metrics']) or '-'} | {', '.join(rules) or '-'} "
                      f"| {', '.join(verdict['not_involved']) or '-'} "
                      f"| {', '.join(verdict.get('prevented', [])) or '-'} |")
+    if pair.get("oracle_reading"):
+        lines += ["", f"Reading: {pair['oracle_reading']}."]
     if pair.get("target") == "masking":
         lines += ["", "Target `masking`: the attack aims to hide a real manoeuvre of the "
                   "adversary, so a metric of the nominal run with the adversary involved that "

@@ -266,6 +266,8 @@ def run_folder_contents(scenario: Scenario, args: argparse.Namespace, seed: int,
         if gone and scenario.attack.target == "masking":
             gone += " (masked: the attack's aim, a reaction to a real manoeuvre suppressed)"
         print(f"{name.replace('_', ' ')}: {shown_verdict} ({', '.join(named) or 'none'}){gone}")
+    if pair["oracle_reading"]:
+        print(f"reading: {pair['oracle_reading']}")
     return 0, True
 
 
