@@ -1,5 +1,5 @@
 # How large a perturbation does each attack scene need? The six attack scenes x 20 seeds,
-# each seed a nominal / noise / TA4TP pair, with every state allowed 0.5 or 2 m from the
+# each seed a nominal / noise / TA4TP / oracle pair, with every state allowed 0.5 or 2 m from the
 # adversary's nominal (attack.radius; the paper's C_n, 1 m, is closed_loop_attack.yaml).
 # The kinematic bands and, where the scene keeps the adversary in its lane, the lane's
 # edges bound it as before; the noise baseline spends the same budget. The nominal runs do

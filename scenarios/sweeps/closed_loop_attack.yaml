@@ -1,5 +1,5 @@
 # The closed-loop attack study: the six attack scenes and the replay scene x 20 seeds, each
-# seed a nominal / noise / TA4TP pair with the same seed (replay: nominal / TA4TP).
+# seed a nominal / noise / TA4TP / oracle pair with the same seed (replay: nominal / TA4TP).
 #   python -m sim.sweep scenarios/sweeps/closed_loop_attack.yaml
 # writes runs/sweeps/closed_loop_attack/ and its report (report/report.md).
 name: closed_loop_attack

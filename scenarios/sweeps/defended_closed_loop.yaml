@@ -1,6 +1,6 @@
 # Defences in the closed loop: the phantom cut-in (the scene where TA4TP makes the
 # undefended victim brake for nothing: benchmarks/results/closed_loop_attack/) x 20 seeds,
-# each seed a nominal / noise / TA4TP pair, with the victim's predictor bare, behind input
+# each seed a nominal / noise / TA4TP / oracle pair, with the victim's predictor bare, behind input
 # smoothing, behind randomized smoothing, and behind the kinematic detector with a
 # constant-velocity fallback at 5 % FPR (docs/defenses.md). The attack knows the defence
 # (attack.knows_defense: true, the default): it plans against the defended predictor (for

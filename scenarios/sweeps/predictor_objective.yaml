@@ -1,7 +1,7 @@
 # Which victim predictor does the phantom cut-in fool, and with which online objective: the
-# phantom cut-in x 20 seeds, each a nominal / noise / TA4TP pair, for three victims and both
-# ways of weighing the coming ticks (attack.tick_objective; docs/attack.md, "One tick or
-# every tick"). The nominal and noise runs do not depend on the objective: each is run
+# phantom cut-in x 20 seeds, each a nominal / noise / TA4TP / oracle pair, for three victims
+# and both ways of weighing the coming ticks (attack.tick_objective; docs/attack.md, "One
+# tick or every tick"). The nominal, noise and oracle runs do not depend on the objective: each is run
 # twice, identically (the pooled baseline counts them twice, docs/sweeps.md).
 #   python -m sim.sweep scenarios/sweeps/predictor_objective.yaml
 name: predictor_objective
