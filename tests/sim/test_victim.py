@@ -493,3 +493,21 @@ def test_a_leader_predicted_out_of_the_lane_keeps_its_measured_acceleration(
     victim.predict(history, state, STRAIGHT, forced={"lead": future})
     (lead,) = victim.obstacles(state, STRAIGHT, 125.0, None)
     assert lead.accel == pytest.approx(0.0 if turning_off else -4.0, abs=1e-9)
+
+
+def test_a_forced_prediction_replaces_only_an_agent_the_victim_predicted() -> None:
+    """The target oracle's hook: the forced future of a predicted agent is what the victim
+    plans with, its predictor's own kept in ``replaced``; one for an agent it did not feed
+    its predictor is ignored."""
+    victim = Victim("victim", CONFIG, predictors.load("cv"), step_length=0.1)
+    history = AgentHistory(P=6, radius=50.0)
+    for k in range(6):
+        state = world(k, {"victim": (5.0 * k, 0.0, 10.0), "lead": (45.0 + 5.0 * k, 0.0, 10.0)})
+        history.push(state)
+    future = np.stack([70.0 + np.arange(1, 7) * 4.0, np.zeros(6)], axis=1)
+    victim.predict(history, state, STRAIGHT, forced={"lead": future, "absent": future})
+    np.testing.assert_array_equal(victim.predictions["lead"], future)
+    assert set(victim.replaced) == {"lead"} and "absent" not in victim.predictions
+    np.testing.assert_allclose(victim.replaced["lead"][:, 0], 70.0 + np.arange(1, 7) * 5.0)
+    victim.predict(history, state, STRAIGHT)
+    assert victim.replaced == {}
