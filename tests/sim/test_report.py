@@ -139,6 +139,10 @@ def test_rates_have_wilson_intervals_and_deltas_are_paired_by_seed(runs: Path) -
     assert got["n"] == 2 and got["mean"] == paired_delta(ta4tp, noise)["mean"]
     assert (got["low"], got["high"]) == pytest.approx(
         (paired_delta(ta4tp, noise)["low"], paired_delta(ta4tp, noise)["high"]))
+    oracle = [files[f"phantom_cut_in-seed{s}/oracle"]["unsafe_adversary"] for s in (1, 2)]
+    nominal = [files[f"phantom_cut_in-seed{s}/nominal"]["unsafe_adversary"] for s in (1, 2)]
+    got = deltas.loc[("phantom_cut_in", "oracle - nominal")]
+    assert got["n"] == 2 and got["mean"] == paired_delta(oracle, nominal)["mean"]
     replay = deltas.loc["phantom_cut_in_replay"]
     assert list(replay.index) == ["ta4tp - nominal"] and replay["n"].item() == 1
     assert math.isnan(replay["low"].item())  # one pair: no interval
