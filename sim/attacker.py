@@ -322,38 +322,68 @@ class _TickRecord:
 
 
 @dataclass
-class OnlineAttack:
-    """The receding-horizon attack of one episode (module docstring).
+class OnlinePolicy:
+    """What the policies acting from ``attack.start`` on (the online attack, the target
+    oracle) share.
 
     Attributes:
-        kind: ``ta4tp`` or ``noise``.
         config: the scenario's attack.
         predictor: the victim's predictor (white box).
-        adversary: the scripted adversary it drives.
+        adversary: the scripted adversary.
         victim_id, adversary_id: SUMO ids.
-        band: mu +/- sigma std of the training data per quantity (SI units).
-        seed: the episode's seed (random starts and noise).
-        start_time: s of simulation time from which the attack may plan (``attack.start``
-            after the adversary's start; None: not yet known); its first tick is the
-            first one after it at which the adversary's whole window is observed.
-        end_time: s, the episode's end (the nominal's kinematics are taken up to there).
+        start_time: s of simulation time from which the policy acts (``attack.start``
+            after the adversary's start; None: not yet known).
+        entities: the recording's ``world/attack/<name>`` strips of the last tick (None:
+            none).
+        seconds: wall seconds spent planning (never written to the run's files: they are
+            deterministic).
     """
 
-    kind: str
     config: AttackSettings
     predictor: Predictor
     adversary: Adversary
     victim_id: str
     adversary_id: str
+    start_time: float | None = field(default=None, kw_only=True)
+    entities: dict[str, np.ndarray] | None = field(default=None, kw_only=True)
+    seconds: float = field(default=0.0, kw_only=True)
+
+    finished = False
+
+    def begin(self, now: float) -> None:
+        """Fix the start: the first tick at or after ``attack.start`` s from now."""
+        self.start_time = now + self.config.start
+
+    def started(self, view: TickView) -> bool:
+        """Whether the policy acts at this tick: its start has come and the adversary is on
+        the road."""
+        return self.start_time is not None and view.state.time >= self.start_time - 1e-6 \
+            and view.state.has(self.adversary_id)
+
+    def lane_offset(self, view: TickView) -> float:
+        """m: the adversary's offset from the victim's path now (its lane at the start:
+        ``masking`` keeps it there)."""
+        me = view.state.index(self.adversary_id)
+        return float(view.victim_path.to_frame(view.state.xy[me])[0, 1])
+
+
+@dataclass
+class OnlineAttack(OnlinePolicy):
+    """The receding-horizon attack of one episode (module docstring); its first tick is the
+    first one after ``start_time`` at which the adversary's whole window is observed.
+
+    Attributes:
+        kind: ``ta4tp`` or ``noise``.
+        band: mu +/- sigma std of the training data per quantity (SI units).
+        seed: the episode's seed (random starts and noise).
+        end_time: s, the episode's end (the nominal's kinematics are taken up to there).
+    """
+
+    kind: str
     band: dict[str, tuple[float, float]]
     seed: int
     end_time: float
-    start_time: float | None = None
-    entities: dict[str, np.ndarray] | None = None
     records: list[_TickRecord] = field(default_factory=list)
-    seconds: float = 0.0
-    """Wall seconds spent planning (never written to the run's files: they are
-    deterministic)."""
     _approved: np.ndarray | None = None
     _approved_time: float = math.nan
     _bounds: dict[str, tuple[float, float]] | None = None
@@ -361,8 +391,6 @@ class OnlineAttack:
     _half_width: float | None = None
     """m the states may be from the nominal path sideways (``attack.keep_lane``), or None."""
     _forecast: dict[str, np.ndarray] = field(default_factory=dict)
-
-    finished = False
 
     @property
     def name(self) -> str:
@@ -372,17 +400,12 @@ class OnlineAttack:
     def ticks(self) -> int:
         return self.config.ticks or self.predictor.P
 
-    def begin(self, now: float) -> None:
-        """Fix the attack's start: the first tick at or after ``attack.start`` s from now."""
-        self.start_time = now + self.config.start
-
     def tick(self, view: TickView) -> dict[str, float] | None:
         """Plan the next states at this tick; returns the tick's attack log (or None before
         the attack starts or while the adversary is not observed)."""
         now = view.state.time
         self.entities = None
-        if self.start_time is None or now < self.start_time - 1e-6 \
-                or not view.state.has(self.adversary_id):
+        if not self.started(view):
             return None
         if self._bounds is None:
             self._first_tick(view)
@@ -447,8 +470,8 @@ class OnlineAttack:
                                      math.ceil((end - now) / dt) + self.ticks + EXTENSION + 2)
         times = times[times >= self.adversary.nominal_start - 1e-9]
         self._bounds = widened_band(self.band, self.adversary.nominal_at(times), dt)
+        self._lane_offset = self.lane_offset(view)
         me = view.state.index(self.adversary_id)
-        self._lane_offset = float(view.victim_path.to_frame(view.state.xy[me])[0, 1])
         if self.config.keep_lane:
             self._half_width = lane_half_width(view.lane_width, float(view.state.width[me]))
 

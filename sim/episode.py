@@ -141,8 +141,8 @@ def make_policy(scenario: Scenario, predictor: Predictor, adversary: Adversary |
         if design is True:
             return ReplayDesign(attack, predictor, adversary, ids[0], ids[1], band)
         return ReplayAttack(design, attack, predictor, adversary, ids[0], ids[1], band)
-    return OnlineAttack(attack.type, attack, predictor, adversary, ids[0], ids[1], band, seed,
-                        end_time)
+    return OnlineAttack(attack, predictor, adversary, ids[0], ids[1], kind=attack.type,
+                        band=band, seed=seed, end_time=end_time)
 
 
 def attack_tick_text(row: dict) -> str:

@@ -24,10 +24,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from predictors.base import Predictor
-from sim.adversary import Adversary
-from sim.attacker import TickView, distance_to_target, tick_target
-from sim.scenario import AttackSettings
+from sim.attacker import OnlinePolicy, TickView, distance_to_target, tick_target
 
 
 @dataclass
@@ -38,35 +35,14 @@ class _OracleTick:
 
 
 @dataclass
-class TargetOracle:
-    """The oracle of one episode (module docstring).
+class TargetOracle(OnlinePolicy):
+    """The oracle of one episode (module docstring): from ``start_time`` it shows the victim
+    the target; the adversary's nominal is the target's reference."""
 
-    Attributes:
-        config: the scenario's attack (its target and ``start``).
-        predictor: the victim's predictor (for its horizon F).
-        adversary: the scripted adversary (its nominal is the target's reference).
-        victim_id, adversary_id: SUMO ids.
-        start_time: s of simulation time from which the oracle replaces (None: not yet
-            known).
-    """
-
-    config: AttackSettings
-    predictor: Predictor
-    adversary: Adversary
-    victim_id: str
-    adversary_id: str
-    start_time: float | None = None
-    entities: dict[str, np.ndarray] | None = None
     records: list[_OracleTick] = field(default_factory=list)
-    seconds: float = 0.0
-    finished = False
     name = "oracle"
     _lane_offset: float | None = None
     _target: np.ndarray | None = None
-
-    def begin(self, now: float) -> None:
-        """Fix the start: the first tick at or after ``attack.start`` s from now."""
-        self.start_time = now + self.config.start
 
     def forced(self, view: TickView) -> dict[str, np.ndarray]:
         """The predictions to put in place of the predictor's at this tick (``view`` before
@@ -74,15 +50,12 @@ class TargetOracle:
         the tick's target, once the oracle has started and while the adversary is among
         the agents the victim predicts; else ``{}``."""
         self._target = None
-        now = view.state.time
-        if self.start_time is None or now < self.start_time - 1e-6 \
-                or not view.state.has(self.adversary_id) or self.adversary_id not in view.agents:
+        if not self.started(view) or self.adversary_id not in view.agents:
             return {}
-        if self._lane_offset is None:  # the adversary's lane at the start (masking)
-            me = view.state.index(self.adversary_id)
-            self._lane_offset = float(view.victim_path.to_frame(view.state.xy[me])[0, 1])
+        if self._lane_offset is None:
+            self._lane_offset = self.lane_offset(view)
         self._target = tick_target(self.config, view, self.adversary, self.victim_id,
-                                   self._lane_offset, now, self.predictor.F)
+                                   self._lane_offset, view.state.time, self.predictor.F)
         return {self.adversary_id: self._target}
 
     def tick(self, view: TickView) -> dict[str, float] | None:
