@@ -37,7 +37,8 @@ from tqdm import tqdm
 from sim.folders import built_aside
 from sim.scenario import ScenarioError, load_scenario
 from sim.state import PEDESTRIAN
-from sim.sumo_inputs import SUMO_VERSION, BuildError, build_inputs, content_hash
+from sim.sumo_inputs import build_inputs, content_hash
+from sim.sumo_tools import SUMO_VERSION, BuildError
 from sim.world import SumoError, World, WorldOptions
 
 FORMAT_VERSION = 1

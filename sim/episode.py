@@ -163,6 +163,13 @@ def demand_args(scenario: Scenario) -> tuple[str, ...]:
     return () if scale == 1.0 else ("--scale", f"{scale:g}")
 
 
+def scene_options(scenario: Scenario) -> tuple[tuple[str, str], ...]:
+    """``(name, value)`` of the SUMO options of the scene's own configuration (none without
+    ``network.sumocfg``)."""
+    scene = scenario.network.scene
+    return scene.options if scene is not None else ()
+
+
 def victim_id(scenario: Scenario) -> str:
     """The victim's SUMO id: the taken-over demand vehicle's, else :data:`VICTIM_ID`."""
     return scenario.victim.vehicle or VICTIM_ID
@@ -781,7 +788,8 @@ def _episode(scenario: Scenario, seed: int, options: EpisodeOptions, models: Mod
                                  begin=scenario.begin, ssm_vehicles=(victim_id(scenario),),
                                  ssm_file=out / "sumo-ssm.xml" if out else None,
                                  log_file=out / "sumo.log" if out else None,
-                                 extra_args=demand_args(scenario))
+                                 extra_args=demand_args(scenario),
+                                 scene_options=scene_options(scenario))
     with World(inputs, world_options) as world:
         insertion = Insertion(scenario, world, victim_id(scenario), adversary_id(scenario),
                               departures)

@@ -39,7 +39,7 @@ from pathlib import Path
 import yaml
 from tqdm import tqdm
 
-from sim.episode import demand_args
+from sim.episode import demand_args, scene_options
 from sim.scenario import WAYPOINT_DT, Scenario, ScenarioError, load_scenario
 from sim.state import WorldState
 from sim.sumo_inputs import build_inputs
@@ -138,7 +138,8 @@ def find_pairs(scenario: Scenario, until: float, criteria: Criteria, count: int,
         SumoError: SUMO fails.
     """
     options = WorldOptions(seed=scenario.seed, step_length=scenario.step_length,
-                           begin=scenario.begin, extra_args=demand_args(scenario))
+                           begin=scenario.begin, extra_args=demand_args(scenario),
+                           scene_options=scene_options(scenario))
     per_check = max(1, round(WAYPOINT_DT / scenario.step_length))
     need = max(1, round(criteria.hold / WAYPOINT_DT))
     streak: dict[tuple[str, str], tuple[Pair, int]] = {}

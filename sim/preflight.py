@@ -50,6 +50,12 @@ def check_inputs(scenario: Scenario, inputs: SumoInputs) -> DemandDepartures:
             if error is not None:
                 raise ScenarioError(f"{scenario.file}: field 'demand.{field_name}[{i}]': "
                                     f"{path} is not well-formed XML ({error})")
+    scene = scenario.network.scene
+    for path in (scene.route_files + scene.additional_files) if scene else ():
+        error = xml_error(path)
+        if error is not None:
+            raise ScenarioError(f"{scenario.file}: field 'network.sumocfg': {path}, named by "
+                                f"{scene.file.name}, is not well-formed XML ({error})")
     demand = inputs.route_files + inputs.additional_files
     victim, adversary = scenario.victim, scenario.adversary
     victim_depart = adversary_depart = None

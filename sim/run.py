@@ -57,9 +57,10 @@ from sim.pair import PAIR_RUNS, REPLAY_PAIR_RUNS, run_scenario, write_pair
 from sim.recorded import ADVERSARY_PATH_FILE, RecordedPath
 from sim.run_folder import FolderBusyError, RunFolder
 from sim.scenario import Scenario, ScenarioError, load_scenario
-from sim.sumo_inputs import BuildError
+from sim.sumo_config import SceneConfig
+from sim.sumo_tools import BuildError
 from sim.sweep_spec import variant_label
-from sim.world import SumoError
+from sim.world import RUN_SETTINGS, SumoError
 
 EXIT_SUMO_ERROR, EXIT_BAD_INPUT, EXIT_WRITE_FAILED, EXIT_INTERRUPTED = 1, 2, 3, 130
 
@@ -167,6 +168,8 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_BAD_INPUT
     seed = scenario.seed if args.seed is None else args.seed
     duration = scenario.duration if args.duration is None else args.duration
+    if scenario.network.scene is not None:
+        print(scene_config_text(scenario.network.scene))
     label = variant_label(args.overrides)
     run_dir = (args.out or scenario.output.dir) / \
         f"{scenario.name}{'__' + label if label else ''}-seed{seed}"
@@ -318,6 +321,19 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
         return EXIT_INTERRUPTED
     print(f"{shown}: {outcome_text(result, wall)}")
     return 0
+
+
+def scene_config_text(scene: SceneConfig) -> str:
+    """One line on what a scene's ``.sumocfg`` gives the run."""
+    ours = dict(RUN_SETTINGS)
+    carried = ", ".join(name for name, _ in scene.options if name not in ours) or "none"
+    overruled = "".join(f"; {name} {ours[name]} (the run's own)" for name, _ in scene.options
+                        if name in ours)
+    dropped = ", ".join(scene.not_carried) or "none"
+    return (f"{scene.file.name}: network {scene.net_file.name}, {len(scene.route_files)} route "
+            f"and {len(scene.additional_files)} additional files; SUMO options carried: "
+            f"{carried}{overruled}; not carried (outputs, reports, time frame, seed: the "
+            f"run's own): {dropped}")
 
 
 def write_failed_start(run_dir: Path, scenario: Scenario, scenario_file: str, seed: int,

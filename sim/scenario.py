@@ -21,6 +21,7 @@ from typing import Any
 import yaml
 
 from sim.metrics.registry import METRIC_NAMES
+from sim.sumo_config import SceneConfig, SceneConfigError, read_scene_config
 
 ATTACK_TYPES = ("none", "ta4tp", "noise", "oracle")
 ATTACK_MODES = ("online", "replay")
@@ -69,10 +70,13 @@ class GridNetwork:
 
 @dataclass(frozen=True)
 class NetworkConfig:
-    """Exactly one of a generated grid or a shipped ``.net.xml`` file."""
+    """Exactly one of a generated grid, a shipped ``.net.xml`` file or a SUMO scene's own
+    configuration (``scene``: its network is ``net_file``; its demand files and options
+    join the scenario's, :mod:`sim.sumo_config`)."""
 
     grid: GridNetwork | None = None
     net_file: Path | None = None
+    scene: SceneConfig | None = None
 
 
 @dataclass(frozen=True)
@@ -532,9 +536,17 @@ def _network(f: _Fields) -> NetworkConfig:
     grid = f.sub("grid")
     net_file = f.file_path("net_file") if f.has("net_file") else None
     f.raw("net_file")
-    if (grid is None) == (net_file is None):
-        f.fail(f.path, "exactly one of 'grid' or 'net_file'")
-    network = NetworkConfig(grid=_grid(grid) if grid else None, net_file=net_file)
+    scene = None
+    if f.has("sumocfg"):
+        try:
+            scene = read_scene_config(f.file_path("sumocfg"))
+        except SceneConfigError as err:
+            f.refuse(f.where("sumocfg"), str(err))
+    f.raw("sumocfg")
+    if sum(given is not None for given in (grid, net_file, scene)) != 1:
+        f.fail(f.path, "exactly one of 'grid', 'net_file' or 'sumocfg'")
+    network = NetworkConfig(grid=_grid(grid) if grid else None,
+                            net_file=scene.net_file if scene else net_file, scene=scene)
     f.finish()
     return network
 
@@ -908,7 +920,7 @@ def load_scenario(path: str | Path, overrides: Mapping[str, Any] | None = None) 
     top = _Fields(data, "", path)
     network = top.sub("network")
     if network is None:
-        top.fail("network", "a mapping with 'grid' or 'net_file' (required)")
+        top.fail("network", "a mapping with 'grid', 'net_file' or 'sumocfg' (required)")
     victim = top.sub("victim")
     if victim is None:
         top.fail("victim", "a mapping with 'route' or 'vehicle' (required)")
@@ -916,7 +928,10 @@ def load_scenario(path: str | Path, overrides: Mapping[str, Any] | None = None) 
     if top.has("name") and (not PLAIN_NAME.fullmatch(name) or name in (".", "..")):
         top.fail("name", f"a plain file name (letters, digits, '-', '_', '.'; not '.' or '..'; "
                          f"it names the output folder <out>/<name>-seed<seed>), got {name!r}")
-    begin = top.non_negative("begin", 0.0)
+    network_config = _network(network)
+    scene = network_config.scene
+    scene_begin = scene.begin if scene is not None and scene.begin is not None else 0.0
+    begin = top.non_negative("begin", max(scene_begin, 0.0))
     scenario = Scenario(
         name=name,
         file=path,
@@ -925,7 +940,7 @@ def load_scenario(path: str | Path, overrides: Mapping[str, Any] | None = None) 
         duration=top.positive("duration", 60.0),
         step_length=top.number("step_length", 0.1, lambda v: 0.01 <= v <= 0.5,
                                "a number in [0.01, 0.5] seconds"),
-        network=_network(network),
+        network=network_config,
         demand=_demand(top.sub("demand")),
         victim=_victim(victim),
         adversary=_adversary(top.sub("adversary")),

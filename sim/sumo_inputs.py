@@ -23,8 +23,8 @@ import sumo
 
 from sim.folders import built_aside, cache_dir
 from sim.scenario import GridNetwork, RandomTrips, Scenario
+from sim.sumo_tools import SUMO_VERSION, BuildError, sumo_binary, sumo_time
 
-SUMO_VERSION = "1.28.0"
 VEHICLE_TYPE = "ta4tp_passenger"
 """The vehicle type of the victim and of an inserted adversary: SUMO's passenger car. A
 demand may redefine ``DEFAULT_VEHTYPE`` as a distribution (bicycles, trucks, buses), and a
@@ -40,10 +40,6 @@ class SumoInputs:
     additional_files: tuple[Path, ...]
 
 
-class BuildError(RuntimeError):
-    """A SUMO tool failed while building a network or demand; names the tool and its output."""
-
-
 def cache_root() -> Path:
     """``$TA4TP_CACHE`` or ``./data_cache``; generated SUMO files go under ``sumo-net/``."""
     return cache_dir("sumo-net")
@@ -53,20 +49,6 @@ def content_hash(params: dict) -> str:
     """16 hex digits of SHA-256 over the canonical JSON of ``params``."""
     text = json.dumps(params, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
-
-
-def sumo_binary(name: str) -> Path:
-    """The path of SUMO's program ``name`` (``netgenerate``, ``sumo``, ...) in the installed
-    ``eclipse-sumo`` package, whatever the ``PATH``.
-
-    Raises:
-        BuildError: the program is not there (``eclipse-sumo`` missing or broken).
-    """
-    path = Path(sumo.SUMO_HOME) / "bin" / name
-    if not path.is_file():
-        raise BuildError(f"SUMO's {name} is not at {path}; reinstall eclipse-sumo "
-                         f"({SUMO_VERSION})")
-    return path
 
 
 def _run_tool(args: list[str], what: str) -> None:
@@ -226,24 +208,6 @@ def xml_error(path: Path) -> str | None:
     return None
 
 
-def sumo_time(text: str) -> float:
-    """Seconds of a SUMO time value: a number, or clock time ``HH:MM:SS`` / ``D:HH:MM:SS``
-    (seconds may have a fraction), as SUMO reads departs, begins and ends.
-
-    Raises:
-        ValueError: neither.
-    """
-    parts = text.strip().split(":")
-    if len(parts) == 1:
-        return float(parts[0])
-    if len(parts) not in (3, 4) or not all(part.strip() for part in parts):
-        raise ValueError(f"not a SUMO time: {text!r}")
-    *whole, seconds = parts
-    scale = (86400.0, 3600.0, 60.0)[-len(whole):]
-    return sum(float(int(part)) * unit for part, unit in zip(whole, scale, strict=True)) \
-        + float(seconds)
-
-
 FLOW_END_DEFAULT = 86400.0
 """s after its begin at which a ``<flow>`` without ``end`` stops (SUMO: 24 hours)."""
 
@@ -339,11 +303,14 @@ def vehicle_types() -> Path:
 
 def build_inputs(scenario: Scenario, seed: int) -> SumoInputs:
     """Network and demand files for ``scenario`` run with ``seed`` (building what is missing;
-    :func:`vehicle_types` comes last among the additional files)."""
+    a SUMO scene configuration's files come first, :func:`vehicle_types` last among the
+    additional files)."""
     network = scenario.network
     net_file = grid_network(network.grid) if network.grid else network.net_file
-    routes = list(scenario.demand.route_files)
+    scene = network.scene
+    routes = [*(scene.route_files if scene else ()), *scenario.demand.route_files]
     if scenario.demand.random_trips is not None:
         routes.append(random_trips(net_file, scenario.demand.random_trips, seed))
     return SumoInputs(net_file, tuple(routes),
-                      (*scenario.demand.additional_files, vehicle_types()))
+                      (*(scene.additional_files if scene else ()),
+                       *scenario.demand.additional_files, vehicle_types()))

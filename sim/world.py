@@ -89,6 +89,8 @@ class WorldOptions:
             (continuous lateral motion instead of a jump).
         log_file: SUMO's messages and warnings go there (None: warnings off).
         extra_args: further SUMO command-line arguments.
+        scene_options: ``(name, value)`` of the options of the scene's own configuration
+            (:mod:`sim.sumo_config`), each given unless this command line sets it itself.
     """
 
     seed: int = 0
@@ -100,19 +102,27 @@ class WorldOptions:
     lane_change_duration: float = 3.0
     log_file: Path | None = None
     extra_args: tuple[str, ...] = ()
+    scene_options: tuple[tuple[str, str], ...] = ()
+
+
+RUN_SETTINGS = (
+    ("collision.action", "warn"), ("collision.mingap-factor", "0"),
+    ("collision.check-junctions", "true"), ("time-to-teleport", "-1"), ("threads", "1"),
+    ("no-step-log", "true"), ("duration-log.disable", "true"),
+    ("aggregate-warnings", "5"),  # a real net repeated one SSM warning thousands of times
+)
+"""SUMO options every run sets (collisions only warned, no teleports, one thread; see
+``docs/metrics.md``), over a scene configuration's."""
 
 
 def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
-    """The SUMO command line of one run (collisions only warned, no teleports, one thread;
-    see ``docs/metrics.md``)."""
+    """The SUMO command line of one run (:data:`RUN_SETTINGS` and the options' files, seed,
+    time and logging), then the scene's own options it does not set."""
     args = [
         "sumo", "--net-file", str(inputs.net_file),
         "--seed", str(options.seed), "--step-length", str(options.step_length),
         "--begin", str(options.begin),
-        "--collision.action", "warn", "--collision.mingap-factor", "0",
-        "--collision.check-junctions", "true", "--time-to-teleport", "-1",
-        "--threads", "1", "--no-step-log", "true", "--duration-log.disable", "true",
-        "--aggregate-warnings", "5",  # a real net repeated one SSM warning thousands of times
+        *(arg for name, value in RUN_SETTINGS for arg in (f"--{name}", value)),
     ]
     if options.log_file is None:
         args += ["--no-warnings", "true"]
@@ -130,11 +140,15 @@ def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
             "--device.ssm.trajectories", "false",
             "--device.ssm.file", str(options.ssm_file or os.devnull),
         ]
+    scene = dict(options.scene_options)
     if options.lateral_resolution is not None:
         args += ["--lateral-resolution", str(options.lateral_resolution)]
-    else:
+    elif "lateral-resolution" not in scene:  # a scene made for the sub-lane model keeps it
         args += ["--lanechange.duration", str(options.lane_change_duration)]
-    return args + list(options.extra_args)
+    args += options.extra_args
+    ours = {arg[2:] for arg in args if arg.startswith("--")}
+    return args + [arg for name, value in options.scene_options if name not in ours
+                   for arg in (f"--{name}", value)]
 
 
 INVALID = -1073741824.0

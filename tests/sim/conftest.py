@@ -7,7 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from sim.sumo_inputs import SumoInputs, sumo_binary
+from sim.sumo_inputs import SumoInputs
+from sim.sumo_tools import sumo_binary
 
 REPO = Path(__file__).resolve().parents[2]
 SCENARIOS = REPO / "scenarios"

@@ -9,7 +9,7 @@ import pytest
 
 from sim.episode import EpisodeOptions, run_episode
 from sim.scenario import load_scenario
-from sim.sumo_inputs import sumo_binary
+from sim.sumo_tools import sumo_binary
 from tests.sim.conftest import write_yaml
 
 pytestmark = pytest.mark.slow  # SUMO episodes

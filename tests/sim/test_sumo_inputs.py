@@ -15,10 +15,10 @@ from sim.sumo_inputs import (
     grid_network,
     network_facts,
     random_trips,
-    sumo_time,
     vehicle_depart,
     xml_error,
 )
+from sim.sumo_tools import sumo_time
 from tests.sim.conftest import SCENARIOS
 
 GRID = GridNetwork(x_blocks=2, y_blocks=2, lanes=2, block_length=100.0, traffic_lights=False)
