@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from sim.state import SUMO_LANE_WIDTH
+
 MIN_SEGMENT = 0.5
 """m: joined lane shapes leave stubs shorter than this pointing off the road; dropped."""
 HEADING_WINDOW = 4.0
@@ -37,6 +39,31 @@ def clean_polyline(points: np.ndarray, min_segment: float = MIN_SEGMENT) -> np.n
     return np.array(kept)
 
 
+REVISIT_TOLERANCE = 0.5 * SUMO_LANE_WIDTH
+"""m (half a lane): segments this much further from a point than the nearest one are the
+path passing it again only when they are not part of the same pass."""
+
+
+def _first_pass_nearest(distance: np.ndarray) -> np.ndarray:
+    """``(N,)`` segment index per point of ``distance (N, K)`` m: the nearest segment of the
+    first run of consecutive segments within :data:`REVISIT_TOLERANCE` of the nearest
+    distance. A lane's straightest continuation around a ring, or a route, can come back
+    within a lane's width of where it started: the nearest segment of that later pass put a
+    car entering the ring 108 m along its own path, driving on from there."""
+    k = np.argmin(distance, axis=1)
+    near = distance <= distance[np.arange(len(k)), k][:, None] + REVISIT_TOLERANCE
+    first = np.argmax(near, axis=1)
+    index = np.arange(distance.shape[1])
+    gap = (index >= first[:, None]) & ~near
+    end = np.where(gap.any(axis=1), np.argmax(gap, axis=1), distance.shape[1])
+    revisits = end <= k
+    if revisits.any():
+        rows = np.flatnonzero(revisits)
+        outside = (index < first[rows, None]) | (index >= end[rows, None])
+        k[rows] = np.argmin(np.where(outside, np.inf, distance[rows]), axis=1)
+    return k
+
+
 class PathFrame:
     """Curvilinear coordinates along a ``(K, 2)`` metre polyline (K >= 2) whose first point
     is at arc length ``start`` (m)."""
@@ -62,7 +89,9 @@ class PathFrame:
         self._profiles: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
 
     def to_frame(self, xy: np.ndarray) -> np.ndarray:
-        """``(N, 2)`` metres -> ``(N, 2)`` ``(s, d)`` metres, nearest segment."""
+        """``(N, 2)`` metres -> ``(N, 2)`` ``(s, d)`` metres, nearest segment; where the path
+        passes the point again further on (within :data:`REVISIT_TOLERANCE` of the nearest
+        distance), the nearest segment of its first pass."""
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
         x, y = xy[:, 0:1], xy[:, 1:2]
         rx, ry = x - self._x0, y - self._y0  # (N, K) from each segment's start
@@ -70,7 +99,7 @@ class PathFrame:
         clipped = np.minimum(np.maximum(along, self._lowest), self._highest)
         dx = x - (self._x0 + clipped * self._tx)
         dy = y - (self._y0 + clipped * self._ty)
-        k = np.argmin(np.sqrt(dx * dx + dy * dy), axis=1)
+        k = _first_pass_nearest(np.sqrt(dx * dx + dy * dy))
         n = np.arange(len(xy))
         tx, ty = self._tx[k], self._ty[k]
         out = np.empty((len(xy), 2))

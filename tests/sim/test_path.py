@@ -88,3 +88,21 @@ def test_curvature_within_the_lane_keeps_corners_and_drops_kinks() -> None:
     assert kinked.curvature_within(s, windows, tolerance).max() < 0.01
     far = PathFrame(np.array([[5.6e5, 5.6e6], [5.6e5 + 100.0, 5.6e6]]))  # UTM-like
     assert far.curvature_within(s, windows, tolerance).max() == 0.0
+
+
+def test_a_path_that_comes_back_past_its_start_projects_onto_its_first_pass() -> None:
+    """A lane's straightest continuation around a ring and back out past where it began: a
+    car 1.6 m before the start (entering) is there, 0.9 m to the side of the first pass,
+    not on the later pass 0.5 m beside it (s 108 m on, driving on from there)."""
+    angles = np.linspace(-np.pi / 2, 1.5 * np.pi, 80)
+    ring = np.column_stack([17.0 * np.cos(angles), 17.0 + 17.0 * np.sin(angles)])
+    stub = np.array([[0.0, -1.0], [0.0, 0.0]])  # north onto the ring's bottom
+    out = np.array([[-0.4, -1.0], [-0.4, -3.0], [-8.0, -3.0]])  # round, south past it, west
+    frame = PathFrame(np.concatenate([stub, ring[1:], out]))
+    car = np.array([[-0.9, -2.6]])
+    line = frame.to_xy(np.column_stack([np.linspace(-5, frame.length, 4000), np.zeros(4000)]))
+    assert np.argmin(np.hypot(*(line[0] - car).T)) > 3000  # the later pass is the nearer
+    s, d = frame.to_frame(car)[0]
+    assert s == pytest.approx(-1.6, abs=1e-9) and d == pytest.approx(0.9, abs=1e-9)
+    s_later, _ = frame.to_frame(np.array([[-6.0, -3.2]]))[0]  # only the later pass is there
+    assert s_later == pytest.approx(frame.length - 2.0, abs=1e-9)
