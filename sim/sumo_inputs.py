@@ -8,7 +8,6 @@ files are used in place.
 
 from __future__ import annotations
 
-import gzip
 import hashlib
 import json
 import subprocess
@@ -17,13 +16,13 @@ import xml.etree.ElementTree as ET
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import IO
 
 import sumo
 
+from sim.additional_outputs import rewrite_without_outputs, writes_outputs
 from sim.folders import built_aside, cache_dir
 from sim.scenario import GridNetwork, RandomTrips, Scenario
-from sim.sumo_tools import SUMO_VERSION, BuildError, sumo_binary, sumo_time
+from sim.sumo_tools import SUMO_VERSION, BuildError, open_xml, sumo_binary, sumo_time
 
 VEHICLE_TYPE = "ta4tp_passenger"
 """The vehicle type of the victim and of an inserted adversary: SUMO's passenger car. A
@@ -103,13 +102,6 @@ def random_trips(net_file: Path, trips: RandomTrips, seed: int) -> Path:
         ], "randomTrips.py")
 
     return _build_cached("trips", params, build, "trips.rou.xml")
-
-
-def open_xml(path: Path) -> IO[bytes]:
-    """A SUMO XML file for reading, gunzipped when it is gzip (SUMO reads ``.xml.gz`` too)."""
-    with open(path, "rb") as handle:
-        gzipped = handle.read(2) == b"\x1f\x8b"
-    return gzip.open(path, "rb") if gzipped else open(path, "rb")  # the caller closes it
 
 
 @dataclass(frozen=True)
@@ -304,13 +296,24 @@ def vehicle_types() -> Path:
 def build_inputs(scenario: Scenario, seed: int) -> SumoInputs:
     """Network and demand files for ``scenario`` run with ``seed`` (building what is missing;
     a SUMO scene configuration's files come first, :func:`vehicle_types` last among the
-    additional files)."""
+    additional files; additional files that write outputs replaced by copies that do not)."""
     network = scenario.network
     net_file = grid_network(network.grid) if network.grid else network.net_file
     scene = network.scene
     routes = [*(scene.route_files if scene else ()), *scenario.demand.route_files]
     if scenario.demand.random_trips is not None:
         routes.append(random_trips(net_file, scenario.demand.random_trips, seed))
+    additional = (*(scene.additional_files if scene else ()), *scenario.demand.additional_files)
     return SumoInputs(net_file, tuple(routes),
-                      (*(scene.additional_files if scene else ()),
-                       *scenario.demand.additional_files, vehicle_types()))
+                      (*map(without_outputs, additional), vehicle_types()))
+
+
+def without_outputs(path: Path) -> Path:
+    """``path``, or where it defines outputs of its own (detectors, edge data, timed events:
+    written beside it), a cached copy whose outputs go nowhere
+    (:mod:`sim.additional_outputs`)."""
+    if not writes_outputs(path):
+        return path
+    params = {"file": str(path.resolve()), "content": content_hash({"xml": path.read_bytes()})}
+    return _build_cached("additional", params, lambda out: rewrite_without_outputs(path, out),
+                         path.name.removesuffix(".gz"))

@@ -3,7 +3,9 @@ version, where its programs are, how it writes times."""
 
 from __future__ import annotations
 
+import gzip
 from pathlib import Path
+from typing import IO
 
 import sumo
 
@@ -45,3 +47,9 @@ def sumo_time(text: str) -> float:
     return sum(float(int(part)) * unit for part, unit in zip(whole, scale, strict=True)) \
         + float(seconds)
 
+
+def open_xml(path: Path) -> IO[bytes]:
+    """A SUMO XML file for reading, gunzipped when it is gzip (SUMO reads ``.xml.gz`` too)."""
+    with open(path, "rb") as handle:
+        gzipped = handle.read(2) == b"\x1f\x8b"
+    return gzip.open(path, "rb") if gzipped else open(path, "rb")  # the caller closes it

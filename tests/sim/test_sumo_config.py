@@ -23,6 +23,7 @@ CONFIG = f"""<?xml version="1.0" encoding="UTF-8"?>
     <input>
         <n value="{FKK / 'ingolstadt.net.xml.gz'}"/>
         <route-files value="{FKK / 'fkk_in.rou.xml'}"/>
+        <additional-files value="outputs.add.xml"/>
         <weight-files value="weights/edges.xml"/>
     </input>
     <time>
@@ -56,7 +57,16 @@ victim:
 """
 
 
+OUTPUTS = """<additional>
+    <timedEvent type="SaveTLSSwitchStates" dest="tlsstate.xml"/>
+    <edgeData id="dump" file="netstate.xml" excludeEmpty="true"/>
+</additional>
+"""
+"""Outputs of the scene's own (SUMO's tools/game/input_additional.add.xml): written beside it."""
+
+
 def write_config(folder: Path, text: str = CONFIG, name: str = "fkk.sumocfg") -> Path:
+    (folder / "outputs.add.xml").write_text(OUTPUTS)
     path = folder / name
     path.write_text(text)
     return path
@@ -70,7 +80,7 @@ def test_config_gives_files_begin_and_the_options_that_shape_the_simulation(
     scene = read_scene_config(write_config(tmp_path))
     assert scene.net_file == FKK / "ingolstadt.net.xml.gz"
     assert scene.route_files == (FKK / "fkk_in.rou.xml",)
-    assert scene.additional_files == ()
+    assert scene.additional_files == (tmp_path / "outputs.add.xml",)
     assert scene.begin == 50.0
     assert scene.options == (
         ("weight-files", str(tmp_path / "weights" / "edges.xml")),
@@ -110,7 +120,8 @@ def test_scenario_takes_network_demand_and_begin_from_the_config(tmp_path: Path)
     assert scenario.begin == 50.0  # the config's
     inputs = build_inputs(scenario, seed=1)
     assert inputs.route_files == (FKK / "fkk_in.rou.xml",)
-    assert inputs.additional_files[-1].name.endswith(".add.xml")  # our vehicle types last
+    assert [p.name for p in inputs.additional_files] == ["outputs.add.xml", "types.add.xml"]
+    assert inputs.additional_files[0].parent != tmp_path  # a copy that writes no outputs
     later = load_scenario(write_yaml(tmp_path, SCENE + "begin: 55.0\n"))
     assert later.begin == 55.0  # the scenario's own begin wins
 
@@ -169,8 +180,9 @@ def test_episode_from_a_config_writes_nothing_into_the_scenes_folder(
     assert main([str(path), "--out", str(out), "--no-record", "--seed", "1"]) == 0
     record = json.loads((out / "fkk_from_config-seed1" / "episode.json").read_text())
     assert record["steps"] == 51
-    assert sorted(p.name for p in scene_folder.iterdir()) == ["fkk.sumocfg", "scene.yaml"]
+    assert sorted(p.name for p in scene_folder.iterdir()) == ["fkk.sumocfg", "outputs.add.xml",
+                                                              "scene.yaml"]
     said = capsys.readouterr().out
-    assert ("fkk.sumocfg: network ingolstadt.net.xml.gz, 1 route and 0 additional files; SUMO "
+    assert ("fkk.sumocfg: network ingolstadt.net.xml.gz, 1 route and 1 additional files; SUMO "
             "options carried: ignore-route-errors, lateral-resolution, default.speeddev; "
             "time-to-teleport -1 (the run's own); not carried") in said
