@@ -2,8 +2,9 @@
 reaction is UNSAFE when nothing attacks it, and what each UNSAFE verdict names as its cause.
 
 The scenes are the ones installed with ``eclipse-sumo`` under ``$SUMO_HOME/tools/game/``,
-each with its own network and demand (the pinned SUMO fixes their content), and one shipped
-in ``scenarios/``:
+each run from its own ``.sumocfg`` (network, demand, begin and the SUMO options its authors
+set; ``network.sumocfg``) where SUMO can load it, and one shipped in ``scenarios/``; the
+pinned SUMO fixes their content:
 
 - ``A10KW``: a motorway interchange near Berlin from OpenStreetMap (ramps, trucks, city
   streets crossing below the motorway on bridges: a 2-D network without heights);
@@ -53,62 +54,55 @@ RESULTS = REPO / "benchmarks" / "results" / "foreign_scenes"
 
 @dataclass(frozen=True)
 class ForeignScene:
-    """A scene nobody here wrote: its files (relative to ``$SUMO_HOME/tools/game/``, or to
-    the repository's ``scenarios/`` when ``shipped``), SUMO's start time, the victim's
-    free-road speed and the demand vehicles it takes over."""
+    """A scene nobody here wrote: its own SUMO configuration ``config`` (its network, demand,
+    begin and options, ``network.sumocfg``), or where SUMO cannot load that, its files
+    (``net``, ``routes``, ``additional`` from ``begin`` s); paths relative to
+    ``$SUMO_HOME/tools/game/``, or to the repository's ``scenarios/`` when ``shipped``; the
+    victim's free-road speed and the demand vehicles it takes over."""
 
-    net: str
-    routes: tuple[str, ...]
-    additional: tuple[str, ...]
-    begin: float
     desired_speed: float
     vehicles: tuple[str, ...]
+    config: str | None = None
+    net: str = ""
+    routes: tuple[str, ...] = ()
+    additional: tuple[str, ...] = ()
+    begin: float = 0.0
     shipped: bool = False
 
 
 SCENES = {
     "A10KW": ForeignScene(
-        "A10KW/osm.net.xml",
-        tuple(f"A10KW/osm.{kind}.rou.xml" for kind in (
-            "passenger", "truck", "passenger_mw", "truck_mw", "passenger_mwb", "truck_mwb")),
-        (), 0.0, 30.0,
-        ("veh_mw397", "veh_mw437", "veh_mw477", "veh_mw517", "veh_mw559", "veh_mw599",
-         "veh_mw640", "veh_mw681", "veh283", "veh314", "veh348", "veh384")),
+        30.0, ("veh_mw397", "veh_mw437", "veh_mw477", "veh_mw517", "veh_mw559", "veh_mw599",
+               "veh_mw640", "veh_mw681", "veh283", "veh314", "veh348", "veh384"),
+        config="A10KW.sumocfg"),
     "fokr_bs_demo": ForeignScene(
-        "fokr_bs_demo/fokr_bs.net.xml.gz",
-        ("fokr_bs_demo/15_16_bicycle.trips.xml", "fokr_bs_demo/15_16_ped.trips.xml",
-         "fokr_bs_demo/15_16_veh.trips.xml.gz"),
-        ("fokr_bs_demo/vtypes_default.add.xml", "fokr_bs_demo/signalPlan.add.xml"),
-        54000.0, 12.0,
-        ("1695567792663500", "1695567808213471", "1695567825462201", "1695567836913214",
-         "1695567870512639", "1695567888713701", "1695567896215710", "1695567904833770")),
-    "bs3d": ForeignScene(
-        "bs3d/bs.net.xml", ("bs3d/bs3d.rou.xml",), (), 0.0, 12.0,
-        ("1_horizontal.4", "2_horizontal.5", "1_left.2", "2_left.2", "3_left.2", "4_left.2",
-         "4_right.2", "3_right.3")),
+        12.0, ("1695567792663500", "1695567808213471", "1695567825462201", "1695567836913214",
+               "1695567870512639", "1695567888713701", "1695567896215710", "1695567904833770"),
+        config="fokr_bs_demo.sumocfg"),
+    "bs3d": ForeignScene(  # its bs3d.sumocfg asks for the 3-D viewer (osg-view): SUMO refuses it
+        12.0, ("1_horizontal.4", "2_horizontal.5", "1_left.2", "2_left.2", "3_left.2",
+               "4_left.2", "4_right.2", "3_right.3"),
+        net="bs3d/bs.net.xml", routes=("bs3d/bs3d.rou.xml",)),
     "ramp": ForeignScene(
-        "ramp/ramp.net.xml", ("ramp/ramp.rou.xml",), (), 0.0, 33.0,
-        tuple(f"highway1.{n}" for n in range(150, 326, 25))),
+        33.0, tuple(f"highway1.{n}" for n in range(150, 326, 25)), config="ramp.sumocfg"),
     "square": ForeignScene(
-        "square/square.net.xml", ("square/square.rou.xml",), ("square/square.tll.xml",),
-        0.0, 13.9,
-        ("vertic.14", "vertic.18", "horiz.44", "horiz.60", "emergency1.2", "vertic.54",
-         "vertic.66", "vertic.77")),
+        13.9, ("vertic.14", "vertic.18", "horiz.44", "horiz.60", "emergency1.2", "vertic.54",
+               "vertic.66", "vertic.77"), config="square.sumocfg"),
     "corridor": ForeignScene(
-        "corridor/corridor.net.xml", ("corridor/corridor.rou.xml",), (), 0.0, 13.9,
-        ("N20_0.0", "W30.4", "O10.8", "O10.12", "W30.10", "W30.15", "O10.22", "W30.20")),
+        13.9, ("N20_0.0", "W30.4", "O10.8", "O10.12", "W30.10", "W30.15", "O10.22", "W30.20"),
+        config="corridor.sumocfg"),
     "grid6": ForeignScene(
-        "grid6/grid6.net.xml", ("grid6/grid6.rou.xml",), ("grid6/grid6.tll.xml",), 0.0, 13.9,
-        ("topBottom.6", "bottomTop2.6", "topBottom.18", "bottomTop2.15", "topBottom3.2",
-         "bottomTop3.14", "topBottom2.34", "bottomTop3.27")),
-    "doerpfeldstr": ForeignScene(
-        "doerpfeldstr/net.net.xml.gz",
-        tuple(f"doerpfeldstr/{f}" for f in (
+        13.9, ("topBottom.6", "bottomTop2.6", "topBottom.18", "bottomTop2.15", "topBottom3.2",
+               "bottomTop3.14", "topBottom2.34", "bottomTop3.27"), config="grid6.sumocfg"),
+    "doerpfeldstr": ForeignScene(  # shipped without DLR's configurations
+        13.9, tuple(str(n) for n in range(120, 2120, 50)),
+        net="doerpfeldstr/net.net.xml.gz",
+        routes=tuple(f"doerpfeldstr/{f}" for f in (
             "samplertrips.rou.xml.gz", "samplertrips_bike.rou.xml.gz", "parking_heavy.rou.xml",
             "parking_vehicle.rou.xml", "pt_lines.rou.xml")),
-        tuple(f"doerpfeldstr/{f}" for f in (
+        additional=tuple(f"doerpfeldstr/{f}" for f in (
             "vtypes.add.xml", "stops.add.xml", "tram_tls.add.xml")),
-        50300.0, 13.9, tuple(str(n) for n in range(120, 2120, 50)), shipped=True),
+        begin=50300.0, shipped=True),
 }
 """The vehicles: departing a few minutes into each demand, spread over its approaches."""
 
@@ -126,17 +120,23 @@ def scene_folder(scene: ForeignScene) -> Path:
 
 
 def scenario_text(name: str, scene: ForeignScene, folder: Path, duration: float) -> str:
-    """The scenario file of ``scene`` (absolute paths into ``folder``)."""
+    """The scenario file of ``scene`` (absolute paths into ``folder``; a configuration's
+    begin is the scenario's)."""
     def paths(files: tuple[str, ...]) -> str:
         return "[" + ", ".join(json.dumps(str(folder / f)) for f in files) + "]"
 
+    if scene.config is not None:
+        source = [f"network: {{sumocfg: {json.dumps(str(folder / scene.config))}}}"]
+    else:
+        source = [f"begin: {scene.begin}",
+                  f"network: {{net_file: {json.dumps(str(folder / scene.net))}}}",
+                  f"demand: {{route_files: {paths(scene.routes)}"
+                  + (f", additional_files: {paths(scene.additional)}" if scene.additional
+                     else "") + "}"]
     return "\n".join([
-        f"name: {name}", "seed: 1", f"duration: {duration}", f"begin: {scene.begin}",
-        f"network: {{net_file: {json.dumps(str(folder / scene.net))}}}",
-        f"demand: {{route_files: {paths(scene.routes)}"
-        + (f", additional_files: {paths(scene.additional)}" if scene.additional else "") + "}",
+        f"name: {name}", "seed: 1", f"duration: {duration}", *source,
         "victim:", f"  vehicle: {json.dumps(scene.vehicles[0])}",
-        f"  depart: {scene.begin}", f"  desired_speed: {scene.desired_speed}",
+        f"  desired_speed: {scene.desired_speed}",
         "predictor: {name: cv}", "attack: {type: none}", ""])
 
 

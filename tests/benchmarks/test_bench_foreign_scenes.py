@@ -32,9 +32,14 @@ def test_every_scene_is_a_valid_scenario_of_the_installed_sumo(bench, tmp_path: 
         path = tmp_path / f"{name}.yaml"
         path.write_text(bench.scenario_text(name, scene, bench.scene_folder(scene), 30.0))
         scenario = load_scenario(path)
-        assert scenario.victim.vehicle == scene.vehicles[0]
-        assert scenario.begin == scene.begin and scenario.adversary is None
-        assert all(p.is_file() for p in scenario.demand.route_files)
+        assert scenario.victim.vehicle == scene.vehicles[0] and scenario.adversary is None
+        if scene.config is None:
+            assert scenario.begin == scene.begin
+            assert all(p.is_file() for p in scenario.demand.route_files)
+        else:
+            assert scenario.network.scene.file.name == scene.config
+        if name == "fokr_bs_demo":
+            assert scenario.begin == 54000.0  # its configuration's 15:0:0
 
 
 def _job(out: Path, key: str, vehicle: str, episode: dict | None) -> dict:
