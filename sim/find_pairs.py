@@ -15,7 +15,10 @@ speeds then, the victim within ``--ahead`` m of it (default the scenario's
 that would cut in only after the prediction's horizon is the nominal itself. A pair whose
 relation holds for ``--hold`` s on end, and whose routes then go on to the same edge
 (``--any-way``: whatever their routes; pairs that part at the next junction leave the
-victim's neighbourhood), is found at its first such time: the victim can be
+victim's neighbourhood), and whose routes keep both on the network for ``--stay`` s at their
+speeds then (default the scenario's duration: on a small network most pairs were about to
+leave it, before the attack's first full window), is found at its first such time: the
+victim can be
 taken over then (``victim.vehicle``, ``victim.depart``), and the adversary with it
 (``adversary.vehicle``; ``behaviour: recorded`` makes it attackable: ``sim/recorded.py``).
 The earliest pairs are kept, each vehicle in one pair only.
@@ -92,6 +95,12 @@ class Criteria:
     meet_within: float | None = 3.0
     ahead: float = 10.0
     same_way: bool = True
+    stay: float | None = None
+
+    def stays(self, route_left: float, speed: float) -> bool:
+        """Whether a vehicle with ``route_left`` m of its route ahead stays on the network
+        for :attr:`stay` s at ``speed`` m/s (always without it)."""
+        return self.stay is None or route_left >= speed * self.stay
 
     def meets(self, gap: float, closing: float) -> bool:
         """Whether a victim ``gap`` m behind, closing at ``closing`` m/s, is within
@@ -130,9 +139,10 @@ def pairs_now(state: WorldState, criteria: Criteria) -> dict[tuple[str, str], Pa
 
 
 def find_pairs(scenario: Scenario, until: float, criteria: Criteria, count: int,
-               show_progress: bool = False) -> list[Pair]:
+               show_progress: bool = False) -> tuple[list[Pair], int]:
     """The earliest ``count`` pairs of the scenario's demand up to ``until`` s of simulation
-    time, each vehicle in one pair only.
+    time, each vehicle in one pair only, and how many pairs met every other criterion but
+    would leave the network within :attr:`Criteria.stay`.
 
     Raises:
         SumoError: SUMO fails.
@@ -145,24 +155,31 @@ def find_pairs(scenario: Scenario, until: float, criteria: Criteria, count: int,
     streak: dict[tuple[str, str], tuple[Pair, int]] = {}
     chosen: list[Pair] = []
     used: set[str] = set()
+    leaving: set[tuple[str, str]] = set()
     bar = tqdm(total=round(until - scenario.begin, 1), unit="sim s", disable=not show_progress)
     with World(build_inputs(scenario, scenario.seed), options) as world:
         while world.time < until - 1e-9 and len(chosen) < count:
             for _ in range(per_check):
                 world.advance()
             bar.update(round(per_check * scenario.step_length, 1))
-            now = pairs_now(world.snapshot(), criteria)
+            state = world.snapshot()
+            now = pairs_now(state, criteria)
             streak = {key: (streak[key][0] if key in streak else pair,
                             streak[key][1] + 1 if key in streak else 1)
                       for key, pair in now.items()}
             for key, (first, held) in sorted(streak.items(), key=lambda kv: kv[1][0].time):
-                if held >= need and not set(key) & used and len(chosen) < count \
-                        and (not criteria.same_way
-                             or world.next_edge(key[0]) == world.next_edge(key[1])):
+                if held < need or set(key) & used or len(chosen) >= count \
+                        or (criteria.same_way
+                            and world.next_edge(key[0]) != world.next_edge(key[1])):
+                    continue
+                if all(criteria.stays(world.route_left(vid), float(state.speed[state.index(vid)]))
+                       for vid in key):
                     chosen.append(first)
                     used.update(key)
+                else:
+                    leaving.add(key)
     bar.close()
-    return chosen
+    return chosen, len(leaving)
 
 
 def sweep_text(scenario_file: Path, sweep_file: Path, scenario: Scenario,
@@ -218,6 +235,9 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                              "at their speeds (3; 0: no such condition)")
     parser.add_argument("--ahead", type=float, default=None,
                         help="m (default: the scenario's attack.ahead)")
+    parser.add_argument("--stay", type=float, default=None,
+                        help="s both stay on the network at their speeds then, by their "
+                             "routes (default: the scenario's duration; 0: no such condition)")
     parser.add_argument("--any-way", action="store_true",
                         help="also pairs whose routes go on to different edges")
     parser.add_argument("--count", type=int, default=20, help="pairs to find (20)")
@@ -242,8 +262,9 @@ def main(argv: list[str] | None = None) -> int:
             hold=args.hold, classes=tuple(args.classes),
             meet_within=args.meet_within if args.meet_within > 0 else None,
             ahead=scenario.attack.ahead if args.ahead is None else args.ahead,
-            same_way=not args.any_way)
-        pairs = find_pairs(scenario, until, criteria, args.count, sys.stderr.isatty())
+            same_way=not args.any_way,
+            stay=(scenario.duration if args.stay is None else args.stay) or None)
+        pairs, leaving = find_pairs(scenario, until, criteria, args.count, sys.stderr.isatty())
     except (ScenarioError, SumoError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
@@ -254,7 +275,9 @@ def main(argv: list[str] | None = None) -> int:
               f"{p.victim_speed:.1f} | {p.adversary_speed:.1f} |")
     print(f"{len(pairs)} pair(s) by {until:g} s ({args.relation}, gap {args.gap[0]:g}-"
           f"{args.gap[1]:g} m, victim faster by {args.faster:g} m/s, within "
-          f"{criteria.ahead:g} m in {args.meet_within:g} s, held {args.hold:g} s)")
+          f"{criteria.ahead:g} m in {args.meet_within:g} s, held {args.hold:g} s, staying "
+          f"{criteria.stay or 0:g} s)" + (f"; {leaving} more would leave the network within "
+                                         f"{criteria.stay:g} s (--stay)" if leaving else ""))
     if args.sweep is not None and pairs:
         command = shlex.join(["python", "-m", "sim.find_pairs",
                               *(sys.argv[1:] if argv is None else argv)])

@@ -600,6 +600,14 @@ class World:
         return self._paths[key]
 
     @_translated
+    def route_left(self, vehicle_id: str) -> float:
+        """m the vehicle has left to drive along its route (to its last edge's end)."""
+        v = libsumo.vehicle
+        last = v.getRoute(vehicle_id)[-1]
+        distance = v.getDrivingDistance(vehicle_id, last, libsumo.lane.getLength(f"{last}_0"))
+        return max(distance, 0.0) if distance > INVALID + 1.0 else 0.0
+
+    @_translated
     def next_edge(self, vehicle_id: str) -> str | None:
         """The edge of the vehicle's route after the one it is on (None on its last)."""
         v = libsumo.vehicle

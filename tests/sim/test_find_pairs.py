@@ -82,13 +82,18 @@ def test_the_pair_found_in_sumo_and_its_sweep(tmp_path: Path) -> None:
     lane to its left: after about 5 s the gap is under 10 m + 3 s of their closing speed
     (the pair's time: the relation held from then on for 2 s); the sweep written takes both
     over then. A car 15 m nearer in that lane meets the victim first, but turns off at the
-    next junction: no pair, unless any way will do."""
+    next junction: no pair, unless any way will do; nor when the victim's route ends before
+    it has driven ``stay`` s."""
     (tmp_path / "cars.rou.xml").write_text(ROUTES)
     path = write_yaml(tmp_path, SCENE)
-    [pair] = find_pairs(load_scenario(path), 30.0, Criteria(), 5)
+    [pair], leaving = find_pairs(load_scenario(path), 30.0, Criteria(), 5)
+    assert leaving == 0
     assert (pair.victim, pair.adversary) == ("fast", "slow")
     assert 4.0 <= pair.time <= 6.0 and 24.0 <= pair.gap <= 30.0
-    [parting] = find_pairs(load_scenario(path), 30.0, Criteria(same_way=False), 5)
+    # 1200 m of route: the victim has about 1100 m left then, 60 s at 13 m/s but not 100 s
+    assert find_pairs(load_scenario(path), 30.0, Criteria(stay=60.0), 5) == ([pair], 0)
+    assert find_pairs(load_scenario(path), 30.0, Criteria(stay=100.0), 5) == ([], 1)
+    [parting], _ = find_pairs(load_scenario(path), 30.0, Criteria(same_way=False), 5)
     assert (parting.victim, parting.adversary) == ("fast", "turner")
     assert parting.time < pair.time
     sweep_file = tmp_path / "sweeps" / "pairs.yaml"
