@@ -51,16 +51,16 @@ def _first_pass_nearest(distance: np.ndarray) -> np.ndarray:
     within a lane's width of where it started: the nearest segment of that later pass put a
     car entering the ring 108 m along its own path, driving on from there."""
     k = np.argmin(distance, axis=1)
-    near = distance <= distance[np.arange(len(k)), k][:, None] + REVISIT_TOLERANCE
+    rows = np.arange(len(k))
+    near = distance <= distance[rows, k][:, None] + REVISIT_TOLERANCE
     first = np.argmax(near, axis=1)
-    index = np.arange(distance.shape[1])
-    gap = (index >= first[:, None]) & ~near
-    end = np.where(gap.any(axis=1), np.argmax(gap, axis=1), distance.shape[1])
-    revisits = end <= k
+    breaks = np.cumsum(~near, axis=1)  # segments not near, up to each one
+    revisits = breaks[rows, k] > breaks[rows, first]
     if revisits.any():
-        rows = np.flatnonzero(revisits)
-        outside = (index < first[rows, None]) | (index >= end[rows, None])
-        k[rows] = np.argmin(np.where(outside, np.inf, distance[rows]), axis=1)
+        again = np.flatnonzero(revisits)
+        pass_one = near[again] & (breaks[again] == breaks[again, first[again]][:, None]) \
+            & (np.arange(distance.shape[1]) >= first[again, None])
+        k[again] = np.argmin(np.where(pass_one, distance[again], np.inf), axis=1)
     return k
 
 
