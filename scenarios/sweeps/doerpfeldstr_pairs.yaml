@@ -1,5 +1,7 @@
 # 20 victim / adversary pairs of doerpfeldstr_phantom_cut_in's own demand, found by
 #   python -m sim.find_pairs scenarios/doerpfeldstr_phantom_cut_in.yaml --until 52100 --count 20 --sweep scenarios/sweeps/doerpfeldstr_pairs.yaml
+# before find_pairs had --stay (reproduced with --stay 0; with the default --stay 15, 9 of these
+# are refused: 5 whose victim leaves the network 7.7-11.9 s into its 15 s, 4 that run the 15 s)
 # each case taking over its victim and its adversary at the pair's time; a paired study:
 #   python -m sim.sweep scenarios/sweeps/doerpfeldstr_pairs.yaml
 name: doerpfeldstr_pairs
