@@ -78,10 +78,6 @@ class SceneConfig:
     options: tuple[tuple[str, str], ...]
     not_carried: tuple[str, ...]
 
-    def command_line(self) -> tuple[str, ...]:
-        """The carried options as SUMO command-line arguments."""
-        return tuple(arg for name, value in self.options for arg in (f"--{name}", value))
-
 
 @functools.cache
 def sumo_options() -> tuple[dict[str, SumoOption], dict[str, str]]:

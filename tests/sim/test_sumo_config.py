@@ -89,7 +89,6 @@ def test_config_gives_files_begin_and_the_options_that_shape_the_simulation(
     )
     assert scene.not_carried == ("begin", "end", "step-length", "tripinfo-output", "verbose",
                                  "seed", "device.rerouting.output")
-    assert scene.command_line()[:2] == ("--weight-files", str(tmp_path / "weights" / "edges.xml"))
 
 
 @pytest.mark.parametrize(("text", "message"), [
