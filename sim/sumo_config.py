@@ -30,7 +30,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
-from sim.sumo_tools import sumo_binary, sumo_time
+from sim.sumo_tools import BuildError, sumo_binary, sumo_time
 
 FILE_OPTIONS = ("net-file", "route-files", "additional-files")
 """Options whose files become the scenario's network and demand."""
@@ -83,9 +83,13 @@ class SceneConfig:
 def sumo_options() -> tuple[dict[str, SumoOption], dict[str, str]]:
     """SUMO's options (``name -> SumoOption``) and synonyms (``synonym -> name``), read once
     per process from the installed ``sumo --save-template``."""
+    try:
+        sumo = sumo_binary("sumo")
+    except BuildError as err:
+        raise SceneConfigError(str(err)) from None
     with tempfile.TemporaryDirectory() as folder:
         template = Path(folder) / "template.sumocfg"
-        done = subprocess.run([str(sumo_binary("sumo")), "--save-template", str(template)],
+        done = subprocess.run([str(sumo), "--save-template", str(template)],
                               capture_output=True, text=True, check=False)
         if done.returncode != 0 or not template.is_file():
             raise SceneConfigError(f"sumo --save-template failed (exit {done.returncode}): "
