@@ -209,17 +209,22 @@ def build_constraints(
     )
 
 
-def forward_radius(nominal: np.ndarray, radius: float, max_turn: float) -> np.ndarray:
+def forward_radius(nominal: np.ndarray, radius: float, max_turn: float,
+                   max_curvature: float | None = None) -> np.ndarray:
     """Each state's radius (m) such that no perturbation reverses a step of the nominal or
     turns it by much more than ``max_turn``: two neighbouring states then move at most
     ``tan(max_turn)`` x the shorter nominal step around them apart (turning a step by at
     most ``asin(tan(max_turn))``), capped at ``radius``; 0 for a state that does not move.
+    With ``max_curvature`` (1/m) the turn is also at most ``max_curvature`` x that step's
+    length: at walking pace a step of a few centimetres may then barely turn, as a car's
+    cannot (without it, 30 degrees per step there is a curvature of several 1/m).
 
     Args:
         nominal: ``(..., T + 2, 2)`` metres, the states and one more before and after; NaN
             rows where the nominal is not known (a step to one counts as not there).
         radius: metres, the cap.
         max_turn: radians, in (0, pi / 4).
+        max_curvature: 1/m, or None: the turn bound alone.
 
     Returns:
         ``(..., T)`` metres, of the inner T states (``radius`` for one without a known step).
@@ -227,7 +232,11 @@ def forward_radius(nominal: np.ndarray, radius: float, max_turn: float) -> np.nd
     nominal = np.asarray(nominal, dtype=np.float64)
     steps = np.linalg.norm(np.diff(nominal, axis=-2), axis=-1)  # (..., T + 1), NaN: unknown
     shorter = np.fmin(steps[..., :-1], steps[..., 1:])
-    return np.fmin(0.5 * math.tan(max_turn) * shorter, radius)
+    apart = math.tan(max_turn) * shorter
+    if max_curvature is not None:
+        turn = max_curvature * shorter
+        apart = np.where(turn < max_turn, np.tan(np.fmin(turn, max_turn)) * shorter, apart)
+    return np.fmin(0.5 * apart, radius)
 
 
 def _checked_nominal(nominal: torch.Tensor, dt: float, radius: float) -> torch.Tensor:

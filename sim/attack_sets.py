@@ -30,14 +30,15 @@ CORRIDOR_SAMPLES = 5
 
 
 def state_radius(adversary: Adversary, first: float, count: int, dt: float,
-                 radius: float) -> np.ndarray:
+                 radius: float, max_curvature: float | None = None) -> np.ndarray:
     """``(count,)`` m: each state's radius at ``first`` s and the ``count - 1`` ticks of
-    ``dt`` s after it, from ``adversary``'s nominal around them (:data:`MAX_TURN`; before
-    the script's start the nominal is not known)."""
+    ``dt`` s after it, from ``adversary``'s nominal around them (:data:`MAX_TURN`, and
+    ``max_curvature`` 1/m when given: ``attack.max_curvature``; before the script's start
+    the nominal is not known)."""
     times = first + dt * np.arange(-1, count + 1)
     nominal = adversary.nominal_at(times)
     nominal[times < adversary.nominal_start - 1e-9] = np.nan
-    return forward_radius(nominal, radius, MAX_TURN)
+    return forward_radius(nominal, radius, MAX_TURN, max_curvature)
 
 
 @dataclass(frozen=True)

@@ -516,9 +516,9 @@ class OnlineAttack(OnlinePolicy):
 
     def _state_radius(self, first: float, count: int) -> np.ndarray:
         """``(count,)`` m: the radius of the states at ``first`` s and the ``count - 1``
-        ticks after it (:data:`sim.attack_sets.MAX_TURN`, from the nominal around them)."""
+        ticks after it (:func:`sim.attack_sets.state_radius`, from the nominal around them)."""
         return state_radius(self.adversary, first, count, self.predictor.dt,
-                            self.config.radius)
+                            self.config.radius, self.config.max_curvature)
 
     def _target(self, view: TickView, at: float) -> np.ndarray:
         return tick_target(self.config, view, self.adversary, self.victim_id,

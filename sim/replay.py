@@ -122,7 +122,8 @@ class ReplayDesign:
                              self.lane_offset, view.state.time, self.predictor.F)
         P, dt = self.predictor.P, self.predictor.dt
         first = view.state.time - (P - 1) * dt
-        radius = state_radius(self.adversary, first, P, dt, self.config.radius)
+        radius = state_radius(self.adversary, first, P, dt, self.config.radius,
+                              self.config.max_curvature)
         lane = None
         if self.config.keep_lane:
             width = float(view.state.width[view.state.index(self.adversary_id)])

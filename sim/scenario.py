@@ -333,6 +333,10 @@ class AttackSettings:
         keep_lane: the adversary's box stays in its lane, 0.25 m from its lines: every
             state within (lane width - its width) / 2 - 0.25 m of its nominal path (the lane
             as the attack's corridor); false: the radius alone bounds it sideways.
+        max_curvature: 1/m, or None: a perturbation turns a step of the nominal by at most
+            this x the step's length (beside the 30 degrees of any step): at walking pace
+            the paper's sets let a car move sideways as no car can
+            (:func:`attacks.constraints.forward_radius`).
     """
 
     type: str = "none"
@@ -355,6 +359,7 @@ class AttackSettings:
     noise_radius: float = 0.02
     knows_defense: bool = True
     keep_lane: bool = True
+    max_curvature: float | None = None
 
     @property
     def active(self) -> bool:
@@ -832,6 +837,8 @@ def _attack(f: _Fields | None) -> AttackSettings:
         noise_radius=f.non_negative("noise_radius", d.noise_radius),
         knows_defense=f.boolean("knows_defense", d.knows_defense),
         keep_lane=f.boolean("keep_lane", d.keep_lane),
+        max_curvature=f.number("max_curvature", -1.0, lambda v: 0.01 <= v <= 10.0,
+                               "a number in [0.01, 10] 1/m") if f.has("max_curvature") else None,
     )
     if target == "explicit" and not attack.points:
         f.fail(f.where("points"), "the predicted [s, d] points when target is explicit")

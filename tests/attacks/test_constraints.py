@@ -188,3 +188,16 @@ def test_non_finite_geometry_and_settings_are_refused():
     for dt, radius in ((0.0, 1.0), (float("nan"), 1.0), (0.5, float("inf"))):
         with pytest.raises(ValueError, match="dt must be|radius must be"):
             build_constraints(nominal, dt, None, radius=radius)
+
+
+def test_a_curvature_bound_keeps_a_slow_step_from_turning_and_leaves_a_fast_one():
+    """0.2 1/m: a 0.16 m step (walking pace at 2 Hz) may turn by 0.032 rad, not 30 degrees;
+    a 4 m step (8 m/s) keeps the 30 degree bound, to the last bit."""
+    speeds = np.array([4.0, 4.0, 4.0, 0.16, 0.16, 0.16])
+    nominal = np.stack([np.concatenate([[0.0], np.cumsum(speeds)]),
+                        np.zeros(len(speeds) + 1)], axis=1)
+    free = forward_radius(nominal, 1.0, np.radians(30))
+    bound = forward_radius(nominal, 1.0, np.radians(30), max_curvature=0.2)
+    assert bound[:2].tolist() == free[:2].tolist()
+    np.testing.assert_allclose(bound[3:], 0.5 * np.tan(0.2 * 0.16) * 0.16, rtol=1e-12)
+    assert (bound[3:] < free[3:] / 10).all()

@@ -134,6 +134,9 @@ def test_attack_types_validate(tmp_path: Path, attack: str) -> None:
     text = MINIMAL + ATTACKER + f"attack: {{type: {attack}, target: phantom_cut_in}}\n"
     config = load_scenario(write_yaml(tmp_path, text)).attack
     assert (config.type, config.mode, config.k_max) == (attack, "online", 10)
+    assert config.max_curvature is None
+    bound = text.replace("target: phantom_cut_in}", "target: phantom_cut_in, max_curvature: 0.2}")
+    assert load_scenario(write_yaml(tmp_path, bound)).attack.max_curvature == 0.2
 
 
 @pytest.mark.parametrize(("given", "objective", "temperature"), [
@@ -164,6 +167,7 @@ def test_the_online_objective_weighs_the_ticks_as_asked(
      "'attack.tick_temperature'"),
     ("{type: ta4tp, target: masking, mode: replay, tick_objective: mean}",
      "'attack.tick_objective'"),
+    ("{type: ta4tp, target: masking, max_curvature: 0}", "'attack.max_curvature'"),
 ])
 def test_attack_fields_that_do_not_fit_are_refused(tmp_path: Path, attack: str,
                                                    field: str) -> None:
