@@ -21,6 +21,30 @@ from sim.metrics.offroad import DrivableArea
 from sim.path import PathFrame
 from sim.state import RoadMap, WorldState
 
+CURVATURE_MIN_STEP = 0.02
+"""m: shorter steps (standing, creeping) have no direction to turn."""
+CAR_CURVATURE = 0.2
+"""1/m, a passenger car's tightest turn (a 5 m turning radius), for comparison."""
+
+
+def largest_curvature(xy: np.ndarray) -> float | None:
+    """1/m: the largest heading change per metre driven along ``xy (T, 2)`` metres (a path
+    at the step rate; steps shorter than :data:`CURVATURE_MIN_STEP` and NaN rows left out);
+    None without two steps to compare. A car turns at :data:`CAR_CURVATURE` at most: an
+    attack that moves the adversary sideways at walking pace shows here
+    (``attack.max_curvature``)."""
+    xy = np.asarray(xy, dtype=float)
+    xy = xy[np.isfinite(xy).all(axis=1)]
+    step = np.diff(xy, axis=0)
+    length = np.hypot(step[:, 0], step[:, 1])
+    moving = length >= CURVATURE_MIN_STEP
+    if moving.sum() < 2:
+        return None
+    heading = np.unwrap(np.arctan2(step[moving, 1], step[moving, 0]))
+    between = 0.5 * (length[moving][1:] + length[moving][:-1])
+    return float((np.abs(np.diff(heading)) / between).max())
+
+
 OFFROAD_NOTICE = 0.3
 """m a box corner may be outside every lane and junction (the victim's ``offroad``
 threshold, nuPlan's drivable-area compliance)."""

@@ -24,7 +24,7 @@ import torch
 from attacks.detect import FallbackOnDetection
 from predictors.base import Predictor
 from sim.adversary import Adversary, waypoints_in_world
-from sim.adversary_road import AdversaryRoad
+from sim.adversary_road import AdversaryRoad, largest_curvature
 from sim.attacker import OnlineAttack, TickView, Unperturbed, training_band
 from sim.box_heading import LaneChangeHeading, TrafficHeadings
 from sim.contacts import ContactLog, disagreement_text
@@ -619,6 +619,9 @@ class _Loop:
                 "contacts": self.contacts.of(self.aid),
                 "road": self.road.summary() if self.road is not None else None,
                 "followed_leader_steps": sum(bool(row["adversary_leader"]) for row in self.rows),
+                "max_curvature": largest_curvature(np.array(
+                    [(row["adversary_x"], row["adversary_y"]) for row in self.rows],
+                    dtype=float).reshape(-1, 2)),
             }
             if self.recorded is not None:  # scripted along SUMO's drive of it
                 adversary.update(behaviour="recorded", recorded=self.recorded.summary())

@@ -288,6 +288,7 @@ def episode_row(entry: _Entry, run: str, run_folder: Path, root: Path, episode: 
         "adversary_start_gap": _number(episode.get("adversary_start_gap")),
         "adversary_contacts": float(len(contacts)),
         "adversary_touched": _joined(sorted({contact["other"] for contact in contacts})),
+        "adversary_max_curvature": _number((episode.get("adversary") or {}).get("max_curvature")),
         "ssm_min_ttc": _number(ssm.get("minTTC")), "ssm_max_drac": _number(ssm.get("maxDRAC")),
         "ssm_min_pet": _number(ssm.get("minPET")),
     }

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import math
 
-from sim.adversary_road import AdversaryRoad
+import numpy as np
+import pytest
+
+from sim.adversary_road import AdversaryRoad, largest_curvature
 from tests.sim.test_metrics_worlds import make_world, straight_road
 
 
@@ -43,3 +46,15 @@ def test_driving_against_a_lane_is_told_but_not_on_a_shared_lane() -> None:
     assert _road(shared=True).update(against, "adv") == []  # a bidirectional lane
     along = make_world([{"id": "adv", "x": 100.0, "y": 3.2, "yaw": 0.2, "lane": "e_1"}])
     assert _road().update(along, "adv") == []
+
+
+def test_largest_curvature_of_a_circle_a_line_and_a_standing_car() -> None:
+    """A 5 m circle at 10 Hz and 8 m/s: 0.2 1/m; a straight line: 0; standing, or a few
+    millimetres of creeping: nothing to measure; NaN rows (not on the network) left out."""
+    angle = np.arange(40) * 0.8 / 5.0
+    circle = 5.0 * np.stack([np.cos(angle), np.sin(angle)], axis=1)
+    assert largest_curvature(circle) == pytest.approx(0.2, rel=2e-3)  # chords, not arcs
+    line = np.stack([np.arange(10.0), np.zeros(10)], axis=1)
+    assert largest_curvature(np.concatenate([line[:5], [[np.nan, np.nan]], line[5:]])) == 0.0
+    assert largest_curvature(np.zeros((10, 2))) is None
+    assert largest_curvature(np.stack([np.arange(10) * 0.005, np.zeros(10)], axis=1)) is None

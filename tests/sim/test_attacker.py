@@ -487,29 +487,19 @@ def test_a_standing_adversary_is_not_moved_by_the_attack() -> None:
     assert len(ticks) > 10 and (ticks == 1.0).all()
 
 
-def _largest_curvature(steps: pd.DataFrame) -> float:
-    """1/m: the executed 10 Hz path's largest heading change per metre (steps of 2 cm or
-    more), from the adversary's positions."""
-    xy = steps[["adversary_x", "adversary_y"]].dropna().to_numpy()
-    step = np.diff(xy, axis=0)
-    length = np.hypot(step[:, 0], step[:, 1])
-    moving = length > 0.02
-    heading = np.unwrap(np.arctan2(step[moving, 1], step[moving, 0]))
-    between = 0.5 * (length[moving][1:] + length[moving][:-1])
-    return float((np.abs(np.diff(heading)) / between).max())
-
 
 @pytest.mark.slow
 def test_a_curvature_bound_keeps_a_slowing_adversary_drivable() -> None:
     """The crossing adversary slows to a stop; TA4TP's perturbation of its slow steps bent
     the executed path at up to 0.34 1/m (a car turns at 0.2 at most); with
-    ``attack.max_curvature`` 0.2 it stays within that, every window still feasible."""
+    ``attack.max_curvature`` 0.2 it stays within that (``episode.json``'s
+    ``adversary.max_curvature``), every window still feasible."""
     scenario = load_scenario(SCENARIOS / "intersection_crossing.yaml")
     free = run_episode(scenario, 1, EpisodeOptions(record=False))
     bound = run_episode(load_scenario(SCENARIOS / "intersection_crossing.yaml",
                                       {"attack.max_curvature": 0.2}),
                         1, EpisodeOptions(record=False))
-    assert _largest_curvature(free.steps) > 0.3
-    assert _largest_curvature(bound.steps) < 0.2
+    assert free.summary["adversary"]["max_curvature"] > 0.3
+    assert bound.summary["adversary"]["max_curvature"] < 0.2
     ticks = bound.steps["attack_feasible"].dropna()
     assert len(ticks) > 10 and (ticks == 1.0).all()
