@@ -50,17 +50,23 @@ import yaml
 from tqdm import tqdm
 
 from predictors.files import write_atomic
-from sim.episode import INTERRUPTED, EpisodeOptions, EpisodeResult, run_episode
+from sim.episode import (
+    INTERRUPTED,
+    EpisodeOptions,
+    EpisodeResult,
+    demand_args,
+    run_episode,
+    scene_options,
+)
 from sim.episode_file import EPISODE_FILE, EpisodeRecord, read_episode, write_episode
 from sim.isolated import run_in_child
 from sim.pair import PAIR_RUNS, REPLAY_PAIR_RUNS, run_scenario, write_pair
 from sim.recorded import ADVERSARY_PATH_FILE, RecordedPath
 from sim.run_folder import FolderBusyError, RunFolder
 from sim.scenario import Scenario, ScenarioError, load_scenario
-from sim.sumo_config import SceneConfig
 from sim.sumo_tools import BuildError
 from sim.sweep_spec import variant_label
-from sim.world import RUN_SETTINGS, SumoError
+from sim.world import SumoError, WorldOptions, overruled_scene_options
 
 EXIT_SUMO_ERROR, EXIT_BAD_INPUT, EXIT_WRITE_FAILED, EXIT_INTERRUPTED = 1, 2, 3, 130
 
@@ -169,7 +175,7 @@ def main(argv: list[str] | None = None) -> int:
     seed = scenario.seed if args.seed is None else args.seed
     duration = scenario.duration if args.duration is None else args.duration
     if scenario.network.scene is not None:
-        print(scene_config_text(scenario.network.scene))
+        print(scene_config_text(scenario))
     label = variant_label(args.overrides)
     run_dir = (args.out or scenario.output.dir) / \
         f"{scenario.name}{'__' + label if label else ''}-seed{seed}"
@@ -323,12 +329,14 @@ def run_one(scenario: Scenario, args: argparse.Namespace, seed: int, duration: f
     return 0
 
 
-def scene_config_text(scene: SceneConfig) -> str:
-    """One line on what a scene's ``.sumocfg`` gives the run."""
-    ours = dict(RUN_SETTINGS)
+def scene_config_text(scenario: Scenario) -> str:
+    """One line on what the scenario's scene configuration (``network.sumocfg``) gives the
+    run."""
+    scene = scenario.network.scene
+    ours = overruled_scene_options(WorldOptions(extra_args=demand_args(scenario),
+                                                scene_options=scene_options(scenario)))
     carried = ", ".join(name for name, _ in scene.options if name not in ours) or "none"
-    overruled = "".join(f"; {name} {ours[name]} (the run's own)" for name, _ in scene.options
-                        if name in ours)
+    overruled = "".join(f"; {name} {value} (the run's own)" for name, value in ours.items())
     dropped = ", ".join(scene.not_carried) or "none"
     return (f"{scene.file.name}: network {scene.net_file.name}, {len(scene.route_files)} route "
             f"and {len(scene.additional_files)} additional files; SUMO options carried: "

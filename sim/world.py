@@ -115,9 +115,9 @@ RUN_SETTINGS = (
 ``docs/metrics.md``), over a scene configuration's."""
 
 
-def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
-    """The SUMO command line of one run (:data:`RUN_SETTINGS` and the options' files, seed,
-    time and logging), then the scene's own options it does not set."""
+def _own_arguments(inputs: SumoInputs, options: WorldOptions) -> list[str]:
+    """The run's own part of its SUMO command line (:data:`RUN_SETTINGS` and the options'
+    files, seed, time, logging, SSM device, lane changing and extra arguments)."""
     args = [
         "sumo", "--net-file", str(inputs.net_file),
         "--seed", str(options.seed), "--step-length", str(options.step_length),
@@ -140,12 +140,25 @@ def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
             "--device.ssm.trajectories", "false",
             "--device.ssm.file", str(options.ssm_file or os.devnull),
         ]
-    scene = dict(options.scene_options)
     if options.lateral_resolution is not None:
         args += ["--lateral-resolution", str(options.lateral_resolution)]
-    elif "lateral-resolution" not in scene:  # a scene made for the sub-lane model keeps it
+    elif "lateral-resolution" not in dict(options.scene_options):  # a sub-lane scene keeps it
         args += ["--lanechange.duration", str(options.lane_change_duration)]
-    args += options.extra_args
+    return args + list(options.extra_args)
+
+
+def overruled_scene_options(options: WorldOptions) -> dict[str, str]:
+    """Name -> the run's own value, of the scene's options that the run sets itself (its
+    setting wins, :func:`sumo_command`)."""
+    own = _own_arguments(SumoInputs(Path("scene.net.xml"), (), ()), options)[1:]
+    values = dict(zip((flag[2:] for flag in own[::2]), own[1::2], strict=True))
+    return {name: values[name] for name, _ in options.scene_options if name in values}
+
+
+def sumo_command(inputs: SumoInputs, options: WorldOptions) -> list[str]:
+    """The SUMO command line of one run: its own part, then the scene's own options it does
+    not set itself."""
+    args = _own_arguments(inputs, options)
     ours = {arg[2:] for arg in args if arg.startswith("--")}
     return args + [arg for name, value in options.scene_options if name not in ours
                    for arg in (f"--{name}", value)]

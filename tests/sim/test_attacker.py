@@ -18,6 +18,7 @@ from attacks.constraints import build_constraints, forward_radius, is_feasible
 from attacks.feasibility import numpy_kinematics
 from predictors.stats import load_stats
 from sim.adversary import Adversary, smoothstep
+from sim.adversary_road import CAR_CURVATURE
 from sim.attack_sets import MAX_TURN
 from sim.attacker import (
     EXTENSION,
@@ -500,6 +501,6 @@ def test_a_curvature_bound_keeps_a_slowing_adversary_drivable() -> None:
                                       {"attack.max_curvature": 0.2}),
                         1, EpisodeOptions(record=False))
     assert free.summary["adversary"]["max_curvature"] > 0.3
-    assert bound.summary["adversary"]["max_curvature"] < 0.2
+    assert bound.summary["adversary"]["max_curvature"] < CAR_CURVATURE  # 0.2 1/m
     ticks = bound.steps["attack_feasible"].dropna()
     assert len(ticks) > 10 and (ticks == 1.0).all()
