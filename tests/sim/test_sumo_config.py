@@ -9,7 +9,7 @@ import libsumo
 import pytest
 
 from sim.episode import scene_options
-from sim.run import main
+from sim.run import main, scene_config_text
 from sim.scenario import ScenarioError, load_scenario
 from sim.sumo_config import SceneConfigError, read_scene_config
 from sim.sumo_inputs import build_inputs
@@ -185,3 +185,18 @@ def test_episode_from_a_config_writes_nothing_into_the_scenes_folder(
     assert ("fkk.sumocfg: network ingolstadt.net.xml.gz, 1 route and 1 additional files; SUMO "
             "options carried: ignore-route-errors, lateral-resolution, default.speeddev; "
             "time-to-teleport -1 (the run's own); not carried") in said
+
+
+def test_the_run_line_names_every_scene_option_the_run_overrules(tmp_path: Path) -> None:
+    """Our lane-change duration and the scenario's demand scale win over the scene's as
+    the command line does (a scene without the sub-lane model)."""
+    write_config(tmp_path, CONFIG.replace('<lateral-resolution value="0.8"/>',
+                                          '<lanechange.duration value="1"/><scale value="3"/>'))
+    scenario = load_scenario(write_yaml(tmp_path, SCENE + "demand: {scale: 2.0}\n"))
+    line = scene_config_text(scenario)
+    assert "SUMO options carried: weight-files, ignore-route-errors, default.speeddev;" in line
+    assert ("time-to-teleport -1 (the run's own); lanechange.duration 3.0 (the run's own); "
+            "scale 2 (the run's own)") in line
+    args = sumo_command(build_inputs(scenario, 1), WorldOptions(
+        extra_args=("--scale", "2"), scene_options=scene_options(scenario)))
+    assert args.count("--lanechange.duration") == 1 and args.count("--scale") == 1
