@@ -54,6 +54,8 @@ def _first_pass_nearest(distance: np.ndarray) -> np.ndarray:
     rows = np.arange(len(k))
     near = distance <= distance[rows, k][:, None] + REVISIT_TOLERANCE
     first = np.argmax(near, axis=1)
+    if (first == k).all():  # the nearest is the first near one (82 % of points in Bologna)
+        return k
     breaks = np.cumsum(~near, axis=1)  # segments not near, up to each one
     revisits = breaks[rows, k] > breaks[rows, first]
     if revisits.any():
